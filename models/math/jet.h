@@ -1,0 +1,109 @@
+#pragma once
+/// @file
+/// Truncated Taylor series in time ("jets"): x(t0 + s) = sum_k c[k] s^k, k = 0..N.
+/// Evaluating a model on jets gives its exact time derivatives x^(k) = k! c[k]
+/// (Taylor-mode automatic differentiation), which the DFL controllers and the
+/// trajectory generators use instead of numerical differentiation.
+
+#include <array>
+#include <cmath>
+
+namespace aerocosim {
+
+template <int N>
+struct Jet {
+  std::array<double, N + 1> c{};
+
+  Jet() = default;
+  Jet(double v) { c[0] = v; }  // NOLINT: constants promote implicitly, as in arithmetic
+  /// A jet with value v and first derivative d (time itself is Jet(t, 1)).
+  static Jet variable(double v, double d) {
+    Jet j(v);
+    if constexpr (N >= 1) j.c[1] = d;
+    return j;
+  }
+  double value() const { return c[0]; }
+  /// k-th time derivative x^(k) = k! c[k].
+  double derivative(int k) const {
+    double f = 1.0;
+    for (int i = 2; i <= k; ++i) f *= i;
+    return f * c[k];
+  }
+  /// The jet of dx/dt, truncated (its highest coefficient is unknown and left 0).
+  Jet timeDerivative() const {
+    Jet d;
+    for (int k = 0; k < N; ++k) d.c[k] = (k + 1) * c[k + 1];
+    return d;
+  }
+
+  Jet& operator+=(const Jet& o) { for (int k = 0; k <= N; ++k) c[k] += o.c[k]; return *this; }
+  Jet& operator-=(const Jet& o) { for (int k = 0; k <= N; ++k) c[k] -= o.c[k]; return *this; }
+  Jet& operator*=(const Jet& o) { *this = *this * o; return *this; }
+  Jet& operator/=(const Jet& o) { *this = *this / o; return *this; }
+
+  friend Jet operator+(Jet a, const Jet& b) { return a += b; }
+  friend Jet operator-(Jet a, const Jet& b) { return a -= b; }
+  friend Jet operator-(Jet a) { for (auto& v : a.c) v = -v; return a; }
+  friend Jet operator*(const Jet& a, const Jet& b) {
+    Jet r;
+    for (int k = 0; k <= N; ++k)
+      for (int j = 0; j <= k; ++j) r.c[k] += a.c[j] * b.c[k - j];
+    return r;
+  }
+  friend Jet operator*(double s, Jet a) { for (auto& v : a.c) v *= s; return a; }
+  friend Jet operator*(Jet a, double s) { return s * a; }
+  friend Jet operator/(const Jet& a, const Jet& b) {
+    Jet r;
+    for (int k = 0; k <= N; ++k) {
+      double acc = a.c[k];
+      for (int j = 1; j <= k; ++j) acc -= b.c[j] * r.c[k - j];
+      r.c[k] = acc / b.c[0];
+    }
+    return r;
+  }
+  friend Jet operator/(Jet a, double s) { for (auto& v : a.c) v /= s; return a; }
+  friend bool operator<(const Jet& a, const Jet& b) { return a.c[0] < b.c[0]; }
+  friend bool operator>(const Jet& a, const Jet& b) { return a.c[0] > b.c[0]; }
+};
+
+/// sin and cos together (each recurrence needs the other).
+template <int N>
+void sincos(const Jet<N>& a, Jet<N>& s, Jet<N>& co) {
+  s = Jet<N>();
+  co = Jet<N>();
+  s.c[0] = std::sin(a.c[0]);
+  co.c[0] = std::cos(a.c[0]);
+  for (int k = 1; k <= N; ++k) {
+    double ss = 0.0, cc = 0.0;
+    for (int j = 1; j <= k; ++j) {
+      ss += j * a.c[j] * co.c[k - j];
+      cc -= j * a.c[j] * s.c[k - j];
+    }
+    s.c[k] = ss / k;
+    co.c[k] = cc / k;
+  }
+}
+template <int N> Jet<N> sin(const Jet<N>& a) { Jet<N> s, c; sincos(a, s, c); return s; }
+template <int N> Jet<N> cos(const Jet<N>& a) { Jet<N> s, c; sincos(a, s, c); return c; }
+template <int N>
+Jet<N> sqrt(const Jet<N>& a) {
+  Jet<N> r;
+  r.c[0] = std::sqrt(a.c[0]);
+  for (int k = 1; k <= N; ++k) {
+    double acc = a.c[k];
+    for (int j = 1; j < k; ++j) acc -= r.c[j] * r.c[k - j];
+    r.c[k] = acc / (2.0 * r.c[0]);
+  }
+  return r;
+}
+
+inline void sincos(double a, double& s, double& c) { s = std::sin(a); c = std::cos(a); }
+inline double value(double x) { return x; }
+template <int N> double value(const Jet<N>& x) { return x.c[0]; }
+inline bool isExactlyZero(double x) { return x == 0.0; }
+template <int N> bool isExactlyZero(const Jet<N>& x) {
+  for (double v : x.c) if (v != 0.0) return false;
+  return true;
+}
+
+}  // namespace aerocosim

@@ -1,0 +1,27 @@
+#pragma once
+#include "models/math/jet.h"
+/// @file
+/// In-place solve of A x = b for a small symmetric positive definite A (n <= 6),
+/// generic in the scalar (double or Jet), without allocation. Gaussian elimination
+/// without pivoting is stable for SPD matrices such as a mass matrix.
+
+namespace aerocosim {
+
+template <typename T, int MaxN>
+void solveSpdInPlace(T (&A)[MaxN][MaxN], T (&b)[MaxN], int n) {
+  for (int k = 0; k < n; ++k) {
+    for (int i = k + 1; i < n; ++i) {
+      if (isExactlyZero(A[i][k])) continue;  // exploit the mass matrix's zero blocks
+      const T f = A[i][k] / A[k][k];
+      for (int j = k + 1; j < n; ++j) A[i][j] -= f * A[k][j];
+      b[i] -= f * b[k];
+    }
+  }
+  for (int i = n - 1; i >= 0; --i) {
+    T acc = b[i];
+    for (int j = i + 1; j < n; ++j) acc -= A[i][j] * b[j];
+    b[i] = acc / A[i][i];
+  }
+}
+
+}  // namespace aerocosim

@@ -1,0 +1,25 @@
+#!/usr/bin/env bash
+# Installs the Debian packages aerocosim needs to build, test and run (as root, on Debian 12).
+set -euo pipefail
+packages=(
+  build-essential cmake pkg-config git
+  liblcm-dev libglib2.0-dev liblcm-bin liblcm-java libjchart2d-java default-jdk-headless
+  libeigen3-dev libsundials-dev libspdlog-dev libgtest-dev libyaml-cpp-dev libcli11-dev
+  iproute2
+)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "setup: all ${#packages[@]} packages already installed"
+  exit 0
+fi
+if [ "$(id -u)" -ne 0 ]; then
+  echo "setup: missing packages: ${missing[*]}; run this script as root (apt-get needs it)" >&2
+  exit 1
+fi
+echo "setup: installing ${missing[*]}"
+export DEBIAN_FRONTEND=noninteractive
+apt-get update
+apt-get install -y --no-install-recommends "${missing[@]}"

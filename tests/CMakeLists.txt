@@ -1,0 +1,5 @@
+include(GoogleTest)
+
+add_executable(test_models models/test_pvtol_arm_model.cpp)
+target_link_libraries(test_models PRIVATE aerocosim_models GTest::gtest_main)
+gtest_discover_tests(test_models)

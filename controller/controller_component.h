@@ -1,0 +1,43 @@
+#pragma once
+/// @file
+/// The controller process' component: builds the measured state from the sensor messages
+/// (zero-order hold of the slower ones), runs the RC DFL law with the nominal parameters,
+/// integrates the dynamic extension, and publishes the command and the reference.
+
+#include <Eigen/Core>
+#include <optional>
+
+#include "aerocosim/sensor_attitude_t.hpp"
+#include "aerocosim/sensor_joint_t.hpp"
+#include "aerocosim/sensor_position_t.hpp"
+#include "controller/composite_trajectory.h"
+#include "controller/rc_dfl_law.h"
+#include "cosim/lockstep.h"
+#include "cosim/scenario.h"
+
+namespace aerocosim {
+
+class ControllerComponent : public LockstepParticipant {
+ public:
+  ControllerComponent(lcm::LCM& lcm, const Scenario& scenario);
+  /// Every plant_hz / controller_hz ticks, one tick after the sensors sample.
+  static Schedule scheduleFor(const Scenario& s);
+
+ private:
+  void onTick(const tick_t& tick) override;
+  void raiseEvent(const tick_t& tick, const std::string& kind, const std::string& detail, double value);
+
+  const Scenario& scenario_;
+  PvtolArmParams nominal_;
+  CompositeTrajectory trajectory_;
+  RcDflLaw law_;
+  RcExtension ext_;
+  Eigen::Vector3d integral_e_ = Eigen::Vector3d::Zero();
+  double period_s_;
+  std::optional<sensor_position_t> position_;
+  std::optional<sensor_attitude_t> attitude_;
+  std::optional<sensor_joint_t> joint_;
+  bool guard_active_ = false;
+};
+
+}  // namespace aerocosim

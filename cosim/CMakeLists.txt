@@ -1,0 +1,12 @@
+# The co-simulation runtime: scenarios, bus seam, lockstep protocol, seeding.
+add_library(aerocosim_cosim
+  scenario.cpp
+  channels.cpp
+  run_identity.cpp
+  bus.cpp
+  lockstep.cpp
+  process_loop.cpp
+  true_parameters.cpp
+  process_main.cpp)
+target_include_directories(aerocosim_cosim PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(aerocosim_cosim PUBLIC aerocosim_lcmtypes aerocosim_models yaml-cpp CLI11::CLI11)

@@ -1,0 +1,27 @@
+#pragma once
+/// @file
+/// Channel names, in one place. Every channel has exactly one publisher, so a
+/// channel's sequence numbers tell a lost message from a late one.
+
+#include <string>
+
+namespace aerocosim::channels {
+
+inline const std::string kTick = "TICK";                 ///< tick_t, plant
+inline const std::string kPlantState = "PLANT_STATE";    ///< plant_state_t, plant, every step
+inline const std::string kRunMeta = "RUN_META";          ///< run_meta_t, plant, once before tick 0
+inline const std::string kHealth = "HEALTH";             ///< health_t, plant, wall-clock progress
+inline const std::string kSensorPosition = "SENSOR_POSITION";  ///< sensor_position_t, 30 Hz
+inline const std::string kSensorAttitude = "SENSOR_ATTITUDE";  ///< sensor_attitude_t, 500 Hz
+inline const std::string kSensorJoint = "SENSOR_JOINT";        ///< sensor_joint_t, 500 Hz
+inline const std::string kActuatorCmd = "ACTUATOR_CMD";  ///< actuator_cmd_t, controller
+inline const std::string kReference = "REFERENCE";       ///< reference_t, controller
+inline const std::string kEventPrefix = "EVENT_";        ///< event_t, EVENT_<PARTICIPANT>
+inline const std::string kDonePrefix = "DONE_";          ///< done_t, DONE_<PARTICIPANT>
+inline const std::string kHelloPrefix = "HELLO_";        ///< hello_t, HELLO_<PARTICIPANT> (start-up only, not logged)
+
+/// "sensor" -> "DONE_SENSOR" etc.
+std::string forParticipant(const std::string& prefix, const std::string& participant);
+bool startsWith(const std::string& s, const std::string& prefix);
+
+}  // namespace aerocosim::channels

@@ -1,0 +1,123 @@
+#pragma once
+/// @file
+/// The lockstep tick protocol (DESIGN.md, execution mode 1). The plant is the time master:
+///  1. before tick 0 every participant repeats hello_t (its schedule) until the first tick;
+///  2. at a barrier tick k the master publishes tick_t with, per channel, the last sequence
+///     number published so far (what it published itself, and what participants reported);
+///  3. a participant scheduled at k waits until it has received those messages on the
+///     channels it subscribes to, acts, and answers done_t listing what it published;
+///  4. the master waits for every scheduled participant's done_t and the messages it lists.
+/// A message can be late but never silently missing: a sequence gap or a timeout fails
+/// the run with the channel, the participant and the tick in the message.
+
+#include <chrono>
+#include <set>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "aerocosim/done_t.hpp"
+#include "aerocosim/hello_t.hpp"
+#include "aerocosim/tick_t.hpp"
+#include "cosim/bus.h"
+
+namespace aerocosim {
+
+class LockstepError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// When a participant acts: ticks k with k % period == offset.
+struct Schedule {
+  int64_t period = 1;
+  int64_t offset = 0;
+  bool at(int64_t tick) const { return tick % period == offset % period; }
+};
+
+using WallClock = std::chrono::steady_clock;
+
+/// Base of every component except the plant: it takes part in the barrier protocol and
+/// calls onTick() on its scheduled ticks once the inputs up to the barrier have arrived.
+class LockstepParticipant {
+ public:
+  enum class Listen { Subscribed, Everything };
+
+  LockstepParticipant(lcm::LCM& lcm, std::string name, Schedule schedule, int64_t run_id, double timeout_s,
+                      Listen listen = Listen::Subscribed);
+  virtual ~LockstepParticipant() = default;
+
+  /// Timers: repeats hello before tick 0, fails on timeouts. Call between lcm handles.
+  void poll();
+  bool finished() const { return finished_; }
+  const std::string& name() const { return name_; }
+  const Schedule& schedule() const { return schedule_; }
+
+ protected:
+  virtual void onTick(const tick_t& tick) = 0;
+  /// After onTick on the final tick (flush files...).
+  virtual void onFinal(const tick_t& tick) {}
+  /// Listen::Everything only: every message, raw.
+  virtual void onRawMessage(const std::string& channel, const lcm::ReceiveBuffer* rbuf) {}
+
+  Inbox& inbox() { return inbox_; }
+  Publisher& publisher() { return publisher_; }
+
+ private:
+  void onTickMessage(const tick_t& tick);
+  void tryAct();
+  void sayHello();
+  /// First barrier channel whose messages have not all arrived, or empty.
+  std::string missingInput(const tick_t& tick) const;
+
+  lcm::LCM& lcm_;
+  std::string name_;
+  Schedule schedule_;
+  double timeout_s_;
+  Inbox inbox_;
+  Publisher publisher_;
+  std::string done_channel_, hello_channel_;
+  bool started_ = false, finished_ = false, has_pending_ = false;
+  tick_t pending_;
+  int64_t last_tick_seen_ = -1;
+  WallClock::time_point last_progress_, last_hello_;
+};
+
+/// The master's side, used by the plant: hellos, barriers, and waiting for done_t.
+class LockstepMaster {
+ public:
+  LockstepMaster(Inbox& inbox, Publisher& publisher, std::vector<std::string> participants, double timeout_s);
+
+  /// True once every expected participant has said hello.
+  bool allPresent() const;
+  /// Whether tick k needs a barrier (someone is scheduled, or it is the last tick).
+  bool isBarrier(int64_t tick, bool final) const;
+  /// Publishes tick_t for k and starts waiting for the scheduled participants.
+  void publishTick(int64_t tick, int64_t sim_time_ns, bool final);
+  /// True when every participant scheduled at the pending tick has answered and the
+  /// messages it lists (on channels the plant subscribes to) have arrived.
+  bool tickComplete() const;
+  /// Fails loudly when a participant is late beyond the timeout, or before start-up ends.
+  void checkTimeout(const char* phase) const;
+  std::string presentSummary() const;
+
+ private:
+  struct Peer {
+    std::string name;
+    Schedule schedule;
+    bool present = false;
+    int64_t last_done_tick = -1;
+    SeqMap published;  ///< from its latest done_t
+  };
+  Peer* find(const std::string& name);
+
+  Inbox& inbox_;
+  Publisher& publisher_;
+  std::vector<Peer> peers_;
+  double timeout_s_;
+  int64_t pending_tick_ = -1;
+  bool pending_final_ = false;
+  WallClock::time_point since_;
+};
+
+}  // namespace aerocosim

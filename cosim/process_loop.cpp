@@ -1,0 +1,41 @@
+#include "cosim/process_loop.h"
+
+#include <csignal>
+
+namespace aerocosim {
+
+std::atomic<bool> g_stop_requested{false};
+
+namespace {
+void onStopSignal(int) { g_stop_requested = true; }
+}  // namespace
+
+void installStopSignalHandlers() {
+  std::signal(SIGINT, onStopSignal);
+  std::signal(SIGTERM, onStopSignal);
+}
+
+bool runProcessLoop(lcm::LCM& lcm, const Driven& component) {
+  while (!component.done()) {
+    if (g_stop_requested) return false;
+    lcm.handleTimeout(5);
+    component.poll();
+  }
+  return true;
+}
+
+bool runInProcessLoop(lcm::LCM& lcm, const std::vector<Driven>& components) {
+  for (;;) {
+    if (g_stop_requested) return false;
+    while (lcm.handleTimeout(0) > 0) {
+    }
+    bool all_done = true;
+    for (const auto& c : components) {
+      c.poll();
+      all_done = all_done && c.done();
+    }
+    if (all_done) return true;
+  }
+}
+
+}  // namespace aerocosim

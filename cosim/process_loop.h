@@ -1,0 +1,31 @@
+#pragma once
+/// @file
+/// The loops that drive components: one component per process over udpm, or all of them
+/// in one process over memq. The components are the same classes in both.
+
+#include <lcm/lcm-cpp.hpp>
+
+#include <atomic>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace aerocosim {
+
+/// Set by SIGINT/SIGTERM; the loops return when it is set.
+extern std::atomic<bool> g_stop_requested;
+void installStopSignalHandlers();
+
+/// Something the loops drive: poll() after messages, done() when it has finished.
+struct Driven {
+  std::string name;
+  std::function<void()> poll;
+  std::function<bool()> done;
+};
+
+/// One process: waits for messages (a few ms at most), then polls. Returns false if stopped by a signal.
+bool runProcessLoop(lcm::LCM& lcm, const Driven& component);
+/// All components on one memq bus: drains the queue, polls everyone, until all are done.
+bool runInProcessLoop(lcm::LCM& lcm, const std::vector<Driven>& components);
+
+}  // namespace aerocosim

@@ -1,0 +1,44 @@
+#include "cosim/process_main.h"
+
+#include <CLI/CLI.hpp>
+
+#include <iostream>
+
+#include "cosim/process_loop.h"
+
+namespace aerocosim {
+
+int processMain(int argc, char** argv, const std::string& process_name, const ProcessBody& body) {
+  CLI::App app{process_name + ": one process of an aerocosim run (started by `aerocosim run`)"};
+  ProcessOptions o;
+  o.lcm_url = kDefaultLcmUrl;
+  app.add_option("--scenario", o.scenario_path, "resolved scenario YAML")->required();
+  app.add_option("--lcm-url", o.lcm_url, "LCM provider URL");
+  app.add_option("--log", o.log_path, "event log to write (logger)");
+  app.add_option("--participants", o.participants, "participants the plant waits for")->delimiter(',');
+  app.add_flag("--progress", o.progress, "print progress on stderr (plant)");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  }
+  installStopSignalHandlers();
+  try {
+    const Scenario scenario = loadScenarioFile(o.scenario_path);
+    lcm::LCM lcm(o.lcm_url);
+    if (!lcm.good())
+      throw std::runtime_error("cannot open LCM at " + o.lcm_url +
+                               " (no multicast route? run with --netns as root, or --inprocess)");
+    body(lcm, scenario, o);
+  } catch (const std::exception& e) {
+    std::cerr << process_name << ": error: " << e.what() << std::endl;
+    return 1;
+  }
+  if (g_stop_requested) {
+    std::cerr << process_name << ": stopped by a signal" << std::endl;
+    return 3;
+  }
+  return 0;
+}
+
+}  // namespace aerocosim

@@ -1,0 +1,32 @@
+#pragma once
+/// @file
+/// The shared body of the process executables (aerocosim-plant, -sensor, -controller,
+/// -logger): options, scenario, LCM, and errors reported with the process' name.
+
+#include <lcm/lcm-cpp.hpp>
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "cosim/scenario.h"
+
+namespace aerocosim {
+
+struct ProcessOptions {
+  std::string scenario_path;
+  std::string lcm_url;
+  std::string log_path;                   ///< logger only
+  std::vector<std::string> participants;  ///< plant only: who must say hello
+  bool progress = false;                  ///< plant only: print sim time and speed on stderr
+};
+
+/// The default LCM URL of multi-process runs: multicast that stays on this host.
+inline const char* kDefaultLcmUrl = "udpm://239.255.76.67:7667?ttl=0&recv_buf_size=4194304";
+
+using ProcessBody = std::function<void(lcm::LCM& lcm, const Scenario& scenario, const ProcessOptions& options)>;
+
+/// Parses the options, loads the scenario, opens LCM and runs body; returns the exit code.
+int processMain(int argc, char** argv, const std::string& process_name, const ProcessBody& body);
+
+}  // namespace aerocosim

@@ -1,0 +1,6 @@
+add_library(aerocosim_logger logger_component.cpp)
+target_include_directories(aerocosim_logger PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(aerocosim_logger PUBLIC aerocosim_cosim)
+add_executable(aerocosim-logger main.cpp)
+target_link_libraries(aerocosim-logger PRIVATE aerocosim_logger)
+install(TARGETS aerocosim-logger RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

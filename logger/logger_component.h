@@ -1,0 +1,33 @@
+#pragma once
+/// @file
+/// The logger: records every channel (all but the start-up hellos) to an LCM event log,
+/// time-stamped with each message's sim time, so lcm-logplayer replays it at sim speed.
+/// It takes part in the lockstep, so the run cannot end before everything is written.
+
+#include <lcm/lcm-cpp.hpp>
+
+#include <memory>
+#include <string>
+
+#include "cosim/lockstep.h"
+#include "cosim/scenario.h"
+
+namespace aerocosim {
+
+class LoggerComponent : public LockstepParticipant {
+ public:
+  /// Writes to log_path (created; an existing file is an error, nothing is overwritten).
+  LoggerComponent(lcm::LCM& lcm, const Scenario& scenario, const std::string& log_path);
+  int64_t eventsWritten() const { return events_; }
+
+ private:
+  void onTick(const tick_t& tick) override {}
+  void onFinal(const tick_t& tick) override;
+  void onRawMessage(const std::string& channel, const lcm::ReceiveBuffer* rbuf) override;
+
+  std::string path_;
+  std::unique_ptr<lcm::LogFile> log_;
+  int64_t events_ = 0;
+};
+
+}  // namespace aerocosim

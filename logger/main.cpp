@@ -1,0 +1,16 @@
+/// @file
+/// aerocosim-logger: the logger process (every channel to an LCM event log).
+#include <stdexcept>
+
+#include "cosim/process_loop.h"
+#include "cosim/process_main.h"
+#include "logger/logger_component.h"
+
+int main(int argc, char** argv) {
+  return aerocosim::processMain(argc, argv, "aerocosim-logger", [](lcm::LCM& lcm, const aerocosim::Scenario& s,
+                                                                    const aerocosim::ProcessOptions& o) {
+    if (o.log_path.empty()) throw std::runtime_error("--log is required");
+    aerocosim::LoggerComponent logger(lcm, s, o.log_path);
+    aerocosim::runProcessLoop(lcm, {"logger", [&] { logger.poll(); }, [&] { return logger.finished(); }});
+  });
+}

@@ -1,0 +1,25 @@
+/// @file
+/// aerocosim-plant: the plant process (SUNDIALS-integrated truth, lockstep time master).
+#include <cstdio>
+
+#include "cosim/process_loop.h"
+#include "cosim/process_main.h"
+#include "plant/plant_component.h"
+
+int main(int argc, char** argv) {
+  using namespace aerocosim;
+  return processMain(argc, argv, "aerocosim-plant", [](lcm::LCM& lcm, const Scenario& s, const ProcessOptions& o) {
+    PlantComponent plant(lcm, s, o.participants);
+    auto last_print = WallClock::now();
+    auto poll = [&] {
+      plant.poll();
+      if (o.progress && WallClock::now() - last_print > std::chrono::milliseconds(250)) {
+        const PlantReport r = plant.report();
+        std::fprintf(stderr, "\r  t = %7.3f / %.3f s   %6.1fx real time ", r.ticks_done * s.stepSeconds(),
+                     s.duration_s, r.real_time_factor);
+        last_print = WallClock::now();
+      }
+    };
+    runProcessLoop(lcm, {"plant", poll, [&] { return plant.finished(); }});
+  });
+}

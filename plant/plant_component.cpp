@@ -1,0 +1,169 @@
+#include "plant/plant_component.h"
+
+#include <algorithm>
+#include <Eigen/Core>
+
+#include "aerocosim/actuator_cmd_t.hpp"
+#include "aerocosim/health_t.hpp"
+#include "aerocosim/plant_state_t.hpp"
+#include "aerocosim/run_meta_t.hpp"
+#include "cosim/channels.h"
+#include "cosim/run_identity.h"
+#include "models/pvtol_arm/pvtol_arm_model.h"
+#include "cosim/true_parameters.h"
+
+#ifndef AEROCOSIM_REVISION
+#define AEROCOSIM_REVISION "unknown"
+#endif
+
+namespace aerocosim {
+
+PlantComponent::PlantComponent(lcm::LCM& lcm, const Scenario& scenario, std::vector<std::string> participants)
+    : scenario_(scenario),
+      truth_(trueParameters(scenario)),
+      nq_(truth_.nq()),
+      n_ticks_(scenario.numTicks()),
+      step_ns_(scenario.stepNanoseconds()),
+      health_every_(std::max<int64_t>(1, std::llround(scenario.rates.plant_hz))),
+      inbox_(lcm),
+      pub_(lcm, runIdOf(dumpScenario(scenario))),
+      master_(inbox_, pub_, std::move(participants), scenario.lockstep.timeout_s) {
+  inbox_.on<actuator_cmd_t>(channels::kActuatorCmd, [this](const actuator_cmd_t& c) {
+    commands_.push_back(Command{c.header.tick + scenario_.controller.delay_ticks, {c.u_t, c.u_r, c.tau}});
+  });
+  // Start hovering at the trajectory's first point, held by the true equilibrium input
+  // (as if a controller had been flying the vehicle there before t = 0).
+  const Eigen::Vector3d& y0 = scenario.trajectory.start;
+  const pvtol::Equilibrium eq = pvtol::hoverEquilibrium(truth_, y0[0], y0[1], y0[2]);
+  for (int i = 0; i < nq_; ++i) x_[i] = eq.q[i];
+  for (int j = 0; j < 3; ++j) u_cmd_[j] = u_applied_[j] = eq.u[j];
+  integrator_ = std::make_unique<OdeIntegrator>(2 * nq_, &PlantComponent::rhs, this, scenario.integrator.method,
+                                                scenario.stepSeconds(), scenario.integrator.rtol,
+                                                scenario.integrator.atol);
+  integrator_->reset(0.0, x_.data());
+}
+
+void PlantComponent::rhs(double /*t*/, const double* x, double* xdot, void* self) {
+  auto* me = static_cast<PlantComponent*>(self);
+  const int n = me->nq_;
+  for (int i = 0; i < n; ++i) xdot[i] = x[n + i];
+  pvtol::forwardDynamics(me->truth_, x, x + n, me->u_applied_.data(), xdot + n);
+}
+
+void PlantComponent::poll() {
+  switch (phase_) {
+    case Phase::WaitHellos:
+      if (master_.allPresent()) {
+        start();
+      } else {
+        master_.checkTimeout("start-up");
+      }
+      return;
+    case Phase::WaitDone:
+      if (inbox_.lostMessages() > 0)
+        throw LockstepError("plant: lost " + std::to_string(inbox_.lostMessages()) + " message(s), first " +
+                            inbox_.firstGap());
+      if (!master_.tickComplete()) {
+        master_.checkTimeout("lockstep");
+        return;
+      }
+      if (tick_ >= n_ticks_) {
+        wall_end_ = WallClock::now();
+        phase_ = Phase::Finished;
+        return;
+      }
+      step();
+      runToBarrier();
+      return;
+    case Phase::Finished:
+      return;
+  }
+}
+
+void PlantComponent::start() {
+  run_meta_t meta;
+  meta.scenario_yaml = dumpScenario(scenario_);
+  meta.seed = static_cast<int64_t>(scenario_.seed);
+  meta.revision = AEROCOSIM_REVISION;
+  meta.case_name = caseName(scenario_.plant_case);
+  meta.step_s = scenario_.stepSeconds();
+  meta.n_ticks = n_ticks_;
+  pub_.publish(channels::kRunMeta, meta, 0, 0);
+  wall_start_ = WallClock::now();
+  runToBarrier();
+}
+
+void PlantComponent::runToBarrier() {
+  for (;;) {
+    publishState();
+    const bool final = tick_ >= n_ticks_;
+    if (final || tick_ % health_every_ == 0) publishHealth(final ? "finished" : "running");
+    if (master_.isBarrier(tick_, final)) {
+      master_.publishTick(tick_, tick_ * step_ns_, final);
+      phase_ = Phase::WaitDone;
+      return;
+    }
+    step();
+  }
+}
+
+void PlantComponent::step() {
+  // The command in force over [t_k, t_k+1]: the latest one whose application tick has come.
+  bool changed = false;
+  while (!commands_.empty() && commands_.front().apply_tick <= tick_) {
+    u_cmd_ = commands_.front().u;
+    commands_.pop_front();
+    changed = true;
+  }
+  if (changed) {
+    const ActuatorLimits& L = scenario_.limits;
+    const double lo[3] = {L.ut_min, -L.ur_max, -L.tau_max}, hi[3] = {L.ut_max, L.ur_max, L.tau_max};
+    for (int j = 0; j < 3; ++j) {
+      u_applied_[j] = std::clamp(u_cmd_[j], lo[j], hi[j]);
+      saturated_[j] = u_applied_[j] != u_cmd_[j];
+    }
+    integrator_->reset(tick_ * scenario_.stepSeconds(), x_.data());  // input discontinuity
+  }
+  ++tick_;
+  integrator_->advanceTo(tick_ * scenario_.stepSeconds(), x_.data());
+}
+
+void PlantComponent::publishState() {
+  plant_state_t m;
+  m.nq = nq_;
+  m.q.assign(x_.begin(), x_.begin() + nq_);
+  m.qd.assign(x_.begin() + nq_, x_.begin() + 2 * nq_);
+  for (int j = 0; j < 3; ++j) {
+    m.u_cmd[j] = u_cmd_[j];
+    m.u_applied[j] = u_applied_[j];
+    m.saturated[j] = saturated_[j];
+  }
+  const Eigen::Map<const Eigen::VectorXd> q(x_.data(), nq_), qd(x_.data() + nq_, nq_);
+  m.energy = pvtol::totalEnergy(truth_, q, qd);
+  pub_.publish(channels::kPlantState, m, tick_, tick_ * step_ns_);
+}
+
+void PlantComponent::publishHealth(const std::string& status) {
+  const PlantReport r = report();
+  health_t h;
+  h.participant = "plant";
+  h.wall_elapsed_s = r.wall_s;
+  h.real_time_factor = r.real_time_factor;
+  h.ticks_done = tick_;
+  h.n_ticks = n_ticks_;
+  h.lost_messages = inbox_.lostMessages();
+  h.status = status;
+  pub_.publish(channels::kHealth, h, tick_, tick_ * step_ns_);
+}
+
+PlantReport PlantComponent::report() const {
+  PlantReport r;
+  r.ticks_done = tick_;
+  const auto end = phase_ == Phase::Finished ? wall_end_ : WallClock::now();
+  r.wall_s = phase_ == Phase::WaitHellos ? 0.0 : std::chrono::duration<double>(end - wall_start_).count();
+  r.real_time_factor = r.wall_s > 0 ? tick_ * scenario_.stepSeconds() / r.wall_s : 0.0;
+  r.rhs_evaluations = integrator_->rhsEvaluations();
+  return r;
+}
+
+}  // namespace aerocosim

@@ -1,0 +1,71 @@
+#pragma once
+/// @file
+/// The plant: integrates the true PVTOL-arm dynamics with SUNDIALS one plant step at a
+/// time, applies the actuator limits as hard thresholds, publishes the truth every step,
+/// and is the lockstep time master.
+
+#include <lcm/lcm-cpp.hpp>
+
+#include <array>
+#include <deque>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "cosim/bus.h"
+#include "cosim/lockstep.h"
+#include "cosim/scenario.h"
+#include "models/pvtol_arm/pvtol_arm_dynamics.h"
+#include "plant/ode_integrator.h"
+
+namespace aerocosim {
+
+struct PlantReport {
+  int64_t ticks_done = 0;
+  double wall_s = 0.0;            ///< from tick 0 to the end
+  double real_time_factor = 0.0;  ///< sim time / wall time
+  long rhs_evaluations = 0;
+};
+
+class PlantComponent {
+ public:
+  /// participants: names that must say hello before tick 0 (e.g. sensor, controller, logger).
+  PlantComponent(lcm::LCM& lcm, const Scenario& scenario, std::vector<std::string> participants);
+
+  /// Advances as far as the protocol allows; throws LockstepError on a timeout.
+  void poll();
+  bool finished() const { return phase_ == Phase::Finished; }
+  PlantReport report() const;
+  const PvtolArmParams& trueParams() const { return truth_; }
+
+ private:
+  enum class Phase { WaitHellos, WaitDone, Finished };
+  struct Command {
+    int64_t apply_tick;
+    std::array<double, 3> u;
+  };
+  static void rhs(double t, const double* x, double* xdot, void* self);
+  void start();
+  void runToBarrier();
+  void step();
+  void publishState();
+  void publishHealth(const std::string& status);
+
+  const Scenario& scenario_;
+  PvtolArmParams truth_;
+  int nq_;
+  int64_t n_ticks_, step_ns_, health_every_;
+  Inbox inbox_;
+  Publisher pub_;
+  LockstepMaster master_;
+  std::unique_ptr<OdeIntegrator> integrator_;
+  std::array<double, 2 * pvtol::kMaxQ> x_{};
+  std::array<double, 3> u_cmd_{}, u_applied_{};
+  std::array<int8_t, 3> saturated_{};
+  std::deque<Command> commands_;
+  int64_t tick_ = 0;
+  Phase phase_ = Phase::WaitHellos;
+  WallClock::time_point wall_start_, wall_end_;
+};
+
+}  // namespace aerocosim

@@ -1,0 +1,13 @@
+/// @file
+/// aerocosim-sensor: the sensor process (undersampling and seeded noise of the truth).
+#include "cosim/process_loop.h"
+#include "cosim/process_main.h"
+#include "sensors/sensor_component.h"
+
+int main(int argc, char** argv) {
+  return aerocosim::processMain(argc, argv, "aerocosim-sensor", [](lcm::LCM& lcm, const aerocosim::Scenario& s,
+                                                                    const aerocosim::ProcessOptions&) {
+    aerocosim::SensorComponent sensor(lcm, s);
+    aerocosim::runProcessLoop(lcm, {"sensor", [&] { sensor.poll(); }, [&] { return sensor.finished(); }});
+  });
+}

@@ -1,0 +1,302 @@
+#include "tools/launcher.h"
+
+#include <lcm/lcm-cpp.hpp>
+#include <signal.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <dirent.h>
+#include <fstream>
+#include <iostream>
+#include <thread>
+
+#include "controller/controller_component.h"
+#include "cosim/process_loop.h"
+#include "cosim/process_main.h"
+#include "cosim/scenario.h"
+#include "logger/logger_component.h"
+#include "plant/plant_component.h"
+#include "sensors/sensor_component.h"
+#include "tools/log_analysis.h"
+
+namespace aerocosim {
+namespace {
+
+const std::vector<std::string> kParticipants = {"sensor", "controller", "logger"};
+
+class RunError : public std::runtime_error {
+ public:
+  RunError(const std::string& what, int code) : std::runtime_error(what), code(code) {}
+  int code;
+};
+
+bool isDirectoryWithFiles(const std::string& dir) {
+  DIR* d = opendir(dir.c_str());
+  if (!d) return false;
+  bool any = false;
+  while (dirent* e = readdir(d)) any = any || (std::strcmp(e->d_name, ".") != 0 && std::strcmp(e->d_name, "..") != 0);
+  closedir(d);
+  return any;
+}
+
+void makeDirectories(const std::string& dir) {
+  std::string partial;
+  for (std::size_t i = 0; i <= dir.size(); ++i) {
+    if (i == dir.size() || dir[i] == '/') {
+      if (!partial.empty() && ::mkdir(partial.c_str(), 0755) != 0 && errno != EEXIST)
+        throw RunError("cannot create directory " + partial + ": " + std::strerror(errno), 2);
+    }
+    if (i < dir.size()) partial += dir[i];
+  }
+}
+
+void writeFile(const std::string& path, const std::string& text) {
+  std::ofstream out(path);
+  out << text;
+  if (!out) throw RunError("cannot write " + path, 1);
+}
+
+/// Runs a command to completion; returns its exit status (or -1 if it could not start).
+int runAndWait(const std::vector<std::string>& args) {
+  const pid_t pid = fork();
+  if (pid == 0) {
+    std::vector<char*> a;
+    for (const auto& s : args) a.push_back(const_cast<char*>(s.c_str()));
+    a.push_back(nullptr);
+    execvp(a[0], a.data());
+    std::fprintf(stderr, "aerocosim: cannot run %s: %s\n", a[0], std::strerror(errno));
+    _exit(127);
+  }
+  if (pid < 0) return -1;
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+}
+
+std::string describeExit(int status) {
+  if (WIFEXITED(status)) return "exited with code " + std::to_string(WEXITSTATUS(status));
+  if (WIFSIGNALED(status)) return std::string("was killed by signal ") + strsignal(WTERMSIG(status));
+  return "stopped";
+}
+
+void printProgress(const PlantReport& r, int64_t n_ticks, double step_s) {
+  std::fprintf(stderr, "\r  t = %7.3f / %.3f s   %6.1fx real time ", r.ticks_done * step_s, n_ticks * step_s,
+               r.real_time_factor);
+}
+
+// ------------------------------------------------------------------ in one process
+
+void runInProcess(const Scenario& s, const std::string& dir, bool progress) {
+  lcm::LCM lcm("memq://");
+  if (!lcm.good()) throw RunError("cannot open LCM memq://", 1);
+  PlantComponent plant(lcm, s, kParticipants);
+  SensorComponent sensor(lcm, s);
+  ControllerComponent controller(lcm, s);
+  LoggerComponent logger(lcm, s, logPathOf(dir));
+  auto last_print = WallClock::now();
+  auto plantPoll = [&] {
+    plant.poll();
+    if (progress && WallClock::now() - last_print > std::chrono::milliseconds(250)) {
+      printProgress(plant.report(), s.numTicks(), s.stepSeconds());
+      last_print = WallClock::now();
+    }
+  };
+  const std::vector<Driven> all = {
+      {"plant", plantPoll, [&] { return plant.finished(); }},
+      {"sensor", [&] { sensor.poll(); }, [&] { return sensor.finished(); }},
+      {"controller", [&] { controller.poll(); }, [&] { return controller.finished(); }},
+      {"logger", [&] { logger.poll(); }, [&] { return logger.finished(); }},
+  };
+  const bool completed = runInProcessLoop(lcm, all);
+  if (progress) std::fprintf(stderr, "\n");
+  if (!completed) throw RunError("run stopped by a signal", 1);
+}
+
+// ------------------------------------------------------------------ one process each
+
+struct Child {
+  std::string name;
+  pid_t pid = -1;
+  bool running = false;
+};
+
+pid_t spawn(const std::string& exe, const std::vector<std::string>& args) {
+  const pid_t pid = fork();
+  if (pid == 0) {
+    std::vector<char*> a;
+    a.push_back(const_cast<char*>(exe.c_str()));
+    for (const auto& s : args) a.push_back(const_cast<char*>(s.c_str()));
+    a.push_back(nullptr);
+    execv(exe.c_str(), a.data());
+    std::fprintf(stderr, "aerocosim: cannot start %s: %s\n", exe.c_str(), std::strerror(errno));
+    _exit(127);
+  }
+  if (pid < 0) throw RunError(std::string("fork failed: ") + std::strerror(errno), 1);
+  return pid;
+}
+
+void stopAll(std::vector<Child>& children) {
+  for (auto& c : children)
+    if (c.running) kill(c.pid, SIGTERM);
+  const auto deadline = WallClock::now() + std::chrono::seconds(3);
+  for (auto& c : children) {
+    while (c.running) {
+      int status = 0;
+      const pid_t r = waitpid(c.pid, &status, WNOHANG);
+      if (r == c.pid || r < 0) {
+        c.running = false;
+      } else if (WallClock::now() > deadline) {
+        kill(c.pid, SIGKILL);
+        waitpid(c.pid, &status, 0);
+        c.running = false;
+      } else {
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
+      }
+    }
+  }
+}
+
+void runMultiProcess(const std::string& scenario_file, const std::string& dir, const std::string& url,
+                     bool progress) {
+  const std::string bin = executableDir();
+  const std::vector<std::string> common = {"--scenario", scenario_file, "--lcm-url", url};
+  auto with = [&](std::vector<std::string> extra) {
+    std::vector<std::string> a = common;
+    a.insert(a.end(), extra.begin(), extra.end());
+    return a;
+  };
+  struct Spec {
+    std::string name;
+    std::vector<std::string> args;
+  };
+  std::string participants;
+  for (const auto& p : kParticipants) participants += (participants.empty() ? "" : ",") + p;
+  const std::vector<Spec> specs = {
+      {"logger", with({"--log", logPathOf(dir)})},
+      {"sensor", common},
+      {"controller", common},
+      {"plant", with({"--participants", participants})},
+  };
+  for (const auto& sp : specs) {
+    const std::string exe = bin + "/aerocosim-" + sp.name;
+    if (::access(exe.c_str(), X_OK) != 0) throw RunError(exe + " not found: build all targets (cmake --build build)", 1);
+  }
+  std::vector<Child> children;
+  for (const auto& sp : specs) {
+    std::vector<std::string> args = sp.args;
+    if (sp.name == "plant" && progress) args.push_back("--progress");
+    children.push_back(Child{sp.name, spawn(bin + "/aerocosim-" + sp.name, args), true});
+  }
+  std::size_t left = children.size();
+  while (left > 0) {
+    if (g_stop_requested) {
+      stopAll(children);
+      throw RunError("run stopped by a signal", 1);
+    }
+    int status = 0;
+    const pid_t pid = waitpid(-1, &status, WNOHANG);
+    if (pid <= 0) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+      continue;
+    }
+    for (auto& c : children) {
+      if (c.pid != pid || !c.running) continue;
+      c.running = false;
+      --left;
+      if (!(WIFEXITED(status) && WEXITSTATUS(status) == 0)) {
+        stopAll(children);
+        throw RunError("the " + c.name + " process (pid " + std::to_string(pid) + ") " + describeExit(status) +
+                           "; the run was stopped and the others shut down",
+                       1);
+      }
+    }
+  }
+  if (progress) std::fprintf(stderr, "\n");
+}
+
+// ------------------------------------------------------------------ network namespace
+
+int runInNetworkNamespace(const RunOptions& o) {
+  if (geteuid() != 0) throw RunError("--netns needs root (it creates a private network namespace)", 2);
+  const std::string ns = "aerocosim-" + std::to_string(getpid());
+  if (runAndWait({"ip", "netns", "add", ns}) != 0) throw RunError("cannot create network namespace " + ns, 1);
+  struct Cleanup {
+    std::string ns;
+    ~Cleanup() { runAndWait({"ip", "netns", "del", ns}); }
+  } cleanup{ns};
+  for (const std::vector<std::string>& cmd :
+       {std::vector<std::string>{"ip", "link", "set", "lo", "up"},
+        std::vector<std::string>{"ip", "link", "set", "lo", "multicast", "on"},
+        std::vector<std::string>{"ip", "route", "add", "224.0.0.0/4", "dev", "lo"}}) {
+    std::vector<std::string> full = {"ip", "netns", "exec", ns};
+    full.insert(full.end(), cmd.begin(), cmd.end());
+    if (runAndWait(full) != 0) throw RunError("cannot set up loopback multicast in " + ns, 1);
+  }
+  std::vector<std::string> inner = {"ip", "netns", "exec", ns, executableDir() + "/aerocosim"};
+  for (std::size_t i = 1; i < o.argv.size(); ++i)
+    if (o.argv[i] != "--netns") inner.push_back(o.argv[i]);
+  return runAndWait(inner);
+}
+
+}  // namespace
+
+std::string executableDir() {
+  char buf[4096];
+  const ssize_t n = ::readlink("/proc/self/exe", buf, sizeof(buf) - 1);
+  if (n <= 0) return ".";
+  std::string path(buf, static_cast<std::size_t>(n));
+  return path.substr(0, path.find_last_of('/'));
+}
+
+int runCommand(const RunOptions& o) {
+  installStopSignalHandlers();
+  try {
+    Scenario s = loadScenarioFile(o.scenario_path);
+    if (o.seed) s.seed = *o.seed;
+    if (o.netns) return runInNetworkNamespace(o);
+    const std::string dir = o.out_dir.empty() ? "runs/" + s.name + "-seed" + std::to_string(s.seed) : o.out_dir;
+    if (isDirectoryWithFiles(dir))
+      throw RunError(dir + " already holds files; choose another --out directory (nothing was overwritten)", 2);
+    makeDirectories(dir);
+    const std::string scenario_file = dir + "/scenario.yaml";
+    writeFile(scenario_file, dumpScenario(s));
+    const Scenario resolved = loadScenarioFile(scenario_file);  // exactly what the processes read
+    const bool progress = o.progress && isatty(STDERR_FILENO);
+    const std::string url = o.lcm_url.empty() ? kDefaultLcmUrl : o.lcm_url;
+    std::fprintf(stderr, "aerocosim: %s, case %s, %.3f s, seed %llu, %s -> %s\n", resolved.name.c_str(),
+                 caseName(resolved.plant_case).c_str(), resolved.duration_s,
+                 static_cast<unsigned long long>(resolved.seed), o.inprocess ? "in-process (memq://)" : url.c_str(),
+                 dir.c_str());
+    const auto t0 = WallClock::now();
+    if (o.inprocess)
+      runInProcess(resolved, dir, progress);
+    else
+      runMultiProcess(scenario_file, dir, url, progress);
+    const double wall = std::chrono::duration<double>(WallClock::now() - t0).count();
+    const RunMetrics m = analyzeRun(dir);
+    nlohmann::json j = toJson(m);
+    j["mode"] = o.inprocess ? "inprocess" : "multiprocess";
+    j["lcm_url"] = o.inprocess ? "memq://" : url;
+    j["launcher_wall_s"] = wall;
+    j["scenario"] = o.scenario_path;
+    writeFile(dir + "/summary.json", j.dump(2) + "\n");
+    std::cout << humanSummary(m) << "  log, scenario and summary.json in " << dir << "\n";
+    return 0;
+  } catch (const ScenarioError& e) {
+    std::cerr << "aerocosim run: " << e.what() << std::endl;
+    return 2;
+  } catch (const RunError& e) {
+    std::cerr << "aerocosim run: " << e.what() << std::endl;
+    return e.code;
+  } catch (const std::exception& e) {
+    std::cerr << "aerocosim run: error: " << e.what() << std::endl;
+    return 1;
+  }
+}
+
+}  // namespace aerocosim

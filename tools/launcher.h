@@ -1,0 +1,31 @@
+#pragma once
+/// @file
+/// `aerocosim run`: starts the plant, sensor, controller and logger (as processes over
+/// udpm, or in one process over memq), waits for the lockstep run to end, stops
+/// everything if one of them dies, then analyses the log and writes summary.json.
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace aerocosim {
+
+struct RunOptions {
+  std::string scenario_path;
+  std::string out_dir;             ///< default runs/<name>-seed<seed>
+  std::string lcm_url;             ///< default: host-local multicast (multi-process)
+  std::optional<uint64_t> seed;    ///< overrides the scenario's seed
+  bool inprocess = false;
+  bool netns = false;              ///< run inside a private network namespace (root)
+  bool progress = true;            ///< on a terminal only
+  std::vector<std::string> argv;   ///< the original command line (for --netns re-exec)
+};
+
+/// Returns the process exit code: 0 success, 1 a run failure, 2 bad input.
+int runCommand(const RunOptions& options);
+
+/// Directory holding this executable (the process executables live beside it).
+std::string executableDir();
+
+}  // namespace aerocosim

@@ -1,0 +1,41 @@
+#pragma once
+/// @file
+/// Offline analysis of a run's LCM log: tracking errors of the flat outputs against the
+/// reference, control effort, time in saturation, lost messages, real-time factor.
+
+#include <nlohmann/json.hpp>
+
+#include <array>
+#include <map>
+#include <string>
+
+namespace aerocosim {
+
+struct RunMetrics {
+  std::string case_name;
+  int64_t seed = 0;
+  int64_t run_id = 0;
+  double duration_s = 0.0;
+  std::array<double, 3> rms_error{};   ///< x_m [m], z_m [m], theta12 [rad]
+  std::array<double, 3> max_error{};
+  double rms_error_p_m = 0.0;          ///< [m] Euclidean error of P_M
+  double max_error_p_m = 0.0;
+  std::array<double, 3> effort{};      ///< int u_i^2 dt: [N^2 s], [N^2 m^2 s], [N^2 m^2 s]
+  std::array<double, 3> saturation_s{};
+  int64_t lost_messages = 0;
+  double real_time_factor = 0.0;
+  double wall_s = 0.0;
+  int64_t reference_samples = 0;
+  std::map<std::string, int64_t> messages_per_channel;
+};
+
+/// Reads DIR/log.lcm; throws std::runtime_error naming the file if it is missing or unreadable.
+RunMetrics analyzeRun(const std::string& run_dir);
+nlohmann::json toJson(const RunMetrics& m);
+/// A few lines for a terminal.
+std::string humanSummary(const RunMetrics& m);
+
+/// Where a run directory keeps its log.
+std::string logPathOf(const std::string& run_dir);
+
+}  // namespace aerocosim

@@ -1,0 +1,94 @@
+/// @file
+/// aerocosim: the command line (run, analyze, model, spy).
+#include <CLI/CLI.hpp>
+#include <unistd.h>
+
+#include <iostream>
+
+#include "tools/launcher.h"
+#include "tools/log_analysis.h"
+#include "tools/model_probe.h"
+
+int main(int argc, char** argv) {
+  using namespace aerocosim;
+  CLI::App app{"aerocosim: co-simulation of aerial manipulators over LCM"};
+  app.require_subcommand(1);
+
+  RunOptions run;
+  uint64_t seed = 0;
+  auto* run_cmd = app.add_subcommand("run", "run a scenario (plant, sensor, controller, logger)");
+  run_cmd->add_option("scenario", run.scenario_path, "scenario YAML")->required();
+  run_cmd->add_option("--out", run.out_dir, "run directory (default runs/<name>-seed<seed>)");
+  auto* seed_opt = run_cmd->add_option("--seed", seed, "override the scenario's seed");
+  run_cmd->add_flag("--inprocess", run.inprocess, "all components in one process over memq://");
+  run_cmd->add_flag("--netns", run.netns, "run in a private network namespace (root)");
+  run_cmd->add_option("--lcm-url", run.lcm_url, "LCM URL of a multi-process run");
+  run_cmd->add_flag("--no-progress", [&](int64_t) { run.progress = false; }, "no progress line");
+
+  std::string analyze_dir;
+  bool analyze_json = false;
+  auto* analyze_cmd = app.add_subcommand("analyze", "metrics of a run directory");
+  analyze_cmd->add_option("dir", analyze_dir, "run directory")->required();
+  analyze_cmd->add_flag("--json", analyze_json, "print JSON");
+
+  ModelProbeOptions probe;
+  auto* model_cmd = app.add_subcommand("model", "probe the PVTOL-arm model at a state");
+  model_cmd->require_subcommand(1);
+  for (const char* what : {"accel", "energy"}) {
+    auto* sub = model_cmd->add_subcommand(what, std::string(what) == "accel" ? "accelerations qdd of (1)"
+                                                                            : "kinetic, potential, total energy");
+    sub->add_option("--case", probe.case_name, "RC, RG, EC or EG");
+    sub->add_option("--d1", probe.d1, "x,z of P_M in F1 [m] (generic cases)")->delimiter(',');
+    sub->add_option("--ke", probe.ke, "joint stiffness [Nm/rad] (elastic cases)");
+    sub->add_option("--q", probe.q, "configuration, comma-separated")->delimiter(',')->required();
+    sub->add_option("--qd", probe.qd, "velocities, comma-separated")->delimiter(',');
+    if (std::string(what) == "accel") sub->add_option("--u", probe.u, "u_t,u_r,tau")->delimiter(',')->required();
+    sub->add_flag("--json", probe.json, "print JSON");
+  }
+
+  std::string spy_url;
+  auto* spy_cmd = app.add_subcommand("spy", "lcm-spy with every aerocosim channel decoded");
+  spy_cmd->add_option("--lcm-url", spy_url, "LCM URL to watch");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  }
+
+  if (*run_cmd) {
+    if (*seed_opt) run.seed = seed;
+    run.argv.assign(argv, argv + argc);
+    return runCommand(run);
+  }
+  if (*analyze_cmd) {
+    try {
+      const RunMetrics m = analyzeRun(analyze_dir);
+      if (analyze_json)
+        std::cout << toJson(m).dump(2) << "\n";
+      else
+        std::cout << humanSummary(m);
+      return 0;
+    } catch (const std::exception& e) {
+      std::cerr << "aerocosim analyze: " << e.what() << std::endl;
+      return 1;
+    }
+  }
+  if (*model_cmd) {
+    for (auto* sub : model_cmd->get_subcommands()) return modelProbe(sub->get_name(), probe);
+  }
+  if (*spy_cmd) {
+    // Debian's lcm-spy wrapper passes -Xincgc (rejected by Java 17); start the class directly.
+    const std::string jar = executableDir() + "/../share/aerocosim/aerocosim_types.jar";
+    const std::string cp = "/usr/share/java/lcm.jar:/usr/share/java/jchart2d.jar:" + jar;
+    std::vector<std::string> args = {"java", "-cp", cp, "lcm.spy.Spy"};
+    if (!spy_url.empty()) args.insert(args.end(), {"--lcm-url", spy_url});
+    std::vector<char*> a;
+    for (auto& s : args) a.push_back(s.data());
+    a.push_back(nullptr);
+    execvp("java", a.data());
+    std::cerr << "aerocosim spy: cannot start java (install default-jre)" << std::endl;
+    return 1;
+  }
+  return 0;
+}

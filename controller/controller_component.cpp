@@ -67,45 +67,55 @@ void ControllerComponent::onTick(const tick_t& tick) {
   const Eigen::Vector4d q(pm.x(), pm.y(), th1, th1 + joint_->theta2);
   const Eigen::Vector4d qd(vm.x(), vm.y(), w1, w1 + joint_->theta2_dot);
 
+  // Sampled-data timing. ext_ is the input model at A_k = t_k + delay, where the command
+  // computed now starts to act; it is held for one period T. The law is evaluated at the
+  // middle of that interval, on the state predicted there by the model (delay compensation
+  // without numerical differentiation), so y^(4) = v holds on average over the interval.
+  // The measured state is as old as the attitude sample it is built on (the 30 Hz position
+  // is zero-order held, as in the paper); predict from the sample's time.
+  const double delay = scenario_.controller.delay_ticks * scenario_.stepSeconds();
+  const double T = period_s_;
+  const double age = t - attitude_->header.sim_time_ns * 1e-9;
+  const double s_pred = age + delay + 0.5 * T;
+  const RcExtension ext_now = ext_.advanced(-(age + delay), ubar_prev_);  // the input acting at the sample
+  Eigen::Vector4d q_pred, qd_pred;
+  law_.predict(q, qd, ext_now, ubar_prev_, s_pred, q_pred, qd_pred);
+  RcExtension ext_pred = ext_now.advanced(s_pred, ubar_prev_);
+
   // Singularity guard: Gbar is singular at u_t = 0 (43); never invert it below the guard.
   const double guard = scenario_.controller.thrust_guard_n;
-  RcExtension ext = ext_;
-  if (ext.ut < guard) {
-    ext.ut = guard;
-    if (!guard_active_) raiseEvent(tick, "thrust_guard", "u_t below the guard in the decoupling inverse", ext_.ut);
+  if (ext_pred.ut < guard) {
+    if (!guard_active_) raiseEvent(tick, "thrust_guard", "u_t below the guard in the decoupling inverse", ext_pred.ut);
+    ext_pred.ut = guard;
     guard_active_ = true;
   } else {
     guard_active_ = false;
   }
-  const FlatOutputReference ref = trajectory_.at(t);
-  const RcDflLaw::Result r = law_.compute(q, qd, ext, ref, integral_e_);
-  for (int i = 0; i < 3; ++i) integral_e_[i] += (ref.d[0][i] - r.lin.y[0][i]) * period_s_;
+  const FlatOutputReference ref = trajectory_.at(t - age + s_pred);
+  const RcDflLaw::Result r = law_.compute(q_pred, qd_pred, ext_pred, ref, integral_e_);
+  for (int i = 0; i < 3; ++i) integral_e_[i] += (ref.d[0][i] - r.lin.y[0][i]) * T;
 
-  // The command is held by the plant from tick k + delay for one controller period: send
-  // the extension's value at the middle of that interval (the best zero-order hold).
-  const double s_mid = scenario_.controller.delay_ticks * scenario_.stepSeconds() + 0.5 * period_s_;
+  // The plant holds the command over [A_k, A_k + T]: send the input model's midpoint value.
+  const RcExtension mid = ext_.advanced(0.5 * T, r.ubar);
   actuator_cmd_t cmd;
-  cmd.u_t = ext_.ut + ext_.ut_dot * s_mid + 0.5 * r.ubar[0] * s_mid * s_mid;
+  cmd.u_t = mid.ut;
   cmd.u_r = r.ubar[1];
-  cmd.tau = ext_.tau + ext_.tau_dot * s_mid + 0.5 * r.ubar[2] * s_mid * s_mid;
+  cmd.tau = mid.tau;
   publisher().publish(channels::kActuatorCmd, cmd, tick.header.tick, tick.header.sim_time_ns);
 
+  const FlatOutputReference ref_now = trajectory_.at(t);
   reference_t rm;
   for (int i = 0; i < 3; ++i) {
-    rm.y[i] = ref.d[0][i];
-    rm.y_d1[i] = ref.d[1][i];
-    rm.y_d2[i] = ref.d[2][i];
-    rm.y_d3[i] = ref.d[3][i];
-    rm.y_d4[i] = ref.d[4][i];
+    rm.y[i] = ref_now.d[0][i];
+    rm.y_d1[i] = ref_now.d[1][i];
+    rm.y_d2[i] = ref_now.d[2][i];
+    rm.y_d3[i] = ref_now.d[3][i];
+    rm.y_d4[i] = ref_now.d[4][i];
   }
   publisher().publish(channels::kReference, rm, tick.header.tick, tick.header.sim_time_ns);
 
-  // Exact integration of the double integrators over one controller period.
-  const double T = period_s_;
-  ext_.ut += ext_.ut_dot * T + 0.5 * r.ubar[0] * T * T;
-  ext_.ut_dot += r.ubar[0] * T;
-  ext_.tau += ext_.tau_dot * T + 0.5 * r.ubar[2] * T * T;
-  ext_.tau_dot += r.ubar[2] * T;
+  ext_ = ext_.advanced(T, r.ubar);  // now at A_k+1
+  ubar_prev_ = r.ubar;
 }
 
 }  // namespace aerocosim

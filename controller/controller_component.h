@@ -31,7 +31,8 @@ class ControllerComponent : public LockstepParticipant {
   PvtolArmParams nominal_;
   CompositeTrajectory trajectory_;
   RcDflLaw law_;
-  RcExtension ext_;
+  RcExtension ext_;  ///< input model at the start of the next application interval
+  Eigen::Vector3d ubar_prev_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d integral_e_ = Eigen::Vector3d::Zero();
   double period_s_;
   std::optional<sensor_position_t> position_;

@@ -10,10 +10,9 @@ namespace {
 
 using J4 = Jet<4>;
 
-/// y^(0..4) of y = [x_m z_m theta12] for a constant new input ubar.
-std::array<Eigen::Vector3d, 5> outputDerivatives(const PvtolArmParams& p, const Eigen::Vector4d& q,
-                                                 const Eigen::Vector4d& qd, const RcExtension& e,
-                                                 const Eigen::Vector3d& ubar) {
+/// Taylor coefficients (order 4) of q(s) along the extended dynamics with ubar held.
+void expand(const PvtolArmParams& p, const Eigen::Vector4d& q, const Eigen::Vector4d& qd, const RcExtension& e,
+            const Eigen::Vector3d& ubar, J4 (&qj)[pvtol::kMaxQ]) {
   // Inputs along the extended dynamics: u_t and tau are double integrators of ubar_1, ubar_3.
   J4 u[3];
   u[0] = J4::variable(e.ut, e.ut_dot);
@@ -21,9 +20,16 @@ std::array<Eigen::Vector3d, 5> outputDerivatives(const PvtolArmParams& p, const 
   u[1] = J4(ubar[1]);
   u[2] = J4::variable(e.tau, e.tau_dot);
   u[2].c[2] = 0.5 * ubar[2];
-  J4 qj[pvtol::kMaxQ];
   expandConfiguration<4>(4, q.data(), qd.data(),
                          [&](const J4* qq, const J4* qqd, J4* qqdd) { pvtol::forwardDynamics(p, qq, qqd, u, qqdd); }, qj);
+}
+
+/// y^(0..4) of y = [x_m z_m theta12] for a constant new input ubar.
+std::array<Eigen::Vector3d, 5> outputDerivatives(const PvtolArmParams& p, const Eigen::Vector4d& q,
+                                                 const Eigen::Vector4d& qd, const RcExtension& e,
+                                                 const Eigen::Vector3d& ubar) {
+  J4 qj[pvtol::kMaxQ];
+  expand(p, q, qd, e, ubar, qj);
   std::array<Eigen::Vector3d, 5> y;
   const int idx[3] = {0, 1, 3};
   for (int j = 0; j <= 4; ++j)
@@ -61,6 +67,28 @@ RcDflLaw::Result RcDflLaw::compute(const Eigen::Vector4d& q, const Eigen::Vector
   }
   r.ubar = r.lin.Gbar.partialPivLu().solve(r.v - r.lin.h);
   return r;
+}
+
+void RcDflLaw::predict(const Eigen::Vector4d& q, const Eigen::Vector4d& qd, const RcExtension& ext,
+                       const Eigen::Vector3d& ubar, double s, Eigen::Vector4d& q_out, Eigen::Vector4d& qd_out) const {
+  J4 qj[pvtol::kMaxQ];
+  expand(model_, q, qd, ext, ubar, qj);
+  for (int i = 0; i < 4; ++i) {
+    double x = 0.0, v = 0.0;
+    for (int k = 4; k >= 0; --k) x = x * s + qj[i].c[k];
+    for (int k = 4; k >= 1; --k) v = v * s + k * qj[i].c[k];
+    q_out[i] = x;
+    qd_out[i] = v;
+  }
+}
+
+RcExtension RcExtension::advanced(double s, const Eigen::Vector3d& ubar) const {
+  RcExtension e = *this;
+  e.ut += ut_dot * s + 0.5 * ubar[0] * s * s;
+  e.ut_dot += ubar[0] * s;
+  e.tau += tau_dot * s + 0.5 * ubar[2] * s * s;
+  e.tau_dot += ubar[2] * s;
+  return e;
 }
 
 double RcDflLaw::decouplingDeterminant(double ut) const {

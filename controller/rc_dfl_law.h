@@ -19,6 +19,8 @@ namespace aerocosim {
 struct RcExtension {
   double ut = 0.0, ut_dot = 0.0;    ///< [N], [N/s]
   double tau = 0.0, tau_dot = 0.0;  ///< [Nm], [Nm/s]
+  /// The extension s seconds later (s may be negative) with ubar held: exact for the integrators.
+  RcExtension advanced(double s, const Eigen::Vector3d& ubar) const;
 };
 
 /// y^(4) = h + Gbar ubar at one extended state, plus y, y', y'', y''' there.
@@ -43,6 +45,10 @@ class RcDflLaw {
   /// integral_e: running integral of e = y_d - y per channel.
   Result compute(const Eigen::Vector4d& q, const Eigen::Vector4d& qd, const RcExtension& ext,
                  const FlatOutputReference& ref, const Eigen::Vector3d& integral_e) const;
+
+  /// (q, qd) after s seconds along the extended dynamics with ubar held (4th-order Taylor).
+  void predict(const Eigen::Vector4d& q, const Eigen::Vector4d& qd, const RcExtension& ext,
+               const Eigen::Vector3d& ubar, double s, Eigen::Vector4d& q_out, Eigen::Vector4d& qd_out) const;
 
   /// Closed form (43) of det Gbar.
   double decouplingDeterminant(double ut) const;

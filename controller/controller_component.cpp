@@ -25,7 +25,7 @@ Schedule ControllerComponent::scheduleFor(const Scenario& s) {
 
 ControllerComponent::ControllerComponent(lcm::LCM& lcm, const Scenario& scenario)
     : LockstepParticipant(lcm, "controller", scheduleFor(scenario), runIdOf(dumpScenario(scenario)),
-                          scenario.lockstep.timeout_s),
+                          scenario.lockstep),
       scenario_(scenario),
       nominal_(scenario.vehicle),
       trajectory_(scenario.trajectory),

@@ -1,6 +1,7 @@
 #include "cosim/bus.h"
 
-#include <stdexcept>
+#include "aerocosim/resend_t.hpp"
+#include "cosim/channels.h"
 
 namespace aerocosim {
 namespace {
@@ -23,6 +24,63 @@ bool peekHeader(const void* data, std::size_t size, RawHeader& out) {
   return true;
 }
 
+// ------------------------------------------------------------------ Publisher
+
+Publisher::Publisher(lcm::LCM& lcm, std::string name, int64_t run_id)
+    : lcm_(lcm), name_(std::move(name)), run_id_(run_id) {
+  resend_sub_ = lcm_.subscribe(channels::kResendPrefix + ".*", &Publisher::onResendRequest, this);
+}
+
+Publisher::~Publisher() {
+  if (resend_sub_) lcm_.unsubscribe(resend_sub_);
+}
+
+void Publisher::send(const std::string& channel, std::string bytes) {
+  const bool dropped = drop_one_in_ > 0 && ++first_transmissions_ % drop_one_in_ == 0;
+  if (!dropped && lcm_.publish(channel, bytes.data(), static_cast<unsigned int>(bytes.size())) != 0)
+    throw std::runtime_error("LCM publish failed on channel " + channel);
+  if (channels::isTimingDependent(channel)) return;
+  auto& h = history_[channel];
+  h.push_back(std::move(bytes));
+  if (h.size() > kHistory) h.pop_front();
+}
+
+void Publisher::requestResend(const std::string& channel, int64_t first, int64_t last) {
+  resend_t r;
+  r.header = {};
+  r.header.run_id = run_id_;
+  r.requester = name_;
+  r.channel = channel;
+  r.first_seq = first;
+  r.last_seq = last;
+  lcm_.publish(channels::forParticipant(channels::kResendPrefix, name_), &r);
+}
+
+void Publisher::republishLatest(const std::string& channel) {
+  const auto it = history_.find(channel);
+  if (it == history_.end() || it->second.empty()) return;
+  const std::string& bytes = it->second.back();
+  lcm_.publish(channel, bytes.data(), static_cast<unsigned int>(bytes.size()));
+}
+
+void Publisher::onResendRequest(const lcm::ReceiveBuffer* rbuf, const std::string&) {
+  resend_t r;
+  if (r.decode(rbuf->data, 0, rbuf->data_size) < 0) return;
+  const auto seq_it = last_seq_.find(r.channel);
+  const auto hist_it = history_.find(r.channel);
+  if (seq_it == last_seq_.end() || hist_it == history_.end()) return;  // not ours
+  const auto& h = hist_it->second;
+  const int64_t newest = seq_it->second, oldest = newest - static_cast<int64_t>(h.size()) + 1;
+  const int64_t last = r.last_seq < 0 ? newest : std::min(r.last_seq, newest);
+  for (int64_t s = std::max(r.first_seq, oldest); s <= last; ++s) {
+    const std::string& bytes = h[static_cast<std::size_t>(s - oldest)];
+    lcm_.publish(r.channel, bytes.data(), static_cast<unsigned int>(bytes.size()));
+    ++resends_served_;
+  }
+}
+
+// ------------------------------------------------------------------ Inbox
+
 Inbox::~Inbox() {
   for (auto* s : subs_) lcm_.unsubscribe(s);
 }
@@ -42,21 +100,24 @@ void Inbox::onAny(std::function<void(const std::string&, const lcm::ReceiveBuffe
 bool Inbox::subscribesTo(const std::string& channel) const { return any_ || typed_.count(channel) > 0; }
 
 int64_t Inbox::lastSeq(const std::string& channel) const {
-  const auto it = seen_.find(channel);
-  return it == seen_.end() ? -1 : it->second;
+  const auto it = tracks_.find(channel);
+  return it == tracks_.end() ? -1 : it->second.delivered;
 }
 
-void Inbox::handle(const lcm::ReceiveBuffer* rbuf, const std::string& channel) {
-  RawHeader h;
-  if (peekHeader(rbuf->data, rbuf->data_size, h)) {
-    int64_t& last = seen_.try_emplace(channel, -1).first->second;
-    if (h.seq > last) {
-      if (h.seq > last + 1 && first_gap_.empty())
-        first_gap_ = channel + ": seq " + std::to_string(last + 1) + ".." + std::to_string(h.seq - 1) + " missing";
-      lost_ += h.seq - last - 1;
-      last = h.seq;
-    }
-  }
+std::string Inbox::pendingGaps() const {
+  std::string s;
+  for (const auto& [ch, t] : tracks_)
+    if (!t.held.empty()) s += (s.empty() ? "" : ", ") + ch + ": waiting for seq " + std::to_string(t.delivered + 1);
+  return s;
+}
+
+void Inbox::requestOpenGaps() {
+  if (!request_resend_) return;
+  for (const auto& [ch, t] : tracks_)
+    if (!t.held.empty()) request_resend_(ch, t.delivered + 1, t.held.begin()->first - 1);
+}
+
+void Inbox::deliver(const lcm::ReceiveBuffer* rbuf, const std::string& channel) {
   if (any_) {
     any_(channel, rbuf);
   } else {
@@ -64,6 +125,36 @@ void Inbox::handle(const lcm::ReceiveBuffer* rbuf, const std::string& channel) {
     if (it != typed_.end()) it->second(rbuf);
   }
   if (after_each_) after_each_();
+}
+
+void Inbox::handle(const lcm::ReceiveBuffer* rbuf, const std::string& channel) {
+  RawHeader h;
+  if (channels::isTimingDependent(channel) || !peekHeader(rbuf->data, rbuf->data_size, h)) {
+    if (!channels::startsWith(channel, channels::kResendPrefix)) deliver(rbuf, channel);
+    return;
+  }
+  Track& t = tracks_[channel];
+  if (h.seq <= t.delivered) return;  // a duplicate (a resend someone else asked for)
+  if (h.seq > t.delivered + 1) {     // ahead of a gap: hold it, ask for the gap once
+    const bool first_report = t.held.empty() || t.held.begin()->first > h.seq;
+    t.held.emplace(h.seq, std::string(static_cast<const char*>(rbuf->data), rbuf->data_size));
+    if (first_report && request_resend_) {
+      request_resend_(channel, t.delivered + 1, t.held.begin()->first - 1);
+      ++repaired_;
+    }
+    return;
+  }
+  t.delivered = h.seq;
+  deliver(rbuf, channel);
+  // Release what was held behind the gap, in order.
+  Track& tr = tracks_[channel];  // handlers may have added tracks
+  while (!tr.held.empty() && tr.held.begin()->first == tr.delivered + 1) {
+    const std::string bytes = std::move(tr.held.begin()->second);
+    tr.held.erase(tr.held.begin());
+    tr.delivered++;
+    lcm::ReceiveBuffer rb{const_cast<char*>(bytes.data()), static_cast<uint32_t>(bytes.size()), rbuf->recv_utime};
+    deliver(&rb, channel);
+  }
 }
 
 }  // namespace aerocosim

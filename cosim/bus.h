@@ -1,11 +1,13 @@
 #pragma once
 /// @file
-/// The bus seam: a Publisher that stamps the time header and numbers each channel's
-/// messages, and an Inbox that decodes subscriptions and tracks what has arrived.
+/// The bus seam: a Publisher that stamps the time header, numbers each channel's messages
+/// and keeps a history to answer resend requests, and an Inbox that delivers each channel's
+/// messages exactly once and in order (duplicates dropped, gaps held back and repaired).
 
 #include <lcm/lcm-cpp.hpp>
 
 #include <cstdint>
+#include <deque>
 #include <functional>
 #include <map>
 #include <memory>
@@ -30,7 +32,11 @@ using SeqMap = std::map<std::string, int64_t>;
 
 class Publisher {
  public:
-  Publisher(lcm::LCM& lcm, int64_t run_id) : lcm_(lcm), run_id_(run_id) {}
+  /// name: who publishes (used for the resend-request channel RESEND_<NAME>).
+  Publisher(lcm::LCM& lcm, std::string name, int64_t run_id);
+  ~Publisher();
+  Publisher(const Publisher&) = delete;
+  Publisher& operator=(const Publisher&) = delete;
 
   template <typename Msg>
   void publish(const std::string& channel, Msg& msg, int64_t tick, int64_t sim_time_ns) {
@@ -39,19 +45,42 @@ class Publisher {
     msg.header.tick = tick;
     msg.header.seq = ++seq;
     msg.header.run_id = run_id_;
-    if (lcm_.publish(channel, &msg) != 0) throw std::runtime_error("LCM publish failed on channel " + channel);
+    std::string bytes(static_cast<std::size_t>(msg.getEncodedSize()), '\0');
+    if (msg.encode(bytes.data(), 0, static_cast<int>(bytes.size())) < 0)
+      throw std::runtime_error("cannot encode a message for channel " + channel);
+    send(channel, std::move(bytes));
   }
+  /// Asks the publisher of `channel` to send seqs first..last again (last -1: to its latest).
+  void requestResend(const std::string& channel, int64_t first, int64_t last);
+  /// The message most recently published on a channel, again (same bytes, same seq).
+  void republishLatest(const std::string& channel);
+
+  /// Fault injection: the n-th, 2n-th... first transmission is not sent (kept in the
+  /// history, so a resend repairs it). 0 = off.
+  void dropOneIn(int64_t n) { drop_one_in_ = n; }
+
   const SeqMap& lastSeq() const { return last_seq_; }
   int64_t runId() const { return run_id_; }
+  long resendsServed() const { return resends_served_; }
 
  private:
+  void send(const std::string& channel, std::string bytes);
+  void onResendRequest(const lcm::ReceiveBuffer* rbuf, const std::string& channel);
+
+  static constexpr std::size_t kHistory = 4096;  ///< messages kept per channel for resends
   lcm::LCM& lcm_;
+  std::string name_;
   int64_t run_id_;
   SeqMap last_seq_;
+  std::map<std::string, std::deque<std::string>> history_;
+  lcm::Subscription* resend_sub_ = nullptr;
+  long resends_served_ = 0;
+  int64_t drop_one_in_ = 0, first_transmissions_ = 0;
 };
 
-/// Subscriptions of one component. Every received message updates the channel's
-/// sequence record (gaps count as lost) before the typed handler runs.
+/// Subscriptions of one component. Messages of each tracked channel are delivered once, in
+/// sequence order: a duplicate is dropped, one ahead of a gap is held back while the gap is
+/// requested again from its publisher.
 class Inbox {
  public:
   explicit Inbox(lcm::LCM& lcm) : lcm_(lcm) {}
@@ -69,29 +98,40 @@ class Inbox {
     };
     add(channel, std::move(decode));
   }
-  /// Every channel (the logger): the raw bytes.
+  /// Every channel (the logger): the raw bytes, in per-channel order.
   void onAny(std::function<void(const std::string&, const lcm::ReceiveBuffer*)> handler);
   /// Called after each message, whatever its channel (participants re-check their barrier).
   void afterEach(std::function<void()> f) { after_each_ = std::move(f); }
+  /// How to ask for missing messages (wired to the owner's Publisher::requestResend).
+  void onGap(std::function<void(const std::string&, int64_t, int64_t)> f) { request_resend_ = std::move(f); }
 
   bool subscribesTo(const std::string& channel) const;
+  /// Last sequence number delivered in order on a channel (-1: none).
   int64_t lastSeq(const std::string& channel) const;
-  int64_t lostMessages() const { return lost_; }
-  /// The first gap seen, e.g. "PLANT_STATE: seq 41..41 missing" (empty if none).
-  const std::string& firstGap() const { return first_gap_; }
+  /// Messages that had to be requested again (repaired gaps).
+  int64_t repairedGaps() const { return repaired_; }
+  /// Channels with messages held back behind a gap, e.g. "SENSOR_JOINT: waiting for seq 41".
+  std::string pendingGaps() const;
+  /// Asks again for every gap still open (a resend can be lost too).
+  void requestOpenGaps();
 
  private:
+  struct Track {
+    int64_t delivered = -1;
+    std::map<int64_t, std::string> held;  ///< seq -> bytes, ahead of a gap
+  };
   void add(const std::string& channel, std::function<void(const lcm::ReceiveBuffer*)> f);
   void handle(const lcm::ReceiveBuffer* rbuf, const std::string& channel);
+  void deliver(const lcm::ReceiveBuffer* rbuf, const std::string& channel);
 
   lcm::LCM& lcm_;
   std::vector<lcm::Subscription*> subs_;
   std::map<std::string, std::function<void(const lcm::ReceiveBuffer*)>> typed_;
   std::function<void(const std::string&, const lcm::ReceiveBuffer*)> any_;
   std::function<void()> after_each_;
-  SeqMap seen_;
-  int64_t lost_ = 0;
-  std::string first_gap_;
+  std::function<void(const std::string&, int64_t, int64_t)> request_resend_;
+  std::map<std::string, Track> tracks_;
+  int64_t repaired_ = 0;
 };
 
 }  // namespace aerocosim

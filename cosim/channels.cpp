@@ -12,4 +12,8 @@ std::string forParticipant(const std::string& prefix, const std::string& partici
 
 bool startsWith(const std::string& s, const std::string& prefix) { return s.compare(0, prefix.size(), prefix) == 0; }
 
+bool isTimingDependent(const std::string& channel) {
+  return startsWith(channel, kHelloPrefix) || startsWith(channel, kResendPrefix) || channel == kLcmSelfTest;
+}
+
 }  // namespace aerocosim::channels

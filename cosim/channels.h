@@ -19,9 +19,14 @@ inline const std::string kReference = "REFERENCE";       ///< reference_t, contr
 inline const std::string kEventPrefix = "EVENT_";        ///< event_t, EVENT_<PARTICIPANT>
 inline const std::string kDonePrefix = "DONE_";          ///< done_t, DONE_<PARTICIPANT>
 inline const std::string kHelloPrefix = "HELLO_";        ///< hello_t, HELLO_<PARTICIPANT> (start-up only, not logged)
+inline const std::string kResendPrefix = "RESEND_";      ///< resend_t, RESEND_<REQUESTER> (repairs, not logged)
+inline const std::string kLcmSelfTest = "LCM_SELF_TEST";  ///< udpm's own start-up probe, not ours
 
 /// "sensor" -> "DONE_SENSOR" etc.
 std::string forParticipant(const std::string& prefix, const std::string& participant);
 bool startsWith(const std::string& s, const std::string& prefix);
+/// Control chatter whose count depends on wall-clock timing (hellos, resend requests, LCM's
+/// self test): never sequence-checked, never logged.
+bool isTimingDependent(const std::string& channel);
 
 }  // namespace aerocosim::channels

@@ -30,13 +30,13 @@ void fillSeqs(const SeqMap& seqs, const std::string& skip_prefix, int32_t& n, st
 // ---------------------------------------------------------------- participant
 
 LockstepParticipant::LockstepParticipant(lcm::LCM& lcm, std::string name, Schedule schedule, int64_t run_id,
-                                         double timeout_s, Listen listen)
+                                         const LockstepConfig& config, Listen listen)
     : lcm_(lcm),
       name_(std::move(name)),
       schedule_(schedule),
-      timeout_s_(timeout_s),
+      timeout_s_(config.timeout_s),
       inbox_(lcm),
-      publisher_(lcm, run_id),
+      publisher_(lcm, name_, run_id),
       done_channel_(channels::forParticipant(channels::kDonePrefix, name_)),
       hello_channel_(channels::forParticipant(channels::kHelloPrefix, name_)) {
   if (listen == Listen::Everything) {
@@ -52,6 +52,8 @@ LockstepParticipant::LockstepParticipant(lcm::LCM& lcm, std::string name, Schedu
     inbox_.on<tick_t>(channels::kTick, [this](const tick_t& t) { onTickMessage(t); });
   }
   inbox_.afterEach([this] { tryAct(); });
+  inbox_.onGap([this](const std::string& ch, int64_t first, int64_t last) { publisher_.requestResend(ch, first, last); });
+  publisher_.dropOneIn(config.drop_one_in);
   last_progress_ = WallClock::now();
   sayHello();
 }
@@ -68,13 +70,23 @@ void LockstepParticipant::sayHello() {
 void LockstepParticipant::poll() {
   if (finished_) return;
   if (!started_ && WallClock::now() - last_hello_ > kHelloInterval) sayHello();
+  if (has_pending_ && WallClock::now() - last_progress_ > kRepairAfter && WallClock::now() - last_repair_ > kRepairAfter) {
+    // A barrier we cannot reach: the messages after our last one never came.
+    for (int i = 0; i < pending_.n_channels; ++i) {
+      const std::string& ch = pending_.channel[i];
+      if (inbox_.subscribesTo(ch) && inbox_.lastSeq(ch) < pending_.last_seq[i])
+        publisher_.requestResend(ch, inbox_.lastSeq(ch) + 1, pending_.last_seq[i]);
+    }
+    inbox_.requestOpenGaps();
+    last_repair_ = WallClock::now();
+  }
   if (secondsSince(last_progress_) > timeout_s_) {
     std::ostringstream msg;
     msg << name_ << ": ";
     if (has_pending_) {
       const std::string ch = missingInput(pending_);
       msg << "tick " << pending_.header.tick << " waits " << timeout_s_ << " s for " << ch << " (have seq "
-          << inbox_.lastSeq(ch) << ")";
+          << inbox_.lastSeq(ch) << "; " << (inbox_.pendingGaps().empty() ? "no gap" : inbox_.pendingGaps()) << ")";
     } else {
       msg << "no tick from the plant for " << timeout_s_ << " s" << (started_ ? "" : " (it never started)");
     }
@@ -103,9 +115,6 @@ std::string LockstepParticipant::missingInput(const tick_t& tick) const {
 void LockstepParticipant::tryAct() {
   if (!has_pending_ || finished_) return;
   if (!missingInput(pending_).empty()) return;
-  if (inbox_.lostMessages() > 0)
-    throw LockstepError(name_ + ": lost " + std::to_string(inbox_.lostMessages()) + " message(s), first " +
-                        inbox_.firstGap() + " (enlarge the socket buffers or check the network)");
   has_pending_ = false;
   onTick(pending_);
   if (pending_.final_tick) {
@@ -124,6 +133,7 @@ void LockstepParticipant::tryAct() {
 LockstepMaster::LockstepMaster(Inbox& inbox, Publisher& publisher, std::vector<std::string> participants,
                                double timeout_s)
     : inbox_(inbox), publisher_(publisher), timeout_s_(timeout_s) {
+  inbox_.onGap([this](const std::string& ch, int64_t first, int64_t last) { publisher_.requestResend(ch, first, last); });
   for (const auto& name : participants) {
     peers_.push_back(Peer{name, {}, false, -1, {}});
     inbox_.on<hello_t>(channels::forParticipant(channels::kHelloPrefix, name), [this](const hello_t& h) {
@@ -202,6 +212,23 @@ void LockstepMaster::checkTimeout(const char* phase) const {
       if ((pending_final_ || p.schedule.at(pending_tick_)) && p.last_done_tick < pending_tick_) msg << " " << p.name;
   }
   throw LockstepError(msg.str());
+}
+
+void LockstepMaster::repairIfStalled() {
+  const auto now = WallClock::now();
+  if (pending_tick_ < 0 || now - since_ < kRepairAfter || now - last_repair_ < kRepairAfter) return;
+  last_repair_ = now;
+  publisher_.republishLatest(channels::kTick);  // receivers drop it if they had it
+  for (const auto& p : peers_) {
+    if (!pending_final_ && !p.schedule.at(pending_tick_)) continue;
+    if (p.last_done_tick < pending_tick_) {
+      const std::string done = channels::forParticipant(channels::kDonePrefix, p.name);
+      publisher_.requestResend(done, inbox_.lastSeq(done) + 1, -1);
+    }
+    for (const auto& [ch, seq] : p.published)
+      if (inbox_.subscribesTo(ch) && inbox_.lastSeq(ch) < seq) publisher_.requestResend(ch, inbox_.lastSeq(ch) + 1, seq);
+  }
+  inbox_.requestOpenGaps();
 }
 
 std::string LockstepMaster::presentSummary() const {

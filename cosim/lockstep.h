@@ -7,8 +7,10 @@
 ///  3. a participant scheduled at k waits until it has received those messages on the
 ///     channels it subscribes to, acts, and answers done_t listing what it published;
 ///  4. the master waits for every scheduled participant's done_t and the messages it lists.
-/// A message can be late but never silently missing: a sequence gap or a timeout fails
-/// the run with the channel, the participant and the tick in the message.
+/// A datagram can be lost but never silently: gaps and barriers that cannot be reached are
+/// requested again from the publisher's history (and a tick without answer is sent again);
+/// what cannot be repaired within the timeout fails the run, naming channel, participant
+/// and tick.
 
 #include <chrono>
 #include <set>
@@ -20,6 +22,7 @@
 #include "aerocosim/hello_t.hpp"
 #include "aerocosim/tick_t.hpp"
 #include "cosim/bus.h"
+#include "cosim/scenario.h"
 
 namespace aerocosim {
 
@@ -36,6 +39,8 @@ struct Schedule {
 };
 
 using WallClock = std::chrono::steady_clock;
+/// How long a barrier may wait before the missing messages are requested again.
+constexpr auto kRepairAfter = std::chrono::milliseconds(10);
 
 /// Base of every component except the plant: it takes part in the barrier protocol and
 /// calls onTick() on its scheduled ticks once the inputs up to the barrier have arrived.
@@ -43,8 +48,8 @@ class LockstepParticipant {
  public:
   enum class Listen { Subscribed, Everything };
 
-  LockstepParticipant(lcm::LCM& lcm, std::string name, Schedule schedule, int64_t run_id, double timeout_s,
-                      Listen listen = Listen::Subscribed);
+  LockstepParticipant(lcm::LCM& lcm, std::string name, Schedule schedule, int64_t run_id,
+                      const LockstepConfig& config, Listen listen = Listen::Subscribed);
   virtual ~LockstepParticipant() = default;
 
   /// Timers: repeats hello before tick 0, fails on timeouts. Call between lcm handles.
@@ -80,7 +85,7 @@ class LockstepParticipant {
   bool started_ = false, finished_ = false, has_pending_ = false;
   tick_t pending_;
   int64_t last_tick_seen_ = -1;
-  WallClock::time_point last_progress_, last_hello_;
+  WallClock::time_point last_progress_, last_hello_, last_repair_;
 };
 
 /// The master's side, used by the plant: hellos, barriers, and waiting for done_t.
@@ -100,6 +105,8 @@ class LockstepMaster {
   /// Fails loudly when a participant is late beyond the timeout, or before start-up ends.
   void checkTimeout(const char* phase) const;
   std::string presentSummary() const;
+  /// While waiting: sends the tick again and asks for the answers and messages not yet here.
+  void repairIfStalled();
 
  private:
   struct Peer {
@@ -117,7 +124,7 @@ class LockstepMaster {
   double timeout_s_;
   int64_t pending_tick_ = -1;
   bool pending_final_ = false;
-  WallClock::time_point since_;
+  WallClock::time_point since_, last_repair_;
 };
 
 }  // namespace aerocosim

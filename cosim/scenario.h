@@ -99,6 +99,7 @@ struct TrajectoryConfig {
 struct LockstepConfig {
   double timeout_s = 20.0;         ///< wall time a participant may take before the run fails
   int64_t logger_period_ticks = 10; ///< the logger confirms what it has written every N ticks
+  int64_t drop_one_in = 0;          ///< fault injection: every publisher drops 1 message in N (0 = off)
 };
 
 struct Scenario {

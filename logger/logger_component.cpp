@@ -9,7 +9,7 @@ namespace aerocosim {
 
 LoggerComponent::LoggerComponent(lcm::LCM& lcm, const Scenario& scenario, const std::string& log_path)
     : LockstepParticipant(lcm, "logger", Schedule{scenario.lockstep.logger_period_ticks, 0},
-                          runIdOf(dumpScenario(scenario)), scenario.lockstep.timeout_s, Listen::Everything),
+                          runIdOf(dumpScenario(scenario)), scenario.lockstep, Listen::Everything),
       path_(log_path) {
   struct stat st;
   if (::stat(log_path.c_str(), &st) == 0)
@@ -19,7 +19,7 @@ LoggerComponent::LoggerComponent(lcm::LCM& lcm, const Scenario& scenario, const 
 }
 
 void LoggerComponent::onRawMessage(const std::string& channel, const lcm::ReceiveBuffer* rbuf) {
-  if (!log_ || channels::startsWith(channel, channels::kHelloPrefix)) return;
+  if (!log_ || channels::startsWith(channel, channels::kHelloPrefix) || channel == channels::kLcmSelfTest) return;
   RawHeader h;
   lcm::LogEvent ev;
   ev.eventnum = events_;

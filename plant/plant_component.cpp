@@ -26,8 +26,9 @@ PlantComponent::PlantComponent(lcm::LCM& lcm, const Scenario& scenario, std::vec
       step_ns_(scenario.stepNanoseconds()),
       health_every_(std::max<int64_t>(1, std::llround(scenario.rates.plant_hz))),
       inbox_(lcm),
-      pub_(lcm, runIdOf(dumpScenario(scenario))),
+      pub_(lcm, "plant", runIdOf(dumpScenario(scenario))),
       master_(inbox_, pub_, std::move(participants), scenario.lockstep.timeout_s) {
+  pub_.dropOneIn(scenario.lockstep.drop_one_in);
   inbox_.on<actuator_cmd_t>(channels::kActuatorCmd, [this](const actuator_cmd_t& c) {
     commands_.push_back(Command{c.header.tick + scenario_.controller.delay_ticks, {c.u_t, c.u_r, c.tau}});
   });
@@ -60,10 +61,8 @@ void PlantComponent::poll() {
       }
       return;
     case Phase::WaitDone:
-      if (inbox_.lostMessages() > 0)
-        throw LockstepError("plant: lost " + std::to_string(inbox_.lostMessages()) + " message(s), first " +
-                            inbox_.firstGap());
       if (!master_.tickComplete()) {
+        master_.repairIfStalled();
         master_.checkTimeout("lockstep");
         return;
       }
@@ -151,7 +150,7 @@ void PlantComponent::publishHealth(const std::string& status) {
   h.real_time_factor = r.real_time_factor;
   h.ticks_done = tick_;
   h.n_ticks = n_ticks_;
-  h.lost_messages = inbox_.lostMessages();
+  h.repaired_gaps = inbox_.repairedGaps();
   h.status = status;
   pub_.publish(channels::kHealth, h, tick_, tick_ * step_ns_);
 }

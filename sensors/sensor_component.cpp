@@ -22,7 +22,7 @@ Schedule SensorComponent::scheduleFor(const Scenario& s) {
 
 SensorComponent::SensorComponent(lcm::LCM& lcm, const Scenario& scenario)
     : LockstepParticipant(lcm, "sensor", scheduleFor(scenario), runIdOf(dumpScenario(scenario)),
-                          scenario.lockstep.timeout_s),
+                          scenario.lockstep),
       scenario_(scenario),
       truth_(trueParameters(scenario)),
       rng_(streamSeed(scenario.seed, "sensor.noise")),

@@ -7,6 +7,7 @@
 
 #include "tools/launcher.h"
 #include "tools/log_analysis.h"
+#include "tools/log_compare.h"
 #include "tools/model_probe.h"
 
 int main(int argc, char** argv) {
@@ -46,6 +47,11 @@ int main(int argc, char** argv) {
     sub->add_flag("--json", probe.json, "print JSON");
   }
 
+  std::string diff_a, diff_b;
+  auto* diff_cmd = app.add_subcommand("diff", "are two runs' messages identical, channel by channel (HEALTH aside)?");
+  diff_cmd->add_option("run_a", diff_a, "run directory")->required();
+  diff_cmd->add_option("run_b", diff_b, "run directory")->required();
+
   std::string spy_url;
   auto* spy_cmd = app.add_subcommand("spy", "lcm-spy with every aerocosim channel decoded");
   spy_cmd->add_option("--lcm-url", spy_url, "LCM URL to watch");
@@ -72,6 +78,20 @@ int main(int argc, char** argv) {
     } catch (const std::exception& e) {
       std::cerr << "aerocosim analyze: " << e.what() << std::endl;
       return 1;
+    }
+  }
+  if (*diff_cmd) {
+    try {
+      const LogComparison c = compareLogs(logPathOf(diff_a), logPathOf(diff_b), {"HEALTH"});
+      if (c.identical) {
+        std::cout << "identical: " << c.messages_compared << " messages\n";
+        return 0;
+      }
+      std::cout << "different: " << c.first_difference << "\n";
+      return 1;
+    } catch (const std::exception& e) {
+      std::cerr << "aerocosim diff: " << e.what() << std::endl;
+      return 2;
     }
   }
   if (*model_cmd) {

@@ -1,0 +1,20 @@
+#pragma once
+/// @file
+/// Compares two runs message by message: per channel, the sequence of payloads must be
+/// byte-identical (the order between channels may differ with the transport).
+
+#include <set>
+#include <string>
+
+namespace aerocosim {
+
+struct LogComparison {
+  bool identical = true;
+  std::string first_difference;  ///< empty when identical
+  long messages_compared = 0;
+};
+
+/// ignore: channels left out (e.g. HEALTH, which carries wall-clock facts).
+LogComparison compareLogs(const std::string& log_a, const std::string& log_b, const std::set<std::string>& ignore);
+
+}  // namespace aerocosim

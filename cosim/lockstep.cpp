@@ -8,6 +8,7 @@ namespace aerocosim {
 namespace {
 
 constexpr auto kHelloInterval = std::chrono::milliseconds(50);
+constexpr auto kShutdownGrace = std::chrono::seconds(2);
 
 double secondsSince(WallClock::time_point t) {
   return std::chrono::duration<double>(WallClock::now() - t).count();
@@ -67,6 +68,10 @@ void LockstepParticipant::sayHello() {
   last_hello_ = WallClock::now();
 }
 
+bool LockstepParticipant::finished() const {
+  return finished_ && (shutdown_ || WallClock::now() - finished_at_ > kShutdownGrace);
+}
+
 void LockstepParticipant::poll() {
   if (finished_) return;
   if (!started_ && WallClock::now() - last_hello_ > kHelloInterval) sayHello();
@@ -95,6 +100,10 @@ void LockstepParticipant::poll() {
 }
 
 void LockstepParticipant::onTickMessage(const tick_t& tick) {
+  if (tick.final_tick == kTickShutdown) {
+    shutdown_ = true;
+    return;
+  }
   if (finished_ || tick.header.tick <= last_tick_seen_) return;
   last_tick_seen_ = tick.header.tick;
   started_ = true;
@@ -120,6 +129,7 @@ void LockstepParticipant::tryAct() {
   if (pending_.final_tick) {
     onFinal(pending_);
     finished_ = true;
+    finished_at_ = WallClock::now();
   }
   done_t d;
   d.participant = name_;
@@ -180,7 +190,7 @@ void LockstepMaster::publishTick(int64_t tick, int64_t sim_time_ns, bool final) 
     if (inbox_.lastSeq(done) >= 0) barrier[done] = inbox_.lastSeq(done);
   }
   tick_t t;
-  t.final_tick = final ? 1 : 0;
+  t.final_tick = final ? kTickFinal : kTickNormal;
   fillSeqs(barrier, channels::kHelloPrefix, t.n_channels, t.channel, t.last_seq);
   pending_tick_ = tick;
   pending_final_ = final;
@@ -229,6 +239,14 @@ void LockstepMaster::repairIfStalled() {
       if (inbox_.subscribesTo(ch) && inbox_.lastSeq(ch) < seq) publisher_.requestResend(ch, inbox_.lastSeq(ch) + 1, seq);
   }
   inbox_.requestOpenGaps();
+}
+
+void LockstepMaster::publishShutdown(int64_t tick, int64_t sim_time_ns) {
+  tick_t t;
+  t.final_tick = kTickShutdown;
+  t.n_channels = 0;
+  publisher_.publish(channels::kTick, t, tick, sim_time_ns);
+  publisher_.republishLatest(channels::kTick);  // a lost word only costs the grace period
 }
 
 std::string LockstepMaster::presentSummary() const {

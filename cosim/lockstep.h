@@ -54,7 +54,9 @@ class LockstepParticipant {
 
   /// Timers: repeats hello before tick 0, fails on timeouts. Call between lcm handles.
   void poll();
-  bool finished() const { return finished_; }
+  /// After the final tick, a participant stays to answer resend requests until the plant
+  /// says the run is over (or a grace period passes, if that word is lost).
+  bool finished() const;
   const std::string& name() const { return name_; }
   const Schedule& schedule() const { return schedule_; }
 
@@ -82,11 +84,14 @@ class LockstepParticipant {
   Inbox inbox_;
   Publisher publisher_;
   std::string done_channel_, hello_channel_;
-  bool started_ = false, finished_ = false, has_pending_ = false;
+  bool started_ = false, finished_ = false, has_pending_ = false, shutdown_ = false;
   tick_t pending_;
   int64_t last_tick_seen_ = -1;
-  WallClock::time_point last_progress_, last_hello_, last_repair_;
+  WallClock::time_point last_progress_, last_hello_, last_repair_, finished_at_;
 };
+
+/// tick_t.final_tick values.
+constexpr int8_t kTickNormal = 0, kTickFinal = 1, kTickShutdown = 2;
 
 /// The master's side, used by the plant: hellos, barriers, and waiting for done_t.
 class LockstepMaster {
@@ -107,6 +112,8 @@ class LockstepMaster {
   std::string presentSummary() const;
   /// While waiting: sends the tick again and asks for the answers and messages not yet here.
   void repairIfStalled();
+  /// After the final tick: tells the participants they may exit.
+  void publishShutdown(int64_t tick, int64_t sim_time_ns);
 
  private:
   struct Peer {

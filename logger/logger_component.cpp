@@ -2,6 +2,8 @@
 
 #include <sys/stat.h>
 
+#include <map>
+
 #include "cosim/channels.h"
 #include "cosim/run_identity.h"
 
@@ -19,19 +21,43 @@ LoggerComponent::LoggerComponent(lcm::LCM& lcm, const Scenario& scenario, const 
 }
 
 void LoggerComponent::onRawMessage(const std::string& channel, const lcm::ReceiveBuffer* rbuf) {
-  if (!log_ || channels::startsWith(channel, channels::kHelloPrefix) || channel == channels::kLcmSelfTest) return;
+  if (!log_ || channels::isTimingDependent(channel)) return;
   RawHeader h;
+  if (!peekHeader(rbuf->data, rbuf->data_size, h)) return;
+  held_.push_back(Held{channel, h.seq, h.sim_time_ns / 1000,
+                       std::string(static_cast<const char*>(rbuf->data), rbuf->data_size)});
+}
+
+void LoggerComponent::write(const Held& h) {
   lcm::LogEvent ev;
   ev.eventnum = events_;
-  ev.timestamp = peekHeader(rbuf->data, rbuf->data_size, h) ? h.sim_time_ns / 1000 : 0;  // [us]
-  ev.channel = channel;
-  ev.datalen = static_cast<int32_t>(rbuf->data_size);
-  ev.data = rbuf->data;
+  ev.timestamp = h.utime;  // [us] sim time: lcm-logplayer replays at sim speed
+  ev.channel = h.channel;
+  ev.datalen = static_cast<int32_t>(h.bytes.size());
+  ev.data = const_cast<char*>(h.bytes.data());
   if (log_->writeEvent(&ev) != 0) throw std::runtime_error("logger: write failed on " + path_ + " (disk full?)");
   ++events_;
 }
 
-void LoggerComponent::onFinal(const tick_t&) {
+void LoggerComponent::writeCovered(const tick_t& tick) {
+  std::map<std::string, int64_t> barrier;
+  for (int i = 0; i < tick.n_channels; ++i) barrier[tick.channel[i]] = tick.last_seq[i];
+  std::deque<Held> later;
+  for (auto& h : held_) {
+    const auto it = barrier.find(h.channel);
+    if (it != barrier.end() && h.seq <= it->second)
+      write(h);
+    else
+      later.push_back(std::move(h));
+  }
+  held_.swap(later);
+}
+
+void LoggerComponent::onFinal(const tick_t& tick) {
+  writeCovered(tick);
+  for (const auto& h : held_)  // the final tick itself; what came after it stays out
+    if (h.channel == channels::kTick && h.seq == tick.header.seq) write(h);
+  held_.clear();
   log_.reset();  // flush and close before answering the final tick
 }
 

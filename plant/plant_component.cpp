@@ -67,6 +67,7 @@ void PlantComponent::poll() {
         return;
       }
       if (tick_ >= n_ticks_) {
+        master_.publishShutdown(tick_, tick_ * step_ns_);
         wall_end_ = WallClock::now();
         phase_ = Phase::Finished;
         return;

@@ -7,3 +7,23 @@ gtest_discover_tests(test_models)
 add_executable(test_control controller/test_rc_dfl_law.cpp)
 target_link_libraries(test_control PRIVATE aerocosim_control GTest::gtest_main)
 gtest_discover_tests(test_control)
+
+add_executable(test_cosim cosim/test_scenario.cpp cosim/test_bus.cpp)
+target_link_libraries(test_cosim PRIVATE aerocosim_cosim GTest::gtest_main)
+target_compile_definitions(test_cosim PRIVATE AEROCOSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(test_cosim)
+
+add_executable(test_plant plant/test_ode_integrator.cpp)
+target_link_libraries(test_plant PRIVATE aerocosim_plant GTest::gtest_main)
+gtest_discover_tests(test_plant)
+
+# End-to-end: drive the real command line (its processes must be built first).
+add_executable(test_integration integration/test_runs.cpp integration/test_model_cli.cpp)
+target_include_directories(test_integration PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(test_integration PRIVATE aerocosim_models nlohmann_json::nlohmann_json GTest::gtest_main)
+target_compile_definitions(test_integration PRIVATE
+  AEROCOSIM_BIN_DIR="${PROJECT_BINARY_DIR}/bin"
+  AEROCOSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  AEROCOSIM_TEST_OUT_DIR="${PROJECT_BINARY_DIR}/test-runs")
+add_dependencies(test_integration aerocosim aerocosim-plant aerocosim-sensor aerocosim-controller aerocosim-logger)
+gtest_discover_tests(test_integration PROPERTIES TIMEOUT 300)

@@ -1,0 +1,66 @@
+#pragma once
+// Helpers for tests that drive the real `aerocosim` command line.
+#include <nlohmann/json.hpp>
+
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <sys/wait.h>
+#include <unistd.h>
+
+namespace aerocosim::testing {
+
+struct CommandResult {
+  int exit_code = -1;
+  std::string output;  ///< stdout and stderr
+};
+
+inline CommandResult runCommand(const std::string& cmd) {
+  CommandResult r;
+  FILE* pipe = popen((cmd + " 2>&1").c_str(), "r");
+  if (!pipe) return r;
+  char buf[4096];
+  std::size_t n;
+  while ((n = fread(buf, 1, sizeof(buf), pipe)) > 0) r.output.append(buf, n);
+  const int status = pclose(pipe);
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+inline std::string aerocosim() { return AEROCOSIM_BIN_DIR "/aerocosim"; }
+inline std::string scenarioPath(const std::string& name) { return AEROCOSIM_SOURCE_DIR "/scenarios/" + name; }
+
+/// A fresh directory for one test's runs.
+inline std::string freshDir(const std::string& name) {
+  const std::string dir = std::string(AEROCOSIM_TEST_OUT_DIR) + "/" + name + "-" + std::to_string(getpid());
+  runCommand("rm -rf '" + dir + "' && mkdir -p '" + dir + "'");
+  return dir;
+}
+
+inline nlohmann::json readJson(const std::string& path) {
+  std::ifstream in(path);
+  nlohmann::json j;
+  in >> j;
+  return j;
+}
+
+inline void writeText(const std::string& path, const std::string& text) { std::ofstream(path) << text; }
+
+/// A shipped scenario with extra top-level YAML appended (later keys must be new keys).
+inline std::string scenarioWith(const std::string& dir, const std::string& base, const std::string& replace_from,
+                                const std::string& replace_to) {
+  std::ifstream in(scenarioPath(base));
+  std::stringstream ss;
+  ss << in.rdbuf();
+  std::string text = ss.str();
+  const auto pos = text.find(replace_from);
+  if (pos != std::string::npos) text.replace(pos, replace_from.size(), replace_to);
+  const std::string path = dir + "/custom-" + std::to_string(std::hash<std::string>{}(text)) + ".yaml";
+  writeText(path, text);
+  return path;
+}
+
+inline bool isRoot() { return geteuid() == 0; }
+
+}  // namespace aerocosim::testing

@@ -1,0 +1,144 @@
+// End-to-end runs through the real command line: tracking quality, determinism, the
+// multi-process lockstep over udpm in a private network namespace, failures.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <thread>
+
+#include "integration/run_helpers.h"
+
+namespace aerocosim::testing {
+namespace {
+
+constexpr double kDeg = M_PI / 180.0;
+
+nlohmann::json runAndSummarize(const std::string& scenario, const std::string& out, const std::string& flags) {
+  const CommandResult r = runCommand(aerocosim() + " run '" + scenario + "' --out '" + out + "' --no-progress " + flags);
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  return readJson(out + "/summary.json");
+}
+
+// Ideal conditions: the linearization is exact, only sampling remains.
+TEST(Runs, NominalRunTracksWithinAMillimetre) {
+  const std::string dir = freshDir("nominal");
+  const auto s = runAndSummarize(scenarioPath("rc_nominal.yaml"), dir + "/run", "--inprocess");
+  EXPECT_LT(s["max_error"]["x_m"].get<double>(), 1e-3);
+  EXPECT_LT(s["max_error"]["z_m"].get<double>(), 1e-3);
+  EXPECT_LT(s["max_error"]["theta12"].get<double>(), 0.05 * kDeg);
+  EXPECT_GT(s["reference_samples"].get<int>(), 4000);
+  EXPECT_EQ(s["lost_messages"].get<int>(), 0);
+  EXPECT_NEAR(s["duration_s"].get<double>(), 10.0, 1e-9);
+}
+
+// Table III/IV conditions, 30 Hz / 500 Hz noisy sensors (Sec. VIII-B).
+TEST(Runs, NoisyRunStaysWithinTheIssueBounds) {
+  const std::string dir = freshDir("noisy");
+  const auto s = runAndSummarize(scenarioPath("rc_tracking.yaml"), dir + "/run", "--inprocess");
+  EXPECT_LT(s["rms_error"]["p_m"].get<double>(), 0.02);
+  EXPECT_LT(s["rms_error"]["theta12"].get<double>(), 2.0 * kDeg);
+  EXPECT_GT(s["effort"]["u_t"].get<double>(), 0.0);
+  for (const char* k : {"rms_error", "max_error", "effort", "saturation_s", "lost_messages", "real_time_factor",
+                        "duration_s"})
+    EXPECT_TRUE(s.contains(k)) << k;
+}
+
+TEST(Runs, SameSeedGivesIdenticalPayloadsAndAnotherSeedDoesNot) {
+  const std::string dir = freshDir("determinism");
+  const std::string sc = scenarioWith(dir, "rc_tracking.yaml", "duration_s: 10", "duration_s: 2");
+  runAndSummarize(sc, dir + "/a", "--inprocess");
+  runAndSummarize(sc, dir + "/b", "--inprocess");
+  runAndSummarize(sc, dir + "/c", "--inprocess --seed 8");
+  const CommandResult same = runCommand(aerocosim() + " diff " + dir + "/a " + dir + "/b");
+  EXPECT_EQ(same.exit_code, 0) << same.output;
+  EXPECT_NE(same.output.find("identical"), std::string::npos);
+  const CommandResult other = runCommand(aerocosim() + " diff " + dir + "/a " + dir + "/c");
+  EXPECT_EQ(other.exit_code, 1) << other.output;
+}
+
+// The real processes over udpm:// in a private network namespace: same payloads as memq.
+TEST(Runs, MultiProcessOverUdpmMatchesInProcess) {
+  if (!isRoot()) GTEST_SKIP() << "needs root for a private network namespace";
+  const std::string dir = freshDir("udpm");
+  const std::string sc = scenarioWith(dir, "rc_tracking.yaml", "duration_s: 10", "duration_s: 3");
+  const auto multi = runAndSummarize(sc, dir + "/multi", "--netns");
+  runAndSummarize(sc, dir + "/in", "--inprocess");
+  EXPECT_EQ(multi["mode"], "multiprocess");
+  EXPECT_LT(multi["rms_error"]["p_m"].get<double>(), 0.02);
+  EXPECT_GT(multi["real_time_factor"].get<double>(), 0.0);
+  const CommandResult d = runCommand(aerocosim() + " diff " + dir + "/multi " + dir + "/in");
+  EXPECT_EQ(d.exit_code, 0) << d.output;
+}
+
+// One datagram in 50 never leaves its publisher: the protocol repairs every loss, so the
+// log is still identical to the in-process run.
+TEST(Runs, LostDatagramsAreRepaired) {
+  if (!isRoot()) GTEST_SKIP() << "needs root for a private network namespace";
+  const std::string dir = freshDir("lossy");
+  const std::string sc = scenarioWith(dir, "rc_tracking.yaml", "duration_s: 10", "duration_s: 1\nlockstep:\n  drop_one_in: 50");
+  runAndSummarize(sc, dir + "/multi", "--netns");
+  runAndSummarize(sc, dir + "/in", "--inprocess");
+  const CommandResult d = runCommand(aerocosim() + " diff " + dir + "/multi " + dir + "/in");
+  EXPECT_EQ(d.exit_code, 0) << d.output;
+  EXPECT_EQ(readJson(dir + "/multi/summary.json")["lost_messages"].get<int>(), 0);
+}
+
+TEST(Runs, BadScenarioFailsNamingTheKeyAndWritesNothing) {
+  const std::string dir = freshDir("bad");
+  const std::string sc = dir + "/bad.yaml";
+  writeText(sc, "case: RC\nnoise:\n  enabled: yes\n  position_3sigma_m: -0.01\n");
+  const CommandResult r = runCommand(aerocosim() + " run " + sc + " --out " + dir + "/run --inprocess");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find(sc), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("noise.position_3sigma_m"), std::string::npos) << r.output;
+  EXPECT_NE(runCommand("test -e " + dir + "/run").exit_code, 0) << "no run directory for a rejected scenario";
+}
+
+TEST(Runs, ExistingRunDirectoryIsNeverOverwritten) {
+  const std::string dir = freshDir("existing");
+  runCommand("mkdir -p " + dir + "/run && echo keep > " + dir + "/run/notes.txt");
+  const CommandResult r = runCommand(aerocosim() + " run " + scenarioPath("rc_nominal.yaml") + " --out " + dir +
+                                     "/run --inprocess");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("already holds files"), std::string::npos) << r.output;
+  EXPECT_EQ(runCommand("cat " + dir + "/run/notes.txt").output, "keep\n");
+}
+
+// A process that dies stops the run: the launcher says which one and exits non-zero.
+TEST(Runs, ACrashedProcessStopsTheRunAndIsNamed) {
+  if (!isRoot()) GTEST_SKIP() << "needs root for a private network namespace";
+  const std::string dir = freshDir("crash");
+  const std::string sc = scenarioWith(dir, "rc_tracking.yaml", "duration_s: 10", "duration_s: 60");
+  std::thread killer([&] {
+    // Once the log has grown, kill the sensor (its command line holds the unique run
+    // directory; the [a] keeps pkill from matching its own shell).
+    for (int i = 0; i < 400; ++i) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+      if (runCommand("test $(stat -c %s " + dir + "/run/log.lcm 2>/dev/null || echo 0) -gt 200000").exit_code != 0) continue;
+      if (runCommand("pkill -9 -f '[a]erocosim-sensor --scenario " + dir + "/run/'").exit_code == 0) return;
+    }
+  });
+  const CommandResult r = runCommand(aerocosim() + " run " + sc + " --out " + dir + "/run --netns --no-progress");
+  killer.join();
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("the sensor process"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("killed by signal"), std::string::npos) << r.output;
+  EXPECT_EQ(runCommand("pgrep -f '[a]erocosim-.*" + dir + "/run/'").exit_code, 1) << "every process of the run is gone";
+  EXPECT_EQ(runCommand("test -s " + dir + "/run/log.lcm").exit_code, 0) << "what was logged is kept";
+}
+
+TEST(Runs, AnalyzeReportsTheSummaryKeys) {
+  const std::string dir = freshDir("analyze");
+  const std::string sc = scenarioWith(dir, "rc_tracking.yaml", "duration_s: 10", "duration_s: 1");
+  runAndSummarize(sc, dir + "/run", "--inprocess");
+  const CommandResult r = runCommand(aerocosim() + " analyze " + dir + "/run --json");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto j = nlohmann::json::parse(r.output);
+  EXPECT_TRUE(j["rms_error"].contains("theta12"));
+  EXPECT_NEAR(j["duration_s"].get<double>(), 1.0, 1e-9);
+  const CommandResult missing = runCommand(aerocosim() + " analyze " + dir + "/nothing");
+  EXPECT_EQ(missing.exit_code, 1);
+  EXPECT_NE(missing.output.find("no log here"), std::string::npos) << missing.output;
+}
+
+}  // namespace
+}  // namespace aerocosim::testing

@@ -1,0 +1,92 @@
+// The SUNDIALS adapter on the model: energy is conserved with u = 0, the CoM falls at g,
+// and ERK8 at the plant step agrees with tight CVODE.
+#include <gtest/gtest.h>
+
+#include <Eigen/Core>
+
+#include "models/pvtol_arm/pvtol_arm_model.h"
+#include "plant/ode_integrator.h"
+
+namespace aerocosim {
+namespace {
+
+struct FreeFlight {
+  PvtolArmParams p;
+  Eigen::Vector3d u = Eigen::Vector3d::Zero();
+  static void rhs(double, const double* x, double* xdot, void* self) {
+    auto* me = static_cast<FreeFlight*>(self);
+    const int n = me->p.nq();
+    for (int i = 0; i < n; ++i) xdot[i] = x[n + i];
+    pvtol::forwardDynamics(me->p, x, x + n, me->u.data(), xdot + n);
+  }
+};
+
+Eigen::VectorXd initialState(const PvtolArmParams& p) {
+  const int n = p.nq();
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(2 * n);
+  x[1] = -1.0;
+  x[2] = 0.3;    // tilted PVTOL
+  x[3] = -0.8;   // link
+  x[n + 0] = 0.4;
+  x[n + 2] = 2.0;   // spinning
+  x[n + 3] = -3.0;
+  if (n == 5) {
+    x[4] = -0.5;  // deflected spring
+    x[n + 4] = 1.0;
+  }
+  return x;
+}
+
+std::vector<Eigen::VectorXd> integrate(FreeFlight& sys, const std::string& method, double T, double step) {
+  const Eigen::VectorXd x0 = initialState(sys.p);
+  Eigen::VectorXd x = x0;
+  OdeIntegrator dut(static_cast<int>(x.size()), &FreeFlight::rhs, &sys, method, step, 1e-12, 1e-12);
+  dut.reset(0.0, x.data());
+  std::vector<Eigen::VectorXd> out{x0};
+  const int steps = static_cast<int>(std::lround(T / step));
+  for (int k = 1; k <= steps; ++k) {
+    dut.advanceTo(k * step, x.data());
+    out.push_back(x);
+  }
+  return out;
+}
+
+class FreeFlightTest : public ::testing::TestWithParam<PvtolCase> {};
+
+TEST_P(FreeFlightTest, EnergyIsConservedWithoutInputs) {
+  FreeFlight sys;
+  sys.p = nominalParams(GetParam());
+  const int n = sys.p.nq();
+  const auto traj = integrate(sys, "erk8", 5.0, 1e-3);
+  const double E0 = pvtol::totalEnergy(sys.p, traj.front().head(n), traj.front().tail(n));
+  double worst = 0.0;
+  for (const auto& x : traj) worst = std::max(worst, std::fabs(pvtol::totalEnergy(sys.p, x.head(n), x.tail(n)) - E0));
+  EXPECT_LT(worst, 1e-8 * (1.0 + std::fabs(E0))) << "E0 = " << E0;
+}
+
+TEST_P(FreeFlightTest, CenterOfMassFallsAtGravity) {
+  FreeFlight sys;
+  sys.p = nominalParams(GetParam());
+  const int n = sys.p.nq();
+  const auto traj = integrate(sys, "erk8", 1.0, 1e-3);
+  const pvtol::Points p0 = pvtol::points(sys.p, traj.front().head(n), traj.front().tail(n));
+  const pvtol::Points p1 = pvtol::points(sys.p, traj.back().head(n), traj.back().tail(n));
+  const Eigen::Vector2d expected = p0.p_c + p0.v_c * 1.0 + 0.5 * Eigen::Vector2d(0.0, sys.p.g);
+  EXPECT_LT((p1.p_c - expected).norm(), 1e-10);
+}
+
+TEST_P(FreeFlightTest, Erk8AgreesWithTightCvode) {
+  FreeFlight sys;
+  sys.p = nominalParams(GetParam());
+  sys.u = Eigen::Vector3d(14.0, 0.05, 0.3);
+  const auto erk = integrate(sys, "erk8", 1.0, 1e-3);
+  const auto bdf = integrate(sys, "cvode", 1.0, 1e-3);
+  EXPECT_LT((erk.back() - bdf.back()).norm(), 1e-6);
+}
+
+INSTANTIATE_TEST_SUITE_P(AllCases, FreeFlightTest,
+                         ::testing::Values(PvtolCase::RG, PvtolCase::RC, PvtolCase::EG, PvtolCase::EC),
+                         [](const auto& info) { return caseName(info.param); });
+
+}  // namespace
+}  // namespace aerocosim

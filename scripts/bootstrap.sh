@@ -15,7 +15,7 @@ case "$mode" in
     # without root the run uses the host's loopback multicast with ttl=0.
     netns=()
     [ "$(id -u)" -eq 0 ] && netns=(--netns)
-    build/bin/aerocosim run scenarios/rc_tracking.yaml --out runs/demo "${netns[@]}"
+    build/bin/aerocosim run scenarios/rc_tracking.yaml --out "runs/demo-$(date +%Y%m%d-%H%M%S)" "${netns[@]}"
     ;;
   test)
     cd build && ctest --output-on-failure -j2 --timeout 900

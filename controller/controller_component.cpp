@@ -20,7 +20,7 @@ std::array<ChannelLoop, 3> loopsOf(const ControllerConfig& c) {
 
 Schedule ControllerComponent::scheduleFor(const Scenario& s) {
   const int64_t period = std::llround(s.rates.plant_hz / s.rates.controller_hz);
-  return Schedule{period, period > 1 ? 1 : 0};
+  return Schedule{period, 0};
 }
 
 ControllerComponent::ControllerComponent(lcm::LCM& lcm, const Scenario& scenario)

@@ -20,7 +20,7 @@ namespace aerocosim {
 class ControllerComponent : public LockstepParticipant {
  public:
   ControllerComponent(lcm::LCM& lcm, const Scenario& scenario);
-  /// Every plant_hz / controller_hz ticks, one tick after the sensors sample.
+  /// Every plant_hz / controller_hz ticks, on the sensors' ticks (it uses the previous samples).
   static Schedule scheduleFor(const Scenario& s);
 
  private:

@@ -27,3 +27,12 @@ target_compile_definitions(test_integration PRIVATE
   AEROCOSIM_TEST_OUT_DIR="${PROJECT_BINARY_DIR}/test-runs")
 add_dependencies(test_integration aerocosim aerocosim-plant aerocosim-sensor aerocosim-controller aerocosim-logger)
 gtest_discover_tests(test_integration PROPERTIES TIMEOUT 300)
+
+add_test(NAME Replay.LcmLogplayerReplaysARunLog
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/replay_with_lcm_logplayer.sh ${PROJECT_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR})
+set_tests_properties(Replay.LcmLogplayerReplaysARunLog PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
+
+# lcm-spy decodes every channel only if the jar holds every type.
+add_test(NAME Types.JarHoldsEveryMessageType
+         COMMAND ${CMAKE_COMMAND} -DJAR=${PROJECT_BINARY_DIR}/share/aerocosim/aerocosim_types.jar
+                 -DLCM_DIR=${PROJECT_SOURCE_DIR}/lcmtypes -P ${CMAKE_CURRENT_SOURCE_DIR}/check_types_jar.cmake)

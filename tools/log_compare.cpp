@@ -6,6 +6,8 @@
 #include <stdexcept>
 #include <vector>
 
+#include "cosim/channels.h"
+
 namespace aerocosim {
 namespace {
 
@@ -16,7 +18,7 @@ Payloads readPayloads(const std::string& path, const std::set<std::string>& igno
   if (!log.good()) throw std::runtime_error(path + ": cannot open the log");
   Payloads p;
   while (const lcm::LogEvent* ev = log.readNextEvent()) {
-    if (ignore.count(ev->channel)) continue;
+    if (ignore.count(ev->channel) || channels::isTimingDependent(ev->channel)) continue;
     p[ev->channel].emplace_back(static_cast<const char*>(ev->data), static_cast<std::size_t>(ev->datalen));
   }
   return p;

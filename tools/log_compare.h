@@ -14,7 +14,8 @@ struct LogComparison {
   long messages_compared = 0;
 };
 
-/// ignore: channels left out (e.g. HEALTH, which carries wall-clock facts).
+/// ignore: channels left out (e.g. HEALTH, which carries wall-clock facts); timing-dependent
+/// chatter (hellos, resend requests, LCM_SELF_TEST) is always left out.
 LogComparison compareLogs(const std::string& log_a, const std::string& log_b, const std::set<std::string>& ignore);
 
 }  // namespace aerocosim

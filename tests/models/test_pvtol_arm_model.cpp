@@ -38,48 +38,48 @@ PvtolArmParams generic(PvtolCase c, std::mt19937& rng) {
   return p;
 }
 
-TEST(PvtolArmModel, MassMatrixIsSymmetricPositiveDefinite) {
-  std::mt19937 rng(1);
+/// Calls check(case, params, state) for `trials` random generic models and states of every case.
+template <typename Check>
+void forRandomModelsAndStates(unsigned seed, int trials, Check&& check) {
+  std::mt19937 rng(seed);
   for (PvtolCase c : kAllCases) {
-    for (int trial = 0; trial < 50; ++trial) {
+    for (int trial = 0; trial < trials; ++trial) {
       const PvtolArmParams p = generic(c, rng);
       const RandomState s = randomState(p, rng);
-      const Eigen::MatrixXd M = decompose(p, s.q, s.qd).M;
-      EXPECT_LT((M - M.transpose()).norm(), 1e-15) << caseName(c);
-      Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(M);
-      EXPECT_GT(eig.eigenvalues().minCoeff(), 1e-4) << caseName(c);
+      check(c, p, s);
     }
   }
 }
 
+TEST(PvtolArmModel, MassMatrixIsSymmetricPositiveDefinite) {
+  forRandomModelsAndStates(1, 50, [](PvtolCase c, const PvtolArmParams& p, const RandomState& s) {
+    const Eigen::MatrixXd M = decompose(p, s.q, s.qd).M;
+    EXPECT_LT((M - M.transpose()).norm(), 1e-15) << caseName(c);
+    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(M);
+    EXPECT_GT(eig.eigenvalues().minCoeff(), 1e-4) << caseName(c);
+  });
+}
+
 // With u = 0 the only external force is gravity, so the whole-system CoM falls at exactly g
-// and the total angular momentum-like terms do not matter: p_c'' = [0, g].
+// whatever the joint, the offsets or the motion: p_c'' = [0, g].
 TEST(PvtolArmModel, CenterOfMassFallsAtGravityWithoutInputs) {
-  std::mt19937 rng(2);
-  for (PvtolCase c : kAllCases) {
-    for (int trial = 0; trial < 50; ++trial) {
-      const PvtolArmParams p = generic(c, rng);
-      const RandomState s = randomState(p, rng);
-      const Eigen::VectorXd qdd = accelerations(p, s.q, s.qd, Eigen::Vector3d::Zero());
-      const Eigen::Vector2d acc = comAcceleration(p, s.q, s.qd, qdd);
-      EXPECT_NEAR(acc.x(), 0.0, 1e-10) << caseName(c);
-      EXPECT_NEAR(acc.y(), p.g, 1e-10) << caseName(c);
-    }
-  }
+  forRandomModelsAndStates(2, 50, [](PvtolCase c, const PvtolArmParams& p, const RandomState& s) {
+    const Eigen::VectorXd qdd = accelerations(p, s.q, s.qd, Eigen::Vector3d::Zero());
+    const Eigen::Vector2d acc = comAcceleration(p, s.q, s.qd, qdd);
+    EXPECT_NEAR(acc.x(), 0.0, 1e-10) << caseName(c);
+    EXPECT_NEAR(acc.y(), p.g, 1e-10) << caseName(c);
+  });
 }
 
 // Thrust accelerates the CoM along -z1 with u_t / m_s whatever the other inputs (eq. 12, 20).
 TEST(PvtolArmModel, ThrustAloneMovesTheCenterOfMass) {
-  std::mt19937 rng(3);
-  for (PvtolCase c : kAllCases) {
-    const PvtolArmParams p = generic(c, rng);
-    const RandomState s = randomState(p, rng);
+  forRandomModelsAndStates(3, 1, [](PvtolCase c, const PvtolArmParams& p, const RandomState& s) {
     const Eigen::VectorXd qdd = accelerations(p, s.q, s.qd, s.u);
     const Eigen::Vector2d acc = comAcceleration(p, s.q, s.qd, qdd);
     const double ms = p.ms();
     EXPECT_NEAR(acc.x(), -std::sin(s.q[2]) * s.u[0] / ms, 1e-10) << caseName(c);
     EXPECT_NEAR(acc.y(), -std::cos(s.q[2]) * s.u[0] / ms + p.g, 1e-10) << caseName(c);
-  }
+  });
 }
 
 // The paper's CoM-coordinate form, q' = [p_c theta1 theta12 (theta1m)]: (7)-(10) rigid,
@@ -124,24 +124,19 @@ Eigen::VectorXd comFormAccelerations(const PvtolArmParams& p, const Eigen::Vecto
 }
 
 TEST(PvtolArmModel, AgreesWithThePapersCenterOfMassForm) {
-  std::mt19937 rng(4);
-  for (PvtolCase c : kAllCases) {
-    for (int trial = 0; trial < 50; ++trial) {
-      const PvtolArmParams p = generic(c, rng);
-      const RandomState s = randomState(p, rng);
-      const Eigen::VectorXd qdd = accelerations(p, s.q, s.qd, s.u);
-      // Map canonical accelerations to the CoM coordinates: the angles are shared and
-      // p_c'' follows from differentiating the CoM kinematics.
-      const Eigen::Vector2d pcdd = comAcceleration(p, s.q, s.qd, qdd);
-      Eigen::VectorXd qCom = s.q, qdCom = s.qd;
-      qCom.head<2>() = points(p, s.q, s.qd).p_c;
-      qdCom.head<2>() = points(p, s.q, s.qd).v_c;
-      const Eigen::VectorXd expected = comFormAccelerations(p, qCom, qdCom, s.u);
-      EXPECT_NEAR(pcdd.x(), expected[0], 1e-9) << caseName(c);
-      EXPECT_NEAR(pcdd.y(), expected[1], 1e-9) << caseName(c);
-      for (int i = 2; i < p.nq(); ++i) EXPECT_NEAR(qdd[i], expected[i], 1e-9) << caseName(c) << " row " << i;
-    }
-  }
+  forRandomModelsAndStates(4, 50, [](PvtolCase c, const PvtolArmParams& p, const RandomState& s) {
+    const Eigen::VectorXd qdd = accelerations(p, s.q, s.qd, s.u);
+    // Map canonical accelerations to the CoM coordinates: the angles are shared and
+    // p_c'' follows from differentiating the CoM kinematics.
+    const Eigen::Vector2d pcdd = comAcceleration(p, s.q, s.qd, qdd);
+    Eigen::VectorXd qCom = s.q, qdCom = s.qd;
+    qCom.head<2>() = points(p, s.q, s.qd).p_c;
+    qdCom.head<2>() = points(p, s.q, s.qd).v_c;
+    const Eigen::VectorXd expected = comFormAccelerations(p, qCom, qdCom, s.u);
+    EXPECT_NEAR(pcdd.x(), expected[0], 1e-9) << caseName(c);
+    EXPECT_NEAR(pcdd.y(), expected[1], 1e-9) << caseName(c);
+    for (int i = 2; i < p.nq(); ++i) EXPECT_NEAR(qdd[i], expected[i], 1e-9) << caseName(c) << " row " << i;
+  });
 }
 
 TEST(PvtolArmModel, HoverEquilibriumHasZeroAcceleration) {
@@ -156,17 +151,14 @@ TEST(PvtolArmModel, HoverEquilibriumHasZeroAcceleration) {
 
 // Power balance: dE/dt = u . (G^T qd), the work rate of the inputs (no dissipation in (1)).
 TEST(PvtolArmModel, EnergyRateEqualsInputPower) {
-  std::mt19937 rng(6);
-  for (PvtolCase c : kAllCases) {
-    const PvtolArmParams p = generic(c, rng);
-    const RandomState s = randomState(p, rng);
+  forRandomModelsAndStates(6, 1, [](PvtolCase c, const PvtolArmParams& p, const RandomState& s) {
     const Eigen::VectorXd qdd = accelerations(p, s.q, s.qd, s.u);
     const double h = 1e-5;
     const double Ep = totalEnergy(p, s.q + h * s.qd + 0.5 * h * h * qdd, s.qd + h * qdd);
     const double Em = totalEnergy(p, s.q - h * s.qd + 0.5 * h * h * qdd, s.qd - h * qdd);
     const Eigen::MatrixXd G = decompose(p, s.q, s.qd).G;
     EXPECT_NEAR((Ep - Em) / (2 * h), s.u.dot(G.transpose() * s.qd), 1e-5) << caseName(c);
-  }
+  });
 }
 
 }  // namespace

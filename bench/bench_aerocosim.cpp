@@ -5,7 +5,7 @@
 #include <cstdio>
 #include <string>
 
-#include "controller/rc_dfl_law.h"
+#include "controller/dfl_law.h"
 #include "models/pvtol_arm/pvtol_arm_model.h"
 #include "plant/ode_integrator.h"
 
@@ -61,21 +61,18 @@ int main() {
                   integ.rhsEvaluations() / steps);
     }
   }
-  {
-    const PvtolArmParams p = nominalParams(PvtolCase::RC);
-    std::array<ChannelLoop, 3> loops{placePoles({3.0, true}), placePoles({3.0, true}), placePoles({6.0, true})};
-    const RcDflLaw law(p, loops);
+  for (PvtolCase c : {PvtolCase::RC, PvtolCase::EC, PvtolCase::RG, PvtolCase::EG}) {
+    const std::array<ChannelGains, 3> gains{ChannelGains{3.0, true}, ChannelGains{3.0, true}, ChannelGains{6.0, true}};
+    const DflLaw law(c, nominalParams(c), gains);
     FlatOutputReference ref;
     ref.d[0] = {0.0, -1.0, 0.0};
-    const Eigen::Vector4d q(0.01, -1.0, 0.02, 0.1), qd(0.1, 0.0, 0.2, 0.3);
-    const RcExtension ext{14.7, 0.1, 0.6, 0.0};
-    Eigen::Vector4d qp, qdp;
+    const DflState x = law.hover(Eigen::Vector3d(0.0, -1.0, 0.1));
     const double ns = nanosecondsPerCall([&](int i) {
-      law.predict(q, qd, ext, Eigen::Vector3d::Zero(), 2e-3 + 1e-12 * i, qp, qdp);
-      const auto r = law.compute(qp, qdp, ext, ref, Eigen::Vector3d::Zero());
+      const DflState mid = law.predict(x, Eigen::Vector3d::Zero(), 2e-3 + 1e-12 * i);
+      const auto r = law.compute(mid, ref, Eigen::Vector3d::Zero());
       g_sink = g_sink + r.ubar[0];
     }, 20000);
-    std::printf("%-44s %9.2f us\n", "RC DFL law (predict + linearize + solve)", ns / 1000.0);
+    std::printf("%-44s %9.2f us\n", (caseName(c) + " DFL law (predict + linearize + solve)").c_str(), ns / 1000.0);
   }
   std::printf("\nwhole runs: bench/run_benchmarks.sh (in-process and multi-process real-time factors)\n");
   return 0;

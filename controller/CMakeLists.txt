@@ -1,10 +1,11 @@
 # Control math (pure) and the controller component.
-add_library(aerocosim_control composite_trajectory.cpp outer_loop.cpp rc_dfl_law.cpp)
+add_library(aerocosim_control composite_trajectory.cpp outer_loop.cpp dfl_structure.cpp dfl_law.cpp)
 target_include_directories(aerocosim_control PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(aerocosim_control PUBLIC aerocosim_models)
 
 add_library(aerocosim_controller controller_component.cpp)
 target_link_libraries(aerocosim_controller PUBLIC aerocosim_control aerocosim_cosim)
+
 add_executable(aerocosim-controller main.cpp)
 target_link_libraries(aerocosim-controller PRIVATE aerocosim_controller)
 install(TARGETS aerocosim-controller RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,9 +1,10 @@
 #pragma once
 /// @file
-/// Composite reference of the flat outputs y = [x_m z_m theta12]: a start point, rest-to-rest
-/// moves (9th-order polynomials, zero derivatives up to the 4th at both ends) and sines
-/// faded in and out with the same polynomial. Evaluated on jets, so every derivative the
-/// outer loop (98) needs (up to y^(4)) is exact and analytic.
+/// Composite reference of the flat outputs y = [x_m z_m theta12] (or [x_c z_c theta12]): a
+/// start point, rest-to-rest moves (13th-order polynomials, zero derivatives up to the 6th
+/// at both ends) and sines faded in and out with the same polynomial. The reference is C^6,
+/// as the EG law needs (y^(6) in its outer loop; the others need C^4, see (98)), and it is
+/// evaluated on jets, so every derivative is exact and analytic.
 
 #include <array>
 #include <vector>
@@ -13,9 +14,12 @@
 
 namespace aerocosim {
 
-/// y and its derivatives at one time: d[j][i] = d^j y_i / dt^j, j = 0..4.
+constexpr int kTrajectoryOrder = 6;
+using TrajectoryJet = Jet<kTrajectoryOrder>;
+
+/// y and its derivatives at one time: d[j][i] = d^j y_i / dt^j, j = 0..6.
 struct FlatOutputReference {
-  std::array<std::array<double, 3>, 5> d{};
+  std::array<std::array<double, 3>, kTrajectoryOrder + 1> d{};
 };
 
 class CompositeTrajectory {
@@ -23,7 +27,7 @@ class CompositeTrajectory {
   explicit CompositeTrajectory(const TrajectoryConfig& config);
   FlatOutputReference at(double t) const;
   /// The jets themselves (for the flatness maps and tests).
-  std::array<Jet<4>, 3> jets(double t) const;
+  std::array<TrajectoryJet, 3> jets(double t) const;
 
  private:
   struct Move {
@@ -39,9 +43,9 @@ class CompositeTrajectory {
   std::vector<Sine> sines_;
 };
 
-/// The rest-to-rest polynomial s(tau) = tau^5 (126 - 420 tau + 540 tau^2 - 315 tau^3 + 70 tau^4),
-/// s(0) = 0, s(1) = 1, derivatives 1..4 zero at both ends; constant outside [0, 1].
-Jet<4> smoothStep(const Jet<4>& tau);
+/// The rest-to-rest polynomial of degree 13: s(0) = 0, s(1) = 1, derivatives 1..6 zero at
+/// both ends; constant outside [0, 1].
+TrajectoryJet smoothStep(const TrajectoryJet& tau);
 
 /// Index of a flat output name: x_m 0, z_m 1, theta12 2.
 int flatOutputIndex(const std::string& name);

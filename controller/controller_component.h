@@ -1,8 +1,9 @@
 #pragma once
 /// @file
 /// The controller process' component: builds the measured state from the sensor messages
-/// (zero-order hold of the slower ones), runs the RC DFL law with the nominal parameters,
-/// integrates the dynamic extension, and publishes the command and the reference.
+/// (zero-order hold of the slower ones), runs the DFL law of its case (RC, RG, EC, EG) with
+/// the nominal parameters, integrates the dynamic extension (and the EG compensator), and
+/// publishes the command and the reference.
 
 #include <Eigen/Core>
 #include <optional>
@@ -11,7 +12,7 @@
 #include "aerocosim/sensor_joint_t.hpp"
 #include "aerocosim/sensor_position_t.hpp"
 #include "controller/composite_trajectory.h"
-#include "controller/rc_dfl_law.h"
+#include "controller/dfl_law.h"
 #include "cosim/lockstep.h"
 #include "cosim/scenario.h"
 
@@ -26,12 +27,13 @@ class ControllerComponent : public LockstepParticipant {
  private:
   void onTick(const tick_t& tick) override;
   void raiseEvent(const tick_t& tick, const std::string& kind, const std::string& detail, double value);
+  /// (q, qd) from the latest samples, in the law's canonical coordinates.
+  void measuredState(DflState& x) const;
 
   const Scenario& scenario_;
-  PvtolArmParams nominal_;
   CompositeTrajectory trajectory_;
-  RcDflLaw law_;
-  RcExtension ext_;  ///< input model at the start of the next application interval
+  DflLaw law_;
+  DflState ext_;  ///< extension and compensator at the start of the next application interval
   Eigen::Vector3d ubar_prev_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d integral_e_ = Eigen::Vector3d::Zero();
   double period_s_;

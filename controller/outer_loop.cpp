@@ -1,18 +1,28 @@
 #include "controller/outer_loop.h"
 
 #include <cmath>
+#include <stdexcept>
 
 namespace aerocosim {
+namespace {
 
-ChannelLoop placePoles(const ChannelGains& g) {
+double binomial(int n, int k) {
+  double b = 1.0;
+  for (int i = 1; i <= k; ++i) b = b * (n - k + i) / i;
+  return b;
+}
+
+}  // namespace
+
+ChannelLoop placePoles(const ChannelGains& g, int r) {
+  if (r < 1 || r > kMaxRelativeDegree) throw std::invalid_argument("relative degree out of range");
   const double p = g.pole_radps;
   ChannelLoop c;
-  if (g.integral) {  // (s+p)^5 = s^5 + 5p s^4 + 10p^2 s^3 + 10p^3 s^2 + 5p^4 s + p^5
-    c.K = {5 * std::pow(p, 4), 10 * std::pow(p, 3), 10 * p * p, 5 * p};
-    c.Ki = std::pow(p, 5);
-  } else {  // (s+p)^4 = s^4 + 4p s^3 + 6p^2 s^2 + 4p^3 s + p^4
-    c.K = {std::pow(p, 4), 4 * std::pow(p, 3), 6 * p * p, 4 * p};
-  }
+  c.order = r;
+  const int n = g.integral ? r + 1 : r;  // degree of the closed-loop error polynomial
+  const int shift = g.integral ? 1 : 0;  // with the integral, K_j multiplies s^(j+1)
+  for (int j = 0; j < r; ++j) c.K[j] = binomial(n, j + shift) * std::pow(p, n - j - shift);
+  c.Ki = g.integral ? std::pow(p, n) : 0.0;
   return c;
 }
 

@@ -1,10 +1,11 @@
 #pragma once
 /// @file
-/// Outer loop (98) of the DFL controllers, with the integral term of Sec. VIII-A:
-///   v = y_d^(4) + K1 e + K2 e' + K3 e'' + K4 e''' + Ki int(e),  e = y_d - y.
-/// With y^(4) = v the error obeys e^(5) + K4 e^(4) + K3 e''' + K2 e'' + K1 e' + Ki e = 0;
-/// the gains place every root at -p (binomial coefficients of (s + p)^5, or (s + p)^4
-/// without the integral).
+/// Outer loop (98) of the DFL controllers, generalised to a channel of relative degree r,
+/// with the integral term of Sec. VIII-A:
+///   v = y_d^(r) + K_0 e + K_1 e' + ... + K_{r-1} e^(r-1) + Ki int(e),   e = y_d - y.
+/// With y^(r) = v the error obeys e^(r+1) + K_{r-1} e^(r) + ... + K_0 e' + Ki e = 0; the
+/// gains put every root at -p: the binomial coefficients of (s + p)^(r+1), or (s + p)^r
+/// without the integral. (RC, r = 4: K = 5p^4, 10p^3, 10p^2, 5p and Ki = p^5.)
 
 #include <array>
 
@@ -12,16 +13,22 @@
 
 namespace aerocosim {
 
+constexpr int kMaxRelativeDegree = 6;
+
 struct ChannelLoop {
-  std::array<double, 4> K{};  ///< K1..K4 on e, e', e'', e'''
+  int order = 4;                                ///< relative degree r of the channel
+  std::array<double, kMaxRelativeDegree> K{};   ///< K_0..K_{r-1} on e, e', ...
   double Ki = 0.0;
 };
 
-ChannelLoop placePoles(const ChannelGains& g);
+ChannelLoop placePoles(const ChannelGains& g, int relative_degree);
 
-/// v for one channel; e[j] = y_d^(j) - y^(j), j = 0..3.
-inline double outerLoop(const ChannelLoop& c, double yd4, const std::array<double, 4>& e, double integral_e) {
-  return yd4 + c.K[0] * e[0] + c.K[1] * e[1] + c.K[2] * e[2] + c.K[3] * e[3] + c.Ki * integral_e;
+/// v for one channel; e[j] = y_d^(j) - y^(j), j < order.
+inline double outerLoop(const ChannelLoop& c, double yd_r, const std::array<double, kMaxRelativeDegree>& e,
+                        double integral_e) {
+  double v = yd_r + c.Ki * integral_e;
+  for (int j = 0; j < c.order; ++j) v += c.K[j] * e[j];
+  return v;
 }
 
 }  // namespace aerocosim

@@ -246,12 +246,14 @@ template <typename V> void visitFields(V& v, ChannelGains& g) {
   v.field("integral", g.integral);
 }
 template <typename V> void visitFields(V& v, ControllerConfig& c) {
-  v.field("type", c.type, Check::oneOf({"rc_dfl"}));
+  v.field("type", c.type, Check::oneOf({"rc_dfl", "rg_dfl", "ec_dfl", "eg_dfl"}));
   v.section("x_m", c.x_m);
   v.section("z_m", c.z_m);
   v.section("theta12", c.theta12);
   v.field("delay_ticks", c.delay_ticks, Check::range(0, 1000));
   v.field("thrust_guard_n", c.thrust_guard_n, Check::positive());
+  v.field("compensator_Jr", c.compensator_Jr, Check::positive());
+  v.field("compensator_kr", c.compensator_kr, Check::positive());
 }
 template <typename V> void visitFields(V& v, TrajectoryMove& m) {
   v.field("output", m.output, Check::oneOf({"x_m", "z_m", "theta12"}));
@@ -299,6 +301,10 @@ void validateTogether(const Scenario& s, const Reader& r) {
     r.fail("vehicle.d1", "must be [0, 0] for case " + caseName(s.plant_case) +
                              " (joint at the PVTOL CoM); use case " + (isElastic(s.plant_case) ? "EG" : "RG") +
                              " for an offset");
+  if (isElastic(controllerCase(s)) != isElastic(s.plant_case))
+    r.fail("controller.type", s.controller.type + " is for a" + (isElastic(controllerCase(s)) ? "n elastic" : " rigid") +
+                                  " joint but case " + caseName(s.plant_case) + " is not; use " +
+                                  (isElastic(s.plant_case) ? "ec_dfl or eg_dfl" : "rc_dfl or rg_dfl"));
   if (s.limits.ut_min >= s.limits.ut_max) r.fail("limits.thrust_min_n", "must be below limits.thrust_max_n");
   const double hover = s.vehicle.ms() * s.vehicle.g;
   if (hover >= s.limits.ut_max) r.fail("limits.thrust_max_n", "cannot hold the vehicle's weight; raise it above " + std::to_string(hover));
@@ -324,6 +330,16 @@ void validateTogether(const Scenario& s, const Reader& r) {
 }
 
 }  // namespace
+
+PvtolCase controllerCase(const Scenario& s) {
+  const std::string& t = s.controller.type;
+  if (t == "rg_dfl") return PvtolCase::RG;
+  if (t == "ec_dfl") return PvtolCase::EC;
+  if (t == "eg_dfl") return PvtolCase::EG;
+  return PvtolCase::RC;
+}
+
+bool referenceIsCenterOfMass(const Scenario& s) { return !isCoinciding(controllerCase(s)); }
 
 int64_t Scenario::stepNanoseconds() const { return static_cast<int64_t>(std::llround(1e9 / rates.plant_hz)); }
 int64_t Scenario::numTicks() const { return static_cast<int64_t>(std::llround(duration_s * rates.plant_hz)); }

@@ -63,12 +63,15 @@ struct ChannelGains {
 };
 
 struct ControllerConfig {
-  std::string type = "rc_dfl";  ///< the Prop. 2 DFL controller of Case RC
+  /// rc_dfl (Prop. 2), rg_dfl (Prop. 1), ec_dfl (Prop. 4), eg_dfl (Prop. 3)
+  std::string type = "rc_dfl";
   ChannelGains x_m{4.0, true};
   ChannelGains z_m{4.0, true};
   ChannelGains theta12{6.0, true};
   int64_t delay_ticks = 1;      ///< a command computed at tick k is applied from tick k + delay
   double thrust_guard_n = 0.5;  ///< |u_t| used in the decoupling inverse is kept above this (u_t -> 0)
+  double compensator_Jr = 0.01; ///< [kg m^2] eg_dfl: inertia J_r of the dynamic compensator (54)
+  double compensator_kr = 2.0;  ///< [Nm/rad] eg_dfl: stiffness k_r of the dynamic compensator (54)
 };
 
 /// A rest-to-rest move of one flat output, smooth to the 4th derivative (9th-order polynomial).
@@ -121,6 +124,11 @@ struct Scenario {
   int64_t stepNanoseconds() const;
   int64_t numTicks() const;
 };
+
+/// The case whose model the controller's law is derived for (rc_dfl -> RC, ...).
+PvtolCase controllerCase(const Scenario& s);
+/// Whether the reference is of the system CoM p_c (RG, EG laws) rather than of P_M.
+bool referenceIsCenterOfMass(const Scenario& s);
 
 /// Reads and validates a scenario file; throws ScenarioError naming file, key and fix.
 Scenario loadScenarioFile(const std::string& path);

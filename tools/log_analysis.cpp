@@ -14,11 +14,15 @@
 #include "aerocosim/run_meta_t.hpp"
 #include "cosim/bus.h"
 #include "cosim/channels.h"
+#include "cosim/scenario.h"
+#include "cosim/true_parameters.h"
+#include "models/pvtol_arm/pvtol_arm_model.h"
 
 namespace aerocosim {
 namespace {
 
-constexpr const char* kOutputs[3] = {"x_m", "z_m", "theta12"};
+constexpr const char* kJointOutputs[4] = {"x_m", "z_m", "theta12", "p_m"};
+constexpr const char* kComOutputs[4] = {"x_c", "z_c", "theta12", "p_c"};
 constexpr const char* kInputs[3] = {"u_t", "u_r", "tau"};
 
 template <typename Msg>
@@ -42,11 +46,12 @@ RunMetrics analyzeRun(const std::string& run_dir) {
   if (!log.good()) throw std::runtime_error(path + ": cannot open the log");
 
   RunMetrics m;
-  std::unordered_map<int64_t, std::array<double, 3>> truth;  // tick -> y
+  std::unordered_map<int64_t, std::vector<double>> truth;  // tick -> q
   std::unordered_map<int64_t, std::array<double, 3>> reference;
   std::map<std::string, int64_t> last_seq;
   double step_s = 0.0;
   bool have_meta = false;
+  PvtolArmParams true_params;
   while (const lcm::LogEvent* ev = log.readNextEvent()) {
     const std::string& ch = ev->channel;
     m.messages_per_channel[ch]++;
@@ -62,10 +67,11 @@ RunMetrics analyzeRun(const std::string& run_dir) {
       m.seed = meta.seed;
       m.run_id = meta.header.run_id;
       step_s = meta.step_s;
+      true_params = trueParameters(parseScenario(meta.scenario_yaml, path + " (RUN_META scenario)"));
       have_meta = true;
     } else if (ch == channels::kPlantState) {
       const auto s = decodeOrThrow<plant_state_t>(ev, path);
-      truth[s.header.tick] = {s.q[0], s.q[1], s.q[3]};
+      truth[s.header.tick] = s.q;
       m.duration_s = std::max(m.duration_s, s.header.sim_time_ns * 1e-9);
       if (s.header.tick > 0 && have_meta) {  // u_applied(k) was held over [t_k-1, t_k]
         for (int j = 0; j < 3; ++j) {
@@ -76,6 +82,7 @@ RunMetrics analyzeRun(const std::string& run_dir) {
     } else if (ch == channels::kReference) {
       const auto r = decodeOrThrow<reference_t>(ev, path);
       reference[r.header.tick] = {r.y[0], r.y[1], r.y[2]};
+      m.center_of_mass = r.center_of_mass != 0;
     } else if (ch == channels::kHealth) {
       const auto hm = decodeOrThrow<health_t>(ev, path);
       m.real_time_factor = hm.real_time_factor;
@@ -88,20 +95,24 @@ RunMetrics analyzeRun(const std::string& run_dir) {
   for (const auto& [tick, yd] : reference) {
     const auto it = truth.find(tick);
     if (it == truth.end()) continue;
+    const Eigen::Map<const Eigen::VectorXd> q(it->second.data(), static_cast<Eigen::Index>(it->second.size()));
+    Eigen::Vector2d position = q.head<2>();
+    if (m.center_of_mass) position = pvtol::points(true_params, q, Eigen::VectorXd::Zero(q.size())).p_c;
+    const double y[3] = {position.x(), position.y(), q[3]};
     double e2_pm = 0.0;
     for (int i = 0; i < 3; ++i) {
-      const double e = yd[i] - it->second[i];
+      const double e = yd[i] - y[i];
       sq[i] += e * e;
       m.max_error[i] = std::max(m.max_error[i], std::fabs(e));
       if (i < 2) e2_pm += e * e;
     }
     sq_pm += e2_pm;
-    m.max_error_p_m = std::max(m.max_error_p_m, std::sqrt(e2_pm));
+    m.max_error_position = std::max(m.max_error_position, std::sqrt(e2_pm));
     m.reference_samples++;
   }
   if (m.reference_samples > 0) {
     for (int i = 0; i < 3; ++i) m.rms_error[i] = std::sqrt(sq[i] / m.reference_samples);
-    m.rms_error_p_m = std::sqrt(sq_pm / m.reference_samples);
+    m.rms_error_position = std::sqrt(sq_pm / m.reference_samples);
   }
   return m;
 }
@@ -112,14 +123,16 @@ nlohmann::json toJson(const RunMetrics& m) {
   j["seed"] = m.seed;
   j["run_id"] = m.run_id;
   j["duration_s"] = m.duration_s;
+  const char* const* names = m.center_of_mass ? kComOutputs : kJointOutputs;
+  j["output_point"] = m.center_of_mass ? "p_c" : "p_m";
   for (int i = 0; i < 3; ++i) {
-    j["rms_error"][kOutputs[i]] = m.rms_error[i];
-    j["max_error"][kOutputs[i]] = m.max_error[i];
+    j["rms_error"][names[i]] = m.rms_error[i];
+    j["max_error"][names[i]] = m.max_error[i];
     j["effort"][kInputs[i]] = m.effort[i];
     j["saturation_s"][kInputs[i]] = m.saturation_s[i];
   }
-  j["rms_error"]["p_m"] = m.rms_error_p_m;
-  j["max_error"]["p_m"] = m.max_error_p_m;
+  j["rms_error"][names[3]] = m.rms_error_position;
+  j["max_error"][names[3]] = m.max_error_position;
   j["lost_messages"] = m.lost_messages;
   j["real_time_factor"] = m.real_time_factor;
   j["wall_s"] = m.wall_s;
@@ -135,9 +148,10 @@ std::string humanSummary(const RunMetrics& m) {
   o << "case " << m.case_name << ", seed " << m.seed << ", " << m.duration_s << " s simulated in " << m.wall_s
     << " s (" << std::setprecision(1) << m.real_time_factor << "x real time)\n";
   o.precision(2);
-  o << "  tracking RMS / max: x_m " << m.rms_error[0] * 1000 << " / " << m.max_error[0] * 1000 << " mm, z_m "
-    << m.rms_error[1] * 1000 << " / " << m.max_error[1] * 1000 << " mm, P_M " << m.rms_error_p_m * 1000 << " / "
-    << m.max_error_p_m * 1000 << " mm, theta12 " << m.rms_error[2] * 180 / M_PI << " / "
+ const char* const* names = m.center_of_mass ? kComOutputs : kJointOutputs;
+  o << "  tracking RMS / max: " << names[0] << " " << m.rms_error[0] * 1000 << " / " << m.max_error[0] * 1000
+    << " mm, " << names[1] << " " << m.rms_error[1] * 1000 << " / " << m.max_error[1] * 1000 << " mm, " << names[3]
+    << " " << m.rms_error_position * 1000 << " / " << m.max_error_position * 1000 << " mm, theta12 " << m.rms_error[2] * 180 / M_PI << " / "
     << m.max_error[2] * 180 / M_PI << " deg\n";
   o << "  effort int u^2 dt: u_t " << m.effort[0] << " N^2s, u_r " << m.effort[1] << " N^2m^2s, tau "
     << m.effort[2] << " N^2m^2s\n";

@@ -16,10 +16,11 @@ struct RunMetrics {
   int64_t seed = 0;
   int64_t run_id = 0;
   double duration_s = 0.0;
-  std::array<double, 3> rms_error{};   ///< x_m [m], z_m [m], theta12 [rad]
+  bool center_of_mass = false;         ///< the reference is of p_c (RG, EG laws), not of P_M
+  std::array<double, 3> rms_error{};   ///< x [m], z [m], theta12 [rad] of the reference's point
   std::array<double, 3> max_error{};
-  double rms_error_p_m = 0.0;          ///< [m] Euclidean error of P_M
-  double max_error_p_m = 0.0;
+  double rms_error_position = 0.0;     ///< [m] Euclidean error of that point
+  double max_error_position = 0.0;
   std::array<double, 3> effort{};      ///< int u_i^2 dt: [N^2 s], [N^2 m^2 s], [N^2 m^2 s]
   std::array<double, 3> saturation_s{};
   int64_t lost_messages = 0;
@@ -31,6 +32,8 @@ struct RunMetrics {
 
 /// Reads DIR/log.lcm; throws std::runtime_error naming the file if it is missing or unreadable.
 RunMetrics analyzeRun(const std::string& run_dir);
+/// JSON keys name the flat outputs: x_m, z_m, theta12 and p_m (RC, EC), or x_c, z_c,
+/// theta12 and p_c (RG, EG).
 nlohmann::json toJson(const RunMetrics& m);
 /// A few lines for a terminal.
 std::string humanSummary(const RunMetrics& m);

@@ -114,4 +114,12 @@ Equilibrium hoverEquilibrium(const PvtolArmParams& p, double x_m, double z_m, do
   return e;
 }
 
+Equilibrium hoverEquilibriumAtCenterOfMass(const PvtolArmParams& p, double x_c, double z_c, double theta12) {
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(p.nq());
+  q[3] = theta12;
+  // With theta1 = 0 and P_M at the origin, p_c is the CoM's offset from P_M.
+  const Eigen::Vector2d offset = points(p, q, Eigen::VectorXd::Zero(p.nq())).p_c;
+  return hoverEquilibrium(p, x_c - offset.x(), z_c - offset.y(), theta12);
+}
+
 }  // namespace aerocosim::pvtol

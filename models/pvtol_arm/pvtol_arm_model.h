@@ -45,5 +45,7 @@ struct Equilibrium {
   Eigen::Vector3d u;
 };
 Equilibrium hoverEquilibrium(const PvtolArmParams& p, double x_m, double z_m, double theta12);
+/// The same with the system CoM p_c (instead of P_M) at (x_c, z_c).
+Equilibrium hoverEquilibriumAtCenterOfMass(const PvtolArmParams& p, double x_c, double z_c, double theta12);
 
 }  // namespace aerocosim::pvtol

@@ -1,0 +1,207 @@
+// The DFL laws of the four cases against an independent simulation of their extended
+// dynamics: y^(r) = h + Gbar ubar (finite differences of the simulated motion), the
+// closed-form determinants (17), (43), (68), (88), and the state prediction.
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+#include <random>
+
+#include "controller/dfl_law.h"
+#include "models/pvtol_arm/pvtol_arm_model.h"
+
+namespace aerocosim {
+namespace {
+
+const std::array<ChannelGains, 3> kGains{ChannelGains{3.0, true}, ChannelGains{3.0, true}, ChannelGains{6.0, true}};
+constexpr PvtolCase kAllCases[] = {PvtolCase::RC, PvtolCase::EC, PvtolCase::RG, PvtolCase::EG};
+
+PvtolArmParams modelOf(PvtolCase c) {
+  PvtolArmParams p = nominalParams(c);
+  if (!isCoinciding(c)) p.d1 = Eigen::Vector2d(0.05, -0.03);
+  return p;
+}
+
+DflState randomState(const DflLaw& law, std::mt19937& rng) {
+  std::uniform_real_distribution<double> U(-1.0, 1.0);
+  DflState x;
+  const int n = law.model().nq();
+  for (int i = 0; i < n; ++i) {
+    x.q[i] = 0.5 * U(rng);
+    x.qd[i] = U(rng);
+  }
+  if (n == 5) x.q[4] = x.q[3] + 0.05 * U(rng);
+  x.u[0] = {12.0 + 3.0 * U(rng), 5.0 * U(rng), 20.0 * U(rng), 50.0 * U(rng)};
+  x.u[2] = {0.6 + 0.3 * U(rng), 2.0 * U(rng), 0.0, 0.0};
+  x.theta_r = x.q[2] + 0.1 * U(rng);
+  x.theta_r_dot = U(rng);
+  return x;
+}
+
+/// An independent simulation of the extended dynamics with ubar held: RK4 at a small step.
+/// State vector: q, qd, the u_t chain, the tau chain (, theta_r, theta_r' with the compensator).
+class ExtendedSimulation {
+ public:
+  ExtendedSimulation(const DflLaw& law, const Eigen::Vector3d& ubar) : law_(law), ubar_(ubar) {}
+
+  Eigen::VectorXd pack(const DflState& x) const {
+    const int n = law_.model().nq();
+    const auto& st = law_.structure();
+    Eigen::VectorXd z(2 * n + st.integrators[0] + st.integrators[2] + (st.compensator ? 2 : 0));
+    int k = 0;
+    for (int i = 0; i < n; ++i) z[k++] = x.q[i];
+    for (int i = 0; i < n; ++i) z[k++] = x.qd[i];
+    for (int i = 0; i < st.integrators[0]; ++i) z[k++] = x.u[0][i];
+    for (int i = 0; i < st.integrators[2]; ++i) z[k++] = x.u[2][i];
+    if (st.compensator) {
+      z[k++] = x.theta_r;
+      z[k++] = x.theta_r_dot;
+    }
+    return z;
+  }
+  Eigen::Vector3d inputs(const Eigen::VectorXd& z) const {
+    const int n = law_.model().nq();
+    const auto& st = law_.structure();
+    const int m0 = st.integrators[0], m2 = st.integrators[2];
+    const double ut = m0 > 0 ? z[2 * n] : ubar_[0];
+    const double tau = m2 > 0 ? z[2 * n + m0] : ubar_[2];
+    const double ur = st.compensator ? tau + law_.compensator().kr * (z[z.size() - 2] - z[2]) : ubar_[1];
+    return Eigen::Vector3d(ut, ur, tau);
+  }
+  Eigen::VectorXd derivative(const Eigen::VectorXd& z) const {
+    const int n = law_.model().nq();
+    const auto& st = law_.structure();
+    Eigen::VectorXd dz = Eigen::VectorXd::Zero(z.size());
+    dz.head(n) = z.segment(n, n);
+    dz.segment(n, n) = pvtol::accelerations(law_.model(), z.head(n), z.segment(n, n), inputs(z));
+    int k = 2 * n;
+    for (int j : {0, 2}) {
+      const int m = st.integrators[j];
+      for (int i = 0; i < m; ++i, ++k) dz[k] = i + 1 < m ? z[k + 1] : ubar_[j];
+    }
+    if (st.compensator) {
+      const CompensatorParams& cp = law_.compensator();
+      dz[k] = z[k + 1];
+      dz[k + 1] = (ubar_[1] - cp.kr * (z[k] - z[2])) / cp.Jr;
+    }
+    return dz;
+  }
+  Eigen::VectorXd integrate(Eigen::VectorXd z, double T) const {
+    const int steps = 400;
+    const double h = T / steps;
+    for (int i = 0; i < steps; ++i) {
+      const auto k1 = derivative(z), k2 = derivative(z + 0.5 * h * k1), k3 = derivative(z + 0.5 * h * k2),
+                 k4 = derivative(z + h * k3);
+      z += h / 6.0 * (k1 + 2 * k2 + 2 * k3 + k4);
+    }
+    return z;
+  }
+  /// y'' at a state vector, from the model (p_c'' from the CoM kinematics for the generic laws).
+  Eigen::Vector3d outputAcceleration(const Eigen::VectorXd& z) const {
+    const int n = law_.model().nq();
+    const Eigen::VectorXd q = z.head(n), qd = z.segment(n, n);
+    const Eigen::VectorXd qdd = pvtol::accelerations(law_.model(), q, qd, inputs(z));
+    Eigen::Vector2d p = qdd.head<2>();
+    if (law_.structure().com_output) p = pvtol::comAcceleration(law_.model(), q, qd, qdd);
+    return Eigen::Vector3d(p.x(), p.y(), qdd[3]);
+  }
+
+ private:
+  const DflLaw& law_;
+  Eigen::Vector3d ubar_;
+};
+
+TEST(DflLaw, DecouplingDeterminantsMatchTheClosedForms) {
+  std::mt19937 rng(11);
+  for (PvtolCase c : kAllCases) {
+    const DflLaw dut(c, modelOf(c), kGains);
+    for (int trial = 0; trial < 20; ++trial) {
+      const DflState x = randomState(dut, rng);
+      const double det = dut.linearize(x).Gbar.determinant();
+      const double expected = dut.closedFormDeterminant(x);
+      EXPECT_NEAR(det, expected, 1e-8 * std::fabs(expected)) << caseName(c);
+    }
+  }
+}
+
+TEST(DflLaw, HighestOutputDerivativesMatchFiniteDifferencesOfTheSimulatedMotion) {
+  std::mt19937 rng(12);
+  std::uniform_real_distribution<double> U(-1.0, 1.0);
+  for (PvtolCase c : kAllCases) {
+    const DflLaw dut(c, modelOf(c), kGains);
+    for (int trial = 0; trial < 4; ++trial) {
+      const DflState x = randomState(dut, rng);
+      const Eigen::Vector3d ubar(20.0 * U(rng), 0.5 * U(rng), 0.5 * U(rng));
+      const DflLinearization lin = dut.linearize(x);
+      const Eigen::Vector3d predicted = lin.h + lin.Gbar * ubar;
+      const ExtendedSimulation sim(dut, ubar);
+      const Eigen::VectorXd z0 = sim.pack(x);
+      // y'' along the simulated motion at t = k T, and its central differences.
+      auto ydd = [&](int k, double T) { return sim.outputAcceleration(k == 0 ? z0 : sim.integrate(z0, k * T)); };
+      const Eigen::Vector3d f0 = ydd(0, 0.0);
+      for (int i = 0; i < 3; ++i) {
+        const int r = dut.structure().relative_degree[i];
+        if (r > 2) EXPECT_NEAR(lin.y[i][2], f0[i], 1e-9 * (1 + std::fabs(f0[i]))) << caseName(c);
+        double fd = f0[i];
+        if (r == 4) {
+          const double T = 1e-3;
+          fd = (ydd(1, T)[i] - 2 * f0[i] + ydd(-1, T)[i]) / (T * T);
+        } else if (r == 6) {
+          const double T = 2e-3;
+          fd = (ydd(2, T)[i] - 4 * ydd(1, T)[i] + 6 * f0[i] - 4 * ydd(-1, T)[i] + ydd(-2, T)[i]) / std::pow(T, 4);
+        }
+        EXPECT_NEAR(predicted[i], fd, 2e-3 * (1.0 + std::fabs(fd)))
+            << caseName(c) << " output " << i << " (relative degree " << r << ")";
+      }
+    }
+  }
+}
+
+TEST(DflLaw, PredictionFollowsTheSimulatedMotion) {
+  std::mt19937 rng(13);
+  for (PvtolCase c : kAllCases) {
+    const DflLaw dut(c, modelOf(c), kGains);
+    const DflState x = randomState(dut, rng);
+    const Eigen::Vector3d ubar(5.0, 0.1, 0.2);
+    const ExtendedSimulation sim(dut, ubar);
+    const double s = 3e-3;
+    const Eigen::VectorXd expected = sim.integrate(sim.pack(x), s);
+    const Eigen::VectorXd predicted = sim.pack(dut.predict(x, ubar, s));
+    // 4th- (6th- for EG) order Taylor over 3 ms: the truncation is far below what matters.
+    EXPECT_LT((predicted - expected).lpNorm<Eigen::Infinity>(), 1e-6) << caseName(c);
+  }
+}
+
+TEST(DflLaw, HoverIsAnEquilibriumOfTheExtendedDynamics) {
+  for (PvtolCase c : kAllCases) {
+    const DflLaw dut(c, modelOf(c), kGains);
+    const DflState x = dut.hover(Eigen::Vector3d(0.2, -1.0, 0.3));
+    const DflLinearization lin = dut.linearize(x);
+    EXPECT_NEAR(lin.y[0][0], 0.2, 1e-12) << caseName(c);
+    EXPECT_NEAR(lin.y[1][0], -1.0, 1e-12) << caseName(c);
+    EXPECT_NEAR(lin.y[2][0], 0.3, 1e-12) << caseName(c);
+    for (int i = 0; i < 3; ++i)
+      for (int j = 1; j < dut.structure().relative_degree[i]; ++j) EXPECT_NEAR(lin.y[i][j], 0.0, 1e-9) << caseName(c);
+    // The new input that keeps y^(r) = 0 is the hover input: no thrust acceleration, and
+    // the physical inputs of the equilibrium.
+    const Eigen::Vector3d ubar = lin.Gbar.partialPivLu().solve(-lin.h);
+    EXPECT_NEAR(ubar[0], 0.0, 1e-9) << caseName(c);
+    const Eigen::Vector3d u = dut.inputs(x, ubar);
+    for (int j = 0; j < 3; ++j) EXPECT_NEAR(u[j], x.u[j][0], 1e-9) << caseName(c) << " input " << j;
+  }
+}
+
+TEST(DflLaw, PolePlacementGivesTheBinomialGains) {
+  const ChannelLoop rc = placePoles(ChannelGains{2.0, true}, 4);
+  EXPECT_DOUBLE_EQ(rc.K[0], 5 * 16.0);
+  EXPECT_DOUBLE_EQ(rc.K[1], 10 * 8.0);
+  EXPECT_DOUBLE_EQ(rc.K[2], 10 * 4.0);
+  EXPECT_DOUBLE_EQ(rc.K[3], 5 * 2.0);
+  EXPECT_DOUBLE_EQ(rc.Ki, 32.0);
+  const ChannelLoop rg = placePoles(ChannelGains{3.0, false}, 2);
+  EXPECT_DOUBLE_EQ(rg.K[0], 9.0);
+  EXPECT_DOUBLE_EQ(rg.K[1], 6.0);
+  EXPECT_DOUBLE_EQ(rg.Ki, 0.0);
+}
+
+}  // namespace
+}  // namespace aerocosim

@@ -117,7 +117,28 @@ void Inbox::requestOpenGaps() {
     if (!t.held.empty()) request_resend_(ch, t.delivered + 1, t.held.begin()->first - 1);
 }
 
+void Inbox::release(const std::map<std::string, int64_t>& covered) {
+  std::deque<Gated> later;
+  for (auto& g : waiting_) {
+    const auto it = covered.find(g.channel);
+    if (it == covered.end() || g.seq > it->second) {
+      later.push_back(std::move(g));
+      continue;
+    }
+    const auto h = typed_.find(g.channel);
+    lcm::ReceiveBuffer rb{const_cast<char*>(g.bytes.data()), static_cast<uint32_t>(g.bytes.size()), 0};
+    if (h != typed_.end()) h->second(&rb);
+  }
+  waiting_.swap(later);
+}
+
 void Inbox::deliver(const lcm::ReceiveBuffer* rbuf, const std::string& channel) {
+  RawHeader h;
+  if (gated_ && !any_ && channel != ungated_ && peekHeader(rbuf->data, rbuf->data_size, h)) {
+    waiting_.push_back(Gated{channel, h.seq, std::string(static_cast<const char*>(rbuf->data), rbuf->data_size)});
+    if (after_each_) after_each_();
+    return;
+  }
   if (any_) {
     any_(channel, rbuf);
   } else {

@@ -105,6 +105,16 @@ class Inbox {
   /// How to ask for missing messages (wired to the owner's Publisher::requestResend).
   void onGap(std::function<void(const std::string&, int64_t, int64_t)> f) { request_resend_ = std::move(f); }
 
+  /// Gated delivery (lockstep participants): typed messages wait in arrival order until
+  /// release() lets through those a barrier covers, so what a participant sees at a tick
+  /// never depends on how fast the network was. The tick channel itself is never gated.
+  void gate(const std::string& ungated_channel) {
+    gated_ = true;
+    ungated_ = ungated_channel;
+  }
+  /// Delivers the held messages with seq <= covered[channel] (channels absent: none).
+  void release(const std::map<std::string, int64_t>& covered);
+
   bool subscribesTo(const std::string& channel) const;
   /// Last sequence number delivered in order on a channel (-1: none).
   int64_t lastSeq(const std::string& channel) const;
@@ -132,6 +142,14 @@ class Inbox {
   std::function<void(const std::string&, int64_t, int64_t)> request_resend_;
   std::map<std::string, Track> tracks_;
   int64_t repaired_ = 0;
+  bool gated_ = false;
+  std::string ungated_;
+  struct Gated {
+    std::string channel;
+    int64_t seq;
+    std::string bytes;
+  };
+  std::deque<Gated> waiting_;
 };
 
 }  // namespace aerocosim

@@ -51,6 +51,7 @@ LockstepParticipant::LockstepParticipant(lcm::LCM& lcm, std::string name, Schedu
     });
   } else {
     inbox_.on<tick_t>(channels::kTick, [this](const tick_t& t) { onTickMessage(t); });
+    inbox_.gate(channels::kTick);  // inputs reach onTick only as far as the barrier covers them
   }
   inbox_.afterEach([this] { tryAct(); });
   inbox_.onGap([this](const std::string& ch, int64_t first, int64_t last) { publisher_.requestResend(ch, first, last); });
@@ -125,6 +126,9 @@ void LockstepParticipant::tryAct() {
   if (!has_pending_ || finished_) return;
   if (!missingInput(pending_).empty()) return;
   has_pending_ = false;
+  SeqMap covered;
+  for (int i = 0; i < pending_.n_channels; ++i) covered[pending_.channel[i]] = pending_.last_seq[i];
+  inbox_.release(covered);
   onTick(pending_);
   if (pending_.final_tick) {
     onFinal(pending_);

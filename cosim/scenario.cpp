@@ -295,6 +295,14 @@ template <typename V> void visitFields(V& v, Scenario& s) {
   v.section("lockstep", s.lockstep);
 }
 
+/// The controller type derived for a case: its own DFL law.
+std::string ownLaw(PvtolCase c) {
+  std::string t = caseName(c) + "_dfl";
+  t[0] = static_cast<char>(std::tolower(t[0]));
+  t[1] = static_cast<char>(std::tolower(t[1]));
+  return t;
+}
+
 /// Checks that involve several fields.
 void validateTogether(const Scenario& s, const Reader& r) {
   if (isCoinciding(s.plant_case) && s.vehicle.d1.norm() != 0.0)
@@ -359,6 +367,7 @@ Scenario parseScenario(const std::string& yaml_text, const std::string& origin) 
     caseOnly.field("case", s.plant_case);
   }
   s.vehicle = nominalParams(s.plant_case);
+  s.controller.type = ownLaw(s.plant_case);  // unless the scenario names another
   visitFields(top, s);
   top.finish();
   s.vehicle.joint = isElastic(s.plant_case) ? JointType::Elastic : JointType::Rigid;

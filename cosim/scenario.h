@@ -63,7 +63,7 @@ struct ChannelGains {
 };
 
 struct ControllerConfig {
-  /// rc_dfl (Prop. 2), rg_dfl (Prop. 1), ec_dfl (Prop. 4), eg_dfl (Prop. 3)
+  /// rc_dfl (Prop. 2), rg_dfl (Prop. 1), ec_dfl (Prop. 4), eg_dfl (Prop. 3); default: the case's own
   std::string type = "rc_dfl";
   ChannelGains x_m{4.0, true};
   ChannelGains z_m{4.0, true};

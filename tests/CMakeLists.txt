@@ -30,7 +30,7 @@ gtest_discover_tests(test_integration PROPERTIES TIMEOUT 300)
 
 add_test(NAME Replay.LcmLogplayerReplaysARunLog
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/replay_with_lcm_logplayer.sh ${PROJECT_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR})
-set_tests_properties(Replay.LcmLogplayerReplaysARunLog PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
+set_tests_properties(Replay.LcmLogplayerReplaysARunLog PROPERTIES TIMEOUT 120)
 
 # lcm-spy decodes every channel only if the jar holds every type.
 add_test(NAME Types.JarHoldsEveryMessageType

@@ -58,16 +58,16 @@ struct IntegratorConfig {
 
 /// Outer loop (98) per flat output: poles of e^(4) + K4 e^(3) + ... + K1 e (+ Ki integral).
 struct ChannelGains {
-  double pole_radps = 4.0;   ///< all closed-loop poles placed at -pole_radps
+  double pole_radps = 5.0;   ///< all closed-loop poles placed at -pole_radps
   bool integral = true;      ///< add the integral term of Sec. VIII-A (5 poles instead of 4)
 };
 
 struct ControllerConfig {
   /// rc_dfl (Prop. 2), rg_dfl (Prop. 1), ec_dfl (Prop. 4), eg_dfl (Prop. 3); default: the case's own
   std::string type = "rc_dfl";
-  ChannelGains x_m{4.0, true};
-  ChannelGains z_m{4.0, true};
-  ChannelGains theta12{6.0, true};
+  ChannelGains x_m{5.0, true};
+  ChannelGains z_m{5.0, true};
+  ChannelGains theta12{10.0, true};
   int64_t delay_ticks = 1;      ///< a command computed at tick k is applied from tick k + delay
   double thrust_guard_n = 0.5;  ///< |u_t| used in the decoupling inverse is kept above this (u_t -> 0)
   double compensator_Jr = 0.01; ///< [kg m^2] eg_dfl: inertia J_r of the dynamic compensator (54)

@@ -16,9 +16,9 @@ rates:
   controller_hz: 500
 controller:
   type: rc_dfl
-  x_m: {pole_radps: 3.0, integral: true}
-  z_m: {pole_radps: 3.0, integral: true}
-  theta12: {pole_radps: 6.0, integral: true}
+  x_m: {pole_radps: 5.0, integral: true}
+  z_m: {pole_radps: 5.0, integral: true}
+  theta12: {pole_radps: 10.0, integral: true}
 trajectory:
   start: [0.0, -1.0, 0.0]
   moves:

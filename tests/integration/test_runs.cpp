@@ -18,17 +18,38 @@ nlohmann::json runAndSummarize(const std::string& scenario, const std::string& o
   return readJson(out + "/summary.json");
 }
 
-// Ideal conditions: the linearization is exact, only sampling remains.
-TEST(Runs, NominalRunTracksWithinAMillimetre) {
-  const std::string dir = freshDir("nominal");
-  const auto s = runAndSummarize(scenarioPath("rc_nominal.yaml"), dir + "/run", "--inprocess");
-  EXPECT_LT(s["max_error"]["x_m"].get<double>(), 1e-3);
-  EXPECT_LT(s["max_error"]["z_m"].get<double>(), 1e-3);
+// Ideal conditions: the linearization is exact, only sampling remains. Every case with its
+// own controller on its own nominal plant.
+class NominalRun : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(NominalRun, TracksWithinAMillimetreAndTwentiethOfADegree) {
+  const std::string dir = freshDir("nominal-" + GetParam());
+  const auto s = runAndSummarize(scenarioPath(GetParam() + "_nominal.yaml"), dir + "/run", "--inprocess");
+  const bool com = s["output_point"] == "p_c";
+  EXPECT_EQ(com, GetParam() == "rg" || GetParam() == "eg");
+  EXPECT_LT(s["max_error"][com ? "x_c" : "x_m"].get<double>(), 1e-3);
+  EXPECT_LT(s["max_error"][com ? "z_c" : "z_m"].get<double>(), 1e-3);
   EXPECT_LT(s["max_error"]["theta12"].get<double>(), 0.05 * kDeg);
   EXPECT_GT(s["reference_samples"].get<int>(), 4000);
   EXPECT_EQ(s["lost_messages"].get<int>(), 0);
   EXPECT_NEAR(s["duration_s"].get<double>(), 10.0, 1e-9);
 }
+
+INSTANTIATE_TEST_SUITE_P(AllCases, NominalRun, ::testing::Values("rc", "rg", "ec", "eg"));
+
+// Table III/IV conditions: every case tracks stably (RMS within 3 cm and 2 degrees).
+class NoisyRun : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(NoisyRun, TracksStably) {
+  const std::string dir = freshDir("noisy-" + GetParam());
+  const auto s = runAndSummarize(scenarioPath(GetParam() + "_tracking.yaml"), dir + "/run", "--inprocess");
+  const std::string point = s["output_point"].get<std::string>();
+  EXPECT_LT(s["rms_error"][point].get<double>(), 0.03);
+  EXPECT_LT(s["max_error"][point].get<double>(), 0.10);
+  EXPECT_LT(s["rms_error"]["theta12"].get<double>(), 2.0 * kDeg);
+}
+
+INSTANTIATE_TEST_SUITE_P(AllCases, NoisyRun, ::testing::Values("rc", "rg", "ec", "ec30", "eg"));
 
 // Table III/IV conditions, 30 Hz / 500 Hz noisy sensors (Sec. VIII-B).
 TEST(Runs, NoisyRunStaysWithinTheIssueBounds) {

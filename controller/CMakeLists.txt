@@ -1,5 +1,5 @@
 # Control math (pure) and the controller component.
-add_library(aerocosim_control composite_trajectory.cpp outer_loop.cpp dfl_structure.cpp dfl_law.cpp)
+add_library(aerocosim_control composite_trajectory.cpp outer_loop.cpp dfl_structure.cpp dfl_law.cpp flatness_map.cpp)
 target_include_directories(aerocosim_control PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(aerocosim_control PUBLIC aerocosim_models)
 

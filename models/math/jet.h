@@ -97,6 +97,16 @@ Jet<N> sqrt(const Jet<N>& a) {
   return r;
 }
 
+/// atan2 on jets: phi' = (x y' - y x') / (x^2 + y^2), integrated term by term.
+template <int N>
+Jet<N> atan2(const Jet<N>& y, const Jet<N>& x) {
+  const Jet<N> rate = (x * y.timeDerivative() - y * x.timeDerivative()) / (x * x + y * y);
+  Jet<N> phi;
+  phi.c[0] = std::atan2(y.c[0], x.c[0]);
+  for (int k = 1; k <= N; ++k) phi.c[k] = rate.c[k - 1] / k;
+  return phi;
+}
+
 inline void sincos(double a, double& s, double& c) { s = std::sin(a); c = std::cos(a); }
 inline double value(double x) { return x; }
 template <int N> double value(const Jet<N>& x) { return x.c[0]; }

@@ -1,6 +1,7 @@
 #include "plant/plant_component.h"
 
 #include <algorithm>
+#include <cmath>
 #include <Eigen/Core>
 
 #include "aerocosim/actuator_cmd_t.hpp"
@@ -129,6 +130,10 @@ void PlantComponent::step() {
   }
   ++tick_;
   integrator_->advanceTo(tick_ * scenario_.stepSeconds(), x_.data());
+  for (int i = 0; i < 2 * nq_; ++i)
+    if (!std::isfinite(x_[i]) || std::fabs(x_[i]) > 1e4)
+      throw LockstepError("plant: the state diverged at t = " + std::to_string(tick_ * scenario_.stepSeconds()) +
+                          " s (coordinate " + std::to_string(i) + " = " + std::to_string(x_[i]) + ")");
 }
 
 void PlantComponent::publishState() {

@@ -9,6 +9,7 @@
 #include "tools/log_analysis.h"
 #include "tools/log_compare.h"
 #include "tools/model_probe.h"
+#include "tools/sweep.h"
 
 int main(int argc, char** argv) {
   using namespace aerocosim;
@@ -52,6 +53,18 @@ int main(int argc, char** argv) {
   diff_cmd->add_option("run_a", diff_a, "run directory")->required();
   diff_cmd->add_option("run_b", diff_b, "run directory")->required();
 
+  SweepOptions sweep;
+  std::vector<std::string> sweep_axes;
+  auto* sweep_cmd = app.add_subcommand("sweep", "run a scenario over a grid of values, in parallel, and tabulate");
+  sweep_cmd->add_option("scenario", sweep.scenario_path, "scenario YAML")->required();
+  sweep_cmd->add_option("--vary", sweep_axes, "KEY=V1,V2,... (repeat for a grid), e.g. vehicle.d1[0]=-0.08,0,0.08")
+      ->required();
+  sweep_cmd->add_option("--out", sweep.out_dir, "sweep directory")->required();
+  sweep_cmd->add_option("--jobs", sweep.jobs, "points run at a time (default: the number of cores)");
+  sweep_cmd->add_flag("--keep-logs", sweep.keep_logs, "keep every point's log.lcm");
+  sweep_cmd->add_option("--unstable-error", sweep.unstable_error_m, "max position error [m] that marks a point unstable");
+  sweep.jobs = static_cast<int>(std::max(1L, sysconf(_SC_NPROCESSORS_ONLN)));
+
   std::string spy_url;
   auto* spy_cmd = app.add_subcommand("spy", "lcm-spy with every aerocosim channel decoded");
   spy_cmd->add_option("--lcm-url", spy_url, "LCM URL to watch");
@@ -79,6 +92,15 @@ int main(int argc, char** argv) {
       std::cerr << "aerocosim analyze: " << e.what() << std::endl;
       return 1;
     }
+  }
+  if (*sweep_cmd) {
+    try {
+      for (const auto& a : sweep_axes) sweep.axes.push_back(parseSweepAxis(a));
+    } catch (const std::invalid_argument& e) {
+      std::cerr << "aerocosim sweep: " << e.what() << std::endl;
+      return 2;
+    }
+    return sweepCommand(sweep);
   }
   if (*diff_cmd) {
     try {

@@ -1,0 +1,229 @@
+#include "tools/sweep.h"
+
+#include <nlohmann/json.hpp>
+#include <sys/wait.h>
+#include <unistd.h>
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <sstream>
+#include <stdexcept>
+
+#include "cosim/scenario.h"
+#include "tools/launcher.h"
+
+namespace aerocosim {
+namespace {
+
+std::vector<std::string> splitTopLevel(const std::string& s) {
+  // Commas split values, except inside [...] (flow sequences such as [0.04, 0.02]).
+  std::vector<std::string> out;
+  std::string cur;
+  int depth = 0;
+  for (char c : s) {
+    if (c == '[') ++depth;
+    if (c == ']') --depth;
+    if (c == ',' && depth == 0) {
+      out.push_back(cur);
+      cur.clear();
+    } else {
+      cur += c;
+    }
+  }
+  out.push_back(cur);
+  return out;
+}
+
+/// The node at a dotted path with optional [i] indices; throws naming the path if absent.
+YAML::Node nodeAt(YAML::Node root, const std::string& key) {
+  YAML::Node node = root;
+  std::stringstream ss(key);
+  std::string part, walked;
+  while (std::getline(ss, part, '.')) {
+    int index = -1;
+    const auto br = part.find('[');
+    std::string name = part;
+    if (br != std::string::npos) {
+      name = part.substr(0, br);
+      index = std::stoi(part.substr(br + 1));
+    }
+    walked += (walked.empty() ? "" : ".") + name;
+    if (!node.IsMap() || !node[name]) throw std::invalid_argument("no key '" + walked + "' in the scenario");
+    node.reset(node[name]);
+    if (index >= 0) {
+      if (!node.IsSequence() || index >= static_cast<int>(node.size()))
+        throw std::invalid_argument("'" + walked + "' has no element [" + std::to_string(index) + "]");
+      node.reset(node[index]);
+    }
+  }
+  return node;
+}
+
+struct Point {
+  std::vector<std::string> values;
+  std::string dir;
+  pid_t pid = -1;
+  int exit_code = -1;
+  nlohmann::json summary;
+  std::string status;
+};
+
+std::string firstLineOf(const std::string& path) {
+  std::ifstream in(path);
+  std::string line, last;
+  while (std::getline(in, line))
+    if (!line.empty()) last = line;
+  return last;
+}
+
+}  // namespace
+
+SweepAxis parseSweepAxis(const std::string& text) {
+  const auto eq = text.find('=');
+  if (eq == std::string::npos || eq == 0 || eq + 1 >= text.size())
+    throw std::invalid_argument("--vary needs KEY=V1,V2,... (e.g. vehicle.d1[0]=-0.08,0,0.08), got '" + text + "'");
+  SweepAxis a;
+  a.key = text.substr(0, eq);
+  a.values = splitTopLevel(text.substr(eq + 1));
+  for (const auto& v : a.values)
+    if (v.empty()) throw std::invalid_argument("--vary " + a.key + ": empty value in '" + text + "'");
+  return a;
+}
+
+int sweepCommand(const SweepOptions& o) {
+  std::vector<Point> points;
+  std::string base_text;
+  try {
+    base_text = dumpScenario(loadScenarioFile(o.scenario_path));
+    if (o.axes.empty()) throw std::invalid_argument("give at least one --vary KEY=V1,V2,...");
+    // The cartesian product of the axes, first axis slowest.
+    std::vector<std::vector<std::string>> combos{{}};
+    for (const auto& axis : o.axes) {
+      std::vector<std::vector<std::string>> next;
+      for (const auto& c : combos)
+        for (const auto& v : axis.values) {
+          auto d = c;
+          d.push_back(v);
+          next.push_back(d);
+        }
+      combos = next;
+    }
+    if (::access(o.out_dir.c_str(), F_OK) == 0)
+      throw std::invalid_argument(o.out_dir + " already exists; choose another --out (nothing was overwritten)");
+    if (std::system(("mkdir -p '" + o.out_dir + "'").c_str()) != 0) throw std::runtime_error("cannot create " + o.out_dir);
+    for (std::size_t i = 0; i < combos.size(); ++i) {
+      YAML::Node root = YAML::Load(base_text);
+      for (std::size_t a = 0; a < o.axes.size(); ++a) {
+        YAML::Node target = nodeAt(root, o.axes[a].key);
+        target = YAML::Load(combos[i][a]);
+      }
+      YAML::Emitter em;
+      em << root;
+      const std::string text = std::string(em.c_str()) + "\n";
+      char name[32];
+      std::snprintf(name, sizeof(name), "point-%03zu", i);
+      Point p;
+      p.values = combos[i];
+      p.dir = o.out_dir + "/" + name;
+      if (std::system(("mkdir -p '" + p.dir + "'").c_str()) != 0) throw std::runtime_error("cannot create " + p.dir);
+      parseScenario(text, p.dir + "/scenario-in.yaml");  // every point is valid before anything runs
+      std::ofstream(p.dir + "/scenario-in.yaml") << text;
+      points.push_back(p);
+    }
+  } catch (const ScenarioError& e) {
+    std::cerr << "aerocosim sweep: " << e.what() << std::endl;
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "aerocosim sweep: " << e.what() << std::endl;
+    return 2;
+  }
+
+  // Run the points, `jobs` at a time, each `aerocosim run --inprocess` in its own process.
+  const std::string self = executableDir() + "/aerocosim";
+  std::size_t next = 0, running = 0, done = 0;
+  while (done < points.size()) {
+    while (running < static_cast<std::size_t>(std::max(1, o.jobs)) && next < points.size()) {
+      Point& p = points[next++];
+      p.pid = fork();
+      if (p.pid == 0) {
+        const std::string log = p.dir + "/run.txt";
+        if (!std::freopen(log.c_str(), "w", stdout) || !std::freopen(log.c_str(), "a", stderr)) _exit(126);
+        execl(self.c_str(), self.c_str(), "run", (p.dir + "/scenario-in.yaml").c_str(), "--inprocess", "--out",
+              (p.dir + "/run").c_str(), "--no-progress", static_cast<char*>(nullptr));
+        _exit(127);
+      }
+      ++running;
+    }
+    int status = 0;
+    const pid_t pid = wait(&status);
+    if (pid < 0) break;
+    for (auto& p : points) {
+      if (p.pid != pid) continue;
+      p.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+      --running;
+      ++done;
+      if (isatty(STDERR_FILENO)) std::fprintf(stderr, "\r  sweep: %zu / %zu points done ", done, points.size());
+    }
+  }
+  if (isatty(STDERR_FILENO)) std::fprintf(stderr, "\n");
+
+  // Tabulate.
+  nlohmann::json all = nlohmann::json::array();
+  std::ofstream csv(o.out_dir + "/sweep.csv");
+  csv << "point";
+  for (const auto& a : o.axes) csv << "," << a.key;
+  csv << ",status,rms_position_m,max_position_m,rms_theta12_deg,max_theta12_deg,effort_u_t,effort_u_r,effort_tau\n";
+  std::printf("%-10s", "point");
+  for (const auto& a : o.axes) std::printf(" %16s", a.key.c_str());
+  std::printf(" %-9s %12s %12s %13s %10s %10s\n", "status", "rms pos mm", "max pos mm", "rms th12 deg", "effort u_r",
+              "effort tau");
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    Point& p = points[i];
+    nlohmann::json row;
+    for (std::size_t a = 0; a < o.axes.size(); ++a) row["values"][o.axes[a].key] = p.values[a];
+    if (p.exit_code == 0) {
+      std::ifstream in(p.dir + "/run/summary.json");
+      in >> p.summary;
+      const std::string point = p.summary["output_point"];
+      const double max_pos = p.summary["max_error"][point];
+      p.status = max_pos > o.unstable_error_m ? "unstable" : "stable";
+      row["summary"] = p.summary;
+    } else {
+      p.status = "diverged";
+      row["error"] = firstLineOf(p.dir + "/run.txt");
+    }
+    row["status"] = p.status;
+    all.push_back(row);
+    if (!o.keep_logs) std::remove((p.dir + "/run/log.lcm").c_str());
+    char name[16];
+    std::snprintf(name, sizeof(name), "%03zu", i);
+    csv << name;
+    std::printf("%-10s", name);
+    for (const auto& v : p.values) {
+      csv << ",\"" << v << "\"";
+      std::printf(" %16s", v.c_str());
+    }
+    if (p.exit_code == 0) {
+      const std::string point = p.summary["output_point"];
+      const double rms = p.summary["rms_error"][point], mx = p.summary["max_error"][point];
+      const double th = p.summary["rms_error"]["theta12"].get<double>() * 180 / M_PI;
+      const double th_max = p.summary["max_error"]["theta12"].get<double>() * 180 / M_PI;
+      const double eu = p.summary["effort"]["u_t"], er = p.summary["effort"]["u_r"], et = p.summary["effort"]["tau"];
+      csv << "," << p.status << "," << rms << "," << mx << "," << th << "," << th_max << "," << eu << "," << er << ","
+          << et << "\n";
+      std::printf(" %-9s %12.2f %12.2f %13.3f %10.3f %10.3f\n", p.status.c_str(), rms * 1000, mx * 1000, th, er, et);
+    } else {
+      csv << "," << p.status << ",,,,,,,\n";
+      std::printf(" %-9s %s\n", p.status.c_str(), row["error"].get<std::string>().c_str());
+    }
+  }
+  std::ofstream(o.out_dir + "/sweep.json") << all.dump(2) << "\n";
+  std::printf("sweep.csv, sweep.json and the point directories are in %s\n", o.out_dir.c_str());
+  return 0;
+}
+
+}  // namespace aerocosim

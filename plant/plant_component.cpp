@@ -42,7 +42,7 @@ PlantComponent::PlantComponent(lcm::LCM& lcm, const Scenario& scenario, std::vec
                                     : pvtol::hoverEquilibrium(truth_, y0[0], y0[1], y0[2]);
   for (int i = 0; i < nq_; ++i) x_[i] = eq.q[i];
   for (int j = 0; j < 3; ++j) u_cmd_[j] = u_applied_[j] = eq.u[j];
-  integrator_ = std::make_unique<OdeIntegrator>(2 * nq_, &PlantComponent::rhs, this, scenario.integrator.method,
+  integrator_ = std::make_unique<OdeIntegrator>(2 * nq_ + 3, &PlantComponent::rhs, this, scenario.integrator.method,
                                                 scenario.stepSeconds(), scenario.integrator.rtol,
                                                 scenario.integrator.atol);
   integrator_->reset(0.0, x_.data());
@@ -53,6 +53,9 @@ void PlantComponent::rhs(double /*t*/, const double* x, double* xdot, void* self
   const int n = me->nq_;
   for (int i = 0; i < n; ++i) xdot[i] = x[n + i];
   pvtol::forwardDynamics(me->truth_, x, x + n, me->u_applied_.data(), xdot + n);
+  // The work of each input is integrated with the state, so the energy balance of a run
+  // (work in = energy change) holds to the integrator's accuracy, not a sampling one.
+  pvtol::inputPower(me->truth_, x, x + n, me->u_applied_.data(), xdot + 2 * n);
 }
 
 void PlantComponent::poll() {
@@ -147,7 +150,15 @@ void PlantComponent::publishState() {
     m.saturated[j] = saturated_[j];
   }
   const Eigen::Map<const Eigen::VectorXd> q(x_.data(), nq_), qd(x_.data() + nq_, nq_);
-  m.energy = pvtol::totalEnergy(truth_, q, qd);
+  m.kinetic_energy = pvtol::kineticEnergy(truth_, q, qd);
+  const bool elastic = truth_.joint == JointType::Elastic;
+  m.spring_deflection = elastic ? q[3] - q[4] : 0.0;
+  m.spring_torque = elastic ? truth_.ke * m.spring_deflection : 0.0;
+  m.elastic_energy = 0.5 * m.spring_torque * m.spring_deflection;
+  m.gravity_energy = pvtol::potentialEnergy(truth_, q) - m.elastic_energy;
+  m.energy = m.kinetic_energy + m.gravity_energy + m.elastic_energy;
+  pvtol::inputPower(truth_, x_.data(), x_.data() + nq_, u_applied_.data(), m.input_power);
+  for (int j = 0; j < 3; ++j) m.work[j] = x_[2 * nq_ + j];
   pub_.publish(channels::kPlantState, m, tick_, tick_ * step_ns_);
 }
 

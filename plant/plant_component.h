@@ -59,7 +59,7 @@ class PlantComponent {
   Publisher pub_;
   LockstepMaster master_;
   std::unique_ptr<OdeIntegrator> integrator_;
-  std::array<double, 2 * pvtol::kMaxQ> x_{};
+  std::array<double, 2 * pvtol::kMaxQ + 3> x_{};  ///< q, qd, then the work of each input [J]
   std::array<double, 3> u_cmd_{}, u_applied_{};
   std::array<int8_t, 3> saturated_{};
   std::deque<Command> commands_;

@@ -3,6 +3,7 @@
 #include <lcm/lcm-cpp.hpp>
 
 #include <cmath>
+#include <iomanip>
 #include <sstream>
 #include <stdexcept>
 #include <sys/stat.h>
@@ -52,6 +53,8 @@ RunMetrics analyzeRun(const std::string& run_dir) {
   double step_s = 0.0;
   bool have_meta = false;
   PvtolArmParams true_params;
+  double energy0 = 0.0;
+  bool have_energy0 = false;
   while (const lcm::LogEvent* ev = log.readNextEvent()) {
     const std::string& ch = ev->channel;
     m.messages_per_channel[ch]++;
@@ -72,6 +75,19 @@ RunMetrics analyzeRun(const std::string& run_dir) {
     } else if (ch == channels::kPlantState) {
       const auto s = decodeOrThrow<plant_state_t>(ev, path);
       truth[s.header.tick] = s.q;
+      m.peak_pvtol_rate = std::max(m.peak_pvtol_rate, std::fabs(s.qd[2]));
+      m.peak_link_rate = std::max(m.peak_link_rate, std::fabs(s.qd[3]));
+      m.peak_motor_rate = std::max(m.peak_motor_rate, std::fabs(s.qd[s.nq == 5 ? 4 : 3]));
+      m.peak_spring_deflection = std::max(m.peak_spring_deflection, std::fabs(s.spring_deflection));
+      m.peak_elastic_energy = std::max(m.peak_elastic_energy, s.elastic_energy);
+      if (!have_energy0) {
+        energy0 = s.energy;
+        have_energy0 = true;
+      }
+      const double work = s.work[0] + s.work[1] + s.work[2];
+      m.energy_balance_error = std::max(m.energy_balance_error, std::fabs(s.energy - energy0 - work));
+      m.energy_change = s.energy - energy0;
+      for (int j = 0; j < 3; ++j) m.work[j] = s.work[j];
       m.duration_s = std::max(m.duration_s, s.header.sim_time_ns * 1e-9);
       if (s.header.tick > 0 && have_meta) {  // u_applied(k) was held over [t_k-1, t_k]
         for (int j = 0; j < 3; ++j) {
@@ -133,6 +149,15 @@ nlohmann::json toJson(const RunMetrics& m) {
   }
   j["rms_error"][names[3]] = m.rms_error_position;
   j["max_error"][names[3]] = m.max_error_position;
+  j["peak_rate"]["link"] = m.peak_link_rate;
+  j["peak_rate"]["motor"] = m.peak_motor_rate;
+  j["peak_rate"]["pvtol"] = m.peak_pvtol_rate;
+  j["link_velocity_amplification"] = m.peak_motor_rate > 0 ? m.peak_link_rate / m.peak_motor_rate : 0.0;
+  for (int i = 0; i < 3; ++i) j["work"][kInputs[i]] = m.work[i];
+  j["energy_change"] = m.energy_change;
+  j["energy_balance_error"] = m.energy_balance_error;
+  j["peak_spring_deflection"] = m.peak_spring_deflection;
+  j["peak_elastic_energy"] = m.peak_elastic_energy;
   j["lost_messages"] = m.lost_messages;
   j["real_time_factor"] = m.real_time_factor;
   j["wall_s"] = m.wall_s;
@@ -155,6 +180,13 @@ std::string humanSummary(const RunMetrics& m) {
     << m.max_error[2] * 180 / M_PI << " deg\n";
   o << "  effort int u^2 dt: u_t " << m.effort[0] << " N^2s, u_r " << m.effort[1] << " N^2m^2s, tau "
     << m.effort[2] << " N^2m^2s\n";
+ o << "  peak rates: link " << m.peak_link_rate << ", motor " << m.peak_motor_rate << ", PVTOL " << m.peak_pvtol_rate
+    << " rad/s; work u_t " << m.work[0] << ", u_r " << m.work[1] << ", tau " << m.work[2] << " J; energy change "
+    << m.energy_change << " J (balance error " << std::scientific << std::setprecision(1) << m.energy_balance_error
+    << std::fixed << std::setprecision(2) << " J)\n";
+  if (m.peak_spring_deflection > 0)
+    o << "  spring: peak deflection " << m.peak_spring_deflection * 180 / M_PI << " deg, peak elastic energy "
+      << m.peak_elastic_energy << " J\n";
   o << "  saturated: u_t " << m.saturation_s[0] << " s, u_r " << m.saturation_s[1] << " s, tau "
     << m.saturation_s[2] << " s; lost messages: " << m.lost_messages << "\n";
   return o.str();

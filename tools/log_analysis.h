@@ -23,6 +23,14 @@ struct RunMetrics {
   double max_error_position = 0.0;
   std::array<double, 3> effort{};      ///< int u_i^2 dt: [N^2 s], [N^2 m^2 s], [N^2 m^2 s]
   std::array<double, 3> saturation_s{};
+  double peak_link_rate = 0.0;         ///< [rad/s] max |theta12'|
+  double peak_motor_rate = 0.0;        ///< [rad/s] max |theta1m'| (= the link for a rigid joint)
+  double peak_pvtol_rate = 0.0;        ///< [rad/s] max |theta1'|
+  std::array<double, 3> work{};        ///< [J] work done by u_t, u_r, tau over the run
+  double energy_change = 0.0;          ///< [J] E(end) - E(0)
+  double energy_balance_error = 0.0;   ///< [J] max over the run of |E(t) - E(0) - total work(t)|
+  double peak_spring_deflection = 0.0; ///< [rad] max |theta12 - theta1m|
+  double peak_elastic_energy = 0.0;    ///< [J]
   int64_t lost_messages = 0;
   double real_time_factor = 0.0;
   double wall_s = 0.0;

@@ -5,6 +5,7 @@
 
 #include <iostream>
 
+#include "tools/compare.h"
 #include "tools/launcher.h"
 #include "tools/log_analysis.h"
 #include "tools/log_compare.h"
@@ -47,6 +48,12 @@ int main(int argc, char** argv) {
     if (std::string(what) == "accel") sub->add_option("--u", probe.u, "u_t,u_r,tau")->delimiter(',')->required();
     sub->add_flag("--json", probe.json, "print JSON");
   }
+
+  std::vector<std::string> compare_dirs;
+  bool compare_json = false;
+  auto* compare_cmd = app.add_subcommand("compare", "runs side by side (Table VI): error, effort, peak link/motor rates");
+  compare_cmd->add_option("runs", compare_dirs, "run directories")->required();
+  compare_cmd->add_flag("--json", compare_json, "print JSON");
 
   std::string diff_a, diff_b;
   auto* diff_cmd = app.add_subcommand("diff", "are two runs' messages identical, channel by channel (HEALTH aside)?");
@@ -93,6 +100,7 @@ int main(int argc, char** argv) {
       return 1;
     }
   }
+  if (*compare_cmd) return compareCommand(compare_dirs, compare_json);
   if (*sweep_cmd) {
     try {
       for (const auto& a : sweep_axes) sweep.axes.push_back(parseSweepAxis(a));

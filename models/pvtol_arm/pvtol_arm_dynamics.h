@@ -82,6 +82,17 @@ void computeTerms(const PvtolArmParams& p, const T* q, const T* qd, const T* u, 
   }
 }
 
+/// Mechanical power of each input, P_j = u_j (G_j . qd): thrust, PVTOL torque, motor torque.
+template <typename T>
+void inputPower(const PvtolArmParams& p, const T* q, const T* qd, const T* u, T* power) {
+  T s1, c1;
+  sincos(q[2], s1, c1);
+  const int motor = p.joint == JointType::Rigid ? 3 : 4;  // the coordinate the motor torque drives
+  power[0] = u[0] * (-s1 * qd[0] - c1 * qd[1] + (p.dG.x() - p.d1.x()) * qd[2]);
+  power[1] = u[1] * qd[2];
+  power[2] = u[2] * (qd[motor] - qd[2]);
+}
+
 /// qdd = M^-1 (G u - c - g + f_E).
 template <typename T>
 void forwardDynamics(const PvtolArmParams& p, const T* q, const T* qd, const T* u, T* qdd) {

@@ -63,6 +63,34 @@ TEST(Runs, NoisyRunStaysWithinTheIssueBounds) {
     EXPECT_TRUE(s.contains(k)) << k;
 }
 
+// Energy bookkeeping: the work of the inputs, integrated with the state, equals the change
+// of the plant's energy (kinetic + gravity + spring): what is left is integration error.
+TEST(Runs, EnergyBalanceCloses) {
+  for (const char* name : {"rc_tracking.yaml", "ec_tracking.yaml"}) {
+    const std::string dir = freshDir(std::string("energy-") + name);
+    const auto s = runAndSummarize(scenarioPath(name), dir + "/run", "--inprocess");
+    EXPECT_LT(s["energy_balance_error"].get<double>(), 1e-8) << name;
+    const double work = s["work"]["u_t"].get<double>() + s["work"]["u_r"].get<double>() + s["work"]["tau"].get<double>();
+    EXPECT_NEAR(work, s["energy_change"].get<double>(), 1e-8) << name;
+  }
+}
+
+// Table VI, third column: on the same swing and motor-torque limit, the elastic link
+// outruns its motor, while the rigid arm saturates its motor and loses the vehicle's track.
+TEST(Runs, ElasticJointAmplifiesTheLinkVelocity) {
+  const std::string dir = freshDir("swing");
+  const auto ec = runAndSummarize(scenarioPath("ec_swing.yaml"), dir + "/ec", "--inprocess");
+  const auto rc = runAndSummarize(scenarioPath("rc_swing.yaml"), dir + "/rc", "--inprocess");
+  EXPECT_GT(ec["link_velocity_amplification"].get<double>(), 1.5);
+  EXPECT_NEAR(rc["link_velocity_amplification"].get<double>(), 1.0, 1e-12);
+  EXPECT_EQ(ec["saturation_s"]["tau"].get<double>(), 0.0);
+  EXPECT_GT(rc["saturation_s"]["tau"].get<double>(), 0.5);
+  EXPECT_GT(rc["effort"]["tau"].get<double>(), 2.0 * ec["effort"]["tau"].get<double>());
+  const CommandResult table = runCommand(aerocosim() + " compare " + dir + "/rc " + dir + "/ec");
+  EXPECT_EQ(table.exit_code, 0) << table.output;
+  EXPECT_NE(table.output.find("link/mot"), std::string::npos) << table.output;
+}
+
 TEST(Runs, SameSeedGivesIdenticalPayloadsAndAnotherSeedDoesNot) {
   const std::string dir = freshDir("determinism");
   const std::string sc = scenarioWith(dir, "rc_tracking.yaml", "duration_s: 10", "duration_s: 2");

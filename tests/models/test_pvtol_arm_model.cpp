@@ -163,3 +163,19 @@ TEST(PvtolArmModel, EnergyRateEqualsInputPower) {
 
 }  // namespace
 }  // namespace aerocosim::pvtol
+
+namespace aerocosim::pvtol {
+namespace {
+
+// The power of the inputs is u^T G^T qd, input by input.
+TEST(PvtolArmModel, InputPowerIsTheWorkRateOfEachInput) {
+  forRandomModelsAndStates(7, 5, [](PvtolCase c, const PvtolArmParams& p, const RandomState& s) {
+    const Eigen::MatrixXd G = decompose(p, s.q, s.qd).G;
+    double power[3];
+    inputPower(p, s.q.data(), s.qd.data(), s.u.data(), power);
+    for (int j = 0; j < 3; ++j) EXPECT_NEAR(power[j], s.u[j] * G.col(j).dot(s.qd), 1e-12) << caseName(c) << " input " << j;
+  });
+}
+
+}  // namespace
+}  // namespace aerocosim::pvtol

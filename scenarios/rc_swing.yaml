@@ -1,0 +1,23 @@
+# High-speed arm swinging (Table VI, third column; Sec. VIII-D): hovering, the link swings by
+# 0.05 rad at 3.0 Hz, below the joint's natural frequency sqrt(k_e (1/J_link + 1/J_m)) / 2 pi = 3.6 Hz
+# for k_e = 8 Nm/rad. The spring stores and returns the energy, so the link outruns its motor.
+# This is the rigid-joint run of the same swing (compare with scenarios/ec_swing.yaml): the
+# motor must accelerate its own large inertia with the link, and its torque saturates.
+name: rc_swing
+case: RC
+seed: 7
+duration_s: 5
+rates:
+  plant_hz: 1000
+  position_hz: 1000
+  attitude_hz: 1000
+  joint_hz: 1000
+  controller_hz: 500
+controller:
+  x_m: {pole_radps: 5.0, integral: true}
+  z_m: {pole_radps: 5.0, integral: true}
+  theta12: {pole_radps: 10.0, integral: true}
+trajectory:
+  start: [0.0, -1.0, 0.0]
+  sines:
+    - {output: theta12, t0_s: 0.5, t1_s: 4.5, amplitude: 0.05, frequency_hz: 3.0, fade_s: 1.0}

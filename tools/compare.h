@@ -1,0 +1,14 @@
+#pragma once
+/// @file
+/// `aerocosim compare`: runs side by side, as the paper's Table VI compares the rigid and the
+/// elastic designs: tracking error, control effort, peak link and motor rates.
+
+#include <string>
+#include <vector>
+
+namespace aerocosim {
+
+/// Prints the table (or JSON); returns the exit code.
+int compareCommand(const std::vector<std::string>& run_dirs, bool json);
+
+}  // namespace aerocosim

@@ -1,7 +1,10 @@
 # High-speed arm swinging (Table VI, third column; Sec. VIII-D): hovering, the link swings by
-# 0.05 rad at 3.0 Hz, below the joint's natural frequency sqrt(k_e (1/J_link + 1/J_m)) / 2 pi = 3.6 Hz
+# 0.03 rad at 3.0 Hz, below the joint's natural frequency sqrt(k_e (1/J_link + 1/J_m)) / 2 pi = 3.6 Hz
 # for k_e = 8 Nm/rad. The spring stores and returns the energy, so the link outruns its motor.
 # Compare with scenarios/rc_swing.yaml: the same reference and motor-torque limit, rigid joint.
+# The largest swing each arm makes within the actuator limits of Table III:
+#   aerocosim sweep scenarios/ec_swing.yaml --vary "trajectory.sines[0].amplitude=0.01,0.02,0.03,0.04" --out runs/swing
+# (a point is within the limits when its summary shows no saturation).
 name: ec_swing
 case: EC
 seed: 7
@@ -19,4 +22,4 @@ controller:
 trajectory:
   start: [0.0, -1.0, 0.0]
   sines:
-    - {output: theta12, t0_s: 0.5, t1_s: 4.5, amplitude: 0.05, frequency_hz: 3.0, fade_s: 1.0}
+    - {output: theta12, t0_s: 0.5, t1_s: 4.5, amplitude: 0.03, frequency_hz: 3.0, fade_s: 1.0}

@@ -1,8 +1,11 @@
 # High-speed arm swinging (Table VI, third column; Sec. VIII-D): hovering, the link swings by
-# 0.05 rad at 3.0 Hz, below the joint's natural frequency sqrt(k_e (1/J_link + 1/J_m)) / 2 pi = 3.6 Hz
+# 0.03 rad at 3.0 Hz, below the joint's natural frequency sqrt(k_e (1/J_link + 1/J_m)) / 2 pi = 3.6 Hz
 # for k_e = 8 Nm/rad. The spring stores and returns the energy, so the link outruns its motor.
 # This is the rigid-joint run of the same swing (compare with scenarios/ec_swing.yaml): the
 # motor must accelerate its own large inertia with the link, and its torque saturates.
+# The largest swing each arm makes within the actuator limits of Table III:
+#   aerocosim sweep scenarios/rc_swing.yaml --vary "trajectory.sines[0].amplitude=0.01,0.02,0.03,0.04" --out runs/swing
+# (a point is within the limits when its summary shows no saturation).
 name: rc_swing
 case: RC
 seed: 7
@@ -20,4 +23,4 @@ controller:
 trajectory:
   start: [0.0, -1.0, 0.0]
   sines:
-    - {output: theta12, t0_s: 0.5, t1_s: 4.5, amplitude: 0.05, frequency_hz: 3.0, fade_s: 1.0}
+    - {output: theta12, t0_s: 0.5, t1_s: 4.5, amplitude: 0.03, frequency_hz: 3.0, fade_s: 1.0}

@@ -75,16 +75,19 @@ TEST(Runs, EnergyBalanceCloses) {
   }
 }
 
-// Table VI, third column: on the same swing and motor-torque limit, the elastic link
-// outruns its motor, while the rigid arm saturates its motor and loses the vehicle's track.
+// Table VI, third column: on the same swing and actuator limits, the elastic link outruns
+// its motor within the limits, while the rigid arm saturates (its motor's reaction on the
+// PVTOL exceeds the PVTOL torque limit) and loses the vehicle's track.
 TEST(Runs, ElasticJointAmplifiesTheLinkVelocity) {
   const std::string dir = freshDir("swing");
   const auto ec = runAndSummarize(scenarioPath("ec_swing.yaml"), dir + "/ec", "--inprocess");
   const auto rc = runAndSummarize(scenarioPath("rc_swing.yaml"), dir + "/rc", "--inprocess");
-  EXPECT_GT(ec["link_velocity_amplification"].get<double>(), 1.5);
+  EXPECT_GT(ec["link_velocity_amplification"].get<double>(), 2.5);
   EXPECT_NEAR(rc["link_velocity_amplification"].get<double>(), 1.0, 1e-12);
-  EXPECT_EQ(ec["saturation_s"]["tau"].get<double>(), 0.0);
-  EXPECT_GT(rc["saturation_s"]["tau"].get<double>(), 0.5);
+  for (const char* u : {"u_t", "u_r", "tau"}) EXPECT_EQ(ec["saturation_s"][u].get<double>(), 0.0) << u;
+  EXPECT_LT(ec["rms_error"]["p_m"].get<double>(), 1e-3);
+  EXPECT_GT(rc["saturation_s"]["u_r"].get<double>(), 1.0);
+  EXPECT_GT(rc["rms_error"]["p_m"].get<double>(), 0.01);
   EXPECT_GT(rc["effort"]["tau"].get<double>(), 2.0 * ec["effort"]["tau"].get<double>());
   const CommandResult table = runCommand(aerocosim() + " compare " + dir + "/rc " + dir + "/ec");
   EXPECT_EQ(table.exit_code, 0) << table.output;

@@ -7,6 +7,7 @@
 #include <sunlinsol/sunlinsol_dense.h>
 #include <sunmatrix/sunmatrix_dense.h>
 
+#include <cmath>
 #include <stdexcept>
 
 namespace aerocosim {
@@ -25,7 +26,7 @@ int sundialsRhs(realtype t, N_Vector y, N_Vector ydot, void* self) {
 
 OdeIntegrator::OdeIntegrator(int n, Rhs rhs, void* user, const std::string& method, double fixed_step_s,
                              double rtol, double atol)
-    : n_(n), rhs_(rhs), user_(user), cvode_(method == "cvode") {
+    : n_(n), rhs_(rhs), user_(user), cvode_(method == "cvode"), step_(fixed_step_s) {
   if (method != "erk8" && method != "cvode") throw std::invalid_argument("integrator method must be erk8 or cvode: " + method);
   SUNContext ctx = nullptr;
   check(SUNContext_Create(nullptr, &ctx), "SUNContext_Create");
@@ -85,8 +86,14 @@ void OdeIntegrator::advanceTo(double t_out, double* x) {
     check(CVodeSetStopTime(mem_, t_out), "CVodeSetStopTime");
     check(CVode(mem_, t_out, y, &t_reached, CV_NORMAL), "CVode");
   } else {
-    check(ERKStepSetStopTime(mem_, t_out), "ERKStepSetStopTime");
-    check(ERKStepEvolve(mem_, t_out, y, &t_reached, ARK_NORMAL), "ERKStepEvolve");
+    // Fixed steps that land on the communication times: one internal step each, no
+    // interpolation of the output (ARK_NORMAL with a stop time would interpolate).
+    do {
+      check(ERKStepEvolve(mem_, t_out, y, &t_reached, ARK_ONE_STEP), "ERKStepEvolve");
+    } while (t_reached < t_out - 0.5 * step_);
+    if (std::fabs(t_reached - t_out) > 1e-9 * step_)
+      throw std::logic_error("OdeIntegrator: erk8 reaches only multiples of its fixed step; asked for " +
+                             std::to_string(t_out) + ", reached " + std::to_string(t_reached));
   }
   const double* d = N_VGetArrayPointer(y);
   for (int i = 0; i < n_; ++i) x[i] = d[i];

@@ -35,6 +35,7 @@ class OdeIntegrator {
   Rhs rhs_;
   void* user_;
   bool cvode_;
+  double step_;  ///< [s] fixed step (erk8)
   void* ctx_ = nullptr;   // SUNContext
   void* y_ = nullptr;     // N_Vector
   void* mem_ = nullptr;   // ERKStep or CVODE memory

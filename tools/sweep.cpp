@@ -199,7 +199,7 @@ int sweepCommand(const SweepOptions& o) {
     row["status"] = p.status;
     all.push_back(row);
     if (!o.keep_logs) std::remove((p.dir + "/run/log.lcm").c_str());
-    char name[16];
+    char name[32];
     std::snprintf(name, sizeof(name), "%03zu", i);
     csv << name;
     std::printf("%-10s", name);

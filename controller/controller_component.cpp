@@ -107,9 +107,12 @@ void ControllerComponent::onTick(const tick_t& tick) {
   const DflLaw::Result r = law_.compute(mid, ref, integral_e_);
   for (int i = 0; i < 3; ++i) integral_e_[i] += (ref.d[0][i] - r.lin.y[i][0]) * T;
 
-  // The plant holds the command over [A_k, A_k + T]: send the inputs at its middle.
-  const DflState at_mid = law_.predict(at_start, r.ubar, 0.5 * T);
-  const Eigen::Vector3d u = law_.inputs(at_mid, r.ubar);
+  // The plant holds the command over [A_k, A_k + T]: send the inputs at its middle. The
+  // same expansion gives the controller's own states at A_k+1.
+  const double times[2] = {0.5 * T, T};
+  DflState at_mid_and_next[2];
+  law_.predict(at_start, r.ubar, times, 2, at_mid_and_next);
+  const Eigen::Vector3d u = law_.inputs(at_mid_and_next[0], r.ubar);
   actuator_cmd_t cmd;
   cmd.u_t = u[0];
   cmd.u_r = u[1];
@@ -129,7 +132,7 @@ void ControllerComponent::onTick(const tick_t& tick) {
   publisher().publish(channels::kReference, rm, tick.header.tick, tick.header.sim_time_ns);
 
   // Advance the controller's own states to A_k+1 under the new input.
-  const DflState next = law_.predict(at_start, r.ubar, T);
+  const DflState& next = at_mid_and_next[1];
   ext_.u = next.u;
   ext_.theta_r = next.theta_r;
   ext_.theta_r_dot = next.theta_r_dot;

@@ -101,21 +101,24 @@ DflLinearization DflLaw::linearizeImpl(const DflState& x) const {
 }
 
 template <int K>
-DflState DflLaw::predictImpl(const DflState& x, const Eigen::Vector3d& ubar, double s) const {
+void DflLaw::predictImpl(const DflState& x, const Eigen::Vector3d& ubar, const double* times, int count,
+                         DflState* out) const {
   Jet<K> y[3], config[6];
   outputJets<K>(x, ubar, y, config);
-  DflState out = x;
   const int nq = model_.nq();
-  auto evaluate = [s](const Jet<K>& j, double& value, double& rate) {
-    value = 0.0;
-    rate = 0.0;
-    for (int k = K; k >= 0; --k) value = value * s + j.c[k];
-    for (int k = K; k >= 1; --k) rate = rate * s + k * j.c[k];
-  };
-  for (int i = 0; i < nq; ++i) evaluate(config[i], out.q[i], out.qd[i]);
-  if (structure_.compensator) evaluate(config[nq], out.theta_r, out.theta_r_dot);
-  out.u = advanceIntegrators(x, ubar, s).u;
-  return out;
+  for (int c = 0; c < count; ++c) {
+    const double s = times[c];
+    auto evaluate = [s](const Jet<K>& j, double& value, double& rate) {
+      value = 0.0;
+      rate = 0.0;
+      for (int k = K; k >= 0; --k) value = value * s + j.c[k];
+      for (int k = K; k >= 1; --k) rate = rate * s + k * j.c[k];
+    };
+    DflState& o = out[c];
+    o = advanceIntegrators(x, ubar, s);
+    for (int i = 0; i < nq; ++i) evaluate(config[i], o.q[i], o.qd[i]);
+    if (structure_.compensator) evaluate(config[nq], o.theta_r, o.theta_r_dot);
+  }
 }
 
 DflState DflLaw::advanceIntegrators(const DflState& x, const Eigen::Vector3d& ubar, double s) const {
@@ -136,8 +139,18 @@ DflLinearization DflLaw::linearize(const DflState& x) const {
   return structure_.order() <= 4 ? linearizeImpl<4>(x) : linearizeImpl<6>(x);
 }
 
+void DflLaw::predict(const DflState& x, const Eigen::Vector3d& ubar, const double* times, int count,
+                     DflState* out) const {
+  if (structure_.order() <= 4)
+    predictImpl<4>(x, ubar, times, count, out);
+  else
+    predictImpl<6>(x, ubar, times, count, out);
+}
+
 DflState DflLaw::predict(const DflState& x, const Eigen::Vector3d& ubar, double s) const {
-  return structure_.order() <= 4 ? predictImpl<4>(x, ubar, s) : predictImpl<6>(x, ubar, s);
+  DflState out;
+  predict(x, ubar, &s, 1, &out);
+  return out;
 }
 
 DflLaw::Result DflLaw::compute(const DflState& x, const FlatOutputReference& ref,

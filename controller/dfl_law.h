@@ -46,6 +46,8 @@ class DflLaw {
   DflLinearization linearize(const DflState& x) const;
   /// The extended state s seconds later (s may be negative) with ubar held.
   DflState predict(const DflState& x, const Eigen::Vector3d& ubar, double s) const;
+  /// The same at several times from one expansion: out[i] at times[i].
+  void predict(const DflState& x, const Eigen::Vector3d& ubar, const double* times, int count, DflState* out) const;
   /// Only the extension's integrator chains advanced by s (exact: they are polynomials).
   DflState advanceIntegrators(const DflState& x, const Eigen::Vector3d& ubar, double s) const;
 
@@ -70,7 +72,8 @@ class DflLaw {
   template <int K>
   DflLinearization linearizeImpl(const DflState& x) const;
   template <int K>
-  DflState predictImpl(const DflState& x, const Eigen::Vector3d& ubar, double s) const;
+  void predictImpl(const DflState& x, const Eigen::Vector3d& ubar, const double* times, int count,
+                   DflState* out) const;
 
   DflStructure structure_;
   PvtolArmParams model_;

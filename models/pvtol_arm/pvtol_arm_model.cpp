@@ -81,19 +81,29 @@ Eigen::Vector2d comAcceleration(const PvtolArmParams& p, const Eigen::VectorXd& 
   return qdd.head<2>() + (p.m1 * pvtol + p.m2 * link) / p.ms();
 }
 
-double kineticEnergy(const PvtolArmParams& p, const Eigen::VectorXd& q, const Eigen::VectorXd& qd) {
-  const Decomposition d = decompose(p, q, Eigen::VectorXd::Zero(p.nq()));
-  return 0.5 * qd.dot(d.M * qd);
+// The energies are evaluated every plant step (PLANT_STATE): no allocation here.
+double kineticEnergy(const PvtolArmParams& p, const Eigen::Ref<const Eigen::VectorXd>& q,
+                     const Eigen::Ref<const Eigen::VectorXd>& qd) {
+  Terms<double> t;
+  const double u0[3] = {0.0, 0.0, 0.0};
+  computeTerms(p, q.data(), qd.data(), u0, t);
+  double twice = 0.0;
+  for (int i = 0; i < p.nq(); ++i)
+    for (int j = 0; j < p.nq(); ++j) twice += qd[i] * t.M[i][j] * qd[j];
+  return 0.5 * twice;
 }
 
-double potentialEnergy(const PvtolArmParams& p, const Eigen::VectorXd& q) {
-  const Points pt = points(p, q, Eigen::VectorXd::Zero(p.nq()));
-  double v = -p.g * (p.m1 * pt.p_c1.y() + p.mm * pt.p_m.y() + p.m2 * pt.p_c2.y());
-  if (p.joint == JointType::Elastic) v += 0.5 * p.ke * std::pow(q[3] - q[4], 2);
+double potentialEnergy(const PvtolArmParams& p, const Eigen::Ref<const Eigen::VectorXd>& q) {
+  const Rotated<double> a = rotate(std::sin(q[2]), std::cos(q[2]), Eigen::Vector2d(-p.d1));
+  const Rotated<double> l = rotate(std::sin(q[3]), std::cos(q[3]), p.d2);
+  // -g sum m_i z_i with z_c1 = z_m + (R1 (-d1))_z, z_c2 = z_m + (R12 d2)_z, the motor at z_m.
+  double v = -p.g * (p.ms() * q[1] + p.m1 * a.z + p.m2 * l.z);
+  if (p.joint == JointType::Elastic) v += 0.5 * p.ke * (q[3] - q[4]) * (q[3] - q[4]);
   return v;
 }
 
-double totalEnergy(const PvtolArmParams& p, const Eigen::VectorXd& q, const Eigen::VectorXd& qd) {
+double totalEnergy(const PvtolArmParams& p, const Eigen::Ref<const Eigen::VectorXd>& q,
+                   const Eigen::Ref<const Eigen::VectorXd>& qd) {
   return kineticEnergy(p, q, qd) + potentialEnergy(p, q);
 }
 

@@ -33,10 +33,12 @@ Points points(const PvtolArmParams& p, const Eigen::VectorXd& q, const Eigen::Ve
 Eigen::Vector2d comAcceleration(const PvtolArmParams& p, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
                                 const Eigen::VectorXd& qdd);
 
-double kineticEnergy(const PvtolArmParams& p, const Eigen::VectorXd& q, const Eigen::VectorXd& qd);
+double kineticEnergy(const PvtolArmParams& p, const Eigen::Ref<const Eigen::VectorXd>& q,
+                     const Eigen::Ref<const Eigen::VectorXd>& qd);
 /// Gravity (z = 0 reference, z down) plus spring energy.
-double potentialEnergy(const PvtolArmParams& p, const Eigen::VectorXd& q);
-double totalEnergy(const PvtolArmParams& p, const Eigen::VectorXd& q, const Eigen::VectorXd& qd);
+double potentialEnergy(const PvtolArmParams& p, const Eigen::Ref<const Eigen::VectorXd>& q);
+double totalEnergy(const PvtolArmParams& p, const Eigen::Ref<const Eigen::VectorXd>& q,
+                   const Eigen::Ref<const Eigen::VectorXd>& qd);
 
 /// Hover equilibrium with P_M at (x, z) and link angle theta12 at rest: the state q and the
 /// input u that keep it there (theta1 = 0, u_t = m_s g; elastic: theta1m = theta12 + tau/k_e).

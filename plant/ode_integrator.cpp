@@ -53,6 +53,9 @@ OdeIntegrator::OdeIntegrator(int n, Rhs rhs, void* user, const std::string& meth
     check(ERKStepSetFixedStep(mem_, fixed_step_s), "ERKStepSetFixedStep");
     check(ERKStepSetUserData(mem_, this), "ERKStepSetUserData");
     check(ERKStepSetMaxNumSteps(mem_, 100000), "ERKStepSetMaxNumSteps");
+    // Steps land on the communication times, so the dense-output interpolant is never
+    // evaluated: keep it as cheap as ARKODE allows.
+    check(ERKStepSetInterpolantDegree(mem_, 1), "ERKStepSetInterpolantDegree");
   }
 }
 

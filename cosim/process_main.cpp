@@ -17,6 +17,8 @@ int processMain(int argc, char** argv, const std::string& process_name, const Pr
   app.add_option("--log", o.log_path, "event log to write (logger)");
   app.add_option("--participants", o.participants, "participants the plant waits for")->delimiter(',');
   app.add_flag("--progress", o.progress, "print progress on stderr (plant)");
+  app.add_option("--pace", o.pace, "at most this many times real time (plant; 0: as fast as possible)")
+      ->check(CLI::NonNegativeNumber);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

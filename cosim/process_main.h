@@ -19,6 +19,7 @@ struct ProcessOptions {
   std::string log_path;                   ///< logger only
   std::vector<std::string> participants;  ///< plant only: who must say hello
   bool progress = false;                  ///< plant only: print sim time and speed on stderr
+  double pace = 0.0;                      ///< plant only: at most this many times real time (0: free)
 };
 
 /// The default LCM URL of multi-process runs: multicast that stays on this host.

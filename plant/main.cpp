@@ -10,6 +10,7 @@ int main(int argc, char** argv) {
   using namespace aerocosim;
   return processMain(argc, argv, "aerocosim-plant", [](lcm::LCM& lcm, const Scenario& s, const ProcessOptions& o) {
     PlantComponent plant(lcm, s, o.participants);
+    plant.setPace(o.pace);
     auto last_print = WallClock::now();
     auto poll = [&] {
       plant.poll();

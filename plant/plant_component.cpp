@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <thread>
 #include <Eigen/Core>
 
 #include "aerocosim/actuator_cmd_t.hpp"
@@ -102,6 +103,9 @@ void PlantComponent::start() {
 
 void PlantComponent::runToBarrier() {
   for (;;) {
+    if (pace_ > 0.0)  // real-time pacing: tick k is not published before t_k / pace of wall time
+      std::this_thread::sleep_until(wall_start_ + std::chrono::duration_cast<WallClock::duration>(
+                                                      std::chrono::duration<double>(tick_ * scenario_.stepSeconds() / pace_)));
     publishState();
     const bool final = tick_ >= n_ticks_;
     if (final || tick_ % health_every_ == 0) publishHealth(final ? "finished" : "running");

@@ -37,6 +37,9 @@ class PlantComponent {
   bool finished() const { return phase_ == Phase::Finished; }
   PlantReport report() const;
   const PvtolArmParams& trueParams() const { return truth_; }
+  /// Pace the run to `speed` times real time at most (0: as fast as possible). The lockstep
+  /// and every payload stay the same; only the wall clock changes (live watching, lcm-spy).
+  void setPace(double speed) { pace_ = speed; }
 
  private:
   enum class Phase { WaitHellos, WaitDone, Finished };
@@ -66,6 +69,7 @@ class PlantComponent {
   int64_t tick_ = 0;
   Phase phase_ = Phase::WaitHellos;
   WallClock::time_point wall_start_, wall_end_;
+  double pace_ = 0.0;
 };
 
 }  // namespace aerocosim

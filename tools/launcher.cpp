@@ -91,10 +91,11 @@ void printProgress(const PlantReport& r, int64_t n_ticks, double step_s) {
 
 // ------------------------------------------------------------------ in one process
 
-void runInProcess(const Scenario& s, const std::string& dir, bool progress) {
+void runInProcess(const Scenario& s, const std::string& dir, bool progress, double pace) {
   lcm::LCM lcm("memq://");
   if (!lcm.good()) throw RunError("cannot open LCM memq://", 1);
   PlantComponent plant(lcm, s, kParticipants);
+  plant.setPace(pace);
   SensorComponent sensor(lcm, s);
   ControllerComponent controller(lcm, s);
   LoggerComponent logger(lcm, s, logPathOf(dir));
@@ -162,7 +163,7 @@ void stopAll(std::vector<Child>& children) {
 }
 
 void runMultiProcess(const std::string& scenario_file, const std::string& dir, const std::string& url,
-                     bool progress) {
+                     bool progress, double pace) {
   const std::string bin = executableDir();
   const std::vector<std::string> common = {"--scenario", scenario_file, "--lcm-url", url};
   auto with = [&](std::vector<std::string> extra) {
@@ -190,6 +191,7 @@ void runMultiProcess(const std::string& scenario_file, const std::string& dir, c
   for (const auto& sp : specs) {
     std::vector<std::string> args = sp.args;
     if (sp.name == "plant" && progress) args.push_back("--progress");
+    if (sp.name == "plant" && pace > 0) args.insert(args.end(), {"--pace", std::to_string(pace)});
     children.push_back(Child{sp.name, spawn(bin + "/aerocosim-" + sp.name, args), true});
   }
   std::size_t left = children.size();
@@ -274,9 +276,9 @@ int runCommand(const RunOptions& o) {
                  dir.c_str());
     const auto t0 = WallClock::now();
     if (o.inprocess)
-      runInProcess(resolved, dir, progress);
+      runInProcess(resolved, dir, progress, o.pace);
     else
-      runMultiProcess(scenario_file, dir, url, progress);
+      runMultiProcess(scenario_file, dir, url, progress, o.pace);
     const double wall = std::chrono::duration<double>(WallClock::now() - t0).count();
     const RunMetrics m = analyzeRun(dir);
     nlohmann::json j = toJson(m);

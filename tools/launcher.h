@@ -19,6 +19,7 @@ struct RunOptions {
   bool inprocess = false;
   bool netns = false;              ///< run inside a private network namespace (root)
   bool progress = true;            ///< on a terminal only
+  double pace = 0.0;               ///< at most this many times real time (0: as fast as possible)
   std::vector<std::string> argv;   ///< the original command line (for --netns re-exec)
 };
 

@@ -27,6 +27,8 @@ int main(int argc, char** argv) {
   run_cmd->add_flag("--netns", run.netns, "run in a private network namespace (root)");
   run_cmd->add_option("--lcm-url", run.lcm_url, "LCM URL of a multi-process run");
   run_cmd->add_flag("--no-progress", [&](int64_t) { run.progress = false; }, "no progress line");
+  run_cmd->add_option("--pace", run.pace, "run at most this many times real time (1: live, for lcm-spy)")
+      ->check(CLI::NonNegativeNumber);
 
   std::string analyze_dir;
   bool analyze_json = false;

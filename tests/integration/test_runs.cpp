@@ -94,6 +94,17 @@ TEST(Runs, ElasticJointAmplifiesTheLinkVelocity) {
   EXPECT_NE(table.output.find("link/mot"), std::string::npos) << table.output;
 }
 
+// Pacing slows the wall clock only: never faster than asked, the same payloads.
+TEST(Runs, PacedRunKeepsThePayloads) {
+  const std::string dir = freshDir("pace");
+  const std::string sc = scenarioWith(dir, "rc_tracking.yaml", "duration_s: 10", "duration_s: 0.5");
+  const auto paced = runAndSummarize(sc, dir + "/paced", "--inprocess --pace 4");
+  runAndSummarize(sc, dir + "/free", "--inprocess");
+  EXPECT_LE(paced["real_time_factor"].get<double>(), 4.0 * 1.01);
+  const CommandResult d = runCommand(aerocosim() + " diff " + dir + "/paced " + dir + "/free");
+  EXPECT_EQ(d.exit_code, 0) << d.output;
+}
+
 TEST(Runs, SameSeedGivesIdenticalPayloadsAndAnotherSeedDoesNot) {
   const std::string dir = freshDir("determinism");
   const std::string sc = scenarioWith(dir, "rc_tracking.yaml", "duration_s: 10", "duration_s: 2");

@@ -3,12 +3,14 @@
 #include <CLI/CLI.hpp>
 #include <unistd.h>
 
+#include <fstream>
 #include <iostream>
 
 #include "tools/compare.h"
 #include "tools/launcher.h"
 #include "tools/log_analysis.h"
 #include "tools/log_compare.h"
+#include "tools/log_export.h"
 #include "tools/model_probe.h"
 #include "tools/sweep.h"
 
@@ -50,6 +52,11 @@ int main(int argc, char** argv) {
     if (std::string(what) == "accel") sub->add_option("--u", probe.u, "u_t,u_r,tau")->delimiter(',')->required();
     sub->add_flag("--json", probe.json, "print JSON");
   }
+
+  std::string export_dir, export_out;
+  auto* export_cmd = app.add_subcommand("export", "a run's time series as CSV (one row per plant tick)");
+  export_cmd->add_option("dir", export_dir, "run directory")->required();
+  export_cmd->add_option("--out", export_out, "CSV file to write (default: standard output)");
 
   std::vector<std::string> compare_dirs;
   bool compare_json = false;
@@ -103,6 +110,27 @@ int main(int argc, char** argv) {
     }
   }
   if (*compare_cmd) return compareCommand(compare_dirs, compare_json);
+  if (*export_cmd) {
+    try {
+      if (export_out.empty()) {
+        exportRunCsv(export_dir, std::cout);
+        return 0;
+      }
+      if (::access(export_out.c_str(), F_OK) == 0) {
+        std::cerr << "aerocosim export: " << export_out << " exists; choose another --out (nothing was overwritten)" << std::endl;
+        return 2;
+      }
+      std::ofstream out(export_out);
+      const long rows = exportRunCsv(export_dir, out);
+      out.close();
+      if (!out) throw std::runtime_error("cannot write " + export_out);
+      std::cerr << "aerocosim export: " << rows << " rows in " << export_out << std::endl;
+      return 0;
+    } catch (const std::exception& e) {
+      std::cerr << "aerocosim export: " << e.what() << std::endl;
+      return 1;
+    }
+  }
   if (*sweep_cmd) {
     try {
       for (const auto& a : sweep_axes) sweep.axes.push_back(parseSweepAxis(a));

@@ -198,6 +198,13 @@ TEST(Runs, AnalyzeReportsTheSummaryKeys) {
   const auto j = nlohmann::json::parse(r.output);
   EXPECT_TRUE(j["rms_error"].contains("theta12"));
   EXPECT_NEAR(j["duration_s"].get<double>(), 1.0, 1e-9);
+  // The time series as CSV: a header and one row per plant tick (1 s at 1 kHz: 1001 rows).
+  const CommandResult csv = runCommand(aerocosim() + " export " + dir + "/run --out " + dir + "/run.csv");
+  ASSERT_EQ(csv.exit_code, 0) << csv.output;
+  EXPECT_EQ(runCommand("wc -l < " + dir + "/run.csv").output, "1002\n");
+  EXPECT_EQ(runCommand("head -1 " + dir + "/run.csv | cut -d, -f1-4").output, "t_s,tick,x_m,z_m\n");
+  EXPECT_EQ(runCommand(aerocosim() + " export " + dir + "/run --out " + dir + "/run.csv").exit_code, 2)
+      << "an existing file is not overwritten";
   const CommandResult missing = runCommand(aerocosim() + " analyze " + dir + "/nothing");
   EXPECT_EQ(missing.exit_code, 1);
   EXPECT_NE(missing.output.find("no log here"), std::string::npos) << missing.output;

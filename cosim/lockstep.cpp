@@ -32,8 +32,7 @@ void fillSeqs(const SeqMap& seqs, const std::string& skip_prefix, int32_t& n, st
 
 LockstepParticipant::LockstepParticipant(lcm::LCM& lcm, std::string name, Schedule schedule, int64_t run_id,
                                          const LockstepConfig& config, Listen listen)
-    : lcm_(lcm),
-      name_(std::move(name)),
+    : name_(std::move(name)),
       schedule_(schedule),
       timeout_s_(config.timeout_s),
       inbox_(lcm),
@@ -251,13 +250,6 @@ void LockstepMaster::publishShutdown(int64_t tick, int64_t sim_time_ns) {
   t.n_channels = 0;
   publisher_.publish(channels::kTick, t, tick, sim_time_ns);
   publisher_.republishLatest(channels::kTick);  // a lost word only costs the grace period
-}
-
-std::string LockstepMaster::presentSummary() const {
-  std::string s;
-  for (const auto& p : peers_)
-    s += p.name + "(every " + std::to_string(p.schedule.period) + " ticks from " + std::to_string(p.schedule.offset) + ") ";
-  return s;
 }
 
 }  // namespace aerocosim

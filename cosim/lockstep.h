@@ -77,7 +77,6 @@ class LockstepParticipant {
   /// First barrier channel whose messages have not all arrived, or empty.
   std::string missingInput(const tick_t& tick) const;
 
-  lcm::LCM& lcm_;
   std::string name_;
   Schedule schedule_;
   double timeout_s_;
@@ -109,7 +108,6 @@ class LockstepMaster {
   bool tickComplete() const;
   /// Fails loudly when a participant is late beyond the timeout, or before start-up ends.
   void checkTimeout(const char* phase) const;
-  std::string presentSummary() const;
   /// While waiting: sends the tick again and asks for the answers and messages not yet here.
   void repairIfStalled();
   /// After the final tick: tells the participants they may exit.

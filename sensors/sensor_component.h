@@ -17,7 +17,7 @@ namespace aerocosim {
 /// Sample times n / rate, taken on the first sensor tick at or after them.
 class SampleClock {
  public:
-  SampleClock(double rate_hz) : period_s_(1.0 / rate_hz) {}
+  explicit SampleClock(double rate_hz) : period_s_(1.0 / rate_hz) {}
   bool due(double t) const { return t + 1e-12 >= next_ * period_s_; }
   void taken(double t) {
     while (due(t)) ++next_;

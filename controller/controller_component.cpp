@@ -30,8 +30,12 @@ ControllerComponent::ControllerComponent(lcm::LCM& lcm, const Scenario& scenario
   inbox().on<sensor_position_t>(channels::kSensorPosition, [this](const sensor_position_t& m) { position_ = m; });
   inbox().on<sensor_attitude_t>(channels::kSensorAttitude, [this](const sensor_attitude_t& m) { attitude_ = m; });
   inbox().on<sensor_joint_t>(channels::kSensorJoint, [this](const sensor_joint_t& m) { joint_ = m; });
-  // The extension starts at the nominal hover input of the trajectory's first point.
-  ext_ = law_.hover(scenario.trajectory.start);
+  // The controller's own states and its last new input start where the flatness map of the
+  // reference puts them at A_0 (the hover input, for a reference that starts at rest).
+  const FlatState start =
+      flatnessMap(law_, trajectory_.jets(scenario.controller.delay_ticks * scenario.stepSeconds()));
+  ext_ = start.x;
+  ubar_prev_ = start.ubar;
 }
 
 void ControllerComponent::raiseEvent(const tick_t& tick, const std::string& kind, const std::string& detail,

@@ -13,6 +13,7 @@
 #include "aerocosim/sensor_position_t.hpp"
 #include "controller/composite_trajectory.h"
 #include "controller/dfl_law.h"
+#include "controller/flatness_map.h"
 #include "cosim/lockstep.h"
 #include "cosim/scenario.h"
 

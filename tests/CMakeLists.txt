@@ -9,7 +9,7 @@ target_link_libraries(test_control PRIVATE aerocosim_control aerocosim_cosim GTe
 target_compile_definitions(test_control PRIVATE AEROCOSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(test_control)
 
-add_executable(test_cosim cosim/test_scenario.cpp cosim/test_bus.cpp)
+add_executable(test_cosim cosim/test_scenario.cpp cosim/test_bus.cpp cosim/test_true_parameters.cpp)
 target_link_libraries(test_cosim PRIVATE aerocosim_cosim GTest::gtest_main)
 target_compile_definitions(test_cosim PRIVATE AEROCOSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(test_cosim)
@@ -19,9 +19,10 @@ target_link_libraries(test_plant PRIVATE aerocosim_plant GTest::gtest_main)
 gtest_discover_tests(test_plant)
 
 # End-to-end: drive the real command line (its processes must be built first).
-add_executable(test_integration integration/test_runs.cpp integration/test_model_cli.cpp integration/test_sweep.cpp)
+add_executable(test_integration integration/test_runs.cpp integration/test_model_cli.cpp integration/test_sweep.cpp
+  integration/test_sensors.cpp)
 target_include_directories(test_integration PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(test_integration PRIVATE aerocosim_models nlohmann_json::nlohmann_json GTest::gtest_main)
+target_link_libraries(test_integration PRIVATE aerocosim_models aerocosim_lcmtypes nlohmann_json::nlohmann_json GTest::gtest_main)
 target_compile_definitions(test_integration PRIVATE
   AEROCOSIM_BIN_DIR="${PROJECT_BINARY_DIR}/bin"
   AEROCOSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

@@ -1,0 +1,46 @@
+// Table IV deviations: drawn from the seed, within their bounds, off when disabled.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "cosim/true_parameters.h"
+
+namespace aerocosim {
+namespace {
+
+Scenario withDeviations(uint64_t seed) {
+  Scenario s = parseScenario("case: EC\ndeviations:\n  enabled: true\n  stiffness_pct: 5\n", "test");
+  s.seed = seed;
+  return s;
+}
+
+TEST(TrueParameters, DrawnWithinTheTableIVBoundsFromTheSeed) {
+  for (uint64_t seed = 1; seed <= 20; ++seed) {
+    const Scenario s = withDeviations(seed);
+    const PvtolArmParams& n = s.vehicle;
+    const PvtolArmParams t = trueParameters(s);
+    auto within = [](double truth, double nominal, double pct) { return std::fabs(truth / nominal - 1.0) <= pct / 100.0; };
+    EXPECT_TRUE(within(t.m1, n.m1, 2) && within(t.mm, n.mm, 2) && within(t.m2, n.m2, 2)) << seed;
+    EXPECT_TRUE(within(t.J1, n.J1, 10) && within(t.J2, n.J2, 10) && within(t.Jm, n.Jm, 10)) << seed;
+    EXPECT_TRUE(within(t.ke, n.ke, 5)) << seed;
+    EXPECT_LE(std::fabs(t.d2.y() - n.d2.y()), 0.01) << seed;
+    EXPECT_LE(std::fabs(t.dG.y() - n.dG.y()), 0.01) << seed;
+    EXPECT_EQ(t.d2.x(), n.d2.x()) << "Table IV deviates d2 in z only";
+    EXPECT_NE(t.m1, n.m1) << seed;
+    const PvtolArmParams again = trueParameters(s);
+    EXPECT_EQ(again.J1, t.J1) << "same seed, same draw";
+  }
+  EXPECT_NE(trueParameters(withDeviations(1)).J1, trueParameters(withDeviations(2)).J1);
+}
+
+TEST(TrueParameters, NominalWhenDisabled) {
+  Scenario s = withDeviations(3);
+  s.deviations.enabled = false;
+  const PvtolArmParams t = trueParameters(s);
+  EXPECT_EQ(t.m1, s.vehicle.m1);
+  EXPECT_EQ(t.Jm, s.vehicle.Jm);
+  EXPECT_EQ(t.d2, s.vehicle.d2);
+}
+
+}  // namespace
+}  // namespace aerocosim

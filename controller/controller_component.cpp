@@ -6,7 +6,6 @@
 #include "aerocosim/event_t.hpp"
 #include "aerocosim/reference_t.hpp"
 #include "cosim/channels.h"
-#include "cosim/run_identity.h"
 
 namespace aerocosim {
 namespace {
@@ -20,8 +19,7 @@ Schedule ControllerComponent::scheduleFor(const Scenario& s) {
 }
 
 ControllerComponent::ControllerComponent(lcm::LCM& lcm, const Scenario& scenario)
-    : LockstepParticipant(lcm, "controller", scheduleFor(scenario), runIdOf(dumpScenario(scenario)),
-                          scenario.lockstep),
+    : LockstepParticipant(lcm, "controller", scheduleFor(scenario), scenario),
       scenario_(scenario),
       trajectory_(scenario.trajectory),
       law_(controllerCase(scenario), scenario.vehicle, gainsOf(scenario.controller),

@@ -3,6 +3,7 @@
 #include <sstream>
 
 #include "cosim/channels.h"
+#include "cosim/run_identity.h"
 
 namespace aerocosim {
 namespace {
@@ -30,13 +31,13 @@ void fillSeqs(const SeqMap& seqs, const std::string& skip_prefix, int32_t& n, st
 
 // ---------------------------------------------------------------- participant
 
-LockstepParticipant::LockstepParticipant(lcm::LCM& lcm, std::string name, Schedule schedule, int64_t run_id,
-                                         const LockstepConfig& config, Listen listen)
+LockstepParticipant::LockstepParticipant(lcm::LCM& lcm, std::string name, Schedule schedule,
+                                         const Scenario& scenario, Listen listen)
     : name_(std::move(name)),
       schedule_(schedule),
-      timeout_s_(config.timeout_s),
+      timeout_s_(scenario.lockstep.timeout_s),
       inbox_(lcm),
-      publisher_(lcm, name_, run_id),
+      publisher_(lcm, name_, runIdOf(scenario)),
       done_channel_(channels::forParticipant(channels::kDonePrefix, name_)),
       hello_channel_(channels::forParticipant(channels::kHelloPrefix, name_)) {
   if (listen == Listen::Everything) {
@@ -54,7 +55,7 @@ LockstepParticipant::LockstepParticipant(lcm::LCM& lcm, std::string name, Schedu
   }
   inbox_.afterEach([this] { tryAct(); });
   inbox_.onGap([this](const std::string& ch, int64_t first, int64_t last) { publisher_.requestResend(ch, first, last); });
-  publisher_.dropOneIn(config.drop_one_in);
+  publisher_.dropOneIn(scenario.lockstep.drop_one_in);
   last_progress_ = WallClock::now();
   sayHello();
 }

@@ -48,8 +48,9 @@ class LockstepParticipant {
  public:
   enum class Listen { Subscribed, Everything };
 
-  LockstepParticipant(lcm::LCM& lcm, std::string name, Schedule schedule, int64_t run_id,
-                      const LockstepConfig& config, Listen listen = Listen::Subscribed);
+  /// The run id and the lockstep settings come from the scenario.
+  LockstepParticipant(lcm::LCM& lcm, std::string name, Schedule schedule, const Scenario& scenario,
+                      Listen listen = Listen::Subscribed);
   virtual ~LockstepParticipant() = default;
 
   /// Timers: repeats hello before tick 0, fails on timeouts. Call between lcm handles.

@@ -15,6 +15,8 @@ int64_t runIdOf(const std::string& resolved_scenario_yaml) {
   return static_cast<int64_t>(hash64(resolved_scenario_yaml) >> 1);
 }
 
+int64_t runIdOf(const Scenario& scenario) { return runIdOf(dumpScenario(scenario)); }
+
 uint64_t streamSeed(uint64_t scenario_seed, const std::string& stream) {
   // splitmix64 of the mixed value: well-spread seeds even for seeds 1, 2, 3...
   uint64_t z = scenario_seed ^ hash64(stream);

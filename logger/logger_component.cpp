@@ -5,13 +5,12 @@
 #include <map>
 
 #include "cosim/channels.h"
-#include "cosim/run_identity.h"
 
 namespace aerocosim {
 
 LoggerComponent::LoggerComponent(lcm::LCM& lcm, const Scenario& scenario, const std::string& log_path)
-    : LockstepParticipant(lcm, "logger", Schedule{scenario.lockstep.logger_period_ticks, 0},
-                          runIdOf(dumpScenario(scenario)), scenario.lockstep, Listen::Everything),
+    : LockstepParticipant(lcm, "logger", Schedule{scenario.lockstep.logger_period_ticks, 0}, scenario,
+                          Listen::Everything),
       path_(log_path) {
   struct stat st;
   if (::stat(log_path.c_str(), &st) == 0)

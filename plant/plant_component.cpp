@@ -28,7 +28,7 @@ PlantComponent::PlantComponent(lcm::LCM& lcm, const Scenario& scenario, std::vec
       step_ns_(scenario.stepNanoseconds()),
       health_every_(std::max<int64_t>(1, std::llround(scenario.rates.plant_hz))),
       inbox_(lcm),
-      pub_(lcm, "plant", runIdOf(dumpScenario(scenario))),
+      pub_(lcm, "plant", runIdOf(scenario)),
       master_(inbox_, pub_, std::move(participants), scenario.lockstep.timeout_s) {
   pub_.dropOneIn(scenario.lockstep.drop_one_in);
   inbox_.on<actuator_cmd_t>(channels::kActuatorCmd, [this](const actuator_cmd_t& c) {

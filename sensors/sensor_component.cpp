@@ -21,8 +21,7 @@ Schedule SensorComponent::scheduleFor(const Scenario& s) {
 }
 
 SensorComponent::SensorComponent(lcm::LCM& lcm, const Scenario& scenario)
-    : LockstepParticipant(lcm, "sensor", scheduleFor(scenario), runIdOf(dumpScenario(scenario)),
-                          scenario.lockstep),
+    : LockstepParticipant(lcm, "sensor", scheduleFor(scenario), scenario),
       scenario_(scenario),
       truth_(trueParameters(scenario)),
       rng_(streamSeed(scenario.seed, "sensor.noise")),

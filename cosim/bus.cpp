@@ -3,6 +3,8 @@
 #include "aerocosim/resend_t.hpp"
 #include "cosim/channels.h"
 
+#include <cstdio>
+
 namespace aerocosim {
 namespace {
 
@@ -65,7 +67,7 @@ void Publisher::republishLatest(const std::string& channel) {
 
 void Publisher::onResendRequest(const lcm::ReceiveBuffer* rbuf, const std::string&) {
   resend_t r;
-  if (r.decode(rbuf->data, 0, rbuf->data_size) < 0) return;
+  if (r.decode(rbuf->data, 0, rbuf->data_size) < 0 || r.header.run_id != run_id_) return;  // not our run
   const auto seq_it = last_seq_.find(r.channel);
   const auto hist_it = history_.find(r.channel);
   if (seq_it == last_seq_.end() || hist_it == history_.end()) return;  // not ours
@@ -150,7 +152,16 @@ void Inbox::deliver(const lcm::ReceiveBuffer* rbuf, const std::string& channel) 
 
 void Inbox::handle(const lcm::ReceiveBuffer* rbuf, const std::string& channel) {
   RawHeader h;
-  if (channels::isTimingDependent(channel) || !peekHeader(rbuf->data, rbuf->data_size, h)) {
+  const bool has_header = peekHeader(rbuf->data, rbuf->data_size, h);
+  if (has_header && run_id_ >= 0 && h.run_id != run_id_) {  // another run on the same bus
+    if (foreign_++ == 0)
+      std::fprintf(stderr,
+                   "aerocosim: ignoring messages of another run (run id %lld) on this LCM URL; give concurrent "
+                   "runs their own --lcm-url\n",
+                   static_cast<long long>(h.run_id));
+    return;
+  }
+  if (channels::isTimingDependent(channel) || !has_header) {
     if (!channels::startsWith(channel, channels::kResendPrefix)) deliver(rbuf, channel);
     return;
   }

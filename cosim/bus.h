@@ -102,6 +102,9 @@ class Inbox {
   void onAny(std::function<void(const std::string&, const lcm::ReceiveBuffer*)> handler);
   /// Called after each message, whatever its channel (participants re-check their barrier).
   void afterEach(std::function<void()> f) { after_each_ = std::move(f); }
+  /// Messages of another run (another run id on the same LCM URL) are dropped and counted.
+  void expectRun(int64_t run_id) { run_id_ = run_id; }
+  int64_t foreignMessages() const { return foreign_; }
   /// How to ask for missing messages (wired to the owner's Publisher::requestResend).
   void onGap(std::function<void(const std::string&, int64_t, int64_t)> f) { request_resend_ = std::move(f); }
 
@@ -142,6 +145,7 @@ class Inbox {
   std::function<void(const std::string&, int64_t, int64_t)> request_resend_;
   std::map<std::string, Track> tracks_;
   int64_t repaired_ = 0;
+  int64_t run_id_ = -1, foreign_ = 0;
   bool gated_ = false;
   std::string ungated_;
   struct Gated {

@@ -54,6 +54,7 @@ LockstepParticipant::LockstepParticipant(lcm::LCM& lcm, std::string name, Schedu
     inbox_.gate(channels::kTick);  // inputs reach onTick only as far as the barrier covers them
   }
   inbox_.afterEach([this] { tryAct(); });
+  inbox_.expectRun(publisher_.runId());
   inbox_.onGap([this](const std::string& ch, int64_t first, int64_t last) { publisher_.requestResend(ch, first, last); });
   publisher_.dropOneIn(scenario.lockstep.drop_one_in);
   last_progress_ = WallClock::now();
@@ -147,6 +148,7 @@ void LockstepParticipant::tryAct() {
 LockstepMaster::LockstepMaster(Inbox& inbox, Publisher& publisher, std::vector<std::string> participants,
                                double timeout_s)
     : inbox_(inbox), publisher_(publisher), timeout_s_(timeout_s) {
+  inbox_.expectRun(publisher_.runId());
   inbox_.onGap([this](const std::string& ch, int64_t first, int64_t last) { publisher_.requestResend(ch, first, last); });
   for (const auto& name : participants) {
     peers_.push_back(Peer{name, {}, false, -1, {}});

@@ -38,3 +38,7 @@ set_tests_properties(Replay.LcmLogplayerReplaysARunLog PROPERTIES TIMEOUT 120)
 add_test(NAME Types.JarHoldsEveryMessageType
          COMMAND ${CMAKE_COMMAND} -DJAR=${PROJECT_BINARY_DIR}/share/aerocosim/aerocosim_types.jar
                  -DLCM_DIR=${PROJECT_SOURCE_DIR}/lcmtypes -P ${CMAKE_CURRENT_SOURCE_DIR}/check_types_jar.cmake)
+
+add_test(NAME Runs.ConcurrentRunsOnOneBusKeepApart
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/concurrent_runs_share_a_bus.sh ${PROJECT_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR})
+set_tests_properties(Runs.ConcurrentRunsOnOneBusKeepApart PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)

@@ -1,0 +1,29 @@
+#!/usr/bin/env bash
+# Two multi-process runs on the same LCM URL (one private network namespace): each drops the
+# other's messages by run id, so both finish with exactly the payloads they have alone.
+set -euo pipefail
+bin=$1
+src=$2
+if [ "$(id -u)" -ne 0 ]; then echo "skipped: needs root for a network namespace"; exit 77; fi
+work=$(mktemp -d)
+ns=aerocosim-shared-$$
+cleanup() { ip netns del "$ns" 2>/dev/null || true; rm -rf "$work"; }
+trap cleanup EXIT
+sed 's/^duration_s: 10/duration_s: 1/' "$src/scenarios/rc_tracking.yaml" > "$work/short.yaml"
+ip netns add "$ns"
+ip netns exec "$ns" ip link set lo up
+ip netns exec "$ns" ip link set lo multicast on
+ip netns exec "$ns" ip route add 224.0.0.0/4 dev lo
+ip netns exec "$ns" "$bin/aerocosim" run "$work/short.yaml" --seed 7 --no-progress --out "$work/a" > "$work/a.txt" 2>&1 &
+a=$!
+ip netns exec "$ns" "$bin/aerocosim" run "$work/short.yaml" --seed 8 --no-progress --out "$work/b" > "$work/b.txt" 2>&1 &
+b=$!
+status=0
+wait "$a" || { echo "run a failed:"; cat "$work/a.txt"; status=1; }
+wait "$b" || { echo "run b failed:"; cat "$work/b.txt"; status=1; }
+[ "$status" -eq 0 ] || exit 1
+grep -q "ignoring messages of another run" "$work/a.txt" "$work/b.txt" || { echo "the runs never met on the bus"; exit 1; }
+"$bin/aerocosim" run "$work/short.yaml" --seed 7 --inprocess --no-progress --out "$work/a-alone" > /dev/null
+"$bin/aerocosim" run "$work/short.yaml" --seed 8 --inprocess --no-progress --out "$work/b-alone" > /dev/null
+"$bin/aerocosim" diff "$work/a" "$work/a-alone"
+"$bin/aerocosim" diff "$work/b" "$work/b-alone"

@@ -113,6 +113,12 @@ std::string Inbox::pendingGaps() const {
   return s;
 }
 
+bool Inbox::hasOpenGaps() const {
+  for (const auto& [ch, t] : tracks_)
+    if (!t.held.empty()) return true;
+  return false;
+}
+
 void Inbox::requestOpenGaps() {
   if (!request_resend_) return;
   for (const auto& [ch, t] : tracks_)

@@ -127,6 +127,7 @@ class Inbox {
   std::string pendingGaps() const;
   /// Asks again for every gap still open (a resend can be lost too).
   void requestOpenGaps();
+  bool hasOpenGaps() const;
 
  private:
   struct Track {

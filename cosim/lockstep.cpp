@@ -77,15 +77,23 @@ bool LockstepParticipant::finished() const {
 void LockstepParticipant::poll() {
   if (finished_) return;
   if (!started_ && WallClock::now() - last_hello_ > kHelloInterval) sayHello();
-  if (has_pending_ && WallClock::now() - last_progress_ > kRepairAfter && WallClock::now() - last_repair_ > kRepairAfter) {
-    // A barrier we cannot reach: the messages after our last one never came.
-    for (int i = 0; i < pending_.n_channels; ++i) {
-      const std::string& ch = pending_.channel[i];
-      if (inbox_.subscribesTo(ch) && inbox_.lastSeq(ch) < pending_.last_seq[i])
-        publisher_.requestResend(ch, inbox_.lastSeq(ch) + 1, pending_.last_seq[i]);
+  const auto now = WallClock::now();
+  if (now - last_repair_ > kRepairAfter) {
+    if (has_pending_ && now - last_progress_ > kRepairAfter) {
+      // A barrier we cannot reach: the messages after our last one never came.
+      for (int i = 0; i < pending_.n_channels; ++i) {
+        const std::string& ch = pending_.channel[i];
+        if (inbox_.subscribesTo(ch) && inbox_.lastSeq(ch) < pending_.last_seq[i])
+          publisher_.requestResend(ch, inbox_.lastSeq(ch) + 1, pending_.last_seq[i]);
+      }
+      last_repair_ = now;
     }
-    inbox_.requestOpenGaps();
-    last_repair_ = WallClock::now();
+    // A gap held open (the tick itself may wait behind it) is asked for again, pending or
+    // not: the first request, or its answer, can be lost too.
+    if (inbox_.hasOpenGaps()) {
+      inbox_.requestOpenGaps();
+      last_repair_ = now;
+    }
   }
   if (secondsSince(last_progress_) > timeout_s_) {
     std::ostringstream msg;

@@ -157,6 +157,7 @@ void Inbox::deliver(const lcm::ReceiveBuffer* rbuf, const std::string& channel) 
 }
 
 void Inbox::handle(const lcm::ReceiveBuffer* rbuf, const std::string& channel) {
+  if (lose_one_in_ > 0 && ++received_ % lose_one_in_ == 0) return;  // injected loss
   RawHeader h;
   const bool has_header = peekHeader(rbuf->data, rbuf->data_size, h);
   if (has_header && run_id_ >= 0 && h.run_id != run_id_) {  // another run on the same bus

@@ -104,6 +104,8 @@ class Inbox {
   void afterEach(std::function<void()> f) { after_each_ = std::move(f); }
   /// Messages of another run (another run id on the same LCM URL) are dropped and counted.
   void expectRun(int64_t run_id) { run_id_ = run_id; }
+  /// Fault injection: lose the n-th, 2n-th... datagram received, as a full socket would. 0 = off.
+  void loseOneIn(int64_t n) { lose_one_in_ = n; }
   int64_t foreignMessages() const { return foreign_; }
   /// How to ask for missing messages (wired to the owner's Publisher::requestResend).
   void onGap(std::function<void(const std::string&, int64_t, int64_t)> f) { request_resend_ = std::move(f); }
@@ -147,6 +149,7 @@ class Inbox {
   std::map<std::string, Track> tracks_;
   int64_t repaired_ = 0;
   int64_t run_id_ = -1, foreign_ = 0;
+  int64_t lose_one_in_ = 0, received_ = 0;
   bool gated_ = false;
   std::string ungated_;
   struct Gated {

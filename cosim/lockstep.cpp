@@ -57,6 +57,7 @@ LockstepParticipant::LockstepParticipant(lcm::LCM& lcm, std::string name, Schedu
   inbox_.expectRun(publisher_.runId());
   inbox_.onGap([this](const std::string& ch, int64_t first, int64_t last) { publisher_.requestResend(ch, first, last); });
   publisher_.dropOneIn(scenario.lockstep.drop_one_in);
+  inbox_.loseOneIn(scenario.lockstep.receive_drop_one_in);
   last_progress_ = WallClock::now();
   sayHello();
 }

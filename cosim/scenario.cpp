@@ -278,6 +278,7 @@ template <typename V> void visitFields(V& v, LockstepConfig& l) {
   v.field("timeout_s", l.timeout_s, Check::positive());
   v.field("logger_period_ticks", l.logger_period_ticks, Check::range(1, 100000));
   v.field("drop_one_in", l.drop_one_in, Check::range(0, 1000000000));
+  v.field("receive_drop_one_in", l.receive_drop_one_in, Check::range(0, 1000000000));
 }
 template <typename V> void visitFields(V& v, Scenario& s) {
   v.field("name", s.name);

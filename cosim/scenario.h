@@ -103,6 +103,7 @@ struct LockstepConfig {
   double timeout_s = 20.0;         ///< wall time a participant may take before the run fails
   int64_t logger_period_ticks = 10; ///< the logger confirms what it has written every N ticks
   int64_t drop_one_in = 0;          ///< fault injection: every publisher drops 1 message in N (0 = off)
+  int64_t receive_drop_one_in = 0;  ///< fault injection: every receiver loses 1 datagram in N (0 = off)
 };
 
 struct Scenario {

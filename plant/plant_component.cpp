@@ -31,6 +31,7 @@ PlantComponent::PlantComponent(lcm::LCM& lcm, const Scenario& scenario, std::vec
       pub_(lcm, "plant", runIdOf(scenario)),
       master_(inbox_, pub_, std::move(participants), scenario.lockstep.timeout_s) {
   pub_.dropOneIn(scenario.lockstep.drop_one_in);
+  inbox_.loseOneIn(scenario.lockstep.receive_drop_one_in);
   inbox_.on<actuator_cmd_t>(channels::kActuatorCmd, [this](const actuator_cmd_t& c) {
     commands_.push_back(Command{c.header.tick + scenario_.controller.delay_ticks, {c.u_t, c.u_r, c.tau}});
   });

@@ -132,12 +132,13 @@ TEST(Runs, MultiProcessOverUdpmMatchesInProcess) {
   EXPECT_EQ(d.exit_code, 0) << d.output;
 }
 
-// One datagram in 50 never leaves its publisher: the protocol repairs every loss, so the
-// log is still identical to the in-process run.
+// One datagram in 50 never leaves its publisher, and every receiver loses one in 37 more:
+// the protocol repairs every loss, so the log is still identical to the in-process run.
 TEST(Runs, LostDatagramsAreRepaired) {
   if (!isRoot()) GTEST_SKIP() << "needs root for a private network namespace";
   const std::string dir = freshDir("lossy");
-  const std::string sc = scenarioWith(dir, "rc_tracking.yaml", "duration_s: 10", "duration_s: 1\nlockstep:\n  drop_one_in: 50");
+  const std::string sc = scenarioWith(dir, "rc_tracking.yaml", "duration_s: 10",
+                                      "duration_s: 1\nlockstep:\n  drop_one_in: 50\n  receive_drop_one_in: 37");
   runAndSummarize(sc, dir + "/multi", "--netns");
   runAndSummarize(sc, dir + "/in", "--inprocess");
   const CommandResult d = runCommand(aerocosim() + " diff " + dir + "/multi " + dir + "/in");

@@ -56,7 +56,8 @@ struct IntegratorConfig {
   double atol = 1e-12;          ///< cvode only
 };
 
-/// Outer loop (98) per flat output: poles of e^(4) + K4 e^(3) + ... + K1 e (+ Ki integral).
+/// Outer loop (98) per flat output: every root of the error polynomial at -pole_radps
+/// (see controller/outer_loop.h; its degree is the channel's relative degree, +1 with the integral).
 struct ChannelGains {
   double pole_radps = 5.0;   ///< all closed-loop poles placed at -pole_radps
   bool integral = true;      ///< add the integral term of Sec. VIII-A (5 poles instead of 4)

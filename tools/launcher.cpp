@@ -9,7 +9,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstring>
-#include <dirent.h>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <thread>
@@ -35,23 +35,14 @@ class RunError : public std::runtime_error {
 };
 
 bool isDirectoryWithFiles(const std::string& dir) {
-  DIR* d = opendir(dir.c_str());
-  if (!d) return false;
-  bool any = false;
-  while (dirent* e = readdir(d)) any = any || (std::strcmp(e->d_name, ".") != 0 && std::strcmp(e->d_name, "..") != 0);
-  closedir(d);
-  return any;
+  std::error_code ec;
+  return std::filesystem::is_directory(dir, ec) && !std::filesystem::is_empty(dir, ec);
 }
 
 void makeDirectories(const std::string& dir) {
-  std::string partial;
-  for (std::size_t i = 0; i <= dir.size(); ++i) {
-    if (i == dir.size() || dir[i] == '/') {
-      if (!partial.empty() && ::mkdir(partial.c_str(), 0755) != 0 && errno != EEXIST)
-        throw RunError("cannot create directory " + partial + ": " + std::strerror(errno), 2);
-    }
-    if (i < dir.size()) partial += dir[i];
-  }
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) throw RunError("cannot create directory " + dir + ": " + ec.message(), 2);
 }
 
 void writeFile(const std::string& path, const std::string& text) {

@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <map>
@@ -112,9 +113,8 @@ int sweepCommand(const SweepOptions& o) {
         }
       combos = next;
     }
-    if (::access(o.out_dir.c_str(), F_OK) == 0)
+    if (std::filesystem::exists(o.out_dir))
       throw std::invalid_argument(o.out_dir + " already exists; choose another --out (nothing was overwritten)");
-    if (std::system(("mkdir -p '" + o.out_dir + "'").c_str()) != 0) throw std::runtime_error("cannot create " + o.out_dir);
     for (std::size_t i = 0; i < combos.size(); ++i) {
       YAML::Node root = YAML::Load(base_text);
       for (std::size_t a = 0; a < o.axes.size(); ++a) {
@@ -129,7 +129,7 @@ int sweepCommand(const SweepOptions& o) {
       Point p;
       p.values = combos[i];
       p.dir = o.out_dir + "/" + name;
-      if (std::system(("mkdir -p '" + p.dir + "'").c_str()) != 0) throw std::runtime_error("cannot create " + p.dir);
+      std::filesystem::create_directories(p.dir);  // throws filesystem_error naming the path
       parseScenario(text, p.dir + "/scenario-in.yaml");  // every point is valid before anything runs
       std::ofstream(p.dir + "/scenario-in.yaml") << text;
       points.push_back(p);

@@ -140,7 +140,9 @@ TEST(DflLaw, HighestOutputDerivativesMatchFiniteDifferencesOfTheSimulatedMotion)
       const Eigen::Vector3d f0 = ydd(0, 0.0);
       for (int i = 0; i < 3; ++i) {
         const int r = dut.structure().relative_degree[i];
-        if (r > 2) EXPECT_NEAR(lin.y[i][2], f0[i], 1e-9 * (1 + std::fabs(f0[i]))) << caseName(c);
+        if (r > 2) {
+          EXPECT_NEAR(lin.y[i][2], f0[i], 1e-9 * (1 + std::fabs(f0[i]))) << caseName(c);
+        }
         double fd = f0[i];
         if (r == 4) {
           const double T = 1e-3;

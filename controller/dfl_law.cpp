@@ -175,9 +175,7 @@ Eigen::Vector3d DflLaw::inputs(const DflState& x, const Eigen::Vector3d& ubar) c
 }
 
 DflState DflLaw::hover(const Eigen::Vector3d& y0) const {
-  const pvtol::Equilibrium eq = structure_.com_output
-                                    ? pvtol::hoverEquilibriumAtCenterOfMass(model_, y0[0], y0[1], y0[2])
-                                    : pvtol::hoverEquilibrium(model_, y0[0], y0[1], y0[2]);
+  const pvtol::Equilibrium eq = pvtol::hoverEquilibrium(model_, y0, structure_.com_output);
   DflState x;
   for (int i = 0; i < model_.nq(); ++i) x.q[i] = eq.q[i];
   for (int j = 0; j < 3; ++j) x.u[j][0] = eq.u[j];

@@ -38,10 +38,8 @@ PlantComponent::PlantComponent(lcm::LCM& lcm, const Scenario& scenario, std::vec
   // Start hovering at the trajectory's first point (of P_M, or of the CoM for the RG/EG
   // laws), held by the true equilibrium input
   // (as if a controller had been flying the vehicle there before t = 0).
-  const Eigen::Vector3d& y0 = scenario.trajectory.start;
-  const pvtol::Equilibrium eq = referenceIsCenterOfMass(scenario)
-                                    ? pvtol::hoverEquilibriumAtCenterOfMass(truth_, y0[0], y0[1], y0[2])
-                                    : pvtol::hoverEquilibrium(truth_, y0[0], y0[1], y0[2]);
+  const pvtol::Equilibrium eq =
+      pvtol::hoverEquilibrium(truth_, scenario.trajectory.start, referenceIsCenterOfMass(scenario));
   for (int i = 0; i < nq_; ++i) x_[i] = eq.q[i];
   for (int j = 0; j < 3; ++j) u_cmd_[j] = u_applied_[j] = eq.u[j];
   integrator_ = std::make_unique<OdeIntegrator>(2 * nq_ + 3, &PlantComponent::rhs, this, scenario.integrator.method,

@@ -132,4 +132,9 @@ Equilibrium hoverEquilibriumAtCenterOfMass(const PvtolArmParams& p, double x_c, 
   return hoverEquilibrium(p, x_c - offset.x(), z_c - offset.y(), theta12);
 }
 
+Equilibrium hoverEquilibrium(const PvtolArmParams& p, const Eigen::Vector3d& y0, bool center_of_mass) {
+  return center_of_mass ? hoverEquilibriumAtCenterOfMass(p, y0[0], y0[1], y0[2])
+                        : hoverEquilibrium(p, y0[0], y0[1], y0[2]);
+}
+
 }  // namespace aerocosim::pvtol

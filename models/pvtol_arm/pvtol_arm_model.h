@@ -49,5 +49,7 @@ struct Equilibrium {
 Equilibrium hoverEquilibrium(const PvtolArmParams& p, double x_m, double z_m, double theta12);
 /// The same with the system CoM p_c (instead of P_M) at (x_c, z_c).
 Equilibrium hoverEquilibriumAtCenterOfMass(const PvtolArmParams& p, double x_c, double z_c, double theta12);
+/// Hover with the flat outputs y0 = [x z theta12] of P_M, or of the CoM when center_of_mass.
+Equilibrium hoverEquilibrium(const PvtolArmParams& p, const Eigen::Vector3d& y0, bool center_of_mass);
 
 }  // namespace aerocosim::pvtol

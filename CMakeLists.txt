@@ -31,13 +31,15 @@ endif()
 include(GNUInstallDirs)
 enable_testing()
 
-# Dependencies point down: tools -> components -> cosim -> lcmtypes; models depend on Eigen only.
+# Dependencies point down: tools -> components -> vehicles -> cosim -> lcmtypes; models depend on
+# Eigen only; the pure control math (controller/, aerocosim_control) sits beside models.
 add_subdirectory(lcmtypes)
 add_subdirectory(models)
 add_subdirectory(cosim)
+add_subdirectory(controller)
+add_subdirectory(vehicles)
 add_subdirectory(plant)
 add_subdirectory(sensors)
-add_subdirectory(controller)
 add_subdirectory(logger)
 add_subdirectory(tools)
 add_subdirectory(tests)

@@ -4,7 +4,7 @@ target_include_directories(aerocosim_control PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(aerocosim_control PUBLIC aerocosim_models)
 
 add_library(aerocosim_controller controller_component.cpp)
-target_link_libraries(aerocosim_controller PUBLIC aerocosim_control aerocosim_cosim)
+target_link_libraries(aerocosim_controller PUBLIC aerocosim_vehicles)
 
 add_executable(aerocosim-controller main.cpp)
 target_link_libraries(aerocosim-controller PRIVATE aerocosim_controller)

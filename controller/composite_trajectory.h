@@ -9,10 +9,36 @@
 #include <array>
 #include <vector>
 
-#include "cosim/scenario.h"
+#include <Eigen/Core>
+#include <string>
 #include "models/math/jet.h"
 
 namespace aerocosim {
+
+/// A rest-to-rest move of one flat output, smooth to the 6th derivative.
+struct TrajectoryMove {
+  std::string output = "x_m";  ///< x_m, z_m or theta12
+  double t0_s = 0.0;
+  double t1_s = 1.0;
+  double delta = 0.0;          ///< [m or rad] change of the output over the move
+};
+
+/// A sine on one flat output, faded in and out smoothly.
+struct TrajectorySine {
+  std::string output = "theta12";
+  double t0_s = 0.0;
+  double t1_s = 1.0;
+  double amplitude = 0.0;      ///< [m or rad]
+  double frequency_hz = 1.0;
+  double fade_s = 0.5;
+};
+
+/// Composite trajectory of the flat outputs y = [x_m z_m theta12]: start + moves + sines.
+struct TrajectoryConfig {
+  Eigen::Vector3d start{0.0, -1.0, 0.0};
+  std::vector<TrajectoryMove> moves;
+  std::vector<TrajectorySine> sines;
+};
 
 constexpr int kTrajectoryOrder = 6;
 using TrajectoryJet = Jet<kTrajectoryOrder>;

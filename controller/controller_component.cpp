@@ -2,17 +2,10 @@
 
 #include <cmath>
 
-#include "aerocosim/actuator_cmd_t.hpp"
 #include "aerocosim/event_t.hpp"
-#include "aerocosim/reference_t.hpp"
 #include "cosim/channels.h"
 
 namespace aerocosim {
-namespace {
-
-std::array<ChannelGains, 3> gainsOf(const ControllerConfig& c) { return {c.x_m, c.z_m, c.theta12}; }
-
-}  // namespace
 
 Schedule ControllerComponent::scheduleFor(const Scenario& s) {
   return Schedule{std::llround(s.rates.plant_hz / s.rates.controller_hz), 0};
@@ -20,125 +13,21 @@ Schedule ControllerComponent::scheduleFor(const Scenario& s) {
 
 ControllerComponent::ControllerComponent(lcm::LCM& lcm, const Scenario& scenario)
     : LockstepParticipant(lcm, "controller", scheduleFor(scenario), scenario),
-      scenario_(scenario),
-      trajectory_(scenario.trajectory),
-      law_(controllerCase(scenario), scenario.vehicle, gainsOf(scenario.controller),
-           CompensatorParams{scenario.controller.compensator_Jr, scenario.controller.compensator_kr}),
-      period_s_(scheduleFor(scenario).period * scenario.stepSeconds()) {
-  inbox().on<sensor_position_t>(channels::kSensorPosition, [this](const sensor_position_t& m) { position_ = m; });
-  inbox().on<sensor_attitude_t>(channels::kSensorAttitude, [this](const sensor_attitude_t& m) { attitude_ = m; });
-  inbox().on<sensor_joint_t>(channels::kSensorJoint, [this](const sensor_joint_t& m) { joint_ = m; });
-  // The controller's own states and its last new input start where the flatness map of the
-  // reference puts them at A_0 (the hover input, for a reference that starts at rest).
-  const FlatState start =
-      flatnessMap(law_, trajectory_.jets(scenario.controller.delay_ticks * scenario.stepSeconds()));
-  ext_ = start.x;
-  ubar_prev_ = start.ubar;
-}
-
-void ControllerComponent::raiseEvent(const tick_t& tick, const std::string& kind, const std::string& detail,
-                                     double value) {
-  event_t e;
-  e.source = name();
-  e.kind = kind;
-  e.detail = detail;
-  e.value = value;
-  publisher().publish(channels::forParticipant(channels::kEventPrefix, name()), e, tick.header.tick,
-                      tick.header.sim_time_ns);
-}
-
-void ControllerComponent::measuredState(DflState& x) const {
-  // Remark 3: only measured states. The camera sees P_C1; P_M = P_C1 + R1 d1 with the
-  // nominal d1 (zero for the RC and EC laws).
-  const double th1 = attitude_->theta1, w1 = attitude_->theta1_dot;
-  const Eigen::Vector2d d1 = law_.model().d1;
-  const double s1 = std::sin(th1), c1 = std::cos(th1);
-  x.q[0] = position_->p[0] + c1 * d1.x() + s1 * d1.y();
-  x.q[1] = position_->p[1] - s1 * d1.x() + c1 * d1.y();
-  x.qd[0] = position_->v[0] + (-s1 * d1.x() + c1 * d1.y()) * w1;
-  x.qd[1] = position_->v[1] + (-c1 * d1.x() - s1 * d1.y()) * w1;
-  x.q[2] = th1;
-  x.qd[2] = w1;
-  x.q[3] = th1 + joint_->theta2;
-  x.qd[3] = w1 + joint_->theta2_dot;
-  if (law_.model().joint == JointType::Elastic) {  // motor encoder
-    x.q[4] = th1 + joint_->theta_m;
-    x.qd[4] = w1 + joint_->theta_m_dot;
-  }
+      core_(scenario.vehiclePackage().makeController(scenario)) {
+  core_->subscribe(inbox());
 }
 
 void ControllerComponent::onTick(const tick_t& tick) {
-  if (!position_ || !attitude_ || !joint_) return;  // nothing measured yet: the plant holds its input
-  const double t = tick.header.sim_time_ns * 1e-9;
-
-  // Sampled-data timing. ext_ holds the extension at A_k = t_k + delay, where the command
-  // computed now starts to act; the plant holds it for one period T. The law is evaluated
-  // at the middle of that interval, on the state predicted there by the model from the
-  // measured sample (delay compensation without numerical differentiation), so that
-  // y^(r) = v holds on average over the interval. The measured state is as old as the
-  // attitude sample it is built on; the 30 Hz position is zero-order held, as in the paper.
-  const double delay = scenario_.controller.delay_ticks * scenario_.stepSeconds();
-  const double T = period_s_;
-  const double back = (t - attitude_->header.sim_time_ns * 1e-9) + delay;  // sample -> A_k
-  DflState sample = law_.advanceIntegrators(ext_, ubar_prev_, -back);
-  measuredState(sample);
-  if (law_.structure().compensator) {  // the compensator state at the sample time, to second order
-    const CompensatorParams& cp = law_.compensator();
-    const double acc = (ubar_prev_[1] - cp.kr * (ext_.theta_r - sample.q[2])) / cp.Jr;
-    sample.theta_r = ext_.theta_r - ext_.theta_r_dot * back + 0.5 * acc * back * back;
-    sample.theta_r_dot = ext_.theta_r_dot - acc * back;
-  }
-  // The state at A_k, with the controller's own states exactly as it holds them.
-  DflState at_start = law_.predict(sample, ubar_prev_, back);
-  at_start.u = ext_.u;
-  at_start.theta_r = ext_.theta_r;
-  at_start.theta_r_dot = ext_.theta_r_dot;
-  DflState mid = law_.predict(at_start, ubar_prev_, 0.5 * T);
-
-  // Singularity guard: Gbar is singular at u_t = 0 ((17), (43), (68), (88)).
-  const double guard = scenario_.controller.thrust_guard_n;
-  if (mid.u[0][0] < guard) {
-    if (!guard_active_) raiseEvent(tick, "thrust_guard", "u_t below the guard in the decoupling inverse", mid.u[0][0]);
-    mid.u[0][0] = guard;
-    guard_active_ = true;
-  } else {
-    guard_active_ = false;
-  }
-  const double t_mid = t + delay + 0.5 * T;
-  const FlatOutputReference ref = trajectory_.at(t_mid);
-  const DflLaw::Result r = law_.compute(mid, ref, integral_e_);
-  for (int i = 0; i < 3; ++i) integral_e_[i] += (ref.d[0][i] - r.lin.y[i][0]) * T;
-
-  // The plant holds the command over [A_k, A_k + T]: send the inputs at its middle. The
-  // same expansion gives the controller's own states at A_k+1.
-  const double times[2] = {0.5 * T, T};
-  DflState at_mid_and_next[2];
-  law_.predict(at_start, r.ubar, times, 2, at_mid_and_next);
-  const Eigen::Vector3d u = law_.inputs(at_mid_and_next[0], r.ubar);
-  actuator_cmd_t cmd;
-  cmd.u_t = u[0];
-  cmd.u_r = u[1];
-  cmd.tau = u[2];
-  publisher().publish(channels::kActuatorCmd, cmd, tick.header.tick, tick.header.sim_time_ns);
-
-  const FlatOutputReference ref_now = trajectory_.at(t);
-  reference_t rm;
-  rm.center_of_mass = law_.structure().com_output ? 1 : 0;
-  for (int i = 0; i < 3; ++i) {
-    rm.y[i] = ref_now.d[0][i];
-    rm.y_d1[i] = ref_now.d[1][i];
-    rm.y_d2[i] = ref_now.d[2][i];
-    rm.y_d3[i] = ref_now.d[3][i];
-    rm.y_d4[i] = ref_now.d[4][i];
-  }
-  publisher().publish(channels::kReference, rm, tick.header.tick, tick.header.sim_time_ns);
-
-  // Advance the controller's own states to A_k+1 under the new input.
-  const DflState& next = at_mid_and_next[1];
-  ext_.u = next.u;
-  ext_.theta_r = next.theta_r;
-  ext_.theta_r_dot = next.theta_r_dot;
-  ubar_prev_ = r.ubar;
+  ControllerContext ctx{publisher(), [&](const std::string& kind, const std::string& detail, double value) {
+                          event_t e;
+                          e.source = name();
+                          e.kind = kind;
+                          e.detail = detail;
+                          e.value = value;
+                          publisher().publish(channels::forParticipant(channels::kEventPrefix, name()), e,
+                                              tick.header.tick, tick.header.sim_time_ns);
+                        }};
+  core_->act(tick, ctx);
 }
 
 }  // namespace aerocosim

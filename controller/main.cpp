@@ -1,10 +1,12 @@
 /// @file
-/// aerocosim-controller: the controller process (RC DFL on measured states).
+/// aerocosim-controller: the controller process (the vehicle's control laws on measured states).
 #include "controller/controller_component.h"
 #include "cosim/process_loop.h"
 #include "cosim/process_main.h"
+#include "vehicles/builtin_vehicles.h"
 
 int main(int argc, char** argv) {
+  aerocosim::registerBuiltinVehicles();
   return aerocosim::processMain(argc, argv, "aerocosim-controller", [](lcm::LCM& lcm, const aerocosim::Scenario& s,
                                                                         const aerocosim::ProcessOptions&) {
     aerocosim::ControllerComponent controller(lcm, s);

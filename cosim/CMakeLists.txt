@@ -1,4 +1,5 @@
-# The co-simulation runtime: scenarios, bus seam, lockstep protocol, seeding.
+# The co-simulation runtime (knows no vehicle): scenarios, vehicle seam and registry, bus seam,
+# lockstep protocol, seeding.
 add_library(aerocosim_cosim
   scenario.cpp
   channels.cpp
@@ -6,7 +7,7 @@ add_library(aerocosim_cosim
   bus.cpp
   lockstep.cpp
   process_loop.cpp
-  true_parameters.cpp
+  vehicle_registry.cpp
   process_main.cpp)
 target_include_directories(aerocosim_cosim PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(aerocosim_cosim PUBLIC aerocosim_lcmtypes aerocosim_models yaml-cpp CLI11::CLI11)
+target_link_libraries(aerocosim_cosim PUBLIC aerocosim_lcmtypes aerocosim_models yaml-cpp CLI11::CLI11 nlohmann_json::nlohmann_json)

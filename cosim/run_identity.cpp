@@ -1,6 +1,22 @@
 #include "cosim/run_identity.h"
 
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <fstream>
+
 namespace aerocosim {
+namespace {
+
+uint64_t splitmix64(uint64_t z) {
+  z += 0x9e3779b97f4a7c15ull;
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+  return z ^ (z >> 31);
+}
+
+}  // namespace
 
 uint64_t hash64(const std::string& text) {
   uint64_t h = 1469598103934665603ull;
@@ -11,19 +27,28 @@ uint64_t hash64(const std::string& text) {
   return h;
 }
 
-int64_t runIdOf(const std::string& resolved_scenario_yaml) {
-  return static_cast<int64_t>(hash64(resolved_scenario_yaml) >> 1);
+int64_t scenarioHash(const Scenario& scenario) {
+  return static_cast<int64_t>(hash64(dumpScenario(scenario, false)) >> 1);
 }
 
-int64_t runIdOf(const Scenario& scenario) { return runIdOf(dumpScenario(scenario)); }
+int64_t runIdOf(const Scenario& scenario) { return scenario.run_id != 0 ? scenario.run_id : scenarioHash(scenario); }
+
+int64_t newRunId() {
+  // The kernel's randomness, mixed with time, pid and a counter (so even without
+  // /dev/urandom two launches, or two runs of one sweep, never share an id).
+  static std::atomic<uint64_t> counter{0};
+  uint64_t entropy = 0;
+  std::ifstream urandom("/dev/urandom", std::ios::binary);
+  urandom.read(reinterpret_cast<char*>(&entropy), sizeof(entropy));
+  const uint64_t now = static_cast<uint64_t>(std::chrono::high_resolution_clock::now().time_since_epoch().count());
+  uint64_t id = splitmix64(entropy ^ splitmix64(now ^ (static_cast<uint64_t>(getpid()) << 32) ^ ++counter));
+  id >>= 1;  // positive as int64
+  return id == 0 ? 1 : static_cast<int64_t>(id);
+}
 
 uint64_t streamSeed(uint64_t scenario_seed, const std::string& stream) {
   // splitmix64 of the mixed value: well-spread seeds even for seeds 1, 2, 3...
-  uint64_t z = scenario_seed ^ hash64(stream);
-  z += 0x9e3779b97f4a7c15ull;
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
-  return z ^ (z >> 31);
+  return splitmix64(scenario_seed ^ hash64(stream));
 }
 
 }  // namespace aerocosim

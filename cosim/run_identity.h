@@ -1,7 +1,8 @@
 #pragma once
 /// @file
-/// Deterministic identities: the run id (hash of the resolved scenario) and the seeds of
-/// every random stream, derived from the scenario seed and the stream's name.
+/// Identities: the run id that tells one launch from every other on a bus, the scenario
+/// hash that says which experiment it was, and the seeds of every random stream, derived
+/// from the scenario seed and the stream's name.
 
 #include <cstdint>
 #include <string>
@@ -12,10 +13,13 @@ namespace aerocosim {
 
 /// FNV-1a 64-bit hash.
 uint64_t hash64(const std::string& text);
-/// Run id of a resolved scenario text (which contains the seed), as a positive int64.
-int64_t runIdOf(const std::string& resolved_scenario_yaml);
-/// The same of a scenario (through its resolved text).
+/// Hash of the resolved scenario without its run id (same experiment, same hash), positive.
+int64_t scenarioHash(const Scenario& scenario);
+/// The run id messages carry: the launch's (scenario.run_id), or the scenario hash when the
+/// scenario was never launched (components built directly, in tests).
 int64_t runIdOf(const Scenario& scenario);
+/// A fresh positive run id for a launch: different for every call, in every process.
+int64_t newRunId();
 /// Seed of a named random stream ("plant.deviations", "sensor.noise", ...).
 uint64_t streamSeed(uint64_t scenario_seed, const std::string& stream);
 

@@ -5,8 +5,10 @@
 #include "cosim/process_loop.h"
 #include "cosim/process_main.h"
 #include "logger/logger_component.h"
+#include "vehicles/builtin_vehicles.h"
 
 int main(int argc, char** argv) {
+  aerocosim::registerBuiltinVehicles();
   return aerocosim::processMain(argc, argv, "aerocosim-logger", [](lcm::LCM& lcm, const aerocosim::Scenario& s,
                                                                     const aerocosim::ProcessOptions& o) {
     if (o.log_path.empty()) throw std::runtime_error("--log is required");

@@ -1,6 +1,6 @@
 add_library(aerocosim_plant ode_integrator.cpp plant_component.cpp)
 target_include_directories(aerocosim_plant PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(aerocosim_plant PUBLIC aerocosim_cosim aerocosim_models
+target_link_libraries(aerocosim_plant PUBLIC aerocosim_vehicles
   SUNDIALS::arkode_shared SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared
   SUNDIALS::sunmatrixdense_shared SUNDIALS::sunlinsoldense_shared)
 target_compile_definitions(aerocosim_plant PRIVATE AEROCOSIM_REVISION="${AEROCOSIM_REVISION}")

@@ -5,8 +5,10 @@
 #include "cosim/process_loop.h"
 #include "cosim/process_main.h"
 #include "plant/plant_component.h"
+#include "vehicles/builtin_vehicles.h"
 
 int main(int argc, char** argv) {
+  aerocosim::registerBuiltinVehicles();
   using namespace aerocosim;
   return processMain(argc, argv, "aerocosim-plant", [](lcm::LCM& lcm, const Scenario& s, const ProcessOptions& o) {
     PlantComponent plant(lcm, s, o.participants);

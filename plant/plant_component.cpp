@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <thread>
-#include <Eigen/Core>
 
 #include "aerocosim/actuator_cmd_t.hpp"
 #include "aerocosim/health_t.hpp"
@@ -11,8 +10,6 @@
 #include "aerocosim/run_meta_t.hpp"
 #include "cosim/channels.h"
 #include "cosim/run_identity.h"
-#include "models/pvtol_arm/pvtol_arm_model.h"
-#include "cosim/true_parameters.h"
 
 #ifndef AEROCOSIM_REVISION
 #define AEROCOSIM_REVISION "unknown"
@@ -22,8 +19,9 @@ namespace aerocosim {
 
 PlantComponent::PlantComponent(lcm::LCM& lcm, const Scenario& scenario, std::vector<std::string> participants)
     : scenario_(scenario),
-      truth_(trueParameters(scenario)),
-      nq_(truth_.nq()),
+      model_(scenario.vehiclePackage().makePlant(scenario)),
+      nx_(model_->stateSize()),
+      nu_(model_->inputSize()),
       n_ticks_(scenario.numTicks()),
       step_ns_(scenario.stepNanoseconds()),
       health_every_(std::max<int64_t>(1, std::llround(scenario.rates.plant_hz))),
@@ -33,29 +31,30 @@ PlantComponent::PlantComponent(lcm::LCM& lcm, const Scenario& scenario, std::vec
   pub_.dropOneIn(scenario.lockstep.drop_one_in);
   inbox_.loseOneIn(scenario.lockstep.receive_drop_one_in);
   inbox_.on<actuator_cmd_t>(channels::kActuatorCmd, [this](const actuator_cmd_t& c) {
-    commands_.push_back(Command{c.header.tick + scenario_.controller.delay_ticks, {c.u_t, c.u_r, c.tau}});
+    // A command is never integrated unless it is the model's size and finite: otherwise the
+    // last valid one stays held, and the rejection is counted.
+    bool valid = c.nu == nu_;
+    for (int j = 0; valid && j < nu_; ++j) valid = std::isfinite(c.u[j]);
+    if (!valid) {
+      ++rejected_commands_;
+      return;
+    }
+    commands_.push_back(Command{c.header.tick + scenario_.controller_delay_ticks, c.u});
   });
-  // Start hovering at the trajectory's first point (of P_M, or of the CoM for the RG/EG
-  // laws), held by the true equilibrium input
-  // (as if a controller had been flying the vehicle there before t = 0).
-  const pvtol::Equilibrium eq =
-      pvtol::hoverEquilibrium(truth_, scenario.trajectory.start, referenceIsCenterOfMass(scenario));
-  for (int i = 0; i < nq_; ++i) x_[i] = eq.q[i];
-  for (int j = 0; j < 3; ++j) u_cmd_[j] = u_applied_[j] = eq.u[j];
-  integrator_ = std::make_unique<OdeIntegrator>(2 * nq_ + 3, &PlantComponent::rhs, this, scenario.integrator.method,
+  x_.assign(nx_, 0.0);
+  u_cmd_.assign(nu_, 0.0);
+  saturated_.assign(nu_, 0);
+  model_->initialState(x_.data(), u_cmd_.data());
+  u_applied_ = u_cmd_;
+  integrator_ = std::make_unique<OdeIntegrator>(nx_, &PlantComponent::rhs, this, scenario.integrator.method,
                                                 scenario.stepSeconds(), scenario.integrator.rtol,
                                                 scenario.integrator.atol);
   integrator_->reset(0.0, x_.data());
 }
 
-void PlantComponent::rhs(double /*t*/, const double* x, double* xdot, void* self) {
+void PlantComponent::rhs(double t, const double* x, double* xdot, void* self) {
   auto* me = static_cast<PlantComponent*>(self);
-  const int n = me->nq_;
-  for (int i = 0; i < n; ++i) xdot[i] = x[n + i];
-  pvtol::forwardDynamics(me->truth_, x, x + n, me->u_applied_.data(), xdot + n);
-  // The work of each input is integrated with the state, so the energy balance of a run
-  // (work in = energy change) holds to the integrator's accuracy, not a sampling one.
-  pvtol::inputPower(me->truth_, x, x + n, me->u_applied_.data(), xdot + 2 * n);
+  me->model_->derivatives(t, x, me->u_applied_.data(), xdot);
 }
 
 void PlantComponent::poll() {
@@ -89,12 +88,22 @@ void PlantComponent::poll() {
 
 void PlantComponent::start() {
   run_meta_t meta;
-  meta.scenario_yaml = dumpScenario(scenario_);
+  meta.scenario_yaml = dumpScenario(scenario_, false);
+  meta.scenario_hash = scenarioHash(scenario_);
   meta.seed = static_cast<int64_t>(scenario_.seed);
   meta.revision = AEROCOSIM_REVISION;
-  meta.case_name = caseName(scenario_.plant_case);
+  meta.vehicle = scenario_.vehicle->type();
+  meta.case_name = scenario_.vehicle->variant();
   meta.step_s = scenario_.stepSeconds();
   meta.n_ticks = n_ticks_;
+  meta.q_names = model_->configurationNames();
+  meta.nq = static_cast<int32_t>(meta.q_names.size());
+  meta.v_names = model_->velocityNames();
+  meta.nv = static_cast<int32_t>(meta.v_names.size());
+  meta.input_names = model_->inputNames();
+  meta.nu = static_cast<int32_t>(meta.input_names.size());
+  meta.extra_names = model_->extraNames();
+  meta.n_extra = static_cast<int32_t>(meta.extra_names.size());
   pub_.publish(channels::kRunMeta, meta, 0, 0);
   wall_start_ = WallClock::now();
   runToBarrier();
@@ -126,42 +135,26 @@ void PlantComponent::step() {
     changed = true;
   }
   if (changed) {
-    const ActuatorLimits& L = scenario_.limits;
-    const double lo[3] = {L.ut_min, -L.ur_max, -L.tau_max}, hi[3] = {L.ut_max, L.ur_max, L.tau_max};
-    for (int j = 0; j < 3; ++j) {
-      u_applied_[j] = std::clamp(u_cmd_[j], lo[j], hi[j]);
-      saturated_[j] = u_applied_[j] != u_cmd_[j];
-    }
+    model_->applyLimits(u_cmd_.data(), u_applied_.data(), saturated_.data());
     integrator_->reset(tick_ * scenario_.stepSeconds(), x_.data());  // input discontinuity
   }
   ++tick_;
-  integrator_->advanceTo(tick_ * scenario_.stepSeconds(), x_.data());
-  for (int i = 0; i < 2 * nq_; ++i)
-    if (!std::isfinite(x_[i]) || std::fabs(x_[i]) > 1e4)
-      throw LockstepError("plant: the state diverged at t = " + std::to_string(tick_ * scenario_.stepSeconds()) +
-                          " s (coordinate " + std::to_string(i) + " = " + std::to_string(x_[i]) + ")");
+  const double t = tick_ * scenario_.stepSeconds();
+  integrator_->advanceTo(t, x_.data());
+  try {
+    if (model_->afterStep(t, x_.data())) integrator_->reset(t, x_.data());  // projected onto its manifold
+  } catch (const std::runtime_error& e) {
+    throw LockstepError(e.what());
+  }
 }
 
 void PlantComponent::publishState() {
-  plant_state_t m;
-  m.nq = nq_;
-  m.q.assign(x_.begin(), x_.begin() + nq_);
-  m.qd.assign(x_.begin() + nq_, x_.begin() + 2 * nq_);
-  for (int j = 0; j < 3; ++j) {
-    m.u_cmd[j] = u_cmd_[j];
-    m.u_applied[j] = u_applied_[j];
-    m.saturated[j] = saturated_[j];
-  }
-  const Eigen::Map<const Eigen::VectorXd> q(x_.data(), nq_), qd(x_.data() + nq_, nq_);
-  m.kinetic_energy = pvtol::kineticEnergy(truth_, q, qd);
-  const bool elastic = truth_.joint == JointType::Elastic;
-  m.spring_deflection = elastic ? q[3] - q[4] : 0.0;
-  m.spring_torque = elastic ? truth_.ke * m.spring_deflection : 0.0;
-  m.elastic_energy = 0.5 * m.spring_torque * m.spring_deflection;
-  m.gravity_energy = pvtol::potentialEnergy(truth_, q) - m.elastic_energy;
-  m.energy = m.kinetic_energy + m.gravity_energy + m.elastic_energy;
-  pvtol::inputPower(truth_, x_.data(), x_.data() + nq_, u_applied_.data(), m.input_power);
-  for (int j = 0; j < 3; ++j) m.work[j] = x_[2 * nq_ + j];
+  plant_state_t& m = state_msg_;  // reused: its arrays keep their capacity
+  m.nu = nu_;
+  m.u_cmd = u_cmd_;
+  m.u_applied = u_applied_;
+  m.saturated = saturated_;
+  model_->fillState(x_.data(), u_applied_.data(), m);
   pub_.publish(channels::kPlantState, m, tick_, tick_ * step_ns_);
 }
 

@@ -1,12 +1,11 @@
 #pragma once
 /// @file
-/// The plant: integrates the true PVTOL-arm dynamics with SUNDIALS one plant step at a
-/// time, applies the actuator limits as hard thresholds, publishes the truth every step,
-/// and is the lockstep time master.
+/// The plant host: integrates any vehicle's plant model (cosim/vehicle.h) with SUNDIALS one
+/// plant step at a time, applies the actuator limits as hard thresholds, publishes the truth
+/// every step, and is the lockstep time master.
 
 #include <lcm/lcm-cpp.hpp>
 
-#include <array>
 #include <deque>
 #include <memory>
 #include <string>
@@ -15,7 +14,7 @@
 #include "cosim/bus.h"
 #include "cosim/lockstep.h"
 #include "cosim/scenario.h"
-#include "models/pvtol_arm/pvtol_arm_dynamics.h"
+#include "cosim/vehicle.h"
 #include "plant/ode_integrator.h"
 
 namespace aerocosim {
@@ -36,7 +35,7 @@ class PlantComponent {
   void poll();
   bool finished() const { return phase_ == Phase::Finished; }
   PlantReport report() const;
-  const PvtolArmParams& trueParams() const { return truth_; }
+  const PlantModel& model() const { return *model_; }
   /// Pace the run to `speed` times real time at most (0: as fast as possible). The lockstep
   /// and every payload stay the same; only the wall clock changes (live watching, lcm-spy).
   void setPace(double speed) { pace_ = speed; }
@@ -45,7 +44,7 @@ class PlantComponent {
   enum class Phase { WaitHellos, WaitDone, Finished };
   struct Command {
     int64_t apply_tick;
-    std::array<double, 3> u;
+    std::vector<double> u;
   };
   static void rhs(double t, const double* x, double* xdot, void* self);
   void start();
@@ -55,16 +54,18 @@ class PlantComponent {
   void publishHealth(const std::string& status);
 
   const Scenario& scenario_;
-  PvtolArmParams truth_;
-  int nq_;
+  std::unique_ptr<PlantModel> model_;
+  int nx_, nu_;
   int64_t n_ticks_, step_ns_, health_every_;
   Inbox inbox_;
   Publisher pub_;
   LockstepMaster master_;
   std::unique_ptr<OdeIntegrator> integrator_;
-  std::array<double, 2 * pvtol::kMaxQ + 3> x_{};  ///< q, qd, then the work of each input [J]
-  std::array<double, 3> u_cmd_{}, u_applied_{};
-  std::array<int8_t, 3> saturated_{};
+  std::vector<double> x_;  ///< the model's state
+  std::vector<double> u_cmd_, u_applied_;
+  std::vector<int8_t> saturated_;
+  int64_t rejected_commands_ = 0;  ///< commands of the wrong size or not finite (held the last valid one)
+  plant_state_t state_msg_;
   std::deque<Command> commands_;
   int64_t tick_ = 0;
   Phase phase_ = Phase::WaitHellos;

@@ -6,20 +6,23 @@
 #   aerocosim sweep scenarios/ec_swing.yaml --vary "trajectory.sines[0].amplitude=0.01,0.02,0.03,0.04" --out runs/swing
 # (a point is within the limits when its summary shows no saturation).
 name: ec_swing
-case: EC
 seed: 7
 duration_s: 5
 rates:
   plant_hz: 1000
-  position_hz: 1000
-  attitude_hz: 1000
-  joint_hz: 1000
   controller_hz: 500
-controller:
-  x_m: {pole_radps: 5.0, integral: true}
-  z_m: {pole_radps: 5.0, integral: true}
-  theta12: {pole_radps: 10.0, integral: true}
-trajectory:
-  start: [0.0, -1.0, 0.0]
-  sines:
-    - {output: theta12, t0_s: 0.5, t1_s: 4.5, amplitude: 0.03, frequency_hz: 3.0, fade_s: 1.0}
+vehicle:
+  type: pvtol_arm
+  case: EC
+  sensor_rates:
+    position_hz: 1000
+    attitude_hz: 1000
+    joint_hz: 1000
+  controller:
+    x_m: {pole_radps: 5.0, integral: true}
+    z_m: {pole_radps: 5.0, integral: true}
+    theta12: {pole_radps: 10.0, integral: true}
+  trajectory:
+    start: [0.0, -1.0, 0.0]
+    sines:
+      - {output: theta12, t0_s: 0.5, t1_s: 4.5, amplitude: 0.03, frequency_hz: 3.0, fade_s: 1.0}

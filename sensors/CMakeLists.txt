@@ -1,6 +1,6 @@
 add_library(aerocosim_sensors sensor_component.cpp)
 target_include_directories(aerocosim_sensors PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(aerocosim_sensors PUBLIC aerocosim_cosim)
+target_link_libraries(aerocosim_sensors PUBLIC aerocosim_vehicles)
 add_executable(aerocosim-sensor main.cpp)
 target_link_libraries(aerocosim-sensor PRIVATE aerocosim_sensors)
 install(TARGETS aerocosim-sensor RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -3,8 +3,10 @@
 #include "cosim/process_loop.h"
 #include "cosim/process_main.h"
 #include "sensors/sensor_component.h"
+#include "vehicles/builtin_vehicles.h"
 
 int main(int argc, char** argv) {
+  aerocosim::registerBuiltinVehicles();
   return aerocosim::processMain(argc, argv, "aerocosim-sensor", [](lcm::LCM& lcm, const aerocosim::Scenario& s,
                                                                     const aerocosim::ProcessOptions&) {
     aerocosim::SensorComponent sensor(lcm, s);

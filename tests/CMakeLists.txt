@@ -1,21 +1,25 @@
 include(GoogleTest)
 
+# gtest's main with the vehicles registered (scenarios name their vehicle).
+add_library(aerocosim_test_main STATIC test_main.cpp)
+target_link_libraries(aerocosim_test_main PUBLIC aerocosim_vehicles GTest::gtest)
+
 add_executable(test_models models/test_pvtol_arm_model.cpp)
 target_link_libraries(test_models PRIVATE aerocosim_models GTest::gtest_main)
 gtest_discover_tests(test_models)
 
 add_executable(test_control controller/test_dfl_law.cpp controller/test_flatness_map.cpp)
-target_link_libraries(test_control PRIVATE aerocosim_control aerocosim_cosim GTest::gtest_main)
+target_link_libraries(test_control PRIVATE aerocosim_control aerocosim_test_main)
 target_compile_definitions(test_control PRIVATE AEROCOSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(test_control)
 
 add_executable(test_cosim cosim/test_scenario.cpp cosim/test_bus.cpp cosim/test_true_parameters.cpp)
-target_link_libraries(test_cosim PRIVATE aerocosim_cosim GTest::gtest_main)
+target_link_libraries(test_cosim PRIVATE aerocosim_test_main)
 target_compile_definitions(test_cosim PRIVATE AEROCOSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(test_cosim)
 
 add_executable(test_plant plant/test_ode_integrator.cpp)
-target_link_libraries(test_plant PRIVATE aerocosim_plant GTest::gtest_main)
+target_link_libraries(test_plant PRIVATE aerocosim_plant aerocosim_test_main)
 gtest_discover_tests(test_plant)
 
 # End-to-end: drive the real command line (its processes must be built first).
@@ -42,3 +46,6 @@ add_test(NAME Types.JarHoldsEveryMessageType
 add_test(NAME Runs.ConcurrentRunsOnOneBusKeepApart
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/concurrent_runs_share_a_bus.sh ${PROJECT_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR})
 set_tests_properties(Runs.ConcurrentRunsOnOneBusKeepApart PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
+add_test(NAME Runs.TwinLaunchesOnOneBusKeepApart
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/concurrent_runs_share_a_bus.sh ${PROJECT_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR} 7 7)
+set_tests_properties(Runs.TwinLaunchesOnOneBusKeepApart PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)

@@ -9,11 +9,23 @@
 #include "tools/log_analysis.h"
 
 namespace aerocosim {
+namespace {
+
+/// metrics[a][b] as a number, 0 where the run has no such metric (another vehicle's).
+double metric(const nlohmann::json& j, const char* a, const char* b = nullptr) {
+  const auto it = j.find(a);
+  if (it == j.end()) return 0.0;
+  if (!b) return it->is_number() ? it->get<double>() : 0.0;
+  const auto jt = it->find(b);
+  return jt != it->end() && jt->is_number() ? jt->get<double>() : 0.0;
+}
+
+}  // namespace
 
 int compareCommand(const std::vector<std::string>& run_dirs, bool json) {
-  std::vector<RunMetrics> runs;
+  std::vector<nlohmann::json> runs;
   try {
-    for (const auto& d : run_dirs) runs.push_back(analyzeRun(d));
+    for (const auto& d : run_dirs) runs.push_back(analyzeRun(d).json);
   } catch (const std::exception& e) {
     std::cerr << "aerocosim compare: " << e.what() << std::endl;
     return 1;
@@ -21,7 +33,7 @@ int compareCommand(const std::vector<std::string>& run_dirs, bool json) {
   if (json) {
     nlohmann::json all = nlohmann::json::array();
     for (std::size_t i = 0; i < runs.size(); ++i) {
-      nlohmann::json j = toJson(runs[i]);
+      nlohmann::json j = runs[i];
       j["run"] = run_dirs[i];
       all.push_back(j);
     }
@@ -32,14 +44,16 @@ int compareCommand(const std::vector<std::string>& run_dirs, bool json) {
               "rms th12 deg", "effort u_t", "effort u_r", "effort tau", "peak link", "peak motor", "link/mot",
               "sat u_r s", "sat tau s");
   for (std::size_t i = 0; i < runs.size(); ++i) {
-    const RunMetrics& m = runs[i];
+    const nlohmann::json& m = runs[i];
     std::string name = run_dirs[i];
     if (name.size() > 28) name = "..." + name.substr(name.size() - 25);
+    const std::string point = m.value("output_point", "p_m");
     std::printf("%-28s %-4s %11.2f %11.3f %10.1f %10.3f %10.3f %10.3f %10.3f %9.2f %9.2f %9.2f\n", name.c_str(),
-                m.case_name.c_str(), m.rms_error_position * 1000, m.rms_error[2] * 180 / M_PI, m.effort[0],
-                m.effort[1], m.effort[2], m.peak_link_rate, m.peak_motor_rate,
-                m.peak_motor_rate > 0 ? m.peak_link_rate / m.peak_motor_rate : 0.0, m.saturation_s[1],
-                m.saturation_s[2]);
+                m["case"].get<std::string>().c_str(), metric(m, "rms_error", point.c_str()) * 1000,
+                metric(m, "rms_error", "theta12") * 180 / M_PI, metric(m, "effort", "u_t"),
+                metric(m, "effort", "u_r"), metric(m, "effort", "tau"), metric(m, "peak_rate", "link"),
+                metric(m, "peak_rate", "motor"), metric(m, "link_velocity_amplification"),
+                metric(m, "saturation_s", "u_r"), metric(m, "saturation_s", "tau"));
   }
   std::printf("(effort: int u^2 dt in N^2 s and N^2 m^2 s; peak rates in rad/s)\n");
   return 0;

@@ -17,6 +17,7 @@
 #include "controller/controller_component.h"
 #include "cosim/process_loop.h"
 #include "cosim/process_main.h"
+#include "cosim/run_identity.h"
 #include "cosim/scenario.h"
 #include "logger/logger_component.h"
 #include "plant/plant_component.h"
@@ -256,13 +257,16 @@ int runCommand(const RunOptions& o) {
     if (isDirectoryWithFiles(dir))
       throw RunError(dir + " already holds files; choose another --out directory (nothing was overwritten)", 2);
     makeDirectories(dir);
+    // Every launch is told apart from every other on the bus (twin launches, a replayed log
+    // of the same scenario): the run id is fresh; the scenario hash says which experiment.
+    s.run_id = newRunId();
     const std::string scenario_file = dir + "/scenario.yaml";
     writeFile(scenario_file, dumpScenario(s));
     const Scenario resolved = loadScenarioFile(scenario_file);  // exactly what the processes read
     const bool progress = o.progress && isatty(STDERR_FILENO);
     const std::string url = o.lcm_url.empty() ? kDefaultLcmUrl : o.lcm_url;
-    std::fprintf(stderr, "aerocosim: %s, case %s, %.3f s, seed %llu, %s -> %s\n", resolved.name.c_str(),
-                 caseName(resolved.plant_case).c_str(), resolved.duration_s,
+    std::fprintf(stderr, "aerocosim: %s, %s %s, %.3f s, seed %llu, %s -> %s\n", resolved.name.c_str(),
+                 resolved.vehicle->type().c_str(), resolved.vehicle->variant().c_str(), resolved.duration_s,
                  static_cast<unsigned long long>(resolved.seed), o.inprocess ? "in-process (memq://)" : url.c_str(),
                  dir.c_str());
     const auto t0 = WallClock::now();

@@ -2,6 +2,7 @@
 
 #include <lcm/lcm-cpp.hpp>
 
+#include <algorithm>
 #include <map>
 #include <stdexcept>
 #include <vector>
@@ -13,13 +14,20 @@ namespace {
 
 using Payloads = std::map<std::string, std::vector<std::string>>;
 
+/// Where header_t.run_id sits in an encoded message: after the 8-byte type fingerprint and
+/// three int64 fields (sim_time_ns, tick, seq).
+constexpr std::size_t kRunIdOffset = 8 + 3 * 8;
+
 Payloads readPayloads(const std::string& path, const std::set<std::string>& ignore) {
   lcm::LogFile log(path, "r");
   if (!log.good()) throw std::runtime_error(path + ": cannot open the log");
   Payloads p;
   while (const lcm::LogEvent* ev = log.readNextEvent()) {
     if (ignore.count(ev->channel) || channels::isTimingDependent(ev->channel)) continue;
-    p[ev->channel].emplace_back(static_cast<const char*>(ev->data), static_cast<std::size_t>(ev->datalen));
+    std::string bytes(static_cast<const char*>(ev->data), static_cast<std::size_t>(ev->datalen));
+    // The run id differs between launches by design: compare payloads without it.
+    if (bytes.size() >= kRunIdOffset + 8) std::fill(bytes.begin() + kRunIdOffset, bytes.begin() + kRunIdOffset + 8, 0);
+    p[ev->channel].push_back(std::move(bytes));
   }
   return p;
 }

@@ -10,6 +10,7 @@
 
 #include "aerocosim/plant_state_t.hpp"
 #include "aerocosim/reference_t.hpp"
+#include "aerocosim/run_meta_t.hpp"
 #include "cosim/channels.h"
 #include "tools/log_analysis.h"
 
@@ -21,8 +22,12 @@ long exportRunCsv(const std::string& run_dir, std::ostream& out) {
   if (!log.good()) throw std::runtime_error(path + ": cannot open the log (is " + run_dir + " a run directory?)");
   std::map<int64_t, plant_state_t> states;
   std::map<int64_t, reference_t> references;
+  run_meta_t meta;
+  bool have_meta = false;
   while (const lcm::LogEvent* ev = log.readNextEvent()) {
-    if (ev->channel == channels::kPlantState) {
+    if (ev->channel == channels::kRunMeta) {
+      have_meta = meta.decode(ev->data, 0, ev->datalen) >= 0;
+    } else if (ev->channel == channels::kPlantState) {
       plant_state_t s;
       if (s.decode(ev->data, 0, ev->datalen) < 0) throw std::runtime_error(path + ": bad PLANT_STATE event");
       states[s.header.tick] = s;
@@ -32,24 +37,29 @@ long exportRunCsv(const std::string& run_dir, std::ostream& out) {
       references[r.header.tick] = r;
     }
   }
+  if (!have_meta) throw std::runtime_error(path + ": no RUN_META message (not an aerocosim log, or truncated)");
   if (states.empty()) throw std::runtime_error(path + ": no PLANT_STATE messages");
-  const int nq = states.begin()->second.nq;
-  const char* qn[5] = {"x_m", "z_m", "theta1", "theta12", "theta1m"};
+  // Column names from the run's metadata, without their units ("x_m[m]" -> "x_m").
+  auto bare = [](const std::string& n) { return n.substr(0, n.find('[')); };
   out << "t_s,tick";
-  for (int i = 0; i < nq; ++i) out << "," << qn[i];
-  for (int i = 0; i < nq; ++i) out << "," << qn[i] << "_dot";
-  out << ",u_t,u_r,tau,u_t_cmd,u_r_cmd,tau_cmd,energy,kinetic,gravity,elastic,spring_deflection,work_u_t,work_u_r,"
-         "work_tau,ref_center_of_mass,ref_x,ref_z,ref_theta12\n";
+  for (const auto& n : meta.q_names) out << "," << bare(n);
+  for (const auto& n : meta.v_names) out << "," << bare(n);
+  for (const auto& n : meta.input_names) out << "," << bare(n);
+  for (const auto& n : meta.input_names) out << "," << bare(n) << "_cmd";
+  out << ",energy,kinetic,gravity,elastic";
+  for (const auto& n : meta.extra_names) out << "," << bare(n);
+  for (const auto& n : meta.input_names) out << ",work_" << bare(n);
+  out << ",ref_center_of_mass,ref_x,ref_z,ref_theta12\n";
   out << std::setprecision(std::numeric_limits<double>::max_digits10);
   for (const auto& [tick, s] : states) {
     out << s.header.sim_time_ns * 1e-9 << "," << tick;
-    for (int i = 0; i < nq; ++i) out << "," << s.q[i];
-    for (int i = 0; i < nq; ++i) out << "," << s.qd[i];
-    for (int j = 0; j < 3; ++j) out << "," << s.u_applied[j];
-    for (int j = 0; j < 3; ++j) out << "," << s.u_cmd[j];
-    out << "," << s.energy << "," << s.kinetic_energy << "," << s.gravity_energy << "," << s.elastic_energy << ","
-        << s.spring_deflection;
-    for (int j = 0; j < 3; ++j) out << "," << s.work[j];
+    for (double x : s.q) out << "," << x;
+    for (double x : s.v) out << "," << x;
+    for (double x : s.u_applied) out << "," << x;
+    for (double x : s.u_cmd) out << "," << x;
+    out << "," << s.energy << "," << s.kinetic_energy << "," << s.gravity_energy << "," << s.elastic_energy;
+    for (double x : s.extra) out << "," << x;
+    for (double x : s.work) out << "," << x;
     const auto r = references.find(tick);
     if (r != references.end())
       out << "," << int(r->second.center_of_mass) << "," << r->second.y[0] << "," << r->second.y[1] << ","

@@ -13,8 +13,10 @@
 #include "tools/log_export.h"
 #include "tools/model_probe.h"
 #include "tools/sweep.h"
+#include "vehicles/builtin_vehicles.h"
 
 int main(int argc, char** argv) {
+  aerocosim::registerBuiltinVehicles();
   using namespace aerocosim;
   CLI::App app{"aerocosim: co-simulation of aerial manipulators over LCM"};
   app.require_subcommand(1);
@@ -73,7 +75,7 @@ int main(int argc, char** argv) {
   std::vector<std::string> sweep_axes;
   auto* sweep_cmd = app.add_subcommand("sweep", "run a scenario over a grid of values, in parallel, and tabulate");
   sweep_cmd->add_option("scenario", sweep.scenario_path, "scenario YAML")->required();
-  sweep_cmd->add_option("--vary", sweep_axes, "KEY=V1,V2,... (repeat for a grid), e.g. vehicle.d1[0]=-0.08,0,0.08")
+  sweep_cmd->add_option("--vary", sweep_axes, "KEY=V1,V2,... (repeat for a grid), e.g. vehicle.params.d1[0]=-0.08,0,0.08")
       ->required();
   sweep_cmd->add_option("--out", sweep.out_dir, "sweep directory")->required();
   sweep_cmd->add_option("--jobs", sweep.jobs, "points run at a time (default: the number of cores)");

@@ -86,7 +86,7 @@ std::string firstLineOf(const std::string& path) {
 SweepAxis parseSweepAxis(const std::string& text) {
   const auto eq = text.find('=');
   if (eq == std::string::npos || eq == 0 || eq + 1 >= text.size())
-    throw std::invalid_argument("--vary needs KEY=V1,V2,... (e.g. vehicle.d1[0]=-0.08,0,0.08), got '" + text + "'");
+    throw std::invalid_argument("--vary needs KEY=V1,V2,... (e.g. vehicle.params.d1[0]=-0.08,0,0.08), got '" + text + "'");
   SweepAxis a;
   a.key = text.substr(0, eq);
   a.values = splitTopLevel(text.substr(eq + 1));

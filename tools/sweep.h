@@ -9,7 +9,7 @@
 
 namespace aerocosim {
 
-/// One axis: a key of the resolved scenario ("vehicle.ke", "vehicle.d1[0]") and its values
+/// One axis: a key of the resolved scenario ("vehicle.params.ke", "vehicle.params.d1[0]") and its values
 /// (YAML scalars or flow sequences).
 struct SweepAxis {
   std::string key;
@@ -25,7 +25,7 @@ struct SweepOptions {
   double unstable_error_m = 0.5;  ///< a point whose max position error exceeds this is unstable
 };
 
-/// "vehicle.d1[0]=-0.08,0,0.08" -> axis; throws std::invalid_argument naming the problem.
+/// "vehicle.params.d1[0]=-0.08,0,0.08" -> axis; throws std::invalid_argument naming the problem.
 SweepAxis parseSweepAxis(const std::string& text);
 
 /// Returns the exit code: 0 when every point ran (stable or not), 1 on a failure of the

@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "controller/flatness_map.h"
-#include "cosim/scenario.h"
+#include "vehicles/pvtol_arm/pvtol_config.h"
 #include "models/pvtol_arm/pvtol_arm_model.h"
 
 namespace aerocosim {
@@ -14,7 +14,7 @@ constexpr PvtolCase kAllCases[] = {PvtolCase::RC, PvtolCase::EC, PvtolCase::RG, 
 
 /// The composite trajectory of the shipped scenarios: all three outputs moving at t = 2..3 s.
 CompositeTrajectory movingTrajectory() {
-  return CompositeTrajectory(loadScenarioFile(AEROCOSIM_SOURCE_DIR "/scenarios/rc_tracking.yaml").trajectory);
+  return CompositeTrajectory(pvtolConfig(loadScenarioFile(AEROCOSIM_SOURCE_DIR "/scenarios/rc_tracking.yaml")).trajectory);
 }
 
 DflLaw lawOf(PvtolCase c) {

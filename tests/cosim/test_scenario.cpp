@@ -1,10 +1,13 @@
-// Scenario loading: every shipped scenario is valid, bad input names the key and the fix,
-// and the resolved text is a fixed point (what every process of a run reads).
+// Scenario loading: every shipped scenario is valid, bad input names the key and the fix
+// (in the run configuration and in the vehicle's own section alike), the resolved text is a
+// fixed point (what every process of a run reads), and the run id is per launch.
 #include <gtest/gtest.h>
 
 #include <dirent.h>
 
+#include "cosim/run_identity.h"
 #include "cosim/scenario.h"
+#include "vehicles/pvtol_arm/pvtol_config.h"
 
 namespace aerocosim {
 namespace {
@@ -16,6 +19,11 @@ std::string errorOf(const std::string& yaml) {
     return e.what();
   }
   return "";
+}
+
+/// A PVTOL scenario with `vehicle_lines` (indented by two spaces) in its vehicle section.
+std::string pvtol(const std::string& vehicle_lines, const std::string& run_lines = "") {
+  return run_lines + "vehicle:\n  type: pvtol_arm\n" + vehicle_lines;
 }
 
 TEST(Scenario, EveryShippedScenarioLoads) {
@@ -33,38 +41,52 @@ TEST(Scenario, EveryShippedScenarioLoads) {
   EXPECT_GE(count, 2);
 }
 
+TEST(Scenario, TheVehicleMustBeNamedAndKnown) {
+  const std::string missing = errorOf("duration_s: 1\n");
+  EXPECT_NE(missing.find("vehicle.type: missing"), std::string::npos) << missing;
+  EXPECT_NE(missing.find("pvtol_arm"), std::string::npos) << "names the known vehicles: " << missing;
+  const std::string unknown = errorOf("vehicle:\n  type: blimp\n");
+  EXPECT_NE(unknown.find("vehicle.type: 'blimp' is not a vehicle"), std::string::npos) << unknown;
+}
+
 TEST(Scenario, UnknownKeyIsNamedWithItsPath) {
-  const std::string e = errorOf("noise:\n  position_sigma: 0.01\n");
+  const std::string e = errorOf(pvtol("  noise:\n    position_sigma: 0.01\n"));
   EXPECT_NE(e.find("test.yaml"), std::string::npos) << e;
-  EXPECT_NE(e.find("noise.position_sigma"), std::string::npos) << e;
+  EXPECT_NE(e.find("vehicle.noise.position_sigma"), std::string::npos) << e;
   EXPECT_NE(e.find("unknown key"), std::string::npos) << e;
   EXPECT_NE(e.find("position_3sigma_m"), std::string::npos) << "lists the known keys: " << e;
+  const std::string top = errorOf(pvtol("", "noise: {enabled: true}\n"));
+  EXPECT_NE(top.find("noise: unknown key"), std::string::npos) << top;
 }
 
 TEST(Scenario, OutOfRangeValueIsNamed) {
-  const std::string e = errorOf("vehicle:\n  m1: -1\n");
-  EXPECT_NE(e.find("vehicle.m1"), std::string::npos) << e;
+  const std::string e = errorOf(pvtol("  params:\n    m1: -1\n"));
+  EXPECT_NE(e.find("vehicle.params.m1"), std::string::npos) << e;
   EXPECT_NE(e.find("out of range"), std::string::npos) << e;
 }
 
 TEST(Scenario, WrongTypeIsNamed) {
-  EXPECT_NE(errorOf("duration_s: ten\n").find("duration_s: 'ten' is not a number"), std::string::npos);
-  EXPECT_NE(errorOf("vehicle:\n  d2: [0, 1, 2]\n").find("vehicle.d2: must be a list of 2 numbers"), std::string::npos);
-  EXPECT_NE(errorOf("case: RX\n").find("case: 'RX' is not a case"), std::string::npos);
-  EXPECT_NE(errorOf("integrator:\n  method: rk4\n").find("use one of: erk8, cvode"), std::string::npos);
-  EXPECT_NE(errorOf("seed: -3\n").find("seed: must be a non-negative integer"), std::string::npos);
+  EXPECT_NE(errorOf(pvtol("", "duration_s: ten\n")).find("duration_s: 'ten' is not a number"), std::string::npos);
+  EXPECT_NE(errorOf(pvtol("  params:\n    d2: [0, 1, 2]\n")).find("vehicle.params.d2: must be a list of 2 numbers"),
+            std::string::npos);
+  EXPECT_NE(errorOf(pvtol("  case: RX\n")).find("vehicle.case: 'RX' is not allowed; use one of: RC, RG, EC, EG"),
+            std::string::npos);
+  EXPECT_NE(errorOf(pvtol("", "integrator:\n  method: rk4\n")).find("use one of: erk8, cvode"), std::string::npos);
+  EXPECT_NE(errorOf(pvtol("", "seed: -3\n")).find("seed: must be a non-negative integer"), std::string::npos);
 }
 
 TEST(Scenario, CoincidingCaseRejectsAnOffset) {
-  const std::string e = errorOf("case: RC\nvehicle:\n  d1: [0.02, 0]\n");
-  EXPECT_NE(e.find("vehicle.d1"), std::string::npos) << e;
+  const std::string e = errorOf(pvtol("  case: RC\n  params:\n    d1: [0.02, 0]\n"));
+  EXPECT_NE(e.find("vehicle.params.d1"), std::string::npos) << e;
   EXPECT_NE(e.find("use case RG"), std::string::npos) << e;
-  EXPECT_EQ(errorOf("case: RG\nvehicle:\n  d1: [0.02, 0]\n"), "");
+  EXPECT_EQ(errorOf(pvtol("  case: RG\n  params:\n    d1: [0.02, 0]\n")), "");
 }
 
 TEST(Scenario, InconsistentRatesAreRejected) {
-  EXPECT_NE(errorOf("rates:\n  controller_hz: 300\n").find("rates.controller_hz: must divide"), std::string::npos);
-  EXPECT_NE(errorOf("rates:\n  attitude_hz: 2000\n").find("rates.attitude_hz: cannot exceed"), std::string::npos);
+  EXPECT_NE(errorOf(pvtol("", "rates:\n  controller_hz: 300\n")).find("rates.controller_hz: must divide"),
+            std::string::npos);
+  EXPECT_NE(errorOf(pvtol("  sensor_rates:\n    attitude_hz: 2000\n")).find("vehicle.sensor_rates.attitude_hz: cannot exceed"),
+            std::string::npos);
 }
 
 TEST(Scenario, ResolvedTextIsAFixedPoint) {
@@ -72,18 +94,35 @@ TEST(Scenario, ResolvedTextIsAFixedPoint) {
   const std::string once = dumpScenario(s);
   const Scenario again = parseScenario(once, "resolved");
   EXPECT_EQ(dumpScenario(again), once);
-  EXPECT_EQ(again.trajectory.moves.size(), s.trajectory.moves.size());
-  EXPECT_EQ(again.vehicle.d2, s.vehicle.d2);
-  EXPECT_TRUE(again.noise.enabled);
+  EXPECT_EQ(pvtolConfig(again).trajectory.moves.size(), pvtolConfig(s).trajectory.moves.size());
+  EXPECT_EQ(pvtolConfig(again).params.d2, pvtolConfig(s).params.d2);
+  EXPECT_TRUE(pvtolConfig(again).noise.enabled);
 }
 
 TEST(Scenario, DefaultsAreTableIII) {
-  const Scenario s = parseScenario("case: EG\n", "test");
-  EXPECT_EQ(s.vehicle.joint, JointType::Elastic);
-  EXPECT_DOUBLE_EQ(s.vehicle.m1, 1.0);
-  EXPECT_DOUBLE_EQ(s.vehicle.Jm, 0.4101);
-  EXPECT_DOUBLE_EQ(s.limits.ut_max, 28.0);
-  EXPECT_GT(s.vehicle.d1.norm(), 0.0);
+  const PvtolConfig& c = pvtolConfig(parseScenario(pvtol("  case: EG\n"), "test"));
+  EXPECT_EQ(c.params.joint, JointType::Elastic);
+  EXPECT_DOUBLE_EQ(c.params.m1, 1.0);
+  EXPECT_DOUBLE_EQ(c.params.Jm, 0.4101);
+  EXPECT_DOUBLE_EQ(c.limits.ut_max, 28.0);
+  EXPECT_GT(c.params.d1.norm(), 0.0);
+  EXPECT_EQ(c.controller.type, "eg_dfl");
+}
+
+TEST(Scenario, RunIdIsPerLaunchAndTheHashPerExperiment) {
+  Scenario a = loadScenarioFile(AEROCOSIM_SOURCE_DIR "/scenarios/rc_tracking.yaml");
+  Scenario b = a;
+  a.run_id = newRunId();
+  b.run_id = newRunId();
+  EXPECT_NE(a.run_id, b.run_id);
+  EXPECT_GT(a.run_id, 0);
+  EXPECT_NE(runIdOf(a), runIdOf(b));
+  EXPECT_EQ(scenarioHash(a), scenarioHash(b));  // the same experiment
+  // The run id travels in the resolved scenario (every process reads it from there).
+  EXPECT_EQ(parseScenario(dumpScenario(a), "resolved").run_id, a.run_id);
+  EXPECT_EQ(dumpScenario(a, false).find("run_id"), std::string::npos);
+  b.seed = 8;
+  EXPECT_NE(scenarioHash(a), scenarioHash(b));
 }
 
 }  // namespace

@@ -3,13 +3,15 @@
 
 #include <cmath>
 
-#include "cosim/true_parameters.h"
+#include "vehicles/pvtol_arm/pvtol_true_parameters.h"
 
 namespace aerocosim {
 namespace {
 
-Scenario withDeviations(uint64_t seed) {
-  Scenario s = parseScenario("case: EC\ndeviations:\n  enabled: true\n  stiffness_pct: 5\n", "test");
+Scenario withDeviations(uint64_t seed, bool enabled = true) {
+  Scenario s = parseScenario(std::string("vehicle:\n  type: pvtol_arm\n  case: EC\n  deviations:\n    enabled: ") +
+                                 (enabled ? "true" : "false") + "\n    stiffness_pct: 5\n",
+                             "test");
   s.seed = seed;
   return s;
 }
@@ -17,7 +19,7 @@ Scenario withDeviations(uint64_t seed) {
 TEST(TrueParameters, DrawnWithinTheTableIVBoundsFromTheSeed) {
   for (uint64_t seed = 1; seed <= 20; ++seed) {
     const Scenario s = withDeviations(seed);
-    const PvtolArmParams& n = s.vehicle;
+    const PvtolArmParams& n = pvtolConfig(s).params;
     const PvtolArmParams t = trueParameters(s);
     auto within = [](double truth, double nominal, double pct) { return std::fabs(truth / nominal - 1.0) <= pct / 100.0; };
     EXPECT_TRUE(within(t.m1, n.m1, 2) && within(t.mm, n.mm, 2) && within(t.m2, n.m2, 2)) << seed;
@@ -34,12 +36,12 @@ TEST(TrueParameters, DrawnWithinTheTableIVBoundsFromTheSeed) {
 }
 
 TEST(TrueParameters, NominalWhenDisabled) {
-  Scenario s = withDeviations(3);
-  s.deviations.enabled = false;
+  const Scenario s = withDeviations(3, false);
   const PvtolArmParams t = trueParameters(s);
-  EXPECT_EQ(t.m1, s.vehicle.m1);
-  EXPECT_EQ(t.Jm, s.vehicle.Jm);
-  EXPECT_EQ(t.d2, s.vehicle.d2);
+  const PvtolArmParams& n = pvtolConfig(s).params;
+  EXPECT_EQ(t.m1, n.m1);
+  EXPECT_EQ(t.Jm, n.Jm);
+  EXPECT_EQ(t.d2, n.d2);
 }
 
 }  // namespace

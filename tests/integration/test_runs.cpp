@@ -149,11 +149,11 @@ TEST(Runs, LostDatagramsAreRepaired) {
 TEST(Runs, BadScenarioFailsNamingTheKeyAndWritesNothing) {
   const std::string dir = freshDir("bad");
   const std::string sc = dir + "/bad.yaml";
-  writeText(sc, "case: RC\nnoise:\n  enabled: yes\n  position_3sigma_m: -0.01\n");
+  writeText(sc, "vehicle:\n  type: pvtol_arm\n  case: RC\n  noise:\n    enabled: yes\n    position_3sigma_m: -0.01\n");
   const CommandResult r = runCommand(aerocosim() + " run " + sc + " --out " + dir + "/run --inprocess");
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find(sc), std::string::npos) << r.output;
-  EXPECT_NE(r.output.find("noise.position_3sigma_m"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("vehicle.noise.position_3sigma_m"), std::string::npos) << r.output;
   EXPECT_NE(runCommand("test -e " + dir + "/run").exit_code, 0) << "no run directory for a rejected scenario";
 }
 

@@ -64,12 +64,12 @@ TEST(Sensors, SampleAtTheirRatesWithTableIVNoise) {
   for (const auto& p : positions) {
     const plant_state_t& s = truth.at(p.header.tick);
     px.add(p.p[0] - s.q[0]);
-    vx.add(p.v[0] - s.qd[0]);
+    vx.add(p.v[0] - s.v[0]);
   }
   for (const auto& a : attitudes) {
     const plant_state_t& s = truth.at(a.header.tick);
     th1.add(a.theta1 - s.q[2]);
-    th1d.add(a.theta1_dot - s.qd[2]);
+    th1d.add(a.theta1_dot - s.v[2]);
   }
   for (const auto& j : joints) th2.add(j.theta2 - (truth.at(j.header.tick).q[3] - truth.at(j.header.tick).q[2]));
   EXPECT_NEAR(px.sigma(), 0.01 / 3, 0.15 * 0.01 / 3);  // 300 samples: ~4 % standard error

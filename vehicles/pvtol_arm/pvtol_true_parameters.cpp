@@ -1,4 +1,4 @@
-#include "cosim/true_parameters.h"
+#include "vehicles/pvtol_arm/pvtol_true_parameters.h"
 
 #include <random>
 
@@ -6,11 +6,11 @@
 
 namespace aerocosim {
 
-PvtolArmParams trueParameters(const Scenario& s) {
-  PvtolArmParams p = s.vehicle;
-  const Deviations& d = s.deviations;
+PvtolArmParams trueParameters(const PvtolConfig& vehicle, uint64_t seed) {
+  PvtolArmParams p = vehicle.params;
+  const Deviations& d = vehicle.deviations;
   if (!d.enabled) return p;
-  std::mt19937_64 rng(streamSeed(s.seed, "plant.deviations"));
+  std::mt19937_64 rng(streamSeed(seed, "plant.deviations"));
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
   auto scale = [&](double& x, double pct) { x *= 1.0 + pct / 100.0 * unit(rng); };
   scale(p.m1, d.mass_pct);

@@ -1,0 +1,124 @@
+#pragma once
+/// @file
+/// The vehicle seam (DESIGN.md, "Vehicles: one folder each, behind a seam"). The runtime
+/// knows no vehicle: a vehicle package (vehicles/<type>/) implements these interfaces and
+/// registers itself (cosim/vehicle_registry.h); the generic hosts then
+///  - read and validate its scenario section (VehicleConfig),
+///  - integrate its first-order plant model with SUNDIALS (PlantModel, plant/),
+///  - sample its measurement map (MeasurementMap, sensors/),
+///  - run its control laws (ControllerCore, controller/),
+///  - analyse its logs (LogAnalyzer, tools/).
+/// In the spirit of Drake's System / Integrator split: the model computes derivatives, the
+/// host owns the solver, the bus and the clock.
+
+#include <nlohmann/json.hpp>
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "aerocosim/plant_state_t.hpp"
+#include "aerocosim/tick_t.hpp"
+#include "cosim/yaml_fields.h"
+
+namespace aerocosim {
+
+struct Scenario;
+class Publisher;
+class Inbox;
+
+/// A vehicle's validated scenario section, opaque to the runtime.
+class VehicleConfig {
+ public:
+  virtual ~VehicleConfig() = default;
+  /// The registry key (`vehicle.type`), e.g. "pvtol_arm".
+  virtual std::string type() const = 0;
+  /// What summaries call the run: a PVTOL case ("RC"), an omni design ("PJD2").
+  virtual std::string variant() const = 0;
+  /// Writes the section's fields back, every default filled in (`type` is written by the runtime).
+  virtual void write(FieldWriter& w) const = 0;
+};
+
+/// A first-order plant model x' = f(x, u), u held over each plant step. The host integrates
+/// it, applies the limits, and publishes fillState() every step.
+class PlantModel {
+ public:
+  virtual ~PlantModel() = default;
+  virtual int stateSize() const = 0;
+  virtual int inputSize() const = 0;
+  /// x(0) and the input held until the first command arrives.
+  virtual void initialState(double* x, double* u) const = 0;
+  /// x' = f(t, x, u). Called by the integrator: must not allocate.
+  virtual void derivatives(double t, const double* x, const double* u, double* xdot) const = 0;
+  /// The actuators' hard limits: u_applied from u_cmd, saturated[j] = 1 where they differ.
+  /// Commands that are not finite are the host's business (never passed here).
+  virtual void applyLimits(const double* u_cmd, double* u_applied, int8_t* saturated) const = 0;
+  /// After each step at time t: throws std::runtime_error naming the quantity if the state
+  /// diverged; may project the state back onto its manifold (returns true if it changed x).
+  virtual bool afterStep(double t, double* x) const = 0;
+  /// The truth message of state x under the held input (configuration, velocities, energies).
+  virtual void fillState(const double* x, const double* u_applied, plant_state_t& m) const = 0;
+  /// Names with units, e.g. "u_t[N]", for the run metadata.
+  virtual std::vector<std::string> inputNames() const = 0;
+  virtual std::vector<std::string> configurationNames() const = 0;
+  virtual std::vector<std::string> velocityNames() const = 0;
+  /// Names of plant_state_t.extra (vehicle diagnostics such as spring deflection).
+  virtual std::vector<std::string> extraNames() const = 0;
+};
+
+/// The sensors' measurement map: samples the truth at its own rates, with its seeded noise,
+/// and publishes the vehicle's sensor messages.
+class MeasurementMap {
+ public:
+  virtual ~MeasurementMap() = default;
+  /// The fastest sensor [Hz]: the sensor host acts every plant_hz / fastest ticks.
+  virtual double fastestRateHz() const = 0;
+  /// At a sensor tick, with the truth of that tick.
+  virtual void sample(const plant_state_t& truth, int64_t tick, int64_t sim_time_ns, Publisher& out) = 0;
+};
+
+/// What a controller core may do at a tick besides publishing.
+struct ControllerContext {
+  Publisher& out;
+  /// Raises an event (EVENT_<controller>): kind, detail, value.
+  std::function<void(const std::string&, const std::string&, double)> event;
+};
+
+/// A vehicle's control laws behind the controller host: subscribes to its measurement
+/// channels, and at each controller tick publishes ACTUATOR_CMD (and references).
+class ControllerCore {
+ public:
+  virtual ~ControllerCore() = default;
+  virtual void subscribe(Inbox& inbox) = 0;
+  virtual void act(const tick_t& tick, ControllerContext& ctx) = 0;
+};
+
+/// The vehicle part of `aerocosim analyze`: sees every logged message in log order and adds
+/// its metrics (tracking errors, ...) to the run's JSON summary.
+class LogAnalyzer {
+ public:
+  virtual ~LogAnalyzer() = default;
+  virtual void onMessage(const std::string& channel, const void* data, int size) = 0;
+  virtual void finish(nlohmann::json& metrics) = 0;
+  /// A few lines for a terminal from the finished metrics.
+  virtual std::string humanSummary(const nlohmann::json& metrics) const = 0;
+};
+
+/// A vehicle package's entry point.
+class Vehicle {
+ public:
+  virtual ~Vehicle() = default;
+  virtual std::string type() const = 0;
+  virtual std::string description() const = 0;
+  /// Reads and validates `vehicle:`; `run` holds the vehicle-free settings read before it
+  /// (rates, duration) for the checks that involve both.
+  virtual std::shared_ptr<const VehicleConfig> read(FieldReader& section, const Scenario& run) const = 0;
+  virtual std::unique_ptr<PlantModel> makePlant(const Scenario& s) const = 0;
+  virtual std::unique_ptr<MeasurementMap> makeSensors(const Scenario& s) const = 0;
+  virtual std::unique_ptr<ControllerCore> makeController(const Scenario& s) const = 0;
+  virtual std::unique_ptr<LogAnalyzer> makeAnalyzer(const Scenario& s) const = 0;
+};
+
+}  // namespace aerocosim

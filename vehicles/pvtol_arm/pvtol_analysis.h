@@ -1,0 +1,32 @@
+#pragma once
+/// @file
+/// The PVTOL part of `aerocosim analyze`: tracking errors of the flat outputs (of P_M, or of
+/// the system CoM for the RG/EG laws) against the reference, peak link / motor / PVTOL rates,
+/// spring deflection and elastic energy.
+
+#include <array>
+#include <unordered_map>
+#include <vector>
+
+#include "cosim/vehicle.h"
+#include "models/pvtol_arm/pvtol_arm_params.h"
+
+namespace aerocosim {
+
+class PvtolAnalyzer : public LogAnalyzer {
+ public:
+  explicit PvtolAnalyzer(const Scenario& s);
+  void onMessage(const std::string& channel, const void* data, int size) override;
+  void finish(nlohmann::json& metrics) override;
+  std::string humanSummary(const nlohmann::json& metrics) const override;
+
+ private:
+  PvtolArmParams truth_;
+  std::unordered_map<int64_t, std::vector<double>> truth_q_;  ///< tick -> q
+  std::unordered_map<int64_t, std::array<double, 3>> reference_;
+  bool center_of_mass_ = false;
+  double peak_link_rate_ = 0, peak_motor_rate_ = 0, peak_pvtol_rate_ = 0;
+  double peak_deflection_ = 0, peak_elastic_energy_ = 0;
+};
+
+}  // namespace aerocosim

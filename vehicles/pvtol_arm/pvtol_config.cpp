@@ -1,0 +1,168 @@
+#include "vehicles/pvtol_arm/pvtol_config.h"
+
+#include <cctype>
+#include <cmath>
+
+namespace aerocosim {
+
+// ---- the one list of the PVTOL section's fields, shared by FieldReader and FieldWriter ----
+
+template <typename V> void visitFields(V& v, PvtolArmParams& p) {
+  v.field("m1", p.m1, Check::positive());
+  v.field("mm", p.mm, Check::positive());
+  v.field("m2", p.m2, Check::positive());
+  v.field("J1", p.J1, Check::positive());
+  v.field("Jm", p.Jm, Check::positive());
+  v.field("J2", p.J2, Check::positive());
+  v.field("d1", p.d1);
+  v.field("d2", p.d2);
+  v.field("de", p.de);
+  v.field("dG", p.dG);
+  v.field("ke", p.ke, Check::positive());
+  v.field("g", p.g, Check::positive());
+}
+template <typename V> void visitFields(V& v, ActuatorLimits& l) {
+  v.field("thrust_min_n", l.ut_min, Check::nonNegative());
+  v.field("thrust_max_n", l.ut_max, Check::positive());
+  v.field("pvtol_torque_max_nm", l.ur_max, Check::positive());
+  v.field("motor_torque_max_nm", l.tau_max, Check::positive());
+}
+template <typename V> void visitFields(V& v, Deviations& d) {
+  v.field("enabled", d.enabled);
+  v.field("mass_pct", d.mass_pct, Check::range(0.0, 50.0));
+  v.field("inertia_pct", d.inertia_pct, Check::range(0.0, 50.0));
+  v.field("d2_m", d.d2_m, Check::range(0.0, 0.1));
+  v.field("dG_m", d.dG_m, Check::range(0.0, 0.1));
+  v.field("stiffness_pct", d.stiffness_pct, Check::range(0.0, 50.0));
+}
+template <typename V> void visitFields(V& v, Noise& n) {
+  v.field("enabled", n.enabled);
+  v.field("position_3sigma_m", n.position_m, Check::nonNegative());
+  v.field("velocity_3sigma_mps", n.velocity_mps, Check::nonNegative());
+  v.field("theta1_3sigma_rad", n.theta1_rad, Check::nonNegative());
+  v.field("theta1_dot_3sigma_radps", n.theta1_dot_radps, Check::nonNegative());
+  v.field("joint_3sigma_rad", n.joint_rad, Check::nonNegative());
+  v.field("joint_dot_3sigma_radps", n.joint_dot_radps, Check::nonNegative());
+}
+template <typename V> void visitFields(V& v, PvtolSensorRates& r) {
+  v.field("position_hz", r.position_hz, Check::positive());
+  v.field("attitude_hz", r.attitude_hz, Check::positive());
+  v.field("joint_hz", r.joint_hz, Check::positive());
+}
+template <typename V> void visitFields(V& v, ChannelGains& g) {
+  v.field("pole_radps", g.pole_radps, Check::positive());
+  v.field("integral", g.integral);
+}
+template <typename V> void visitFields(V& v, PvtolControllerConfig& c) {
+  v.field("type", c.type, Check::oneOf({"rc_dfl", "rg_dfl", "ec_dfl", "eg_dfl"}));
+  v.section("x_m", c.x_m);
+  v.section("z_m", c.z_m);
+  v.section("theta12", c.theta12);
+  v.field("thrust_guard_n", c.thrust_guard_n, Check::positive());
+  v.field("compensator_Jr", c.compensator_Jr, Check::positive());
+  v.field("compensator_kr", c.compensator_kr, Check::positive());
+}
+template <typename V> void visitFields(V& v, TrajectoryMove& m) {
+  v.field("output", m.output, Check::oneOf({"x_m", "z_m", "theta12"}));
+  v.field("t0_s", m.t0_s, Check::nonNegative());
+  v.field("t1_s", m.t1_s, Check::nonNegative());
+  v.field("delta", m.delta);
+}
+template <typename V> void visitFields(V& v, TrajectorySine& s) {
+  v.field("output", s.output, Check::oneOf({"x_m", "z_m", "theta12"}));
+  v.field("t0_s", s.t0_s, Check::nonNegative());
+  v.field("t1_s", s.t1_s, Check::nonNegative());
+  v.field("amplitude", s.amplitude);
+  v.field("frequency_hz", s.frequency_hz, Check::positive());
+  v.field("fade_s", s.fade_s, Check::positive());
+}
+template <typename V> void visitFields(V& v, TrajectoryConfig& t) {
+  v.field("start", t.start);
+  v.list("moves", t.moves);
+  v.list("sines", t.sines);
+}
+template <typename V> void visitFields(V& v, PvtolConfig& c) {
+  v.field("case", c.plant_case);
+  v.section("params", c.params);
+  v.section("limits", c.limits);
+  v.section("deviations", c.deviations);
+  v.section("noise", c.noise);
+  v.section("sensor_rates", c.sensor_rates);
+  v.section("controller", c.controller);
+  v.section("trajectory", c.trajectory);
+}
+
+namespace {
+
+/// The controller type derived for a case: its own DFL law.
+std::string ownLaw(PvtolCase c) {
+  std::string t = caseName(c) + "_dfl";
+  for (char& ch : t) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+  return t;
+}
+
+/// Checks that involve several fields.
+void validateTogether(const PvtolConfig& c, const Scenario& run, const FieldReader& r) {
+  if (isCoinciding(c.plant_case) && c.params.d1.norm() != 0.0)
+    r.failAt("params.d1", "must be [0, 0] for case " + caseName(c.plant_case) +
+                              " (joint at the PVTOL CoM); use case " + (isElastic(c.plant_case) ? "EG" : "RG") +
+                              " for an offset");
+  if (isElastic(c.controllerCase()) != isElastic(c.plant_case))
+    r.failAt("controller.type", c.controller.type + " is for a" +
+                                    (isElastic(c.controllerCase()) ? "n elastic" : " rigid") + " joint but case " +
+                                    caseName(c.plant_case) + " is not; use " +
+                                    (isElastic(c.plant_case) ? "ec_dfl or eg_dfl" : "rc_dfl or rg_dfl"));
+  if (c.limits.ut_min >= c.limits.ut_max) r.failAt("limits.thrust_min_n", "must be below limits.thrust_max_n");
+  const double hover = c.params.ms() * c.params.g;
+  if (hover >= c.limits.ut_max)
+    r.failAt("limits.thrust_max_n", "cannot hold the vehicle's weight; raise it above " + std::to_string(hover));
+  const std::pair<const char*, double> sensorRates[] = {{"position_hz", c.sensor_rates.position_hz},
+                                                        {"attitude_hz", c.sensor_rates.attitude_hz},
+                                                        {"joint_hz", c.sensor_rates.joint_hz}};
+  for (const auto& [key, hz] : sensorRates)
+    if (hz > run.rates.plant_hz) r.failAt(std::string("sensor_rates.") + key, "cannot exceed rates.plant_hz");
+  for (std::size_t i = 0; i < c.trajectory.moves.size(); ++i)
+    if (c.trajectory.moves[i].t1_s <= c.trajectory.moves[i].t0_s)
+      r.failAt("trajectory.moves[" + std::to_string(i) + "].t1_s", "must be after t0_s");
+  for (std::size_t i = 0; i < c.trajectory.sines.size(); ++i) {
+    const auto& sn = c.trajectory.sines[i];
+    if (sn.t1_s - sn.t0_s < 2.0 * sn.fade_s)
+      r.failAt("trajectory.sines[" + std::to_string(i) + "]", "t1_s - t0_s must be at least 2 * fade_s");
+  }
+}
+
+}  // namespace
+
+PvtolCase PvtolConfig::controllerCase() const {
+  const std::string& t = controller.type;
+  if (t == "rg_dfl") return PvtolCase::RG;
+  if (t == "ec_dfl") return PvtolCase::EC;
+  if (t == "eg_dfl") return PvtolCase::EG;
+  return PvtolCase::RC;
+}
+
+void PvtolConfig::write(FieldWriter& w) const {
+  PvtolConfig copy = *this;
+  visitFields(w, copy);
+}
+
+std::shared_ptr<const PvtolConfig> PvtolConfig::read(FieldReader& section, const Scenario& run) {
+  auto c = std::make_shared<PvtolConfig>();
+  // The case decides the defaults (joint type, d1, the controller's law), so read it first.
+  if (section.node().IsMap() && section.node()["case"]) {
+    FieldReader caseOnly(section.node(), "", section.origin());
+    try {
+      caseOnly.field("case", c->plant_case);
+    } catch (const ScenarioError&) {
+      section.field("case", c->plant_case);  // the same error, with the full key path
+    }
+  }
+  c->params = nominalParams(c->plant_case);
+  c->controller.type = ownLaw(c->plant_case);  // unless the scenario names another
+  visitFields(section, *c);
+  c->params.joint = isElastic(c->plant_case) ? JointType::Elastic : JointType::Rigid;
+  validateTogether(*c, run, section);
+  return c;
+}
+
+}  // namespace aerocosim

@@ -1,0 +1,94 @@
+#pragma once
+/// @file
+/// The `vehicle:` section of a PVTOL aerial-manipulator scenario (vehicle.type pvtol_arm):
+/// case, nominal parameters (Table III), actuator limits, Table IV deviations and noise,
+/// sensor rates, the DFL controller and the composite trajectory of the flat outputs.
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <string>
+
+#include "controller/composite_trajectory.h"
+#include "controller/outer_loop.h"
+#include "cosim/scenario.h"
+#include "models/pvtol_arm/pvtol_arm_params.h"
+
+namespace aerocosim {
+
+/// Table IV deviations of the true plant from the nominal parameters. Each one is drawn
+/// (seeded) uniformly in [-value, +value]; a relative one scales the nominal value.
+struct Deviations {
+  bool enabled = false;
+  double mass_pct = 2.0;
+  double inertia_pct = 10.0;
+  Eigen::Vector2d d2_m{0.0, 0.01};
+  Eigen::Vector2d dG_m{0.0, 0.01};
+  double stiffness_pct = 0.0;
+};
+
+/// Table IV noise, 3-sigma values of zero-mean Gaussian noise.
+struct Noise {
+  bool enabled = false;
+  double position_m = 0.01;
+  double velocity_mps = 0.02;
+  double theta1_rad = 0.01;
+  double theta1_dot_radps = 0.02;
+  double joint_rad = 0.001;
+  double joint_dot_radps = 0.002;
+};
+
+/// Rates of the PVTOL's sensors (Sec. VIII-B: camera + IMU 30 Hz, IMU and encoders 500 Hz).
+struct PvtolSensorRates {
+  double position_hz = 30.0;
+  double attitude_hz = 500.0;
+  double joint_hz = 500.0;
+};
+
+struct PvtolControllerConfig {
+  /// rc_dfl (Prop. 2), rg_dfl (Prop. 1), ec_dfl (Prop. 4), eg_dfl (Prop. 3); default: the case's own
+  std::string type = "rc_dfl";
+  ChannelGains x_m{5.0, true};
+  ChannelGains z_m{5.0, true};
+  ChannelGains theta12{10.0, true};
+  double thrust_guard_n = 0.5;  ///< |u_t| used in the decoupling inverse is kept above this (u_t -> 0)
+  double compensator_Jr = 0.01; ///< [kg m^2] eg_dfl: inertia J_r of the dynamic compensator (54)
+  double compensator_kr = 2.0;  ///< [Nm/rad] eg_dfl: stiffness k_r of the dynamic compensator (54)
+};
+
+class PvtolConfig : public VehicleConfig {
+ public:
+  static constexpr const char* kType = "pvtol_arm";
+
+  PvtolCase plant_case = PvtolCase::RC;
+  PvtolArmParams params;           ///< nominal parameters (Table III); the controller knows only these
+  ActuatorLimits limits;
+  Deviations deviations;
+  Noise noise;
+  PvtolSensorRates sensor_rates;
+  PvtolControllerConfig controller;
+  TrajectoryConfig trajectory;
+
+  std::string type() const override { return kType; }
+  std::string variant() const override { return caseName(plant_case); }
+  void write(FieldWriter& w) const override;
+
+  /// The case whose model the controller's law is derived for (rc_dfl -> RC, ...).
+  PvtolCase controllerCase() const;
+  /// Whether the reference is of the system CoM p_c (RG, EG laws) rather than of P_M.
+  bool referenceIsCenterOfMass() const { return !isCoinciding(controllerCase()); }
+
+  /// Reads and validates the section (the case first: it decides the defaults).
+  static std::shared_ptr<const PvtolConfig> read(FieldReader& section, const Scenario& run);
+};
+
+template <>
+struct TextValue<PvtolCase> {
+  static bool parse(const std::string& s, PvtolCase& out) { return parseCase(s, out); }
+  static std::string print(PvtolCase c) { return caseName(c); }
+  static const char* allowed() { return "RC, RG, EC, EG"; }
+};
+
+/// The PVTOL section of a scenario (throws std::logic_error for another vehicle's).
+inline const PvtolConfig& pvtolConfig(const Scenario& s) { return s.vehicleAs<PvtolConfig>(); }
+
+}  // namespace aerocosim

@@ -1,0 +1,44 @@
+#pragma once
+/// @file
+/// The PVTOL's controller core: builds the measured state from the sensor messages
+/// (zero-order hold of the slower ones), runs the DFL law of its case (RC, RG, EC, EG) with
+/// the nominal parameters, integrates the dynamic extension (and the EG compensator), and
+/// publishes the command (ACTUATOR_CMD) and the reference (REFERENCE).
+
+#include <Eigen/Core>
+#include <optional>
+
+#include "aerocosim/sensor_attitude_t.hpp"
+#include "aerocosim/sensor_joint_t.hpp"
+#include "aerocosim/sensor_position_t.hpp"
+#include "controller/composite_trajectory.h"
+#include "controller/dfl_law.h"
+#include "cosim/vehicle.h"
+#include "vehicles/pvtol_arm/pvtol_config.h"
+
+namespace aerocosim {
+
+class PvtolController : public ControllerCore {
+ public:
+  explicit PvtolController(const Scenario& s);
+  void subscribe(Inbox& inbox) override;
+  void act(const tick_t& tick, ControllerContext& ctx) override;
+
+ private:
+  /// (q, qd) from the latest samples, in the law's canonical coordinates.
+  void measuredState(DflState& x) const;
+
+  const PvtolConfig& config_;
+  double step_s_, delay_s_, period_s_;
+  CompositeTrajectory trajectory_;
+  DflLaw law_;
+  DflState ext_;  ///< extension and compensator at the start of the next application interval
+  Eigen::Vector3d ubar_prev_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d integral_e_ = Eigen::Vector3d::Zero();
+  std::optional<sensor_position_t> position_;
+  std::optional<sensor_attitude_t> attitude_;
+  std::optional<sensor_joint_t> joint_;
+  bool guard_active_ = false;
+};
+
+}  // namespace aerocosim

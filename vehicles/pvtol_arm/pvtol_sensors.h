@@ -1,0 +1,35 @@
+#pragma once
+/// @file
+/// The PVTOL's sensors: sample the truth at their own rates (undersampling), add seeded
+/// Gaussian noise with Table IV's 3-sigma values (stream "sensor.noise"), stamp each sample
+/// with its sim time.
+///  - camera + IMU: position and velocity of P_C1 (SENSOR_POSITION, default 30 Hz)
+///  - IMU: theta1, theta1_dot (SENSOR_ATTITUDE, 500 Hz)
+///  - encoders: link (and motor, elastic joint) angle and rate relative to the PVTOL (SENSOR_JOINT, 500 Hz)
+
+#include <random>
+
+#include "cosim/sample_clock.h"
+#include "cosim/vehicle.h"
+#include "models/pvtol_arm/pvtol_arm_params.h"
+#include "vehicles/pvtol_arm/pvtol_config.h"
+
+namespace aerocosim {
+
+class PvtolSensors : public MeasurementMap {
+ public:
+  explicit PvtolSensors(const Scenario& s);
+  double fastestRateHz() const override;
+  void sample(const plant_state_t& truth, int64_t tick, int64_t sim_time_ns, Publisher& out) override;
+
+ private:
+  double noise(double three_sigma);
+
+  const PvtolConfig& config_;
+  PvtolArmParams truth_;
+  std::mt19937_64 rng_;
+  std::normal_distribution<double> gauss_{0.0, 1.0};
+  SampleClock position_clock_, attitude_clock_, joint_clock_;
+};
+
+}  // namespace aerocosim

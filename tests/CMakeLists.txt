@@ -42,3 +42,8 @@ add_test(NAME Types.JarHoldsEveryMessageType
 add_test(NAME Runs.ConcurrentRunsOnOneBusKeepApart
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/concurrent_runs_share_a_bus.sh ${PROJECT_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR})
 set_tests_properties(Runs.ConcurrentRunsOnOneBusKeepApart PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
+
+# The omnidirectional MAV model (paper 001): dynamics two ways, invariants, equilibria.
+add_executable(test_omni_mav models/test_omni_mav_dynamics.cpp)
+target_link_libraries(test_omni_mav PRIVATE aerocosim_models GTest::gtest_main)
+gtest_discover_tests(test_omni_mav)

@@ -1,5 +1,6 @@
 #pragma once
 // Shared helpers of the omni MAV tests: random states and a plain RK4 on the model's state.
+#include <Eigen/Dense>
 #include <random>
 
 #include "models/omni_mav/omni_mav_model.h"

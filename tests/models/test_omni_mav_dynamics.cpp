@@ -172,3 +172,67 @@ TEST(OmniMavDynamics, HoversAtIdentityWithEqualThrusts) {
 
 }  // namespace
 }  // namespace aerocosim::omni
+
+namespace aerocosim::omni {
+namespace {
+
+using J1 = Jet<1>;
+
+template <int R, int C>
+Eigen::Matrix<J1, R, C> jetOf(const Eigen::Matrix<double, R, C>& x, const Eigen::Matrix<double, R, C>& xdot) {
+  Eigen::Matrix<J1, R, C> j;
+  for (int r = 0; r < R; ++r)
+    for (int c = 0; c < C; ++c) j(r, c) = J1::variable(x(r, c), xdot(r, c));
+  return j;
+}
+
+TEST(OmniMavDynamics, BothMethodsRunOnJetsAndGiveTheTimeDerivativeOfTheAccelerations) {
+  // The jets carry the directional derivative of the accelerations along sdot = f(s, u);
+  // compare with central differences along the same direction (these random states are
+  // violent, |d a/dt| ~ 1e3, so differences along the flow itself would need tiny steps).
+  std::mt19937 rng(19);
+  const double h = 1e-6;
+  for (OmniDesign d : testing::kDesigns) {
+    const OmniMavParams P = nominalOmniParams(d);
+    for (int trial = 0; trial < 5; ++trial) {
+      const State s = randomState(rng);
+      Input u = randomInput(rng);
+      u.uv.setZero();
+      const OmniStateDot<double> sd = stateDerivative(P, s, u);
+      OmniState<J1> js;
+      js.p = jetOf<3, 1>(s.p, sd.p_d);
+      js.R = jetOf<3, 3>(s.R, sd.R_d);
+      js.v = jetOf<3, 1>(s.v, sd.v_d);
+      js.w = jetOf<3, 1>(s.w, sd.w_d);
+      js.qt = jetOf<6, 1>(s.qt, sd.qt_d);
+      js.qtd = jetOf<6, 1>(s.qtd, sd.qtd_d);
+      js.q5 = jetOf<2, 1>(s.q5, sd.q5_d);
+      OmniInput<J1> ju;
+      ju.f = u.f.cast<J1>();
+      const OmniAccel<J1> dut = accelerationsAba<J1>(P, js, ju);
+      const OmniAccel<J1> eom = accelerationsEom<J1>(P, js, ju);
+      const Accel ap = accelerations(P, testing::addScaled(s, sd, h), u);
+      const Accel am = accelerations(P, testing::addScaled(s, sd, -h), u);
+      const Accel a0 = accelerations(P, s, u);
+      Eigen::Matrix<double, 12, 1> fd, jet, jetEom, val;
+      fd << (ap.p_dd - am.p_dd) / (2 * h), (ap.w_d - am.w_d) / (2 * h), (ap.qt_dd - am.qt_dd) / (2 * h);
+      for (int i = 0; i < 3; ++i) {
+        jet(i) = dut.p_dd(i).derivative(1), jet(3 + i) = dut.w_d(i).derivative(1);
+        jetEom(i) = eom.p_dd(i).derivative(1), jetEom(3 + i) = eom.w_d(i).derivative(1);
+        val(i) = dut.p_dd(i).value() - a0.p_dd(i), val(3 + i) = dut.w_d(i).value() - a0.w_d(i);
+      }
+      for (int i = 0; i < 6; ++i) {
+        jet(6 + i) = dut.qt_dd(i).derivative(1);
+        jetEom(6 + i) = eom.qt_dd(i).derivative(1);
+        val(6 + i) = dut.qt_dd(i).value() - a0.qt_dd(i);
+      }
+      EXPECT_LT(val.cwiseAbs().maxCoeff(), 1e-10);
+      EXPECT_LT((jet - jetEom).cwiseAbs().maxCoeff(), 1e-7 * (1.0 + jet.norm()));
+      EXPECT_LT((jet - fd).cwiseAbs().maxCoeff(), 1e-6 * (1.0 + jet.norm())) << designName(d) << "\n"
+                                                                              << jet.transpose() << "\n" << fd.transpose();
+    }
+  }
+}
+
+}  // namespace
+}  // namespace aerocosim::omni

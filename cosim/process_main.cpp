@@ -18,7 +18,7 @@ int processMain(int argc, char** argv, const std::string& process_name, const Pr
   app.add_option("--participants", o.participants, "participants the plant waits for")->delimiter(',');
   app.add_flag("--progress", o.progress, "print progress on stderr (plant)");
   app.add_option("--pace", o.pace, "at most this many times real time (plant; 0: as fast as possible)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(finiteNonNegative());
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

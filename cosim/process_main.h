@@ -3,7 +3,10 @@
 /// The shared body of the process executables (aerocosim-plant, -sensor, -controller,
 /// -logger): options, scenario, LCM, and errors reported with the process' name.
 
+#include <CLI/CLI.hpp>
 #include <lcm/lcm-cpp.hpp>
+
+#include <cmath>
 
 #include <functional>
 #include <string>
@@ -21,6 +24,24 @@ struct ProcessOptions {
   bool progress = false;                  ///< plant only: print sim time and speed on stderr
   double pace = 0.0;                      ///< plant only: at most this many times real time (0: free)
 };
+
+/// A command-line number that must be finite and >= 0 (CLI11's NonNegativeNumber lets NaN through).
+inline CLI::Validator finiteNonNegative() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        double x = 0.0;
+        try {
+          std::size_t used = 0;
+          x = std::stod(text, &used);
+          if (used != text.size()) return "'" + text + "' is not a number";
+        } catch (const std::exception&) {
+          return "'" + text + "' is not a number";
+        }
+        if (!std::isfinite(x) || x < 0.0) return "'" + text + "' must be a finite number >= 0";
+        return "";
+      },
+      "NUMBER>=0");
+}
 
 /// The default LCM URL of multi-process runs: multicast that stays on this host.
 inline const char* kDefaultLcmUrl = "udpm://239.255.76.67:7667?ttl=0&recv_buf_size=4194304";

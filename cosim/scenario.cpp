@@ -3,6 +3,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -38,7 +39,7 @@ template <typename V> void visitRunFields(V& v, Scenario& s, bool with_run_id) {
   v.field("name", s.name);
   v.field("seed", s.seed);
   if (with_run_id) v.field("run_id", s.run_id, Check::nonNegative());
-  v.field("duration_s", s.duration_s, Check::positive());
+  v.field("duration_s", s.duration_s, Check::positive());  // bounded in validateRun
   v.section("rates", s.rates);
   v.field("controller_delay_ticks", s.controller_delay_ticks, Check::range(0, 1000));
   v.section("integrator", s.integrator);
@@ -47,7 +48,18 @@ template <typename V> void visitRunFields(V& v, Scenario& s, bool with_run_id) {
 
 namespace {
 
+/// Longest run accepted [s]: a day of simulated time (a log of ~100 GB at 1 kHz).
+constexpr double kMaxDurationS = 86400.0;
+/// Largest scenario file accepted: real ones are a few kB; anything bigger is a mistake, and
+/// reading it whole would take memory and time without end.
+constexpr std::size_t kMaxScenarioBytes = 1 << 20;
+
 void validateRun(const Scenario& s, const FieldReader& r) {
+  if (s.duration_s > kMaxDurationS)
+    r.fail("duration_s", "value " + std::to_string(s.duration_s) + " s is more than a day of simulated time (" +
+                             std::to_string(kMaxDurationS) + " s); split the study into shorter runs");
+  if (s.lockstep.timeout_s > 3600.0)
+    r.fail("lockstep.timeout_s", "must be at most 3600 s (a stalled run should fail within the hour)");
   if (std::fabs(1e9 / s.rates.plant_hz - std::round(1e9 / s.rates.plant_hz)) > 1e-6)
     r.fail("rates.plant_hz", "the step must be a whole number of nanoseconds, e.g. 1000 or 2000");
   if (s.rates.controller_hz > s.rates.plant_hz) r.fail("rates.controller_hz", "cannot exceed rates.plant_hz");
@@ -79,6 +91,9 @@ Scenario parseScenario(const std::string& yaml_text, const std::string& origin) 
   } catch (const YAML::Exception& e) {
     throw ScenarioError(origin + ": not valid YAML: " + e.what());
   }
+  if (!root || root.IsNull())
+    throw ScenarioError(origin + ": the scenario is empty (no keys); start from one in scenarios/, e.g. "
+                                 "scenarios/rc_tracking.yaml");
   Scenario s;
   FieldReader top(root, "", origin);
   visitRunFields(top, s, true);
@@ -98,11 +113,20 @@ Scenario parseScenario(const std::string& yaml_text, const std::string& origin) 
 }
 
 Scenario loadScenarioFile(const std::string& path) {
-  std::ifstream in(path);
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw ScenarioError(path + ": is a directory, not a scenario file (give the path of a .yaml file)");
+  std::ifstream in(path, std::ios::binary);
   if (!in) throw ScenarioError(path + ": cannot open the scenario file (check the path)");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return parseScenario(ss.str(), path);
+  std::string text;
+  char buf[65536];
+  while (in.read(buf, sizeof(buf)) || in.gcount() > 0) {
+    text.append(buf, static_cast<std::size_t>(in.gcount()));
+    if (text.size() > kMaxScenarioBytes)
+      throw ScenarioError(path + ": larger than " + std::to_string(kMaxScenarioBytes >> 20) +
+                          " MB; a scenario is a few kB of YAML (is this the right file?)");
+  }
+  return parseScenario(text, path);
 }
 
 std::string dumpScenario(const Scenario& s, bool with_run_id) {

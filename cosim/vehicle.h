@@ -56,8 +56,9 @@ class PlantModel {
   /// Commands that are not finite are the host's business (never passed here).
   virtual void applyLimits(const double* u_cmd, double* u_applied, int8_t* saturated) const = 0;
   /// After each step at time t: throws std::runtime_error naming the quantity if the state
-  /// diverged; may project the state back onto its manifold (returns true if it changed x).
-  virtual bool afterStep(double t, double* x) const = 0;
+  /// diverged; may project the state back onto its manifold or advance states that are not
+  /// integrated (seeded noise); returns true if it changed x (the integrator restarts).
+  virtual bool afterStep(double t, double* x) = 0;
   /// The truth message of state x under the held input (configuration, velocities, energies).
   virtual void fillState(const double* x, const double* u_applied, plant_state_t& m) const = 0;
   /// Names with units, e.g. "u_t[N]", for the run metadata.

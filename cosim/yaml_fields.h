@@ -99,14 +99,20 @@ class FieldReader {
   const YAML::Node& node() const { return node_; }
   const std::string& origin() const { return origin_; }
 
-  /// Fails on any key of this map nobody asked for.
+  /// Fails on any key of this map nobody asked for, and on a key given twice (YAML would
+  /// silently keep the first).
   void finish() const {
     if (!node_ || !node_.IsMap()) return;
+    std::vector<std::string> seen;
     for (const auto& kv : node_) {
       const std::string k = kv.first.as<std::string>();
+      const std::string line = " (line " + std::to_string(kv.first.Mark().line + 1) + ")";
+      for (const auto& s : seen)
+        if (s == k) fail(keyPath(k) + line, "given twice; keep one");
+      seen.push_back(k);
       bool found = false;
       for (const auto& n : known_) found = found || n == k;
-      if (!found) fail(keyPath(k), "unknown key; known keys here: " + joinWords(known_));
+      if (!found) fail(keyPath(k) + line, "unknown key; known keys here: " + joinWords(known_));
     }
   }
 

@@ -81,7 +81,7 @@ RunMetrics analyzeRun(const std::string& run_dir) {
         energy0 = s.energy;
         have_energy0 = true;
       }
-      double total_work = 0.0;
+      double total_work = s.internal_work;
       for (int k = 0; k < s.nu; ++k) total_work += s.work[k];
       balance_error = std::max(balance_error, std::fabs(s.energy - energy0 - total_work));
       energy_change = s.energy - energy0;

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <iostream>
 
+#include "cosim/process_main.h"
 #include "tools/compare.h"
 #include "tools/launcher.h"
 #include "tools/log_analysis.h"
@@ -32,7 +33,7 @@ int main(int argc, char** argv) {
   run_cmd->add_option("--lcm-url", run.lcm_url, "LCM URL of a multi-process run");
   run_cmd->add_flag("--no-progress", [&](int64_t) { run.progress = false; }, "no progress line");
   run_cmd->add_option("--pace", run.pace, "run at most this many times real time (1: live, for lcm-spy)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(finiteNonNegative());
 
   std::string analyze_dir;
   bool analyze_json = false;

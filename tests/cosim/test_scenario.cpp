@@ -5,6 +5,9 @@
 
 #include <dirent.h>
 
+#include <cstdio>
+#include <fstream>
+
 #include "cosim/run_identity.h"
 #include "cosim/scenario.h"
 #include "vehicles/pvtol_arm/pvtol_config.h"
@@ -56,7 +59,7 @@ TEST(Scenario, UnknownKeyIsNamedWithItsPath) {
   EXPECT_NE(e.find("unknown key"), std::string::npos) << e;
   EXPECT_NE(e.find("position_3sigma_m"), std::string::npos) << "lists the known keys: " << e;
   const std::string top = errorOf(pvtol("", "noise: {enabled: true}\n"));
-  EXPECT_NE(top.find("noise: unknown key"), std::string::npos) << top;
+  EXPECT_NE(top.find("noise (line 1): unknown key"), std::string::npos) << top;
 }
 
 TEST(Scenario, OutOfRangeValueIsNamed) {
@@ -107,6 +110,36 @@ TEST(Scenario, DefaultsAreTableIII) {
   EXPECT_DOUBLE_EQ(c.limits.ut_max, 28.0);
   EXPECT_GT(c.params.d1.norm(), 0.0);
   EXPECT_EQ(c.controller.type, "eg_dfl");
+}
+
+TEST(Scenario, InputThatWouldRunSomethingElseIsRefused) {
+  EXPECT_NE(errorOf("").find("the scenario is empty"), std::string::npos);
+  EXPECT_NE(errorOf("# only a comment\n").find("the scenario is empty"), std::string::npos);
+  const std::string dup = errorOf(pvtol("", "seed: 1\nseed: 2\n"));
+  EXPECT_NE(dup.find("seed (line 2): given twice"), std::string::npos) << dup;
+  const std::string dup_inner = errorOf(pvtol("  case: RC\n  case: EC\n"));
+  EXPECT_NE(dup_inner.find("vehicle.case (line 4): given twice"), std::string::npos) << dup_inner;
+  EXPECT_NE(errorOf(pvtol("", "duration_s: 1e9\n")).find("more than a day"), std::string::npos);
+  EXPECT_NE(errorOf(pvtol("", "lockstep:\n  timeout_s: 1e300\n")).find("lockstep.timeout_s: must be at most 3600"),
+            std::string::npos);
+  auto fileError = [](const std::string& path) {
+    try {
+      loadScenarioFile(path);
+    } catch (const ScenarioError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_NE(fileError("/dev/null").find("the scenario is empty"), std::string::npos);
+  EXPECT_NE(fileError(AEROCOSIM_SOURCE_DIR "/scenarios").find("is a directory"), std::string::npos);
+  const std::string big = testing::TempDir() + "/big_scenario.yaml";
+  {
+    std::ofstream out(big);
+    out << pvtol("");
+    for (int i = 0; i < 40000; ++i) out << "# padding line number " << i << " of a file far too big\n";
+  }
+  EXPECT_NE(fileError(big).find("larger than 1 MB"), std::string::npos) << fileError(big);
+  std::remove(big.c_str());
 }
 
 TEST(Scenario, RunIdIsPerLaunchAndTheHashPerExperiment) {

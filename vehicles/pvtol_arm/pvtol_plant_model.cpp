@@ -48,7 +48,7 @@ void PvtolPlantModel::applyLimits(const double* u_cmd, double* u_applied, int8_t
   }
 }
 
-bool PvtolPlantModel::afterStep(double t, double* x) const {
+bool PvtolPlantModel::afterStep(double t, double* x) {
   for (int i = 0; i < 2 * nq_; ++i)
     if (!std::isfinite(x[i]) || std::fabs(x[i]) > 1e4) {
       const std::string what = i < nq_ ? configurationNames()[i] : velocityNames()[i - nq_];
@@ -73,6 +73,7 @@ void PvtolPlantModel::fillState(const double* x, const double* u_applied, plant_
   m.input_power.resize(3);
   pvtol::inputPower(truth_, x, x + nq_, u_applied, m.input_power.data());
   m.work.assign(x + 2 * nq_, x + 2 * nq_ + 3);
+  m.internal_work = 0.0;  // no friction; the joint spring has its potential
   m.n_extra = 2;
   m.extra = {deflection, spring_torque};
 }

@@ -20,7 +20,7 @@ class PvtolPlantModel : public PlantModel {
   void initialState(double* x, double* u) const override;
   void derivatives(double t, const double* x, const double* u, double* xdot) const override;
   void applyLimits(const double* u_cmd, double* u_applied, int8_t* saturated) const override;
-  bool afterStep(double t, double* x) const override;
+  bool afterStep(double t, double* x) override;
   void fillState(const double* x, const double* u_applied, plant_state_t& m) const override;
   std::vector<std::string> inputNames() const override;
   std::vector<std::string> configurationNames() const override;

@@ -1,0 +1,98 @@
+#include "vehicles/omni_mav/omni_analysis.h"
+
+#include <Eigen/Geometry>
+#include <cmath>
+#include <iomanip>
+#include <sstream>
+
+#include "aerocosim/plant_state_t.hpp"
+#include "cosim/channels.h"
+
+namespace aerocosim {
+namespace {
+
+/// The angle of the rotation between two attitudes [rad].
+double attitudeError(const Eigen::Matrix3d& desired, const Eigen::Matrix3d& actual) {
+  return Eigen::AngleAxisd(desired.transpose() * actual).angle();
+}
+
+}  // namespace
+
+OmniAnalyzer::OmniAnalyzer(const Scenario& s) : config_(omniConfig(s)), phases_(config_.phases.size()) {}
+
+int OmniAnalyzer::phaseAt(double t) const {
+  int i = 0;
+  while (i + 1 < static_cast<int>(config_.phases.size()) && t + 1e-12 >= config_.phases[i + 1].t0_s) ++i;
+  return i;
+}
+
+void OmniAnalyzer::onMessage(const std::string& channel, const void* data, int size) {
+  if (channel != channels::kPlantState) return;
+  plant_state_t m;
+  if (m.decode(data, 0, size) < 0 || m.nq != 15 || m.n_extra < 5) return;  // the generic analysis reports it
+  Sample s;
+  s.t = m.header.sim_time_ns * 1e-9;
+  s.p = Eigen::Vector3d(m.q[0], m.q[1], m.q[2]);
+  s.R = Eigen::Quaterniond(m.q[3], m.q[4], m.q[5], m.q[6]).normalized().toRotationMatrix();
+  s.q_t.assign(m.q.begin() + 7, m.q.begin() + 13);
+  s.q5.assign(m.q.begin() + 13, m.q.begin() + 15);
+  s.max_tilt = std::max({m.extra[0], m.extra[1], m.extra[2], m.extra[3]});
+  s.thrust_ratio = m.extra[4];
+  PhaseResult& ph = phases_[phaseAt(s.t)];
+  ph.seen = true;
+  ph.last = s;
+  ph.window.push_back(s);
+  while (!ph.window.empty() && ph.window.front().t < s.t - kWindowS) ph.window.pop_front();
+}
+
+void OmniAnalyzer::finish(nlohmann::json& j) {
+  nlohmann::json phases = nlohmann::json::array();
+  nlohmann::json last;
+  for (std::size_t i = 0; i < phases_.size(); ++i) {
+    const PhaseResult& ph = phases_[i];
+    if (!ph.seen) continue;
+    const OmniPhase& sp = config_.phases[i];
+    double ratio = 0.0, tilt = 0.0;
+    for (const Sample& s : ph.window) {
+      ratio += s.thrust_ratio;
+      tilt += s.max_tilt;
+    }
+    const double n = static_cast<double>(ph.window.size());
+    nlohmann::json r;
+    r["phase"] = i;
+    r["t0_s"] = sp.t0_s;
+    r["t_end_s"] = ph.last.t;
+    r["position_error_m"] = (sp.p - ph.last.p).norm();
+    r["attitude_error_rad"] = attitudeError(rotationXyzDeg(sp.rpy_deg), ph.last.R);
+    r["thrust_ratio"] = ratio / n;
+    r["max_propeller_tilt_rad"] = tilt / n;
+    r["q_t_rad"] = ph.last.q_t;
+    r["q5_rad"] = ph.last.q5;
+    phases.push_back(r);
+    last = r;
+  }
+  j["phases"] = phases;
+  if (!last.is_null()) {
+    j["final_position_error_m"] = last["position_error_m"];
+    j["final_attitude_error_rad"] = last["attitude_error_rad"];
+    j["thrust_ratio"] = last["thrust_ratio"];
+    j["max_propeller_tilt_rad"] = last["max_propeller_tilt_rad"];
+  }
+}
+
+std::string OmniAnalyzer::humanSummary(const nlohmann::json& j) const {
+  std::ostringstream o;
+  o.setf(std::ios::fixed);
+  for (const auto& r : j["phases"]) {
+    o << "  phase " << r["phase"].get<int>() << " (" << std::setprecision(1) << r["t0_s"].get<double>() << "-"
+      << r["t_end_s"].get<double>() << " s): position error " << std::setprecision(2)
+      << r["position_error_m"].get<double>() * 1000 << " mm, attitude error " << std::setprecision(3)
+      << r["attitude_error_rad"].get<double>() * 180 / M_PI << " deg; last " << kWindowS
+      << " s: thrust ratio " << std::setprecision(4) << r["thrust_ratio"].get<double>()
+      << ", propeller tilt " << std::setprecision(3) << r["max_propeller_tilt_rad"].get<double>() * 180 / M_PI
+      << " deg\n";
+  }
+  return o.str();
+}
+
+}  // namespace aerocosim

@@ -1,0 +1,120 @@
+#pragma once
+/// @file
+/// The `vehicle:` section of an omnidirectional-MAV scenario (vehicle.type omni_mav, paper
+/// 001): design (PJD1, PJD2), nominal parameters (Table II), the true plant's deviations
+/// (Sec. V: every parameter +5 %), the actuator noise (27), the initial state, the sensors,
+/// the controller gains (Sec. V) and the set-point phases.
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "cosim/scenario.h"
+#include "models/omni_mav/omni_mav_params.h"
+
+namespace aerocosim {
+
+/// The true plant: every parameter of Table II scaled by (1 + pct/100) (Sec. V: +5 %).
+struct OmniDeviations {
+  bool enabled = false;
+  double pct = 5.0;
+};
+
+/// Low-pass filtered Gaussian actuator noise (27): beta' = -k beta + mu, mu ~ N(0, l^2 I),
+/// added to the six inputs (f [N], u_v [rad/s]); seeded (stream "plant.actuator_noise").
+struct OmniActuatorNoise {
+  bool enabled = false;
+  double l = 0.1;
+  double k = 45.0;  ///< [1/s]
+};
+
+/// Where the plant starts. Attitude R = Rx(r) Ry(p) Rz(y) of rpy_deg as in Sec. V.
+struct OmniInitialState {
+  Eigen::Vector3d p{0.0, 0.0, 0.0};        ///< [m] base CoM, world
+  Eigen::Vector3d rpy_deg{0.0, 0.0, 0.0};  ///< [deg] R = Rx(rpy[0]) Ry(rpy[1]) Rz(rpy[2])
+  double q_t_rad = 0.0;                    ///< every passive joint angle
+  double q_t_dot_radps = 0.0;              ///< every passive joint rate
+  double q5_rad = 0.0;                     ///< both servo angles
+  /// Initial thrusts as a multiple of PJD2's equilibrium thrust f_e = fbar each (49) (Sec. V: 1.05).
+  double thrust_scale = 1.05;
+};
+
+/// Actuator hard limits (the paper gives none; generous defaults that the Sec. V runs never reach).
+struct OmniLimits {
+  double thrust_min_n = 0.0;      ///< propellers push only
+  double thrust_max_n = 40.0;     ///< [N] each
+  double servo_rate_max_radps = 10.0;  ///< [rad/s] |u_v| each
+};
+
+struct OmniSensorRates {
+  double position_hz = 30.0;  ///< camera + IMU position / velocity
+  double attitude_hz = 500.0; ///< IMU attitude and gyro
+  double joints_hz = 500.0;   ///< encoders
+};
+
+/// 3-sigma values of zero-mean Gaussian sensor noise (the PVTOL's Table IV values).
+struct OmniSensorNoise {
+  bool enabled = false;
+  double position_m = 0.01;
+  double velocity_mps = 0.02;
+  double attitude_rad = 0.01;
+  double angular_rate_radps = 0.02;
+  double joint_rad = 0.001;
+  double joint_rate_radps = 0.002;
+};
+
+/// Gains of Sec. V (each the diagonal of a 6x6 matrix).
+struct OmniControllerConfig {
+  double kp = 0.1;        ///< K_p of the kinematic controller (92)
+  double kd = 5.5576;     ///< Kbar_d of (20)
+  double ka = 14.9433;    ///< Kbar_a of (20)
+  double ki = 60.0;       ///< K_I of (108)
+  bool integral = true;   ///< use (108)
+  double guard_det = 1e-9;  ///< |det D2| below which the singularity guard holds the command
+};
+
+/// One constant set-point of the base pose from t0_s on (until the next phase).
+struct OmniPhase {
+  double t0_s = 0.0;
+  Eigen::Vector3d p{0.0, 0.0, 0.0};        ///< [m]
+  Eigen::Vector3d rpy_deg{0.0, 0.0, 0.0};  ///< [deg] R = Rx Ry Rz as above
+};
+
+class OmniConfig : public VehicleConfig {
+ public:
+  static constexpr const char* kType = "omni_mav";
+
+  omni::OmniDesign design = omni::OmniDesign::PJD2;
+  omni::OmniMavParams params;
+  OmniLimits limits;
+  OmniDeviations deviations;
+  OmniActuatorNoise actuator_noise;
+  OmniInitialState initial;
+  OmniSensorRates sensor_rates;
+  OmniSensorNoise noise;
+  OmniControllerConfig controller;
+  std::vector<OmniPhase> phases;  ///< at least one; the first starts at 0
+
+  std::string type() const override { return kType; }
+  std::string variant() const override { return omni::designName(design); }
+  void write(FieldWriter& w) const override;
+
+  static std::shared_ptr<const OmniConfig> read(FieldReader& section, const Scenario& run);
+};
+
+/// R = Rx(r) Ry(p) Rz(y) of angles in degrees (the Sec. V convention).
+Eigen::Matrix3d rotationXyzDeg(const Eigen::Vector3d& rpy_deg);
+
+template <>
+struct TextValue<omni::OmniDesign> {
+  static bool parse(const std::string& s, omni::OmniDesign& out) { return omni::parseDesign(s, out); }
+  static std::string print(omni::OmniDesign d) { return omni::designName(d); }
+  static const char* allowed() { return "PJD1, PJD2"; }
+};
+
+inline const OmniConfig& omniConfig(const Scenario& s) { return s.vehicleAs<OmniConfig>(); }
+
+/// The true plant's parameters (deviations applied).
+omni::OmniMavParams omniTrueParameters(const OmniConfig& c);
+
+}  // namespace aerocosim

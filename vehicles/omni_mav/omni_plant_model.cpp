@@ -1,0 +1,169 @@
+#include "vehicles/omni_mav/omni_plant_model.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "cosim/run_identity.h"
+#include "models/omni_mav/omni_mav_kinematics.h"
+
+namespace aerocosim {
+namespace {
+
+constexpr int kP = 0, kQuat = 3, kV = 7, kW = 10, kQt = 13, kQtd = 19, kQ5 = 25, kWork = 27, kInternal = 33,
+              kBeta = 34;
+
+}  // namespace
+
+OmniPlantModel::OmniPlantModel(const Scenario& s)
+    : config_(omniConfig(s)),
+      truth_(omniTrueParameters(config_)),
+      step_s_(s.stepSeconds()),
+      rng_(streamSeed(s.seed, "plant.actuator_noise")) {}
+
+omni::State OmniPlantModel::stateOf(const double* x) {
+  omni::State s;
+  s.p = Eigen::Map<const Eigen::Vector3d>(x + kP);
+  s.R = omni::rotationFromQuaternion<double>(Eigen::Map<const Eigen::Vector4d>(x + kQuat));
+  s.v = Eigen::Map<const Eigen::Vector3d>(x + kV);
+  s.w = Eigen::Map<const Eigen::Vector3d>(x + kW);
+  s.qt = Eigen::Map<const Eigen::Matrix<double, 6, 1>>(x + kQt);
+  s.qtd = Eigen::Map<const Eigen::Matrix<double, 6, 1>>(x + kQtd);
+  s.q5 = Eigen::Map<const Eigen::Vector2d>(x + kQ5);
+  return s;
+}
+
+void OmniPlantModel::initialState(double* x, double* u) const {
+  std::fill(x, x + kStateSize, 0.0);
+  const OmniInitialState& in = config_.initial;
+  Eigen::Map<Eigen::Vector3d>(x + kP) = in.p;
+  Eigen::Map<Eigen::Vector4d>(x + kQuat) = omni::quaternionFromRotation(rotationXyzDeg(in.rpy_deg));
+  for (int i = 0; i < 6; ++i) {
+    x[kQt + i] = in.q_t_rad;
+    x[kQtd + i] = in.q_t_dot_radps;
+  }
+  x[kQ5] = x[kQ5 + 1] = in.q5_rad;
+  // Sec. V: f(0) = 1.05 f_e with f_e from (49), fbar each (of the nominal model: the one a
+  // user computes; the true plant is 5 % off).
+  for (int i = 0; i < 4; ++i) u[i] = in.thrust_scale * config_.params.fbar();
+  u[4] = u[5] = 0.0;
+}
+
+void OmniPlantModel::powers(const omni::State& s, const double* u, double* input_power, double& internal_power) const {
+  omni::OmniTerms<double> t;
+  const Eigen::Vector4d f(u[0], u[1], u[2], u[3]);
+  omni::computeTerms<double>(truth_, s, f, t, s.p);
+  internal_power = 0.0;
+  for (int l = 0; l < 3; ++l) {
+    const omni::LinkTerms<double>& L = t.link[l];
+    input_power[l] = L.W_app.dot(L.V);  // wrench . twist, both about the same point
+    internal_power += L.tau1 * L.qd1 + L.tau2 * L.qd2;
+  }
+  // B5 turns with the servo rates about its joint centre: its twist adds the servo screws.
+  const Eigen::Vector3d ex = s.R.col(0), ey = s.R * omni::rotX<double>(s.q5(0)) * Eigen::Vector3d::UnitY();
+  const omni::Vec6<double> V5 = t.V1 + omni::revoluteScrew<double>(ex, t.centre5) * u[4] +
+                                omni::revoluteScrew<double>(ey, t.centre5) * u[5];
+  input_power[3] = t.W1_app.dot(V5);
+  input_power[4] = input_power[5] = 0.0;
+}
+
+void OmniPlantModel::derivatives(double /*t*/, const double* x, const double* u_applied, double* xdot) const {
+  const omni::State s = stateOf(x);
+  double u[6];
+  for (int j = 0; j < 6; ++j) u[j] = u_applied[j] + x[kBeta + j];  // actuator noise (27)
+  omni::Input in;
+  in.f << u[0], u[1], u[2], u[3];
+  in.uv << u[4], u[5];
+  const omni::Accel a = omni::accelerations(truth_, s, in);
+  Eigen::Map<Eigen::Vector3d>(xdot + kP) = s.v;
+  Eigen::Map<Eigen::Vector4d>(xdot + kQuat) =
+      omni::quaternionRateWorld<double>(Eigen::Map<const Eigen::Vector4d>(x + kQuat), s.w);
+  Eigen::Map<Eigen::Vector3d>(xdot + kV) = a.p_dd;
+  Eigen::Map<Eigen::Vector3d>(xdot + kW) = a.w_d;
+  Eigen::Map<Eigen::Matrix<double, 6, 1>>(xdot + kQt) = s.qtd;
+  Eigen::Map<Eigen::Matrix<double, 6, 1>>(xdot + kQtd) = a.qt_dd;
+  xdot[kQ5] = u[4];
+  xdot[kQ5 + 1] = u[5];
+  powers(s, u, xdot + kWork, xdot[kInternal]);
+  for (int j = 0; j < 6; ++j) xdot[kBeta + j] = 0.0;  // held over the step, advanced in afterStep
+}
+
+void OmniPlantModel::applyLimits(const double* u_cmd, double* u_applied, int8_t* saturated) const {
+  const OmniLimits& L = config_.limits;
+  for (int j = 0; j < 6; ++j) {
+    u_applied[j] = j < 4 ? std::clamp(u_cmd[j], L.thrust_min_n, L.thrust_max_n)
+                         : std::clamp(u_cmd[j], -L.servo_rate_max_radps, L.servo_rate_max_radps);
+    saturated[j] = u_applied[j] != u_cmd[j];
+  }
+}
+
+bool OmniPlantModel::afterStep(double t, double* x) {
+  for (int i = 0; i < kWork; ++i)
+    if (!std::isfinite(x[i]) || std::fabs(x[i]) > 1e4) {
+      const auto q = configurationNames(), v = velocityNames();
+      const std::string what = i < kV ? q[i] : i < kQt ? v[i - kV] : i < kQtd ? q[i - kQt + 7] : i < kQ5 ? v[i - kQtd + 6] : q[i - kQ5 + 13];
+      throw std::runtime_error("plant: the state diverged at t = " + std::to_string(t) + " s (" + what + " = " +
+                               std::to_string(x[i]) + ")");
+    }
+  Eigen::Map<Eigen::Vector4d> quat(x + kQuat);
+  quat.normalize();  // back onto the unit sphere: the integrator drifts off it by ~1e-16 a step
+  // Actuator noise (27), beta' = -k beta + mu with white mu of intensity l^2, advanced exactly
+  // over one step (an Ornstein-Uhlenbeck step); drawn even when disabled, so the stream stays aligned.
+  const OmniActuatorNoise& n = config_.actuator_noise;
+  const double a = std::exp(-n.k * step_s_), sd = n.l * std::sqrt((1.0 - a * a) / (2.0 * n.k));
+  for (int j = 0; j < 6; ++j) {
+    const double draw = gauss_(rng_);
+    x[kBeta + j] = n.enabled ? a * x[kBeta + j] + sd * draw : 0.0;
+  }
+  return true;
+}
+
+void OmniPlantModel::fillState(const double* x, const double* u_applied, plant_state_t& m) const {
+  const omni::State s = stateOf(x);
+  m.nq = 15;
+  m.q.assign(x + kP, x + kP + 3);
+  m.q.insert(m.q.end(), x + kQuat, x + kQuat + 4);
+  m.q.insert(m.q.end(), x + kQt, x + kQt + 6);
+  m.q.insert(m.q.end(), x + kQ5, x + kQ5 + 2);
+  m.nv = 12;
+  m.v.assign(x + kV, x + kV + 6);
+  m.v.insert(m.v.end(), x + kQtd, x + kQtd + 6);
+  m.kinetic_energy = omni::kineticEnergy(truth_, s);
+  m.gravity_energy = omni::potentialEnergy(truth_, s);
+  m.elastic_energy = 0.0;  // PJD2's spring torque has no potential (ERRATA omni 5): internal work
+  m.energy = m.kinetic_energy + m.gravity_energy;
+  double u[6], internal = 0.0;
+  for (int j = 0; j < 6; ++j) u[j] = u_applied[j] + x[kBeta + j];
+  m.input_power.resize(6);
+  powers(s, u, m.input_power.data(), internal);
+  m.work.assign(x + kWork, x + kWork + 6);
+  m.internal_work = x[kInternal];
+  m.n_extra = 11;
+  m.extra.resize(11);
+  const auto props = omni::propellers(truth_, s);
+  double total = 0.0;
+  for (int i = 0; i < 4; ++i) {
+    m.extra[i] = std::acos(std::clamp(props[i].axis.z(), -1.0, 1.0));  // tilt from the vertical
+    total += u[i];
+  }
+  m.extra[4] = total / (truth_.m_tot() * truth_.g);
+  for (int j = 0; j < 6; ++j) m.extra[5 + j] = x[kBeta + j];
+}
+
+std::vector<std::string> OmniPlantModel::inputNames() const {
+  return {"f2[N]", "f3[N]", "f4[N]", "f5[N]", "u_v1[rad/s]", "u_v2[rad/s]"};
+}
+std::vector<std::string> OmniPlantModel::configurationNames() const {
+  return {"x[m]", "y[m]", "z[m]", "quat_w", "quat_x", "quat_y", "quat_z", "q21[rad]", "q22[rad]",
+          "q31[rad]", "q32[rad]", "q41[rad]", "q42[rad]", "q51[rad]", "q52[rad]"};
+}
+std::vector<std::string> OmniPlantModel::velocityNames() const {
+  return {"vx[m/s]", "vy[m/s]", "vz[m/s]", "wx[rad/s]", "wy[rad/s]", "wz[rad/s]",
+          "q21_dot[rad/s]", "q22_dot[rad/s]", "q31_dot[rad/s]", "q32_dot[rad/s]", "q41_dot[rad/s]", "q42_dot[rad/s]"};
+}
+std::vector<std::string> OmniPlantModel::extraNames() const {
+  return {"tilt2[rad]", "tilt3[rad]", "tilt4[rad]", "tilt5[rad]", "thrust_ratio",
+          "beta_f2[N]", "beta_f3[N]", "beta_f4[N]", "beta_f5[N]", "beta_uv1[rad/s]", "beta_uv2[rad/s]"};
+}
+
+}  // namespace aerocosim

@@ -1,6 +1,18 @@
 #include "cosim/bus.h"
 
+#include "aerocosim/actuator_cmd_t.hpp"
+#include "aerocosim/done_t.hpp"
+#include "aerocosim/event_t.hpp"
+#include "aerocosim/health_t.hpp"
+#include "aerocosim/hello_t.hpp"
+#include "aerocosim/plant_state_t.hpp"
+#include "aerocosim/reference_t.hpp"
 #include "aerocosim/resend_t.hpp"
+#include "aerocosim/run_meta_t.hpp"
+#include "aerocosim/sensor_attitude_t.hpp"
+#include "aerocosim/sensor_joint_t.hpp"
+#include "aerocosim/sensor_position_t.hpp"
+#include "aerocosim/tick_t.hpp"
 #include "cosim/channels.h"
 
 #include <cstdio>
@@ -14,7 +26,146 @@ int64_t readBigEndian64(const uint8_t* p) {
   return static_cast<int64_t>(v);
 }
 
+int32_t readBigEndian32(const uint8_t* p) {
+  uint32_t v = 0;
+  for (int i = 0; i < 4; ++i) v = (v << 8) | p[i];
+  return static_cast<int32_t>(v);
+}
+
+// ---- handler failures (see bus.h): kept while inside liblcm's dispatch, rethrown outside it.
+thread_local int t_dispatch_depth = 0;
+thread_local std::exception_ptr t_handler_failure;
+
+struct DispatchScope {
+  DispatchScope() { ++t_dispatch_depth; }
+  ~DispatchScope() { --t_dispatch_depth; }
+  DispatchScope(const DispatchScope&) = delete;
+  DispatchScope& operator=(const DispatchScope&) = delete;
+};
+
+void keepHandlerFailure() {
+  if (!t_handler_failure) t_handler_failure = std::current_exception();
+}
+
+/// Called by the public entry points: outside a dispatch it is safe to throw.
+void rethrowIfOutsideDispatch() {
+  if (t_dispatch_depth == 0) rethrowHandlerFailure();
+}
+
+// ---- the aerocosim types and the channels that carry them.
+struct KnownType {
+  int64_t hash;
+  bool (*decodes)(const void*, std::size_t);
+};
+template <typename Msg>
+KnownType known() {
+  return {Msg::getHash(), &decodesAs<Msg>};
+}
+
+const std::vector<KnownType>& knownTypes() {
+  static const std::vector<KnownType> types = {
+      known<tick_t>(),           known<plant_state_t>(),     known<run_meta_t>(),
+      known<health_t>(),         known<sensor_position_t>(), known<sensor_attitude_t>(),
+      known<sensor_joint_t>(),   known<actuator_cmd_t>(),    known<reference_t>(),
+      known<event_t>(),          known<done_t>(),            known<hello_t>(),
+      known<resend_t>()};
+  return types;
+}
+
+bool isKnownFingerprint(int64_t hash) {
+  for (const auto& t : knownTypes())
+    if (t.hash == hash) return true;
+  return false;
+}
+
+/// Variable-length arrays are sized by a count the decoder trusts (it resizes before reading
+/// the elements): refuse counts the bytes cannot hold before decoding, so a forged count of
+/// 2^31 costs nothing. Every string takes at least 5 bytes, every double / int64 8.
+bool plausibleCounts(int64_t hash, const uint8_t* p, std::size_t size) {
+  const std::size_t body = kMinMessageBytes;  // fingerprint + header
+  if (hash == tick_t::getHash()) {
+    if (size < body + 1 + 4) return false;
+    const int32_t n = readBigEndian32(p + body + 1);
+    return n >= 0 && static_cast<std::size_t>(n) * 13 <= size;
+  }
+  if (hash == done_t::getHash()) {
+    if (size < body + 4) return false;
+    const int32_t len = readBigEndian32(p + body);
+    if (len < 1 || static_cast<std::size_t>(len) > size - body - 4) return false;
+    const std::size_t at = body + 4 + static_cast<std::size_t>(len);
+    if (size < at + 4) return false;
+    const int32_t n = readBigEndian32(p + at);
+    return n >= 0 && static_cast<std::size_t>(n) * 13 <= size;
+  }
+  if (hash == plant_state_t::getHash()) {
+    if (size < body + 4) return false;
+    const int32_t n = readBigEndian32(p + body);
+    return n >= 0 && static_cast<std::size_t>(n) * 16 <= size;
+  }
+  return true;
+}
+
 }  // namespace
+
+const char* rejectName(Reject why) {
+  switch (why) {
+    case Reject::TooShort: return "too short";
+    case Reject::WrongFingerprint: return "wrong fingerprint";
+    case Reject::WrongType: return "wrong type";
+    case Reject::Undecodable: return "undecodable";
+    case Reject::SeqOutOfReach: return "seq out of reach";
+  }
+  return "?";
+}
+
+std::optional<Reject> checkMessage(const void* data, std::size_t size, int64_t hash,
+                                   bool (*decodes)(const void*, std::size_t)) {
+  // liblcm 1.3.1 can hand on a length computed from a channel name that ran past the datagram
+  // (an unterminated name): it wraps to ~4 GB. Such a length is as wrong as a short one.
+  if (size < kMinMessageBytes || size > static_cast<std::size_t>(INT32_MAX)) return Reject::TooShort;
+  const auto* p = static_cast<const uint8_t*>(data);
+  const int64_t fingerprint = readBigEndian64(p);
+  if (fingerprint != hash) return isKnownFingerprint(fingerprint) ? Reject::WrongType : Reject::WrongFingerprint;
+  if (!plausibleCounts(hash, p, size) || (decodes && !decodes(data, size))) return Reject::Undecodable;
+  return std::nullopt;
+}
+
+bool expectedTypeOf(const std::string& channel, int64_t& hash, bool (*&decodes)(const void*, std::size_t)) {
+  namespace c = channels;
+  auto set = [&](const KnownType& t) {
+    hash = t.hash;
+    decodes = t.decodes;
+    return true;
+  };
+  if (channel == c::kTick) return set(known<tick_t>());
+  if (channel == c::kPlantState) return set(known<plant_state_t>());
+  if (channel == c::kRunMeta) return set(known<run_meta_t>());
+  if (channel == c::kHealth) return set(known<health_t>());
+  if (channel == c::kSensorPosition) return set(known<sensor_position_t>());
+  if (channel == c::kSensorAttitude) return set(known<sensor_attitude_t>());
+  if (channel == c::kSensorJoint) return set(known<sensor_joint_t>());
+  if (channel == c::kActuatorCmd) return set(known<actuator_cmd_t>());
+  if (channel == c::kReference) return set(known<reference_t>());
+  if (c::startsWith(channel, c::kEventPrefix)) return set(known<event_t>());
+  if (c::startsWith(channel, c::kDonePrefix)) return set(known<done_t>());
+  if (c::startsWith(channel, c::kHelloPrefix)) return set(known<hello_t>());
+  if (c::startsWith(channel, c::kResendPrefix)) return set(known<resend_t>());
+  return false;
+}
+
+void rethrowHandlerFailure() {
+  if (!t_handler_failure) return;
+  std::exception_ptr e = t_handler_failure;
+  t_handler_failure = nullptr;
+  std::rethrow_exception(e);
+}
+
+int handleTimeout(lcm::LCM& lcm, int timeout_ms) {
+  rethrowHandlerFailure();
+  const int status = lcm.handleTimeout(timeout_ms);
+  rethrowHandlerFailure();
+  return status;
+}
 
 bool peekHeader(const void* data, std::size_t size, RawHeader& out) {
   if (size < 8 + 32) return false;
@@ -37,10 +188,25 @@ Publisher::~Publisher() {
   if (resend_sub_) lcm_.unsubscribe(resend_sub_);
 }
 
+bool Publisher::transmit(const std::string& channel, const void* data, std::size_t size) {
+  // A refused send (nftables on the output hook, ENOBUFS, a full socket) is a lost message:
+  // tried again a few times, then left to the repair path (the bytes stay in the history).
+  for (int attempt = 0; attempt < kSendAttempts; ++attempt) {
+    if (lcm_.publish(channel, data, static_cast<unsigned int>(size)) == 0) return true;
+    ++refused_attempts_;
+  }
+  if (failed_sends_++ == 0)
+    std::fprintf(stderr,
+                 "aerocosim: %s: the system refused to send on %s (%d tries); treated as a lost message and "
+                 "repaired by resends; further refusals are counted\n",
+                 name_.c_str(), channel.c_str(), kSendAttempts);
+  return false;
+}
+
 void Publisher::send(const std::string& channel, std::string bytes) {
+  rethrowIfOutsideDispatch();
   const bool dropped = drop_one_in_ > 0 && ++first_transmissions_ % drop_one_in_ == 0;
-  if (!dropped && lcm_.publish(channel, bytes.data(), static_cast<unsigned int>(bytes.size())) != 0)
-    throw std::runtime_error("LCM publish failed on channel " + channel);
+  if (!dropped) transmit(channel, bytes.data(), bytes.size());
   if (channels::isTimingDependent(channel)) return;
   auto& h = history_[channel];
   h.push_back(std::move(bytes));
@@ -48,6 +214,7 @@ void Publisher::send(const std::string& channel, std::string bytes) {
 }
 
 void Publisher::requestResend(const std::string& channel, int64_t first, int64_t last) {
+  rethrowIfOutsideDispatch();
   resend_t r;
   r.header = {};
   r.header.run_id = run_id_;
@@ -55,19 +222,37 @@ void Publisher::requestResend(const std::string& channel, int64_t first, int64_t
   r.channel = channel;
   r.first_seq = first;
   r.last_seq = last;
-  lcm_.publish(channels::forParticipant(channels::kResendPrefix, name_), &r);
+  std::string bytes(static_cast<std::size_t>(r.getEncodedSize()), '\0');
+  if (r.encode(bytes.data(), 0, static_cast<int>(bytes.size())) < 0) return;  // cannot happen: sized above
+  transmit(channels::forParticipant(channels::kResendPrefix, name_), bytes.data(), bytes.size());
 }
 
 void Publisher::republishLatest(const std::string& channel) {
+  rethrowIfOutsideDispatch();
   const auto it = history_.find(channel);
   if (it == history_.end() || it->second.empty()) return;
   const std::string& bytes = it->second.back();
-  lcm_.publish(channel, bytes.data(), static_cast<unsigned int>(bytes.size()));
+  transmit(channel, bytes.data(), bytes.size());
 }
 
 void Publisher::onResendRequest(const lcm::ReceiveBuffer* rbuf, const std::string&) {
+  if (t_handler_failure) return;  // a handler failed: nothing more until it is rethrown
+  DispatchScope scope;
+  try {
+    serveResendRequest(rbuf);
+  } catch (...) {  // never through liblcm (bus.h)
+    keepHandlerFailure();
+  }
+}
+
+void Publisher::serveResendRequest(const lcm::ReceiveBuffer* rbuf) {
+  if (checkMessage(rbuf->data, rbuf->data_size, resend_t::getHash(), &decodesAs<resend_t>)) {
+    RawHeader h;  // garbage: counted only when it claims to be of our run (others' are not ours to count)
+    if (peekHeader(rbuf->data, rbuf->data_size, h) && h.run_id == run_id_) ++rejected_requests_;
+    return;
+  }
   resend_t r;
-  if (r.decode(rbuf->data, 0, rbuf->data_size) < 0 || r.header.run_id != run_id_) return;  // not our run
+  if (r.decode(rbuf->data, 0, static_cast<int>(rbuf->data_size)) < 0 || r.header.run_id != run_id_) return;
   const auto seq_it = last_seq_.find(r.channel);
   const auto hist_it = history_.find(r.channel);
   if (seq_it == last_seq_.end() || hist_it == history_.end()) return;  // not ours
@@ -76,7 +261,7 @@ void Publisher::onResendRequest(const lcm::ReceiveBuffer* rbuf, const std::strin
   const int64_t last = r.last_seq < 0 ? newest : std::min(r.last_seq, newest);
   for (int64_t s = std::max(r.first_seq, oldest); s <= last; ++s) {
     const std::string& bytes = h[static_cast<std::size_t>(s - oldest)];
-    lcm_.publish(r.channel, bytes.data(), static_cast<unsigned int>(bytes.size()));
+    transmit(r.channel, bytes.data(), bytes.size());
     ++resends_served_;
   }
 }
@@ -87,9 +272,10 @@ Inbox::~Inbox() {
   for (auto* s : subs_) lcm_.unsubscribe(s);
 }
 
-void Inbox::add(const std::string& channel, std::function<void(const lcm::ReceiveBuffer*)> f) {
+void Inbox::add(const std::string& channel, std::function<void(const lcm::ReceiveBuffer*)> f, Check check) {
   if (any_) throw std::logic_error("Inbox: onAny() and on() cannot be mixed");
   if (!typed_.emplace(channel, std::move(f)).second) throw std::logic_error("Inbox: channel subscribed twice: " + channel);
+  checks_[channel] = check;
   subs_.push_back(lcm_.subscribe(channel, &Inbox::handle, this));
 }
 
@@ -99,14 +285,76 @@ void Inbox::onAny(std::function<void(const std::string&, const lcm::ReceiveBuffe
   subs_.push_back(lcm_.subscribe(".*", &Inbox::handle, this));
 }
 
-bool Inbox::subscribesTo(const std::string& channel) const { return any_ || typed_.count(channel) > 0; }
+bool Inbox::subscribesTo(const std::string& channel) const {
+  rethrowIfOutsideDispatch();
+  return any_ || typed_.count(channel) > 0;
+}
 
 int64_t Inbox::lastSeq(const std::string& channel) const {
+  rethrowIfOutsideDispatch();
   const auto it = tracks_.find(channel);
   return it == tracks_.end() ? -1 : it->second.delivered;
 }
 
+int64_t Inbox::rejectedMessages() const {
+  int64_t n = 0;
+  for (const auto& [ch, counts] : rejected_)
+    for (int64_t c : counts) n += c;
+  return n;
+}
+
+int64_t Inbox::rejectedMessages(Reject why) const {
+  int64_t n = 0;
+  for (const auto& [ch, counts] : rejected_) n += counts[static_cast<std::size_t>(why)];
+  return n;
+}
+
+int64_t Inbox::rejectedMessages(const std::string& channel, Reject why) const {
+  const auto it = rejected_.find(channel);
+  return it == rejected_.end() ? 0 : it->second[static_cast<std::size_t>(why)];
+}
+
+std::string Inbox::rejectionSummary() const {
+  std::string s;
+  for (const auto& [ch, counts] : rejected_) {
+    std::string line;
+    for (std::size_t i = 0; i < kRejectReasons; ++i)
+      if (counts[i] > 0)
+        line += (line.empty() ? "" : ", ") + std::to_string(counts[i]) + " " + rejectName(static_cast<Reject>(i));
+    if (!line.empty()) s += (s.empty() ? "" : "; ") + ch + ": " + line;
+  }
+  return s;
+}
+
+void Inbox::reject(const std::string& channel, Reject why, std::size_t size) {
+  auto& counts = rejected_.try_emplace(channel).first->second;
+  ++counts[static_cast<std::size_t>(why)];
+  bool& reported = reported_[static_cast<std::size_t>(why)];
+  if (reported) return;
+  reported = true;
+  std::fprintf(stderr,
+               "aerocosim: ignoring a malformed message on %s (%s, %zu bytes): not one of this run's messages; "
+               "further ones are counted\n",
+               channel.c_str(), rejectName(why), size > static_cast<std::size_t>(INT32_MAX) ? std::size_t{0} : size);
+}
+
+bool Inbox::accept(const lcm::ReceiveBuffer* rbuf, const std::string& channel) {
+  Check check;
+  if (any_) {
+    if (!expectedTypeOf(channel, check.hash, check.decodes)) return true;  // not an aerocosim channel
+  } else {
+    const auto it = checks_.find(channel);
+    if (it == checks_.end()) return true;  // cannot happen: only subscribed channels arrive
+    check = it->second;
+  }
+  const auto why = checkMessage(rbuf->data, rbuf->data_size, check.hash, check.decodes);
+  if (!why) return true;
+  reject(channel, *why, rbuf->data_size);
+  return false;
+}
+
 std::string Inbox::pendingGaps() const {
+  rethrowIfOutsideDispatch();
   std::string s;
   for (const auto& [ch, t] : tracks_)
     if (!t.held.empty()) s += (s.empty() ? "" : ", ") + ch + ": waiting for seq " + std::to_string(t.delivered + 1);
@@ -114,12 +362,14 @@ std::string Inbox::pendingGaps() const {
 }
 
 bool Inbox::hasOpenGaps() const {
+  rethrowIfOutsideDispatch();
   for (const auto& [ch, t] : tracks_)
     if (!t.held.empty()) return true;
   return false;
 }
 
 void Inbox::requestOpenGaps() {
+  rethrowIfOutsideDispatch();
   if (!request_resend_) return;
   for (const auto& [ch, t] : tracks_)
     if (!t.held.empty()) request_resend_(ch, t.delivered + 1, t.held.begin()->first - 1);
@@ -157,7 +407,18 @@ void Inbox::deliver(const lcm::ReceiveBuffer* rbuf, const std::string& channel) 
 }
 
 void Inbox::handle(const lcm::ReceiveBuffer* rbuf, const std::string& channel) {
+  if (t_handler_failure) return;  // a handler failed: deliver nothing more until it is rethrown
+  DispatchScope scope;
+  try {
+    handleChecked(rbuf, channel);
+  } catch (...) {  // never through liblcm (bus.h)
+    keepHandlerFailure();
+  }
+}
+
+void Inbox::handleChecked(const lcm::ReceiveBuffer* rbuf, const std::string& channel) {
   if (lose_one_in_ > 0 && ++received_ % lose_one_in_ == 0) return;  // injected loss
+  if (!accept(rbuf, channel)) return;  // before the run id and the seq mean anything
   RawHeader h;
   const bool has_header = peekHeader(rbuf->data, rbuf->data_size, h);
   if (has_header && run_id_ >= 0 && h.run_id != run_id_) {  // another run on the same bus
@@ -173,6 +434,11 @@ void Inbox::handle(const lcm::ReceiveBuffer* rbuf, const std::string& channel) {
     return;
   }
   Track& t = tracks_[channel];
+  if (h.seq < 0 || h.seq > t.delivered + static_cast<int64_t>(Publisher::kHistory)) {
+    // No publisher numbers below 0 or could repair a gap wider than its history.
+    reject(channel, Reject::SeqOutOfReach, rbuf->data_size);
+    return;
+  }
   if (h.seq <= t.delivered) return;  // a duplicate (a resend someone else asked for)
   if (h.seq > t.delivered + 1) {     // ahead of a gap: hold it, ask for the gap once
     const bool first_report = t.held.empty() || t.held.begin()->first > h.seq;

@@ -3,14 +3,26 @@
 /// The bus seam: a Publisher that stamps the time header, numbers each channel's messages
 /// and keeps a history to answer resend requests, and an Inbox that delivers each channel's
 /// messages exactly once and in order (duplicates dropped, gaps held back and repaired).
+///
+/// Hostile or stray traffic: anyone on the host can publish on an LCM URL. The Inbox checks
+/// every message before it is sequence-tracked or delivered (length, type fingerprint, a full
+/// decode) and drops, counts and reports once what fails. No exception ever crosses liblcm's
+/// dispatch: with udpm that leaks the dispatched receive buffer and liblcm 1.3.1 later aborts
+/// (`ringbuffer.c:212: lcm_ringbuf_dealloc: Assertion rec == ring->head || rec == ring->tail`
+/// when the LCM object is destroyed with messages queued, or `lcm.c: lcm_handle: Assertion
+/// !lcm->in_handle` at the next handle()). A handler's exception is kept and rethrown outside
+/// the dispatch (handleTimeout() below, or the next Inbox / Publisher call made outside it).
 
 #include <lcm/lcm-cpp.hpp>
 
+#include <array>
 #include <cstdint>
 #include <deque>
+#include <exception>
 #include <functional>
 #include <map>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -29,6 +41,46 @@ bool peekHeader(const void* data, std::size_t size, RawHeader& out);
 
 /// Last sequence number per channel (-1: nothing yet).
 using SeqMap = std::map<std::string, int64_t>;
+
+/// Bytes of the type fingerprint and the time header that lead every aerocosim message.
+constexpr std::size_t kMinMessageBytes = 8 + 32;
+
+/// Why the Inbox refused a message.
+enum class Reject {
+  TooShort,          ///< under kMinMessageBytes (or a length liblcm got wrong)
+  WrongFingerprint,  ///< the first 8 bytes are no aerocosim type's hash
+  WrongType,         ///< another aerocosim type's fingerprint (valid header, wrong type)
+  Undecodable,       ///< right fingerprint, but the bytes do not decode (exactly) as the type
+  SeqOutOfReach,     ///< negative seq, or further ahead than any publisher's history reaches
+};
+constexpr std::size_t kRejectReasons = 5;
+/// "too short", "wrong fingerprint"...
+const char* rejectName(Reject why);
+
+/// Checks raw bytes as a message of the type with fingerprint `hash`, decoded by `decodes`
+/// (true when the bytes decode to exactly their length). nullopt: acceptable.
+std::optional<Reject> checkMessage(const void* data, std::size_t size, int64_t hash,
+                                   bool (*decodes)(const void*, std::size_t));
+/// The message type an aerocosim channel carries, for raw listeners (onAny): its fingerprint
+/// and decoder. False for channels that are not ours (LCM_SELF_TEST, other tools' channels).
+bool expectedTypeOf(const std::string& channel, int64_t& hash, bool (*&decodes)(const void*, std::size_t));
+
+/// Decodes a whole message of type Msg; false if it does not decode to exactly `size` bytes.
+template <typename Msg>
+bool decodesAs(const void* data, std::size_t size) {
+  if (size > static_cast<std::size_t>(INT32_MAX)) return false;
+  try {
+    Msg msg;
+    return msg.decode(data, 0, static_cast<int>(size)) == static_cast<int>(size);
+  } catch (const std::exception&) {  // e.g. an absurd array count: bad_alloc / length_error
+    return false;
+  }
+}
+
+/// lcm.handleTimeout(), then rethrows what a bus handler raised meanwhile (see the file note).
+int handleTimeout(lcm::LCM& lcm, int timeout_ms);
+/// Rethrows (once) the first exception a bus handler raised on this thread and kept.
+void rethrowHandlerFailure();
 
 class Publisher {
  public:
@@ -62,25 +114,40 @@ class Publisher {
   const SeqMap& lastSeq() const { return last_seq_; }
   int64_t runId() const { return run_id_; }
   long resendsServed() const { return resends_served_; }
+  /// Sends the kernel (or liblcm) refused even after kSendAttempts tries: lost messages, which
+  /// the history and the resend protocol repair like any other loss. Never an exception.
+  long failedSends() const { return failed_sends_; }
+  /// Tries that were refused, including those a retry then got through.
+  long refusedSendAttempts() const { return refused_attempts_; }
+  /// RESEND_* messages of our run id that were not a valid resend request (ignored).
+  long rejectedResendRequests() const { return rejected_requests_; }
+
+  static constexpr int kSendAttempts = 3;  ///< tries per transmission before it counts as lost
+  static constexpr std::size_t kHistory = 4096;  ///< messages kept per channel for resends
 
  private:
   void send(const std::string& channel, std::string bytes);
+  /// One transmission, retried up to kSendAttempts; false (and counted) if all were refused.
+  bool transmit(const std::string& channel, const void* data, std::size_t size);
   void onResendRequest(const lcm::ReceiveBuffer* rbuf, const std::string& channel);
+  void serveResendRequest(const lcm::ReceiveBuffer* rbuf);
 
-  static constexpr std::size_t kHistory = 4096;  ///< messages kept per channel for resends
   lcm::LCM& lcm_;
   std::string name_;
   int64_t run_id_;
   SeqMap last_seq_;
   std::map<std::string, std::deque<std::string>> history_;
   lcm::Subscription* resend_sub_ = nullptr;
-  long resends_served_ = 0;
+  long resends_served_ = 0, failed_sends_ = 0, refused_attempts_ = 0, rejected_requests_ = 0;
   int64_t drop_one_in_ = 0, first_transmissions_ = 0;
 };
 
 /// Subscriptions of one component. Messages of each tracked channel are delivered once, in
 /// sequence order: a duplicate is dropped, one ahead of a gap is held back while the gap is
-/// requested again from its publisher.
+/// requested again from its publisher. Before any of that, a message must pass checkMessage()
+/// as its channel's type (on<Msg>: Msg; onAny: expectedTypeOf(channel), where known): what
+/// fails is counted per reason and channel, reported once per reason on stderr, and never
+/// delivered, held or sequence-tracked (a garbage "seq" cannot open a gap).
 class Inbox {
  public:
   explicit Inbox(lcm::LCM& lcm) : lcm_(lcm) {}
@@ -90,13 +157,14 @@ class Inbox {
 
   template <typename Msg>
   void on(const std::string& channel, std::function<void(const Msg&)> handler) {
-    auto decode = [handler, channel](const lcm::ReceiveBuffer* rbuf) {
+    auto decode = [handler](const lcm::ReceiveBuffer* rbuf) {
       Msg msg;
-      if (msg.decode(rbuf->data, 0, rbuf->data_size) < 0)
-        throw std::runtime_error("cannot decode a message on channel " + channel + " (type mismatch?)");
+      // Checked on arrival (checkMessage), so this cannot fail; a message that still does
+      // not decode is dropped rather than handed on half-filled.
+      if (msg.decode(rbuf->data, 0, static_cast<int>(rbuf->data_size)) < 0) return;
       handler(msg);
     };
-    add(channel, std::move(decode));
+    add(channel, std::move(decode), Check{Msg::getHash(), &decodesAs<Msg>});
   }
   /// Every channel (the logger): the raw bytes, in per-channel order.
   void onAny(std::function<void(const std::string&, const lcm::ReceiveBuffer*)> handler);
@@ -107,6 +175,13 @@ class Inbox {
   /// Fault injection: lose the n-th, 2n-th... datagram received, as a full socket would. 0 = off.
   void loseOneIn(int64_t n) { lose_one_in_ = n; }
   int64_t foreignMessages() const { return foreign_; }
+  /// Messages refused by the checks (see the class note): in all, for one reason, for one
+  /// reason on one channel, and as one line ("TICK: 3 too short, 1 wrong type; ...", empty
+  /// if none) for a component's report.
+  int64_t rejectedMessages() const;
+  int64_t rejectedMessages(Reject why) const;
+  int64_t rejectedMessages(const std::string& channel, Reject why) const;
+  std::string rejectionSummary() const;
   /// How to ask for missing messages (wired to the owner's Publisher::requestResend).
   void onGap(std::function<void(const std::string&, int64_t, int64_t)> f) { request_resend_ = std::move(f); }
 
@@ -136,13 +211,24 @@ class Inbox {
     int64_t delivered = -1;
     std::map<int64_t, std::string> held;  ///< seq -> bytes, ahead of a gap
   };
-  void add(const std::string& channel, std::function<void(const lcm::ReceiveBuffer*)> f);
+  struct Check {
+    int64_t hash = 0;
+    bool (*decodes)(const void*, std::size_t) = nullptr;
+  };
+  void add(const std::string& channel, std::function<void(const lcm::ReceiveBuffer*)> f, Check check);
   void handle(const lcm::ReceiveBuffer* rbuf, const std::string& channel);
+  void handleChecked(const lcm::ReceiveBuffer* rbuf, const std::string& channel);
   void deliver(const lcm::ReceiveBuffer* rbuf, const std::string& channel);
+  /// False (and counted, reported) if the message must not go further.
+  bool accept(const lcm::ReceiveBuffer* rbuf, const std::string& channel);
+  void reject(const std::string& channel, Reject why, std::size_t size);
 
   lcm::LCM& lcm_;
   std::vector<lcm::Subscription*> subs_;
   std::map<std::string, std::function<void(const lcm::ReceiveBuffer*)>> typed_;
+  std::map<std::string, Check> checks_;  ///< typed channels: their type
+  std::map<std::string, std::array<int64_t, kRejectReasons>> rejected_;
+  std::array<bool, kRejectReasons> reported_{};
   std::function<void(const std::string&, const lcm::ReceiveBuffer*)> any_;
   std::function<void()> after_each_;
   std::function<void(const std::string&, int64_t, int64_t)> request_resend_;

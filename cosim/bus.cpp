@@ -248,7 +248,9 @@ void Publisher::onResendRequest(const lcm::ReceiveBuffer* rbuf, const std::strin
 void Publisher::serveResendRequest(const lcm::ReceiveBuffer* rbuf) {
   if (checkMessage(rbuf->data, rbuf->data_size, resend_t::getHash(), &decodesAs<resend_t>)) {
     RawHeader h;  // garbage: counted only when it claims to be of our run (others' are not ours to count)
-    if (peekHeader(rbuf->data, rbuf->data_size, h) && h.run_id == run_id_) ++rejected_requests_;
+    if (rbuf->data_size <= static_cast<uint32_t>(INT32_MAX) && peekHeader(rbuf->data, rbuf->data_size, h) &&
+        h.run_id == run_id_)
+      ++rejected_requests_;
     return;
   }
   resend_t r;
@@ -332,13 +334,24 @@ void Inbox::reject(const std::string& channel, Reject why, std::size_t size) {
   bool& reported = reported_[static_cast<std::size_t>(why)];
   if (reported) return;
   reported = true;
+  const std::string length = size > static_cast<std::size_t>(INT32_MAX) ? std::string("a wrapped length: its channel "
+                                                                                    "name was not terminated")
+                                                                       : std::to_string(size) + " bytes";
   std::fprintf(stderr,
-               "aerocosim: ignoring a malformed message on %s (%s, %zu bytes): not one of this run's messages; "
-               "further ones are counted\n",
-               channel.c_str(), rejectName(why), size > static_cast<std::size_t>(INT32_MAX) ? std::size_t{0} : size);
+               "aerocosim: ignoring a malformed message on %s (%s, %s): not one of this run's messages; further "
+               "ones are counted\n",
+               channel.c_str(), rejectName(why), length.c_str());
 }
 
 bool Inbox::accept(const lcm::ReceiveBuffer* rbuf, const std::string& channel) {
+  if (rbuf->data_size > static_cast<uint32_t>(INT32_MAX)) {
+    // liblcm 1.3.1 (_recv_short_message) takes the channel name with strlen() over its receive
+    // buffer: a datagram whose name is not terminated inside it gets the name run on into stale
+    // bytes and a length of (datagram size - name end) < 0, i.e. ~4 GB. Whatever the channel
+    // (the name is garbage too), nothing may read those "bytes".
+    reject(channel, Reject::TooShort, rbuf->data_size);
+    return false;
+  }
   Check check;
   if (any_) {
     if (!expectedTypeOf(channel, check.hash, check.decodes)) return true;  // not an aerocosim channel

@@ -42,3 +42,35 @@ add_test(NAME Types.JarHoldsEveryMessageType
 add_test(NAME Runs.ConcurrentRunsOnOneBusKeepApart
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/concurrent_runs_share_a_bus.sh ${PROJECT_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR})
 set_tests_properties(Runs.ConcurrentRunsOnOneBusKeepApart PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
+
+# The bus under hostile traffic, refused sends and failing handlers (memq, no privileges).
+add_executable(test_bus_hostile cosim/test_bus_hostile.cpp)
+target_link_libraries(test_bus_hostile PRIVATE aerocosim_cosim GTest::gtest_main)
+gtest_discover_tests(test_bus_hostile)
+
+# The same over real udpm, in a private network namespace (root; skipped otherwise): what
+# made liblcm abort (ringbuffer.c:212) must not.
+add_executable(test_bus_udpm integration/test_bus_udpm.cpp)
+target_link_libraries(test_bus_udpm PRIVATE aerocosim_cosim GTest::gtest_main)
+add_test(NAME Bus.UdpmSurvivesGarbageAndFailingHandlers
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/bus_udpm_in_netns.sh $<TARGET_FILE:test_bus_udpm>)
+set_tests_properties(Bus.UdpmSurvivesGarbageAndFailingHandlers PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 60)
+
+# A stray program spraying malformed datagrams on every channel during a multi-process run.
+add_executable(aerocosim-test-garbage integration/garbage_sender.cpp)
+target_link_libraries(aerocosim-test-garbage PRIVATE aerocosim_cosim)
+add_test(NAME Runs.HostileTrafficLeavesPayloadsUnchanged
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/hostile_traffic_during_a_run.sh ${PROJECT_BINARY_DIR}/bin
+                 ${PROJECT_SOURCE_DIR} $<TARGET_FILE:aerocosim-test-garbage>)
+set_tests_properties(Runs.HostileTrafficLeavesPayloadsUnchanged PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
+
+# Kernel-level loss (nftables in the test's namespace): refused sends (output hook) and silent
+# loss (input hook), 1 % and 5 % of the run's datagrams.
+foreach(hook output input)
+  foreach(one_in 100 20)
+    add_test(NAME Runs.NftablesLoss_${hook}_1in${one_in}
+             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/nft_loss_during_a_run.sh ${PROJECT_BINARY_DIR}/bin
+                     ${PROJECT_SOURCE_DIR} ${hook} ${one_in})
+    set_tests_properties(Runs.NftablesLoss_${hook}_1in${one_in} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
+  endforeach()
+endforeach()

@@ -100,5 +100,28 @@ TEST(BusUdpm, GarbageAndAFailingHandlerNeitherThrowThroughLcmNorAbortIt) {
   EXPECT_LT(std::chrono::steady_clock::now() - t0, std::chrono::seconds(5));
 }
 
+// What a process did when a handler threw: its main caught the error outside handle() and the
+// LCM object was destroyed with datagrams still queued (the old ringbuffer.c:212 abort).
+TEST(BusUdpm, DestroyingTheBusRightAfterAFailingHandlerIsClean) {
+  bool rethrown = false;
+  {
+    lcm::LCM lcm(url());
+    if (!lcm.good()) GTEST_SKIP() << "no udpm at " << url();
+    lcm::LCM sender(url());
+    Publisher pub(sender, "plant", 5);
+    Inbox dut(lcm);
+    dut.on<event_t>("EVENT_PLANT", [](const event_t&) { throw std::runtime_error("first message fails"); });
+    event_t e{};
+    for (int k = 0; k < 20; ++k) pub.publish("EVENT_PLANT", e, k, k);
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    try {
+      handleTimeout(lcm, 100);  // as the process loop should: the failure comes out here
+    } catch (const std::runtime_error&) {
+      rethrown = true;
+    }
+  }  // 19 datagrams still queued
+  EXPECT_TRUE(rethrown);
+}
+
 }  // namespace
 }  // namespace aerocosim

@@ -2,7 +2,8 @@
 /// aerocosim-test-garbage (test only): sprays malformed traffic on every aerocosim channel of
 /// a udpm URL for a while, as a stray or hostile LCM tool on the host could: short datagrams,
 /// random bytes, wrong fingerprints with huge seqs, other types' valid messages (right run id),
-/// right fingerprints with a garbage body, raw non-LCM datagrams and unterminated channel names.
+/// right fingerprints with a garbage body, raw non-LCM datagrams, unterminated channel names and
+/// bogus fragments of LCM's large-message framing (random fields, often shorter than its header).
 /// It learns the run id by listening, so the garbage also carries the run's own id.
 ///
 /// usage: aerocosim-test-garbage GROUP PORT SECONDS RATE_HZ [SEED]
@@ -108,14 +109,14 @@ int main(int argc, char** argv) {
     return s;
   };
 
-  long sent[8] = {0};
+  long sent[9] = {0};
   const auto start = std::chrono::steady_clock::now();
   const auto period = std::chrono::duration<double>(1.0 / rate_hz);
   auto next = start;
   while (!g_stop && std::chrono::steady_clock::now() - start < std::chrono::duration<double>(seconds)) {
     lcm.handleTimeout(0);
     const std::string& channel = kChannels[rng() % kChannels.size()];
-    const int kind = static_cast<int>(rng() % 8);
+    const int kind = static_cast<int>(rng() % 9);
     std::string m;
     switch (kind) {
       case 0: m = bytes(rng() % aerocosim::kMinMessageBytes); break;      // short
@@ -156,8 +157,11 @@ int main(int argc, char** argv) {
         d = bytes(rng() % 64);
       } else if (kind == 6) {  // LCM short framing, channel name not terminated in the datagram
         d = std::string("LC02", 4) + bytes(4) + channel;
-      } else {  // LCM short framing, a channel name and a few bytes only
+      } else if (kind == 7) {  // LCM short framing, a channel name and a few bytes only
         d = std::string("LC02", 4) + bytes(4) + channel + std::string(1, '\0') + bytes(rng() % 40);
+      } else {  // a fragment of a "large message": random header fields, 8 to 100 bytes
+        d = std::string("LC03", 4) + bytes(4 + rng() % 93);
+        if (d.size() >= 20 && rng() % 2) d.replace(20, 0, channel + std::string(1, '\0'));
       }
       sendto(fd, d.data(), d.size(), 0, reinterpret_cast<const sockaddr*>(&dest), sizeof(dest));
     }
@@ -169,8 +173,8 @@ int main(int argc, char** argv) {
   long total = 0;
   for (long n : sent) total += n;
   std::printf("garbage: sent %ld datagrams (short %ld, random %ld, wrong fingerprint %ld, other type %ld, "
-              "bad body %ld, raw %ld, unterminated channel %ld, short framed %ld); run id %s\n",
-              total, sent[0], sent[1], sent[2], sent[3], sent[4], sent[5], sent[6], sent[7],
+              "bad body %ld, raw %ld, unterminated channel %ld, short framed %ld, fragments %ld); run id %s\n",
+              total, sent[0], sent[1], sent[2], sent[3], sent[4], sent[5], sent[6], sent[7], sent[8],
               listener.run_id >= 0 ? "learned" : "never heard");
   return 0;
 }

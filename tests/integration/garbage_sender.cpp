@@ -3,7 +3,7 @@
 /// a udpm URL for a while, as a stray or hostile LCM tool on the host could: short datagrams,
 /// random bytes, wrong fingerprints with huge seqs, other types' valid messages (right run id),
 /// right fingerprints with a garbage body, raw non-LCM datagrams, unterminated channel names and
-/// bogus fragments of LCM's large-message framing (random fields, often shorter than its header).
+/// bogus fragments of LCM's large-message framing (fields liblcm's own checks survive, see kind 8).
 /// It learns the run id by listening, so the garbage also carries the run's own id.
 ///
 /// usage: aerocosim-test-garbage GROUP PORT SECONDS RATE_HZ [SEED]
@@ -159,9 +159,22 @@ int main(int argc, char** argv) {
         d = std::string("LC02", 4) + bytes(4) + channel;
       } else if (kind == 7) {  // LCM short framing, a channel name and a few bytes only
         d = std::string("LC02", 4) + bytes(4) + channel + std::string(1, '\0') + bytes(rng() % 40);
-      } else {  // a fragment of a "large message": random header fields, 8 to 100 bytes
-        d = std::string("LC03", 4) + bytes(4 + rng() % 93);
-        if (d.size() >= 20 && rng() % 2) d.replace(20, 0, channel + std::string(1, '\0'));
+      } else {  // a fragment of a "large message" that never completes: random but sane fields
+        // liblcm 1.3.1 checks a fragment with 32-bit arithmetic (offset + size <= message size):
+        // an offset near 2^32, or a size below its 20-byte header or its channel name, wraps
+        // and it memcpy()s ~4 GB in its receive thread (a crash no caller can prevent; see the
+        // report of issue 6). Those are left out: offsets stay far below 2^31.
+        const uint32_t msg_size = 1000 + static_cast<uint32_t>(rng() % 100000);
+        const uint32_t offset = static_cast<uint32_t>(rng() % (2 * msg_size));
+        const uint16_t frag_no = static_cast<uint16_t>(rng() % 3), frags = static_cast<uint16_t>(50 + rng() % 50);
+        d = std::string("LC03", 4) + bytes(4) + std::string(12, '\0');
+        putBigEndian64(d, 8, (static_cast<int64_t>(msg_size) << 32) | offset);
+        d[16] = static_cast<char>(frag_no >> 8);
+        d[17] = static_cast<char>(frag_no & 0xff);
+        d[18] = static_cast<char>(frags >> 8);
+        d[19] = static_cast<char>(frags & 0xff);
+        if (frag_no == 0) d += channel + std::string(1, '\0');
+        d += bytes(rng() % 80);
       }
       sendto(fd, d.data(), d.size(), 0, reinterpret_cast<const sockaddr*>(&dest), sizeof(dest));
     }

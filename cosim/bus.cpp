@@ -272,6 +272,16 @@ void Publisher::serveResendRequest(const lcm::ReceiveBuffer* rbuf) {
 
 Inbox::~Inbox() {
   for (auto* s : subs_) lcm_.unsubscribe(s);
+  // A handler failure nobody asked for (the owner stopped calling the bus): never silent.
+  if (t_handler_failure && t_dispatch_depth == 0) {
+    try {
+      rethrowHandlerFailure();
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "aerocosim: a message handler failed and the error was never reported: %s\n", e.what());
+    } catch (...) {
+      std::fprintf(stderr, "aerocosim: a message handler failed and the error was never reported\n");
+    }
+  }
 }
 
 void Inbox::add(const std::string& channel, std::function<void(const lcm::ReceiveBuffer*)> f, Check check) {

@@ -147,7 +147,9 @@ class Publisher {
 /// requested again from its publisher. Before any of that, a message must pass checkMessage()
 /// as its channel's type (on<Msg>: Msg; onAny: expectedTypeOf(channel), where known): what
 /// fails is counted per reason and channel, reported once per reason on stderr, and never
-/// delivered, held or sequence-tracked (a garbage "seq" cannot open a gap).
+/// delivered, held or sequence-tracked (a garbage "seq" cannot open a gap). A raw listener
+/// hears channels that expectedTypeOf() does not know (LCM_SELF_TEST, other tools') unchecked,
+/// as before; a new aerocosim channel or message type belongs in expectedTypeOf() (bus.cpp).
 class Inbox {
  public:
   explicit Inbox(lcm::LCM& lcm) : lcm_(lcm) {}

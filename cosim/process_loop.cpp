@@ -1,5 +1,7 @@
 #include "cosim/process_loop.h"
 
+#include "cosim/bus.h"
+
 #include <csignal>
 
 namespace aerocosim {
@@ -18,7 +20,7 @@ void installStopSignalHandlers() {
 bool runProcessLoop(lcm::LCM& lcm, const Driven& component) {
   while (!component.done()) {
     if (g_stop_requested) return false;
-    lcm.handleTimeout(5);
+    aerocosim::handleTimeout(lcm, 5);
     component.poll();
   }
   return true;
@@ -27,7 +29,7 @@ bool runProcessLoop(lcm::LCM& lcm, const Driven& component) {
 bool runInProcessLoop(lcm::LCM& lcm, const std::vector<Driven>& components) {
   for (;;) {
     if (g_stop_requested) return false;
-    while (lcm.handleTimeout(0) > 0) {
+    while (aerocosim::handleTimeout(lcm, 0) > 0) {
     }
     bool all_done = true;
     for (const auto& c : components) {

@@ -113,6 +113,8 @@ class Vehicle {
   virtual ~Vehicle() = default;
   virtual std::string type() const = 0;
   virtual std::string description() const = 0;
+  /// Declares its own channels and their message types to the bus checks (registerChannel<Msg>).
+  virtual void declareChannels() const = 0;
   /// Reads and validates `vehicle:`; `run` holds the vehicle-free settings read before it
   /// (rates, duration) for the checks that involve both.
   virtual std::shared_ptr<const VehicleConfig> read(FieldReader& section, const Scenario& run) const = 0;

@@ -22,6 +22,7 @@ std::map<std::string, std::unique_ptr<Vehicle>>& registry() {
 void registerVehicle(std::unique_ptr<Vehicle> vehicle) {
   std::lock_guard<std::mutex> lock(registryMutex());
   const std::string type = vehicle->type();
+  vehicle->declareChannels();
   if (!registry().emplace(type, std::move(vehicle)).second)
     throw std::logic_error("vehicle type registered twice: " + type);
 }

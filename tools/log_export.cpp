@@ -12,6 +12,7 @@
 #include "aerocosim/reference_t.hpp"
 #include "aerocosim/run_meta_t.hpp"
 #include "cosim/channels.h"
+#include "vehicles/pvtol_arm/pvtol_channels.h"
 #include "tools/log_analysis.h"
 
 namespace aerocosim {
@@ -31,7 +32,7 @@ long exportRunCsv(const std::string& run_dir, std::ostream& out) {
       plant_state_t s;
       if (s.decode(ev->data, 0, ev->datalen) < 0) throw std::runtime_error(path + ": bad PLANT_STATE event");
       states[s.header.tick] = s;
-    } else if (ev->channel == channels::kReference) {
+    } else if (ev->channel == pvtol_channels::kReference) {
       reference_t r;
       if (r.decode(ev->data, 0, ev->datalen) < 0) throw std::runtime_error(path + ": bad REFERENCE event");
       references[r.header.tick] = r;

@@ -8,6 +8,7 @@
 #include "aerocosim/plant_state_t.hpp"
 #include "aerocosim/reference_t.hpp"
 #include "cosim/channels.h"
+#include "vehicles/pvtol_arm/pvtol_channels.h"
 #include "models/pvtol_arm/pvtol_arm_model.h"
 #include "vehicles/pvtol_arm/pvtol_true_parameters.h"
 
@@ -31,7 +32,7 @@ void PvtolAnalyzer::onMessage(const std::string& channel, const void* data, int 
     peak_motor_rate_ = std::max(peak_motor_rate_, std::fabs(s.v[s.nv == 5 ? 4 : 3]));
     if (s.n_extra >= 1) peak_deflection_ = std::max(peak_deflection_, std::fabs(s.extra[0]));
     peak_elastic_energy_ = std::max(peak_elastic_energy_, s.elastic_energy);
-  } else if (channel == channels::kReference) {
+  } else if (channel == pvtol_channels::kReference) {
     reference_t r;
     if (r.decode(data, 0, size) < 0) return;
     reference_[r.header.tick] = {r.y[0], r.y[1], r.y[2]};

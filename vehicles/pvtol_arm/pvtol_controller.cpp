@@ -7,6 +7,7 @@
 #include "controller/flatness_map.h"
 #include "cosim/bus.h"
 #include "cosim/channels.h"
+#include "vehicles/pvtol_arm/pvtol_channels.h"
 
 namespace aerocosim {
 
@@ -27,9 +28,9 @@ PvtolController::PvtolController(const Scenario& s)
 }
 
 void PvtolController::subscribe(Inbox& inbox) {
-  inbox.on<sensor_position_t>(channels::kSensorPosition, [this](const sensor_position_t& m) { position_ = m; });
-  inbox.on<sensor_attitude_t>(channels::kSensorAttitude, [this](const sensor_attitude_t& m) { attitude_ = m; });
-  inbox.on<sensor_joint_t>(channels::kSensorJoint, [this](const sensor_joint_t& m) { joint_ = m; });
+  inbox.on<sensor_position_t>(pvtol_channels::kSensorPosition, [this](const sensor_position_t& m) { position_ = m; });
+  inbox.on<sensor_attitude_t>(pvtol_channels::kSensorAttitude, [this](const sensor_attitude_t& m) { attitude_ = m; });
+  inbox.on<sensor_joint_t>(pvtol_channels::kSensorJoint, [this](const sensor_joint_t& m) { joint_ = m; });
 }
 
 void PvtolController::measuredState(DflState& x) const {
@@ -115,7 +116,7 @@ void PvtolController::act(const tick_t& tick, ControllerContext& ctx) {
     rm.y_d3[i] = ref_now.d[3][i];
     rm.y_d4[i] = ref_now.d[4][i];
   }
-  ctx.out.publish(channels::kReference, rm, tick.header.tick, tick.header.sim_time_ns);
+  ctx.out.publish(pvtol_channels::kReference, rm, tick.header.tick, tick.header.sim_time_ns);
 
   // Advance the controller's own states to A_k+1 under the new input.
   const DflState& next = at_mid_and_next[1];

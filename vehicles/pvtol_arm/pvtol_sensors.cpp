@@ -10,6 +10,7 @@
 #include "aerocosim/sensor_position_t.hpp"
 #include "cosim/bus.h"
 #include "cosim/channels.h"
+#include "vehicles/pvtol_arm/pvtol_channels.h"
 #include "cosim/run_identity.h"
 #include "models/pvtol_arm/pvtol_arm_model.h"
 #include "vehicles/pvtol_arm/pvtol_true_parameters.h"
@@ -45,14 +46,14 @@ void PvtolSensors::sample(const plant_state_t& truth, int64_t k, int64_t t_ns, P
     sensor_position_t m;
     for (int i = 0; i < 2; ++i) m.p[i] = pt.p_c1[i] + noise(nz.position_m);
     for (int i = 0; i < 2; ++i) m.v[i] = pt.v_c1[i] + noise(nz.velocity_mps);
-    out.publish(channels::kSensorPosition, m, k, t_ns);
+    out.publish(pvtol_channels::kSensorPosition, m, k, t_ns);
     position_clock_.taken(t);
   }
   if (attitude_clock_.due(t)) {
     sensor_attitude_t m;
     m.theta1 = q[2] + noise(nz.theta1_rad);
     m.theta1_dot = qd[2] + noise(nz.theta1_dot_radps);
-    out.publish(channels::kSensorAttitude, m, k, t_ns);
+    out.publish(pvtol_channels::kSensorAttitude, m, k, t_ns);
     attitude_clock_.taken(t);
   }
   if (joint_clock_.due(t)) {
@@ -63,7 +64,7 @@ void PvtolSensors::sample(const plant_state_t& truth, int64_t k, int64_t t_ns, P
     const double nan = std::numeric_limits<double>::quiet_NaN();
     m.theta_m = m.has_motor ? q[4] - q[2] + noise(nz.joint_rad) : nan;
     m.theta_m_dot = m.has_motor ? qd[4] - qd[2] + noise(nz.joint_dot_radps) : nan;
-    out.publish(channels::kSensorJoint, m, k, t_ns);
+    out.publish(pvtol_channels::kSensorJoint, m, k, t_ns);
     joint_clock_.taken(t);
   }
 }

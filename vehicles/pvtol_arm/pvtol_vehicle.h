@@ -11,6 +11,7 @@ class PvtolVehicle : public Vehicle {
  public:
   std::string type() const override;
   std::string description() const override;
+  void declareChannels() const override;
   std::shared_ptr<const VehicleConfig> read(FieldReader& section, const Scenario& run) const override;
   std::unique_ptr<PlantModel> makePlant(const Scenario& s) const override;
   std::unique_ptr<MeasurementMap> makeSensors(const Scenario& s) const override;

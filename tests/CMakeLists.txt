@@ -44,6 +44,6 @@ add_test(NAME Runs.ConcurrentRunsOnOneBusKeepApart
 set_tests_properties(Runs.ConcurrentRunsOnOneBusKeepApart PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
 
 # The omnidirectional MAV model (paper 001): dynamics two ways, invariants, equilibria.
-add_executable(test_omni_mav models/test_omni_mav_dynamics.cpp)
+add_executable(test_omni_mav models/test_omni_mav_dynamics.cpp models/test_omni_mav_equilibrium.cpp)
 target_link_libraries(test_omni_mav PRIVATE aerocosim_models GTest::gtest_main)
 gtest_discover_tests(test_omni_mav)

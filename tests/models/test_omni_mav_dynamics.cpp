@@ -236,3 +236,71 @@ TEST(OmniMavDynamics, BothMethodsRunOnJetsAndGiveTheTimeDerivativeOfTheAccelerat
 
 }  // namespace
 }  // namespace aerocosim::omni
+
+namespace aerocosim::omni {
+namespace {
+
+using Mat6d = Eigen::Matrix<double, 6, 6>;
+using Vec6d = Eigen::Matrix<double, 6, 1>;
+
+Mat6d adMatrix(const Vec6d& V) {
+  Mat6d A = Mat6d::Zero();
+  A.topLeftCorner<3, 3>() = skew<double>(V.head<3>());
+  A.bottomRightCorner<3, 3>() = skew<double>(V.head<3>());
+  A.bottomLeftCorner<3, 3>() = skew<double>(V.tail<3>());
+  return A;
+}
+Mat6d inertiaRate(const Mat6d& M, const Vec6d& V) { return -M * adMatrix(V) - adMatrix(V).transpose() * M; }
+
+/// Table I's bias h assembled literally, with each of its three doubtful readings switchable.
+struct TableIReading {
+  bool inertiaRateWithV1;   ///< Mdot_Bj = -M ad_{V1} - ad_{V1}^T M (as printed) instead of V_j
+  bool screwRateWithVj;     ///< Sdot_j = ad_{V_j} S_j for both columns (as printed)
+  bool extraJointTerm;      ///< h_j with the "+ Mdot_Bj S_j qd_j" term (as printed)
+};
+
+double worstAccelerationErrorOf(const TableIReading& r, unsigned seed) {
+  std::mt19937 rng(seed);
+  const OmniMavParams P = nominalOmniParams(OmniDesign::PJD1);
+  double worst = 0.0;
+  for (int trial = 0; trial < 20; ++trial) {
+    const State s = randomState(rng);
+    const Input u = randomInput(rng);
+    OmniTerms<double> t;
+    computeTerms<double>(P, s, u.f, t, s.p);
+    EomTerms<double> e;
+    computeEomTerms<double>(t, e);
+    Vec6d hb = inertiaRate(t.M1, t.V1) * t.V1;
+    for (int l = 0; l < 3; ++l) {
+      const LinkTerms<double>& L = t.link[l];
+      Eigen::Matrix<double, 6, 2> S, Sd;
+      S << L.S1, L.S2;
+      if (r.screwRateWithVj) Sd << adMatrix(L.V) * L.S1, adMatrix(L.V) * L.S2;
+      else Sd << L.S1dot, L.S2dot;
+      const Mat6d Md = inertiaRate(L.M, r.inertiaRateWithV1 ? t.V1 : L.V);
+      const Eigen::Vector2d qd(L.qd1, L.qd2);
+      hb += Md * t.V1 + (L.M * Sd + Md * S) * qd;  // h_b of Table I (with Mdot_bb V_1)
+      Eigen::Matrix<double, 6, 2> joint = L.M * Sd;
+      if (r.extraJointTerm) joint += Md * S;
+      e.h.segment<2>(6 + 2 * l) = S.transpose() * (joint * qd + Md * L.V);
+    }
+    e.h.head<6>() = hb;
+    const Eigen::Matrix<double, 12, 1> x = e.M.ldlt().solve(e.rhs());
+    const Accel ref = accelerations(P, s, u, DynamicsMethod::ArticulatedBody);
+    worst = std::max({worst, (x.head<3>() - ref.w_d).cwiseAbs().maxCoeff(), (x.tail<6>() - ref.qt_dd).cwiseAbs().maxCoeff()});
+  }
+  return worst;
+}
+
+TEST(OmniMavDynamics, TableIBiasIsRightOnlyWithTheCorrectedReadings) {
+  // The reading used by the model (omni_mav_eom.h): Mdot_Bj with V_j, Sdot_j1 = ad_{V1} S_j1,
+  // Sdot_j2 = ad_{V1 + S_j1 qd_j1} S_j2, no extra joint term. Any printed reading breaks it.
+  EXPECT_LT(worstAccelerationErrorOf({false, false, false}, 31), 1e-9);
+  EXPECT_GT(worstAccelerationErrorOf({true, false, false}, 31), 1e-2);
+  EXPECT_GT(worstAccelerationErrorOf({false, true, false}, 31), 1e-2);
+  EXPECT_GT(worstAccelerationErrorOf({false, false, true}, 31), 1e-2);
+  EXPECT_GT(worstAccelerationErrorOf({true, true, true}, 31), 1e-2);
+}
+
+}  // namespace
+}  // namespace aerocosim::omni

@@ -49,11 +49,11 @@ struct PathPoint {
 
 /// Newton from x at a path point; true when it converged (|r| < 1e-12), x is updated and
 /// detSign is the sign of det J there.
-bool newton(const OmniMavParams& P, const PathPoint& at, Vec12d& x, double& detSign) {
+bool newton(const OmniMavParams& P, const PathPoint& at, Vec12d& x, double& detSign, int maxIterations = 60) {
   constexpr double kTol = 1e-12;
   Vec12d r;
   Mat12d J;
-  for (int it = 0; it < 60; ++it) {
+  for (int it = 0; it < maxIterations; ++it) {
     residualAndJacobian(P, at.R, x, at.lambda, r, J);
     const Eigen::PartialPivLU<Mat12d> lu(J);
     const double det = lu.determinant();
@@ -75,7 +75,7 @@ bool newton(const OmniMavParams& P, const PathPoint& at, Vec12d& x, double& detS
 /// Natural-parameter continuation along path(s), s from s0 to 1, starting from the solution x
 /// at path(s0) (xPrev at sPrev for the first secant prediction). A step is accepted when
 /// Newton converges, det J keeps its sign (no fold or branch crossing in between) and the
-/// solution moved by less than 0.3 (rad or N); otherwise the step is halved, down to 1e-7.
+/// solution moved by less than 0.3 (rad or N); otherwise the step is halved, down to 1e-6.
 /// Returns false when the branch cannot be followed to s = 1 (sEnd = the last s reached).
 template <typename Path>
 bool follow(const OmniMavParams& P, Path&& path, double s0, Vec12d& x, Vec12d xPrev, double sPrev, double detSign,
@@ -85,10 +85,10 @@ bool follow(const OmniMavParams& P, Path&& path, double s0, Vec12d& x, Vec12d xP
     const double next = std::min(1.0, s + step);
     Vec12d guess = x + (x - xPrev) * ((next - s) / (s - sPrev));
     double sign = 0.0;
-    const bool ok = newton(P, path(next), guess, sign) && sign == detSign && (guess - x).cwiseAbs().maxCoeff() < 0.3;
+    const bool ok = newton(P, path(next), guess, sign, 15) && sign == detSign && (guess - x).cwiseAbs().maxCoeff() < 0.3;
     if (!ok) {
       step *= 0.5;
-      if (step < 1e-7) {
+      if (step < 1e-6) {
         sEnd = s;
         return false;
       }

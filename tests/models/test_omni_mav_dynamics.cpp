@@ -304,3 +304,40 @@ TEST(OmniMavDynamics, TableIBiasIsRightOnlyWithTheCorrectedReadings) {
 
 }  // namespace
 }  // namespace aerocosim::omni
+
+namespace aerocosim::omni {
+namespace {
+
+TEST(OmniMavState, QuaternionHelpersMatchTheRotationAndItsRate) {
+  std::mt19937 rng(41);
+  std::normal_distribution<double> N(0.0, 1.0);
+  for (int trial = 0; trial < 50; ++trial) {
+    Eigen::Vector4d q(N(rng), N(rng), N(rng), N(rng));
+    q /= q.norm();
+    if (q(0) < 0.0) q = -q;
+    const Eigen::Matrix3d R = rotationFromQuaternion<double>(q);
+    EXPECT_LT((R.transpose() * R - Eigen::Matrix3d::Identity()).norm(), 1e-14);
+    EXPECT_NEAR(R.determinant(), 1.0, 1e-14);
+    EXPECT_LT((quaternionFromRotation(R) - q).norm(), 1e-12);
+    // Hamilton, scalar first, base -> world: the same as Eigen's Quaterniond(w, x, y, z).
+    EXPECT_LT((Eigen::Quaterniond(q(0), q(1), q(2), q(3)).toRotationMatrix() - R).norm(), 1e-14);
+    // qdot for the WORLD angular velocity gives Rdot = [w] R.
+    const Eigen::Vector3d w(N(rng), N(rng), N(rng));
+    const double h = 1e-6;
+    const Eigen::Matrix3d Rdot = (rotationFromQuaternion<double>(Eigen::Vector4d(q + h * quaternionRateWorld<double>(q, w))) -
+                                  rotationFromQuaternion<double>(Eigen::Vector4d(q - h * quaternionRateWorld<double>(q, w)))) /
+                                 (2.0 * h);
+    EXPECT_LT((Rdot - skew<double>(w) * R).norm(), 1e-8);
+    State s;
+    s.R = R;
+    s.setAngularVelocityBody(R.transpose() * w);
+    EXPECT_LT((s.w - w).norm(), 1e-14);
+    EXPECT_LT((s.angularVelocityBody() - R.transpose() * w).norm(), 1e-14);
+  }
+  // R = Rz(yaw) Ry(pitch) Rx(roll).
+  EXPECT_LT((rotationFromRpy<double>(0.1, 0.2, 0.3) - rotZ<double>(0.3) * rotY<double>(0.2) * rotX<double>(0.1)).norm(), 1e-15);
+  EXPECT_NEAR(rotY<double>(0.5)(0, 2), std::sin(0.5), 1e-15);  // right-handed about y
+}
+
+}  // namespace
+}  // namespace aerocosim::omni

@@ -13,6 +13,7 @@
 #include "tools/log_compare.h"
 #include "tools/log_export.h"
 #include "tools/model_probe.h"
+#include "tools/omni_model_probe.h"
 #include "tools/sweep.h"
 #include "vehicles/builtin_vehicles.h"
 
@@ -42,19 +43,43 @@ int main(int argc, char** argv) {
   analyze_cmd->add_flag("--json", analyze_json, "print JSON");
 
   ModelProbeOptions probe;
-  auto* model_cmd = app.add_subcommand("model", "probe the PVTOL-arm model at a state");
+  OmniProbeOptions omni_probe;
+  std::string probe_vehicle = "pvtol";
+  auto* model_cmd = app.add_subcommand("model", "probe a vehicle model at a state (PVTOL arm or omni MAV)");
   model_cmd->require_subcommand(1);
   for (const char* what : {"accel", "energy"}) {
-    auto* sub = model_cmd->add_subcommand(what, std::string(what) == "accel" ? "accelerations qdd of (1)"
-                                                                            : "kinetic, potential, total energy");
-    sub->add_option("--case", probe.case_name, "RC, RG, EC or EG");
-    sub->add_option("--d1", probe.d1, "x,z of P_M in F1 [m] (generic cases)")->delimiter(',');
-    sub->add_option("--ke", probe.ke, "joint stiffness [Nm/rad] (elastic cases)");
-    sub->add_option("--q", probe.q, "configuration, comma-separated")->delimiter(',')->required();
-    sub->add_option("--qd", probe.qd, "velocities, comma-separated")->delimiter(',');
-    if (std::string(what) == "accel") sub->add_option("--u", probe.u, "u_t,u_r,tau")->delimiter(',')->required();
+    const bool accel = std::string(what) == "accel";
+    auto* sub = model_cmd->add_subcommand(what, accel ? "accelerations (PVTOL: qdd of (1); omni: p_dd, w_d, qt_dd)"
+                                                      : "PVTOL: kinetic, potential, total energy");
+    sub->add_option("--vehicle", probe_vehicle, "pvtol (default) or omni")
+        ->check(CLI::IsMember({"pvtol", "pvtol_arm", "omni", "omni_mav"}));
+    sub->add_option("--case", probe.case_name, "PVTOL: RC, RG, EC or EG");
+    sub->add_option("--d1", probe.d1, "PVTOL: x,z of P_M in F1 [m] (generic cases)")->delimiter(',');
+    sub->add_option("--ke", probe.ke, "PVTOL: joint stiffness [Nm/rad] (elastic cases)");
+    sub->add_option("--q", probe.q, "PVTOL: configuration, comma-separated")->delimiter(',');
+    sub->add_option("--qd", probe.qd, "PVTOL: velocities, comma-separated")->delimiter(',');
+    if (accel) {
+      sub->add_option("--u", probe.u, "PVTOL: u_t,u_r,tau")->delimiter(',');
+      sub->add_option("--design", omni_probe.design, "omni: PJD1 or PJD2");
+      sub->add_option("--p", omni_probe.p, "omni: base CoM x,y,z [m], world (z up)")->delimiter(',');
+      sub->add_option("--quat", omni_probe.quat, "omni: attitude w,x,y,z, base -> world")->delimiter(',');
+      sub->add_option("--v", omni_probe.v, "omni: base CoM velocity [m/s], world")->delimiter(',');
+      sub->add_option("--w", omni_probe.w, "omni: base angular velocity [rad/s], world")->delimiter(',');
+      sub->add_option("--qt", omni_probe.qt, "omni: q21,q22,q31,q32,q41,q42 [rad]")->delimiter(',');
+      sub->add_option("--qtd", omni_probe.qtd, "omni: their rates [rad/s]")->delimiter(',');
+      sub->add_option("--q5", omni_probe.q5, "omni: q51,q52 [rad]")->delimiter(',');
+      sub->add_option("--f", omni_probe.f, "omni: thrusts f2,f3,f4,f5 [N]")->delimiter(',');
+      sub->add_option("--uv", omni_probe.uv, "omni: servo rates u_v1,u_v2 [rad/s]")->delimiter(',');
+    }
     sub->add_flag("--json", probe.json, "print JSON");
   }
+  auto* equilibrium_cmd =
+      model_cmd->add_subcommand("equilibrium", "omni MAV: the equilibrium of a design at a base attitude");
+  equilibrium_cmd->add_option("--design", omni_probe.design, "PJD1 or PJD2")->required();
+  equilibrium_cmd->add_option("--rpy", omni_probe.rpy_deg, "roll,pitch,yaw [deg], R = Rz(yaw) Ry(pitch) Rx(roll)")
+      ->delimiter(',')
+      ->required();
+  equilibrium_cmd->add_flag("--json", omni_probe.json, "print JSON");
 
   std::string export_dir, export_out;
   auto* export_cmd = app.add_subcommand("export", "a run's time series as CSV (one row per plant tick)");
@@ -158,7 +183,18 @@ int main(int argc, char** argv) {
     }
   }
   if (*model_cmd) {
-    for (auto* sub : model_cmd->get_subcommands()) return modelProbe(sub->get_name(), probe);
+    for (auto* sub : model_cmd->get_subcommands()) {
+      if (sub->get_name() == "equilibrium") return omniModelProbe("equilibrium", omni_probe);
+      if (probe_vehicle.rfind("omni", 0) == 0) {
+        if (sub->get_name() != "accel") {
+          std::cerr << "aerocosim model " << sub->get_name() << ": not available for the omni MAV (use accel or equilibrium)" << std::endl;
+          return 2;
+        }
+        omni_probe.json = probe.json;
+        return omniModelProbe("accel", omni_probe);
+      }
+      return modelProbe(sub->get_name(), probe);
+    }
   }
   if (*spy_cmd) {
     // Debian's lcm-spy wrapper passes -Xincgc (rejected by Java 17); start the class directly.

@@ -35,10 +35,12 @@ int modelProbe(const std::string& what, const ModelProbeOptions& o) {
     }
     const std::size_t n = static_cast<std::size_t>(p.nq());
     const std::string coords = n == 4 ? "x_m,z_m,theta1,theta12" : "x_m,z_m,theta1,theta12,theta1m";
+    if (o.q.empty()) throw std::invalid_argument("--q is required (" + coords + ")");
     const Eigen::VectorXd q = vectorOf(o.q, n, "q", coords);
     const Eigen::VectorXd qd = o.qd.empty() ? Eigen::VectorXd::Zero(n) : vectorOf(o.qd, n, "qd", coords + " rates");
     nlohmann::json j;
     if (what == "accel") {
+      if (o.u.empty()) throw std::invalid_argument("--u is required (u_t,u_r,tau)");
       const Eigen::Vector3d u = vectorOf(o.u, 3, "u", "u_t,u_r,tau");
       const Eigen::VectorXd qdd = pvtol::accelerations(p, q, qd, u);
       j["qdd"] = std::vector<double>(qdd.data(), qdd.data() + qdd.size());

@@ -2,6 +2,8 @@
 #include <gtest/gtest.h>
 
 #include "integration/run_helpers.h"
+#include "models/omni_mav/omni_mav_equilibrium.h"
+#include "models/omni_mav/omni_mav_model.h"
 #include "models/pvtol_arm/pvtol_arm_model.h"
 
 namespace aerocosim::testing {
@@ -52,6 +54,49 @@ TEST(ModelCli, EnergyAndBadArguments) {
   const CommandResult offset = runCommand(aerocosim() + " model accel --case RC --d1 0.1,0 --q 0,0,0,0 --u 1,0,0");
   EXPECT_EQ(offset.exit_code, 2);
   EXPECT_NE(offset.output.find("generic cases"), std::string::npos) << offset.output;
+}
+
+TEST(ModelCli, OmniAccelMatchesTheLibrary) {
+  const CommandResult r = runCommand(aerocosim() +
+                                     " model accel --vehicle omni --design PJD2 --p 1,-1,2 --quat 0.9,0.1,-0.3,0.2"
+                                     " --v 0.1,0.2,-0.3 --w 0.4,-0.2,0.1 --qt 0.1,-0.2,0.3,0.05,-0.1,0.2"
+                                     " --qtd 0.5,0,-0.5,0.2,0.1,-0.3 --q5 0.2,-0.1 --f 7,8,6.5,7.5 --uv 0.3,-0.2 --json");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto j = nlohmann::json::parse(r.output);
+  omni::State s;
+  s.p << 1, -1, 2;
+  s.R = omni::rotationFromQuaternion<double>(Eigen::Vector4d(0.9, 0.1, -0.3, 0.2));
+  s.v << 0.1, 0.2, -0.3;
+  s.w << 0.4, -0.2, 0.1;
+  s.qt << 0.1, -0.2, 0.3, 0.05, -0.1, 0.2;
+  s.qtd << 0.5, 0, -0.5, 0.2, 0.1, -0.3;
+  s.q5 << 0.2, -0.1;
+  omni::Input u;
+  u.f << 7, 8, 6.5, 7.5;
+  u.uv << 0.3, -0.2;
+  const omni::Accel a = omni::accelerations(omni::nominalOmniParams(omni::OmniDesign::PJD2), s, u);
+  for (int i = 0; i < 3; ++i) EXPECT_NEAR(j["p_dd"][i].get<double>(), a.p_dd[i], 1e-12);
+  for (int i = 0; i < 3; ++i) EXPECT_NEAR(j["w_d"][i].get<double>(), a.w_d[i], 1e-12);
+  for (int i = 0; i < 6; ++i) EXPECT_NEAR(j["qt_dd"][i].get<double>(), a.qt_dd[i], 1e-12);
+}
+
+TEST(ModelCli, OmniEquilibriumSaysWhereNoneExists) {
+  const CommandResult pjd1 = runCommand(aerocosim() + " model equilibrium --design PJD1 --rpy 0,60,0 --json");
+  ASSERT_EQ(pjd1.exit_code, 0) << pjd1.output;
+  const auto j = nlohmann::json::parse(pjd1.output);
+  ASSERT_TRUE(j["exists"].get<bool>());
+  const omni::OmniEquilibrium e = omni::equilibrium(omni::nominalOmniParams(omni::OmniDesign::PJD1),
+                                                    omni::rotationFromRpy<double>(0.0, M_PI / 3, 0.0));
+  EXPECT_NEAR(j["thrust_ratio"].get<double>(), e.thrust_ratio, 1e-12);
+  EXPECT_GT(j["thrust_ratio"].get<double>(), 1.01);  // internal force (Prop. 1, statement 4)
+  const CommandResult pjd2 = runCommand(aerocosim() + " model equilibrium --design PJD2 --rpy 0,60,0 --json");
+  EXPECT_NEAR(nlohmann::json::parse(pjd2.output)["thrust_ratio"].get<double>(), 1.0, 1e-9);
+  const CommandResult none = runCommand(aerocosim() + " model equilibrium --design PJD1 --rpy 0,80,0 --json");
+  ASSERT_EQ(none.exit_code, 0) << none.output;
+  EXPECT_FALSE(nlohmann::json::parse(none.output)["exists"].get<bool>());
+  const CommandResult bad = runCommand(aerocosim() + " model equilibrium --design PJD3 --rpy 0,0,0");
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.output.find("PJD1 or PJD2"), std::string::npos) << bad.output;
 }
 
 }  // namespace

@@ -63,7 +63,8 @@ template <typename V> void visitFields(V& v, OmniControllerConfig& c) {
   v.field("ka", c.ka, Check::positive());
   v.field("ki", c.ki, Check::nonNegative());
   v.field("integral", c.integral);
-  v.field("guard_det", c.guard_det, Check::positive());
+  v.field("guard_f5_min_n", c.guard_f5_min_n, Check::nonNegative());
+  v.field("guard_rcond_min", c.guard_rcond_min, Check::range(0.0, 1.0));
 }
 template <typename V> void visitFields(V& v, OmniPhase& ph) {
   v.field("t0_s", ph.t0_s, Check::nonNegative());

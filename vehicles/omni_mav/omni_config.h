@@ -70,7 +70,8 @@ struct OmniControllerConfig {
   double ka = 14.9433;    ///< Kbar_a of (20)
   double ki = 60.0;       ///< K_I of (108)
   bool integral = true;   ///< use (108)
-  double guard_det = 1e-9;  ///< |det D2| below which the singularity guard holds the command
+  double guard_f5_min_n = 0.2;      ///< singularity guard: tilted propeller's thrust below this [N]
+  double guard_rcond_min = 1e-5;    ///< ... or D2's reciprocal condition number below this
 };
 
 /// One constant set-point of the base pose from t0_s on (until the next phase).

@@ -47,3 +47,9 @@ set_tests_properties(Runs.ConcurrentRunsOnOneBusKeepApart PROPERTIES SKIP_RETURN
 add_executable(test_omni_mav models/test_omni_mav_dynamics.cpp)
 target_link_libraries(test_omni_mav PRIVATE aerocosim_models GTest::gtest_main)
 gtest_discover_tests(test_omni_mav)
+
+# The omni MAV's DFL + backstepping controller (paper 001, Sec. IV-V): exactness, guard, closed loop.
+add_executable(test_omni_control controller/test_omni_dfl_controller.cpp)
+target_include_directories(test_omni_control PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(test_omni_control PRIVATE aerocosim_omni_control GTest::gtest_main)
+gtest_discover_tests(test_omni_control)

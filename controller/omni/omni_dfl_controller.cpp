@@ -5,20 +5,12 @@
 
 #include "models/math/jet.h"
 #include "models/math/jet_eigen.h"
+#include "controller/omni/omni_tangent.h"
 
 namespace aerocosim::omni {
 namespace {
 
-using J1 = Jet<1>;
 using J2 = Jet<2>;
-
-template <int R, int C>
-Eigen::Matrix<J1, R, C> jetOf(const Eigen::Matrix<double, R, C>& x, const Eigen::Matrix<double, R, C>& xdot) {
-  Eigen::Matrix<J1, R, C> j;
-  for (int r = 0; r < R; ++r)
-    for (int c = 0; c < C; ++c) j(r, c) = J1::variable(x(r, c), xdot(r, c));
-  return j;
-}
 
 /// Vdot_1 about o from the model's accelerations: (wdot, p_dd - wdot x (p - o) - w x v)
 /// (the derivative of v_o = v - w x (p - o) with o fixed).
@@ -28,25 +20,16 @@ Vec6<T> spatialAcceleration(const OmniState<T>& s, const OmniAccel<T>& acc, cons
   return stack<T>(acc.w_d, Vec3<T>(acc.p_dd - cross<T>(acc.w_d, x) - cross<T>(s.w, s.v)));
 }
 
-/// d/ds of Vdot_1 along the direction (state tangent sd, scaled by state_scale; zdot; q5dot).
-Vector6d directionalVddot(const OmniMavParams& P, const State& s, const OmniStateDot<double>& sd, double state_scale,
-                          const Eigen::Vector4d& z, const Eigen::Vector4d& zdot, const Eigen::Vector2d& q5dot,
-                          const Eigen::Vector3d& o) {
-  OmniState<J1> js;
-  js.p = jetOf<3, 1>(s.p, Eigen::Vector3d(state_scale * sd.p_d));
-  js.R = jetOf<3, 3>(s.R, Eigen::Matrix3d(state_scale * sd.R_d));
-  js.v = jetOf<3, 1>(s.v, Eigen::Vector3d(state_scale * sd.v_d));
-  js.w = jetOf<3, 1>(s.w, Eigen::Vector3d(state_scale * sd.w_d));
-  js.qt = jetOf<6, 1>(s.qt, Vector6d(state_scale * sd.qt_d));
-  js.qtd = jetOf<6, 1>(s.qtd, Vector6d(state_scale * sd.qtd_d));
-  js.q5 = jetOf<2, 1>(s.q5, q5dot);
-  OmniInput<J1> ju;
-  ju.f = jetOf<4, 1>(z, zdot);
-  const OmniAccel<J1> acc = accelerationsAba<J1>(P, js, ju);
-  const Vec6<J1> Vd = spatialAcceleration<J1>(js, acc, o.cast<J1>());
-  Vector6d out;
-  for (int i = 0; i < 6; ++i) out(i) = Vd(i).derivative(1);
-  return out;
+/// Seven tangent directions at once: 0 = the drift (the state along its own motion xdot,
+/// wbar = 0, u_v = 0), 1..4 = a unit rate of z_i (state frozen), 5..6 = a unit u_v,i.
+using Tan = Tangent<7>;
+
+template <int R, int C>
+Eigen::Matrix<Tan, R, C> driftOf(const Eigen::Matrix<double, R, C>& x, const Eigen::Matrix<double, R, C>& xdot) {
+  Eigen::Matrix<Tan, R, C> j;
+  for (int r = 0; r < R; ++r)
+    for (int c = 0; c < C; ++c) j(r, c) = Tan::variable(x(r, c), 0, xdot(r, c));
+  return j;
 }
 
 template <typename T>
@@ -81,23 +64,24 @@ OmniLinearization OmniDflController::linearize(const State& x, const Eigen::Vect
   const Accel acc = accelerationsAba<double>(model_, x, u);
   lin.V = spatialTwist(x, o);
   lin.Vdot = spatialAcceleration<double>(x, acc, o);
-  OmniStateDot<double> sd;
-  sd.p_d = x.v;
-  sd.R_d = skew<double>(x.w) * x.R;
-  sd.v_d = acc.p_dd;
-  sd.w_d = acc.w_d;
-  sd.qt_d = x.qtd;
-  sd.qtd_d = acc.qt_dd;
-  sd.q5_d.setZero();
-  const Eigen::Vector4d z0 = Eigen::Vector4d::Zero();
-  const Eigen::Vector2d q0 = Eigen::Vector2d::Zero();
-  // Drift: along the state's own motion with wbar = 0, u_v = 0.
-  lin.a = directionalVddot(model_, x, sd, 1.0, z, z0, q0, o);
-  // Input columns: the state frozen, one unit rate of z_i or q5_i (exact: Vddot is affine in w).
-  for (int i = 0; i < 4; ++i)
-    lin.B.col(i) = directionalVddot(model_, x, sd, 0.0, z, Eigen::Vector4d::Unit(i), q0, o);
-  for (int i = 0; i < 2; ++i)
-    lin.B.col(4 + i) = directionalVddot(model_, x, sd, 0.0, z, z0, Eigen::Vector2d::Unit(i), o);
+  // Vddot_1 = d/dt Vdot_1(x, f, q5) along xdot, fdot = wbar, q5dot = u_v: one forward-mode
+  // pass of the ABA with the seven directions above (exact; Vddot_1 is affine in w).
+  OmniState<Tan> js;
+  js.p = driftOf<3, 1>(x.p, x.v);
+  js.R = driftOf<3, 3>(x.R, Eigen::Matrix3d(skew<double>(x.w) * x.R));
+  js.v = driftOf<3, 1>(x.v, acc.p_dd);
+  js.w = driftOf<3, 1>(x.w, acc.w_d);
+  js.qt = driftOf<6, 1>(x.qt, x.qtd);
+  js.qtd = driftOf<6, 1>(x.qtd, acc.qt_dd);
+  for (int i = 0; i < 2; ++i) js.q5(i) = Tan::variable(x.q5(i), 5 + i);
+  OmniInput<Tan> ju;
+  for (int i = 0; i < 4; ++i) ju.f(i) = Tan::variable(z(i), 1 + i);
+  const OmniAccel<Tan> jacc = accelerationsAba<Tan>(model_, js, ju);
+  const Vec6<Tan> Vd = spatialAcceleration<Tan>(js, jacc, o.cast<Tan>());
+  for (int r = 0; r < 6; ++r) {
+    lin.a(r) = Vd(r).d[0];
+    for (int c = 0; c < 6; ++c) lin.B(r, c) = Vd(r).d[1 + c];
+  }
   return lin;
 }
 

@@ -23,12 +23,39 @@
 /// Linearization. Vdot_1 = F_1 + M_b^-1 D_1 u depends on the state, on f and on q5 only
 /// (M_B5 S_5 = 0, omni_mav_eom.h); so along the extended motion, with f(s) = z + wbar s and
 /// q5(s) = q5 + u_v s, Vddot_1 = a(xbar) + B(xbar) w exactly. a and B are computed by
-/// Taylor-mode differentiation of the articulated-body algorithm of Sec. IV-C
-/// (models/omni_mav/omni_mav_aba.h) on first-order jets: a is the derivative along (xdot, 0),
-/// column i of B the derivative along the unit direction of w_i with the state frozen. Mapping
+/// forward-mode differentiation of the articulated-body algorithm of Sec. IV-C
+/// (models/omni_mav/omni_mav_aba.h), one pass on first-order duals with seven directions
+/// (omni_tangent.h): a is the derivative along (xdot, 0), column i of B the derivative along
+/// the unit direction of w_i with the state frozen. Mapping
 /// to the paper's (67)-(68): a = F_2, B = M_b^-1 D_2, M_b = M_bb - M_bt M_tt^-1 M_bt^T (61)
 /// (= the base's articulated inertia M_1^A of (24)), so (17) w = D_2^-1 M_b (-F_2 + v)
 /// = B^-1 (v - a). D_2's printed columns (68) are checked against M_b B in the tests.
+///
+/// Backstepping (92)-(105), with x = p - o, x_e = p_e - o:
+///   zeta_1e = -K_p Phat((C_e^-1)^T E_c C^T), E_c = C_e^-1 C - I
+///           = -K_p (vee(asym(R R_e^T)) + 1/2 x × (x - x_e),  x - x_e)        (closed form)
+///   v = zeta_1e'' + Kd_bar (zeta_1e' - zeta_2) + Ka_bar (zeta_1e - zeta_1) + K_I int(zeta_1e - zeta_1)
+/// zeta_1e' and zeta_1e'' are computed on second-order jets of C(t) with Cdot = [zeta_1] C and
+/// Cddot = ([zeta_2] + [zeta_1]^2) C (exact; no numerical differentiation).
+///
+/// Printed formulas checked (candidate ERRATA, derivations in the tests):
+///  - (104), second line: the left side is zeta_1e'' and its first term is Eddot_c (C_1^0)^T
+///    (printed Edot_c (C_1^0)^T): zeta_1e'' = -K_p Phat(C_e^-T (Eddot_c C^T + 2 Edot_c C^T [zeta_1]^T
+///    + E_c C^T (([zeta_1]^T)^2 + [zeta_2]^T))).
+///  - (107): e_2 := e_1' = zeta_1e' - zeta_2 (printed e_2 := zeta_1'); only then is (A - BK) of
+///    (21) the error system.
+///  - (98)-(99): Vdot_1 = Phat^T L zeta_1 (91) holds for any zeta_1, so with zeta_1 != zeta_1e
+///    it carries the cross term Phat^T L (zeta_1 - zeta_1e), which (97)-(100) do not cancel;
+///    (99) "< 0" does not follow as written. The law (105) is still locally asymptotically
+///    stabilizing (an exponentially stable linear error system in cascade with the
+///    exponentially stable kinematic loop (93)). (93)'s last form also drops L.
+///  - Sec. V: LQR on (107) with Q = 1e-4 I_12, R = 1e-4 I_6 gives, per channel, Ka_bar = 1,
+///    Kd_bar = sqrt(3), not 14.9433, 5.5576. With K_I = 60 the error system
+///    s^3 + 5.5576 s^2 + 14.9433 s + 60 has poles -4.98 and -0.29 +- 3.46j (damping 0.084):
+///    a lightly damped ~25 s transient of the inner loop.
+///  - (68): D_2 as printed is right (B_j Ad^T fbar_j, Ad^T fbar_5, -ad^T_{S_5i} Ad^T fbar_5 z_5).
+///  - (92) depends on the origin o through the 1/2 x × (x - x_e) term of its angular part (with
+///    o = 0 far from the vehicle, attitude and position commands couple); hence o = p_e here.
 
 #include <Eigen/Core>
 

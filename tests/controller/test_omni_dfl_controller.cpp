@@ -365,7 +365,8 @@ struct ClosedLoop {
   Vector6d integral = Vector6d::Zero();
   double t = 0.0;
   int guard_events = 0;
-  double max_thrust = 0.0, min_thrust = 1e300;
+  double first_guard_t = -1.0, first_guard_z5 = 0.0, first_guard_rcond = 0.0;
+  double max_thrust = 0.0, min_thrust = 1e300, max_uv = 0.0;
 
   ClosedLoop(const OmniMavParams& p, const OmniControllerGains& g, const State& s0, const Eigen::Vector4d& z0)
       : P(p), dut(p, g), s(s0), z(z0) {}
@@ -376,7 +377,12 @@ struct ClosedLoop {
     for (long k = 0; k < steps; ++k) {
       if (k % ratio == 0) {
         out = dut.compute(s, z, sp, integral);
-        if (out.guard_active) ++guard_events;
+        if (out.guard_active && guard_events++ == 0) {
+          first_guard_t = t;
+          first_guard_z5 = z(3);
+          first_guard_rcond = out.rcond_D2;
+        }
+        max_uv = std::max(max_uv, out.u_v.cwiseAbs().maxCoeff());
       }
       Input u;
       u.f = z + 0.5 * h * out.f_dot;
@@ -482,39 +488,57 @@ TEST(OmniDflController, ClosedLoopErrorFollowsTheDesignedLinearErrorSystem) {
 }
 
 // The Sec. V scenario on the nominal model with the paper's gains (K_p = 0.1): 0-60 s the
-// set-point C_1e = (I, (0 1 0)), 60-130 s C_1e = (Ry(60 deg), (0 1 0)), from C_1(0) =
-// (Rx(-60) Ry(-30) Rz(60), (1 -1 -1)), q_t = q5 = 0.1 rad, f = 1.05 fbar. ~10 s of CPU: run
-// with --gtest_also_run_disabled_tests.
+// set-point C_1e = (I, (0 1 0)), 60-130 s C_1e = (Ry(60 deg), (0 1 0)) (the printed C_1e's,
+// position held), from C_1(0) = (Rx(-60) Ry(-30) Rz(60), (1 -1 -1)), q_t = q5 = 0.1 rad,
+// f = 1.05 fbar; both designs with o = p_e, and PJD2 with o = 0 (the paper's F_w). ~25 s of
+// CPU: run with --gtest_also_run_disabled_tests.
 TEST(OmniDflController, DISABLED_SecVScenarioOnTheNominalModel) {
-  for (OmniDesign d : kDesigns) {
-    const OmniMavParams P = nominalOmniParams(d);
+  struct Case {
+    OmniDesign design;
+    TwistOrigin origin;
+  };
+  for (const Case c : {Case{OmniDesign::PJD1, TwistOrigin::Setpoint}, Case{OmniDesign::PJD2, TwistOrigin::Setpoint},
+                       Case{OmniDesign::PJD2, TwistOrigin::World}}) {
+    const OmniMavParams P = nominalOmniParams(c.design);
     State s0;
     s0.p = Eigen::Vector3d(1.0, -1.0, -1.0);
     s0.R = secVInitialAttitude();
     s0.qt.setConstant(0.1);
     s0.q5.setConstant(0.1);
-    ClosedLoop loop(P, OmniControllerGains{}, s0, Eigen::Vector4d::Constant(1.05 * P.fbar()));
+    OmniControllerGains g;
+    g.origin = c.origin;
     OmniSetpoint sp1;
     sp1.p = Eigen::Vector3d(0.0, 1.0, 0.0);
     OmniSetpoint sp2 = sp1;
     sp2.R = rotY<double>(60 * kDeg);
     const OmniSetpoint* phases[] = {&sp1, &sp2};
     const double ends[] = {60.0, 130.0};
+    ClosedLoop loop(P, g, s0, Eigen::Vector4d::Constant(1.05 * P.fbar()));
     for (int ph = 0; ph < 2; ++ph) {
       const OmniSetpoint& sp = *phases[ph];
       double t_conv = -1.0;
+      loop.guard_events = 0;
+      loop.max_thrust = loop.max_uv = 0.0;
+      loop.min_thrust = 1e300;
       while (loop.t < ends[ph] - 1e-9) {
         loop.run(sp, 0.5);
         const bool inside = loop.positionError(sp) < 0.01 && loop.attitudeErrorDeg(sp) < 0.5;
         if (inside && t_conv < 0) t_conv = loop.t;
         if (!inside) t_conv = -1.0;
       }
-      std::printf("%s phase %d: end %.0f s position error %.3g m, attitude error %.3g deg, inside 1 cm / 0.5 deg "
-                  "from t = %.1f s, sum f = %.4f N (m_tot g = %.4f), guard events %d\n",
-                  designName(d).c_str(), ph + 1, loop.t, loop.positionError(sp), loop.attitudeErrorDeg(sp), t_conv,
-                  loop.z.sum(), P.m_tot() * P.g, loop.guard_events);
-      EXPECT_LT(loop.positionError(sp), 0.01);
-      EXPECT_LT(loop.attitudeErrorDeg(sp), 0.5);
+      std::printf("%s o=%s phase %d: end %.0f s: position error %.3g m, attitude error %.3g deg; inside 1 cm / "
+                  "0.5 deg from t = %.1f s; sum f = %.4f N (m_tot g = %.4f); f in [%.1f, %.1f] N, max |u_v| %.1f "
+                  "rad/s; guard events %d (first at t = %.3f s, z5 = %.3g N, rcond = %.3g)\n",
+                  designName(c.design).c_str(), c.origin == TwistOrigin::World ? "0" : "p_e", ph + 1, loop.t,
+                  loop.positionError(sp), loop.attitudeErrorDeg(sp), t_conv, loop.z.sum(), P.m_tot() * P.g,
+                  loop.min_thrust, loop.max_thrust, loop.max_uv, loop.guard_events, loop.first_guard_t,
+                  loop.first_guard_z5, loop.first_guard_rcond);
+      // o = 0: phase 1 is not inside the bounds at 60 s (measured: 4.4 cm, 2.5 deg), the
+      // coupling term 1/2 x × (x - x_e) of (92) slows it; reported, not asserted.
+      if (c.origin == TwistOrigin::Setpoint || ph == 1) {
+        EXPECT_LT(loop.positionError(sp), 0.01);
+        EXPECT_LT(loop.attitudeErrorDeg(sp), 0.5);
+      }
     }
   }
 }

@@ -183,6 +183,8 @@ OmniDflController::Output OmniDflController::compute(const State& measured, cons
   Vector6d w;
   if (!out.guard_active) {
     w = D2.partialPivLu().solve(rhs);
+  } else if (gains_.guard_policy == GuardPolicy::Hold) {
+    w.setZero();
   } else {
     // Damped least squares in the scaled columns: what = sum sigma_i/(sigma_i^2 + l^2) u_i.rhs v_i.
     const double lambda = gains_.dls_damping * sigma(0);

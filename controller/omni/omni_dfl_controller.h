@@ -72,6 +72,12 @@ enum class TwistOrigin {
   World,     ///< o = 0, the paper's F_w
 };
 
+/// What the law commands while the singularity guard is active.
+enum class GuardPolicy {
+  DampedLeastSquares,  ///< w from a damped least-squares solve of (17) (default; keeps controlling)
+  Hold,                ///< zdot = 0, u_v = 0 (thrusts and servo angles frozen)
+};
+
 /// Gains (diagonals of the 6 x 6 matrices; rows angular first, then linear) and guard settings.
 struct OmniControllerGains {
   Vector6d Kp = Vector6d::Constant(0.1);          ///< [1/s] kinematic controller (92)
@@ -87,6 +93,7 @@ struct OmniControllerGains {
   /// Under the guard, w solves D_2 w = M_b (v - a) by damped least squares in the scaled
   /// columns with damping lambda = dls_damping * sigma_max.
   double dls_damping = 0.05;
+  GuardPolicy guard_policy = GuardPolicy::DampedLeastSquares;
 };
 
 /// The desired base pose C_1e (world frame): position [m] and orientation (world <- base).

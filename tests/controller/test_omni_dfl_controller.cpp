@@ -336,9 +336,12 @@ TEST(OmniDflController, GuardGivesAFiniteFlaggedCommandNearASingularD2) {
   sp.p = Eigen::Vector3d(0.0, 1.0, 0.0);
   const auto ok = dut.compute(s, Eigen::Vector4d::Constant(P.fbar()), sp, Vector6d::Zero());
   EXPECT_FALSE(ok.guard_active);
+  EXPECT_LT((ok.integrand - dut.integrand(s, sp)).norm(), 1e-15);  // the caller's helper is the same error
   for (double f5 : {0.0, 1e-12, 1e-4, 0.1}) {
     const Eigen::Vector4d z(P.fbar(), P.fbar(), P.fbar(), f5);
     const auto out = dut.compute(s, z, sp, Vector6d::Constant(0.01));
+    std::printf("z5 = %g N: guard %d, rcond %.3g, det D2 %.3g, |f_dot| %.3g N/s, |u_v| %.3g rad/s\n", f5,
+                out.guard_active, out.rcond_D2, out.det_D2, out.f_dot.norm(), out.u_v.norm());
     EXPECT_TRUE(out.guard_active) << f5;
     EXPECT_TRUE(out.input_valid);
     EXPECT_TRUE(out.f_dot.allFinite() && out.u_v.allFinite() && out.v.allFinite()) << f5;
@@ -347,6 +350,13 @@ TEST(OmniDflController, GuardGivesAFiniteFlaggedCommandNearASingularD2) {
     const double expected = ok.det_D2 * (f5 / P.fbar()) * (f5 / P.fbar());
     EXPECT_NEAR(out.det_D2, expected, 1e-9 * std::abs(ok.det_D2)) << f5;
   }
+  OmniControllerGains hold;
+  hold.guard_policy = GuardPolicy::Hold;
+  const auto held = OmniDflController(P, hold).compute(s, Eigen::Vector4d(P.fbar(), P.fbar(), P.fbar(), 0.0), sp,
+                                                         Vector6d::Zero());
+  EXPECT_TRUE(held.guard_active);
+  EXPECT_EQ(held.f_dot, Eigen::Vector4d::Zero());
+  EXPECT_EQ(held.u_v, Eigen::Vector2d::Zero());
   State bad = s;
   bad.w(1) = std::nan("");
   const auto out = dut.compute(bad, Eigen::Vector4d::Constant(P.fbar()), sp, Vector6d::Zero());

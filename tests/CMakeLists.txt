@@ -86,3 +86,9 @@ foreach(hook output input)
     set_tests_properties(Runs.NftablesLoss_${hook}_1in${one_in} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
   endforeach()
 endforeach()
+
+# The omni MAV's DFL + backstepping controller (paper 001, Sec. IV-V): exactness, guard, closed loop.
+add_executable(test_omni_control controller/test_omni_dfl_controller.cpp)
+target_include_directories(test_omni_control PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(test_omni_control PRIVATE aerocosim_omni_control GTest::gtest_main)
+gtest_discover_tests(test_omni_control)

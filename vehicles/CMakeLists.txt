@@ -8,6 +8,12 @@ add_library(aerocosim_vehicles
   pvtol_arm/pvtol_sensors.cpp
   pvtol_arm/pvtol_controller.cpp
   pvtol_arm/pvtol_analysis.cpp
-  pvtol_arm/pvtol_vehicle.cpp)
+  pvtol_arm/pvtol_vehicle.cpp
+  omni_mav/omni_config.cpp
+  omni_mav/omni_plant_model.cpp
+  omni_mav/omni_sensors.cpp
+  omni_mav/omni_controller.cpp
+  omni_mav/omni_analysis.cpp
+  omni_mav/omni_vehicle.cpp)
 target_include_directories(aerocosim_vehicles PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(aerocosim_vehicles PUBLIC aerocosim_cosim aerocosim_control aerocosim_models)
+target_link_libraries(aerocosim_vehicles PUBLIC aerocosim_cosim aerocosim_control aerocosim_omni_control aerocosim_models)

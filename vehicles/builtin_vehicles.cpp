@@ -4,6 +4,7 @@
 #include <mutex>
 
 #include "cosim/vehicle_registry.h"
+#include "vehicles/omni_mav/omni_vehicle.h"
 #include "vehicles/pvtol_arm/pvtol_vehicle.h"
 
 namespace aerocosim {
@@ -13,6 +14,7 @@ void registerBuiltinVehicles() {
   std::call_once(once, [] {
     // One line per vehicle package.
     registerVehicle(std::make_unique<PvtolVehicle>());
+    registerVehicle(std::make_unique<OmniVehicle>());
   });
 }
 

@@ -92,3 +92,8 @@ add_executable(test_omni_control controller/test_omni_dfl_controller.cpp)
 target_include_directories(test_omni_control PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(test_omni_control PRIVATE aerocosim_omni_control GTest::gtest_main)
 gtest_discover_tests(test_omni_control)
+
+# The vehicle packages as the hosts see them.
+add_executable(test_vehicles vehicles/test_omni_plant_model.cpp)
+target_link_libraries(test_vehicles PRIVATE aerocosim_test_main)
+gtest_discover_tests(test_vehicles)

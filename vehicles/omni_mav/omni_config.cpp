@@ -1,5 +1,6 @@
 #include "vehicles/omni_mav/omni_config.h"
 
+#include <Eigen/Geometry>
 #include <cmath>
 
 namespace aerocosim {
@@ -22,7 +23,7 @@ template <typename V> void visitFields(V& v, omni::OmniMavParams& p) {
   v.field("k", p.k, Check::range(0.0, 1.0));
 }
 template <typename V> void visitFields(V& v, OmniLimits& l) {
-  v.field("thrust_min_n", l.thrust_min_n, Check::nonNegative());
+  v.field("thrust_min_n", l.thrust_min_n);
   v.field("thrust_max_n", l.thrust_max_n, Check::positive());
   v.field("servo_rate_max_radps", l.servo_rate_max_radps, Check::positive());
 }

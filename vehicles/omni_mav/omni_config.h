@@ -39,11 +39,14 @@ struct OmniInitialState {
   double thrust_scale = 1.05;
 };
 
-/// Actuator hard limits (the paper gives none; generous defaults that the Sec. V runs never reach).
+/// Actuator hard limits. The paper bounds nothing, and the exact inverse of its Sec. V
+/// transients asks for negative thrust (about -11 N) and servo rates of tens of rad/s; the
+/// defaults are wide enough for that (a reversible-propeller reading of the paper). Set
+/// thrust_min_n: 0 for propellers that only push.
 struct OmniLimits {
-  double thrust_min_n = 0.0;      ///< propellers push only
-  double thrust_max_n = 40.0;     ///< [N] each
-  double servo_rate_max_radps = 10.0;  ///< [rad/s] |u_v| each
+  double thrust_min_n = -60.0;            ///< [N] each
+  double thrust_max_n = 60.0;             ///< [N] each
+  double servo_rate_max_radps = 500.0;    ///< [rad/s] |u_v| each
 };
 
 struct OmniSensorRates {

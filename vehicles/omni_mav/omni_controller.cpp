@@ -8,6 +8,7 @@
 #include "cosim/bus.h"
 #include "cosim/channels.h"
 #include "vehicles/omni_mav/omni_channels.h"
+#include "vehicles/omni_mav/omni_plant_model.h"
 
 namespace aerocosim {
 namespace {
@@ -28,9 +29,13 @@ omni::OmniControllerGains gainsOf(const OmniControllerConfig& c) {
 OmniController::OmniController(const Scenario& s)
     : config_(omniConfig(s)),
       period_s_(std::llround(s.rates.plant_hz / s.rates.controller_hz) * s.stepSeconds()),
+      step_s_(s.stepSeconds()),
+      period_ticks_(std::llround(s.rates.plant_hz / s.rates.controller_hz)),
+      delay_ticks_(s.controller_delay_ticks),
       law_(config_.params, gainsOf(config_.controller)) {
   // The precompensator starts at the thrusts the plant holds before the first command.
   z_.setConstant(config_.initial.thrust_scale * config_.params.fbar());
+  initial_command_ = {z_[0], z_[1], z_[2], z_[3], 0.0, 0.0};
 }
 
 void OmniController::subscribe(Inbox& inbox) {
@@ -45,19 +50,54 @@ int OmniController::phaseAt(double t) const {
   return i;
 }
 
-omni::State OmniController::measuredState() const {
-  omni::State s;
-  s.p = Eigen::Vector3d(position_->p[0], position_->p[1], position_->p[2]);
-  s.v = Eigen::Vector3d(position_->v[0], position_->v[1], position_->v[2]);
-  const Eigen::Quaterniond q(attitude_->quat[0], attitude_->quat[1], attitude_->quat[2], attitude_->quat[3]);
-  s.R = q.normalized().toRotationMatrix();
-  s.w = s.R * Eigen::Vector3d(attitude_->omega_body[0], attitude_->omega_body[1], attitude_->omega_body[2]);
-  for (int i = 0; i < 6; ++i) {
-    s.qt[i] = joints_->q_t[i];
-    s.qtd[i] = joints_->q_t_dot[i];
+int64_t OmniController::measuredState(double* x) const {
+  const double age = (attitude_->header.sim_time_ns - position_->header.sim_time_ns) * 1e-9;
+  for (int i = 0; i < 3; ++i) {
+    x[i] = position_->p[i] + position_->v[i] * age;  // the 30 Hz sample carried to the attitude's time
+    x[7 + i] = position_->v[i];
   }
-  s.q5 = Eigen::Vector2d(joints_->q5[0], joints_->q5[1]);
-  return s;
+  const Eigen::Quaterniond q =
+      Eigen::Quaterniond(attitude_->quat[0], attitude_->quat[1], attitude_->quat[2], attitude_->quat[3]).normalized();
+  x[3] = q.w();
+  x[4] = q.x();
+  x[5] = q.y();
+  x[6] = q.z();
+  const Eigen::Vector3d w =
+      q.toRotationMatrix() * Eigen::Vector3d(attitude_->omega_body[0], attitude_->omega_body[1], attitude_->omega_body[2]);
+  for (int i = 0; i < 3; ++i) x[10 + i] = w[i];
+  for (int i = 0; i < 6; ++i) {
+    x[13 + i] = joints_->q_t[i];
+    x[19 + i] = joints_->q_t_dot[i];
+  }
+  x[25] = joints_->q5[0];
+  x[26] = joints_->q5[1];
+  return attitude_->header.tick;
+}
+
+const OmniController::Command& OmniController::commandAt(int64_t tick) const {
+  const Command* c = &initial_command_;
+  for (const auto& [from, u] : sent_)
+    if (from <= tick) c = &u;
+  return *c;
+}
+
+void OmniController::predict(double* x, int64_t from, int64_t to) const {
+  constexpr int n = OmniPlantModel::kMechanicalSize;
+  double k1[n], k2[n], k3[n], k4[n], y[n];
+  const double h = step_s_;
+  for (int64_t j = from; j < to; ++j) {
+    const double* u = commandAt(j).data();
+    auto f = [&](const double* xs, double* d) { OmniPlantModel::mechanicalDerivative(config_.params, xs, u, d); };
+    f(x, k1);
+    for (int i = 0; i < n; ++i) y[i] = x[i] + 0.5 * h * k1[i];
+    f(y, k2);
+    for (int i = 0; i < n; ++i) y[i] = x[i] + 0.5 * h * k2[i];
+    f(y, k3);
+    for (int i = 0; i < n; ++i) y[i] = x[i] + h * k3[i];
+    f(y, k4);
+    for (int i = 0; i < n; ++i) x[i] += h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
+    Eigen::Map<Eigen::Vector4d>(x + 3).normalize();
+  }
 }
 
 void OmniController::act(const tick_t& tick, ControllerContext& ctx) {
@@ -72,7 +112,12 @@ void OmniController::act(const tick_t& tick, ControllerContext& ctx) {
     if (phase_ >= 0) ctx.event("phase", "set-point phase " + std::to_string(phase) + " begins", phase);
     phase_ = phase;
   }
-  const omni::OmniDflController::Output out = law_.compute(measuredState(), z_, sp, integral_);
+  // The state where the new command starts to act (tick + delay), predicted from the sample.
+  const int64_t apply_tick = tick.header.tick + delay_ticks_;
+  double x[OmniPlantModel::kMechanicalSize];
+  const int64_t sample_tick = measuredState(x);
+  predict(x, sample_tick, apply_tick);
+  const omni::OmniDflController::Output out = law_.compute(OmniPlantModel::stateOf(x), z_, sp, integral_);
   if (out.guard_active != guard_active_)
     ctx.event(out.guard_active ? "singularity_guard" : "singularity_guard_off",
               out.guard_active ? "D2 near singular (tilted propeller's thrust or conditioning): damped command"
@@ -90,6 +135,10 @@ void OmniController::act(const tick_t& tick, ControllerContext& ctx) {
   cmd.u[4] = out.u_v[0];
   cmd.u[5] = out.u_v[1];
   ctx.out.publish(channels::kActuatorCmd, cmd, tick.header.tick, tick.header.sim_time_ns);
+  Command sent;
+  std::copy(cmd.u.begin(), cmd.u.end(), sent.begin());
+  sent_.emplace_back(apply_tick, sent);
+  while (sent_.size() > 2 && sent_[1].first <= sample_tick) sent_.pop_front();  // no longer needed
   z_ += T * out.f_dot;
   integral_ += T * out.integrand;
 

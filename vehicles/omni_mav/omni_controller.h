@@ -5,7 +5,16 @@
 /// (controller/omni/omni_dfl_controller.h) with the nominal parameters, the precompensator
 /// z = f and the integral of (108) as its own states; publishes the command (f = z over the
 /// hold interval, u_v) on ACTUATOR_CMD and the set-point on OMNI_SETPOINT.
+///
+/// Delay compensation. The law cancels the dynamics exactly, and it does not tolerate acting
+/// on an old state: 2 ms of sample age alone make the Sec. V run diverge within a second. So,
+/// as the PVTOL controller does, the measured state (of the attitude / joint sample; the 30 Hz
+/// position carried to that time with its velocity) is predicted forward to the tick where the
+/// new command starts to act, by the nominal model under the commands the controller itself
+/// sent for that interval (RK4 at the plant step), and the law is evaluated there.
 
+#include <array>
+#include <deque>
 #include <optional>
 
 #include "aerocosim/omni_attitude_t.hpp"
@@ -24,11 +33,19 @@ class OmniController : public ControllerCore {
   void act(const tick_t& tick, ControllerContext& ctx) override;
 
  private:
-  omni::State measuredState() const;
+  using Command = std::array<double, 6>;
+  /// x (OmniPlantModel's first 27 entries) at the attitude sample's tick; returns that tick.
+  int64_t measuredState(double* x) const;
+  /// Advances x from tick `from` to tick `to` with the nominal model and the commands sent.
+  void predict(double* x, int64_t from, int64_t to) const;
+  const Command& commandAt(int64_t tick) const;
   int phaseAt(double t) const;
 
   const OmniConfig& config_;
-  double period_s_;
+  double period_s_, step_s_;
+  int64_t period_ticks_, delay_ticks_;
+  Command initial_command_;
+  std::deque<std::pair<int64_t, Command>> sent_;  ///< (first tick it acts, command), oldest first
   omni::OmniDflController law_;
   Eigen::Vector4d z_;                          ///< precompensator (16): the thrusts [N]
   omni::Vector6d integral_ = omni::Vector6d::Zero();  ///< of (108)

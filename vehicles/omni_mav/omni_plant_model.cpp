@@ -59,22 +59,24 @@ void OmniPlantModel::powers(const omni::State& s, const double* u, double* input
     input_power[l] = L.W_app.dot(L.V);  // wrench . twist, both about the same point
     internal_power += L.tau1 * L.qd1 + L.tau2 * L.qd2;
   }
-  // B5 turns with the servo rates about its joint centre: its twist adds the servo screws.
+  // B5 turns with the servo rates about its joint centre: propeller 5's wrench works on B5's
+  // twist, and the servos, holding the massless B5 against its drag torque, do the opposite
+  // of the part due to their own rates (so the sum is the wrench on the base's twist).
   const Eigen::Vector3d ex = s.R.col(0), ey = s.R * omni::rotX<double>(s.q5(0)) * Eigen::Vector3d::UnitY();
-  const omni::Vec6<double> V5 = t.V1 + omni::revoluteScrew<double>(ex, t.centre5) * u[4] +
-                                omni::revoluteScrew<double>(ey, t.centre5) * u[5];
-  input_power[3] = t.W1_app.dot(V5);
-  input_power[4] = input_power[5] = 0.0;
+  const double servo1 = t.W1_app.dot(omni::revoluteScrew<double>(ex, t.centre5)) * u[4];
+  const double servo2 = t.W1_app.dot(omni::revoluteScrew<double>(ey, t.centre5)) * u[5];
+  input_power[3] = t.W1_app.dot(t.V1) + servo1 + servo2;
+  input_power[4] = -servo1;
+  input_power[5] = -servo2;
 }
 
-void OmniPlantModel::derivatives(double /*t*/, const double* x, const double* u_applied, double* xdot) const {
+void OmniPlantModel::mechanicalDerivative(const omni::OmniMavParams& P, const double* x, const double* u,
+                                          double* xdot) {
   const omni::State s = stateOf(x);
-  double u[6];
-  for (int j = 0; j < 6; ++j) u[j] = u_applied[j] + x[kBeta + j];  // actuator noise (27)
   omni::Input in;
   in.f << u[0], u[1], u[2], u[3];
   in.uv << u[4], u[5];
-  const omni::Accel a = omni::accelerations(truth_, s, in);
+  const omni::Accel a = omni::accelerations(P, s, in);
   Eigen::Map<Eigen::Vector3d>(xdot + kP) = s.v;
   Eigen::Map<Eigen::Vector4d>(xdot + kQuat) =
       omni::quaternionRateWorld<double>(Eigen::Map<const Eigen::Vector4d>(x + kQuat), s.w);
@@ -84,7 +86,13 @@ void OmniPlantModel::derivatives(double /*t*/, const double* x, const double* u_
   Eigen::Map<Eigen::Matrix<double, 6, 1>>(xdot + kQtd) = a.qt_dd;
   xdot[kQ5] = u[4];
   xdot[kQ5 + 1] = u[5];
-  powers(s, u, xdot + kWork, xdot[kInternal]);
+}
+
+void OmniPlantModel::derivatives(double /*t*/, const double* x, const double* u_applied, double* xdot) const {
+  double u[6];
+  for (int j = 0; j < 6; ++j) u[j] = u_applied[j] + x[kBeta + j];  // actuator noise (27)
+  mechanicalDerivative(truth_, x, u, xdot);
+  powers(stateOf(x), u, xdot + kWork, xdot[kInternal]);
   for (int j = 0; j < 6; ++j) xdot[kBeta + j] = 0.0;  // held over the step, advanced in afterStep
 }
 

@@ -38,8 +38,14 @@ class OmniPlantModel : public PlantModel {
   const omni::OmniMavParams& trueParams() const { return truth_; }
   /// The model's state of x (rotation from the quaternion).
   static omni::State stateOf(const double* x);
-  /// Power of each input (the thrust and drag of each propeller; the servos do no work,
-  /// B5 being a point mass at its joint) and of the internal forces (friction, springs).
+  /// x' of the mechanical part of x (the first kMechanicalSize entries) under the inputs u
+  /// (noise included) with the parameters P: what the plant integrates, and what the
+  /// controller's predictor integrates with the nominal parameters.
+  static constexpr int kMechanicalSize = 27;
+  static void mechanicalDerivative(const omni::OmniMavParams& P, const double* x, const double* u, double* xdot);
+  /// Power of each input (the thrust and drag of each propeller on its link; the servos work
+  /// against propeller 5's drag torque, B5 being massless in rotation) and of the internal
+  /// forces (friction, PJD2's springs).
   void powers(const omni::State& s, const double* u, double* input_power, double& internal_power) const;
 
  private:

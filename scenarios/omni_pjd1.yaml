@@ -1,0 +1,38 @@
+# The omnidirectional MAV, design PJD1 (paper 001, Sec. V, Fig. 3): from an initial pose off
+# the set-point and not an equilibrium (R = Rx(-60) Ry(-30) Rz(60) deg, p = (1, -1, -1) m,
+# joints and servos at 0.1 rad, f(0) = 1.05 f_e), a position step to (0, 1, 0) m at identity
+# attitude for 60 s, then a 60 deg rotation about y_w holding the position, until 130 s.
+# True parameters +5 %, low-pass Gaussian actuator noise (27); DFL + backstepping with the
+# integral term (108) and the gains of Sec. V.
+name: omni_pjd1
+seed: 7
+duration_s: 130
+rates:
+  plant_hz: 1000
+  controller_hz: 500
+vehicle:
+  type: omni_mav
+  design: PJD1
+  deviations:
+    enabled: true        # every Table II parameter +5 %
+    pct: 5
+  actuator_noise:
+    enabled: true        # (27): l = 0.1, k = 45
+  initial:
+    p: [1, -1, -1]
+    rpy_deg: [-60, -30, 60]
+    q_t_rad: 0.1
+    q5_rad: 0.1
+    thrust_scale: 1.05
+  sensor_rates:
+    position_hz: 30
+    attitude_hz: 500
+    joints_hz: 500
+  controller:
+    kp: 0.1
+    kd: 5.5576
+    ka: 14.9433
+    ki: 60
+  phases:
+    - {t0_s: 0, p: [0, 1, 0], rpy_deg: [0, 0, 0]}
+    - {t0_s: 60, p: [0, 1, 0], rpy_deg: [0, 60, 0]}

@@ -32,7 +32,7 @@ vehicle:
     kp: 0.1
     kd: 5.5576
     ka: 14.9433
-    ki: 60
+    ki: 15               # the paper's 60 destabilizes the +5 % plant here (see docs/omni_mav.md)
   phases:
     - {t0_s: 0, p: [0, 1, 0], rpy_deg: [0, 0, 0]}
     - {t0_s: 60, p: [0, 1, 0], rpy_deg: [0, 60, 0]}

@@ -10,6 +10,7 @@ add_library(aerocosim_vehicles
   pvtol_arm/pvtol_analysis.cpp
   pvtol_arm/pvtol_vehicle.cpp
   omni_mav/omni_config.cpp
+  omni_mav/omni_initial_state.cpp
   omni_mav/omni_plant_model.cpp
   omni_mav/omni_sensors.cpp
   omni_mav/omni_controller.cpp

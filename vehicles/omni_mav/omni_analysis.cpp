@@ -20,12 +20,6 @@ double attitudeError(const Eigen::Matrix3d& desired, const Eigen::Matrix3d& actu
 
 OmniAnalyzer::OmniAnalyzer(const Scenario& s) : config_(omniConfig(s)), phases_(config_.phases.size()) {}
 
-int OmniAnalyzer::phaseAt(double t) const {
-  int i = 0;
-  while (i + 1 < static_cast<int>(config_.phases.size()) && t + 1e-12 >= config_.phases[i + 1].t0_s) ++i;
-  return i;
-}
-
 void OmniAnalyzer::onMessage(const std::string& channel, const void* data, int size) {
   if (channel != channels::kPlantState) return;
   plant_state_t m;
@@ -38,7 +32,7 @@ void OmniAnalyzer::onMessage(const std::string& channel, const void* data, int s
   s.q5.assign(m.q.begin() + 13, m.q.begin() + 15);
   s.max_tilt = std::max({m.extra[0], m.extra[1], m.extra[2], m.extra[3]});
   s.thrust_ratio = m.extra[4];
-  PhaseResult& ph = phases_[phaseAt(s.t)];
+  PhaseResult& ph = phases_[config_.phaseAt(s.t)];
   ph.seen = true;
   ph.last = s;
   ph.window.push_back(s);

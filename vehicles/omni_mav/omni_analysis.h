@@ -33,7 +33,6 @@ class OmniAnalyzer : public LogAnalyzer {
     Sample last;
     std::deque<Sample> window;
   };
-  int phaseAt(double t) const;
 
   const OmniConfig& config_;
   std::vector<PhaseResult> phases_;

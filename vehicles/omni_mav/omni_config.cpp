@@ -43,6 +43,7 @@ template <typename V> void visitFields(V& v, OmniInitialState& s) {
   v.field("q_t_dot_radps", s.q_t_dot_radps, Check::range(-10.0, 10.0));
   v.field("q5_rad", s.q5_rad, Check::range(-1.5, 1.5));
   v.field("thrust_scale", s.thrust_scale, Check::range(0.0, 3.0));
+  v.field("on_zero_dynamics", s.on_zero_dynamics);
 }
 template <typename V> void visitFields(V& v, OmniSensorRates& r) {
   v.field("position_hz", r.position_hz, Check::positive());
@@ -100,6 +101,12 @@ omni::OmniMavParams omniTrueParameters(const OmniConfig& c) {
                     &p.b_fx, &p.b_fy, &p.k})
     *x *= s;  // g is a constant of nature, not a parameter of the vehicle
   return p;
+}
+
+int OmniConfig::phaseAt(double t) const {
+  int i = 0;
+  while (i + 1 < static_cast<int>(phases.size()) && t + 1e-12 >= phases[i + 1].t0_s) ++i;
+  return i;
 }
 
 void OmniConfig::write(FieldWriter& w) const {

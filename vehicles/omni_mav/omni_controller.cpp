@@ -8,6 +8,7 @@
 #include "cosim/bus.h"
 #include "cosim/channels.h"
 #include "vehicles/omni_mav/omni_channels.h"
+#include "vehicles/omni_mav/omni_initial_state.h"
 #include "vehicles/omni_mav/omni_plant_model.h"
 
 namespace aerocosim {
@@ -33,21 +34,16 @@ OmniController::OmniController(const Scenario& s)
       period_ticks_(std::llround(s.rates.plant_hz / s.rates.controller_hz)),
       delay_ticks_(s.controller_delay_ticks),
       law_(config_.params, gainsOf(config_.controller)) {
-  // The precompensator starts at the thrusts the plant holds before the first command.
-  z_.setConstant(config_.initial.thrust_scale * config_.params.fbar());
-  initial_command_ = {z_[0], z_[1], z_[2], z_[3], 0.0, 0.0};
+  // The precompensator starts at the thrusts the plant holds before the first command (as the
+  // controller computes them, with the nominal parameters).
+  initial_command_ = omniStart(config_.initial, config_.params).u;
+  z_ = Eigen::Vector4d(initial_command_[0], initial_command_[1], initial_command_[2], initial_command_[3]);
 }
 
 void OmniController::subscribe(Inbox& inbox) {
   inbox.on<omni_position_t>(omni_channels::kPosition, [this](const omni_position_t& m) { position_ = m; });
   inbox.on<omni_attitude_t>(omni_channels::kAttitude, [this](const omni_attitude_t& m) { attitude_ = m; });
   inbox.on<omni_joints_t>(omni_channels::kJoints, [this](const omni_joints_t& m) { joints_ = m; });
-}
-
-int OmniController::phaseAt(double t) const {
-  int i = 0;
-  while (i + 1 < static_cast<int>(config_.phases.size()) && t + 1e-12 >= config_.phases[i + 1].t0_s) ++i;
-  return i;
 }
 
 int64_t OmniController::measuredState(double* x) const {
@@ -103,7 +99,7 @@ void OmniController::predict(double* x, int64_t from, int64_t to) const {
 void OmniController::act(const tick_t& tick, ControllerContext& ctx) {
   if (!position_ || !attitude_ || !joints_) return;  // nothing measured yet: the plant holds its input
   const double t = tick.header.sim_time_ns * 1e-9;
-  const int phase = phaseAt(t);
+  const int phase = config_.phaseAt(t);
   const OmniPhase& ph = config_.phases[phase];
   omni::OmniSetpoint sp;
   sp.p = ph.p;

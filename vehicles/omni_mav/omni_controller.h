@@ -39,7 +39,6 @@ class OmniController : public ControllerCore {
   /// Advances x from tick `from` to tick `to` with the nominal model and the commands sent.
   void predict(double* x, int64_t from, int64_t to) const;
   const Command& commandAt(int64_t tick) const;
-  int phaseAt(double t) const;
 
   const OmniConfig& config_;
   double period_s_, step_s_;

@@ -6,6 +6,7 @@
 
 #include "cosim/run_identity.h"
 #include "models/omni_mav/omni_mav_kinematics.h"
+#include "vehicles/omni_mav/omni_initial_state.h"
 
 namespace aerocosim {
 namespace {
@@ -35,18 +36,9 @@ omni::State OmniPlantModel::stateOf(const double* x) {
 
 void OmniPlantModel::initialState(double* x, double* u) const {
   std::fill(x, x + kStateSize, 0.0);
-  const OmniInitialState& in = config_.initial;
-  Eigen::Map<Eigen::Vector3d>(x + kP) = in.p;
-  Eigen::Map<Eigen::Vector4d>(x + kQuat) = omni::quaternionFromRotation(rotationXyzDeg(in.rpy_deg));
-  for (int i = 0; i < 6; ++i) {
-    x[kQt + i] = in.q_t_rad;
-    x[kQtd + i] = in.q_t_dot_radps;
-  }
-  x[kQ5] = x[kQ5 + 1] = in.q5_rad;
-  // Sec. V: f(0) = 1.05 f_e with f_e from (49), fbar each (of the nominal model: the one a
-  // user computes; the true plant is 5 % off).
-  for (int i = 0; i < 4; ++i) u[i] = in.thrust_scale * config_.params.fbar();
-  u[4] = u[5] = 0.0;
+  const OmniStart start = omniStart(config_.initial, truth_);
+  std::copy(start.x.begin(), start.x.end(), x);
+  std::copy(start.u.begin(), start.u.end(), u);
 }
 
 void OmniPlantModel::powers(const omni::State& s, const double* u, double* input_power, double& internal_power) const {

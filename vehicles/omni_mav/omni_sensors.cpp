@@ -14,7 +14,7 @@ namespace aerocosim {
 
 OmniSensors::OmniSensors(const Scenario& s)
     : config_(omniConfig(s)),
-      rng_(streamSeed(s.seed, "sensor.noise")),
+      noise_(streamSeed(s.seed, "sensor.noise"), config_.noise.enabled),
       position_clock_(config_.sensor_rates.position_hz),
       attitude_clock_(config_.sensor_rates.attitude_hz),
       joints_clock_(config_.sensor_rates.joints_hz) {}
@@ -24,26 +24,21 @@ double OmniSensors::fastestRateHz() const {
   return std::max({r.position_hz, r.attitude_hz, r.joints_hz});
 }
 
-double OmniSensors::noise(double three_sigma) {
-  const double draw = gauss_(rng_);  // drawn even when disabled: the stream stays aligned
-  return config_.noise.enabled ? draw * three_sigma / 3.0 : 0.0;
-}
-
 void OmniSensors::sample(const plant_state_t& truth, int64_t k, int64_t t_ns, Publisher& out) {
   const double t = t_ns * 1e-9;
   const OmniSensorNoise& nz = config_.noise;
   // truth.q = [p, quat, q_t, q5], truth.v = [v, omega (world), q_t_dot]
   if (position_clock_.due(t)) {
     omni_position_t m;
-    for (int i = 0; i < 3; ++i) m.p[i] = truth.q[i] + noise(nz.position_m);
-    for (int i = 0; i < 3; ++i) m.v[i] = truth.v[i] + noise(nz.velocity_mps);
+    for (int i = 0; i < 3; ++i) m.p[i] = truth.q[i] + noise_(nz.position_m);
+    for (int i = 0; i < 3; ++i) m.v[i] = truth.v[i] + noise_(nz.velocity_mps);
     out.publish(omni_channels::kPosition, m, k, t_ns);
     position_clock_.taken(t);
   }
   if (attitude_clock_.due(t)) {
     const Eigen::Quaterniond q(truth.q[3], truth.q[4], truth.q[5], truth.q[6]);
     Eigen::Vector3d rv;
-    for (int i = 0; i < 3; ++i) rv[i] = noise(nz.attitude_rad);
+    for (int i = 0; i < 3; ++i) rv[i] = noise_(nz.attitude_rad);
     Eigen::Quaterniond measured = q;
     if (rv.norm() > 0) measured = q * Eigen::Quaterniond(Eigen::AngleAxisd(rv.norm(), rv.normalized()));
     if (measured.w() < 0) measured.coeffs() = -measured.coeffs();
@@ -53,15 +48,15 @@ void OmniSensors::sample(const plant_state_t& truth, int64_t k, int64_t t_ns, Pu
     m.quat[1] = measured.x();
     m.quat[2] = measured.y();
     m.quat[3] = measured.z();
-    for (int i = 0; i < 3; ++i) m.omega_body[i] = w_body[i] + noise(nz.angular_rate_radps);
+    for (int i = 0; i < 3; ++i) m.omega_body[i] = w_body[i] + noise_(nz.angular_rate_radps);
     out.publish(omni_channels::kAttitude, m, k, t_ns);
     attitude_clock_.taken(t);
   }
   if (joints_clock_.due(t)) {
     omni_joints_t m;
-    for (int i = 0; i < 6; ++i) m.q_t[i] = truth.q[7 + i] + noise(nz.joint_rad);
-    for (int i = 0; i < 6; ++i) m.q_t_dot[i] = truth.v[6 + i] + noise(nz.joint_rate_radps);
-    for (int i = 0; i < 2; ++i) m.q5[i] = truth.q[13 + i] + noise(nz.joint_rad);
+    for (int i = 0; i < 6; ++i) m.q_t[i] = truth.q[7 + i] + noise_(nz.joint_rad);
+    for (int i = 0; i < 6; ++i) m.q_t_dot[i] = truth.v[6 + i] + noise_(nz.joint_rate_radps);
+    for (int i = 0; i < 2; ++i) m.q5[i] = truth.q[13 + i] + noise_(nz.joint_rad);
     out.publish(omni_channels::kJoints, m, k, t_ns);
     joints_clock_.taken(t);
   }

@@ -6,8 +6,7 @@
 /// (stream "sensor.noise"). The attitude noise is a small rotation (a random rotation vector)
 /// applied to the true attitude, so the measured quaternion stays a unit quaternion.
 
-#include <random>
-
+#include "cosim/gaussian_noise.h"
 #include "cosim/sample_clock.h"
 #include "cosim/vehicle.h"
 #include "vehicles/omni_mav/omni_config.h"
@@ -21,11 +20,8 @@ class OmniSensors : public MeasurementMap {
   void sample(const plant_state_t& truth, int64_t tick, int64_t sim_time_ns, Publisher& out) override;
 
  private:
-  double noise(double three_sigma);
-
   const OmniConfig& config_;
-  std::mt19937_64 rng_;
-  std::normal_distribution<double> gauss_{0.0, 1.0};
+  GaussianNoise noise_;
   SampleClock position_clock_, attitude_clock_, joints_clock_;
 };
 

@@ -3,20 +3,19 @@
 /// The omnidirectional MAV with three passive pendulum propeller links and one actively
 /// tilted one (paper 001, designs PJD1 and PJD2) as a vehicle package: `vehicle.type: omni_mav`.
 
-#include "cosim/vehicle.h"
+#include "cosim/vehicle_package.h"
+#include "vehicles/omni_mav/omni_analysis.h"
+#include "vehicles/omni_mav/omni_config.h"
+#include "vehicles/omni_mav/omni_controller.h"
+#include "vehicles/omni_mav/omni_plant_model.h"
+#include "vehicles/omni_mav/omni_sensors.h"
 
 namespace aerocosim {
 
-class OmniVehicle : public Vehicle {
+class OmniVehicle : public VehiclePackage<OmniConfig, OmniPlantModel, OmniSensors, OmniController, OmniAnalyzer> {
  public:
-  std::string type() const override;
   std::string description() const override;
   void declareChannels() const override;
-  std::shared_ptr<const VehicleConfig> read(FieldReader& section, const Scenario& run) const override;
-  std::unique_ptr<PlantModel> makePlant(const Scenario& s) const override;
-  std::unique_ptr<MeasurementMap> makeSensors(const Scenario& s) const override;
-  std::unique_ptr<ControllerCore> makeController(const Scenario& s) const override;
-  std::unique_ptr<LogAnalyzer> makeAnalyzer(const Scenario& s) const override;
 };
 
 }  // namespace aerocosim

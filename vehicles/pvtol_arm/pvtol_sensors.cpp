@@ -20,7 +20,7 @@ namespace aerocosim {
 PvtolSensors::PvtolSensors(const Scenario& s)
     : config_(pvtolConfig(s)),
       truth_(trueParameters(s)),
-      rng_(streamSeed(s.seed, "sensor.noise")),
+      noise_(streamSeed(s.seed, "sensor.noise"), config_.noise.enabled),
       position_clock_(config_.sensor_rates.position_hz),
       attitude_clock_(config_.sensor_rates.attitude_hz),
       joint_clock_(config_.sensor_rates.joint_hz) {}
@@ -28,11 +28,6 @@ PvtolSensors::PvtolSensors(const Scenario& s)
 double PvtolSensors::fastestRateHz() const {
   const PvtolSensorRates& r = config_.sensor_rates;
   return std::max({r.position_hz, r.attitude_hz, r.joint_hz});
-}
-
-double PvtolSensors::noise(double three_sigma) {
-  const double draw = gauss_(rng_);  // drawn even when disabled: the stream stays aligned
-  return config_.noise.enabled ? draw * three_sigma / 3.0 : 0.0;
 }
 
 void PvtolSensors::sample(const plant_state_t& truth, int64_t k, int64_t t_ns, Publisher& out) {
@@ -44,26 +39,26 @@ void PvtolSensors::sample(const plant_state_t& truth, int64_t k, int64_t t_ns, P
   if (position_clock_.due(t)) {
     const pvtol::Points pt = pvtol::points(truth_, q, qd);
     sensor_position_t m;
-    for (int i = 0; i < 2; ++i) m.p[i] = pt.p_c1[i] + noise(nz.position_m);
-    for (int i = 0; i < 2; ++i) m.v[i] = pt.v_c1[i] + noise(nz.velocity_mps);
+    for (int i = 0; i < 2; ++i) m.p[i] = pt.p_c1[i] + noise_(nz.position_m);
+    for (int i = 0; i < 2; ++i) m.v[i] = pt.v_c1[i] + noise_(nz.velocity_mps);
     out.publish(pvtol_channels::kSensorPosition, m, k, t_ns);
     position_clock_.taken(t);
   }
   if (attitude_clock_.due(t)) {
     sensor_attitude_t m;
-    m.theta1 = q[2] + noise(nz.theta1_rad);
-    m.theta1_dot = qd[2] + noise(nz.theta1_dot_radps);
+    m.theta1 = q[2] + noise_(nz.theta1_rad);
+    m.theta1_dot = qd[2] + noise_(nz.theta1_dot_radps);
     out.publish(pvtol_channels::kSensorAttitude, m, k, t_ns);
     attitude_clock_.taken(t);
   }
   if (joint_clock_.due(t)) {
     sensor_joint_t m;
-    m.theta2 = q[3] - q[2] + noise(nz.joint_rad);
-    m.theta2_dot = qd[3] - qd[2] + noise(nz.joint_dot_radps);
+    m.theta2 = q[3] - q[2] + noise_(nz.joint_rad);
+    m.theta2_dot = qd[3] - qd[2] + noise_(nz.joint_dot_radps);
     m.has_motor = n == 5;
     const double nan = std::numeric_limits<double>::quiet_NaN();
-    m.theta_m = m.has_motor ? q[4] - q[2] + noise(nz.joint_rad) : nan;
-    m.theta_m_dot = m.has_motor ? qd[4] - qd[2] + noise(nz.joint_dot_radps) : nan;
+    m.theta_m = m.has_motor ? q[4] - q[2] + noise_(nz.joint_rad) : nan;
+    m.theta_m_dot = m.has_motor ? qd[4] - qd[2] + noise_(nz.joint_dot_radps) : nan;
     out.publish(pvtol_channels::kSensorJoint, m, k, t_ns);
     joint_clock_.taken(t);
   }

@@ -7,8 +7,7 @@
 ///  - IMU: theta1, theta1_dot (SENSOR_ATTITUDE, 500 Hz)
 ///  - encoders: link (and motor, elastic joint) angle and rate relative to the PVTOL (SENSOR_JOINT, 500 Hz)
 
-#include <random>
-
+#include "cosim/gaussian_noise.h"
 #include "cosim/sample_clock.h"
 #include "cosim/vehicle.h"
 #include "models/pvtol_arm/pvtol_arm_params.h"
@@ -23,12 +22,9 @@ class PvtolSensors : public MeasurementMap {
   void sample(const plant_state_t& truth, int64_t tick, int64_t sim_time_ns, Publisher& out) override;
 
  private:
-  double noise(double three_sigma);
-
   const PvtolConfig& config_;
   PvtolArmParams truth_;
-  std::mt19937_64 rng_;
-  std::normal_distribution<double> gauss_{0.0, 1.0};
+  GaussianNoise noise_;
   SampleClock position_clock_, attitude_clock_, joint_clock_;
 };
 

@@ -3,20 +3,20 @@
 /// The PVTOL aerial manipulator with a rigid or elastic joint (paper 000) as a vehicle
 /// package: `vehicle.type: pvtol_arm`.
 
-#include "cosim/vehicle.h"
+#include "cosim/vehicle_package.h"
+#include "vehicles/pvtol_arm/pvtol_analysis.h"
+#include "vehicles/pvtol_arm/pvtol_config.h"
+#include "vehicles/pvtol_arm/pvtol_controller.h"
+#include "vehicles/pvtol_arm/pvtol_plant_model.h"
+#include "vehicles/pvtol_arm/pvtol_sensors.h"
 
 namespace aerocosim {
 
-class PvtolVehicle : public Vehicle {
+class PvtolVehicle
+    : public VehiclePackage<PvtolConfig, PvtolPlantModel, PvtolSensors, PvtolController, PvtolAnalyzer> {
  public:
-  std::string type() const override;
   std::string description() const override;
   void declareChannels() const override;
-  std::shared_ptr<const VehicleConfig> read(FieldReader& section, const Scenario& run) const override;
-  std::unique_ptr<PlantModel> makePlant(const Scenario& s) const override;
-  std::unique_ptr<MeasurementMap> makeSensors(const Scenario& s) const override;
-  std::unique_ptr<ControllerCore> makeController(const Scenario& s) const override;
-  std::unique_ptr<LogAnalyzer> makeAnalyzer(const Scenario& s) const override;
 };
 
 }  // namespace aerocosim

@@ -1,5 +1,6 @@
 #pragma once
 // Helpers for tests that drive the real `aerocosim` command line.
+#include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 #include <cstdio>
@@ -62,5 +63,12 @@ inline std::string scenarioWith(const std::string& dir, const std::string& base,
 }
 
 inline bool isRoot() { return geteuid() == 0; }
+
+/// `aerocosim run SCENARIO --out OUT FLAGS` (expected to succeed), then its summary.json.
+inline nlohmann::json runAndSummarize(const std::string& scenario, const std::string& out, const std::string& flags) {
+  const CommandResult r = runCommand(aerocosim() + " run '" + scenario + "' --out '" + out + "' --no-progress " + flags);
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  return readJson(out + "/summary.json");
+}
 
 }  // namespace aerocosim::testing

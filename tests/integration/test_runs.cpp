@@ -12,11 +12,6 @@ namespace {
 
 constexpr double kDeg = M_PI / 180.0;
 
-nlohmann::json runAndSummarize(const std::string& scenario, const std::string& out, const std::string& flags) {
-  const CommandResult r = runCommand(aerocosim() + " run '" + scenario + "' --out '" + out + "' --no-progress " + flags);
-  EXPECT_EQ(r.exit_code, 0) << r.output;
-  return readJson(out + "/summary.json");
-}
 
 // Ideal conditions: the linearization is exact, only sampling remains. Every case with its
 // own controller on its own nominal plant.

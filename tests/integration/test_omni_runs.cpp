@@ -1,0 +1,54 @@
+// The omni MAV through the whole framework: the same launcher, lockstep, sensors, logger and
+// analysis as the PVTOL; multi-process over udpm gives the in-process payloads.
+#include <gtest/gtest.h>
+
+#include "integration/run_helpers.h"
+
+namespace aerocosim::testing {
+namespace {
+
+// A few seconds of the Sec. V scenario: the run completes, the energy balance closes (the
+// thrusts', the servos' and the joints' work account for every joule), the analysis reports
+// the omni metrics per phase, and the vehicle moves toward its set-point.
+TEST(OmniRuns, ShortSecVRunIsAnalysedPerPhase) {
+  const std::string dir = freshDir("omni-short");
+  const std::string sc = scenarioWith(dir, "omni_pjd2.yaml", "duration_s: 130", "duration_s: 4");
+  const auto s = runAndSummarize(sc, dir + "/run", "--inprocess");
+  EXPECT_EQ(s["vehicle"], "omni_mav");
+  EXPECT_EQ(s["case"], "PJD2");
+  ASSERT_EQ(s["phases"].size(), 1u);
+  const double start_error = std::sqrt(1.0 + 4.0 + 1.0);  // from (1, -1, -1) to (0, 1, 0)
+  EXPECT_LT(s["final_position_error_m"].get<double>(), 0.9 * start_error);
+  EXPECT_GT(s["thrust_ratio"].get<double>(), 0.5);
+  EXPECT_LT(s["energy_balance_error"].get<double>(), 1e-6);
+  for (const char* u : {"f2", "f3", "f4", "f5", "u_v1", "u_v2"}) EXPECT_TRUE(s["effort"].contains(u)) << u;
+  EXPECT_EQ(s["lost_messages"].get<int>(), 0);
+}
+
+TEST(OmniRuns, MultiProcessOverUdpmMatchesInProcess) {
+  if (!isRoot()) GTEST_SKIP() << "needs root for a private network namespace";
+  const std::string dir = freshDir("omni-udpm");
+  const std::string sc = scenarioWith(dir, "omni_pjd1.yaml", "duration_s: 130", "duration_s: 1");
+  const auto multi = runAndSummarize(sc, dir + "/multi", "--netns");
+  runAndSummarize(sc, dir + "/in", "--inprocess");
+  EXPECT_EQ(multi["mode"], "multiprocess");
+  const CommandResult d = runCommand(aerocosim() + " diff " + dir + "/multi " + dir + "/in");
+  EXPECT_EQ(d.exit_code, 0) << d.output;
+}
+
+TEST(OmniRuns, BadOmniScenarioNamesTheKey) {
+  const std::string dir = freshDir("omni-bad");
+  const std::string sc = dir + "/bad.yaml";
+  writeText(sc, "vehicle:\n  type: omni_mav\n  design: PJD3\n");
+  CommandResult r = runCommand(aerocosim() + " run " + sc + " --inprocess --out " + dir + "/run");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("vehicle.design: 'PJD3' is not allowed; use one of: PJD1, PJD2"), std::string::npos)
+      << r.output;
+  writeText(sc, "vehicle:\n  type: omni_mav\n  phases:\n    - {t0_s: 1, p: [0, 0, 0]}\n");
+  r = runCommand(aerocosim() + " run " + sc + " --inprocess --out " + dir + "/run2");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("vehicle.phases[0].t0_s: the first phase must start at 0"), std::string::npos) << r.output;
+}
+
+}  // namespace
+}  // namespace aerocosim::testing

@@ -20,6 +20,32 @@ double metric(const nlohmann::json& j, const char* a, const char* b = nullptr) {
   return jt != it->end() && jt->is_number() ? jt->get<double>() : 0.0;
 }
 
+std::string shortName(const std::string& dir) { return dir.size() > 28 ? "..." + dir.substr(dir.size() - 25) : dir; }
+
+/// PJD1 and PJD2 side by side, phase by phase: errors, thrust excess over m_tot g (internal
+/// force, Def. 1), propeller tilt from the vertical, joint angles at the phase's end.
+int printOmniTable(const std::vector<nlohmann::json>& runs, const std::vector<std::string>& dirs) {
+  std::printf("%-28s %-5s %5s %10s %10s %13s %10s  %s\n", "run", "design", "phase", "pos err mm", "att err deg",
+              "thrust excess %", "tilt deg", "q_t at the end [deg]");
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    for (const auto& ph : runs[i]["phases"]) {
+      std::string joints;
+      for (const auto& q : ph["q_t_rad"]) {
+        char b[16];
+        std::snprintf(b, sizeof(b), "%s%.2f", joints.empty() ? "" : " ", q.get<double>() * 180 / M_PI);
+        joints += b;
+      }
+      std::printf("%-28s %-5s %5d %10.2f %11.3f %15.3f %10.3f  %s\n", shortName(dirs[i]).c_str(),
+                  runs[i]["case"].get<std::string>().c_str(), ph["phase"].get<int>(),
+                  ph["position_error_m"].get<double>() * 1000, ph["attitude_error_rad"].get<double>() * 180 / M_PI,
+                  (ph["thrust_ratio"].get<double>() - 1.0) * 100, ph["max_propeller_tilt_rad"].get<double>() * 180 / M_PI,
+                  joints.c_str());
+    }
+  }
+  std::printf("(each phase at its end; thrust excess and tilt are means over its last %.0f s)\n", 5.0);
+  return 0;
+}
+
 }  // namespace
 
 int compareCommand(const std::vector<std::string>& run_dirs, bool json) {
@@ -40,13 +66,20 @@ int compareCommand(const std::vector<std::string>& run_dirs, bool json) {
     std::cout << all.dump(2) << "\n";
     return 0;
   }
+  for (std::size_t i = 1; i < runs.size(); ++i)
+    if (runs[i]["vehicle"] != runs[0]["vehicle"]) {
+      std::cerr << "aerocosim compare: " << run_dirs[0] << " is a " << runs[0]["vehicle"].get<std::string>() << " run, "
+                << run_dirs[i] << " a " << runs[i]["vehicle"].get<std::string>()
+                << " run; compare runs of one vehicle (or use --json)" << std::endl;
+      return 2;
+    }
+  if (runs[0]["vehicle"] == "omni_mav") return printOmniTable(runs, run_dirs);
   std::printf("%-28s %-4s %11s %11s %10s %10s %10s %10s %10s %9s %9s %9s\n", "run", "case", "rms pos mm",
               "rms th12 deg", "effort u_t", "effort u_r", "effort tau", "peak link", "peak motor", "link/mot",
               "sat u_r s", "sat tau s");
   for (std::size_t i = 0; i < runs.size(); ++i) {
     const nlohmann::json& m = runs[i];
-    std::string name = run_dirs[i];
-    if (name.size() > 28) name = "..." + name.substr(name.size() - 25);
+    const std::string name = shortName(run_dirs[i]);
     const std::string point = m.value("output_point", "p_m");
     std::printf("%-28s %-4s %11.2f %11.3f %10.1f %10.3f %10.3f %10.3f %10.3f %9.2f %9.2f %9.2f\n", name.c_str(),
                 m["case"].get<std::string>().c_str(), metric(m, "rms_error", point.c_str()) * 1000,

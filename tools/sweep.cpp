@@ -171,26 +171,40 @@ int sweepCommand(const SweepOptions& o) {
   }
   if (isatty(STDERR_FILENO)) std::fprintf(stderr, "\n");
 
-  // Tabulate.
+  // Tabulate: the vehicle's headline metrics (its analyzer names them), then the effort of
+  // each input, for every point; failed points keep their row, with the first error line.
+  for (auto& p : points) {
+    if (p.exit_code != 0) continue;
+    std::ifstream in(p.dir + "/run/summary.json");
+    in >> p.summary;
+    p.status = p.summary.value("tracking_error_m", 0.0) > o.unstable_error_m ? "unstable" : "stable";
+  }
+  std::vector<std::pair<std::string, std::string>> columns;  // (name[unit], json pointer)
+  for (const auto& p : points) {
+    if (p.exit_code != 0) continue;
+    for (const auto& h : p.summary["headline"])
+      columns.emplace_back(h["name"].get<std::string>() + "[" + h["unit"].get<std::string>() + "]", "");
+    for (auto it = p.summary["effort"].begin(); it != p.summary["effort"].end(); ++it)
+      columns.emplace_back("effort_" + it.key(), "/effort/" + it.key());
+    break;
+  }
   nlohmann::json all = nlohmann::json::array();
   std::ofstream csv(o.out_dir + "/sweep.csv");
   csv << "point";
   for (const auto& a : o.axes) csv << "," << a.key;
-  csv << ",status,rms_position_m,max_position_m,rms_theta12_deg,max_theta12_deg,effort_u_t,effort_u_r,effort_tau\n";
-  std::printf("%-10s", "point");
+  csv << ",status";
+  for (const auto& c : columns) csv << "," << c.first;
+  csv << "\n";
+  std::printf("%-6s", "point");
   for (const auto& a : o.axes) std::printf(" %16s", a.key.c_str());
-  std::printf(" %-9s %12s %12s %13s %10s %10s\n", "status", "rms pos mm", "max pos mm", "rms th12 deg", "effort u_r",
-              "effort tau");
+  std::printf(" %-9s", "status");
+  for (const auto& c : columns) std::printf(" %14.14s", c.first.c_str());
+  std::printf("\n");
   for (std::size_t i = 0; i < points.size(); ++i) {
     Point& p = points[i];
     nlohmann::json row;
     for (std::size_t a = 0; a < o.axes.size(); ++a) row["values"][o.axes[a].key] = p.values[a];
     if (p.exit_code == 0) {
-      std::ifstream in(p.dir + "/run/summary.json");
-      in >> p.summary;
-      const std::string point = p.summary["output_point"];
-      const double max_pos = p.summary["max_error"][point];
-      p.status = max_pos > o.unstable_error_m ? "unstable" : "stable";
       row["summary"] = p.summary;
     } else {
       p.status = "diverged";
@@ -202,24 +216,27 @@ int sweepCommand(const SweepOptions& o) {
     char name[32];
     std::snprintf(name, sizeof(name), "%03zu", i);
     csv << name;
-    std::printf("%-10s", name);
+    std::printf("%-6s", name);
     for (const auto& v : p.values) {
       csv << ",\"" << v << "\"";
       std::printf(" %16s", v.c_str());
     }
-    if (p.exit_code == 0) {
-      const std::string point = p.summary["output_point"];
-      const double rms = p.summary["rms_error"][point], mx = p.summary["max_error"][point];
-      const double th = p.summary["rms_error"]["theta12"].get<double>() * 180 / M_PI;
-      const double th_max = p.summary["max_error"]["theta12"].get<double>() * 180 / M_PI;
-      const double eu = p.summary["effort"]["u_t"], er = p.summary["effort"]["u_r"], et = p.summary["effort"]["tau"];
-      csv << "," << p.status << "," << rms << "," << mx << "," << th << "," << th_max << "," << eu << "," << er << ","
-          << et << "\n";
-      std::printf(" %-9s %12.2f %12.2f %13.3f %10.3f %10.3f\n", p.status.c_str(), rms * 1000, mx * 1000, th, er, et);
+    csv << "," << p.status;
+    std::printf(" %-9s", p.status.c_str());
+    if (p.exit_code != 0) {
+      for (std::size_t c = 0; c < columns.size(); ++c) csv << ",";
+      std::printf(" %s", row["error"].get<std::string>().c_str());
     } else {
-      csv << "," << p.status << ",,,,,,,\n";
-      std::printf(" %-9s %s\n", p.status.c_str(), row["error"].get<std::string>().c_str());
+      std::size_t k = 0;
+      for (const auto& c : columns) {
+        const double v = c.second.empty() ? p.summary["headline"][k++]["value"].get<double>()
+                                          : p.summary.value(nlohmann::json::json_pointer(c.second), 0.0);
+        csv << "," << v;
+        std::printf(" %14.6g", v);
+      }
     }
+    csv << "\n";
+    std::printf("\n");
   }
   std::ofstream(o.out_dir + "/sweep.json") << all.dump(2) << "\n";
   std::printf("sweep.csv, sweep.json and the point directories are in %s\n", o.out_dir.c_str());

@@ -36,6 +36,26 @@ TEST(OmniRuns, MultiProcessOverUdpmMatchesInProcess) {
   EXPECT_EQ(d.exit_code, 0) << d.output;
 }
 
+// The tools that read many runs work for the omni MAV too: a sweep tabulates its headline
+// metrics, compare puts the designs side by side.
+TEST(OmniRuns, SweepAndCompareTabulateOmniRuns) {
+  const std::string dir = freshDir("omni-sweep");
+  const std::string sc = scenarioWith(dir, "omni_pjd1.yaml", "duration_s: 130", "duration_s: 1");
+  const CommandResult r = runCommand(aerocosim() + " sweep " + sc + " --vary vehicle.design=PJD1,PJD2 --out " + dir +
+                                     "/grid --jobs 2 --unstable-error 10");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto j = readJson(dir + "/grid/sweep.json");
+  ASSERT_EQ(j.size(), 2u);
+  EXPECT_EQ(j[1]["summary"]["case"], "PJD2");
+  EXPECT_EQ(j[0]["status"], "stable") << j[0].dump();
+  EXPECT_TRUE(j[0]["summary"].contains("final_attitude_error_rad"));
+  EXPECT_NE(runCommand("head -1 " + dir + "/grid/sweep.csv").output.find("final_position_error[m]"), std::string::npos);
+  runAndSummarize(sc, dir + "/a", "--inprocess");
+  const CommandResult c = runCommand(aerocosim() + " compare " + dir + "/a " + dir + "/a");
+  EXPECT_EQ(c.exit_code, 0) << c.output;
+  EXPECT_NE(c.output.find("thrust excess"), std::string::npos) << c.output;
+}
+
 TEST(OmniRuns, BadOmniScenarioNamesTheKey) {
   const std::string dir = freshDir("omni-bad");
   const std::string sc = dir + "/bad.yaml";

@@ -71,6 +71,14 @@ void OmniAnalyzer::finish(nlohmann::json& j) {
     j["final_attitude_error_rad"] = last["attitude_error_rad"];
     j["thrust_ratio"] = last["thrust_ratio"];
     j["max_propeller_tilt_rad"] = last["max_propeller_tilt_rad"];
+    j["tracking_error_m"] = last["position_error_m"];
+    auto head = [&](const char* name, const char* unit, const nlohmann::json& value) {
+      j["headline"].push_back({{"name", name}, {"unit", unit}, {"value", value}});
+    };
+    head("final_position_error", "m", last["position_error_m"]);
+    head("final_attitude_error", "rad", last["attitude_error_rad"]);
+    head("thrust_ratio", "-", last["thrust_ratio"]);
+    head("max_propeller_tilt", "rad", last["max_propeller_tilt_rad"]);
   }
 }
 

@@ -77,6 +77,14 @@ void PvtolAnalyzer::finish(nlohmann::json& j) {
   j["peak_spring_deflection"] = peak_deflection_;
   j["peak_elastic_energy"] = peak_elastic_energy_;
   j["reference_samples"] = samples;
+  j["tracking_error_m"] = max_p;
+  auto head = [&](const std::string& name, const char* unit, double value) {
+    j["headline"].push_back({{"name", name}, {"unit", unit}, {"value", value}});
+  };
+  head(std::string("rms_") + names[3], "m", j["rms_error"][names[3]]);
+  head(std::string("max_") + names[3], "m", max_p);
+  head("rms_theta12", "rad", j["rms_error"]["theta12"]);
+  head("max_theta12", "rad", max_error[2]);
 }
 
 std::string PvtolAnalyzer::humanSummary(const nlohmann::json& j) const {

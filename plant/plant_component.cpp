@@ -1,6 +1,7 @@
 #include "plant/plant_component.h"
 
 #include <algorithm>
+#include <cstdio>
 #include <cmath>
 #include <thread>
 
@@ -36,7 +37,10 @@ PlantComponent::PlantComponent(lcm::LCM& lcm, const Scenario& scenario, std::vec
     bool valid = c.nu == nu_;
     for (int j = 0; valid && j < nu_; ++j) valid = std::isfinite(c.u[j]);
     if (!valid) {
-      ++rejected_commands_;
+      if (rejected_commands_++ == 0)
+        std::fprintf(stderr, "aerocosim-plant: ignoring a command at tick %lld that is not finite or not of %d inputs "
+                             "(the last valid one stays held; counted in HEALTH)\n",
+                     static_cast<long long>(c.header.tick), nu_);
       return;
     }
     commands_.push_back(Command{c.header.tick + scenario_.controller_delay_ticks, c.u});
@@ -167,6 +171,9 @@ void PlantComponent::publishHealth(const std::string& status) {
   h.ticks_done = tick_;
   h.n_ticks = n_ticks_;
   h.repaired_gaps = inbox_.repairedGaps();
+  h.rejected_messages = inbox_.rejectedMessages();
+  h.rejected_commands = rejected_commands_;
+  h.failed_sends = pub_.failedSends();
   h.status = status;
   pub_.publish(channels::kHealth, h, tick_, tick_ * step_ns_);
 }

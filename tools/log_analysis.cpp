@@ -54,6 +54,7 @@ RunMetrics analyzeRun(const std::string& run_dir) {
   std::vector<double> effort, saturation_s, work;
   double energy0 = 0.0, energy_change = 0.0, balance_error = 0.0, duration = 0.0, rtf = 0.0, wall = 0.0;
   bool have_energy0 = false;
+  nlohmann::json plant_health = nlohmann::json::object();
   while (const lcm::LogEvent* ev = log.readNextEvent()) {
     const std::string& ch = ev->channel;
     messages_per_channel[ch]++;
@@ -97,6 +98,10 @@ RunMetrics analyzeRun(const std::string& run_dir) {
       const auto hm = decodeOrThrow<health_t>(ev, path);
       rtf = hm.real_time_factor;
       wall = hm.wall_elapsed_s;
+      plant_health = {{"repaired_gaps", hm.repaired_gaps},
+                      {"rejected_messages", hm.rejected_messages},
+                      {"rejected_commands", hm.rejected_commands},
+                      {"failed_sends", hm.failed_sends}};
     }
   }
   if (!have_meta) throw std::runtime_error(path + ": no RUN_META message (not an aerocosim log, or truncated)");
@@ -114,7 +119,8 @@ RunMetrics analyzeRun(const std::string& run_dir) {
   }
   j["energy_change"] = energy_change;
   j["energy_balance_error"] = balance_error;
-  j["lost_messages"] = lost;
+  j["lost_messages"] = lost;  // gaps left in the log (repaired ones are not lost)
+  j["plant_bus"] = plant_health;  // what the plant's bus repaired and refused
   j["real_time_factor"] = rtf;
   j["wall_s"] = wall;
   j["messages_per_channel"] = messages_per_channel;
@@ -150,6 +156,11 @@ std::string humanSummary(const RunMetrics& m) {
     << std::setprecision(1) << j["energy_balance_error"].get<double>() << std::fixed << std::setprecision(2)
     << " J)\n";
   o << "  saturated: " << perInput(j["saturation_s"], " s") << "; lost messages: " << j["lost_messages"].get<int64_t>() << "\n";
+  const nlohmann::json& bus = j["plant_bus"];
+  if (!bus.empty())
+    o << "  plant bus: " << bus.value("repaired_gaps", 0) << " gaps repaired, " << bus.value("rejected_messages", 0)
+      << " messages refused, " << bus.value("rejected_commands", 0) << " commands refused, "
+      << bus.value("failed_sends", 0) << " refused sends\n";
   return o.str();
 }
 

@@ -6,6 +6,8 @@
 #include <string>
 
 #include "controller/dfl_law.h"
+#include "controller/omni/omni_dfl_controller.h"
+#include "models/omni_mav/omni_mav_model.h"
 #include "models/pvtol_arm/pvtol_arm_model.h"
 #include "plant/ode_integrator.h"
 
@@ -73,6 +75,35 @@ int main() {
       g_sink = g_sink + r.ubar[0];
     }, 20000);
     std::printf("%-44s %9.2f us\n", (caseName(c) + " DFL law (predict + linearize + solve)").c_str(), ns / 1000.0);
+  }
+  // The omni MAV: both dynamics methods, and one evaluation of the DFL + backstepping law.
+  for (omni::OmniDesign d : {omni::OmniDesign::PJD1, omni::OmniDesign::PJD2}) {
+    const omni::OmniMavParams P = omni::nominalOmniParams(d);
+    omni::State s;
+    s.R = omni::rotationFromRpy<double>(0.2, -0.3, 0.4);
+    s.qt.setConstant(0.1);
+    s.qtd.setConstant(0.2);
+    s.w << 0.1, -0.2, 0.3;
+    omni::Input u;
+    u.f.setConstant(P.fbar());
+    for (auto method : {omni::DynamicsMethod::ArticulatedBody, omni::DynamicsMethod::MassMatrix}) {
+      const double ns = nanosecondsPerCall([&](int i) {
+        s.qt[0] = 0.1 + 1e-9 * i;
+        g_sink = g_sink + omni::accelerations(P, s, u, method).p_dd[0];
+      }, 200000);
+      std::printf("%-44s %9.2f us\n",
+                  ("omni " + omni::designName(d) + " accelerations, " +
+                   (method == omni::DynamicsMethod::ArticulatedBody ? "ABA (22)-(26)" : "mass matrix (3)")).c_str(),
+                  ns / 1000.0);
+    }
+    const omni::OmniDflController law(P);
+    omni::OmniSetpoint sp;
+    sp.p << 0, 1, 0;
+    const double ns = nanosecondsPerCall([&](int i) {
+      s.qt[0] = 0.1 + 1e-9 * i;
+      g_sink = g_sink + law.compute(s, u.f, sp, omni::Vector6d::Zero()).f_dot[0];
+    }, 5000);
+    std::printf("%-44s %9.2f us\n", ("omni " + omni::designName(d) + " DFL + backstepping law").c_str(), ns / 1000.0);
   }
   std::printf("\nwhole runs: bench/run_benchmarks.sh (in-process and multi-process real-time factors)\n");
   return 0;

@@ -97,3 +97,8 @@ gtest_discover_tests(test_omni_control)
 add_executable(test_vehicles vehicles/test_omni_plant_model.cpp)
 target_link_libraries(test_vehicles PRIVATE aerocosim_test_main)
 gtest_discover_tests(test_vehicles)
+
+# No namespace to be had (a container): --netns falls back to host loopback multicast.
+add_test(NAME Runs.WithoutNamespacesFallsBackToHostLoopback
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/netns_fallback.sh ${PROJECT_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR})
+set_tests_properties(Runs.WithoutNamespacesFallsBackToHostLoopback PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)

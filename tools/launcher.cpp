@@ -215,10 +215,30 @@ void runMultiProcess(const std::string& scenario_file, const std::string& dir, c
 
 // ------------------------------------------------------------------ network namespace
 
+/// The command line again, without --netns, plus `extra`.
+std::vector<std::string> relaunchArgs(const RunOptions& o, const std::vector<std::string>& extra) {
+  std::vector<std::string> args = {executableDir() + "/aerocosim"};
+  for (std::size_t i = 1; i < o.argv.size(); ++i)
+    if (o.argv[i] != "--netns") args.push_back(o.argv[i]);
+  args.insert(args.end(), extra.begin(), extra.end());
+  return args;
+}
+
+/// Where no private namespace can be made (an unprivileged container, a chroot): the host's
+/// loopback multicast, on a group and port of this launch alone, never leaving the host.
+int runOnHostLoopbackInstead(const RunOptions& o, const std::string& why) {
+  const uint64_t r = static_cast<uint64_t>(newRunId());
+  const std::string url = "udpm://239.255." + std::to_string(1 + r % 254) + "." + std::to_string(1 + (r >> 8) % 254) +
+                          ":" + std::to_string(20000 + (r >> 16) % 40000) + "?ttl=0&recv_buf_size=4194304";
+  std::fprintf(stderr, "aerocosim: no private network namespace (%s); running on this host's loopback multicast at %s\n",
+               why.c_str(), url.c_str());
+  return runAndWait(relaunchArgs(o, {"--lcm-url", url}));
+}
+
 int runInNetworkNamespace(const RunOptions& o) {
-  if (geteuid() != 0) throw RunError("--netns needs root (it creates a private network namespace)", 2);
+  if (geteuid() != 0) return runOnHostLoopbackInstead(o, "--netns needs root");
   const std::string ns = "aerocosim-" + std::to_string(getpid());
-  if (runAndWait({"ip", "netns", "add", ns}) != 0) throw RunError("cannot create network namespace " + ns, 1);
+  if (runAndWait({"ip", "netns", "add", ns}) != 0) return runOnHostLoopbackInstead(o, "ip netns add failed");
   struct Cleanup {
     std::string ns;
     ~Cleanup() { runAndWait({"ip", "netns", "del", ns}); }
@@ -229,11 +249,11 @@ int runInNetworkNamespace(const RunOptions& o) {
         std::vector<std::string>{"ip", "route", "add", "224.0.0.0/4", "dev", "lo"}}) {
     std::vector<std::string> full = {"ip", "netns", "exec", ns};
     full.insert(full.end(), cmd.begin(), cmd.end());
-    if (runAndWait(full) != 0) throw RunError("cannot set up loopback multicast in " + ns, 1);
+    if (runAndWait(full) != 0) return runOnHostLoopbackInstead(o, "cannot set up loopback multicast in " + ns);
   }
-  std::vector<std::string> inner = {"ip", "netns", "exec", ns, executableDir() + "/aerocosim"};
-  for (std::size_t i = 1; i < o.argv.size(); ++i)
-    if (o.argv[i] != "--netns") inner.push_back(o.argv[i]);
+  std::vector<std::string> inner = {"ip", "netns", "exec", ns};
+  const std::vector<std::string> args = relaunchArgs(o, {});
+  inner.insert(inner.end(), args.begin(), args.end());
   return runAndWait(inner);
 }
 

@@ -7,9 +7,13 @@
 namespace aerocosim {
 
 std::atomic<bool> g_stop_requested{false};
+std::atomic<int> g_stop_signal{0};
 
 namespace {
-void onStopSignal(int) { g_stop_requested = true; }
+void onStopSignal(int signo) {
+  g_stop_signal = signo;
+  g_stop_requested = true;
+}
 }  // namespace
 
 void installStopSignalHandlers() {

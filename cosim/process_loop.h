@@ -14,6 +14,8 @@ namespace aerocosim {
 
 /// Set by SIGINT/SIGTERM; the loops return when it is set.
 extern std::atomic<bool> g_stop_requested;
+/// The signal that set it (SIGINT or SIGTERM), 0 before.
+extern std::atomic<int> g_stop_signal;
 void installStopSignalHandlers();
 
 /// Something the loops drive: poll() after messages, done() when it has finished.

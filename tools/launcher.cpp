@@ -2,6 +2,7 @@
 
 #include <lcm/lcm-cpp.hpp>
 #include <signal.h>
+#include <sys/prctl.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -12,6 +13,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <thread>
 
 #include "controller/controller_component.h"
@@ -52,10 +54,20 @@ void writeFile(const std::string& path, const std::string& text) {
   if (!out) throw RunError("cannot write " + path, 1);
 }
 
-/// Runs a command to completion; returns its exit status (or -1 if it could not start).
+/// In a child just forked: it gets SIGTERM when the launcher dies, even by SIGKILL, so no
+/// component outlives the run that started it.
+void dieWithTheLauncher() { prctl(PR_SET_PDEATHSIG, SIGTERM); }
+
+/// Exit code of a run stopped by SIGINT / SIGTERM: 130 / 143, as shells report it.
+int stoppedBySignalCode() { return 128 + (g_stop_signal ? g_stop_signal.load() : SIGTERM); }
+
+/// Runs a command to completion; returns its exit status (or -1 if it could not start). A
+/// SIGINT / SIGTERM to the launcher meanwhile is passed on to the command (the inner launcher
+/// of a --netns run), which is killed if it has not ended 5 s later.
 int runAndWait(const std::vector<std::string>& args) {
   const pid_t pid = fork();
   if (pid == 0) {
+    dieWithTheLauncher();
     std::vector<char*> a;
     for (const auto& s : args) a.push_back(const_cast<char*>(s.c_str()));
     a.push_back(nullptr);
@@ -65,7 +77,19 @@ int runAndWait(const std::vector<std::string>& args) {
   }
   if (pid < 0) return -1;
   int status = 0;
-  while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  bool forwarded = false;
+  WallClock::time_point forwarded_at;
+  for (;;) {
+    const pid_t r = waitpid(pid, &status, WNOHANG);
+    if (r == pid) break;
+    if (r < 0 && errno != EINTR) return -1;
+    if (g_stop_requested && !forwarded) {
+      kill(pid, g_stop_signal ? g_stop_signal.load() : SIGTERM);
+      forwarded = true;
+      forwarded_at = WallClock::now();
+    }
+    if (forwarded && WallClock::now() - forwarded_at > std::chrono::seconds(5)) kill(pid, SIGKILL);
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
   return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
 }
@@ -107,7 +131,7 @@ void runInProcess(const Scenario& s, const std::string& dir, bool progress, doub
   };
   const bool completed = runInProcessLoop(lcm, all);
   if (progress) std::fprintf(stderr, "\n");
-  if (!completed) throw RunError("run stopped by a signal", 1);
+  if (!completed) throw RunError("run stopped by a signal", stoppedBySignalCode());
 }
 
 // ------------------------------------------------------------------ one process each
@@ -118,9 +142,19 @@ struct Child {
   bool running = false;
 };
 
+/// Whether a process is stopped (state T or t in /proc/PID/stat).
+bool isStopped(pid_t pid) {
+  std::ifstream in("/proc/" + std::to_string(pid) + "/stat");
+  std::string line;
+  std::getline(in, line);
+  const auto close = line.rfind(')');
+  return close != std::string::npos && close + 2 < line.size() && (line[close + 2] == 'T' || line[close + 2] == 't');
+}
+
 pid_t spawn(const std::string& exe, const std::vector<std::string>& args) {
   const pid_t pid = fork();
   if (pid == 0) {
+    dieWithTheLauncher();
     std::vector<char*> a;
     a.push_back(const_cast<char*>(exe.c_str()));
     for (const auto& s : args) a.push_back(const_cast<char*>(s.c_str()));
@@ -135,7 +169,10 @@ pid_t spawn(const std::string& exe, const std::vector<std::string>& args) {
 
 void stopAll(std::vector<Child>& children) {
   for (auto& c : children)
-    if (c.running) kill(c.pid, SIGTERM);
+    if (c.running) {
+      kill(c.pid, SIGTERM);
+      kill(c.pid, SIGCONT);  // a stopped process takes its SIGTERM only once it runs again
+    }
   const auto deadline = WallClock::now() + std::chrono::seconds(3);
   for (auto& c : children) {
     while (c.running) {
@@ -187,10 +224,31 @@ void runMultiProcess(const std::string& scenario_file, const std::string& dir, c
     children.push_back(Child{sp.name, spawn(bin + "/aerocosim-" + sp.name, args), true});
   }
   std::size_t left = children.size();
+  auto last_check = WallClock::now();
+  std::map<pid_t, WallClock::time_point> stopped_since;
   while (left > 0) {
     if (g_stop_requested) {
       stopAll(children);
-      throw RunError("run stopped by a signal", 1);
+      throw RunError("run stopped by a signal; every component was stopped", stoppedBySignalCode());
+    }
+    // A component that is stopped (SIGSTOP, a debugger) stalls the lockstep silently: after
+    // a second of it, stop the run and say which one.
+    if (WallClock::now() - last_check > std::chrono::milliseconds(100)) {
+      last_check = WallClock::now();
+      for (const auto& c : children) {
+        if (!c.running || !isStopped(c.pid)) {
+          stopped_since.erase(c.pid);
+          continue;
+        }
+        const auto since = stopped_since.try_emplace(c.pid, last_check).first->second;
+        if (last_check - since > std::chrono::seconds(1)) {
+          const std::string what = "the " + c.name + " process (pid " + std::to_string(c.pid) +
+                                   ") is stopped (SIGSTOP?) and holds up the lockstep; the run was stopped and the "
+                                   "others shut down";
+          stopAll(children);
+          throw RunError(what, 1);
+        }
+      }
     }
     int status = 0;
     const pid_t pid = waitpid(-1, &status, WNOHANG);
@@ -267,16 +325,41 @@ std::string executableDir() {
   return path.substr(0, path.find_last_of('/'));
 }
 
+namespace {
+
+/// summary.json of a run that did not complete: its status, why, and what the log holds up
+/// to the failure (analysed as far as it can be).
+void writeFailureSummary(const std::string& dir, const std::string& reason, int code, const std::string& mode) {
+  nlohmann::json j;
+  try {
+    j = analyzeRun(dir).json;
+    j["log_analysed"] = true;
+  } catch (const std::exception& e) {
+    j["log_analysed"] = false;
+    j["log_error"] = e.what();
+  }
+  j["status"] = code >= 128 ? "stopped" : "failed";
+  j["reason"] = reason;
+  j["exit_code"] = code;
+  j["mode"] = mode;
+  std::ofstream(dir + "/summary.json") << j.dump(2) << "\n";
+}
+
+}  // namespace
+
 int runCommand(const RunOptions& o) {
   installStopSignalHandlers();
+  std::string dir;  // set once the run directory exists
+  const std::string mode = o.inprocess ? "inprocess" : "multiprocess";
   try {
     Scenario s = loadScenarioFile(o.scenario_path);
     if (o.seed) s.seed = *o.seed;
     if (o.netns) return runInNetworkNamespace(o);
-    const std::string dir = o.out_dir.empty() ? "runs/" + s.name + "-seed" + std::to_string(s.seed) : o.out_dir;
-    if (isDirectoryWithFiles(dir))
-      throw RunError(dir + " already holds files; choose another --out directory (nothing was overwritten)", 2);
-    makeDirectories(dir);
+    const std::string out = o.out_dir.empty() ? "runs/" + s.name + "-seed" + std::to_string(s.seed) : o.out_dir;
+    if (isDirectoryWithFiles(out))
+      throw RunError(out + " already holds files; choose another --out directory (nothing was overwritten)", 2);
+    makeDirectories(out);
+    dir = out;
     // Every launch is told apart from every other on the bus (twin launches, a replayed log
     // of the same scenario): the run id is fresh; the scenario hash says which experiment.
     s.run_id = newRunId();
@@ -297,7 +380,8 @@ int runCommand(const RunOptions& o) {
     const double wall = std::chrono::duration<double>(WallClock::now() - t0).count();
     const RunMetrics m = analyzeRun(dir);
     nlohmann::json j = toJson(m);
-    j["mode"] = o.inprocess ? "inprocess" : "multiprocess";
+    j["status"] = "complete";
+    j["mode"] = mode;
     j["lcm_url"] = o.inprocess ? "memq://" : url;
     j["launcher_wall_s"] = wall;
     j["scenario"] = o.scenario_path;
@@ -309,9 +393,11 @@ int runCommand(const RunOptions& o) {
     return 2;
   } catch (const RunError& e) {
     std::cerr << "aerocosim run: " << e.what() << std::endl;
+    if (!dir.empty() && e.code != 2) writeFailureSummary(dir, e.what(), e.code, mode);
     return e.code;
   } catch (const std::exception& e) {
     std::cerr << "aerocosim run: error: " << e.what() << std::endl;
+    if (!dir.empty()) writeFailureSummary(dir, e.what(), 1, mode);
     return 1;
   }
 }

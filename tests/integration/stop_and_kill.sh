@@ -1,0 +1,52 @@
+#!/usr/bin/env bash
+# A component stopped mid-run, SIGTERM to the launcher, SIGKILL to the launcher: the run ends
+# within seconds, says what happened, leaves a readable log and summary.json, and no process
+# of it is left behind. Runs on the host's loopback multicast on a group and port of its own.
+set -uo pipefail
+bin=$1
+src=$2
+work=$(mktemp -d)
+url="udpm://239.255.$((RANDOM % 200 + 20)).$((RANDOM % 200 + 20)):$((RANDOM % 20000 + 30000))"  # LCM's default ttl is 0
+cleanup() { pkill -KILL -f "lcm-url $url" 2> /dev/null; rm -rf "$work"; }
+trap cleanup EXIT
+fail() { echo "FAIL: $*"; exit 1; }
+left() { pgrep -f "lcm-url $url" > /dev/null; }
+sed 's/^duration_s: 10/duration_s: 30/' "$src/scenarios/rc_tracking.yaml" > "$work/long.yaml"
+start() {  # a paced run (real time), so it is still running when the test acts
+  "$bin/aerocosim" run "$work/long.yaml" --lcm-url "$url" --pace 1 --no-progress --out "$work/$1" > "$work/$1.txt" 2>&1 &
+  launcher=$!
+  for _ in $(seq 100); do pgrep -f "aerocosim-controller.*lcm-url $url" > /dev/null && break; sleep 0.05; done
+  sleep 1
+}
+waitExit() {  # waits at most $1 s for the launcher; sets code to its exit code
+  for _ in $(seq $(($1 * 20))); do kill -0 "$launcher" 2> /dev/null || break; sleep 0.05; done
+  kill -0 "$launcher" 2> /dev/null && fail "the launcher is still running after $1 s"
+  wait "$launcher"
+  code=$?
+}
+
+# 1. SIGSTOP of one component: noticed, named, everything stopped.
+start stopped
+kill -STOP "$(pgrep -f "aerocosim-controller.*lcm-url $url")"
+waitExit 5
+[ "$code" -ne 0 ] || fail "a stopped controller gave exit 0"
+grep -q "controller process .* is stopped" "$work/stopped.txt" || { cat "$work/stopped.txt"; fail "the controller is not named"; }
+grep -q '"status": "failed"' "$work/stopped/summary.json" || fail "summary.json does not say failed"
+sleep 0.5; left && fail "processes left after the stopped run"
+
+# 2. SIGTERM to the launcher: exit 143, log flushed and readable, nothing left.
+start term
+kill -TERM "$launcher"
+waitExit 5
+[ "$code" -eq 143 ] || fail "SIGTERM gave exit $code, not 143"
+grep -q '"status": "stopped"' "$work/term/summary.json" || fail "summary.json does not say stopped"
+"$bin/aerocosim" analyze "$work/term" > /dev/null || fail "the log of a stopped run cannot be analysed"
+sleep 0.5; left && fail "processes left after SIGTERM"
+
+# 3. SIGKILL to the launcher: its components follow it.
+start killed
+kill -KILL "$launcher"
+wait "$launcher" 2> /dev/null
+for _ in $(seq 60); do left || break; sleep 0.05; done
+left && fail "components outlived a killed launcher"
+echo "stopped component, SIGTERM and SIGKILL to the launcher: all handled"

@@ -149,16 +149,18 @@ Vector6d OmniDflController::integrand(const State& measured, const OmniSetpoint&
 }
 
 OmniDflController::Output OmniDflController::compute(const State& measured, const Eigen::Vector4d& z,
-                                                     const OmniSetpoint& sp, const Vector6d& integral_error) const {
+                                                     const OmniSetpoint& sp, const Vector6d& integral_error,
+                                                     const Vector6d& vdot_bias) const {
   Output out;
   if (!allFinite(measured) || !z.allFinite() || !sp.p.allFinite() || !sp.R.allFinite() ||
-      !integral_error.allFinite()) {
+      !integral_error.allFinite() || !vdot_bias.allFinite()) {
     out.input_valid = false;
     out.guard_active = true;  // hold: zdot = 0, u_v = 0
     return out;
   }
   const Eigen::Vector3d o = origin(sp);
   out.lin = linearize(measured, z, o);
+  out.lin.Vdot += vdot_bias;  // zeta_2 = the model's Vdot_1 corrected by the observed mismatch
   const OmniLinearization& lin = out.lin;
   out.ref = kinematicReference(measured.R, Eigen::Vector3d(measured.p - o), lin.V, lin.Vdot, sp.R,
                                Eigen::Vector3d(sp.p - o), gains_.Kp);

@@ -157,8 +157,11 @@ class OmniDflController {
   /// One evaluation of (17) with (108). measured: the plant state (pose, twist, joints, q5);
   /// z: the precompensator state (thrusts) [N]; integral_error: the caller's integral of
   /// `integrand` [rad, m]. Always finite.
+  /// vdot_bias: an estimate of Vdot_1(true) - Vdot_1(nominal model) about o [rad/s^2, m/s^2]
+  /// (the caller's disturbance observer; zero: the nominal model's zeta_2). It is added to
+  /// zeta_2 wherever zeta_2 enters (104) and (108).
   Output compute(const State& measured, const Eigen::Vector4d& z, const OmniSetpoint& sp,
-                 const Vector6d& integral_error) const;
+                 const Vector6d& integral_error, const Vector6d& vdot_bias = Vector6d::Zero()) const;
 
   /// zeta_1e - zeta_1 at the measured state (what the caller integrates for (108)).
   Vector6d integrand(const State& measured, const OmniSetpoint& sp) const;

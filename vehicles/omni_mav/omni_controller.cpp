@@ -14,6 +14,12 @@
 namespace aerocosim {
 namespace {
 
+/// Time constant of the disturbance observer [s]: slower than the error system (poles -1.85,
+/// -1.85 +- 2.16j with K_I = 15), so it does not fight (108), and slow enough to average the
+/// 30 Hz velocity noise differenced over 2 ms (1 s: PJD2's phase-1 attitude 2.5 deg; 3 s: 1.8 deg).
+constexpr double kBiasTau = 3.0;
+constexpr bool kObserver = true;
+
 omni::OmniControllerGains gainsOf(const OmniControllerConfig& c) {
   omni::OmniControllerGains g;
   g.Kp.setConstant(c.kp);
@@ -77,13 +83,23 @@ const OmniController::Command& OmniController::commandAt(int64_t tick) const {
   return *c;
 }
 
-void OmniController::predict(double* x, int64_t from, int64_t to) const {
+void OmniController::predict(double* x, int64_t from, int64_t to, const Eigen::Vector3d& o) const {
   constexpr int n = OmniPlantModel::kMechanicalSize;
   double k1[n], k2[n], k3[n], k4[n], y[n];
   const double h = step_s_;
   for (int64_t j = from; j < to; ++j) {
     const double* u = commandAt(j).data();
-    auto f = [&](const double* xs, double* d) { OmniPlantModel::mechanicalDerivative(config_.params, xs, u, d); };
+    auto f = [&](const double* xs, double* d) {
+      OmniPlantModel::mechanicalDerivative(config_.params, xs, u, d);
+      // The observed mismatch (alpha_w, alpha_o) of the spatial acceleration about o:
+      // w_dot += alpha_w, p_ddot += alpha_o + alpha_w x (p - o) (so that v_o_dot += alpha_o).
+      const Eigen::Vector3d aw = vdot_bias_.head<3>(), ao = vdot_bias_.tail<3>();
+      const Eigen::Vector3d dp = ao + aw.cross(Eigen::Vector3d(xs[0], xs[1], xs[2]) - o);
+      for (int i = 0; i < 3; ++i) {
+        d[7 + i] += dp[i];
+        d[10 + i] += aw[i];
+      }
+    };
     f(x, k1);
     for (int i = 0; i < n; ++i) y[i] = x[i] + 0.5 * h * k1[i];
     f(y, k2);
@@ -112,8 +128,30 @@ void OmniController::act(const tick_t& tick, ControllerContext& ctx) {
   const int64_t apply_tick = tick.header.tick + delay_ticks_;
   double x[OmniPlantModel::kMechanicalSize];
   const int64_t sample_tick = measuredState(x);
-  predict(x, sample_tick, apply_tick);
-  const omni::OmniDflController::Output out = law_.compute(OmniPlantModel::stateOf(x), z_, sp, integral_);
+  const Eigen::Vector3d o = law_.origin(sp);
+  // Disturbance observer. zeta_2 of the law is the nominal model's Vdot_1; with the +5 % plant it
+  // is off by a slowly varying bias c (gravity, inertia and lever-arm mismatch), which (108) can
+  // only absorb in its integral, and that integral of zeta_1e - zeta_1 is a position-level state:
+  // every change of c (e.g. when the attitude turns) reappears as a pose error that decays only
+  // at the kinematic rate K_p (10 s). So c is estimated: the previous sample predicted to this
+  // sample's tick (nominal model + bias, the commands sent) against this sample; the innovation of
+  // the twist over that interval, divided by it, drives an integrator with time constant kBiasTau.
+  if (prev_sample_tick_ >= 0 && sample_tick > prev_sample_tick_) {
+    double xp[OmniPlantModel::kMechanicalSize];
+    std::copy(prev_x_.begin(), prev_x_.end(), xp);
+    predict(xp, prev_sample_tick_, sample_tick, o);
+    const double dt = (sample_tick - prev_sample_tick_) * step_s_;
+    const omni::Vector6d innovation = (omni::OmniDflController::spatialTwist(OmniPlantModel::stateOf(x), o) -
+                                       omni::OmniDflController::spatialTwist(OmniPlantModel::stateOf(xp), o)) / dt;
+    if (kObserver && innovation.allFinite()) vdot_bias_ += (dt / kBiasTau) * innovation;
+  }
+  if (sample_tick != prev_sample_tick_) {
+    std::copy(x, x + OmniPlantModel::kMechanicalSize, prev_x_.begin());
+    prev_sample_tick_ = sample_tick;
+  }
+  predict(x, sample_tick, apply_tick, o);
+  const omni::OmniDflController::Output out =
+      law_.compute(OmniPlantModel::stateOf(x), z_, sp, integral_, kObserver ? vdot_bias_ : omni::Vector6d::Zero());
   if (out.guard_active != guard_active_)
     ctx.event(out.guard_active ? "singularity_guard" : "singularity_guard_off",
               out.guard_active ? "D2 near singular (tilted propeller's thrust or conditioning): damped command"

@@ -37,7 +37,8 @@ class OmniController : public ControllerCore {
   /// x (OmniPlantModel's first 27 entries) at the attitude sample's tick; returns that tick.
   int64_t measuredState(double* x) const;
   /// Advances x from tick `from` to tick `to` with the nominal model and the commands sent.
-  void predict(double* x, int64_t from, int64_t to) const;
+  /// vdot_bias_ (spatial, about o) is added to the base accelerations.
+  void predict(double* x, int64_t from, int64_t to, const Eigen::Vector3d& o) const;
   const Command& commandAt(int64_t tick) const;
 
   const OmniConfig& config_;
@@ -48,6 +49,11 @@ class OmniController : public ControllerCore {
   omni::OmniDflController law_;
   Eigen::Vector4d z_;                          ///< precompensator (16): the thrusts [N]
   omni::Vector6d integral_ = omni::Vector6d::Zero();  ///< of (108)
+  /// Disturbance observer: Vdot_1(true) - Vdot_1(nominal) about o, from the innovation of the
+  /// prediction between consecutive samples (see omni_controller.cpp).
+  omni::Vector6d vdot_bias_ = omni::Vector6d::Zero();
+  std::array<double, 27> prev_x_{};
+  int64_t prev_sample_tick_ = -1;
   int phase_ = -1;
   bool guard_active_ = false;
   std::optional<omni_position_t> position_;

@@ -102,3 +102,8 @@ gtest_discover_tests(test_vehicles)
 add_test(NAME Runs.WithoutNamespacesFallsBackToHostLoopback
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/netns_fallback.sh ${PROJECT_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR})
 set_tests_properties(Runs.WithoutNamespacesFallsBackToHostLoopback PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
+
+# A component stopped mid-run, SIGTERM and SIGKILL to the launcher: clean ends, nothing left.
+add_test(NAME Runs.StoppedComponentAndSignalsEndTheRunCleanly
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/stop_and_kill.sh ${PROJECT_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR})
+set_tests_properties(Runs.StoppedComponentAndSignalsEndTheRunCleanly PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE)

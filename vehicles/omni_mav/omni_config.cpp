@@ -43,7 +43,6 @@ template <typename V> void visitFields(V& v, OmniInitialState& s) {
   v.field("q_t_dot_radps", s.q_t_dot_radps, Check::range(-10.0, 10.0));
   v.field("q5_rad", s.q5_rad, Check::range(-1.5, 1.5));
   v.field("thrust_scale", s.thrust_scale, Check::range(0.0, 3.0));
-  v.field("on_zero_dynamics", s.on_zero_dynamics);
 }
 template <typename V> void visitFields(V& v, OmniSensorRates& r) {
   v.field("position_hz", r.position_hz, Check::positive());

@@ -37,9 +37,6 @@ struct OmniInitialState {
   double q5_rad = 0.0;                     ///< both servo angles
   /// Initial thrusts as a multiple of PJD2's equilibrium thrust f_e = fbar each (49) (Sec. V: 1.05).
   double thrust_scale = 1.05;
-  /// Start on the zero dynamics instead: thrusts and servo angles that keep the base at rest
-  /// at the initial joints (Fig. 4); thrust_scale and q5_rad are then not used.
-  bool on_zero_dynamics = false;
 };
 
 /// Actuator hard limits. The paper bounds nothing, and the exact inverse of its Sec. V

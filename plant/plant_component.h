@@ -36,6 +36,8 @@ class PlantComponent {
   bool finished() const { return phase_ == Phase::Finished; }
   PlantReport report() const;
   const PlantModel& model() const { return *model_; }
+  /// Commands refused (not finite, or not of the model's input size): the last valid one stayed held.
+  int64_t rejectedCommands() const { return rejected_commands_; }
   /// Pace the run to `speed` times real time at most (0: as fast as possible). The lockstep
   /// and every payload stay the same; only the wall clock changes (live watching, lcm-spy).
   void setPace(double speed) { pace_ = speed; }

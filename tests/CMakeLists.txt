@@ -18,7 +18,7 @@ target_link_libraries(test_cosim PRIVATE aerocosim_test_main)
 target_compile_definitions(test_cosim PRIVATE AEROCOSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(test_cosim)
 
-add_executable(test_plant plant/test_ode_integrator.cpp)
+add_executable(test_plant plant/test_ode_integrator.cpp plant/test_plant_component.cpp)
 target_link_libraries(test_plant PRIVATE aerocosim_plant aerocosim_test_main)
 gtest_discover_tests(test_plant)
 

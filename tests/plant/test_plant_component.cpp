@@ -1,0 +1,55 @@
+// The plant host never integrates a command it should not: not finite, or not of the model's
+// input size. It keeps the last valid one held, counts the rest, and the state stays finite.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "aerocosim/actuator_cmd_t.hpp"
+#include "aerocosim/plant_state_t.hpp"
+#include "cosim/bus.h"
+#include "cosim/channels.h"
+#include "cosim/run_identity.h"
+#include "plant/plant_component.h"
+
+namespace aerocosim {
+namespace {
+
+TEST(PlantComponent, InvalidCommandsNeverReachTheIntegrator) {
+  const Scenario s = parseScenario("duration_s: 0.05\nvehicle:\n  type: pvtol_arm\n  case: RC\n", "test");
+  lcm::LCM lcm("memq://");
+  ASSERT_TRUE(lcm.good());
+  PlantComponent dut(lcm, s, {});  // no participants: the plant runs alone
+  Publisher controller(lcm, "controller", runIdOf(s));
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  auto command = [&](int64_t tick, std::vector<double> u) {
+    actuator_cmd_t c;
+    c.nu = static_cast<int32_t>(u.size());
+    c.u = u;
+    controller.publish(channels::kActuatorCmd, c, tick, tick * s.stepNanoseconds());
+  };
+  command(5, {15.0, 0.01, 0.2});                  // valid: applied from tick 6
+  command(10, {nan, 0.0, 0.0});                   // not finite
+  command(12, {15.0, -std::numeric_limits<double>::infinity(), 0.0});
+  command(14, {15.0, 0.0});                       // wrong size
+  std::vector<plant_state_t> states;
+  Inbox watch(lcm);
+  watch.on<plant_state_t>(channels::kPlantState, [&](const plant_state_t& m) { states.push_back(m); });
+  for (int i = 0; i < 10000 && !dut.finished(); ++i) {
+    handleTimeout(lcm, 0);
+    dut.poll();
+  }
+  while (handleTimeout(lcm, 0) > 0) {
+  }
+  ASSERT_TRUE(dut.finished());
+  EXPECT_EQ(dut.rejectedCommands(), 3);
+  ASSERT_FALSE(states.empty());
+  const plant_state_t& last = states.back();
+  EXPECT_DOUBLE_EQ(last.u_cmd[0], 15.0);  // the valid command stayed held
+  EXPECT_DOUBLE_EQ(last.u_cmd[1], 0.01);
+  for (double q : last.q) EXPECT_TRUE(std::isfinite(q));
+  for (double v : last.v) EXPECT_TRUE(std::isfinite(v));
+}
+
+}  // namespace
+}  // namespace aerocosim

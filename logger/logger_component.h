@@ -40,6 +40,7 @@ class LoggerComponent : public LockstepParticipant {
   std::deque<Held> held_;
   std::string path_;
   std::unique_ptr<lcm::LogFile> log_;
+  WallClock::time_point last_flush_ = WallClock::now();
   int64_t events_ = 0;
 };
 

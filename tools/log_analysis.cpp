@@ -52,6 +52,7 @@ RunMetrics analyzeRun(const std::string& run_dir) {
   std::unique_ptr<Scenario> scenario;
   std::unique_ptr<LogAnalyzer> vehicle;
   std::vector<double> effort, saturation_s, work;
+  int64_t last_tick = -1;
   double energy0 = 0.0, energy_change = 0.0, balance_error = 0.0, duration = 0.0, rtf = 0.0, wall = 0.0;
   bool have_energy0 = false;
   nlohmann::json plant_health = nlohmann::json::object();
@@ -87,6 +88,7 @@ RunMetrics analyzeRun(const std::string& run_dir) {
       balance_error = std::max(balance_error, std::fabs(s.energy - energy0 - total_work));
       energy_change = s.energy - energy0;
       work = s.work;
+      last_tick = std::max(last_tick, s.header.tick);
       duration = std::max(duration, s.header.sim_time_ns * 1e-9);
       if (s.header.tick > 0) {  // u_applied(k) was held over [t_k-1, t_k]
         for (int k = 0; k < s.nu; ++k) {
@@ -105,6 +107,11 @@ RunMetrics analyzeRun(const std::string& run_dir) {
     }
   }
   if (!have_meta) throw std::runtime_error(path + ": no RUN_META message (not an aerocosim log, or truncated)");
+  // RUN_META knows how long the run was meant to be: a log that ends before is incomplete
+  // (a killed or failed run, a truncated file), and says so.
+  j["expected_ticks"] = meta.n_ticks;
+  j["last_tick"] = last_tick;
+  j["complete"] = last_tick >= meta.n_ticks;
   j["vehicle"] = meta.vehicle;
   j["case"] = meta.case_name;
   j["seed"] = meta.seed;
@@ -139,6 +146,9 @@ std::string humanSummary(const RunMetrics& m) {
   o << j["vehicle"].get<std::string>() << " " << j["case"].get<std::string>() << ", seed " << j["seed"].get<int64_t>()
     << ", " << j["duration_s"].get<double>() << " s simulated in " << j["wall_s"].get<double>() << " s ("
     << std::setprecision(1) << j["real_time_factor"].get<double>() << "x real time)\n";
+  if (!j.value("complete", true))
+    o << "  INCOMPLETE: the log ends at tick " << j["last_tick"].get<int64_t>() << " of "
+      << j["expected_ticks"].get<int64_t>() << " (a stopped or failed run, or a truncated file)\n";
   o << m.vehicle_summary;
   o.precision(2);
   // "name value unit, name value unit" over one metric's entries (one per input).

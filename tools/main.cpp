@@ -131,6 +131,11 @@ int main(int argc, char** argv) {
         std::cout << toJson(m).dump(2) << "\n";
       else
         std::cout << humanSummary(m);
+      if (!toJson(m).value("complete", true)) {
+        std::cerr << "aerocosim analyze: " << analyze_dir << " holds an incomplete run (its metrics cover only "
+                  << "the ticks logged)" << std::endl;
+        return 1;
+      }
       return 0;
     } catch (const std::exception& e) {
       std::cerr << "aerocosim analyze: " << e.what() << std::endl;

@@ -40,7 +40,10 @@ kill -TERM "$launcher"
 waitExit 5
 [ "$code" -eq 143 ] || fail "SIGTERM gave exit $code, not 143"
 grep -q '"status": "stopped"' "$work/term/summary.json" || fail "summary.json does not say stopped"
-"$bin/aerocosim" analyze "$work/term" > /dev/null || fail "the log of a stopped run cannot be analysed"
+"$bin/aerocosim" analyze "$work/term" > "$work/term-analysis.txt" 2>&1
+[ $? -eq 1 ] || fail "analyze of a stopped run must exit 1 (incomplete)"
+grep -q "INCOMPLETE: the log ends at tick" "$work/term-analysis.txt" || { cat "$work/term-analysis.txt"; fail "analyze does not say the run is incomplete"; }
+grep -q '"complete": false' "$work/term/summary.json" || fail "summary.json does not say incomplete"
 sleep 0.5; left && fail "processes left after SIGTERM"
 
 # 3. SIGKILL to the launcher: its components follow it.
@@ -49,4 +52,13 @@ kill -KILL "$launcher"
 wait "$launcher" 2> /dev/null
 for _ in $(seq 60); do left || break; sleep 0.05; done
 left && fail "components outlived a killed launcher"
-echo "stopped component, SIGTERM and SIGKILL to the launcher: all handled"
+# 4. SIGKILL of the logger: the run stops naming it; the log it flushed is readable up to then.
+start logger
+kill -KILL "$(pgrep -f "aerocosim-logger.*lcm-url $url")"
+waitExit 5
+[ "$code" -ne 0 ] || fail "a killed logger gave exit 0"
+grep -q "the logger process" "$work/logger.txt" || { cat "$work/logger.txt"; fail "the logger is not named"; }
+"$bin/aerocosim" analyze "$work/logger" --json > "$work/logger.json" 2> /dev/null
+grep -q '"PLANT_STATE": [1-9]' "$work/logger.json" || fail "nothing of the killed logger's log is readable"
+sleep 0.5; left && fail "processes left after the logger was killed"
+echo "stopped component, SIGTERM and SIGKILL to the launcher, killed logger: all handled"

@@ -20,6 +20,19 @@ double metric(const nlohmann::json& j, const char* a, const char* b = nullptr) {
   return jt != it->end() && jt->is_number() ? jt->get<double>() : 0.0;
 }
 
+/// Names the runs whose logs end early (their figures cover only what was logged); 1 if any.
+int reportIncomplete(const std::vector<nlohmann::json>& runs, const std::vector<std::string>& dirs) {
+  int code = 0;
+  for (std::size_t i = 0; i < runs.size(); ++i)
+    if (!runs[i].value("complete", true)) {
+      std::fprintf(stderr, "aerocosim compare: %s is incomplete (ends at tick %lld of %lld)\n", dirs[i].c_str(),
+                   static_cast<long long>(runs[i].value("last_tick", 0)),
+                   static_cast<long long>(runs[i].value("expected_ticks", 0)));
+      code = 1;
+    }
+  return code;
+}
+
 std::string shortName(const std::string& dir) { return dir.size() > 28 ? "..." + dir.substr(dir.size() - 25) : dir; }
 
 /// PJD1 and PJD2 side by side, phase by phase: errors, thrust excess over m_tot g (internal
@@ -43,7 +56,7 @@ int printOmniTable(const std::vector<nlohmann::json>& runs, const std::vector<st
     }
   }
   std::printf("(each phase at its end; thrust excess and tilt are means over its last %.0f s)\n", 5.0);
-  return 0;
+  return reportIncomplete(runs, dirs);
 }
 
 }  // namespace
@@ -89,7 +102,7 @@ int compareCommand(const std::vector<std::string>& run_dirs, bool json) {
                 metric(m, "saturation_s", "u_r"), metric(m, "saturation_s", "tau"));
   }
   std::printf("(effort: int u^2 dt in N^2 s and N^2 m^2 s; peak rates in rad/s)\n");
-  return 0;
+  return reportIncomplete(runs, run_dirs);
 }
 
 }  // namespace aerocosim

@@ -69,6 +69,12 @@ long exportRunCsv(const std::string& run_dir, std::ostream& out) {
       out << ",,,,";
     out << "\n";
   }
+  // Written in full; a log that ends before RUN_META's tick count is said to be incomplete.
+  const int64_t last = states.rbegin()->first;
+  if (last < meta.n_ticks)
+    throw IncompleteLog(path + ": the log ends at tick " + std::to_string(last) + " of " +
+                        std::to_string(meta.n_ticks) + " (a stopped or failed run, or a truncated file); " +
+                        std::to_string(states.size()) + " rows were written");
   return static_cast<long>(states.size());
 }
 

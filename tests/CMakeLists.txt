@@ -107,3 +107,8 @@ set_tests_properties(Runs.WithoutNamespacesFallsBackToHostLoopback PROPERTIES SK
 add_test(NAME Runs.StoppedComponentAndSignalsEndTheRunCleanly
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/stop_and_kill.sh ${PROJECT_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR})
 set_tests_properties(Runs.StoppedComponentAndSignalsEndTheRunCleanly PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE)
+
+# An earlier log of the same scenario and seed replayed onto the bus during a run: ignored.
+add_test(NAME Runs.ReplayOfAnEarlierLogDuringARunIsIgnored
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/replay_during_a_run.sh ${PROJECT_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR})
+set_tests_properties(Runs.ReplayOfAnEarlierLogDuringARunIsIgnored PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)

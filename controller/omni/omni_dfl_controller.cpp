@@ -56,12 +56,19 @@ Vector6d OmniDflController::spatialTwist(const State& s, const Eigen::Vector3d& 
 }
 
 OmniLinearization OmniDflController::linearize(const State& x, const Eigen::Vector4d& z,
-                                               const Eigen::Vector3d& o) const {
+                                               const Eigen::Vector3d& o, const Vector6d& vdot_bias,
+                                               const Vector6d& qtdd_bias) const {
   OmniLinearization lin;
   Input u;
   u.f = z;
   u.uv.setZero();  // the accelerations do not depend on u_v (M_B5 S_5 = 0)
-  const Accel acc = accelerationsAba<double>(model_, x, u);
+  Accel acc = accelerationsAba<double>(model_, x, u);
+  // The drift follows the observed motion: the model's accelerations plus the observed mismatch
+  // (spatial about o: w_d += alpha_w, p_dd += alpha_o + alpha_w x (p - o)).
+  const Eigen::Vector3d bw = vdot_bias.head<3>();
+  acc.w_d += bw;
+  acc.p_dd += Eigen::Vector3d(vdot_bias.tail<3>()) + bw.cross(Eigen::Vector3d(x.p - o));
+  acc.qt_dd += qtdd_bias;
   lin.V = spatialTwist(x, o);
   lin.Vdot = spatialAcceleration<double>(x, acc, o);
   // Vddot_1 = d/dt Vdot_1(x, f, q5) along xdot, fdot = wbar, q5dot = u_v: one forward-mode
@@ -150,17 +157,18 @@ Vector6d OmniDflController::integrand(const State& measured, const OmniSetpoint&
 
 OmniDflController::Output OmniDflController::compute(const State& measured, const Eigen::Vector4d& z,
                                                      const OmniSetpoint& sp, const Vector6d& integral_error,
-                                                     const Vector6d& vdot_bias) const {
+                                                     const Vector6d& vdot_bias,
+                                                     const Vector6d& qtdd_bias) const {
   Output out;
   if (!allFinite(measured) || !z.allFinite() || !sp.p.allFinite() || !sp.R.allFinite() ||
-      !integral_error.allFinite() || !vdot_bias.allFinite()) {
+      !integral_error.allFinite() || !vdot_bias.allFinite() || !qtdd_bias.allFinite()) {
     out.input_valid = false;
     out.guard_active = true;  // hold: zdot = 0, u_v = 0
     return out;
   }
   const Eigen::Vector3d o = origin(sp);
-  out.lin = linearize(measured, z, o);
-  out.lin.Vdot += vdot_bias;  // zeta_2 = the model's Vdot_1 corrected by the observed mismatch
+  // zeta_2 = the model's Vdot_1 corrected by the observed mismatch (linearize adds it).
+  out.lin = linearize(measured, z, o, vdot_bias, qtdd_bias);
   const OmniLinearization& lin = out.lin;
   out.ref = kinematicReference(measured.R, Eigen::Vector3d(measured.p - o), lin.V, lin.Vdot, sp.R,
                                Eigen::Vector3d(sp.p - o), gains_.Kp);

@@ -130,7 +130,12 @@ class OmniDflController {
   Eigen::Vector3d origin(const OmniSetpoint& sp) const;
 
   /// a and B (exact, jets on the ABA) at the state x with thrusts z [N], about origin o.
-  OmniLinearization linearize(const State& x, const Eigen::Vector4d& z, const Eigen::Vector3d& o) const;
+  /// vdot_bias, qtdd_bias: observed mismatch of the base's spatial acceleration (about o) and of
+  /// the joints' accelerations, added to the model's accelerations in the drift direction (the
+  /// state along its observed motion).
+  OmniLinearization linearize(const State& x, const Eigen::Vector4d& z, const Eigen::Vector3d& o,
+                              const Vector6d& vdot_bias = Vector6d::Zero(),
+                              const Vector6d& qtdd_bias = Vector6d::Zero()) const;
   /// M_b of (61) about o (Schur complement of the mass matrix of (3)).
   Matrix6d baseArticulatedInertia(const State& x, const Eigen::Vector3d& o) const;
 
@@ -159,9 +164,14 @@ class OmniDflController {
   /// `integrand` [rad, m]. Always finite.
   /// vdot_bias: an estimate of Vdot_1(true) - Vdot_1(nominal model) about o [rad/s^2, m/s^2]
   /// (the caller's disturbance observer; zero: the nominal model's zeta_2). It is added to
-  /// zeta_2 wherever zeta_2 enters (104) and (108).
+  /// zeta_2 wherever zeta_2 enters (104) and (108). qtdd_bias: the same for the joints'
+  /// accelerations q_t'' [rad/s^2]. Both also enter a = F_2 through the drift of the state
+  /// (a = d/dt Vdot_1 along the observed motion, not the nominal model's): where the nominal
+  /// pendula are not in equilibrium (PJD2's spring at a tilted attitude) the nominal drift
+  /// gives a jerk bias that (108) could only absorb in its integral, i.e. as a pose offset.
   Output compute(const State& measured, const Eigen::Vector4d& z, const OmniSetpoint& sp,
-                 const Vector6d& integral_error, const Vector6d& vdot_bias = Vector6d::Zero()) const;
+                 const Vector6d& integral_error, const Vector6d& vdot_bias = Vector6d::Zero(),
+                 const Vector6d& qtdd_bias = Vector6d::Zero()) const;
 
   /// zeta_1e - zeta_1 at the measured state (what the caller integrates for (108)).
   Vector6d integrand(const State& measured, const OmniSetpoint& sp) const;

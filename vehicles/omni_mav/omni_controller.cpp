@@ -99,6 +99,7 @@ void OmniController::predict(double* x, int64_t from, int64_t to, const Eigen::V
         d[7 + i] += dp[i];
         d[10 + i] += aw[i];
       }
+      for (int i = 0; i < 6; ++i) d[19 + i] += qtdd_bias_[i];
     };
     f(x, k1);
     for (int i = 0; i < n; ++i) y[i] = x[i] + 0.5 * h * k1[i];
@@ -143,7 +144,12 @@ void OmniController::act(const tick_t& tick, ControllerContext& ctx) {
     const double dt = (sample_tick - prev_sample_tick_) * step_s_;
     const omni::Vector6d innovation = (omni::OmniDflController::spatialTwist(OmniPlantModel::stateOf(x), o) -
                                        omni::OmniDflController::spatialTwist(OmniPlantModel::stateOf(xp), o)) / dt;
-    if (kObserver && innovation.allFinite()) vdot_bias_ += (dt / kBiasTau) * innovation;
+    omni::Vector6d joint_innovation;
+    for (int i = 0; i < 6; ++i) joint_innovation[i] = (x[19 + i] - xp[19 + i]) / dt;
+    if (kObserver && innovation.allFinite() && joint_innovation.allFinite()) {
+      vdot_bias_ += (dt / kBiasTau) * innovation;
+      qtdd_bias_ += (dt / kBiasTau) * joint_innovation;
+    }
   }
   if (sample_tick != prev_sample_tick_) {
     std::copy(x, x + OmniPlantModel::kMechanicalSize, prev_x_.begin());
@@ -151,7 +157,8 @@ void OmniController::act(const tick_t& tick, ControllerContext& ctx) {
   }
   predict(x, sample_tick, apply_tick, o);
   const omni::OmniDflController::Output out =
-      law_.compute(OmniPlantModel::stateOf(x), z_, sp, integral_, kObserver ? vdot_bias_ : omni::Vector6d::Zero());
+      law_.compute(OmniPlantModel::stateOf(x), z_, sp, integral_, kObserver ? vdot_bias_ : omni::Vector6d::Zero(),
+                   kObserver ? qtdd_bias_ : omni::Vector6d::Zero());
   if (out.guard_active != guard_active_)
     ctx.event(out.guard_active ? "singularity_guard" : "singularity_guard_off",
               out.guard_active ? "D2 near singular (tilted propeller's thrust or conditioning): damped command"

@@ -52,6 +52,9 @@ class OmniController : public ControllerCore {
   /// Disturbance observer: Vdot_1(true) - Vdot_1(nominal) about o, from the innovation of the
   /// prediction between consecutive samples (see omni_controller.cpp).
   omni::Vector6d vdot_bias_ = omni::Vector6d::Zero();
+  /// The same for the passive joints' accelerations q_t'' [rad/s^2] (the nominal pendula's
+  /// equilibrium is not the true one at a tilted attitude: PJD2's spring, the +5 % masses).
+  omni::Vector6d qtdd_bias_ = omni::Vector6d::Zero();
   std::array<double, 27> prev_x_{};
   int64_t prev_sample_tick_ = -1;
   int phase_ = -1;

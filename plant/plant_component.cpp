@@ -6,6 +6,7 @@
 #include <thread>
 
 #include "aerocosim/actuator_cmd_t.hpp"
+#include "aerocosim/event_t.hpp"
 #include "aerocosim/health_t.hpp"
 #include "aerocosim/plant_state_t.hpp"
 #include "aerocosim/run_meta_t.hpp"
@@ -37,10 +38,19 @@ PlantComponent::PlantComponent(lcm::LCM& lcm, const Scenario& scenario, std::vec
     bool valid = c.nu == nu_;
     for (int j = 0; valid && j < nu_; ++j) valid = std::isfinite(c.u[j]);
     if (!valid) {
-      if (rejected_commands_++ == 0)
+      if (rejected_commands_++ == 0) {
         std::fprintf(stderr, "aerocosim-plant: ignoring a command at tick %lld that is not finite or not of %d inputs "
                              "(the last valid one stays held; counted in HEALTH)\n",
                      static_cast<long long>(c.header.tick), nu_);
+        event_t e;  // a fault event in the log, once; the count is in HEALTH
+        e.source = "plant";
+        e.kind = "command_rejected";
+        e.detail = c.nu == nu_ ? "a command input is not finite; the last valid command stays held"
+                               : "a command has " + std::to_string(c.nu) + " inputs, the plant " + std::to_string(nu_) +
+                                     "; the last valid command stays held";
+        e.value = static_cast<double>(c.header.tick);
+        pub_.publish(channels::forParticipant(channels::kEventPrefix, "plant"), e, tick_, tick_ * step_ns_);
+      }
       return;
     }
     commands_.push_back(Command{c.header.tick + scenario_.controller_delay_ticks, c.u});

@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "aerocosim/actuator_cmd_t.hpp"
+#include "aerocosim/event_t.hpp"
 #include "aerocosim/plant_state_t.hpp"
 #include "cosim/bus.h"
 #include "cosim/channels.h"
@@ -33,8 +34,10 @@ TEST(PlantComponent, InvalidCommandsNeverReachTheIntegrator) {
   command(12, {15.0, -std::numeric_limits<double>::infinity(), 0.0});
   command(14, {15.0, 0.0});                       // wrong size
   std::vector<plant_state_t> states;
+  std::vector<event_t> events;
   Inbox watch(lcm);
   watch.on<plant_state_t>(channels::kPlantState, [&](const plant_state_t& m) { states.push_back(m); });
+  watch.on<event_t>("EVENT_PLANT", [&](const event_t& e) { events.push_back(e); });
   for (int i = 0; i < 10000 && !dut.finished(); ++i) {
     handleTimeout(lcm, 0);
     dut.poll();
@@ -43,6 +46,9 @@ TEST(PlantComponent, InvalidCommandsNeverReachTheIntegrator) {
   }
   ASSERT_TRUE(dut.finished());
   EXPECT_EQ(dut.rejectedCommands(), 3);
+  ASSERT_EQ(events.size(), 1u) << "one fault event, the count is in HEALTH";
+  EXPECT_EQ(events[0].kind, "command_rejected");
+  EXPECT_EQ(events[0].value, 10.0);
   ASSERT_FALSE(states.empty());
   const plant_state_t& last = states.back();
   EXPECT_DOUBLE_EQ(last.u_cmd[0], 15.0);  // the valid command stayed held

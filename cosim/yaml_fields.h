@@ -61,6 +61,13 @@ class FieldReader {
   template <typename T>
   void field(const char* key, T& value, const Check& check = {}) {
     known_.push_back(key);
+    peek(key, value, check);
+  }
+
+  /// Reads a field ahead of the full visit (a key that decides the others' defaults, such as
+  /// a PVTOL case), with the same checks and error path; the visit reads it again as usual.
+  template <typename T>
+  void peek(const char* key, T& value, const Check& check = {}) const {
     const YAML::Node v = node_ ? node_[key] : YAML::Node();
     if (!v || v.IsNull()) return;  // keep the default
     read(v, keyPath(key), value, check);

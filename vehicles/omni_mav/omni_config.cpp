@@ -115,14 +115,7 @@ void OmniConfig::write(FieldWriter& w) const {
 
 std::shared_ptr<const OmniConfig> OmniConfig::read(FieldReader& section, const Scenario& run) {
   auto c = std::make_shared<OmniConfig>();
-  if (section.node().IsMap() && section.node()["design"]) {
-    FieldReader designOnly(section.node(), "", section.origin());
-    try {
-      designOnly.field("design", c->design);
-    } catch (const ScenarioError&) {
-      section.field("design", c->design);  // the same error, with the full key path
-    }
-  }
+  section.peek("design", c->design);  // the design decides the defaults, so read it first
   c->params = omni::nominalOmniParams(c->design);
   visitFields(section, *c);
   c->params.design = c->design;

@@ -149,14 +149,7 @@ void PvtolConfig::write(FieldWriter& w) const {
 std::shared_ptr<const PvtolConfig> PvtolConfig::read(FieldReader& section, const Scenario& run) {
   auto c = std::make_shared<PvtolConfig>();
   // The case decides the defaults (joint type, d1, the controller's law), so read it first.
-  if (section.node().IsMap() && section.node()["case"]) {
-    FieldReader caseOnly(section.node(), "", section.origin());
-    try {
-      caseOnly.field("case", c->plant_case);
-    } catch (const ScenarioError&) {
-      section.field("case", c->plant_case);  // the same error, with the full key path
-    }
-  }
+  section.peek("case", c->plant_case);
   c->params = nominalParams(c->plant_case);
   c->controller.type = ownLaw(c->plant_case);  // unless the scenario names another
   visitFields(section, *c);

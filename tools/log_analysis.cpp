@@ -29,10 +29,9 @@ Msg decodeOrThrow(const lcm::LogEvent* ev, const std::string& path) {
   return m;
 }
 
-/// "u_t[N]" -> "u_t".
-std::string bareName(const std::string& name) { return name.substr(0, name.find('[')); }
-
 }  // namespace
+
+std::string withoutUnit(const std::string& name) { return name.substr(0, name.find('[')); }
 
 std::string logPathOf(const std::string& run_dir) { return run_dir + "/log.lcm"; }
 
@@ -119,7 +118,7 @@ RunMetrics analyzeRun(const std::string& run_dir) {
   j["scenario_hash"] = meta.scenario_hash;
   j["duration_s"] = duration;
   for (int k = 0; k < meta.nu; ++k) {
-    const std::string name = bareName(meta.input_names[k]);
+    const std::string name = withoutUnit(meta.input_names[k]);
     j["effort"][name] = effort[k];
     j["saturation_s"][name] = saturation_s[k];
     j["work"][name] = work[k];

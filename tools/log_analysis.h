@@ -23,6 +23,9 @@ inline const nlohmann::json& toJson(const RunMetrics& m) { return m.json; }
 /// A few lines for a terminal.
 std::string humanSummary(const RunMetrics& m);
 
+/// A name of run_meta_t without its unit: "u_t[N]" -> "u_t".
+std::string withoutUnit(const std::string& name);
+
 /// Where a run directory keeps its log.
 std::string logPathOf(const std::string& run_dir);
 

@@ -41,15 +41,14 @@ long exportRunCsv(const std::string& run_dir, std::ostream& out) {
   if (!have_meta) throw std::runtime_error(path + ": no RUN_META message (not an aerocosim log, or truncated)");
   if (states.empty()) throw std::runtime_error(path + ": no PLANT_STATE messages");
   // Column names from the run's metadata, without their units ("x_m[m]" -> "x_m").
-  auto bare = [](const std::string& n) { return n.substr(0, n.find('[')); };
   out << "t_s,tick";
-  for (const auto& n : meta.q_names) out << "," << bare(n);
-  for (const auto& n : meta.v_names) out << "," << bare(n);
-  for (const auto& n : meta.input_names) out << "," << bare(n);
-  for (const auto& n : meta.input_names) out << "," << bare(n) << "_cmd";
+  for (const auto& n : meta.q_names) out << "," << withoutUnit(n);
+  for (const auto& n : meta.v_names) out << "," << withoutUnit(n);
+  for (const auto& n : meta.input_names) out << "," << withoutUnit(n);
+  for (const auto& n : meta.input_names) out << "," << withoutUnit(n) << "_cmd";
   out << ",energy,kinetic,gravity,elastic";
-  for (const auto& n : meta.extra_names) out << "," << bare(n);
-  for (const auto& n : meta.input_names) out << ",work_" << bare(n);
+  for (const auto& n : meta.extra_names) out << "," << withoutUnit(n);
+  for (const auto& n : meta.input_names) out << ",work_" << withoutUnit(n);
   out << ",ref_center_of_mass,ref_x,ref_z,ref_theta12\n";
   out << std::setprecision(std::numeric_limits<double>::max_digits10);
   for (const auto& [tick, s] : states) {

@@ -103,6 +103,9 @@ class ControllerCore {
 class LogAnalyzer {
  public:
   virtual ~LogAnalyzer() = default;
+  /// Each PLANT_STATE, decoded once by the generic analysis (and checked against RUN_META).
+  virtual void onPlantState(const plant_state_t& state) = 0;
+  /// Every other logged message, raw.
   virtual void onMessage(const std::string& channel, const void* data, int size) = 0;
   virtual void finish(nlohmann::json& metrics) = 0;
   /// A few lines for a terminal from the finished metrics.

@@ -47,13 +47,11 @@ RunMetrics analyzeRun(const std::string& run_dir) {
   std::map<std::string, int64_t> messages_per_channel, last_seq;
   int64_t lost = 0;
   run_meta_t meta;
-  bool have_meta = false;
   std::unique_ptr<Scenario> scenario;
   std::unique_ptr<LogAnalyzer> vehicle;
   std::vector<double> effort, saturation_s, work;
   int64_t last_tick = -1;
   double energy0 = 0.0, energy_change = 0.0, balance_error = 0.0, duration = 0.0, rtf = 0.0, wall = 0.0;
-  bool have_energy0 = false;
   nlohmann::json plant_health = nlohmann::json::object();
   while (const lcm::LogEvent* ev = log.readNextEvent()) {
     const std::string& ch = ev->channel;
@@ -71,41 +69,41 @@ RunMetrics analyzeRun(const std::string& run_dir) {
       effort.assign(meta.nu, 0.0);
       saturation_s.assign(meta.nu, 0.0);
       work.assign(meta.nu, 0.0);
-      have_meta = true;
       continue;
     }
-    if (vehicle) vehicle->onMessage(ch, ev->data, ev->datalen);
-    if (ch == channels::kPlantState && have_meta) {
-      const auto s = decodeOrThrow<plant_state_t>(ev, path);
-      if (s.nu != meta.nu) throw std::runtime_error(path + ": PLANT_STATE has " + std::to_string(s.nu) + " inputs, RUN_META names " + std::to_string(meta.nu));
-      if (!have_energy0) {
-        energy0 = s.energy;
-        have_energy0 = true;
+    if (!vehicle) continue;  // nothing before RUN_META can be interpreted
+    if (ch != channels::kPlantState) {
+      vehicle->onMessage(ch, ev->data, ev->datalen);
+      if (ch == channels::kHealth) {
+        const auto hm = decodeOrThrow<health_t>(ev, path);
+        rtf = hm.real_time_factor;
+        wall = hm.wall_elapsed_s;
+        plant_health = {{"repaired_gaps", hm.repaired_gaps},
+                        {"rejected_messages", hm.rejected_messages},
+                        {"rejected_commands", hm.rejected_commands},
+                        {"failed_sends", hm.failed_sends}};
       }
-      double total_work = s.internal_work;
-      for (int k = 0; k < s.nu; ++k) total_work += s.work[k];
-      balance_error = std::max(balance_error, std::fabs(s.energy - energy0 - total_work));
-      energy_change = s.energy - energy0;
-      work = s.work;
-      last_tick = std::max(last_tick, s.header.tick);
-      duration = std::max(duration, s.header.sim_time_ns * 1e-9);
-      if (s.header.tick > 0) {  // u_applied(k) was held over [t_k-1, t_k]
-        for (int k = 0; k < s.nu; ++k) {
-          effort[k] += s.u_applied[k] * s.u_applied[k] * meta.step_s;
-          saturation_s[k] += s.saturated[k] ? meta.step_s : 0.0;
-        }
+      continue;
+    }
+    const auto s = decodeOrThrow<plant_state_t>(ev, path);
+    if (s.nu != meta.nu) throw std::runtime_error(path + ": PLANT_STATE has " + std::to_string(s.nu) + " inputs, RUN_META names " + std::to_string(meta.nu));
+    vehicle->onPlantState(s);
+    if (last_tick < 0) energy0 = s.energy;  // the first state
+    double total_work = s.internal_work;
+    for (int k = 0; k < s.nu; ++k) total_work += s.work[k];
+    balance_error = std::max(balance_error, std::fabs(s.energy - energy0 - total_work));
+    energy_change = s.energy - energy0;
+    work = s.work;
+    last_tick = std::max(last_tick, s.header.tick);
+    duration = std::max(duration, s.header.sim_time_ns * 1e-9);
+    if (s.header.tick > 0) {  // u_applied(k) was held over [t_k-1, t_k]
+      for (int k = 0; k < s.nu; ++k) {
+        effort[k] += s.u_applied[k] * s.u_applied[k] * meta.step_s;
+        saturation_s[k] += s.saturated[k] ? meta.step_s : 0.0;
       }
-    } else if (ch == channels::kHealth) {
-      const auto hm = decodeOrThrow<health_t>(ev, path);
-      rtf = hm.real_time_factor;
-      wall = hm.wall_elapsed_s;
-      plant_health = {{"repaired_gaps", hm.repaired_gaps},
-                      {"rejected_messages", hm.rejected_messages},
-                      {"rejected_commands", hm.rejected_commands},
-                      {"failed_sends", hm.failed_sends}};
     }
   }
-  if (!have_meta) throw std::runtime_error(path + ": no RUN_META message (not an aerocosim log, or truncated)");
+  if (!vehicle) throw std::runtime_error(path + ": no RUN_META message (not an aerocosim log, or truncated)");
   // RUN_META knows how long the run was meant to be: a log that ends before is incomplete
   // (a killed or failed run, a truncated file), and says so.
   j["expected_ticks"] = meta.n_ticks;

@@ -6,7 +6,6 @@
 #include <sstream>
 
 #include "aerocosim/plant_state_t.hpp"
-#include "cosim/channels.h"
 
 namespace aerocosim {
 namespace {
@@ -20,10 +19,10 @@ double attitudeError(const Eigen::Matrix3d& desired, const Eigen::Matrix3d& actu
 
 OmniAnalyzer::OmniAnalyzer(const Scenario& s) : config_(omniConfig(s)), phases_(config_.phases.size()) {}
 
-void OmniAnalyzer::onMessage(const std::string& channel, const void* data, int size) {
-  if (channel != channels::kPlantState) return;
-  plant_state_t m;
-  if (m.decode(data, 0, size) < 0 || m.nq != 15 || m.n_extra < 5) return;  // the generic analysis reports it
+void OmniAnalyzer::onMessage(const std::string&, const void*, int) {}  // the set-points are the scenario's
+
+void OmniAnalyzer::onPlantState(const plant_state_t& m) {
+  if (m.nq != 15 || m.n_extra < 5) return;  // not an omni state
   Sample s;
   s.t = m.header.sim_time_ns * 1e-9;
   s.p = Eigen::Vector3d(m.q[0], m.q[1], m.q[2]);

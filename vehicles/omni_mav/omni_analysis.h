@@ -17,6 +17,7 @@ class OmniAnalyzer : public LogAnalyzer {
  public:
   static constexpr double kWindowS = 5.0;  ///< [s] the "steady state" window at a phase's end
   explicit OmniAnalyzer(const Scenario& s);
+  void onPlantState(const plant_state_t& state) override;
   void onMessage(const std::string& channel, const void* data, int size) override;
   void finish(nlohmann::json& metrics) override;
   std::string humanSummary(const nlohmann::json& metrics) const override;

@@ -7,7 +7,6 @@
 
 #include "aerocosim/plant_state_t.hpp"
 #include "aerocosim/reference_t.hpp"
-#include "cosim/channels.h"
 #include "vehicles/pvtol_arm/pvtol_channels.h"
 #include "models/pvtol_arm/pvtol_arm_model.h"
 #include "vehicles/pvtol_arm/pvtol_true_parameters.h"
@@ -22,17 +21,17 @@ constexpr const char* kComOutputs[4] = {"x_c", "z_c", "theta12", "p_c"};
 
 PvtolAnalyzer::PvtolAnalyzer(const Scenario& s) : truth_(trueParameters(s)) {}
 
+void PvtolAnalyzer::onPlantState(const plant_state_t& s) {
+  truth_q_[s.header.tick] = s.q;
+  peak_pvtol_rate_ = std::max(peak_pvtol_rate_, std::fabs(s.v[2]));
+  peak_link_rate_ = std::max(peak_link_rate_, std::fabs(s.v[3]));
+  peak_motor_rate_ = std::max(peak_motor_rate_, std::fabs(s.v[s.nv == 5 ? 4 : 3]));
+  if (s.n_extra >= 1) peak_deflection_ = std::max(peak_deflection_, std::fabs(s.extra[0]));
+  peak_elastic_energy_ = std::max(peak_elastic_energy_, s.elastic_energy);
+}
+
 void PvtolAnalyzer::onMessage(const std::string& channel, const void* data, int size) {
-  if (channel == channels::kPlantState) {
-    plant_state_t s;
-    if (s.decode(data, 0, size) < 0) return;  // the generic analysis reports undecodable events
-    truth_q_[s.header.tick] = s.q;
-    peak_pvtol_rate_ = std::max(peak_pvtol_rate_, std::fabs(s.v[2]));
-    peak_link_rate_ = std::max(peak_link_rate_, std::fabs(s.v[3]));
-    peak_motor_rate_ = std::max(peak_motor_rate_, std::fabs(s.v[s.nv == 5 ? 4 : 3]));
-    if (s.n_extra >= 1) peak_deflection_ = std::max(peak_deflection_, std::fabs(s.extra[0]));
-    peak_elastic_energy_ = std::max(peak_elastic_energy_, s.elastic_energy);
-  } else if (channel == pvtol_channels::kReference) {
+  if (channel == pvtol_channels::kReference) {
     reference_t r;
     if (r.decode(data, 0, size) < 0) return;
     reference_[r.header.tick] = {r.y[0], r.y[1], r.y[2]};

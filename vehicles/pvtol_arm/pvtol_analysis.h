@@ -16,6 +16,7 @@ namespace aerocosim {
 class PvtolAnalyzer : public LogAnalyzer {
  public:
   explicit PvtolAnalyzer(const Scenario& s);
+  void onPlantState(const plant_state_t& state) override;
   void onMessage(const std::string& channel, const void* data, int size) override;
   void finish(nlohmann::json& metrics) override;
   std::string humanSummary(const nlohmann::json& metrics) const override;

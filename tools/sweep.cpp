@@ -182,8 +182,10 @@ int sweepCommand(const SweepOptions& o) {
   std::vector<std::pair<std::string, std::string>> columns;  // (name[unit], json pointer)
   for (const auto& p : points) {
     if (p.exit_code != 0) continue;
-    for (const auto& h : p.summary["headline"])
-      columns.emplace_back(h["name"].get<std::string>() + "[" + h["unit"].get<std::string>() + "]", "");
+    const auto& headline = p.summary["headline"];
+    for (std::size_t i = 0; i < headline.size(); ++i)
+      columns.emplace_back(headline[i]["name"].get<std::string>() + "[" + headline[i]["unit"].get<std::string>() + "]",
+                           "/headline/" + std::to_string(i) + "/value");
     for (auto it = p.summary["effort"].begin(); it != p.summary["effort"].end(); ++it)
       columns.emplace_back("effort_" + it.key(), "/effort/" + it.key());
     break;
@@ -227,10 +229,8 @@ int sweepCommand(const SweepOptions& o) {
       for (std::size_t c = 0; c < columns.size(); ++c) csv << ",";
       std::printf(" %s", row["error"].get<std::string>().c_str());
     } else {
-      std::size_t k = 0;
       for (const auto& c : columns) {
-        const double v = c.second.empty() ? p.summary["headline"][k++]["value"].get<double>()
-                                          : p.summary.value(nlohmann::json::json_pointer(c.second), 0.0);
+        const double v = p.summary.value(nlohmann::json::json_pointer(c.second), 0.0);
         csv << "," << v;
         std::printf(" %14.6g", v);
       }

@@ -11,6 +11,6 @@ target_link_libraries(aerocosim-controller PRIVATE aerocosim_controller)
 install(TARGETS aerocosim-controller RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 # The omnidirectional MAV's DFL + backstepping law on SE(3) (paper 001, Sec. IV): pure math.
-add_library(aerocosim_omni_control omni/omni_dfl_controller.cpp)
+add_library(aerocosim_omni_control omni/omni_dfl_controller.cpp omni/omni_closed_loop.cpp)
 target_include_directories(aerocosim_omni_control PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(aerocosim_omni_control PUBLIC aerocosim_models)

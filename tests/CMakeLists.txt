@@ -88,7 +88,7 @@ foreach(hook output input)
 endforeach()
 
 # The omni MAV's DFL + backstepping controller (paper 001, Sec. IV-V): exactness, guard, closed loop.
-add_executable(test_omni_control controller/test_omni_dfl_controller.cpp)
+add_executable(test_omni_control controller/test_omni_dfl_controller.cpp controller/test_omni_closed_loop.cpp)
 target_include_directories(test_omni_control PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(test_omni_control PRIVATE aerocosim_omni_control GTest::gtest_main)
 gtest_discover_tests(test_omni_control)

@@ -80,6 +80,21 @@ int main(int argc, char** argv) {
       ->delimiter(',')
       ->required();
   equilibrium_cmd->add_flag("--json", omni_probe.json, "print JSON");
+  auto* closed_loop_cmd = model_cmd->add_subcommand(
+      "closed-loop", "omni MAV: modes of the closed loop at an equilibrium and its spread under actuator noise");
+  closed_loop_cmd->add_option("--design", omni_probe.design, "PJD1 or PJD2")->required();
+  closed_loop_cmd->add_option("--rpy", omni_probe.rpy_deg, "roll,pitch,yaw [deg], R = Rz(yaw) Ry(pitch) Rx(roll)")
+      ->delimiter(',')
+      ->required();
+  closed_loop_cmd->add_option("--kp", omni_probe.kp, "K_p (92) [1/s]")->capture_default_str();
+  closed_loop_cmd->add_option("--kd", omni_probe.kd, "Kbar_d (105) [1/s]")->capture_default_str();
+  closed_loop_cmd->add_option("--ka", omni_probe.ka, "Kbar_a (105) [1/s^2]")->capture_default_str();
+  closed_loop_cmd->add_option("--ki", omni_probe.ki, "K_I (108) [1/s^3] (the shipped scenarios' 15)")->capture_default_str();
+  closed_loop_cmd->add_option("--noise", omni_probe.noise, "reading of (27)'s mu: per_step or white")->capture_default_str();
+  closed_loop_cmd->add_option("--noise-l", omni_probe.noise_l, "l of (27)")->capture_default_str();
+  closed_loop_cmd->add_option("--noise-k", omni_probe.noise_k, "k of (27) [1/s]")->capture_default_str();
+  closed_loop_cmd->add_option("--step", omni_probe.step_s, "plant step for the per_step reading [s]")->capture_default_str();
+  closed_loop_cmd->add_flag("--json", omni_probe.json, "print JSON");
 
   std::string export_dir, export_out;
   auto* export_cmd = app.add_subcommand("export", "a run's time series as CSV (one row per plant tick)");
@@ -189,7 +204,8 @@ int main(int argc, char** argv) {
   }
   if (*model_cmd) {
     for (auto* sub : model_cmd->get_subcommands()) {
-      if (sub->get_name() == "equilibrium") return omniModelProbe("equilibrium", omni_probe);
+      if (sub->get_name() == "equilibrium" || sub->get_name() == "closed-loop")
+        return omniModelProbe(sub->get_name(), omni_probe);
       if (probe_vehicle.rfind("omni", 0) == 0) {
         if (sub->get_name() != "accel") {
           std::cerr << "aerocosim model " << sub->get_name() << ": not available for the omni MAV (use accel or equilibrium)" << std::endl;

@@ -18,6 +18,7 @@ vehicle:
     pct: 5
   actuator_noise:
     enabled: true        # (27): l = 0.1, k = 45
+    mu: per_step         # a fresh N(0, l^2) sample each 1 ms step (see docs/omni_controller.md)
   initial:
     p: [1, -1, -1]
     rpy_deg: [-60, -30, 60]

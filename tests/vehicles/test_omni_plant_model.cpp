@@ -96,5 +96,30 @@ TEST(OmniPlantModel, AttitudeStaysAUnitQuaternion) {
   }
 }
 
+// The actuator noise (27) has the stationary spread of the reading chosen (omni_config.h):
+// per_step, a sample held over each 1 ms step, std l (1 - a) / (k sqrt(1 - a^2)), a = exp(-k h);
+// white, std l / sqrt(2k). Each of the six channels, over 200 s of steps.
+TEST(OmniPlantModel, ActuatorNoiseHasTheSpreadOfItsReading) {
+  for (const char* reading : {"per_step", "white"}) {
+    const Scenario s = parseScenario(std::string("vehicle:\n  type: omni_mav\n  design: PJD2\n"
+                                                 "  actuator_noise: {enabled: true, l: 0.1, k: 45, mu: ") +
+                                         reading + "}\n",
+                                     "test");
+    OmniPlantModel dut(s);
+    double x[OmniPlantModel::kStateSize], u[6];
+    dut.initialState(x, u);
+    const double h = s.stepSeconds(), a = std::exp(-45.0 * h);
+    const double expected = std::string(reading) == "white" ? 0.1 / std::sqrt(90.0)
+                                                            : 0.1 * (1.0 - a) / (45.0 * std::sqrt(1.0 - a * a));
+    double sum2[6] = {0, 0, 0, 0, 0, 0};
+    const int n = 200000;
+    for (int i = 0; i < n; ++i) {
+      ASSERT_TRUE(dut.afterStep((i + 1) * h, x));
+      for (int j = 0; j < 6; ++j) sum2[j] += x[OmniPlantModel::kMechanicalSize + 7 + j] * x[OmniPlantModel::kMechanicalSize + 7 + j];
+    }
+    for (int j = 0; j < 6; ++j) EXPECT_NEAR(std::sqrt(sum2[j] / n), expected, 0.06 * expected) << reading << " channel " << j;
+  }
+}
+
 }  // namespace
 }  // namespace aerocosim

@@ -35,6 +35,7 @@ template <typename V> void visitFields(V& v, OmniActuatorNoise& n) {
   v.field("enabled", n.enabled);
   v.field("l", n.l, Check::nonNegative());
   v.field("k", n.k, Check::positive());
+  v.field("mu", n.mu);
 }
 template <typename V> void visitFields(V& v, OmniInitialState& s) {
   v.field("p", s.p);

@@ -22,10 +22,24 @@ struct OmniDeviations {
 
 /// Low-pass filtered Gaussian actuator noise (27): beta' = -k beta + mu, mu ~ N(0, l^2 I),
 /// added to the six inputs (f [N], u_v [rad/s]); seeded (stream "plant.actuator_noise").
+///
+/// (27) does not say what mu is in time, and the two readings differ by 1/sqrt(step):
+///  - per_step (default): a fresh mu ~ N(0, l^2 I) each plant step, held over it (how (27) is
+///    simulated with a per-step random draw); stationary std of beta = l sqrt(step / 2k)
+///    = 3.3e-4 at 1 kHz (l = 0.1, k = 45).
+///  - white: mu is white noise of intensity l^2; std of beta = l / sqrt(2k) = 0.0105.
+/// Under `white` the paper's law at its Sec. V gains amplifies the thrust noise far beyond what
+/// Fig. 3 shows: the closed loop linearized at the 60 deg attitude gives a stationary attitude
+/// std of 3.7 deg, thrust commands of +-7 N std and servo angles of 23 deg std (`aerocosim model
+/// closed-loop --design PJD2 --rpy 0,60,0 --noise white`), and the simulation agrees (negative
+/// thrusts, propellers wandering 12 deg). Fig. 3's convergence fits the per_step reading, where all of that is 1/31.6 as large.
+enum class OmniNoiseReading { PerStep, White };
+
 struct OmniActuatorNoise {
   bool enabled = false;
   double l = 0.1;
   double k = 45.0;  ///< [1/s]
+  OmniNoiseReading mu = OmniNoiseReading::PerStep;
 };
 
 /// Where the plant starts. Attitude R = Rx(r) Ry(p) Rz(y) of rpy_deg as in Sec. V.
@@ -116,6 +130,18 @@ struct TextValue<omni::OmniDesign> {
   static bool parse(const std::string& s, omni::OmniDesign& out) { return omni::parseDesign(s, out); }
   static std::string print(omni::OmniDesign d) { return omni::designName(d); }
   static const char* allowed() { return "PJD1, PJD2"; }
+};
+
+template <>
+struct TextValue<OmniNoiseReading> {
+  static bool parse(const std::string& s, OmniNoiseReading& out) {
+    if (s == "per_step") out = OmniNoiseReading::PerStep;
+    else if (s == "white") out = OmniNoiseReading::White;
+    else return false;
+    return true;
+  }
+  static std::string print(OmniNoiseReading r) { return r == OmniNoiseReading::PerStep ? "per_step" : "white"; }
+  static const char* allowed() { return "per_step, white"; }
 };
 
 inline const OmniConfig& omniConfig(const Scenario& s) { return s.vehicleAs<OmniConfig>(); }

@@ -107,10 +107,14 @@ bool OmniPlantModel::afterStep(double t, double* x) {
     }
   Eigen::Map<Eigen::Vector4d> quat(x + kQuat);
   quat.normalize();  // back onto the unit sphere: the integrator drifts off it by ~1e-16 a step
-  // Actuator noise (27), beta' = -k beta + mu with white mu of intensity l^2, advanced exactly
-  // over one step (an Ornstein-Uhlenbeck step); drawn even when disabled, so the stream stays aligned.
+  // Actuator noise (27), beta' = -k beta + mu, advanced exactly over one step for either reading
+  // of mu (omni_config.h): a sample held over the step adds (1 - a)/k mu; white noise of
+  // intensity l^2 adds a Gaussian of variance l^2 (1 - a^2) / 2k (an Ornstein-Uhlenbeck step).
+  // Drawn even when disabled, so the stream stays aligned.
   const OmniActuatorNoise& n = config_.actuator_noise;
-  const double a = std::exp(-n.k * step_s_), sd = n.l * std::sqrt((1.0 - a * a) / (2.0 * n.k));
+  const double a = std::exp(-n.k * step_s_);
+  const double sd = n.mu == OmniNoiseReading::PerStep ? n.l * (1.0 - a) / n.k
+                                                      : n.l * std::sqrt((1.0 - a * a) / (2.0 * n.k));
   for (int j = 0; j < 6; ++j) {
     const double draw = gauss_(rng_);
     x[kBeta + j] = n.enabled ? a * x[kBeta + j] + sd * draw : 0.0;

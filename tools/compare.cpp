@@ -38,8 +38,8 @@ std::string shortName(const std::string& dir) { return dir.size() > 28 ? "..." +
 /// PJD1 and PJD2 side by side, phase by phase: errors, thrust excess over m_tot g (internal
 /// force, Def. 1), propeller tilt from the vertical, joint angles at the phase's end.
 int printOmniTable(const std::vector<nlohmann::json>& runs, const std::vector<std::string>& dirs) {
-  std::printf("%-28s %-5s %5s %10s %10s %13s %10s  %s\n", "run", "design", "phase", "pos err mm", "att err deg",
-              "thrust excess %", "tilt deg", "q_t at the end [deg]");
+  std::printf("%-28s %-5s %5s %10s %10s %13s %10s %10s  %s\n", "run", "design", "phase", "pos err mm", "att err deg",
+              "thrust excess %", "tilt deg", "wander deg", "q_t at the end [deg]");
   for (std::size_t i = 0; i < runs.size(); ++i) {
     for (const auto& ph : runs[i]["phases"]) {
       std::string joints;
@@ -48,14 +48,17 @@ int printOmniTable(const std::vector<nlohmann::json>& runs, const std::vector<st
         std::snprintf(b, sizeof(b), "%s%.2f", joints.empty() ? "" : " ", q.get<double>() * 180 / M_PI);
         joints += b;
       }
-      std::printf("%-28s %-5s %5d %10.2f %11.3f %15.3f %10.3f  %s\n", shortName(dirs[i]).c_str(),
+      std::printf("%-28s %-5s %5d %10.2f %11.3f %15.3f %10.3f %10.3f  %s\n", shortName(dirs[i]).c_str(),
                   runs[i]["case"].get<std::string>().c_str(), ph["phase"].get<int>(),
                   ph["position_error_m"].get<double>() * 1000, ph["attitude_error_rad"].get<double>() * 180 / M_PI,
-                  (ph["thrust_ratio"].get<double>() - 1.0) * 100, ph["max_propeller_tilt_rad"].get<double>() * 180 / M_PI,
-                  joints.c_str());
+                  (ph["thrust_ratio"].get<double>() - 1.0) * 100,
+                  ph["steady_propeller_tilt_rad"].get<double>() * 180 / M_PI,
+                  ph["max_propeller_tilt_rad"].get<double>() * 180 / M_PI, joints.c_str());
     }
   }
-  std::printf("(each phase at its end; thrust excess and tilt are means over its last %.0f s)\n", 5.0);
+  std::printf("(each phase at its end; over its last %.0f s: mean thrust excess, tilt of the mean propeller axes "
+              "from the vertical, mean of the largest instantaneous tilt (wander))\n",
+              5.0);
   return reportIncomplete(runs, dirs);
 }
 

@@ -25,6 +25,44 @@ TEST(OmniRuns, ShortSecVRunIsAnalysedPerPhase) {
   EXPECT_EQ(s["lost_messages"].get<int>(), 0);
 }
 
+// Issue 11's targets on the whole Sec. V scenarios (130 s, +5 % parameters, actuator noise):
+// at the end of each phase position error < 1 cm and attitude error < 0.5 deg; over the last
+// 5 s of the 60 deg phase PJD2's thrusts within 0.1 % of m_tot g and its propellers vertical
+// within 0.1 deg (mean axes), PJD1's thrust excess what the equilibrium solver predicts at the
+// attitude reached (within a tenth of the excess).
+void expectSecVTargets(const std::string& design) {
+  const std::string dir = freshDir("omni-secv-" + design);
+  const auto s = runAndSummarize(scenarioPath("omni_" + design + ".yaml"), dir + "/run", "--inprocess");
+  ASSERT_EQ(s["phases"].size(), 2u);
+  for (const auto& ph : s["phases"]) {
+    EXPECT_LT(ph["position_error_m"].get<double>(), 0.01) << ph.dump();
+    EXPECT_LT(ph["attitude_error_rad"].get<double>(), 0.5 * M_PI / 180) << ph.dump();
+  }
+  const auto& tilted = s["phases"][1];
+  const double ratio = tilted["thrust_ratio"].get<double>();
+  if (design == "pjd2") {
+    EXPECT_NEAR(ratio, 1.0, 1e-3) << tilted.dump();
+    EXPECT_LT(tilted["steady_propeller_tilt_rad"].get<double>(), 0.1 * M_PI / 180) << tilted.dump();
+  } else {
+    const double predicted = tilted["equilibrium_thrust_ratio"].get<double>();
+    EXPECT_GT(predicted, 1.01);
+    EXPECT_NEAR(ratio - 1.0, predicted - 1.0, 0.1 * (predicted - 1.0)) << tilted.dump();
+  }
+}
+
+TEST(OmniRuns, SecVScenarioPjd1MeetsItsTargets) { expectSecVTargets("pjd1"); }
+TEST(OmniRuns, SecVScenarioPjd2MeetsItsTargets) { expectSecVTargets("pjd2"); }
+
+// Fig. 4: from q_t = -30 deg with the base held at the identity, the pendula come back to the
+// vertical (the zero dynamics are stable).
+TEST(OmniRuns, ZeroDynamicsConverge) {
+  const std::string dir = freshDir("omni-zero-dynamics");
+  const auto s = runAndSummarize(scenarioPath("omni_zero_dynamics.yaml"), dir + "/run", "--inprocess");
+  EXPECT_LT(s["final_position_error_m"].get<double>(), 0.05) << s.dump();
+  EXPECT_LT(s["final_attitude_error_rad"].get<double>(), 1.0 * M_PI / 180) << s.dump();
+  EXPECT_LT(s["steady_propeller_tilt_rad"].get<double>(), 0.5 * M_PI / 180) << s.dump();
+}
+
 TEST(OmniRuns, MultiProcessOverUdpmMatchesInProcess) {
   if (!isRoot()) GTEST_SKIP() << "needs root for a private network namespace";
   const std::string dir = freshDir("omni-udpm");

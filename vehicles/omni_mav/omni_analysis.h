@@ -2,9 +2,14 @@
 /// @file
 /// The omni MAV part of `aerocosim analyze`: for the whole run and for each set-point phase,
 /// the position and attitude errors at its end, and over its last 5 s the mean thrust ratio
-/// sum f / (m_tot g) (1 = no internal force, Def. 1) and the mean propeller tilt from the vertical.
+/// sum f / (m_tot g) (1 = no internal force, Def. 1) and the propellers' tilt from the vertical
+/// two ways: the steady tilt (the angle of each propeller's mean thrust axis over the window from
+/// the vertical, the largest of the four; what "propellers vertical at steady state" means under
+/// actuator noise, which makes the axes wander about their mean) and the mean over the window of
+/// the instantaneous largest tilt (which includes that wander).
 
 #include <Eigen/Core>
+#include <array>
 #include <deque>
 #include <vector>
 
@@ -26,6 +31,7 @@ class OmniAnalyzer : public LogAnalyzer {
   struct Sample {
     double t, thrust_ratio, max_tilt;
     std::vector<double> q_t, q5;
+    std::array<Eigen::Vector3d, 4> axes;  ///< unit thrust directions, world
     Eigen::Vector3d p;
     Eigen::Matrix3d R;
   };

@@ -100,4 +100,32 @@ TEST(ModelCli, OmniEquilibriumSaysWhereNoneExists) {
 }
 
 }  // namespace
+// `model closed-loop`: the modes and the spread of the closed loop at an equilibrium; the two
+// readings of (27) scale the spread by the square root of their intensities (31.6 at 1 ms).
+TEST(ModelCli, OmniClosedLoopGivesModesAndSpread) {
+  const std::string base = aerocosim() + " model closed-loop --design PJD2 --rpy 0,60,0 --json";
+  const CommandResult held = runCommand(base);
+  ASSERT_EQ(held.exit_code, 0) << held.output;
+  const CommandResult white = runCommand(base + " --noise white");
+  ASSERT_EQ(white.exit_code, 0) << white.output;
+  const auto h = nlohmann::json::parse(held.output), w = nlohmann::json::parse(white.output);
+  EXPECT_TRUE(h["stable"].get<bool>());
+  EXPECT_NEAR(h["max_real_part"].get<double>(), -0.1, 1e-6);  // the kinematic loop, K_p
+  const double ratio = std::sqrt(w["noise"]["white_intensity"].get<double>() / h["noise"]["white_intensity"].get<double>());
+  EXPECT_NEAR(ratio, 31.6, 0.2);
+  for (int i = 0; i < 4; ++i)
+    EXPECT_NEAR(w["stationary_std"]["thrust_commands_n"][i].get<double>() /
+                    h["stationary_std"]["thrust_commands_n"][i].get<double>(),
+                ratio, 1e-6 * ratio);
+  const CommandResult text = runCommand(aerocosim() + " model closed-loop --design PJD1 --rpy 0,60,0");
+  EXPECT_EQ(text.exit_code, 0) << text.output;
+  EXPECT_NE(text.output.find("stable"), std::string::npos) << text.output;
+  const CommandResult bad = runCommand(base + " --noise pink");
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.output.find("per_step or white"), std::string::npos) << bad.output;
+  const CommandResult none = runCommand(aerocosim() + " model closed-loop --design PJD1 --rpy 0,80,0 --json");
+  ASSERT_EQ(none.exit_code, 0) << none.output;
+  EXPECT_FALSE(nlohmann::json::parse(none.output)["equilibrium_exists"].get<bool>());
+}
+
 }  // namespace aerocosim::testing

@@ -24,11 +24,10 @@
 
 namespace aerocosim::omni {
 
+/// The accelerations from terms already computed for (s, u.f) (a caller that needs the terms
+/// too, e.g. for the input powers, computes them once).
 template <typename T>
-OmniAccel<T> accelerationsAba(const OmniMavParams& P, const OmniState<T>& s, const OmniInput<T>& u,
-                              const Vec3<T>& origin) {
-  OmniTerms<T> t;
-  computeTerms<T>(P, s, u.f, t, origin);
+OmniAccel<T> accelerationsAbaFromTerms(const OmniTerms<T>& t, const OmniState<T>& s) {
   Mat6<T> MA = t.M1;
   Vec6<T> WA = -adTransposeTimes<T>(t.V1, Vec6<T>(t.M1 * t.V1)) - t.W1_app - t.W1_grav;
   Mat6<T> MA1[3], MA2[3];
@@ -65,6 +64,15 @@ OmniAccel<T> accelerationsAba(const OmniMavParams& P, const OmniState<T>& s, con
   }
   return a;
 }
+
+template <typename T>
+OmniAccel<T> accelerationsAba(const OmniMavParams& P, const OmniState<T>& s, const OmniInput<T>& u,
+                              const Vec3<T>& origin) {
+  OmniTerms<T> t;
+  computeTerms<T>(P, s, u.f, t, origin);
+  return accelerationsAbaFromTerms<T>(t, s);
+}
+
 template <typename T>
 OmniAccel<T> accelerationsAba(const OmniMavParams& P, const OmniState<T>& s, const OmniInput<T>& u) {
   return accelerationsAba<T>(P, s, u, s.p);

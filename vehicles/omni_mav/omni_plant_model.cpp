@@ -6,6 +6,7 @@
 
 #include "cosim/run_identity.h"
 #include "models/omni_mav/omni_mav_kinematics.h"
+#include "models/omni_mav/omni_mav_aba.h"
 #include "vehicles/omni_mav/omni_initial_state.h"
 
 namespace aerocosim {
@@ -43,8 +44,12 @@ void OmniPlantModel::initialState(double* x, double* u) const {
 
 void OmniPlantModel::powers(const omni::State& s, const double* u, double* input_power, double& internal_power) const {
   omni::OmniTerms<double> t;
-  const Eigen::Vector4d f(u[0], u[1], u[2], u[3]);
-  omni::computeTerms<double>(truth_, s, f, t, s.p);
+  omni::computeTerms<double>(truth_, s, Eigen::Vector4d(u[0], u[1], u[2], u[3]), t, s.p);
+  powers(s, t, u, input_power, internal_power);
+}
+
+void OmniPlantModel::powers(const omni::State& s, const omni::OmniTerms<double>& t, const double* u,
+                            double* input_power, double& internal_power) {
   internal_power = 0.0;
   for (int l = 0; l < 3; ++l) {
     const omni::LinkTerms<double>& L = t.link[l];
@@ -62,13 +67,11 @@ void OmniPlantModel::powers(const omni::State& s, const double* u, double* input
   input_power[5] = -servo2;
 }
 
-void OmniPlantModel::mechanicalDerivative(const omni::OmniMavParams& P, const double* x, const double* u,
-                                          double* xdot) {
-  const omni::State s = stateOf(x);
-  omni::Input in;
-  in.f << u[0], u[1], u[2], u[3];
-  in.uv << u[4], u[5];
-  const omni::Accel a = omni::accelerations(P, s, in);
+namespace {
+
+/// x' of the mechanical part of x at its state s with the accelerations a and servo rates u[4..5].
+void writeMechanicalDerivative(const double* x, const omni::State& s, const omni::Accel& a, const double* u,
+                               double* xdot) {
   Eigen::Map<Eigen::Vector3d>(xdot + kP) = s.v;
   Eigen::Map<Eigen::Vector4d>(xdot + kQuat) =
       omni::quaternionRateWorld<double>(Eigen::Map<const Eigen::Vector4d>(x + kQuat), s.w);
@@ -80,11 +83,25 @@ void OmniPlantModel::mechanicalDerivative(const omni::OmniMavParams& P, const do
   xdot[kQ5 + 1] = u[5];
 }
 
+}  // namespace
+
+void OmniPlantModel::mechanicalDerivative(const omni::OmniMavParams& P, const double* x, const double* u,
+                                          double* xdot) {
+  const omni::State s = stateOf(x);
+  omni::Input in;
+  in.f << u[0], u[1], u[2], u[3];
+  in.uv << u[4], u[5];
+  writeMechanicalDerivative(x, s, omni::accelerations(P, s, in), u, xdot);
+}
+
 void OmniPlantModel::derivatives(double /*t*/, const double* x, const double* u_applied, double* xdot) const {
   double u[6];
   for (int j = 0; j < 6; ++j) u[j] = u_applied[j] + x[kBeta + j];  // actuator noise (27)
-  mechanicalDerivative(truth_, x, u, xdot);
-  powers(stateOf(x), u, xdot + kWork, xdot[kInternal]);
+  const omni::State s = stateOf(x);
+  omni::OmniTerms<double> t;  // once for the accelerations (ABA about s.p) and the powers
+  omni::computeTerms<double>(truth_, s, Eigen::Vector4d(u[0], u[1], u[2], u[3]), t, s.p);
+  writeMechanicalDerivative(x, s, omni::accelerationsAbaFromTerms<double>(t, s), u, xdot);
+  powers(s, t, u, xdot + kWork, xdot[kInternal]);
   for (int j = 0; j < 6; ++j) xdot[kBeta + j] = 0.0;  // held over the step, advanced in afterStep
 }
 

@@ -13,6 +13,7 @@
 #include <random>
 
 #include "cosim/vehicle.h"
+#include "models/omni_mav/omni_mav_kinematics.h"
 #include "models/omni_mav/omni_mav_model.h"
 #include "vehicles/omni_mav/omni_config.h"
 
@@ -47,6 +48,10 @@ class OmniPlantModel : public PlantModel {
   /// against propeller 5's drag torque, B5 being massless in rotation) and of the internal
   /// forces (friction, PJD2's springs).
   void powers(const omni::State& s, const double* u, double* input_power, double& internal_power) const;
+  /// The same from the terms computed for (s, u) about the origin s.p (the derivative computes
+  /// them once for the accelerations and the powers).
+  static void powers(const omni::State& s, const omni::OmniTerms<double>& t, const double* u, double* input_power,
+                     double& internal_power);
 
  private:
   const OmniConfig& config_;

@@ -27,7 +27,8 @@ int sundialsRhs(realtype t, N_Vector y, N_Vector ydot, void* self) {
 OdeIntegrator::OdeIntegrator(int n, Rhs rhs, void* user, const std::string& method, double fixed_step_s,
                              double rtol, double atol)
     : n_(n), rhs_(rhs), user_(user), cvode_(method == "cvode"), step_(fixed_step_s) {
-  if (method != "erk8" && method != "cvode") throw std::invalid_argument("integrator method must be erk8 or cvode: " + method);
+  if (method != "erk8" && method != "erk4" && method != "cvode")
+    throw std::invalid_argument("integrator method must be erk8, erk4 or cvode: " + method);
   SUNContext ctx = nullptr;
   check(SUNContext_Create(nullptr, &ctx), "SUNContext_Create");
   ctx_ = ctx;
@@ -49,7 +50,12 @@ OdeIntegrator::OdeIntegrator(int n, Rhs rhs, void* user, const std::string& meth
   } else {
     mem_ = ERKStepCreate(sundialsRhs, 0.0, y, ctx);
     if (!mem_) throw std::runtime_error("SUNDIALS: ERKStepCreate failed");
-    check(ERKStepSetTableNum(mem_, ARKODE_FEHLBERG_13_7_8), "ERKStepSetTableNum");
+    // erk4: Zonneveld 5-3-4, the classical fourth-order Runge-Kutta plus one stage for its
+    // embedding (unused at a fixed step). Not a 4-stage table of our own: ARKODE 5.4 takes the
+    // last stage of a table with c_s = 1 for the next step's first (3 evaluations a step for
+    // the classical table, which then converges at third order only).
+    check(ERKStepSetTableNum(mem_, method == "erk4" ? ARKODE_ZONNEVELD_5_3_4 : ARKODE_FEHLBERG_13_7_8),
+          "ERKStepSetTableNum");
     check(ERKStepSetFixedStep(mem_, fixed_step_s), "ERKStepSetFixedStep");
     check(ERKStepSetUserData(mem_, this), "ERKStepSetUserData");
     check(ERKStepSetMaxNumSteps(mem_, 100000), "ERKStepSetMaxNumSteps");
@@ -95,7 +101,7 @@ void OdeIntegrator::advanceTo(double t_out, double* x) {
       check(ERKStepEvolve(mem_, t_out, y, &t_reached, ARK_ONE_STEP), "ERKStepEvolve");
     } while (t_reached < t_out - 0.5 * step_);
     if (std::fabs(t_reached - t_out) > 1e-9 * step_)
-      throw std::logic_error("OdeIntegrator: erk8 reaches only multiples of its fixed step; asked for " +
+      throw std::logic_error("OdeIntegrator: a fixed-step method reaches only multiples of its step; asked for " +
                              std::to_string(t_out) + ", reached " + std::to_string(t_reached));
   }
   const double* d = N_VGetArrayPointer(y);

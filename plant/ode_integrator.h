@@ -2,7 +2,8 @@
 /// @file
 /// SUNDIALS adapter: advances dx/dt = f(t, x) over one communication step.
 /// "erk8": ARKODE ERKStep, Fehlberg 13-7-8 (8th order) at a fixed step, like the paper's
-/// ode8 at 1 kHz. "cvode": CVODE BDF with a dense Newton solver and tolerances.
+/// ode8 at 1 kHz. "erk4": ARKODE's Zonneveld 5-3-4 (fourth order) at the same fixed step
+/// (5 right-hand sides a step instead of 13). "cvode": CVODE BDF with a dense Newton solver and tolerances.
 /// The adapter owns the solver objects; the model stays a pure function.
 
 #include <string>
@@ -35,7 +36,7 @@ class OdeIntegrator {
   Rhs rhs_;
   void* user_;
   bool cvode_;
-  double step_;  ///< [s] fixed step (erk8)
+  double step_;  ///< [s] fixed step (erk8, erk4)
   void* ctx_ = nullptr;   // SUNContext
   void* y_ = nullptr;     // N_Vector
   void* mem_ = nullptr;   // ERKStep or CVODE memory

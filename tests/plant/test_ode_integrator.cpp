@@ -84,6 +84,23 @@ TEST_P(FreeFlightTest, Erk8AgreesWithTightCvode) {
   EXPECT_LT((erk.back() - bdf.back()).norm(), 1e-6);
 }
 
+// erk4 is a fourth-order method: against erk8 on the same motion its error falls 16-fold when
+// the step halves. At 1 kHz it is below 1e-9 for the rigid arm over 1 s, but about 2e-5 for the
+// elastic one (the spring mode is fast against the step): erk4 is for slow dynamics such as
+// the omni MAV's (docs/vehicles.md); erk8 stays the default.
+TEST(Erk4, IsFourthOrderAndCloseToErk8WhereTheDynamicsAreSlow) {
+  FreeFlight sys;
+  sys.p = nominalParams(PvtolCase::RC);
+  sys.u = Eigen::Vector3d(14.0, 0.05, 0.3);
+  const auto erk = integrate(sys, "erk8", 1.0, 1e-3);
+  EXPECT_LT((erk.back() - integrate(sys, "erk4", 1.0, 1e-3).back()).norm(), 1e-9);
+  // The order, at steps where its error stands well above erk8's and the rounding.
+  const double e1 = (erk.back() - integrate(sys, "erk4", 1.0, 1e-2).back()).norm();
+  const double e2 = (erk.back() - integrate(sys, "erk4", 1.0, 5e-3).back()).norm();
+  EXPECT_GT(e1 / e2, 12.0) << e1 << " " << e2;
+  EXPECT_LT(e1 / e2, 20.0) << e1 << " " << e2;
+}
+
 INSTANTIATE_TEST_SUITE_P(AllCases, FreeFlightTest,
                          ::testing::Values(PvtolCase::RG, PvtolCase::RC, PvtolCase::EG, PvtolCase::EC),
                          [](const auto& info) { return caseName(info.param); });

@@ -139,8 +139,14 @@ void OmniController::act(const tick_t& tick, ControllerContext& ctx) {
   // the twist over that interval, divided by it, drives an integrator with time constant kBiasTau.
   if (prev_sample_tick_ >= 0 && sample_tick > prev_sample_tick_) {
     double xp[OmniPlantModel::kMechanicalSize];
-    std::copy(prev_x_.begin(), prev_x_.end(), xp);
-    predict(xp, prev_sample_tick_, sample_tick, o);
+    const Prediction& c = last_prediction_;
+    if (c.from == prev_sample_tick_ && c.at == sample_tick && c.origin == o && c.vdot_bias == vdot_bias_ &&
+        c.qtdd_bias == qtdd_bias_) {
+      std::copy(c.x.begin(), c.x.end(), xp);  // computed on the way to the last command's tick
+    } else {
+      std::copy(prev_x_.begin(), prev_x_.end(), xp);
+      predict(xp, prev_sample_tick_, sample_tick, o);
+    }
     const double dt = (sample_tick - prev_sample_tick_) * step_s_;
     const omni::Vector6d innovation = (omni::OmniDflController::spatialTwist(OmniPlantModel::stateOf(x), o) -
                                        omni::OmniDflController::spatialTwist(OmniPlantModel::stateOf(xp), o)) / dt;
@@ -155,7 +161,18 @@ void OmniController::act(const tick_t& tick, ControllerContext& ctx) {
     std::copy(x, x + OmniPlantModel::kMechanicalSize, prev_x_.begin());
     prev_sample_tick_ = sample_tick;
   }
-  predict(x, sample_tick, apply_tick, o);
+  // The next sample is expected one period on: the prediction passes it on its way when the
+  // command acts later than that (the sample is older than the tick acted on).
+  last_prediction_ = {sample_tick, sample_tick + period_ticks_, {}, vdot_bias_, qtdd_bias_, o};
+  const int64_t next_sample = last_prediction_.at;
+  if (next_sample > sample_tick && next_sample <= apply_tick) {
+    predict(x, sample_tick, next_sample, o);
+    std::copy(x, x + OmniPlantModel::kMechanicalSize, last_prediction_.x.begin());
+    predict(x, next_sample, apply_tick, o);
+  } else {
+    last_prediction_.from = -1;  // not on the way
+    predict(x, sample_tick, apply_tick, o);
+  }
   const omni::OmniDflController::Output out =
       law_.compute(OmniPlantModel::stateOf(x), z_, sp, integral_, kObserver ? vdot_bias_ : omni::Vector6d::Zero(),
                    kObserver ? qtdd_bias_ : omni::Vector6d::Zero());

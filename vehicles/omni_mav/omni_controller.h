@@ -57,6 +57,16 @@ class OmniController : public ControllerCore {
   omni::Vector6d qtdd_bias_ = omni::Vector6d::Zero();
   std::array<double, 27> prev_x_{};
   int64_t prev_sample_tick_ = -1;
+  /// The state that the last command's prediction (from the sample at `from`, with these biases
+  /// and origin) passed at tick `at`, where the next sample is expected: the observer's next
+  /// prediction is exactly that (same numbers, 40 % fewer model calls).
+  struct Prediction {
+    int64_t from = -1, at = -1;
+    std::array<double, 27> x{};
+    omni::Vector6d vdot_bias, qtdd_bias;
+    Eigen::Vector3d origin;
+  };
+  Prediction last_prediction_;
   int phase_ = -1;
   bool guard_active_ = false;
   std::optional<omni_position_t> position_;

@@ -7,6 +7,8 @@
 name: omni_pjd2
 seed: 7
 duration_s: 130
+integrator:
+  method: erk4         # the omni dynamics are slow against 1 ms: within 2e-6 of erk8 at the end (docs/vehicles.md)
 rates:
   plant_hz: 1000
   controller_hz: 500

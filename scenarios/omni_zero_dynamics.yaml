@@ -9,6 +9,8 @@
 name: omni_zero_dynamics
 seed: 7
 duration_s: 30
+integrator:
+  method: erk4         # the omni dynamics are slow against 1 ms: within 2e-6 of erk8 at the end (docs/vehicles.md)
 rates:
   plant_hz: 1000
   controller_hz: 500

@@ -21,13 +21,6 @@ find_package(GTest REQUIRED)
 find_package(Java COMPONENTS Development)
 find_program(LCM_GEN lcm-gen REQUIRED)
 
-# The revision recorded in every run's metadata.
-execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
-                OUTPUT_VARIABLE AEROCOSIM_REVISION OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT AEROCOSIM_REVISION)
-  set(AEROCOSIM_REVISION "unknown")
-endif()
-
 include(GNUInstallDirs)
 enable_testing()
 

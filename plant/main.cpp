@@ -4,15 +4,18 @@
 
 #include "cosim/process_loop.h"
 #include "cosim/process_main.h"
+#include "cosim/provenance.h"
 #include "plant/plant_component.h"
 #include "vehicles/builtin_vehicles.h"
 
 int main(int argc, char** argv) {
   aerocosim::registerBuiltinVehicles();
   using namespace aerocosim;
-  return processMain(argc, argv, "aerocosim-plant", [](lcm::LCM& lcm, const Scenario& s, const ProcessOptions& o) {
+  const std::string command_line = launchCommandLine(std::vector<std::string>(argv, argv + argc));
+  return processMain(argc, argv, "aerocosim-plant", [&](lcm::LCM& lcm, const Scenario& s, const ProcessOptions& o) {
     PlantComponent plant(lcm, s, o.participants);
     plant.setPace(o.pace);
+    plant.setCommandLine(command_line);
     auto last_print = WallClock::now();
     auto poll = [&] {
       plant.poll();

@@ -11,11 +11,8 @@
 #include "aerocosim/plant_state_t.hpp"
 #include "aerocosim/run_meta_t.hpp"
 #include "cosim/channels.h"
+#include "cosim/provenance.h"
 #include "cosim/run_identity.h"
-
-#ifndef AEROCOSIM_REVISION
-#define AEROCOSIM_REVISION "unknown"
-#endif
 
 namespace aerocosim {
 
@@ -30,6 +27,7 @@ PlantComponent::PlantComponent(lcm::LCM& lcm, const Scenario& scenario, std::vec
       inbox_(lcm),
       pub_(lcm, "plant", runIdOf(scenario)),
       master_(inbox_, pub_, std::move(participants), scenario.lockstep.timeout_s) {
+  command_line_ = launchCommandLine({});  // the launch `aerocosim run` recorded, if any
   pub_.dropOneIn(scenario.lockstep.drop_one_in);
   inbox_.loseOneIn(scenario.lockstep.receive_drop_one_in);
   inbox_.on<actuator_cmd_t>(channels::kActuatorCmd, [this](const actuator_cmd_t& c) {
@@ -105,7 +103,6 @@ void PlantComponent::start() {
   meta.scenario_yaml = dumpScenario(scenario_, false);
   meta.scenario_hash = scenarioHash(scenario_);
   meta.seed = static_cast<int64_t>(scenario_.seed);
-  meta.revision = AEROCOSIM_REVISION;
   meta.vehicle = scenario_.vehicle->type();
   meta.case_name = scenario_.vehicle->variant();
   meta.step_s = scenario_.stepSeconds();
@@ -118,6 +115,15 @@ void PlantComponent::start() {
   meta.nu = static_cast<int32_t>(meta.input_names.size());
   meta.extra_names = model_->extraNames();
   meta.n_extra = static_cast<int32_t>(meta.extra_names.size());
+  const Provenance p = currentProvenance(command_line_);
+  meta.revision = p.revision;
+  meta.revision_dirty = p.dirty;
+  meta.version = p.version;
+  meta.build_type = p.build_type;
+  meta.build_date = p.build_date;
+  meta.host = p.host;
+  meta.command_line = p.command_line;
+  meta.started_utc = p.started_utc;
   pub_.publish(channels::kRunMeta, meta, 0, 0);
   wall_start_ = WallClock::now();
   runToBarrier();

@@ -41,6 +41,9 @@ class PlantComponent {
   /// Pace the run to `speed` times real time at most (0: as fast as possible). The lockstep
   /// and every payload stay the same; only the wall clock changes (live watching, lcm-spy).
   void setPace(double speed) { pace_ = speed; }
+  /// The launch's command line, recorded in RUN_META's provenance (default: the one
+  /// `aerocosim run` recorded for its processes, see cosim/provenance.h).
+  void setCommandLine(std::string command_line) { command_line_ = std::move(command_line); }
 
  private:
   enum class Phase { WaitHellos, WaitDone, Finished };
@@ -73,6 +76,7 @@ class PlantComponent {
   Phase phase_ = Phase::WaitHellos;
   WallClock::time_point wall_start_, wall_end_;
   double pace_ = 0.0;
+  std::string command_line_;
 };
 
 }  // namespace aerocosim

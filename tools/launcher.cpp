@@ -19,12 +19,14 @@
 #include "controller/controller_component.h"
 #include "cosim/process_loop.h"
 #include "cosim/process_main.h"
+#include "cosim/provenance.h"
 #include "cosim/run_identity.h"
 #include "cosim/scenario.h"
 #include "logger/logger_component.h"
 #include "plant/plant_component.h"
 #include "sensors/sensor_component.h"
 #include "tools/log_analysis.h"
+#include "tools/run_info.h"
 
 namespace aerocosim {
 namespace {
@@ -327,6 +329,9 @@ std::string executableDir() {
 
 namespace {
 
+/// This build, host and launch, for summary.json.
+nlohmann::json launchProvenance() { return toJson(currentProvenance(launchCommandLine({}))); }
+
 /// summary.json of a run that did not complete: its status, why, and what the log holds up
 /// to the failure (analysed as far as it can be).
 void writeFailureSummary(const std::string& dir, const std::string& reason, int code, const std::string& mode) {
@@ -342,6 +347,7 @@ void writeFailureSummary(const std::string& dir, const std::string& reason, int 
   j["reason"] = reason;
   j["exit_code"] = code;
   j["mode"] = mode;
+  j["provenance"] = launchProvenance();
   std::ofstream(dir + "/summary.json") << j.dump(2) << "\n";
 }
 
@@ -349,11 +355,11 @@ void writeFailureSummary(const std::string& dir, const std::string& reason, int 
 
 int runCommand(const RunOptions& o) {
   installStopSignalHandlers();
+  recordLaunchCommandLine(o.argv);  // RUN_META and summary.json say how the run was launched
   std::string dir;  // set once the run directory exists
   const std::string mode = o.inprocess ? "inprocess" : "multiprocess";
   try {
-    Scenario s = loadScenarioFile(o.scenario_path);
-    if (o.seed) s.seed = *o.seed;
+    Scenario s = loadScenarioWithOverrides(o.scenario_path, o.overrides);
     if (o.netns) return runInNetworkNamespace(o);
     const std::string out = o.out_dir.empty() ? "runs/" + s.name + "-seed" + std::to_string(s.seed) : o.out_dir;
     if (isDirectoryWithFiles(out))
@@ -385,6 +391,7 @@ int runCommand(const RunOptions& o) {
     j["lcm_url"] = o.inprocess ? "memq://" : url;
     j["launcher_wall_s"] = wall;
     j["scenario"] = o.scenario_path;
+    j["provenance"] = launchProvenance();
     writeFile(dir + "/summary.json", j.dump(2) + "\n");
     std::cout << humanSummary(m) << "  log, scenario and summary.json in " << dir << "\n";
     return 0;

@@ -9,13 +9,15 @@
 #include <string>
 #include <vector>
 
+#include "tools/scenario_overrides.h"
+
 namespace aerocosim {
 
 struct RunOptions {
   std::string scenario_path;
   std::string out_dir;             ///< default runs/<name>-seed<seed>
   std::string lcm_url;             ///< default: host-local multicast (multi-process)
-  std::optional<uint64_t> seed;    ///< overrides the scenario's seed
+  std::vector<Override> overrides; ///< --set KEY=VALUE and --seed, applied in order
   bool inprocess = false;
   bool netns = false;              ///< run inside a private network namespace (root)
   bool progress = true;            ///< on a terminal only

@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "aerocosim/run_meta_t.hpp"
 #include "cosim/channels.h"
 
 namespace aerocosim {
@@ -18,6 +19,25 @@ using Payloads = std::map<std::string, std::vector<std::string>>;
 /// three int64 fields (sim_time_ns, tick, seq).
 constexpr std::size_t kRunIdOffset = 8 + 3 * 8;
 
+/// RUN_META's bytes with the launch's provenance (build, host, command line, start time) blanked:
+/// like the run id, it differs between launches of one experiment. Undecodable bytes stay as
+/// they are (and differ, or not, as they are).
+std::string withoutProvenance(std::string bytes) {
+  run_meta_t m;
+  if (m.decode(bytes.data(), 0, static_cast<int>(bytes.size())) != static_cast<int>(bytes.size())) return bytes;
+  m.revision.clear();
+  m.revision_dirty = false;
+  m.version.clear();
+  m.build_type.clear();
+  m.build_date.clear();
+  m.host.clear();
+  m.command_line.clear();
+  m.started_utc.clear();
+  std::string out(static_cast<std::size_t>(m.getEncodedSize()), '\0');
+  m.encode(out.data(), 0, static_cast<int>(out.size()));
+  return out;
+}
+
 Payloads readPayloads(const std::string& path, const std::set<std::string>& ignore) {
   lcm::LogFile log(path, "r");
   if (!log.good()) throw std::runtime_error(path + ": cannot open the log");
@@ -27,6 +47,7 @@ Payloads readPayloads(const std::string& path, const std::set<std::string>& igno
     std::string bytes(static_cast<const char*>(ev->data), static_cast<std::size_t>(ev->datalen));
     // The run id differs between launches by design: compare payloads without it.
     if (bytes.size() >= kRunIdOffset + 8) std::fill(bytes.begin() + kRunIdOffset, bytes.begin() + kRunIdOffset + 8, 0);
+    if (ev->channel == channels::kRunMeta) bytes = withoutProvenance(std::move(bytes));
     p[ev->channel].push_back(std::move(bytes));
   }
   return p;

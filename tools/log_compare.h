@@ -1,8 +1,8 @@
 #pragma once
 /// @file
 /// Compares two runs message by message: per channel, the sequence of payloads must be
-/// byte-identical but for the header's run id, which differs between launches by design (the
-/// order between channels may differ with the transport).
+/// byte-identical but for the header's run id and RUN_META's provenance, which differ between
+/// launches by design (the order between channels may differ with the transport).
 
 #include <set>
 #include <string>

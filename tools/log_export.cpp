@@ -2,8 +2,6 @@
 
 #include <lcm/lcm-cpp.hpp>
 
-#include <iomanip>
-#include <limits>
 #include <map>
 #include <stdexcept>
 #include <vector>
@@ -13,6 +11,7 @@
 #include "aerocosim/run_meta_t.hpp"
 #include "cosim/channels.h"
 #include "vehicles/pvtol_arm/pvtol_channels.h"
+#include "tools/cli_util.h"
 #include "tools/log_analysis.h"
 
 namespace aerocosim {
@@ -50,22 +49,24 @@ long exportRunCsv(const std::string& run_dir, std::ostream& out) {
   for (const auto& n : meta.extra_names) out << "," << withoutUnit(n);
   for (const auto& n : meta.input_names) out << ",work_" << withoutUnit(n);
   out << ",ref_center_of_mass,ref_x,ref_z,ref_theta12\n";
-  out << std::setprecision(std::numeric_limits<double>::max_digits10);
+  // Every number in its shortest round-trip form: exact, and no 0.20000000000000001.
+  auto put = [&out](double x) { out << "," << shortestNumber(x); };
   for (const auto& [tick, s] : states) {
-    out << s.header.sim_time_ns * 1e-9 << "," << tick;
-    for (double x : s.q) out << "," << x;
-    for (double x : s.v) out << "," << x;
-    for (double x : s.u_applied) out << "," << x;
-    for (double x : s.u_cmd) out << "," << x;
-    out << "," << s.energy << "," << s.kinetic_energy << "," << s.gravity_energy << "," << s.elastic_energy;
-    for (double x : s.extra) out << "," << x;
-    for (double x : s.work) out << "," << x;
+    out << shortestNumber(s.header.sim_time_ns / 1e9) << "," << tick;
+    for (double x : s.q) put(x);
+    for (double x : s.v) put(x);
+    for (double x : s.u_applied) put(x);
+    for (double x : s.u_cmd) put(x);
+    for (double x : {s.energy, s.kinetic_energy, s.gravity_energy, s.elastic_energy}) put(x);
+    for (double x : s.extra) put(x);
+    for (double x : s.work) put(x);
     const auto r = references.find(tick);
-    if (r != references.end())
-      out << "," << int(r->second.center_of_mass) << "," << r->second.y[0] << "," << r->second.y[1] << ","
-          << r->second.y[2];
-    else
+    if (r != references.end()) {
+      out << "," << int(r->second.center_of_mass);
+      for (int k = 0; k < 3; ++k) put(r->second.y[k]);
+    } else {
       out << ",,,,";
+    }
     out << "\n";
   }
   // Written in full; a log that ends before RUN_META's tick count is said to be incomplete.

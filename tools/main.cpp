@@ -1,12 +1,15 @@
 /// @file
-/// aerocosim: the command line (run, analyze, model, spy).
+/// aerocosim: the command line (run, scenarios, info, analyze, export, compare, diff, sweep, model, spy).
 #include <CLI/CLI.hpp>
 #include <unistd.h>
 
-#include <fstream>
+#include <algorithm>
+#include <cstdio>
 #include <iostream>
 
 #include "cosim/process_main.h"
+#include "cosim/provenance.h"
+#include "tools/cli_util.h"
 #include "tools/compare.h"
 #include "tools/launcher.h"
 #include "tools/log_analysis.h"
@@ -14,27 +17,92 @@
 #include "tools/log_export.h"
 #include "tools/model_probe.h"
 #include "tools/omni_model_probe.h"
+#include "tools/run_info.h"
+#include "tools/scenario_catalog.h"
 #include "tools/sweep.h"
 #include "vehicles/builtin_vehicles.h"
 
+namespace {
+
+using namespace aerocosim;
+
+std::vector<std::string> subcommandNames(const CLI::App& app) {
+  std::vector<std::string> names;
+  for (const auto* sub : app.get_subcommands([](const CLI::App*) { return true; })) names.push_back(sub->get_name());
+  return names;
+}
+
+/// A command line CLI11 refused: its message, then what was probably meant (a command or an
+/// option with a typo), on stderr; exit code 2.
+int usageError(const CLI::App& app, const CLI::ParseError& e, int argc, char** argv) {
+  // Commands: each word names a subcommand of the one before, until one without subcommands.
+  const CLI::App* node = &app;
+  std::string path = "aerocosim";
+  for (int i = 1; i < argc; ++i) {
+    const std::string word = argv[i];
+    if (word.empty() || word[0] == '-') continue;
+    const auto names = subcommandNames(*node);
+    if (names.empty()) break;
+    if (std::find(names.begin(), names.end(), word) == names.end()) {
+      std::cerr << path << ": '" << word << "' is not a command" << didYouMean(word, names) << "; `" << path
+                << " --help` lists them" << std::endl;
+      return 2;
+    }
+    node = node->get_subcommand(word);
+    path += " " + word;
+  }
+  std::cerr << path << ": " << e.what() << std::endl;
+  // Options: each --word that the command does not know, with the nearest one it does.
+  std::vector<std::string> known;
+  for (const auto* opt : node->get_options())
+    for (const auto& n : opt->get_lnames()) known.push_back("--" + n);
+  for (int i = 1; i < argc; ++i) {
+    std::string word = argv[i];
+    if (word.rfind("--", 0) != 0 || word.size() == 2) continue;
+    word = word.substr(0, word.find('='));
+    if (node->get_option_no_throw(word) || app.get_option_no_throw(word)) continue;
+    std::cerr << "  " << word << " is not an option of `" << path << "`" << didYouMean(word, known) << std::endl;
+  }
+  std::cerr << "  `" << path << " --help` says what it takes" << std::endl;
+  return 2;
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
   aerocosim::registerBuiltinVehicles();
-  using namespace aerocosim;
   CLI::App app{"aerocosim: co-simulation of aerial manipulators over LCM"};
   app.require_subcommand(1);
+  app.set_version_flag("--version", "aerocosim " + versionLine(), "print the version, git revision and build, then exit");
 
   RunOptions run;
-  uint64_t seed = 0;
+  std::string seed_text;
+  std::vector<std::string> set_texts;
   auto* run_cmd = app.add_subcommand("run", "run a scenario (plant, sensor, controller, logger)");
-  run_cmd->add_option("scenario", run.scenario_path, "scenario YAML")->required();
+  run_cmd->add_option("scenario", run.scenario_path,
+                      "scenario YAML, or a scenario's name (e.g. rc_tracking; `aerocosim scenarios` lists them)")
+      ->required();
   run_cmd->add_option("--out", run.out_dir, "run directory (default runs/<name>-seed<seed>)");
-  auto* seed_opt = run_cmd->add_option("--seed", seed, "override the scenario's seed");
+  auto* seed_opt = run_cmd->add_option("--seed", seed_text, "override the scenario's seed (an integer >= 0; same as --set seed=N)");
+  run_cmd->add_option("--set", set_texts,
+                      "KEY=VALUE: override a key of the resolved scenario (repeatable; the keys of `sweep --vary`), "
+                      "e.g. --set vehicle.params.d1[0]=0.05 --set duration_s=2");
   run_cmd->add_flag("--inprocess", run.inprocess, "all components in one process over memq://");
   run_cmd->add_flag("--netns", run.netns, "run in a private network namespace (root)");
   run_cmd->add_option("--lcm-url", run.lcm_url, "LCM URL of a multi-process run");
   run_cmd->add_flag("--no-progress", [&](int64_t) { run.progress = false; }, "no progress line");
   run_cmd->add_option("--pace", run.pace, "run at most this many times real time (1: live, for lcm-spy)")
       ->check(finiteNonNegative());
+
+  auto* scenarios_cmd = app.add_subcommand("scenarios", "list the scenarios `run NAME` finds, with their descriptions");
+
+  std::string info_dir;
+  bool info_json = false;
+  auto* info_cmd = app.add_subcommand(
+      "info", "what a run directory holds: vehicle, scenario, seed, status, channels and rates, provenance "
+              "(exit 1 if the run is not complete, 2 if DIR is not a run directory)");
+  info_cmd->add_option("dir", info_dir, "run directory")->required();
+  info_cmd->add_flag("--json", info_json, "print JSON");
 
   std::string analyze_dir;
   bool analyze_json = false;
@@ -100,12 +168,13 @@ int main(int argc, char** argv) {
   SweepOptions sweep;
   std::vector<std::string> sweep_axes;
   auto* sweep_cmd = app.add_subcommand("sweep", "run a scenario over a grid of values, in parallel, and tabulate");
-  sweep_cmd->add_option("scenario", sweep.scenario_path, "scenario YAML")->required();
+  sweep_cmd->add_option("scenario", sweep.scenario_path, "scenario YAML, or a scenario's name")->required();
   sweep_cmd->add_option("--vary", sweep_axes, "KEY=V1,V2,... (repeat for a grid), e.g. vehicle.params.d1[0]=-0.08,0,0.08")
       ->required();
   sweep_cmd->add_option("--out", sweep.out_dir, "sweep directory")->required();
   sweep_cmd->add_option("--jobs", sweep.jobs, "points run at a time (default: the number of cores)");
   sweep_cmd->add_flag("--keep-logs", sweep.keep_logs, "keep every point's log.lcm");
+  sweep_cmd->add_flag("--no-progress", [&](int64_t) { sweep.progress = false; }, "no \"points done\" line");
   sweep_cmd->add_option("--unstable-error", sweep.unstable_error_m, "max position error [m] that marks a point unstable");
   sweep.jobs = static_cast<int>(std::max(1L, sysconf(_SC_NPROCESSORS_ONLN)));
 
@@ -115,15 +184,43 @@ int main(int argc, char** argv) {
 
   try {
     app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
+  } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    return usageError(app, e, argc, argv);
   }
 
   if (*run_cmd) {
-    if (*seed_opt) run.seed = seed;
+    try {
+      run.scenario_path = findScenario(run.scenario_path);
+      for (const auto& t : set_texts) run.overrides.push_back(parseOverride(t, "--set"));
+      if (*seed_opt && seed_text.empty()) throw std::invalid_argument("--seed needs an integer >= 0, e.g. --seed 3");
+      if (*seed_opt) run.overrides.push_back(Override{"seed", seed_text});
+    } catch (const std::exception& e) {
+      std::cerr << "aerocosim run: " << e.what() << std::endl;
+      return 2;
+    }
     run.argv.assign(argv, argv + argc);
     return runCommand(run);
   }
+  if (*scenarios_cmd) {
+    const auto all = listScenarios();
+    std::size_t width = 0;
+    for (const auto& e : all) width = std::max(width, e.name.size());
+    for (const auto& e : all) std::printf("%-*s  %s\n", static_cast<int>(width), e.name.c_str(), e.description.c_str());
+    if (all.empty()) {
+      std::string where;
+      for (const auto& d : scenarioDirectories()) where += " " + d;
+      std::cerr << "aerocosim scenarios: no scenario found in:" << where << std::endl;
+      return 1;
+    }
+    return 0;
+  }
+  if (*info_cmd) return infoCommand(info_dir, info_json);
   if (*analyze_cmd) {
     try {
       const RunMetrics m = analyzeRun(analyze_dir);
@@ -153,10 +250,17 @@ int main(int argc, char** argv) {
         std::cerr << "aerocosim export: " << export_out << " exists; choose another --out (nothing was overwritten)" << std::endl;
         return 2;
       }
-      std::ofstream out(export_out);
-      const long rows = exportRunCsv(export_dir, out);
-      out.close();
-      if (!out) throw std::runtime_error("cannot write " + export_out);
+      // The file appears only once the log was read: a bad run directory leaves nothing behind;
+      // an incomplete log keeps the rows it had (and says so).
+      OutputFile out(export_out);
+      long rows = 0;
+      try {
+        rows = exportRunCsv(export_dir, out.stream());
+      } catch (const IncompleteLog&) {
+        out.commit();
+        throw;
+      }
+      out.commit();
       std::cerr << "aerocosim export: " << rows << " rows in " << export_out << std::endl;
       return 0;
     } catch (const std::exception& e) {
@@ -166,8 +270,9 @@ int main(int argc, char** argv) {
   }
   if (*sweep_cmd) {
     try {
+      sweep.scenario_path = findScenario(sweep.scenario_path);
       for (const auto& a : sweep_axes) sweep.axes.push_back(parseSweepAxis(a));
-    } catch (const std::invalid_argument& e) {
+    } catch (const std::exception& e) {
       std::cerr << "aerocosim sweep: " << e.what() << std::endl;
       return 2;
     }

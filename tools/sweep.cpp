@@ -3,7 +3,6 @@
 #include <nlohmann/json.hpp>
 #include <sys/wait.h>
 #include <unistd.h>
-#include <yaml-cpp/yaml.h>
 
 #include <cmath>
 #include <cstdio>
@@ -15,7 +14,9 @@
 #include <stdexcept>
 
 #include "cosim/scenario.h"
+#include "tools/cli_util.h"
 #include "tools/launcher.h"
+#include "tools/scenario_overrides.h"
 
 namespace aerocosim {
 namespace {
@@ -39,31 +40,6 @@ std::vector<std::string> splitTopLevel(const std::string& s) {
   return out;
 }
 
-/// The node at a dotted path with optional [i] indices; throws naming the path if absent.
-YAML::Node nodeAt(YAML::Node root, const std::string& key) {
-  YAML::Node node = root;
-  std::stringstream ss(key);
-  std::string part, walked;
-  while (std::getline(ss, part, '.')) {
-    int index = -1;
-    const auto br = part.find('[');
-    std::string name = part;
-    if (br != std::string::npos) {
-      name = part.substr(0, br);
-      index = std::stoi(part.substr(br + 1));
-    }
-    walked += (walked.empty() ? "" : ".") + name;
-    if (!node.IsMap() || !node[name]) throw std::invalid_argument("no key '" + walked + "' in the scenario");
-    node.reset(node[name]);
-    if (index >= 0) {
-      if (!node.IsSequence() || index >= static_cast<int>(node.size()))
-        throw std::invalid_argument("'" + walked + "' has no element [" + std::to_string(index) + "]");
-      node.reset(node[index]);
-    }
-  }
-  return node;
-}
-
 struct Point {
   std::vector<std::string> values;
   std::string dir;
@@ -84,12 +60,10 @@ std::string firstLineOf(const std::string& path) {
 }  // namespace
 
 SweepAxis parseSweepAxis(const std::string& text) {
-  const auto eq = text.find('=');
-  if (eq == std::string::npos || eq == 0 || eq + 1 >= text.size())
-    throw std::invalid_argument("--vary needs KEY=V1,V2,... (e.g. vehicle.params.d1[0]=-0.08,0,0.08), got '" + text + "'");
+  const Override o = parseOverride(text, "--vary");
   SweepAxis a;
-  a.key = text.substr(0, eq);
-  a.values = splitTopLevel(text.substr(eq + 1));
+  a.key = o.key;
+  a.values = splitTopLevel(o.value);
   for (const auto& v : a.values)
     if (v.empty()) throw std::invalid_argument("--vary " + a.key + ": empty value in '" + text + "'");
   return a;
@@ -99,7 +73,7 @@ int sweepCommand(const SweepOptions& o) {
   std::vector<Point> points;
   std::string base_text;
   try {
-    base_text = dumpScenario(loadScenarioFile(o.scenario_path));
+    base_text = dumpScenario(loadScenarioFile(o.scenario_path));  // the resolved scenario: every key there
     if (o.axes.empty()) throw std::invalid_argument("give at least one --vary KEY=V1,V2,...");
     // The cartesian product of the axes, first axis slowest.
     std::vector<std::vector<std::string>> combos{{}};
@@ -115,24 +89,23 @@ int sweepCommand(const SweepOptions& o) {
     }
     if (std::filesystem::exists(o.out_dir))
       throw std::invalid_argument(o.out_dir + " already exists; choose another --out (nothing was overwritten)");
+    // Every point is valid before anything is written or run.
+    std::vector<std::string> texts;
     for (std::size_t i = 0; i < combos.size(); ++i) {
-      YAML::Node root = YAML::Load(base_text);
-      for (std::size_t a = 0; a < o.axes.size(); ++a) {
-        YAML::Node target = nodeAt(root, o.axes[a].key);
-        target = YAML::Load(combos[i][a]);
-      }
-      YAML::Emitter em;
-      em << root;
-      const std::string text = std::string(em.c_str()) + "\n";
+      std::vector<Override> sets;
+      for (std::size_t a = 0; a < o.axes.size(); ++a) sets.push_back(Override{o.axes[a].key, combos[i][a]});
+      texts.push_back(applyOverrides(base_text, sets));
       char name[32];
       std::snprintf(name, sizeof(name), "point-%03zu", i);
       Point p;
       p.values = combos[i];
       p.dir = o.out_dir + "/" + name;
-      std::filesystem::create_directories(p.dir);  // throws filesystem_error naming the path
-      parseScenario(text, p.dir + "/scenario-in.yaml");  // every point is valid before anything runs
-      std::ofstream(p.dir + "/scenario-in.yaml") << text;
+      parseScenario(texts.back(), o.scenario_path + ", sweep point " + std::to_string(i) + " (" + describe(sets) + ")");
       points.push_back(p);
+    }
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      std::filesystem::create_directories(points[i].dir);  // throws filesystem_error naming the path
+      std::ofstream(points[i].dir + "/scenario-in.yaml") << texts[i];
     }
   } catch (const ScenarioError& e) {
     std::cerr << "aerocosim sweep: " << e.what() << std::endl;
@@ -144,6 +117,7 @@ int sweepCommand(const SweepOptions& o) {
 
   // Run the points, `jobs` at a time, each `aerocosim run --inprocess` in its own process.
   const std::string self = executableDir() + "/aerocosim";
+  const bool progress = o.progress && isatty(STDERR_FILENO);
   std::size_t next = 0, running = 0, done = 0;
   while (done < points.size()) {
     while (running < static_cast<std::size_t>(std::max(1, o.jobs)) && next < points.size()) {
@@ -166,10 +140,10 @@ int sweepCommand(const SweepOptions& o) {
       p.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
       --running;
       ++done;
-      if (isatty(STDERR_FILENO)) std::fprintf(stderr, "\r  sweep: %zu / %zu points done ", done, points.size());
+      if (progress) std::fprintf(stderr, "\r  sweep: %zu / %zu points done ", done, points.size());
     }
   }
-  if (isatty(STDERR_FILENO)) std::fprintf(stderr, "\n");
+  if (progress) std::fprintf(stderr, "\n");
 
   // Tabulate: the vehicle's headline metrics (its analyzer names them), then the effort of
   // each input, for every point; failed points keep their row, with the first error line.
@@ -231,7 +205,7 @@ int sweepCommand(const SweepOptions& o) {
     } else {
       for (const auto& c : columns) {
         const double v = p.summary.value(nlohmann::json::json_pointer(c.second), 0.0);
-        csv << "," << v;
+        csv << "," << shortestNumber(v);
         std::printf(" %14.6g", v);
       }
     }

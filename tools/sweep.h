@@ -22,6 +22,7 @@ struct SweepOptions {
   std::vector<SweepAxis> axes;
   int jobs = 2;
   bool keep_logs = false;
+  bool progress = true;  ///< "points done" on a terminal
   double unstable_error_m = 0.5;  ///< a point whose max position error exceeds this is unstable
 };
 

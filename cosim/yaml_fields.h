@@ -21,6 +21,8 @@
 #include <string>
 #include <vector>
 
+#include "cosim/number_text.h"
+
 namespace aerocosim {
 
 /// Bad scenario input; the message names the file, the key and the fix.
@@ -224,7 +226,14 @@ class FieldWriter {
   YAML::Emitter& emitter() { return out_; }
 
  private:
-  void write(double x) { out_ << x; }
+  void write(double x) { writeNumber(x); }
+  /// Shortest round-trip text (0.05, not 0.050000000000000003); YAML's own .inf / .nan otherwise.
+  void writeNumber(double x) {
+    if (std::isfinite(x))
+      out_ << shortestNumber(x);
+    else
+      out_ << x;
+  }
   void write(int64_t x) { out_ << x; }
   void write(uint64_t x) { out_ << x; }
   void write(bool x) { out_ << x; }
@@ -234,7 +243,7 @@ class FieldWriter {
   template <int N>
   void write(const Eigen::Matrix<double, N, 1>& v) {
     out_ << YAML::Flow << YAML::BeginSeq;
-    for (int i = 0; i < N; ++i) out_ << v[i];
+    for (int i = 0; i < N; ++i) writeNumber(v[i]);
     out_ << YAML::EndSeq;
   }
   YAML::Emitter& out_;

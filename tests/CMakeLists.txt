@@ -112,3 +112,23 @@ set_tests_properties(Runs.StoppedComponentAndSignalsEndTheRunCleanly PROPERTIES 
 add_test(NAME Runs.ReplayOfAnEarlierLogDuringARunIsIgnored
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/replay_during_a_run.sh ${PROJECT_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR})
 set_tests_properties(Runs.ReplayOfAnEarlierLogDuringARunIsIgnored PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
+
+# The command line's habits (did you mean, shortest numbers, output files, --set key paths).
+add_executable(test_tools tools/test_cli_util.cpp)
+target_link_libraries(test_tools PRIVATE aerocosim_tools aerocosim_test_main)
+target_compile_definitions(test_tools PRIVATE AEROCOSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(test_tools)
+
+# The real command line as a person uses it: --version and provenance, info, --set, scenarios
+# by name, usage errors, export's output file.
+add_executable(test_cli integration/test_cli.cpp)
+target_include_directories(test_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(test_cli PRIVATE nlohmann_json::nlohmann_json GTest::gtest_main)
+target_compile_definitions(test_cli PRIVATE
+  AEROCOSIM_BIN_DIR="${PROJECT_BINARY_DIR}/bin"
+  AEROCOSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  AEROCOSIM_TEST_OUT_DIR="${PROJECT_BINARY_DIR}/test-runs"
+  AEROCOSIM_VERSION="${PROJECT_VERSION}"
+  AEROCOSIM_CMAKE_COMMAND="${CMAKE_COMMAND}")
+add_dependencies(test_cli aerocosim aerocosim-plant aerocosim-sensor aerocosim-controller aerocosim-logger)
+gtest_discover_tests(test_cli PROPERTIES TIMEOUT 300)

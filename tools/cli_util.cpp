@@ -3,8 +3,6 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <charconv>
-#include <cmath>
 #include <cstdio>
 #include <stdexcept>
 
@@ -45,14 +43,6 @@ std::string closestMatch(const std::string& word, const std::vector<std::string>
 std::string didYouMean(const std::string& word, const std::vector<std::string>& candidates) {
   const std::string m = closestMatch(word, candidates);
   return m.empty() ? "" : " (did you mean '" + m + "'?)";
-}
-
-std::string shortestNumber(double x) {
-  if (std::isnan(x)) return "nan";
-  if (std::isinf(x)) return x > 0 ? "inf" : "-inf";
-  char buf[64];
-  const auto r = std::to_chars(buf, buf + sizeof(buf), x);
-  return std::string(buf, r.ptr);
 }
 
 OutputFile::OutputFile(std::string path)

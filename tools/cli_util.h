@@ -1,11 +1,13 @@
 #pragma once
 /// @file
-/// Small habits of the command line shared by its tools: a "did you mean" hint, numbers in
-/// their shortest round-trip form, and output files that appear only when complete.
+/// Small habits of the command line shared by its tools: a "did you mean" hint and output
+/// files that appear only when complete (numbers: cosim/number_text.h).
 
 #include <fstream>
 #include <string>
 #include <vector>
+
+#include "cosim/number_text.h"  // shortestNumber
 
 namespace aerocosim {
 
@@ -14,10 +16,6 @@ namespace aerocosim {
 std::string closestMatch(const std::string& word, const std::vector<std::string>& candidates);
 /// " (did you mean 'x'?)" for closestMatch, or "".
 std::string didYouMean(const std::string& word, const std::vector<std::string>& candidates);
-
-/// The shortest text that reads back as exactly `x` ("0.2", not "0.20000000000000001");
-/// "nan", "inf", "-inf" for the non-finite.
-std::string shortestNumber(double x);
 
 /// A file written through a temporary beside it and renamed into place by commit(): a
 /// command that fails before committing leaves nothing behind (no empty or half file, and an

@@ -1,0 +1,298 @@
+// The command line as a person uses it: --version and provenance, `info`, `--set`, scenarios by
+// name, usage errors, and no file left behind by a command that fails.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <regex>
+
+#include "integration/run_helpers.h"
+
+namespace aerocosim::testing {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string firstLine(const std::string& text) { return text.substr(0, text.find('\n')); }
+
+std::string hostName() {
+  char buf[256] = {0};
+  gethostname(buf, sizeof(buf) - 1);
+  return buf;
+}
+
+/// `git` in the source tree, or "" where there is no git or no repository.
+std::string git(const std::string& args) {
+  const CommandResult r = runCommand("git -C '" AEROCOSIM_SOURCE_DIR "' " + args);
+  return r.exit_code == 0 ? r.output : "";
+}
+
+/// A short run of a shipped scenario (by name), in one process.
+std::string shortRun(const std::string& dir, const std::string& name, const std::string& extra = "") {
+  const std::string out = dir + "/" + name;
+  const CommandResult r =
+      runCommand(aerocosim() + " run " + name + " --inprocess --no-progress --set duration_s=1 --out " + out + " " + extra);
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  return out;
+}
+
+TEST(Cli, VersionNamesTheRevisionOfTheTreeAsBuilt) {
+  const CommandResult r = runCommand(aerocosim() + " --version");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(r.output.rfind("aerocosim " AEROCOSIM_VERSION " (revision ", 0), 0u) << r.output;
+  EXPECT_NE(r.output.find(" build of "), std::string::npos) << r.output;
+  const std::string head = firstLine(git("rev-parse --short=12 HEAD"));
+  if (head.empty()) GTEST_SKIP() << "no git repository here: the revision is 'unknown'";
+  const bool dirty = !git("status --porcelain --untracked-files=no").empty();
+  EXPECT_NE(r.output.find("revision " + head + (dirty ? "-dirty," : ",")), std::string::npos)
+      << r.output << " (expected " << head << (dirty ? " dirty" : " clean") << "; rebuild after changing the tree)";
+}
+
+TEST(Cli, BuildInfoIsRewrittenOnlyWhenItChanges) {
+  const std::string dir = freshDir("build-info");
+  const std::string out = dir + "/build_info.cpp";
+  const std::string gen = std::string(AEROCOSIM_CMAKE_COMMAND) + " -DSOURCE_DIR=" AEROCOSIM_SOURCE_DIR " -DOUT=" + out +
+                          " -DBUILD_TYPE=Release";
+  const std::string script = " -P " AEROCOSIM_SOURCE_DIR "/cmake/build_info.cmake";
+  ASSERT_EQ(runCommand(gen + " -DVERSION=1.2.3" + script).exit_code, 0);
+  const auto first = fs::last_write_time(out);
+  ASSERT_EQ(runCommand("sleep 0.05").exit_code, 0);
+  ASSERT_EQ(runCommand(gen + " -DVERSION=1.2.3" + script).exit_code, 0);
+  EXPECT_EQ(fs::last_write_time(out), first) << "unchanged: not rewritten (nothing relinks)";
+  ASSERT_EQ(runCommand(gen + " -DVERSION=1.2.4" + script).exit_code, 0);
+  EXPECT_NE(fs::last_write_time(out), first) << "changed: rewritten";
+  std::ifstream in(out);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("kVersion = \"1.2.4\""), std::string::npos) << text;
+  EXPECT_NE(text.find("kBuildType = \"Release\""), std::string::npos) << text;
+}
+
+TEST(Cli, InfoDescribesRunsOfBothVehiclesWithTheirProvenance) {
+  const std::string dir = freshDir("info");
+  const std::string version = runCommand(aerocosim() + " --version").output;
+  for (const std::string name : {"rc_tracking", "omni_pjd1"}) {
+    const std::string run = shortRun(dir, name, "--seed 5");
+    const CommandResult human = runCommand(aerocosim() + " info " + run);
+    EXPECT_EQ(human.exit_code, 0) << human.output;
+    EXPECT_NE(human.output.find("status:        complete"), std::string::npos) << human.output;
+    EXPECT_NE(human.output.find("PLANT_STATE          plant_state_t"), std::string::npos) << human.output;
+    const CommandResult r = runCommand(aerocosim() + " info --json " + run + " 2>/dev/null");
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    const auto j = nlohmann::json::parse(r.output);
+    const bool omni = name == "omni_pjd1";
+    EXPECT_EQ(j["vehicle"], omni ? "omni_mav" : "pvtol_arm");
+    EXPECT_EQ(j["variant_key"], omni ? "design" : "case");
+    EXPECT_EQ(j["case"], omni ? "PJD1" : "RC");
+    EXPECT_EQ(j["scenario"]["name"], name);
+    EXPECT_EQ(j["scenario"]["file"], AEROCOSIM_SOURCE_DIR "/scenarios/" + name + ".yaml");
+    EXPECT_EQ(j["seed"], 5);
+    EXPECT_EQ(j["status"], "complete");
+    EXPECT_EQ(j["ticks"]["expected"], 1000);
+    EXPECT_EQ(j["ticks"]["last_logged"], 1000);
+    EXPECT_DOUBLE_EQ(j["duration_s"]["logged"].get<double>(), 1.0);
+    EXPECT_EQ(j["log_bytes"].get<int64_t>(), static_cast<int64_t>(fs::file_size(run + "/log.lcm")));
+    std::map<std::string, nlohmann::json> channels;
+    for (const auto& c : j["channels"]) channels[c["name"].get<std::string>()] = c;
+    EXPECT_EQ(channels["PLANT_STATE"]["type"], "plant_state_t");
+    EXPECT_EQ(channels["PLANT_STATE"]["messages"], 1001);
+    EXPECT_NEAR(channels["PLANT_STATE"]["rate_hz"].get<double>(), 1000.0, 1e-6);
+    EXPECT_EQ(channels["RUN_META"]["messages"], 1);
+    EXPECT_TRUE(channels["RUN_META"]["rate_hz"].is_null());
+    const std::string position = omni ? "OMNI_POSITION" : "SENSOR_POSITION";
+    EXPECT_EQ(channels[position]["type"], omni ? "omni_position_t" : "sensor_position_t");
+    EXPECT_NEAR(channels[position]["rate_hz"].get<double>(), 30.0, 0.5);
+    // Provenance: the build that ran (as --version says), this host, the launch as typed.
+    for (const auto& p : {j["provenance"], j["launcher_provenance"], readJson(run + "/summary.json")["provenance"]}) {
+      EXPECT_NE(version.find("revision " + p["revision"].get<std::string>() + (p["dirty"].get<bool>() ? "-dirty" : "")),
+                std::string::npos) << p.dump() << " vs " << version;
+      EXPECT_EQ(p["version"], AEROCOSIM_VERSION);
+      EXPECT_EQ(p["host"], hostName());
+      EXPECT_FALSE(p["build_type"].get<std::string>().empty());
+      EXPECT_TRUE(std::regex_match(p["build_date"].get<std::string>(), std::regex("\\d{4}-\\d\\d-\\d\\d"))) << p.dump();
+      EXPECT_TRUE(std::regex_match(p["started_utc"].get<std::string>(),
+                                   std::regex("\\d{4}-\\d\\d-\\d\\dT\\d\\d:\\d\\d:\\d\\dZ"))) << p.dump();
+      EXPECT_EQ(p["command_line"], aerocosim() + " run " + name + " --inprocess --no-progress --set duration_s=1 --out " +
+                                       run + " --seed 5");
+    }
+  }
+}
+
+TEST(Cli, InfoSaysTruncatedOrFailedAndRefusesWhatIsNoRun) {
+  const std::string dir = freshDir("info-bad");
+  const std::string whole = shortRun(dir, "rc_tracking");
+  const auto size = fs::file_size(whole + "/log.lcm");
+  // A copy cut in the middle of an event: what it holds is shown, and it says truncated.
+  fs::create_directories(dir + "/cut");
+  fs::copy_file(whole + "/summary.json", dir + "/cut/summary.json");
+  ASSERT_EQ(runCommand("head -c " + std::to_string(size / 2 + 13) + " " + whole + "/log.lcm > " + dir + "/cut/log.lcm")
+                .exit_code,
+            0);
+  const CommandResult cut = runCommand(aerocosim() + " info " + dir + "/cut");
+  EXPECT_EQ(cut.exit_code, 1) << cut.output;
+  EXPECT_NE(cut.output.find("status:        truncated"), std::string::npos) << cut.output;
+  EXPECT_NE(cut.output.find("the log ends at tick"), std::string::npos) << cut.output;
+  EXPECT_NE(cut.output.find("not whole events"), std::string::npos) << cut.output;
+  EXPECT_NE(cut.output.find("PLANT_STATE"), std::string::npos) << "still shows the channels: " << cut.output;
+  // A failed run says so, with the launcher's reason.
+  fs::create_directories(dir + "/failed");
+  fs::copy_file(whole + "/log.lcm", dir + "/failed/log.lcm");
+  auto summary = readJson(whole + "/summary.json");
+  summary["status"] = "failed";
+  summary["reason"] = "the controller process exited with code 1";
+  writeText(dir + "/failed/summary.json", summary.dump());
+  const CommandResult failed = runCommand(aerocosim() + " info " + dir + "/failed");
+  EXPECT_EQ(failed.exit_code, 1) << failed.output;
+  EXPECT_NE(failed.output.find("status:        failed (the controller process exited with code 1)"), std::string::npos)
+      << failed.output;
+  // Only the log, whole: complete, and it says the summary is missing.
+  fs::create_directories(dir + "/bare");
+  fs::copy_file(whole + "/log.lcm", dir + "/bare/log.lcm");
+  const CommandResult bare = runCommand(aerocosim() + " info " + dir + "/bare");
+  EXPECT_EQ(bare.exit_code, 0) << bare.output;
+  EXPECT_NE(bare.output.find("no summary.json"), std::string::npos) << bare.output;
+  // Garbage, and what is no run directory at all.
+  fs::create_directories(dir + "/garbage");
+  ASSERT_EQ(runCommand("head -c 100000 /dev/urandom > " + dir + "/garbage/log.lcm").exit_code, 0);
+  const CommandResult garbage = runCommand(aerocosim() + " info " + dir + "/garbage");
+  EXPECT_EQ(garbage.exit_code, 1) << garbage.output;
+  EXPECT_NE(garbage.output.find("not readable as an aerocosim log"), std::string::npos) << garbage.output;
+  const CommandResult missing = runCommand(aerocosim() + " info " + dir + "/nowhere");
+  EXPECT_EQ(missing.exit_code, 2) << missing.output;
+  EXPECT_NE(missing.output.find(dir + "/nowhere: no such directory"), std::string::npos) << missing.output;
+  const CommandResult empty = runCommand(aerocosim() + " info " + dir + "/cut/..");
+  EXPECT_EQ(empty.exit_code, 2) << empty.output;
+  EXPECT_NE(empty.output.find("holds no log.lcm"), std::string::npos) << empty.output;
+}
+
+TEST(Cli, SetOverridesKeysAndTheRunDirectoryShowsThem) {
+  const std::string dir = freshDir("set");
+  const CommandResult r = runCommand(aerocosim() + " run rg_tracking --inprocess --no-progress --out " + dir +
+                                     "/a --set 'vehicle.params.d1[0]=0.05' --set duration_s=0.5 --seed 3");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  std::ifstream in(dir + "/a/scenario.yaml");
+  const std::string resolved((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(resolved.find("d1: [0.05, 0.04]"), std::string::npos) << resolved;
+  EXPECT_NE(resolved.find("\nduration_s: 0.5\n"), std::string::npos) << resolved;
+  EXPECT_NE(resolved.find("\nseed: 3\n"), std::string::npos) << resolved;
+  const auto summary = readJson(dir + "/a/summary.json");
+  EXPECT_EQ(summary["seed"], 3);
+  EXPECT_EQ(summary["expected_ticks"], 500);
+  // A key the scenario does not have, or a value it does not allow: exit 2, named, nothing written.
+  const CommandResult key = runCommand(aerocosim() + " run rg_tracking --out " + dir + "/b --set vehicle.parms.ke=3");
+  EXPECT_EQ(key.exit_code, 2) << key.output;
+  EXPECT_NE(key.output.find("no key 'vehicle.parms' in the scenario (did you mean 'vehicle.params'?)"), std::string::npos)
+      << key.output;
+  const CommandResult value = runCommand(aerocosim() + " run rg_tracking --out " + dir + "/b --set vehicle.params.m1=-1");
+  EXPECT_EQ(value.exit_code, 2) << value.output;
+  EXPECT_NE(value.output.find("vehicle.params.m1"), std::string::npos) << value.output;
+  const CommandResult form = runCommand(aerocosim() + " run rg_tracking --out " + dir + "/b --set seed");
+  EXPECT_EQ(form.exit_code, 2) << form.output;
+  EXPECT_NE(form.output.find("--set needs KEY=VALUE"), std::string::npos) << form.output;
+  EXPECT_FALSE(fs::exists(dir + "/b")) << "nothing written for bad input";
+}
+
+TEST(Cli, SeedsMustBeNonNegativeIntegers) {
+  const std::string dir = freshDir("seed");
+  for (const std::string bad : {"-3", "abc", "3.5", "''"}) {
+    const CommandResult r = runCommand(aerocosim() + " run rc_tracking --out " + dir + "/a --seed " + bad);
+    EXPECT_EQ(r.exit_code, 2) << bad << ": " << r.output;
+    EXPECT_NE(r.output.find("seed"), std::string::npos) << r.output;
+  }
+  writeText(dir + "/negative.yaml", "seed: -1\n");
+  const std::string sc = scenarioWith(dir, "rc_tracking.yaml", "seed: 7", "seed: -1");
+  const CommandResult file = runCommand(aerocosim() + " run " + sc + " --out " + dir + "/a");
+  EXPECT_EQ(file.exit_code, 2) << file.output;
+  EXPECT_NE(file.output.find("seed: must be a non-negative integer"), std::string::npos) << file.output;
+  EXPECT_FALSE(fs::exists(dir + "/a"));
+}
+
+TEST(Cli, ScenariosAreListedAndFoundByName) {
+  const CommandResult list = runCommand(aerocosim() + " scenarios");
+  ASSERT_EQ(list.exit_code, 0) << list.output;
+  std::ifstream in(scenarioPath("rc_tracking.yaml"));
+  std::string first;
+  std::getline(in, first);
+  ASSERT_EQ(first.rfind("# ", 0), 0u);
+  EXPECT_TRUE(std::regex_search(list.output, std::regex("(^|\n)rc_tracking +" + std::regex_replace(first.substr(2), std::regex(R"([.^$|()\[\]{}*+?\\])"), R"(\$&)") + "\n")))
+      << list.output;
+  EXPECT_NE(list.output.find("\nomni_pjd2 "), std::string::npos) << list.output;
+  // A scenario of one's own in the current directory is found by name, and listed.
+  const std::string dir = freshDir("by-name");
+  const std::string own = scenarioWith(dir, "rc_tracking.yaml", "name: rc_tracking", "name: my_case");
+  fs::rename(own, dir + "/my_case.yaml");
+  writeText(dir + "/notes.yaml", "# not a scenario\nfoo: 1\n");
+  const CommandResult mine = runCommand("cd " + dir + " && " + aerocosim() + " scenarios");
+  EXPECT_NE(mine.output.find("my_case "), std::string::npos) << mine.output;
+  EXPECT_EQ(mine.output.find("notes"), std::string::npos) << "only files that read as scenarios: " << mine.output;
+  const CommandResult run = runCommand("cd " + dir + " && " + aerocosim() +
+                                       " run my_case --inprocess --no-progress --set duration_s=0.2 --out out");
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_EQ(readJson(dir + "/out/summary.json")["scenario"], dir + "/my_case.yaml");
+  const CommandResult typo = runCommand(aerocosim() + " run rc_trackng --out " + dir + "/x");
+  EXPECT_EQ(typo.exit_code, 2) << typo.output;
+  EXPECT_NE(typo.output.find("did you mean 'rc_tracking'?"), std::string::npos) << typo.output;
+  EXPECT_FALSE(fs::exists(dir + "/x"));
+}
+
+TEST(Cli, UsageErrorsExitTwoWithAHint) {
+  const struct {
+    std::string args, hint;
+  } cases[] = {
+      {"rn rc_tracking", "'rn' is not a command (did you mean 'run'?)"},
+      {"infos x", "(did you mean 'info'?)"},
+      {"model accell --case RC", "'accell' is not a command (did you mean 'accel'?)"},
+      {"run rc_tracking --sed 3", "--sed is not an option of `aerocosim run` (did you mean '--seed'?)"},
+      {"sweep rc_tracking --vary seed=1,2 --out /nonexistent/x --no-progres", "(did you mean '--no-progress'?)"},
+      {"info", "dir is required"},
+      {"run rc_tracking --pace nan", "--pace"},
+      {"", "A subcommand is required"},
+  };
+  for (const auto& c : cases) {
+    const CommandResult r = runCommand(aerocosim() + " " + c.args);
+    EXPECT_EQ(r.exit_code, 2) << c.args << ": " << r.output;
+    EXPECT_NE(r.output.find(c.hint), std::string::npos) << c.args << ": " << r.output;
+  }
+  for (const std::string cmd : {"info", "scenarios", "run", "sweep", "export"}) {
+    const CommandResult help = runCommand(aerocosim() + " " + cmd + " --help");
+    EXPECT_EQ(help.exit_code, 0) << help.output;
+    EXPECT_NE(help.output.find("Usage:"), std::string::npos) << help.output;
+  }
+  EXPECT_NE(runCommand(aerocosim() + " run --help").output.find("--set"), std::string::npos);
+  EXPECT_NE(runCommand(aerocosim() + " sweep --help").output.find("--no-progress"), std::string::npos);
+  EXPECT_NE(runCommand(aerocosim() + " info --help").output.find("--json"), std::string::npos);
+}
+
+TEST(Cli, SweepProgressOnATerminalUnlessNoProgress) {
+  if (runCommand("command -v script").exit_code != 0) GTEST_SKIP() << "no script(1) to give the sweep a terminal";
+  const std::string dir = freshDir("sweep-progress");
+  const std::string sweep = aerocosim() + " sweep rc_tracking --vary duration_s=0.1 --jobs 1 --out " + dir;
+  const CommandResult shown = runCommand("script -qec '" + sweep + "/a' /dev/null");
+  ASSERT_EQ(shown.exit_code, 0) << shown.output;
+  EXPECT_NE(shown.output.find("1 / 1 points done"), std::string::npos) << shown.output;
+  const CommandResult quiet = runCommand("script -qec '" + sweep + "/b --no-progress' /dev/null");
+  ASSERT_EQ(quiet.exit_code, 0) << quiet.output;
+  EXPECT_EQ(quiet.output.find("points done"), std::string::npos) << quiet.output;
+}
+
+TEST(Cli, ExportWritesShortestNumbersAndNoFileForABadRunDirectory) {
+  const std::string dir = freshDir("export");
+  const CommandResult bad = runCommand(aerocosim() + " export " + dir + "/nonexistent --out " + dir + "/x.csv");
+  EXPECT_EQ(bad.exit_code, 1) << bad.output;
+  EXPECT_FALSE(fs::exists(dir + "/x.csv")) << "no empty file left behind";
+  std::vector<std::string> left;
+  for (const auto& f : fs::directory_iterator(dir)) left.push_back(f.path().string());
+  EXPECT_TRUE(left.empty()) << left[0];
+  const std::string run = shortRun(dir, "rc_tracking");
+  const CommandResult good = runCommand(aerocosim() + " export " + run + " --out " + dir + "/a.csv");
+  ASSERT_EQ(good.exit_code, 0) << good.output;
+  std::ifstream in(dir + "/a.csv");
+  std::string line;
+  for (int i = 0; i < 4; ++i) std::getline(in, line);  // the header, ticks 0, 1, 2
+  EXPECT_EQ(line.rfind("0.002,2,", 0), 0u) << line;
+  std::getline(in, line);
+  EXPECT_EQ(line.rfind("0.003,3,", 0), 0u) << "not 0.0030000000000000001: " << line;
+}
+
+}  // namespace
+}  // namespace aerocosim::testing

@@ -123,11 +123,14 @@ nlohmann::json runInfo(const std::string& run_dir) {
                        "; a log of another aerocosim version?)";
     }
   }
-  if (!have_meta)
-    throw std::runtime_error(path + ": not readable as an aerocosim log: " +
-                             (events == 0 ? std::string("no LCM event in its ") + std::to_string(file_bytes) + " bytes"
-                              : meta_problem.empty() ? std::to_string(events) + " LCM events but no RUN_META (another program's log, or cut before tick 0)"
-                                                     : meta_problem));
+  if (!have_meta) {
+    std::string why = meta_problem;
+    if (events == 0)
+      why = "no LCM event in its " + std::to_string(file_bytes) + " bytes";
+    else if (why.empty())
+      why = std::to_string(events) + " LCM events but no RUN_META (another program's log, or cut before tick 0)";
+    throw std::runtime_error(path + ": not readable as an aerocosim log: " + why);
+  }
 
   nlohmann::json j;
   j["run_dir"] = run_dir;

@@ -164,56 +164,65 @@ int sweepCommand(const SweepOptions& o) {
       columns.emplace_back("effort_" + it.key(), "/effort/" + it.key());
     break;
   }
-  nlohmann::json all = nlohmann::json::array();
-  std::ofstream csv(o.out_dir + "/sweep.csv");
-  csv << "point";
-  for (const auto& a : o.axes) csv << "," << a.key;
-  csv << ",status";
-  for (const auto& c : columns) csv << "," << c.first;
-  csv << "\n";
-  std::printf("%-6s", "point");
-  for (const auto& a : o.axes) std::printf(" %16s", a.key.c_str());
-  std::printf(" %-9s", "status");
-  for (const auto& c : columns) std::printf(" %14.14s", c.first.c_str());
-  std::printf("\n");
-  for (std::size_t i = 0; i < points.size(); ++i) {
-    Point& p = points[i];
-    nlohmann::json row;
-    for (std::size_t a = 0; a < o.axes.size(); ++a) row["values"][o.axes[a].key] = p.values[a];
-    if (p.exit_code == 0) {
-      row["summary"] = p.summary;
-    } else {
-      p.status = "diverged";
-      row["error"] = firstLineOf(p.dir + "/run.txt");
-    }
-    row["status"] = p.status;
-    all.push_back(row);
-    if (!o.keep_logs) std::remove((p.dir + "/run/log.lcm").c_str());
-    char name[32];
-    std::snprintf(name, sizeof(name), "%03zu", i);
-    csv << name;
-    std::printf("%-6s", name);
-    for (const auto& v : p.values) {
-      csv << ",\"" << v << "\"";
-      std::printf(" %16s", v.c_str());
-    }
-    csv << "," << p.status;
-    std::printf(" %-9s", p.status.c_str());
-    if (p.exit_code != 0) {
-      for (std::size_t c = 0; c < columns.size(); ++c) csv << ",";
-      std::printf(" %s", row["error"].get<std::string>().c_str());
-    } else {
-      for (const auto& c : columns) {
-        const double v = p.summary.value(nlohmann::json::json_pointer(c.second), 0.0);
-        csv << "," << shortestNumber(v);
-        std::printf(" %14.6g", v);
-      }
-    }
+  try {
+    nlohmann::json all = nlohmann::json::array();
+    OutputFile csv_file(o.out_dir + "/sweep.csv");  // sweep.csv and sweep.json appear whole, or not at all
+    std::ostream& csv = csv_file.stream();
+    csv << "point";
+    for (const auto& a : o.axes) csv << "," << a.key;
+    csv << ",status";
+    for (const auto& c : columns) csv << "," << c.first;
     csv << "\n";
+    std::printf("%-6s", "point");
+    for (const auto& a : o.axes) std::printf(" %16s", a.key.c_str());
+    std::printf(" %-9s", "status");
+    for (const auto& c : columns) std::printf(" %14.14s", c.first.c_str());
     std::printf("\n");
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      Point& p = points[i];
+      nlohmann::json row;
+      for (std::size_t a = 0; a < o.axes.size(); ++a) row["values"][o.axes[a].key] = p.values[a];
+      if (p.exit_code == 0) {
+        row["summary"] = p.summary;
+      } else {
+        p.status = "diverged";
+        row["error"] = firstLineOf(p.dir + "/run.txt");
+      }
+      row["status"] = p.status;
+      all.push_back(row);
+      if (!o.keep_logs) std::remove((p.dir + "/run/log.lcm").c_str());
+      char name[32];
+      std::snprintf(name, sizeof(name), "%03zu", i);
+      csv << name;
+      std::printf("%-6s", name);
+      for (const auto& v : p.values) {
+        csv << ",\"" << v << "\"";
+        std::printf(" %16s", v.c_str());
+      }
+      csv << "," << p.status;
+      std::printf(" %-9s", p.status.c_str());
+      if (p.exit_code != 0) {
+        for (std::size_t c = 0; c < columns.size(); ++c) csv << ",";
+        std::printf(" %s", row["error"].get<std::string>().c_str());
+      } else {
+        for (const auto& c : columns) {
+          const double v = p.summary.value(nlohmann::json::json_pointer(c.second), 0.0);
+          csv << "," << shortestNumber(v);
+          std::printf(" %14.6g", v);
+        }
+      }
+      csv << "\n";
+      std::printf("\n");
+    }
+    OutputFile json_file(o.out_dir + "/sweep.json");
+    json_file.stream() << all.dump(2) << "\n";
+    csv_file.commit();
+    json_file.commit();
+    std::printf("sweep.csv, sweep.json and the point directories are in %s\n", o.out_dir.c_str());
+  } catch (const std::exception& e) {  // sweep.csv or sweep.json could not be written
+    std::cerr << "aerocosim sweep: " << e.what() << std::endl;
+    return 1;
   }
-  std::ofstream(o.out_dir + "/sweep.json") << all.dump(2) << "\n";
-  std::printf("sweep.csv, sweep.json and the point directories are in %s\n", o.out_dir.c_str());
   return 0;
 }
 

@@ -44,9 +44,10 @@ TEST(Cli, VersionNamesTheRevisionOfTheTreeAsBuilt) {
   EXPECT_NE(r.output.find(" build of "), std::string::npos) << r.output;
   const std::string head = firstLine(git("rev-parse --short=12 HEAD"));
   if (head.empty()) GTEST_SKIP() << "no git repository here: the revision is 'unknown'";
-  const bool dirty = !git("status --porcelain --untracked-files=no").empty();
-  EXPECT_NE(r.output.find("revision " + head + (dirty ? "-dirty," : ",")), std::string::npos)
-      << r.output << " (expected " << head << (dirty ? " dirty" : " clean") << "; rebuild after changing the tree)";
+  // (whether the tree is dirty is checked on the generator below: an edit since the build
+  // would make the binary's flag stale here)
+  EXPECT_NE(r.output.find("revision " + head), std::string::npos)
+      << r.output << " (expected " << head << ": rebuild after a commit)";
 }
 
 TEST(Cli, BuildInfoIsRewrittenOnlyWhenItChanges) {
@@ -66,6 +67,11 @@ TEST(Cli, BuildInfoIsRewrittenOnlyWhenItChanges) {
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   EXPECT_NE(text.find("kVersion = \"1.2.4\""), std::string::npos) << text;
   EXPECT_NE(text.find("kBuildType = \"Release\""), std::string::npos) << text;
+  const std::string head = firstLine(git("rev-parse --short=12 HEAD"));
+  if (head.empty()) return;  // no git here: "unknown"
+  const bool dirty = !git("status --porcelain --untracked-files=no").empty();
+  EXPECT_NE(text.find("kRevision = \"" + head + "\""), std::string::npos) << text;
+  EXPECT_NE(text.find(std::string("kDirty = ") + (dirty ? "true" : "false")), std::string::npos) << text;
 }
 
 TEST(Cli, InfoDescribesRunsOfBothVehiclesWithTheirProvenance) {
@@ -214,8 +220,12 @@ TEST(Cli, ScenariosAreListedAndFoundByName) {
   std::string first;
   std::getline(in, first);
   ASSERT_EQ(first.rfind("# ", 0), 0u);
-  EXPECT_TRUE(std::regex_search(list.output, std::regex("(^|\n)rc_tracking +" + std::regex_replace(first.substr(2), std::regex(R"([.^$|()\[\]{}*+?\\])"), R"(\$&)") + "\n")))
-      << list.output;
+  const auto at = list.output.find("\nrc_tracking ");  // "rc_tracking   <its first comment line>"
+  ASSERT_NE(at, std::string::npos) << list.output;
+  const std::string line = list.output.substr(at + 1, list.output.find('\n', at + 1) - at - 1);
+  const std::string description = "  " + first.substr(2);
+  ASSERT_GT(line.size(), description.size()) << line;
+  EXPECT_EQ(line.substr(line.size() - description.size()), description) << line;
   EXPECT_NE(list.output.find("\nomni_pjd2 "), std::string::npos) << list.output;
   // A scenario of one's own in the current directory is found by name, and listed.
   const std::string dir = freshDir("by-name");

@@ -129,6 +129,7 @@ target_compile_definitions(test_cli PRIVATE
   AEROCOSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   AEROCOSIM_TEST_OUT_DIR="${PROJECT_BINARY_DIR}/test-runs"
   AEROCOSIM_VERSION="${PROJECT_VERSION}"
+  AEROCOSIM_BUILD_DIR="${PROJECT_BINARY_DIR}"
   AEROCOSIM_CMAKE_COMMAND="${CMAKE_COMMAND}")
 add_dependencies(test_cli aerocosim aerocosim-plant aerocosim-sensor aerocosim-controller aerocosim-logger)
 gtest_discover_tests(test_cli PROPERTIES TIMEOUT 300)

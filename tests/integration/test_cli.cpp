@@ -245,6 +245,23 @@ TEST(Cli, ScenariosAreListedAndFoundByName) {
   EXPECT_FALSE(fs::exists(dir + "/x"));
 }
 
+TEST(Cli, AnInstalledAerocosimFindsTheInstalledScenarios) {
+  const std::string prefix = freshDir("install");
+  const CommandResult install =
+      runCommand(std::string(AEROCOSIM_CMAKE_COMMAND) + " --install " AEROCOSIM_BUILD_DIR " --prefix " + prefix);
+  ASSERT_EQ(install.exit_code, 0) << install.output;
+  const std::string share = prefix + "/share/aerocosim/scenarios";
+  ASSERT_TRUE(fs::exists(share + "/rc_tracking.yaml"));
+  writeText(share + "/zz_installed_only.yaml", "# Only in the share directory\n");
+  const CommandResult list = runCommand("cd / && " + prefix + "/bin/aerocosim scenarios");
+  ASSERT_EQ(list.exit_code, 0) << list.output;
+  EXPECT_TRUE(std::regex_search(list.output, std::regex("\nzz_installed_only +Only in the share directory\n")))
+      << list.output;
+  const CommandResult missing = runCommand("cd / && " + prefix + "/bin/aerocosim run no_such_scenario");
+  EXPECT_EQ(missing.exit_code, 2) << missing.output;
+  EXPECT_NE(missing.output.find(share), std::string::npos) << "says where it looked: " << missing.output;
+}
+
 TEST(Cli, UsageErrorsExitTwoWithAHint) {
   const struct {
     std::string args, hint;

@@ -86,7 +86,8 @@ int main(int argc, char** argv) {
   auto* seed_opt = run_cmd->add_option("--seed", seed_text, "override the scenario's seed (an integer >= 0; same as --set seed=N)");
   run_cmd->add_option("--set", set_texts,
                       "KEY=VALUE: override a key of the resolved scenario (repeatable; the keys of `sweep --vary`), "
-                      "e.g. --set vehicle.params.d1[0]=0.05 --set duration_s=2");
+                      "e.g. --set vehicle.params.d1[0]=0.05 --set duration_s=2")
+      ->allow_extra_args(false);  // one KEY=VALUE each: a scenario after it stays the scenario
   run_cmd->add_flag("--inprocess", run.inprocess, "all components in one process over memq://");
   run_cmd->add_flag("--netns", run.netns, "run in a private network namespace (root)");
   run_cmd->add_option("--lcm-url", run.lcm_url, "LCM URL of a multi-process run");
@@ -98,9 +99,11 @@ int main(int argc, char** argv) {
 
   std::string info_dir;
   bool info_json = false;
-  auto* info_cmd = app.add_subcommand(
-      "info", "what a run directory holds: vehicle, scenario, seed, status, channels and rates, provenance "
-              "(exit 1 if the run is not complete, 2 if DIR is not a run directory)");
+  auto* info_cmd =
+      app.add_subcommand("info", "what a run directory holds: vehicle, scenario, seed, status, channels, provenance");
+  info_cmd->footer("Status: complete, failed or stopped (summary.json), truncated (the log ends early or mid-event).\n"
+                   "Exit 0: complete; 1: any other status, or no aerocosim log (what can be read is printed);\n"
+                   "2: DIR is no directory or holds no log.lcm.");
   info_cmd->add_option("dir", info_dir, "run directory")->required();
   info_cmd->add_flag("--json", info_json, "print JSON");
 
@@ -170,7 +173,8 @@ int main(int argc, char** argv) {
   auto* sweep_cmd = app.add_subcommand("sweep", "run a scenario over a grid of values, in parallel, and tabulate");
   sweep_cmd->add_option("scenario", sweep.scenario_path, "scenario YAML, or a scenario's name")->required();
   sweep_cmd->add_option("--vary", sweep_axes, "KEY=V1,V2,... (repeat for a grid), e.g. vehicle.params.d1[0]=-0.08,0,0.08")
-      ->required();
+      ->required()
+      ->allow_extra_args(false);
   sweep_cmd->add_option("--out", sweep.out_dir, "sweep directory")->required();
   sweep_cmd->add_option("--jobs", sweep.jobs, "points run at a time (default: the number of cores)");
   sweep_cmd->add_flag("--keep-logs", sweep.keep_logs, "keep every point's log.lcm");

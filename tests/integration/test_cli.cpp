@@ -173,8 +173,9 @@ TEST(Cli, InfoSaysTruncatedOrFailedAndRefusesWhatIsNoRun) {
 
 TEST(Cli, SetOverridesKeysAndTheRunDirectoryShowsThem) {
   const std::string dir = freshDir("set");
-  const CommandResult r = runCommand(aerocosim() + " run rg_tracking --inprocess --no-progress --out " + dir +
-                                     "/a --set 'vehicle.params.d1[0]=0.05' --set duration_s=0.5 --seed 3");
+  // (a --set before the scenario takes one KEY=VALUE, not the scenario too)
+  const CommandResult r = runCommand(aerocosim() + " run --set 'vehicle.params.d1[0]=0.05' rg_tracking --inprocess " +
+                                     "--no-progress --out " + dir + "/a --set duration_s=0.5 --seed 3");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   std::ifstream in(dir + "/a/scenario.yaml");
   const std::string resolved((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());

@@ -124,6 +124,26 @@ TEST(Cli, InfoDescribesRunsOfBothVehiclesWithTheirProvenance) {
   }
 }
 
+TEST(Cli, EveryProcessOfAMultiProcessRunRecordsTheLaunchAsTyped) {
+  const std::string dir = freshDir("provenance-multi");
+  // --netns relaunches the launcher inside a namespace (or on loopback multicast without one),
+  // which starts the plant as its own process: both still record the command as typed.
+  const std::string typed =
+      aerocosim() + " run rc_tracking --netns --no-progress --set duration_s=0.5 --out " + dir + "/multi";
+  const CommandResult r = runCommand(typed);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const CommandResult info = runCommand(aerocosim() + " info --json " + dir + "/multi 2>/dev/null");
+  ASSERT_EQ(info.exit_code, 0) << info.output;
+  const auto j = nlohmann::json::parse(info.output);
+  EXPECT_EQ(j["provenance"]["command_line"], typed) << "RUN_META, by the plant process";
+  EXPECT_EQ(j["launcher_provenance"]["command_line"], typed) << "summary.json, by the launcher";
+  EXPECT_EQ(j["mode"], "multiprocess");
+  // The provenance differs from an in-process run's, the payloads do not: diff leaves it out.
+  shortRun(dir, "rc_tracking", "--set duration_s=0.5");
+  const CommandResult diff = runCommand(aerocosim() + " diff " + dir + "/multi " + dir + "/rc_tracking");
+  EXPECT_EQ(diff.exit_code, 0) << diff.output;
+}
+
 TEST(Cli, InfoSaysTruncatedOrFailedAndRefusesWhatIsNoRun) {
   const std::string dir = freshDir("info-bad");
   const std::string whole = shortRun(dir, "rc_tracking");

@@ -37,14 +37,15 @@ bool readsAsScenario(const std::string& path) {
 }  // namespace
 
 std::vector<std::string> scenarioDirectories() {
-  std::vector<std::string> candidates = {currentDirectory(),
-                                         fs::weakly_canonical(executableDir() + "/../share/aerocosim/scenarios").string()};
+  std::error_code ec;
+  const fs::path installed = fs::weakly_canonical(executableDir() + "/../share/aerocosim/scenarios", ec);
+  std::vector<std::string> candidates = {currentDirectory()};
+  if (!ec) candidates.push_back(installed.string());
 #ifdef AEROCOSIM_SOURCE_DIR
   candidates.push_back(AEROCOSIM_SOURCE_DIR "/scenarios");
 #endif
   std::vector<std::string> dirs;
   for (const auto& d : candidates) {
-    std::error_code ec;
     if (fs::is_directory(d, ec) && std::find(dirs.begin(), dirs.end(), d) == dirs.end()) dirs.push_back(d);
   }
   return dirs;

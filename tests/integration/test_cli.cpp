@@ -281,6 +281,7 @@ TEST(Cli, AnInstalledAerocosimFindsTheInstalledScenarios) {
   const CommandResult missing = runCommand("cd / && " + prefix + "/bin/aerocosim run no_such_scenario");
   EXPECT_EQ(missing.exit_code, 2) << missing.output;
   EXPECT_NE(missing.output.find(share), std::string::npos) << "says where it looked: " << missing.output;
+  fs::remove_all(prefix);  // a copy of every executable
 }
 
 TEST(Cli, UsageErrorsExitTwoWithAHint) {

@@ -117,7 +117,11 @@ nlohmann::json runInfo(const std::string& run_dir) {
       if (ev->channel == channels::kPlantState) last_tick = std::max(last_tick, h.tick);
     }
     if (ev->channel == channels::kRunMeta && !have_meta) {
-      have_meta = meta.decode(ev->data, 0, ev->datalen) == ev->datalen;
+      try {
+        have_meta = meta.decode(ev->data, 0, ev->datalen) == ev->datalen;
+      } catch (const std::exception&) {  // an absurd array count in damaged bytes
+        have_meta = false;
+      }
       if (!have_meta)
         meta_problem = "its RUN_META does not decode as this build's run_meta_t (" + c.type +
                        "; a log of another aerocosim version?)";
@@ -150,7 +154,9 @@ nlohmann::json runInfo(const std::string& run_dir) {
   nlohmann::json problems = nlohmann::json::array();
   const bool log_ends_early = last_tick < meta.n_ticks;
   if (log_ends_early)
-    problems.push_back("the log ends at tick " + std::to_string(last_tick) + " of " + std::to_string(meta.n_ticks));
+    problems.push_back(last_tick < 0 ? "the log holds no PLANT_STATE"
+                                     : "the log ends at tick " + std::to_string(last_tick) + " of " +
+                                           std::to_string(meta.n_ticks));
   if (event_bytes < file_bytes)
     problems.push_back(std::to_string(file_bytes - event_bytes) + " bytes of the log are not whole events (cut or damaged)");
 
@@ -161,10 +167,11 @@ nlohmann::json runInfo(const std::string& run_dir) {
     try {
       std::ifstream in(summary_path);
       const nlohmann::json s = nlohmann::json::parse(in);
-      status = s.value("status", "");
-      if (s.contains("reason")) j["reason"] = s["reason"];
-      if (s.contains("scenario")) j["scenario"]["file"] = s["scenario"];
-      if (s.contains("mode")) j["mode"] = s["mode"];
+      auto text = [&s](const char* key) { return s.contains(key) && s[key].is_string(); };
+      if (text("status")) status = s["status"];
+      if (text("reason")) j["reason"] = s["reason"];
+      if (text("scenario")) j["scenario"]["file"] = s["scenario"];
+      if (text("mode")) j["mode"] = s["mode"];
       if (s.contains("provenance")) j["launcher_provenance"] = s["provenance"];
     } catch (const std::exception& e) {
       problems.push_back(summary_path + " is not readable JSON (" + std::string(e.what()) + ")");
@@ -192,16 +199,15 @@ nlohmann::json runInfo(const std::string& run_dir) {
 std::string humanRunInfo(const nlohmann::json& j) {
   std::ostringstream o;
   char line[512];
-  auto row = [&](const char* key, const std::string& value) {
-    std::snprintf(line, sizeof(line), "%-14s %s\n", key, value.c_str());
-    o << line;
+  auto row = [&](const std::string& key, const std::string& value) {
+    o << key << std::string(key.size() < 14 ? 14 - key.size() : 0, ' ') << " " << value << "\n";
   };
   const auto& sc = j["scenario"];
   row("run:", j["run_dir"].get<std::string>());
   row("status:", j["status"].get<std::string>() + (j.contains("reason") ? " (" + j["reason"].get<std::string>() + ")" : ""));
   for (const auto& p : j["problems"]) row("", "! " + p.get<std::string>());
   row("vehicle:", j["vehicle"].get<std::string>());
-  row((j["variant_key"].get<std::string>() + ":").c_str(), j["case"].get<std::string>());
+  row(j["variant_key"].get<std::string>() + ":", j["case"].get<std::string>());
   row("scenario:", sc["name"].get<std::string>() + (sc.contains("file") ? " (" + sc["file"].get<std::string>() + ")" : "") +
                        ", hash " + std::to_string(sc["hash"].get<int64_t>()));
   row("seed:", std::to_string(j["seed"].get<int64_t>()));

@@ -177,6 +177,11 @@ TEST(Cli, InfoSaysTruncatedOrFailedAndRefusesWhatIsNoRun) {
   const CommandResult bare = runCommand(aerocosim() + " info " + dir + "/bare");
   EXPECT_EQ(bare.exit_code, 0) << bare.output;
   EXPECT_NE(bare.output.find("no summary.json"), std::string::npos) << bare.output;
+  // A summary.json that is no JSON: said, and the status comes from the log alone.
+  writeText(dir + "/bare/summary.json", "{\"status\": \"comp");
+  const CommandResult bad_summary = runCommand(aerocosim() + " info " + dir + "/bare");
+  EXPECT_EQ(bad_summary.exit_code, 0) << bad_summary.output;
+  EXPECT_NE(bad_summary.output.find("summary.json is not readable JSON"), std::string::npos) << bad_summary.output;
   // Garbage, and what is no run directory at all.
   fs::create_directories(dir + "/garbage");
   ASSERT_EQ(runCommand("head -c 100000 /dev/urandom > " + dir + "/garbage/log.lcm").exit_code, 0);

@@ -13,9 +13,16 @@ set(revision "unknown")
 set(dirty "false")
 find_program(GIT git)
 if(GIT)
+  # Only the source tree's own repository: a tarball unpacked inside another checkout is "unknown".
+  execute_process(COMMAND ${GIT} rev-parse --show-toplevel WORKING_DIRECTORY ${SOURCE_DIR}
+                  OUTPUT_VARIABLE top RESULT_VARIABLE rc_top OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+  file(REAL_PATH "${SOURCE_DIR}" source_real)
+  if(rc_top EQUAL 0)
+    file(REAL_PATH "${top}" top)
+  endif()
   execute_process(COMMAND ${GIT} rev-parse --short=12 HEAD WORKING_DIRECTORY ${SOURCE_DIR}
                   OUTPUT_VARIABLE out RESULT_VARIABLE rc OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-  if(rc EQUAL 0 AND out)
+  if(rc EQUAL 0 AND out AND rc_top EQUAL 0 AND top STREQUAL source_real)
     set(revision "${out}")
     # Tracked files that differ from HEAD (staged or not); untracked files do not count.
     execute_process(COMMAND ${GIT} status --porcelain --untracked-files=no WORKING_DIRECTORY ${SOURCE_DIR}

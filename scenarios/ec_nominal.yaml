@@ -1,5 +1,5 @@
-# Case RC, ideal conditions: nominal parameters known to the controller, no noise, sensors
-# at the plant rate. The linearization is exact: errors come only from sampling and delay.
+# Case EC (elastic joint at the PVTOL CoM) under ideal conditions: the nominal model known to the controller, no noise.
+# Sensors at the plant rate. The linearization is exact: errors come only from sampling and delay.
 name: ec_nominal
 seed: 7
 duration_s: 10

@@ -1,3 +1,5 @@
+# Robustness (Sec. VIII-B, Fig. 4 left): the EC controller on the generic EG plant, over a d1 grid.
+#
 # Robustness (Sec. VIII-B, Fig. 4 left): the EC controller, which assumes the joint at the
 # PVTOL CoM, on the generic EG plant (k_e = 8 Nm/rad). Sweep d1 with
 #   aerocosim sweep scenarios/ec_on_eg_tracking.yaml --vary "vehicle.params.d1[0]=-0.08,-0.04,0,0.04,0.08" \

@@ -1,3 +1,5 @@
+# High-speed arm swing (Table VI, Sec. VIII-D), elastic joint: hovering, the link swings 0.03 rad at 3 Hz.
+#
 # High-speed arm swinging (Table VI, third column; Sec. VIII-D): hovering, the link swings by
 # 0.03 rad at 3.0 Hz, below the joint's natural frequency sqrt(k_e (1/J_link + 1/J_m)) / 2 pi = 3.6 Hz
 # for k_e = 8 Nm/rad. The spring stores and returns the energy, so the link outruns its motor.

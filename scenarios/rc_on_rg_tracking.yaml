@@ -1,3 +1,5 @@
+# Robustness (Sec. VIII-B, Fig. 4 left): the RC controller on the generic RG plant, over a d1 grid.
+#
 # Robustness (Sec. VIII-B, Fig. 4 left): the RC controller, which assumes the joint at the
 # PVTOL CoM, on the generic RG plant. Sweep d1 with
 #   aerocosim sweep scenarios/rc_on_rg_tracking.yaml --vary "vehicle.params.d1[0]=-0.08,-0.04,0,0.04,0.08" \

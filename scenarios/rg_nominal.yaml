@@ -1,5 +1,5 @@
-# Case RC, ideal conditions: nominal parameters known to the controller, no noise, sensors
-# at the plant rate. The linearization is exact: errors come only from sampling and delay.
+# Case RG (rigid joint at a generic point) under ideal conditions: the nominal model known to the controller, no noise.
+# Sensors at the plant rate. The linearization is exact: errors come only from sampling and delay.
 name: rg_nominal
 seed: 7
 duration_s: 10

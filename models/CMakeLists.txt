@@ -2,6 +2,7 @@
 add_library(aerocosim_models
   pvtol_arm/pvtol_arm_params.cpp
   pvtol_arm/pvtol_arm_model.cpp
+  pvtol_arm/pvtol_arm_grasp.cpp
   omni_mav/omni_mav_params.cpp
   omni_mav/omni_mav_model.cpp
   omni_mav/omni_mav_equilibrium.cpp)

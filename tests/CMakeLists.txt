@@ -4,7 +4,7 @@ include(GoogleTest)
 add_library(aerocosim_test_main STATIC test_main.cpp)
 target_link_libraries(aerocosim_test_main PUBLIC aerocosim_vehicles GTest::gtest)
 
-add_executable(test_models models/test_pvtol_arm_model.cpp)
+add_executable(test_models models/test_pvtol_arm_model.cpp models/test_pvtol_arm_grasp.cpp)
 target_link_libraries(test_models PRIVATE aerocosim_models GTest::gtest_main)
 gtest_discover_tests(test_models)
 

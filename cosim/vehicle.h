@@ -67,6 +67,13 @@ class PlantModel {
   virtual std::vector<std::string> velocityNames() const = 0;
   /// Names of plant_state_t.extra (vehicle diagnostics such as spring deflection).
   virtual std::vector<std::string> extraNames() const = 0;
+  /// What the model did in afterStep (a grasp, the end of an impact): the plant host publishes
+  /// each as an event on EVENT_PLANT at that tick. Default: nothing ever happens.
+  struct Event {
+    std::string kind, detail;
+    double value = 0.0;
+  };
+  virtual std::vector<Event> takeEvents() { return {}; }
 };
 
 /// The sensors' measurement map: samples the truth at its own rates, with its seeded noise,

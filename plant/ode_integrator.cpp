@@ -100,7 +100,7 @@ void OdeIntegrator::advanceTo(double t_out, double* x) {
     do {
       check(ERKStepEvolve(mem_, t_out, y, &t_reached, ARK_ONE_STEP), "ERKStepEvolve");
     } while (t_reached < t_out - 0.5 * step_);
-    if (std::fabs(t_reached - t_out) > 1e-9 * step_)
+    if (std::fabs(t_reached - t_out) > 1e-6 * step_)  // rounding of the summed steps aside
       throw std::logic_error("OdeIntegrator: a fixed-step method reaches only multiples of its step; asked for " +
                              std::to_string(t_out) + ", reached " + std::to_string(t_reached));
   }

@@ -40,14 +40,12 @@ PlantComponent::PlantComponent(lcm::LCM& lcm, const Scenario& scenario, std::vec
         std::fprintf(stderr, "aerocosim-plant: ignoring a command at tick %lld that is not finite or not of %d inputs "
                              "(the last valid one stays held; counted in HEALTH)\n",
                      static_cast<long long>(c.header.tick), nu_);
-        event_t e;  // a fault event in the log, once; the count is in HEALTH
-        e.source = "plant";
-        e.kind = "command_rejected";
-        e.detail = c.nu == nu_ ? "a command input is not finite; the last valid command stays held"
-                               : "a command has " + std::to_string(c.nu) + " inputs, the plant " + std::to_string(nu_) +
-                                     "; the last valid command stays held";
-        e.value = static_cast<double>(c.header.tick);
-        pub_.publish(channels::forParticipant(channels::kEventPrefix, "plant"), e, tick_, tick_ * step_ns_);
+        // A fault event in the log, once; the count is in HEALTH.
+        publishEvent("command_rejected",
+                     c.nu == nu_ ? "a command input is not finite; the last valid command stays held"
+                                 : "a command has " + std::to_string(c.nu) + " inputs, the plant " +
+                                       std::to_string(nu_) + "; the last valid command stays held",
+                     static_cast<double>(c.header.tick));
       }
       return;
     }
@@ -162,10 +160,21 @@ void PlantComponent::step() {
   const double t = tick_ * scenario_.stepSeconds();
   integrator_->advanceTo(t, x_.data());
   try {
-    if (model_->afterStep(t, x_.data())) integrator_->reset(t, x_.data());  // projected onto its manifold
+    // Projected onto its manifold, or the model switched (a grasp): restart from here.
+    if (model_->afterStep(t, x_.data())) integrator_->reset(t, x_.data());
   } catch (const std::runtime_error& e) {
     throw LockstepError(e.what());
   }
+  for (const PlantModel::Event& e : model_->takeEvents()) publishEvent(e.kind, e.detail, e.value);
+}
+
+void PlantComponent::publishEvent(const std::string& kind, const std::string& detail, double value) {
+  event_t e;
+  e.source = "plant";
+  e.kind = kind;
+  e.detail = detail;
+  e.value = value;
+  pub_.publish(channels::forParticipant(channels::kEventPrefix, "plant"), e, tick_, tick_ * step_ns_);
 }
 
 void PlantComponent::publishState() {

@@ -55,6 +55,7 @@ class PlantComponent {
   void start();
   void runToBarrier();
   void step();
+  void publishEvent(const std::string& kind, const std::string& detail, double value);
   void publishState();
   void publishHealth(const std::string& status);
 

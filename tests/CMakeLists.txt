@@ -24,7 +24,7 @@ gtest_discover_tests(test_plant)
 
 # End-to-end: drive the real command line (its processes must be built first).
 add_executable(test_integration integration/test_runs.cpp integration/test_model_cli.cpp integration/test_sweep.cpp
-  integration/test_sensors.cpp integration/test_omni_runs.cpp integration/test_logs.cpp)
+  integration/test_sensors.cpp integration/test_omni_runs.cpp integration/test_logs.cpp integration/test_grasp.cpp)
 target_include_directories(test_integration PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(test_integration PRIVATE aerocosim_models aerocosim_lcmtypes nlohmann_json::nlohmann_json GTest::gtest_main)
 target_compile_definitions(test_integration PRIVATE

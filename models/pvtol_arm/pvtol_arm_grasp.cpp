@@ -1,5 +1,6 @@
 #include "models/pvtol_arm/pvtol_arm_grasp.h"
 
+#include <cmath>
 #include <stdexcept>
 
 #include "models/pvtol_arm/pvtol_arm_model.h"
@@ -32,6 +33,19 @@ Eigen::Vector2d graspImpactForce(double m_o, const Eigen::Vector2d& v_e, const E
 Eigen::VectorXd generalizedForceAtEndEffector(const PvtolArmParams& p, const Eigen::VectorXd& q,
                                               const Eigen::Vector2d& F) {
   return endEffectorJacobian(p, q).transpose() * F;
+}
+
+void forwardDynamicsWithEndEffectorForce(const PvtolArmParams& p, const double* q, const double* qd, const double* u,
+                                         const Eigen::Vector2d& F, double* qdd) {
+  Terms<double> t;
+  computeTerms(p, q, qd, u, t);
+  // J_E^T F: P_E = P_M + R(theta12) (d2 + de), so F acts on (x_m, z_m) and on theta12 through R'.
+  const Rotated<double> e = rotate(std::sin(q[3]), std::cos(q[3]), Eigen::Vector2d(p.d2 + p.de));
+  t.rhs[0] += F.x();
+  t.rhs[1] += F.y();
+  t.rhs[3] += F.x() * e.dx + F.y() * e.dz;
+  solveSpdInPlace(t.M, t.rhs, p.nq());
+  for (int i = 0; i < p.nq(); ++i) qdd[i] = t.rhs[i];
 }
 
 }  // namespace aerocosim::pvtol

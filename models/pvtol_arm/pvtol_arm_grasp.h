@@ -32,4 +32,9 @@ Eigen::Vector2d graspImpactForce(double m_o, const Eigen::Vector2d& v_e, const E
 Eigen::VectorXd generalizedForceAtEndEffector(const PvtolArmParams& p, const Eigen::VectorXd& q,
                                               const Eigen::Vector2d& F);
 
+/// qdd of (1) with a world force F [N] at P_E: M qdd = G u - c - g + f_E + J_E^T F.
+/// Allocation-free (the plant's right-hand side during an impact).
+void forwardDynamicsWithEndEffectorForce(const PvtolArmParams& p, const double* q, const double* qd, const double* u,
+                                         const Eigen::Vector2d& F, double* qdd);
+
 }  // namespace aerocosim::pvtol

@@ -71,6 +71,22 @@ TEST(PvtolGrasp, EndEffectorJacobianGivesItsVelocity) {
   }
 }
 
+TEST(PvtolGrasp, PlantsForceTermIsJacobianTransposeTimesForce) {
+  std::mt19937 rng(21);
+  for (PvtolCase c : kAllCases) {
+    const PvtolArmParams p = withOffsets(c);
+    const State s = randomState(p, rng);
+    const Eigen::Vector3d u(12.0, 0.3, -0.2);
+    const Eigen::Vector2d F(3.0, -7.0);
+    const Decomposition d = decompose(p, s.q, s.qd);
+    const Eigen::VectorXd expected =
+        d.M.ldlt().solve(d.G * u - d.c - d.g + d.fE + generalizedForceAtEndEffector(p, s.q, F));
+    Eigen::VectorXd qdd(p.nq());
+    forwardDynamicsWithEndEffectorForce(p, s.q.data(), s.qd.data(), u.data(), F, qdd.data());
+    EXPECT_LT((qdd - expected).norm(), 1e-10 * (1.0 + expected.norm())) << caseName(c);
+  }
+}
+
 /// Free flight (no inputs) over T with an optional force at P_E, RK4 at step h.
 State fly(const PvtolArmParams& p, State s, double T, double h, const Eigen::Vector2d& F) {
   const auto f = [&](const State& x) {

@@ -81,6 +81,13 @@ template <typename V> void visitFields(V& v, TrajectoryConfig& t) {
   v.list("moves", t.moves);
   v.list("sines", t.sines);
 }
+template <typename V> void visitFields(V& v, PvtolGrasp& g) {
+  v.field("enabled", g.enabled);
+  v.field("t_g_s", g.t_g_s, Check::positive());
+  v.field("object_mass_kg", g.object_mass_kg, Check::positive());
+  v.field("impact_time_s", g.impact_time_s, Check::positive());
+  v.field("controller_knows_mass", g.controller_knows_mass);
+}
 template <typename V> void visitFields(V& v, PvtolConfig& c) {
   v.field("case", c.plant_case);
   v.section("params", c.params);
@@ -90,6 +97,7 @@ template <typename V> void visitFields(V& v, PvtolConfig& c) {
   v.section("sensor_rates", c.sensor_rates);
   v.section("controller", c.controller);
   v.section("trajectory", c.trajectory);
+  v.section("grasp", c.grasp);
 }
 
 namespace {
@@ -124,6 +132,16 @@ void validateTogether(const PvtolConfig& c, const Scenario& run, const FieldRead
   for (std::size_t i = 0; i < c.trajectory.moves.size(); ++i)
     if (c.trajectory.moves[i].t1_s <= c.trajectory.moves[i].t0_s)
       r.failAt("trajectory.moves[" + std::to_string(i) + "].t1_s", "must be after t0_s");
+  if (c.grasp.enabled) {
+    const double h = run.stepSeconds();
+    const auto onTick = [h](double t) { return std::fabs(t / h - std::round(t / h)) < 1e-6; };
+    if (!onTick(c.grasp.t_g_s))
+      r.failAt("grasp.t_g_s", "must be a multiple of the plant step (" + std::to_string(h) + " s)");
+    if (!onTick(c.grasp.impact_time_s) || c.grasp.impact_time_s < h)
+      r.failAt("grasp.impact_time_s", "must be a whole number of plant steps (" + std::to_string(h) + " s)");
+    if (c.grasp.t_g_s + c.grasp.impact_time_s > run.duration_s)
+      r.failAt("grasp.t_g_s", "the grasp and its impact must end within duration_s");
+  }
   for (std::size_t i = 0; i < c.trajectory.sines.size(); ++i) {
     const auto& sn = c.trajectory.sines[i];
     if (sn.t1_s - sn.t0_s < 2.0 * sn.fade_s)

@@ -55,6 +55,20 @@ struct PvtolControllerConfig {
   double compensator_kr = 2.0;  ///< [Nm/rad] eg_dfl: stiffness k_r of the dynamic compensator (54)
 };
 
+/// Aerial grasping (paper 000, Sec. VIII-C): at t_g the end effector takes a resting point
+/// object; the plant switches to the link carrying it and applies the impact force over T_i
+/// (models/pvtol_arm/pvtol_arm_grasp.h). Both times are multiples of the plant step, so no
+/// integrator step straddles a switch.
+struct PvtolGrasp {
+  bool enabled = false;
+  double t_g_s = 2.67;            ///< [s] grasp instant (the arm at its largest swing, Sec. VIII-C)
+  double object_mass_kg = 0.5;    ///< [kg] m_o
+  double impact_time_s = 0.01;    ///< [s] T_i, over which the impact force acts
+  /// The controller's law switches to the grasped model for the commands acting from t_g on
+  /// (the "known mass" runs of Sec. VIII-C); otherwise it keeps the empty-handed model.
+  bool controller_knows_mass = true;
+};
+
 class PvtolConfig : public VehicleConfig {
  public:
   static constexpr const char* kType = "pvtol_arm";
@@ -67,6 +81,7 @@ class PvtolConfig : public VehicleConfig {
   PvtolSensorRates sensor_rates;
   PvtolControllerConfig controller;
   TrajectoryConfig trajectory;
+  PvtolGrasp grasp;
 
   std::string type() const override { return kType; }
   std::string variant() const override { return caseName(plant_case); }

@@ -5,6 +5,7 @@
 #include "aerocosim/actuator_cmd_t.hpp"
 #include "aerocosim/reference_t.hpp"
 #include "controller/flatness_map.h"
+#include "models/pvtol_arm/pvtol_arm_grasp.h"
 #include "cosim/bus.h"
 #include "cosim/channels.h"
 #include "vehicles/pvtol_arm/pvtol_channels.h"
@@ -65,6 +66,15 @@ void PvtolController::act(const tick_t& tick, ControllerContext& ctx) {
   // attitude sample it is built on; the 30 Hz position is zero-order held, as in the paper.
   const double delay = delay_s_;
   const double T = period_s_;
+  const PvtolGrasp& grasp = config_.grasp;
+  if (grasp.enabled && grasp.controller_knows_mass && !law_holds_object_ && t + delay >= grasp.t_g_s - 0.5e-9) {
+    // The commands acting from the grasp on are computed with the link carrying the object.
+    law_ = DflLaw(config_.controllerCase(), pvtol::withGraspedObject(config_.params, grasp.object_mass_kg),
+                  {config_.controller.x_m, config_.controller.z_m, config_.controller.theta12},
+                  CompensatorParams{config_.controller.compensator_Jr, config_.controller.compensator_kr});
+    law_holds_object_ = true;
+    ctx.event("model_switch", "the law takes the grasped object into its model", grasp.object_mass_kg);
+  }
   const double back = (t - attitude_->header.sim_time_ns * 1e-9) + delay;  // sample -> A_k
   DflState sample = law_.advanceIntegrators(ext_, ubar_prev_, -back);
   measuredState(sample);

@@ -39,6 +39,7 @@ class PvtolController : public ControllerCore {
   std::optional<sensor_attitude_t> attitude_;
   std::optional<sensor_joint_t> joint_;
   bool guard_active_ = false;
+  bool law_holds_object_ = false;  ///< switched to the grasped model (vehicle.grasp)
 };
 
 }  // namespace aerocosim

@@ -3,9 +3,11 @@
 #include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 #include "models/pvtol_arm/pvtol_arm_dynamics.h"
+#include "models/pvtol_arm/pvtol_arm_grasp.h"
 #include "models/pvtol_arm/pvtol_arm_model.h"
 #include "vehicles/pvtol_arm/pvtol_true_parameters.h"
 
@@ -20,7 +22,10 @@ std::vector<std::string> pvtolCoordinateNames(int nq, const std::string& suffix,
 }
 
 PvtolPlantModel::PvtolPlantModel(const Scenario& s)
-    : config_(pvtolConfig(s)), truth_(trueParameters(s)), nq_(truth_.nq()) {}
+    : config_(pvtolConfig(s)),
+      truth_(trueParameters(s)),
+      nq_(truth_.nq()),
+      grasped_(pvtol::withGraspedObject(truth_, config_.grasp.object_mass_kg)) {}
 
 void PvtolPlantModel::initialState(double* x, double* u) const {
   const pvtol::Equilibrium eq =
@@ -33,10 +38,19 @@ void PvtolPlantModel::initialState(double* x, double* u) const {
 void PvtolPlantModel::derivatives(double /*t*/, const double* x, const double* u, double* xdot) const {
   const int n = nq_;
   for (int i = 0; i < n; ++i) xdot[i] = x[n + i];
-  pvtol::forwardDynamics(truth_, x, x + n, u, xdot + n);
+  if (impact_)
+    pvtol::forwardDynamicsWithEndEffectorForce(now(), x, x + n, u, impact_force_, xdot + n);
+  else
+    pvtol::forwardDynamics(now(), x, x + n, u, xdot + n);
   // The work of each input is integrated with the state, so the energy balance of a run
   // (work in = energy change) holds to the integrator's accuracy, not a sampling one.
-  pvtol::inputPower(truth_, x, x + n, u, xdot + 2 * n);
+  pvtol::inputPower(now(), x, x + n, u, xdot + 2 * n);
+  if (config_.grasp.enabled) {
+    // The impact force's power F . v_E is internal work (between the robot and the object).
+    const pvtol::Rotated<double> e = pvtol::rotate(std::sin(x[3]), std::cos(x[3]), Eigen::Vector2d(now().d2 + now().de));
+    const Eigen::Vector2d v_e(x[n] + e.dx * x[n + 3], x[n + 1] + e.dz * x[n + 3]);
+    xdot[2 * n + 3] = impact_ ? impact_force_.dot(v_e) : 0.0;
+  }
 }
 
 void PvtolPlantModel::applyLimits(const double* u_cmd, double* u_applied, int8_t* saturated) const {
@@ -55,7 +69,37 @@ bool PvtolPlantModel::afterStep(double t, double* x) {
       throw std::runtime_error("plant: the state diverged at t = " + std::to_string(t) + " s (" + what + " = " +
                                std::to_string(x[i]) + ")");
     }
+  const PvtolGrasp& g = config_.grasp;
+  if (!g.enabled) return false;
+  const double half_step = 0.5e-9;  // times are on ticks (checked when the scenario is read)
+  const Eigen::Map<const Eigen::VectorXd> q(x, nq_), qd(x + nq_, nq_);
+  if (!holding_ && t >= g.t_g_s - half_step) {
+    const Eigen::Vector2d v_e = pvtol::points(truth_, q, qd).v_e;
+    const double energy_before = pvtol::totalEnergy(truth_, q, qd);
+    holding_ = impact_ = true;
+    impact_force_ = pvtol::graspImpactForce(g.object_mass_kg, v_e, Eigen::Vector2d::Zero(), g.impact_time_s);
+    // The switch gives the object the end effector's motion at once: that energy comes from
+    // no input, so it is internal work (the impact force then takes its share back).
+    x[2 * nq_ + 3] += pvtol::totalEnergy(grasped_, q, qd) - energy_before;
+    char detail[200];
+    std::snprintf(detail, sizeof(detail),
+                  "end effector takes %.3f kg at (%.3f, %.3f) m/s; impact force (%.2f, %.2f) N for %.3f s",
+                  g.object_mass_kg, v_e.x(), v_e.y(), impact_force_.x(), impact_force_.y(), g.impact_time_s);
+    events_.push_back({"grasp", detail, t});
+    return true;
+  }
+  if (impact_ && t >= g.t_g_s + g.impact_time_s - half_step) {
+    impact_ = false;
+    events_.push_back({"impact_end", "the object moves with the end effector", t});
+    return true;
+  }
   return false;
+}
+
+std::vector<PlantModel::Event> PvtolPlantModel::takeEvents() {
+  std::vector<Event> out;
+  out.swap(events_);
+  return out;
 }
 
 void PvtolPlantModel::fillState(const double* x, const double* u_applied, plant_state_t& m) const {
@@ -63,17 +107,19 @@ void PvtolPlantModel::fillState(const double* x, const double* u_applied, plant_
   m.q.assign(x, x + nq_);
   m.v.assign(x + nq_, x + 2 * nq_);
   const Eigen::Map<const Eigen::VectorXd> q(x, nq_), qd(x + nq_, nq_);
-  m.kinetic_energy = pvtol::kineticEnergy(truth_, q, qd);
-  const bool elastic = truth_.joint == JointType::Elastic;
+  const PvtolArmParams& p = now();
+  m.kinetic_energy = pvtol::kineticEnergy(p, q, qd);
+  const bool elastic = p.joint == JointType::Elastic;
   const double deflection = elastic ? q[3] - q[4] : 0.0;
-  const double spring_torque = elastic ? truth_.ke * deflection : 0.0;
+  const double spring_torque = elastic ? p.ke * deflection : 0.0;
   m.elastic_energy = 0.5 * spring_torque * deflection;
-  m.gravity_energy = pvtol::potentialEnergy(truth_, q) - m.elastic_energy;
+  m.gravity_energy = pvtol::potentialEnergy(p, q) - m.elastic_energy;
   m.energy = m.kinetic_energy + m.gravity_energy + m.elastic_energy;
   m.input_power.resize(3);
-  pvtol::inputPower(truth_, x, x + nq_, u_applied, m.input_power.data());
+  pvtol::inputPower(p, x, x + nq_, u_applied, m.input_power.data());
   m.work.assign(x + 2 * nq_, x + 2 * nq_ + 3);
-  m.internal_work = 0.0;  // no friction; the joint spring has its potential
+  // No friction and the joint spring has its potential: only the grasp does internal work.
+  m.internal_work = config_.grasp.enabled ? x[2 * nq_ + 3] : 0.0;
   m.n_extra = 2;
   m.extra = {deflection, spring_torque};
 }

@@ -4,8 +4,17 @@
 /// x = [q, qd, work of each input], x' = [qd, qdd from the Lagrangian model (1), input power].
 /// It starts hovering at the trajectory's first point (of P_M, or of the CoM for the RG/EG
 /// laws), held by the true equilibrium input, as if a controller had flown it there.
+///
+/// With `vehicle.grasp` enabled x also carries the internal work (the energy the grasp adds or
+/// takes that no input does), and at t_g the model switches to the link carrying the object
+/// and applies the impact force over T_i (models/pvtol_arm/pvtol_arm_grasp.h); both switches
+/// happen between steps and restart the integrator, and each raises an event (grasp,
+/// impact_end).
 
 #include "cosim/vehicle.h"
+#include <Eigen/Core>
+#include <vector>
+
 #include "models/pvtol_arm/pvtol_arm_params.h"
 #include "vehicles/pvtol_arm/pvtol_config.h"
 
@@ -15,7 +24,7 @@ class PvtolPlantModel : public PlantModel {
  public:
   explicit PvtolPlantModel(const Scenario& s);
 
-  int stateSize() const override { return 2 * nq_ + 3; }
+  int stateSize() const override { return 2 * nq_ + 3 + (config_.grasp.enabled ? 1 : 0); }
   int inputSize() const override { return 3; }
   void initialState(double* x, double* u) const override;
   void derivatives(double t, const double* x, const double* u, double* xdot) const override;
@@ -26,13 +35,22 @@ class PvtolPlantModel : public PlantModel {
   std::vector<std::string> configurationNames() const override;
   std::vector<std::string> velocityNames() const override;
   std::vector<std::string> extraNames() const override;
+  std::vector<Event> takeEvents() override;
 
   const PvtolArmParams& trueParams() const { return truth_; }
 
  private:
+  /// The parameters in force: the link with the object once it is held.
+  const PvtolArmParams& now() const { return holding_ ? grasped_ : truth_; }
+
   const PvtolConfig& config_;
   PvtolArmParams truth_;
   int nq_;
+  PvtolArmParams grasped_;  ///< truth_ with the object at P_E
+  bool holding_ = false;
+  bool impact_ = false;                          ///< the impact force acts (t_g <= t < t_g + T_i)
+  Eigen::Vector2d impact_force_ = Eigen::Vector2d::Zero();  ///< [N, world] at P_E
+  std::vector<Event> events_;
 };
 
 /// Canonical coordinate names with units: x_m[m], z_m[m], theta1[rad], theta12[rad], theta1m[rad].

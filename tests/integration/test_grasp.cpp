@@ -1,0 +1,54 @@
+// Aerial grasping through the whole framework (issue 7, Sec. VIII-C): the plant switches to the
+// link carrying the object at t_g and applies the impact over T_i, both at exact ticks, raising
+// events; the energy balance closes across the switch; a controller that knows the mass tracks
+// better than one that does not (Fig. 6); a grasp off the tick grid is refused.
+#include <gtest/gtest.h>
+
+#include <lcm/lcm-cpp.hpp>
+
+#include "aerocosim/event_t.hpp"
+#include "integration/run_helpers.h"
+
+namespace aerocosim::testing {
+namespace {
+
+std::vector<event_t> plantEvents(const std::string& run_dir) {
+  lcm::LogFile log(run_dir + "/log.lcm", "r");
+  std::vector<event_t> out;
+  while (const lcm::LogEvent* ev = log.readNextEvent()) {
+    if (ev->channel != "EVENT_PLANT") continue;
+    event_t e;
+    if (e.decode(ev->data, 0, ev->datalen) >= 0) out.push_back(e);
+  }
+  return out;
+}
+
+TEST(Grasp, RigidArmGraspsAtTheTickAndTheKnownMassTracksBetter) {
+  const std::string dir = freshDir("grasp-rc");
+  const auto known = runAndSummarize(scenarioPath("rc_grasp.yaml"), dir + "/known", "--inprocess");
+  const auto unknown = runAndSummarize(scenarioPath("rc_grasp.yaml"), dir + "/unknown",
+                                       "--inprocess --set vehicle.grasp.controller_knows_mass=false");
+  const auto events = plantEvents(dir + "/known");
+  ASSERT_EQ(events.size(), 2u);
+  EXPECT_EQ(events[0].kind, "grasp");
+  EXPECT_EQ(events[0].header.tick, 2670);  // t_g = 2.67 s at 1 kHz
+  EXPECT_EQ(events[1].kind, "impact_end");
+  EXPECT_EQ(events[1].header.tick, 2680);  // T_i = 10 ms later
+  // The object's energy appears as internal work, not as an error.
+  EXPECT_LT(known["energy_balance_error"].get<double>(), 1e-9);
+  EXPECT_GT(std::fabs(known["energy_change"].get<double>()), 1.0);
+  for (const char* y : {"x_m", "z_m", "theta12"})
+    EXPECT_LT(known["rms_error"][y].get<double>(), unknown["rms_error"][y].get<double>()) << y;
+}
+
+TEST(Grasp, GraspOffTheTickGridIsRefused) {
+  const std::string dir = freshDir("grasp-bad");
+  const CommandResult r = runCommand(aerocosim() + " run " + scenarioPath("rc_grasp.yaml") + " --inprocess --out " +
+                                     dir + "/run --set vehicle.grasp.t_g_s=2.6705");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("grasp.t_g_s"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("multiple of the plant step"), std::string::npos) << r.output;
+}
+
+}  // namespace
+}  // namespace aerocosim::testing

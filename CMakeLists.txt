@@ -9,6 +9,15 @@ endif()
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 
+# AddressSanitizer + UndefinedBehaviorSanitizer (scripts/sanitize.sh builds a separate tree
+# with it and runs the tests that take hostile input, plus one multi-process run): any report
+# ends the process with an error. -O1 keeps the instrumented runs fast enough for lockstep.
+option(AEROCOSIM_SANITIZE "build with -fsanitize=address,undefined (a separate build directory)" OFF)
+if(AEROCOSIM_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -O1 -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LCM REQUIRED IMPORTED_TARGET lcm)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)

@@ -7,6 +7,7 @@ add_library(aerocosim_cosim
   bus.cpp
   lockstep.cpp
   process_loop.cpp
+  progress.cpp
   vehicle_registry.cpp
   process_main.cpp)
 target_include_directories(aerocosim_cosim PUBLIC ${PROJECT_SOURCE_DIR})

@@ -175,6 +175,7 @@ bool expectedTypeOf(const std::string& channel, int64_t& hash, bool (*&decodes)(
   for (const auto& [name, type] : vehicleChannels())
     if (channel == name) return set(type);
   if (c::startsWith(channel, c::kEventPrefix)) return set(known<event_t>());
+  if (c::startsWith(channel, c::kHealthPrefix)) return set(known<health_t>());
   if (c::startsWith(channel, c::kDonePrefix)) return set(known<done_t>());
   if (c::startsWith(channel, c::kHelloPrefix)) return set(known<hello_t>());
   if (c::startsWith(channel, c::kResendPrefix)) return set(known<resend_t>());
@@ -250,6 +251,7 @@ void Publisher::requestResend(const std::string& channel, int64_t first, int64_t
   r.channel = channel;
   r.first_seq = first;
   r.last_seq = last;
+  ++resend_requests_;
   std::string bytes(static_cast<std::size_t>(r.getEncodedSize()), '\0');
   if (r.encode(bytes.data(), 0, static_cast<int>(bytes.size())) < 0) return;  // cannot happen: sized above
   transmit(channels::forParticipant(channels::kResendPrefix, name_), bytes.data(), bytes.size());

@@ -122,6 +122,8 @@ class Publisher {
   const SeqMap& lastSeq() const { return last_seq_; }
   int64_t runId() const { return run_id_; }
   long resendsServed() const { return resends_served_; }
+  /// Resend requests this publisher sent (requestResend).
+  long resendRequests() const { return resend_requests_; }
   /// Sends the kernel (or liblcm) refused even after kSendAttempts tries: lost messages, which
   /// the history and the resend protocol repair like any other loss. Never an exception.
   long failedSends() const { return failed_sends_; }
@@ -146,7 +148,7 @@ class Publisher {
   SeqMap last_seq_;
   std::map<std::string, std::deque<std::string>> history_;
   lcm::Subscription* resend_sub_ = nullptr;
-  long resends_served_ = 0, failed_sends_ = 0, refused_attempts_ = 0, rejected_requests_ = 0;
+  long resends_served_ = 0, resend_requests_ = 0, failed_sends_ = 0, refused_attempts_ = 0, rejected_requests_ = 0;
   int64_t drop_one_in_ = 0, first_transmissions_ = 0;
 };
 

@@ -16,4 +16,6 @@ bool isTimingDependent(const std::string& channel) {
   return startsWith(channel, kHelloPrefix) || startsWith(channel, kResendPrefix) || channel == kLcmSelfTest;
 }
 
+bool isWallClock(const std::string& channel) { return channel == kHealth || startsWith(channel, kHealthPrefix); }
+
 }  // namespace aerocosim::channels

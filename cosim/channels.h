@@ -11,7 +11,8 @@ namespace aerocosim::channels {
 inline const std::string kTick = "TICK";                 ///< tick_t, plant
 inline const std::string kPlantState = "PLANT_STATE";    ///< plant_state_t, plant, every step
 inline const std::string kRunMeta = "RUN_META";          ///< run_meta_t, plant, once before tick 0
-inline const std::string kHealth = "HEALTH";             ///< health_t, plant, wall-clock progress
+inline const std::string kHealth = "HEALTH";             ///< health_t, plant, wall-clock progress and bus counts
+inline const std::string kHealthPrefix = "HEALTH_";      ///< health_t, HEALTH_<PARTICIPANT>: its bus counts
 inline const std::string kActuatorCmd = "ACTUATOR_CMD";  ///< actuator_cmd_t, controller
 inline const std::string kEventPrefix = "EVENT_";        ///< event_t, EVENT_<PARTICIPANT>
 inline const std::string kDonePrefix = "DONE_";          ///< done_t, DONE_<PARTICIPANT>
@@ -25,5 +26,8 @@ bool startsWith(const std::string& s, const std::string& prefix);
 /// Control chatter whose count depends on wall-clock timing (hellos, resend requests, LCM's
 /// self test): never sequence-checked, never logged.
 bool isTimingDependent(const std::string& channel);
+/// HEALTH and HEALTH_<PARTICIPANT>: logged (at deterministic ticks, so every barrier stays the
+/// same) but carrying wall-clock facts and repair counts, so payload comparisons leave them out.
+bool isWallClock(const std::string& channel);
 
 }  // namespace aerocosim::channels

@@ -1,8 +1,11 @@
 #include "cosim/lockstep.h"
 
+#include <algorithm>
+#include <cmath>
 #include <sstream>
 
 #include "cosim/channels.h"
+#include "cosim/progress.h"
 #include "cosim/run_identity.h"
 
 namespace aerocosim {
@@ -29,6 +32,19 @@ void fillSeqs(const SeqMap& seqs, const std::string& skip_prefix, int32_t& n, st
 
 }  // namespace
 
+health_t busHealth(const std::string& participant, const Inbox& inbox, const Publisher& publisher) {
+  health_t h{};
+  h.participant = participant;
+  h.repaired_gaps = inbox.repairedGaps();
+  h.resend_requests = publisher.resendRequests();
+  h.resends_served = publisher.resendsServed();
+  h.rejected_messages = inbox.rejectedMessages();
+  h.foreign_messages = inbox.foreignMessages();
+  h.failed_sends = publisher.failedSends();
+  h.refused_send_attempts = publisher.refusedSendAttempts();
+  return h;
+}
+
 // ---------------------------------------------------------------- participant
 
 LockstepParticipant::LockstepParticipant(lcm::LCM& lcm, std::string name, Schedule schedule,
@@ -39,7 +55,10 @@ LockstepParticipant::LockstepParticipant(lcm::LCM& lcm, std::string name, Schedu
       inbox_(lcm),
       publisher_(lcm, name_, runIdOf(scenario)),
       done_channel_(channels::forParticipant(channels::kDonePrefix, name_)),
-      hello_channel_(channels::forParticipant(channels::kHelloPrefix, name_)) {
+      hello_channel_(channels::forParticipant(channels::kHelloPrefix, name_)),
+      health_channel_(channels::forParticipant(channels::kHealthPrefix, name_)),
+      n_ticks_(scenario.numTicks()),
+      health_every_(std::max<int64_t>(1, std::llround(scenario.rates.plant_hz))) {
   if (listen == Listen::Everything) {
     inbox_.onAny([this](const std::string& channel, const lcm::ReceiveBuffer* rbuf) {
       onRawMessage(channel, rbuf);
@@ -139,7 +158,12 @@ void LockstepParticipant::tryAct() {
   SeqMap covered;
   for (int i = 0; i < pending_.n_channels; ++i) covered[pending_.channel[i]] = pending_.last_seq[i];
   inbox_.release(covered);
+  const int64_t tick = pending_.header.tick;
+  noteProgress(tick);
+  stallIfInjected(name_, tick);
   onTick(pending_);
+  if (!pending_.final_tick && (tick - last_health_tick_ >= health_every_ || tick + schedule_.period >= n_ticks_))
+    publishHealth(tick, pending_.header.sim_time_ns);
   if (pending_.final_tick) {
     onFinal(pending_);
     finished_ = true;
@@ -150,6 +174,15 @@ void LockstepParticipant::tryAct() {
   fillSeqs(publisher_.lastSeq(), channels::kHelloPrefix, d.n_channels, d.channel, d.last_seq);
   publisher_.publish(done_channel_, d, pending_.header.tick, pending_.header.sim_time_ns);
   last_progress_ = WallClock::now();
+}
+
+void LockstepParticipant::publishHealth(int64_t tick, int64_t sim_time_ns) {
+  health_t h = busHealth(name_, inbox_, publisher_);
+  h.ticks_done = tick;
+  h.n_ticks = n_ticks_;
+  h.status = "running";
+  publisher_.publish(health_channel_, h, tick, sim_time_ns);
+  last_health_tick_ = tick;
 }
 
 // ---------------------------------------------------------------- master

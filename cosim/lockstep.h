@@ -13,12 +13,14 @@
 /// and tick.
 
 #include <chrono>
+#include <cstdint>
 #include <set>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "aerocosim/done_t.hpp"
+#include "aerocosim/health_t.hpp"
 #include "aerocosim/hello_t.hpp"
 #include "aerocosim/tick_t.hpp"
 #include "cosim/bus.h"
@@ -41,6 +43,10 @@ struct Schedule {
 using WallClock = std::chrono::steady_clock;
 /// How long a barrier may wait before the missing messages are requested again.
 constexpr auto kRepairAfter = std::chrono::milliseconds(10);
+
+/// A component's bus counts (repairs, resend requests, refused messages and sends) as a
+/// health_t for `participant`; the caller adds progress and status.
+health_t busHealth(const std::string& participant, const Inbox& inbox, const Publisher& publisher);
 
 /// Base of every component except the plant: it takes part in the barrier protocol and
 /// calls onTick() on its scheduled ticks once the inputs up to the barrier have arrived.
@@ -77,13 +83,17 @@ class LockstepParticipant {
   void sayHello();
   /// First barrier channel whose messages have not all arrived, or empty.
   std::string missingInput(const tick_t& tick) const;
+  /// HEALTH_<NAME>: this participant's bus counts, once a second of sim time and on its last
+  /// tick before the final one (so the final barrier covers it and the log holds it).
+  void publishHealth(int64_t tick, int64_t sim_time_ns);
 
   std::string name_;
   Schedule schedule_;
   double timeout_s_;
   Inbox inbox_;
   Publisher publisher_;
-  std::string done_channel_, hello_channel_;
+  std::string done_channel_, hello_channel_, health_channel_;
+  int64_t n_ticks_, health_every_, last_health_tick_ = INT64_MIN / 2;
   bool started_ = false, finished_ = false, has_pending_ = false, shutdown_ = false;
   tick_t pending_;
   int64_t last_tick_seen_ = -1;

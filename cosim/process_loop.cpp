@@ -1,6 +1,7 @@
 #include "cosim/process_loop.h"
 
 #include "cosim/bus.h"
+#include "cosim/progress.h"
 
 #include <csignal>
 
@@ -26,6 +27,7 @@ bool runProcessLoop(lcm::LCM& lcm, const Driven& component) {
     if (g_stop_requested) return false;
     aerocosim::handleTimeout(lcm, 5);
     component.poll();
+    heartbeat();
   }
   return true;
 }

@@ -25,7 +25,8 @@ struct Driven {
   std::function<bool()> done;
 };
 
-/// One process: waits for messages (a few ms at most), then polls. Returns false if stopped by a signal.
+/// One process: waits for messages (a few ms at most), polls, and beats (cosim/progress.h).
+/// Returns false if stopped by a signal.
 bool runProcessLoop(lcm::LCM& lcm, const Driven& component);
 /// All components on one memq bus: drains the queue, polls everyone, until all are done.
 bool runInProcessLoop(lcm::LCM& lcm, const std::vector<Driven>& components);

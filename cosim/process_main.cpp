@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "cosim/process_loop.h"
+#include "cosim/progress.h"
 
 namespace aerocosim {
 
@@ -19,6 +20,7 @@ int processMain(int argc, char** argv, const std::string& process_name, const Pr
   app.add_flag("--progress", o.progress, "print progress on stderr (plant)");
   app.add_option("--pace", o.pace, "at most this many times real time (plant; 0: as fast as possible)")
       ->check(finiteNonNegative());
+  app.add_option("--heartbeat-fd", o.heartbeat_fd, "the heartbeat file the launcher watches for progress (cosim/progress.h)");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -26,6 +28,7 @@ int processMain(int argc, char** argv, const std::string& process_name, const Pr
   }
   installStopSignalHandlers();
   try {
+    setHeartbeatFd(o.heartbeat_fd);
     const Scenario scenario = loadScenarioFile(o.scenario_path);
     lcm::LCM lcm(o.lcm_url);
     if (!lcm.good())

@@ -23,6 +23,7 @@ struct ProcessOptions {
   std::vector<std::string> participants;  ///< plant only: who must say hello
   bool progress = false;                  ///< plant only: print sim time and speed on stderr
   double pace = 0.0;                      ///< plant only: at most this many times real time (0: free)
+  int heartbeat_fd = -1;                  ///< where the loop beats for the launcher (-1: nowhere)
 };
 
 /// A command-line number that must be finite and >= 0 (CLI11's NonNegativeNumber lets NaN through).

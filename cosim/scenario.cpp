@@ -30,9 +30,13 @@ template <typename V> void visitFields(V& v, IntegratorConfig& c) {
 }
 template <typename V> void visitFields(V& v, LockstepConfig& l) {
   v.field("timeout_s", l.timeout_s, Check::positive());
+  v.field("hang_after_s", l.hang_after_s, Check::range(0.2, 3600.0));
   v.field("logger_period_ticks", l.logger_period_ticks, Check::range(1, 100000));
   v.field("drop_one_in", l.drop_one_in, Check::range(0, 1000000000));
   v.field("receive_drop_one_in", l.receive_drop_one_in, Check::range(0, 1000000000));
+}
+template <typename V> void visitFields(V& v, PlantPolicy& p) {
+  v.field("on_bad_command", p.on_bad_command, Check::oneOf({"hold", "stop"}));
 }
 /// The run configuration, without the vehicle section (read separately, by its package).
 template <typename V> void visitRunFields(V& v, Scenario& s, bool with_run_id) {
@@ -44,6 +48,7 @@ template <typename V> void visitRunFields(V& v, Scenario& s, bool with_run_id) {
   v.field("controller_delay_ticks", s.controller_delay_ticks, Check::range(0, 1000));
   v.section("integrator", s.integrator);
   v.section("lockstep", s.lockstep);
+  v.section("plant", s.plant);
 }
 
 namespace {
@@ -60,6 +65,9 @@ void validateRun(const Scenario& s, const FieldReader& r) {
                              std::to_string(kMaxDurationS) + " s); split the study into shorter runs");
   if (s.lockstep.timeout_s > 3600.0)
     r.fail("lockstep.timeout_s", "must be at most 3600 s (a stalled run should fail within the hour)");
+  if (s.lockstep.hang_after_s >= s.lockstep.timeout_s)
+    r.fail("lockstep.hang_after_s", "must be below lockstep.timeout_s (" + std::to_string(s.lockstep.timeout_s) +
+                                        " s): a hung process is named before the others time out waiting for it");
   if (std::fabs(1e9 / s.rates.plant_hz - std::round(1e9 / s.rates.plant_hz)) > 1e-6)
     r.fail("rates.plant_hz", "the step must be a whole number of nanoseconds, e.g. 1000 or 2000");
   if (s.rates.controller_hz > s.rates.plant_hz) r.fail("rates.controller_hz", "cannot exceed rates.plant_hz");

@@ -28,9 +28,20 @@ struct IntegratorConfig {
 
 struct LockstepConfig {
   double timeout_s = 20.0;         ///< wall time a participant may take before the run fails
+  /// Wall time a process may go without progress (no heartbeat from its loop: a busy loop, a
+  /// blocked call) before the launcher stops the run naming it; must be below timeout_s.
+  double hang_after_s = 10.0;
   int64_t logger_period_ticks = 10; ///< the logger confirms what it has written every N ticks
   int64_t drop_one_in = 0;          ///< fault injection: every publisher drops 1 message in N (0 = off)
   int64_t receive_drop_one_in = 0;  ///< fault injection: every receiver loses 1 datagram in N (0 = off)
+};
+
+/// The plant host's policies (any vehicle).
+struct PlantPolicy {
+  /// A command that is not finite or not of the model's input size: "hold" keeps the last valid
+  /// command (counted, one fault event), "stop" ends the run at the next tick with a fault
+  /// event, the log complete up to there and the run marked failed.
+  std::string on_bad_command = "hold";
 };
 
 struct Scenario {
@@ -44,6 +55,7 @@ struct Scenario {
   int64_t controller_delay_ticks = 1;  ///< a command computed at tick k is applied from tick k + delay
   IntegratorConfig integrator;
   LockstepConfig lockstep;
+  PlantPolicy plant;
   std::shared_ptr<const VehicleConfig> vehicle;  ///< never null after parsing
 
   double stepSeconds() const { return 1.0 / rates.plant_hz; }

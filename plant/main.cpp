@@ -1,6 +1,7 @@
 /// @file
 /// aerocosim-plant: the plant process (SUNDIALS-integrated truth, lockstep time master).
 #include <cstdio>
+#include <stdexcept>
 
 #include "cosim/process_loop.h"
 #include "cosim/process_main.h"
@@ -23,6 +24,7 @@ int main(int argc, char** argv) {
         last_print = WallClock::now();
       }
     };
-    runProcessLoop(lcm, {"plant", poll, [&] { return plant.finished(); }});
+    const bool completed = runProcessLoop(lcm, {"plant", poll, [&] { return plant.finished(); }});
+    if (completed && !plant.failure().empty()) throw std::runtime_error("the run was stopped: " + plant.failure());
   });
 }

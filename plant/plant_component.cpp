@@ -11,6 +11,7 @@
 #include "aerocosim/plant_state_t.hpp"
 #include "aerocosim/run_meta_t.hpp"
 #include "cosim/channels.h"
+#include "cosim/progress.h"
 #include "cosim/run_identity.h"
 
 #ifndef AEROCOSIM_REVISION
@@ -38,18 +39,27 @@ PlantComponent::PlantComponent(lcm::LCM& lcm, const Scenario& scenario, std::vec
     bool valid = c.nu == nu_;
     for (int j = 0; valid && j < nu_; ++j) valid = std::isfinite(c.u[j]);
     if (!valid) {
+      const bool stop = scenario_.plant.on_bad_command == "stop";
       if (rejected_commands_++ == 0) {
-        std::fprintf(stderr, "aerocosim-plant: ignoring a command at tick %lld that is not finite or not of %d inputs "
-                             "(the last valid one stays held; counted in HEALTH)\n",
-                     static_cast<long long>(c.header.tick), nu_);
+        const std::string what = c.nu == nu_ ? "a command input is not finite"
+                                             : "a command has " + std::to_string(c.nu) + " inputs, the plant " +
+                                                   std::to_string(nu_);
+        const std::string then = stop ? "the run stops at the next tick (plant.on_bad_command: stop)"
+                                      : "the last valid command stays held (plant.on_bad_command: hold)";
+        std::fprintf(stderr, "aerocosim-plant: %s at tick %lld; %s\n", what.c_str(),
+                     static_cast<long long>(c.header.tick), then.c_str());
         event_t e;  // a fault event in the log, once; the count is in HEALTH
         e.source = "plant";
         e.kind = "command_rejected";
-        e.detail = c.nu == nu_ ? "a command input is not finite; the last valid command stays held"
-                               : "a command has " + std::to_string(c.nu) + " inputs, the plant " + std::to_string(nu_) +
-                                     "; the last valid command stays held";
+        e.detail = what + "; " + then;
         e.value = static_cast<double>(c.header.tick);
         pub_.publish(channels::forParticipant(channels::kEventPrefix, "plant"), e, tick_, tick_ * step_ns_);
+        // Stop: the next tick becomes the final one, so every participant finishes it and the
+        // log holds everything up to it (the event included); the run then reports failure.
+        if (stop) {
+          failure_ = what + " at tick " + std::to_string(c.header.tick) + " (plant.on_bad_command: stop)";
+          n_ticks_ = std::min(n_ticks_, tick_ + 1);
+        }
       }
       return;
     }
@@ -130,7 +140,8 @@ void PlantComponent::runToBarrier() {
                                                       std::chrono::duration<double>(tick_ * scenario_.stepSeconds() / pace_)));
     publishState();
     const bool final = tick_ >= n_ticks_;
-    if (final || tick_ % health_every_ == 0) publishHealth(final ? "finished" : "running");
+    if (final || tick_ % health_every_ == 0)
+      publishHealth(!final ? "running" : failure_.empty() ? "finished" : "failed: " + failure_);
     if (master_.isBarrier(tick_, final)) {
       master_.publishTick(tick_, tick_ * step_ns_, final);
       phase_ = Phase::WaitDone;
@@ -152,6 +163,8 @@ void PlantComponent::step() {
     model_->applyLimits(u_cmd_.data(), u_applied_.data(), saturated_.data());
     integrator_->reset(tick_ * scenario_.stepSeconds(), x_.data());  // input discontinuity
   }
+  noteProgress(tick_);
+  stallIfInjected("plant", tick_);
   ++tick_;
   const double t = tick_ * scenario_.stepSeconds();
   integrator_->advanceTo(t, x_.data());
@@ -174,16 +187,12 @@ void PlantComponent::publishState() {
 
 void PlantComponent::publishHealth(const std::string& status) {
   const PlantReport r = report();
-  health_t h;
-  h.participant = "plant";
+  health_t h = busHealth("plant", inbox_, pub_);
   h.wall_elapsed_s = r.wall_s;
   h.real_time_factor = r.real_time_factor;
   h.ticks_done = tick_;
   h.n_ticks = n_ticks_;
-  h.repaired_gaps = inbox_.repairedGaps();
-  h.rejected_messages = inbox_.rejectedMessages();
   h.rejected_commands = rejected_commands_;
-  h.failed_sends = pub_.failedSends();
   h.status = status;
   pub_.publish(channels::kHealth, h, tick_, tick_ * step_ns_);
 }

@@ -38,6 +38,9 @@ class PlantComponent {
   const PlantModel& model() const { return *model_; }
   /// Commands refused (not finite, or not of the model's input size): the last valid one stayed held.
   int64_t rejectedCommands() const { return rejected_commands_; }
+  /// Why the run ended early (plant.on_bad_command: stop), or empty: the run is then a failure,
+  /// though every participant finished its final tick and the log is whole up to it.
+  const std::string& failure() const { return failure_; }
   /// Pace the run to `speed` times real time at most (0: as fast as possible). The lockstep
   /// and every payload stay the same; only the wall clock changes (live watching, lcm-spy).
   void setPace(double speed) { pace_ = speed; }
@@ -66,7 +69,8 @@ class PlantComponent {
   std::vector<double> x_;  ///< the model's state
   std::vector<double> u_cmd_, u_applied_;
   std::vector<int8_t> saturated_;
-  int64_t rejected_commands_ = 0;  ///< commands of the wrong size or not finite (held the last valid one)
+  int64_t rejected_commands_ = 0;
+  std::string failure_;  ///< commands of the wrong size or not finite (held the last valid one)
   plant_state_t state_msg_;
   std::deque<Command> commands_;
   int64_t tick_ = 0;

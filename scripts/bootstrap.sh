@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # One command from a fresh Debian 12 machine: install what is missing, build, then
 #   demo  - run the main multi-process demo and print its summary
-#   test  - run the whole test suite
+#   test  - run the tests that take hostile input under ASan + UBSan (scripts/sanitize.sh),
+#           then the whole test suite
 set -euo pipefail
 mode=${1:-demo}
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -18,6 +19,8 @@ case "$mode" in
     build/bin/aerocosim run scenarios/rc_tracking.yaml --out "runs/demo-$(date +%Y%m%d-%H%M%S)" "${netns[@]}"
     ;;
   test)
+    # The sanitizer build and its tests first (scripts/sanitize.sh), then the whole suite.
+    bash scripts/sanitize.sh
     cd build && ctest --output-on-failure -j2 --timeout 900
     ;;
   *)

@@ -112,3 +112,42 @@ set_tests_properties(Runs.StoppedComponentAndSignalsEndTheRunCleanly PROPERTIES 
 add_test(NAME Runs.ReplayOfAnEarlierLogDuringARunIsIgnored
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/replay_during_a_run.sh ${PROJECT_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR})
 set_tests_properties(Runs.ReplayOfAnEarlierLogDuringARunIsIgnored PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
+
+# Under AddressSanitizer + UBSan (-DAEROCOSIM_SANITIZE=ON, a separate build tree; run by
+# scripts/sanitize.sh): the tests that take hostile input (scenario and YAML parsing, the bus and
+# lockstep under malformed traffic, the plant component with bad commands, udpm garbage) and one
+# short multi-process run with the log readers. Any sanitizer report fails the test.
+if(AEROCOSIM_SANITIZE)
+  set(sanitizer_env
+    "ASAN_OPTIONS=halt_on_error=1:detect_leaks=1:detect_stack_use_after_return=1:strict_init_order=1"
+    "UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1")
+  foreach(exe test_cosim test_bus_hostile test_plant)
+    add_test(NAME Sanitize.${exe} COMMAND ${exe})
+  endforeach()
+  add_test(NAME Sanitize.test_bus_udpm
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/bus_udpm_in_netns.sh $<TARGET_FILE:test_bus_udpm>)
+  add_test(NAME Sanitize.MultiProcessRunAndLogReaders
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/sanitized_run.sh ${PROJECT_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR})
+  set_tests_properties(Sanitize.test_cosim Sanitize.test_bus_hostile Sanitize.test_plant Sanitize.test_bus_udpm
+                       Sanitize.MultiProcessRunAndLogReaders
+                       PROPERTIES LABELS sanitize ENVIRONMENT "${sanitizer_env}" TIMEOUT 600)
+  set_tests_properties(Sanitize.test_bus_udpm PROPERTIES SKIP_RETURN_CODE 77)
+endif()
+
+# A component alive but making no progress (a busy loop, a blocked call; AEROCOSIM_TEST_STALL):
+# noticed within about a second of lockstep.hang_after_s, named with its tick, the run stopped.
+add_test(NAME Runs.HungComponentIsNamedAndTheRunStopped
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/hang_during_a_run.sh ${PROJECT_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR})
+set_tests_properties(Runs.HungComponentIsNamedAndTheRunStopped PROPERTIES TIMEOUT 180 RUN_SERIAL TRUE)
+
+# Every participant's bus counts (repairs, resend requests, refused messages and sends) in
+# summary.json and `aerocosim analyze`, under the built-in drop injection.
+add_executable(test_bus_counts integration/test_bus_counts.cpp)
+target_include_directories(test_bus_counts PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(test_bus_counts PRIVATE nlohmann_json::nlohmann_json GTest::gtest_main)
+target_compile_definitions(test_bus_counts PRIVATE
+  AEROCOSIM_BIN_DIR="${PROJECT_BINARY_DIR}/bin"
+  AEROCOSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  AEROCOSIM_TEST_OUT_DIR="${PROJECT_BINARY_DIR}/test-runs")
+add_dependencies(test_bus_counts aerocosim aerocosim-plant aerocosim-sensor aerocosim-controller aerocosim-logger)
+gtest_discover_tests(test_bus_counts PROPERTIES TIMEOUT 300)

@@ -2,6 +2,7 @@
 
 #include <lcm/lcm-cpp.hpp>
 #include <signal.h>
+#include <fcntl.h>
 #include <sys/prctl.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
@@ -19,6 +20,7 @@
 #include "controller/controller_component.h"
 #include "cosim/process_loop.h"
 #include "cosim/process_main.h"
+#include "cosim/progress.h"
 #include "cosim/run_identity.h"
 #include "cosim/scenario.h"
 #include "logger/logger_component.h"
@@ -132,6 +134,7 @@ void runInProcess(const Scenario& s, const std::string& dir, bool progress, doub
   const bool completed = runInProcessLoop(lcm, all);
   if (progress) std::fprintf(stderr, "\n");
   if (!completed) throw RunError("run stopped by a signal", stoppedBySignalCode());
+  if (!plant.failure().empty()) throw RunError("the run was stopped: " + plant.failure(), 1);
 }
 
 // ------------------------------------------------------------------ one process each
@@ -140,7 +143,19 @@ struct Child {
   std::string name;
   pid_t pid = -1;
   bool running = false;
+  HeartbeatFile heartbeat;  ///< its loop's rounds and tick (cosim/progress.h)
+  int64_t rounds = 0;       ///< rounds seen at last_round (0: its loop has not started)
+  WallClock::time_point last_round;
 };
+
+/// Notes whether a child's loop has come round since the last look.
+void readHeartbeat(Child& c) {
+  const int64_t rounds = c.heartbeat.beat->rounds.load(std::memory_order_relaxed);
+  if (rounds == c.rounds) return;
+  c.rounds = rounds;
+  c.last_round = WallClock::now();
+}
+int64_t tickOf(const Child& c) { return c.heartbeat.beat->tick.load(std::memory_order_relaxed); }
 
 /// Whether a process is stopped (state T or t in /proc/PID/stat).
 bool isStopped(pid_t pid) {
@@ -151,10 +166,12 @@ bool isStopped(pid_t pid) {
   return close != std::string::npos && close + 2 < line.size() && (line[close + 2] == 'T' || line[close + 2] == 't');
 }
 
-pid_t spawn(const std::string& exe, const std::vector<std::string>& args) {
+/// beat_fd: the child's heartbeat file, the one descriptor it inherits.
+pid_t spawn(const std::string& exe, const std::vector<std::string>& args, int beat_fd) {
   const pid_t pid = fork();
   if (pid == 0) {
     dieWithTheLauncher();
+    ::fcntl(beat_fd, F_SETFD, 0);
     std::vector<char*> a;
     a.push_back(const_cast<char*>(exe.c_str()));
     for (const auto& s : args) a.push_back(const_cast<char*>(s.c_str()));
@@ -192,7 +209,7 @@ void stopAll(std::vector<Child>& children) {
 }
 
 void runMultiProcess(const std::string& scenario_file, const std::string& dir, const std::string& url,
-                     bool progress, double pace) {
+                     bool progress, double pace, double hang_after_s) {
   const std::string bin = executableDir();
   const std::vector<std::string> common = {"--scenario", scenario_file, "--lcm-url", url};
   auto with = [&](std::vector<std::string> extra) {
@@ -217,12 +234,35 @@ void runMultiProcess(const std::string& scenario_file, const std::string& dir, c
     if (::access(exe.c_str(), X_OK) != 0) throw RunError(exe + " not found: build all targets (cmake --build build)", 1);
   }
   std::vector<Child> children;
+  children.reserve(specs.size());
+  struct CloseHeartbeats {
+    std::vector<Child>& children;
+    ~CloseHeartbeats() {
+      for (auto& c : children) closeHeartbeatFile(c.heartbeat);
+    }
+  } close_heartbeats{children};
   for (const auto& sp : specs) {
+    Child c;
+    c.name = sp.name;
+    try {
+      c.heartbeat = makeHeartbeatFile();
+    } catch (const std::runtime_error& e) {
+      throw RunError(e.what(), 1);
+    }
+    children.push_back(c);
     std::vector<std::string> args = sp.args;
     if (sp.name == "plant" && progress) args.push_back("--progress");
     if (sp.name == "plant" && pace > 0) args.insert(args.end(), {"--pace", std::to_string(pace)});
-    children.push_back(Child{sp.name, spawn(bin + "/aerocosim-" + sp.name, args), true});
+    args.insert(args.end(), {"--heartbeat-fd", std::to_string(c.heartbeat.fd)});
+    children.back().pid = spawn(bin + "/aerocosim-" + sp.name, args, c.heartbeat.fd);
+    children.back().running = true;
   }
+  const auto hang_after = std::chrono::duration<double>(hang_after_s);
+  auto plantTick = [&] {
+    for (const auto& c : children)
+      if (c.name == "plant") return tickOf(c);
+    return int64_t{-1};
+  };
   std::size_t left = children.size();
   auto last_check = WallClock::now();
   std::map<pid_t, WallClock::time_point> stopped_since;
@@ -233,9 +273,25 @@ void runMultiProcess(const std::string& scenario_file, const std::string& dir, c
     }
     // A component that is stopped (SIGSTOP, a debugger) stalls the lockstep silently: after
     // a second of it, stop the run and say which one.
+    for (auto& c : children)
+      if (c.running) readHeartbeat(c);
     if (WallClock::now() - last_check > std::chrono::milliseconds(100)) {
       last_check = WallClock::now();
       for (const auto& c : children) {
+        if (c.running && c.rounds > 0 && last_check - c.last_round > hang_after && !isStopped(c.pid)) {
+          // Alive, not stopped, but its loop has not come round for hang_after_s: a busy loop
+          // or a call that blocks. The others still beat while they wait for it.
+          char what[512];
+          std::snprintf(what, sizeof(what),
+                        "the %s process (pid %d) has made no progress for %.1f s at tick %lld (the plant at tick "
+                        "%lld): it is busy or blocked (lockstep.hang_after_s: %g s); the run was stopped and the "
+                        "others shut down",
+                        c.name.c_str(), static_cast<int>(c.pid),
+                        std::chrono::duration<double>(last_check - c.last_round).count(),
+                        static_cast<long long>(tickOf(c)), static_cast<long long>(plantTick()), hang_after_s);
+          stopAll(children);
+          throw RunError(what, 1);
+        }
         if (!c.running || !isStopped(c.pid)) {
           stopped_since.erase(c.pid);
           continue;
@@ -339,7 +395,11 @@ void writeFailureSummary(const std::string& dir, const std::string& reason, int 
     j["log_error"] = e.what();
   }
   j["status"] = code >= 128 ? "stopped" : "failed";
-  j["reason"] = reason;
+  // The plant's last word in the log says why it ended a run itself (plant.on_bad_command).
+  const std::string plant_status = j.value("plant_status", "");
+  j["reason"] = plant_status.rfind("failed: ", 0) == 0 && reason.find(plant_status.substr(8)) == std::string::npos
+                    ? reason + " (plant: " + plant_status + ")"
+                    : reason;
   j["exit_code"] = code;
   j["mode"] = mode;
   std::ofstream(dir + "/summary.json") << j.dump(2) << "\n";
@@ -376,7 +436,7 @@ int runCommand(const RunOptions& o) {
     if (o.inprocess)
       runInProcess(resolved, dir, progress, o.pace);
     else
-      runMultiProcess(scenario_file, dir, url, progress, o.pace);
+      runMultiProcess(scenario_file, dir, url, progress, o.pace, resolved.lockstep.hang_after_s);
     const double wall = std::chrono::duration<double>(WallClock::now() - t0).count();
     const RunMetrics m = analyzeRun(dir);
     nlohmann::json j = toJson(m);

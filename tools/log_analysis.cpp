@@ -52,7 +52,8 @@ RunMetrics analyzeRun(const std::string& run_dir) {
   std::vector<double> effort, saturation_s, work;
   int64_t last_tick = -1;
   double energy0 = 0.0, energy_change = 0.0, balance_error = 0.0, duration = 0.0, rtf = 0.0, wall = 0.0;
-  nlohmann::json plant_health = nlohmann::json::object();
+  nlohmann::json bus = nlohmann::json::object();  // participant -> its latest bus counts
+  std::string plant_status;
   while (const lcm::LogEvent* ev = log.readNextEvent()) {
     const std::string& ch = ev->channel;
     messages_per_channel[ch]++;
@@ -74,14 +75,19 @@ RunMetrics analyzeRun(const std::string& run_dir) {
     if (!vehicle) continue;  // nothing before RUN_META can be interpreted
     if (ch != channels::kPlantState) {
       vehicle->onMessage(ch, ev->data, ev->datalen);
-      if (ch == channels::kHealth) {
+      if (channels::isWallClock(ch)) {
         const auto hm = decodeOrThrow<health_t>(ev, path);
-        rtf = hm.real_time_factor;
-        wall = hm.wall_elapsed_s;
-        plant_health = {{"repaired_gaps", hm.repaired_gaps},
-                        {"rejected_messages", hm.rejected_messages},
-                        {"rejected_commands", hm.rejected_commands},
-                        {"failed_sends", hm.failed_sends}};
+        if (ch == channels::kHealth) {
+          rtf = hm.real_time_factor;
+          wall = hm.wall_elapsed_s;
+          plant_status = hm.status;
+        }
+        nlohmann::json counts = {{"repaired_gaps", hm.repaired_gaps},     {"resend_requests", hm.resend_requests},
+                                 {"resends_served", hm.resends_served},   {"rejected_messages", hm.rejected_messages},
+                                 {"foreign_messages", hm.foreign_messages}, {"failed_sends", hm.failed_sends},
+                                 {"refused_send_attempts", hm.refused_send_attempts}};
+        if (ch == channels::kHealth) counts["rejected_commands"] = hm.rejected_commands;
+        bus[hm.participant] = counts;
       }
       continue;
     }
@@ -124,7 +130,8 @@ RunMetrics analyzeRun(const std::string& run_dir) {
   j["energy_change"] = energy_change;
   j["energy_balance_error"] = balance_error;
   j["lost_messages"] = lost;  // gaps left in the log (repaired ones are not lost)
-  j["plant_bus"] = plant_health;  // what the plant's bus repaired and refused
+  j["bus"] = bus;  // what each participant's bus repaired, asked for, served and refused
+  if (!plant_status.empty()) j["plant_status"] = plant_status;  // "finished", "failed: ..." (last HEALTH)
   j["real_time_factor"] = rtf;
   j["wall_s"] = wall;
   j["messages_per_channel"] = messages_per_channel;
@@ -163,11 +170,14 @@ std::string humanSummary(const RunMetrics& m) {
     << std::setprecision(1) << j["energy_balance_error"].get<double>() << std::fixed << std::setprecision(2)
     << " J)\n";
   o << "  saturated: " << perInput(j["saturation_s"], " s") << "; lost messages: " << j["lost_messages"].get<int64_t>() << "\n";
-  const nlohmann::json& bus = j["plant_bus"];
-  if (!bus.empty())
-    o << "  plant bus: " << bus.value("repaired_gaps", 0) << " gaps repaired, " << bus.value("rejected_messages", 0)
-      << " messages refused, " << bus.value("rejected_commands", 0) << " commands refused, "
-      << bus.value("failed_sends", 0) << " refused sends\n";
+  for (const auto& [who, b] : j["bus"].items()) {
+    o << "  bus, " << who << ": " << b.value("repaired_gaps", 0) << " gaps repaired, " << b.value("resend_requests", 0)
+      << " resend requests, " << b.value("resends_served", 0) << " resends served, "
+      << b.value("rejected_messages", 0) << " messages refused, " << b.value("foreign_messages", 0)
+      << " of another run, " << b.value("failed_sends", 0) << " refused sends";
+    if (b.contains("rejected_commands")) o << ", " << b.value("rejected_commands", 0) << " commands refused";
+    o << "\n";
+  }
   return o.str();
 }
 

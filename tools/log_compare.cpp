@@ -23,7 +23,8 @@ Payloads readPayloads(const std::string& path, const std::set<std::string>& igno
   if (!log.good()) throw std::runtime_error(path + ": cannot open the log");
   Payloads p;
   while (const lcm::LogEvent* ev = log.readNextEvent()) {
-    if (ignore.count(ev->channel) || channels::isTimingDependent(ev->channel)) continue;
+    if (ignore.count(ev->channel) || channels::isTimingDependent(ev->channel) || channels::isWallClock(ev->channel))
+      continue;
     std::string bytes(static_cast<const char*>(ev->data), static_cast<std::size_t>(ev->datalen));
     // The run id differs between launches by design: compare payloads without it.
     if (bytes.size() >= kRunIdOffset + 8) std::fill(bytes.begin() + kRunIdOffset, bytes.begin() + kRunIdOffset + 8, 0);

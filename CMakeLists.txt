@@ -11,10 +11,21 @@ add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 
 # AddressSanitizer + UndefinedBehaviorSanitizer (scripts/sanitize.sh builds a separate tree
 # with it and runs the tests that take hostile input, plus one multi-process run): any report
-# ends the process with an error. -O1 keeps the instrumented runs fast enough for lockstep.
+# ends the process with an error. -O0: instrumenting Eigen-heavy code at -O1 takes 2-5 times as
+# long to compile as the Release build (CI's time budget); the runtime code is light at -O0.
+# -fno-sanitize=vptr: UBSan's dynamic-type check misfires in liblcm's own C++ header
+# (lcm-cpp-impl.hpp, LCMMHUntypedSubscription::cb_func, "invalid vptr" on a correct call; a
+# ten-line program that subscribes and publishes over memq:// shows it).
 option(AEROCOSIM_SANITIZE "build with -fsanitize=address,undefined (a separate build directory)" OFF)
+# With AEROCOSIM_SANITIZE: a Release build tree of the same sources whose pure-math and vehicle
+# libraries (models/, controller/ laws, vehicles/) are linked as they are instead of being built
+# again: they take no outside input and are the bulk of the compile time. Everything that does
+# (cosim/: bus, lockstep, scenario and YAML; plant/, sensors/, logger/, the controller host,
+# tools/: launcher and log readers) is built instrumented.
+set(AEROCOSIM_SANITIZE_REUSE "" CACHE PATH "Release build tree to take the math and vehicle libraries from")
 if(AEROCOSIM_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -O1 -g)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize=vptr -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer -O0 -g)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
@@ -43,10 +54,39 @@ enable_testing()
 # Dependencies point down: tools -> components -> vehicles -> cosim -> lcmtypes; models depend on
 # Eigen only; the pure control math (controller/, aerocosim_control) sits beside models.
 add_subdirectory(lcmtypes)
-add_subdirectory(models)
-add_subdirectory(cosim)
-add_subdirectory(controller)
-add_subdirectory(vehicles)
+if(AEROCOSIM_SANITIZE AND AEROCOSIM_SANITIZE_REUSE)
+  # The libraries of the Release tree, with the usage requirements their CMakeLists give them.
+  function(aerocosim_prebuilt name file)
+    set(path ${AEROCOSIM_SANITIZE_REUSE}/${file})
+    if(NOT EXISTS ${path})
+      message(FATAL_ERROR "AEROCOSIM_SANITIZE_REUSE: ${path} is missing; build the Release tree first "
+                          "(cmake --build ${AEROCOSIM_SANITIZE_REUSE} --target aerocosim_vehicles)")
+    endif()
+    add_library(${name} STATIC IMPORTED GLOBAL)
+    set_target_properties(${name} PROPERTIES IMPORTED_LOCATION ${path}
+                          INTERFACE_INCLUDE_DIRECTORIES ${PROJECT_SOURCE_DIR} INTERFACE_LINK_LIBRARIES "${ARGN}")
+  endfunction()
+  # Imported targets want their include directories to exist now; the generated headers' one
+  # is only filled at build time.
+  get_target_property(lcm_include_dirs aerocosim_lcmtypes INTERFACE_INCLUDE_DIRECTORIES)
+  file(MAKE_DIRECTORY ${lcm_include_dirs})
+  aerocosim_prebuilt(aerocosim_models models/libaerocosim_models.a Eigen3::Eigen)
+  add_subdirectory(cosim)
+  aerocosim_prebuilt(aerocosim_control controller/libaerocosim_control.a aerocosim_models)
+  aerocosim_prebuilt(aerocosim_omni_control controller/libaerocosim_omni_control.a aerocosim_models)
+  aerocosim_prebuilt(aerocosim_vehicles vehicles/libaerocosim_vehicles.a
+                     aerocosim_cosim aerocosim_control aerocosim_omni_control aerocosim_models)
+  # The controller host (controller/CMakeLists.txt, without the laws it would build again).
+  add_library(aerocosim_controller controller/controller_component.cpp)
+  target_link_libraries(aerocosim_controller PUBLIC aerocosim_vehicles)
+  add_executable(aerocosim-controller controller/main.cpp)
+  target_link_libraries(aerocosim-controller PRIVATE aerocosim_controller)
+else()
+  add_subdirectory(models)
+  add_subdirectory(cosim)
+  add_subdirectory(controller)
+  add_subdirectory(vehicles)
+endif()
 add_subdirectory(plant)
 add_subdirectory(sensors)
 add_subdirectory(logger)

@@ -119,7 +119,7 @@ void PlantComponent::start() {
   meta.vehicle = scenario_.vehicle->type();
   meta.case_name = scenario_.vehicle->variant();
   meta.step_s = scenario_.stepSeconds();
-  meta.n_ticks = n_ticks_;
+  meta.n_ticks = scenario_.numTicks();  // as planned (a stopped run ends before)
   meta.q_names = model_->configurationNames();
   meta.nq = static_cast<int32_t>(meta.q_names.size());
   meta.v_names = model_->velocityNames();

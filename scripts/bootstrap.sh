@@ -19,7 +19,8 @@ case "$mode" in
     build/bin/aerocosim run scenarios/rc_tracking.yaml --out "runs/demo-$(date +%Y%m%d-%H%M%S)" "${netns[@]}"
     ;;
   test)
-    # The sanitizer build and its tests first (scripts/sanitize.sh), then the whole suite.
+    # The sanitizer build and its tests first (scripts/sanitize.sh: it links the math libraries
+    # of the Release build above), then the whole suite.
     bash scripts/sanitize.sh
     cd build && ctest --output-on-failure -j2 --timeout 900
     ;;

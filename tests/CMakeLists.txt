@@ -24,7 +24,7 @@ gtest_discover_tests(test_plant)
 
 # End-to-end: drive the real command line (its processes must be built first).
 add_executable(test_integration integration/test_runs.cpp integration/test_model_cli.cpp integration/test_sweep.cpp
-  integration/test_sensors.cpp integration/test_omni_runs.cpp integration/test_logs.cpp)
+  integration/test_sensors.cpp integration/test_omni_runs.cpp integration/test_logs.cpp integration/test_bus_counts.cpp)
 target_include_directories(test_integration PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(test_integration PRIVATE aerocosim_models aerocosim_lcmtypes nlohmann_json::nlohmann_json GTest::gtest_main)
 target_compile_definitions(test_integration PRIVATE
@@ -132,6 +132,10 @@ if(AEROCOSIM_SANITIZE)
                        Sanitize.MultiProcessRunAndLogReaders
                        PROPERTIES LABELS sanitize ENVIRONMENT "${sanitizer_env}" TIMEOUT 600)
   set_tests_properties(Sanitize.test_bus_udpm PROPERTIES SKIP_RETURN_CODE 77)
+  # What those tests need, as one target (one make call builds it with full parallelism).
+  add_custom_target(sanitize_tests)
+  add_dependencies(sanitize_tests test_cosim test_bus_hostile test_plant test_bus_udpm
+                   aerocosim aerocosim-plant aerocosim-sensor aerocosim-controller aerocosim-logger)
 endif()
 
 # A component alive but making no progress (a busy loop, a blocked call; AEROCOSIM_TEST_STALL):
@@ -140,14 +144,7 @@ add_test(NAME Runs.HungComponentIsNamedAndTheRunStopped
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/hang_during_a_run.sh ${PROJECT_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR})
 set_tests_properties(Runs.HungComponentIsNamedAndTheRunStopped PROPERTIES TIMEOUT 180 RUN_SERIAL TRUE)
 
-# Every participant's bus counts (repairs, resend requests, refused messages and sends) in
-# summary.json and `aerocosim analyze`, under the built-in drop injection.
-add_executable(test_bus_counts integration/test_bus_counts.cpp)
-target_include_directories(test_bus_counts PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(test_bus_counts PRIVATE nlohmann_json::nlohmann_json GTest::gtest_main)
-target_compile_definitions(test_bus_counts PRIVATE
-  AEROCOSIM_BIN_DIR="${PROJECT_BINARY_DIR}/bin"
-  AEROCOSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  AEROCOSIM_TEST_OUT_DIR="${PROJECT_BINARY_DIR}/test-runs")
-add_dependencies(test_bus_counts aerocosim aerocosim-plant aerocosim-sensor aerocosim-controller aerocosim-logger)
-gtest_discover_tests(test_bus_counts PROPERTIES TIMEOUT 300)
+# Soak (not in the suite: scripts/soak.sh builds and runs it): many in-process runs in one
+# process with the resident memory checked.
+add_executable(soak_inprocess EXCLUDE_FROM_ALL soak/soak_inprocess.cpp)
+target_link_libraries(soak_inprocess PRIVATE aerocosim_tools)

@@ -103,7 +103,8 @@ TEST(Scenario, ResolvedTextIsAFixedPoint) {
 }
 
 TEST(Scenario, DefaultsAreTableIII) {
-  const PvtolConfig& c = pvtolConfig(parseScenario(pvtol("  case: EG\n"), "test"));
+  const Scenario s = parseScenario(pvtol("  case: EG\n"), "test");  // c refers into it (ASan found a dangling one)
+  const PvtolConfig& c = pvtolConfig(s);
   EXPECT_EQ(c.params.joint, JointType::Elastic);
   EXPECT_DOUBLE_EQ(c.params.m1, 1.0);
   EXPECT_DOUBLE_EQ(c.params.Jm, 0.4101);
@@ -156,6 +157,24 @@ TEST(Scenario, RunIdIsPerLaunchAndTheHashPerExperiment) {
   EXPECT_EQ(dumpScenario(a, false).find("run_id"), std::string::npos);
   b.seed = 8;
   EXPECT_NE(scenarioHash(a), scenarioHash(b));
+}
+
+// The reliability keys: the hang threshold must sit below the lockstep timeout (else the others
+// time out first and the wrong process is blamed), the bad-command policy is hold or stop.
+TEST(Scenario, HangThresholdAndBadCommandPolicyAreValidated) {
+  const std::string hang = errorOf(pvtol("", "lockstep:\n  timeout_s: 5\n  hang_after_s: 5\n"));
+  EXPECT_NE(hang.find("test.yaml: lockstep.hang_after_s: must be below lockstep.timeout_s"), std::string::npos) << hang;
+  EXPECT_NE(errorOf(pvtol("", "lockstep:\n  hang_after_s: 0.01\n")).find("lockstep.hang_after_s"), std::string::npos);
+  EXPECT_EQ(errorOf(pvtol("", "lockstep:\n  timeout_s: 5\n  hang_after_s: 1.5\n")), "");
+  const std::string policy = errorOf(pvtol("", "plant:\n  on_bad_command: halt\n"));
+  EXPECT_NE(policy.find("plant.on_bad_command: 'halt' is not allowed; use one of: hold, stop"), std::string::npos)
+      << policy;
+  const Scenario s = parseScenario(pvtol("", "plant:\n  on_bad_command: stop\nlockstep:\n  hang_after_s: 2\n"), "t");
+  EXPECT_EQ(s.plant.on_bad_command, "stop");
+  EXPECT_DOUBLE_EQ(s.lockstep.hang_after_s, 2.0);
+  const Scenario again = parseScenario(dumpScenario(s), "resolved");  // the resolved text keeps them
+  EXPECT_EQ(again.plant.on_bad_command, "stop");
+  EXPECT_DOUBLE_EQ(again.lockstep.hang_after_s, 2.0);
 }
 
 }  // namespace

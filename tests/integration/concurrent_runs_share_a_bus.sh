@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Two multi-process runs on the same LCM URL (one private network namespace): each drops the
+# Two multi-process runs on the same LCM URL (one private network namespace, or the host's
+# loopback multicast on a group and port of this test's own where none can be made): each drops the
 # other's messages by run id, so both finish with exactly the payloads they have alone.
 # With the same seed twice (twin launches of one command) the run ids still differ: every
 # launch gets its own, so twins keep apart too and come out identical.
@@ -9,19 +10,16 @@ bin=$1
 src=$2
 seed_a=${3:-7}
 seed_b=${4:-8}
-if [ "$(id -u)" -ne 0 ]; then echo "skipped: needs root for a network namespace"; exit 77; fi
+here=$(dirname "$0")
+. "$here/netns_helpers.sh"
 work=$(mktemp -d)
-ns=aerocosim-shared-$$
-cleanup() { ip netns del "$ns" 2>/dev/null || true; rm -rf "$work"; }
-trap cleanup EXIT
+make_netns aerocosim-shared-$$
 sed 's/^duration_s: 10/duration_s: 1/' "$src/scenarios/rc_tracking.yaml" > "$work/short.yaml"
-ip netns add "$ns"
-ip netns exec "$ns" ip link set lo up
-ip netns exec "$ns" ip link set lo multicast on
-ip netns exec "$ns" ip route add 224.0.0.0/4 dev lo
-ip netns exec "$ns" "$bin/aerocosim" run "$work/short.yaml" --seed "$seed_a" --no-progress --out "$work/a" > "$work/a.txt" 2>&1 &
+inns "$bin/aerocosim" run "$work/short.yaml" --lcm-url "$lcm_url" --seed "$seed_a" --no-progress --out "$work/a" \
+  > "$work/a.txt" 2>&1 &
 a=$!
-ip netns exec "$ns" "$bin/aerocosim" run "$work/short.yaml" --seed "$seed_b" --no-progress --out "$work/b" > "$work/b.txt" 2>&1 &
+inns "$bin/aerocosim" run "$work/short.yaml" --lcm-url "$lcm_url" --seed "$seed_b" --no-progress --out "$work/b" \
+  > "$work/b.txt" 2>&1 &
 b=$!
 status=0
 wait "$a" || { echo "run a failed:"; cat "$work/a.txt"; status=1; }

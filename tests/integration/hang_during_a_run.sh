@@ -9,12 +9,7 @@
 set -uo pipefail
 bin=$1
 src=$2
-work=$(mktemp -d)
-url="udpm://239.255.$((RANDOM % 200 + 20)).$((RANDOM % 200 + 20)):$((RANDOM % 20000 + 30000))"  # LCM's default ttl is 0
-cleanup() { pkill -KILL -f "lcm-url $url" 2> /dev/null; rm -rf "$work"; }
-trap cleanup EXIT
-fail() { echo "FAIL: $*"; exit 1; }
-left() { pgrep -f "lcm-url $url" > /dev/null; }
+. "$(dirname "$0")/host_loopback.sh"
 scenario() {  # scenario FILE HANG_AFTER_S: rc_tracking, 3 s, with that threshold
   sed 's/^duration_s: 10/duration_s: 3/' "$src/scenarios/rc_tracking.yaml" > "$1"
   printf 'lockstep:\n  hang_after_s: %s\n' "$2" >> "$1"

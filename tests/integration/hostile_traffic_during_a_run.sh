@@ -2,7 +2,7 @@
 # A multi-process run while a stray program sprays malformed datagrams on every channel of its
 # LCM URL (short, random, wrong fingerprints with huge seqs, other types with the run's own id,
 # forged bodies, raw non-LCM datagrams, unterminated channel names), in a private network
-# namespace: the run ends with exit 0, says it ignored malformed messages, and its payloads are
+# namespace (or on the host's loopback multicast, on a group and port of its own): the run ends with exit 0, says it ignored malformed messages, and its payloads are
 # those of the undisturbed in-process run.
 set -euo pipefail
 bin=$1
@@ -16,12 +16,13 @@ sed 's/^duration_s: 10/duration_s: 2/' "$src/scenarios/rc_nominal.yaml" > "$work
 grep -q '^duration_s: 2$' "$work/short.yaml"
 # Not through a shell function: $! must be the sender itself (ip netns exec execs it), so the
 # kill below stops it and nothing outlives the test.
-ip netns exec "$ns" "$garbage" 239.255.76.67 7667 60 4000 11 > "$work/garbage.txt" 2>&1 &
+"${netns_exec[@]}" "$garbage" "$lcm_group" "$lcm_port" 60 4000 11 > "$work/garbage.txt" 2>&1 &
 g=$!
 sleep 0.3
 start=$(date +%s%N)
 status=0
-inns timeout 60 "$bin/aerocosim" run "$work/short.yaml" --no-progress --out "$work/run" > "$work/run.txt" 2>&1 || status=$?
+inns timeout 60 "$bin/aerocosim" run "$work/short.yaml" --lcm-url "$lcm_url" --no-progress --out "$work/run" \
+  > "$work/run.txt" 2>&1 || status=$?
 end=$(date +%s%N)
 kill "$g" 2>/dev/null || true
 wait "$g" 2>/dev/null || true

@@ -5,12 +5,7 @@
 set -uo pipefail
 bin=$1
 src=$2
-work=$(mktemp -d)
-url="udpm://239.255.$((RANDOM % 200 + 20)).$((RANDOM % 200 + 20)):$((RANDOM % 20000 + 30000))"  # LCM's default ttl is 0
-cleanup() { pkill -KILL -f "lcm-url $url" 2> /dev/null; rm -rf "$work"; }
-trap cleanup EXIT
-fail() { echo "FAIL: $*"; exit 1; }
-left() { pgrep -f "lcm-url $url" > /dev/null; }
+. "$(dirname "$0")/host_loopback.sh"
 sed 's/^duration_s: 10/duration_s: 30/' "$src/scenarios/rc_tracking.yaml" > "$work/long.yaml"
 start() {  # a paced run (real time), so it is still running when the test acts
   "$bin/aerocosim" run "$work/long.yaml" --lcm-url "$url" --pace 1 --no-progress --out "$work/$1" > "$work/$1.txt" 2>&1 &

@@ -18,6 +18,7 @@
 
 #include <chrono>
 #include <cstdlib>
+#include <string>
 #include <thread>
 
 #include "aerocosim/event_t.hpp"
@@ -41,10 +42,13 @@ void sendRaw(const std::string& bytes) {
   const int fd = socket(AF_INET, SOCK_DGRAM, 0);
   unsigned char ttl = 0;
   setsockopt(fd, IPPROTO_IP, IP_MULTICAST_TTL, &ttl, sizeof(ttl));
+  // The group and port of url(): udpm://GROUP:PORT?...
+  const std::string u = url();
+  const auto colon = u.find(':', 7), query = u.find('?');
   sockaddr_in dest{};
   dest.sin_family = AF_INET;
-  dest.sin_port = htons(7667);
-  inet_aton("239.255.76.67", &dest.sin_addr);
+  dest.sin_port = htons(static_cast<uint16_t>(std::stoi(u.substr(colon + 1, query - colon - 1))));
+  inet_aton(u.substr(7, colon - 7).c_str(), &dest.sin_addr);
   sendto(fd, bytes.data(), bytes.size(), 0, reinterpret_cast<const sockaddr*>(&dest), sizeof(dest));
   close(fd);
 }

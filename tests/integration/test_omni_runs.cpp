@@ -26,7 +26,6 @@ TEST(OmniRuns, ShortSecVRunIsAnalysedPerPhase) {
 }
 
 TEST(OmniRuns, MultiProcessOverUdpmMatchesInProcess) {
-  if (!isRoot()) GTEST_SKIP() << "needs root for a private network namespace";
   const std::string dir = freshDir("omni-udpm");
   const std::string sc = scenarioWith(dir, "omni_pjd1.yaml", "duration_s: 130", "duration_s: 1");
   const auto multi = runAndSummarize(sc, dir + "/multi", "--netns");

@@ -115,7 +115,6 @@ TEST(Runs, SameSeedGivesIdenticalPayloadsAndAnotherSeedDoesNot) {
 
 // The real processes over udpm:// in a private network namespace: same payloads as memq.
 TEST(Runs, MultiProcessOverUdpmMatchesInProcess) {
-  if (!isRoot()) GTEST_SKIP() << "needs root for a private network namespace";
   const std::string dir = freshDir("udpm");
   const std::string sc = scenarioWith(dir, "rc_tracking.yaml", "duration_s: 10", "duration_s: 3");
   const auto multi = runAndSummarize(sc, dir + "/multi", "--netns");
@@ -130,7 +129,6 @@ TEST(Runs, MultiProcessOverUdpmMatchesInProcess) {
 // One datagram in 50 never leaves its publisher, and every receiver loses one in 37 more:
 // the protocol repairs every loss, so the log is still identical to the in-process run.
 TEST(Runs, LostDatagramsAreRepaired) {
-  if (!isRoot()) GTEST_SKIP() << "needs root for a private network namespace";
   const std::string dir = freshDir("lossy");
   const std::string sc = scenarioWith(dir, "rc_tracking.yaml", "duration_s: 10",
                                       "duration_s: 1\nlockstep:\n  drop_one_in: 50\n  receive_drop_one_in: 37");
@@ -164,7 +162,6 @@ TEST(Runs, ExistingRunDirectoryIsNeverOverwritten) {
 
 // A process that dies stops the run: the launcher says which one and exits non-zero.
 TEST(Runs, ACrashedProcessStopsTheRunAndIsNamed) {
-  if (!isRoot()) GTEST_SKIP() << "needs root for a private network namespace";
   const std::string dir = freshDir("crash");
   const std::string sc = scenarioWith(dir, "rc_tracking.yaml", "duration_s: 10", "duration_s: 60");
   std::thread killer([&] {

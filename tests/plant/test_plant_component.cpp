@@ -59,3 +59,59 @@ TEST(PlantComponent, InvalidCommandsNeverReachTheIntegrator) {
 
 }  // namespace
 }  // namespace aerocosim
+
+namespace aerocosim {
+namespace {
+
+// plant.on_bad_command: stop: the first bad command makes the next tick the final one (every
+// participant finishes it, the log holds everything up to it), with one fault event that says
+// the run stops, and the plant reports why; nothing after the stop is integrated.
+TEST(PlantComponent, BadCommandWithStopPolicyEndsTheRunAtTheNextTick) {
+  const Scenario s = parseScenario(
+      "duration_s: 0.05\nplant:\n  on_bad_command: stop\nvehicle:\n  type: pvtol_arm\n  case: RC\n", "test");
+  lcm::LCM lcm("memq://");
+  ASSERT_TRUE(lcm.good());
+  PlantComponent dut(lcm, s, {});
+  Publisher controller(lcm, "controller", runIdOf(s));
+  auto command = [&](int64_t tick, std::vector<double> u) {
+    actuator_cmd_t c;
+    c.nu = static_cast<int32_t>(u.size());
+    c.u = u;
+    controller.publish(channels::kActuatorCmd, c, tick, tick * s.stepNanoseconds());
+  };
+  std::vector<plant_state_t> states;
+  std::vector<event_t> events;
+  Inbox watch(lcm);
+  watch.on<plant_state_t>(channels::kPlantState, [&](const plant_state_t& m) { states.push_back(m); });
+  watch.on<event_t>("EVENT_PLANT", [&](const event_t& e) { events.push_back(e); });
+  // Alone (no barriers), the plant runs to its end in its first poll: both commands are read
+  // before it, at tick 0, so the bad one stops the run at tick 1.
+  command(0, {15.0, 0.01, 0.2});
+  command(0, {15.0, std::numeric_limits<double>::quiet_NaN(), 0.0});
+  while (handleTimeout(lcm, 0) > 0) {
+  }
+  for (int i = 0; i < 10000 && !dut.finished(); ++i) {
+    handleTimeout(lcm, 0);
+    dut.poll();
+  }
+  while (handleTimeout(lcm, 0) > 0) {
+  }
+  ASSERT_TRUE(dut.finished());
+  EXPECT_NE(dut.failure().find("not finite"), std::string::npos) << dut.failure();
+  EXPECT_NE(dut.failure().find("plant.on_bad_command: stop"), std::string::npos) << dut.failure();
+  ASSERT_EQ(events.size(), 1u);
+  EXPECT_NE(events[0].detail.find("the run stops"), std::string::npos) << events[0].detail;
+  ASSERT_FALSE(states.empty());
+  EXPECT_LT(states.back().header.tick, s.numTicks()) << "the run must end early";
+  EXPECT_EQ(states.back().header.tick, 1);
+  for (double q : states.back().q) EXPECT_TRUE(std::isfinite(q));
+}
+
+// The default, hold, is unchanged: the same bad command leaves the run to its end.
+TEST(PlantComponent, HoldIsTheDefaultBadCommandPolicy) {
+  const Scenario s = parseScenario("duration_s: 0.05\nvehicle:\n  type: pvtol_arm\n  case: RC\n", "test");
+  EXPECT_EQ(s.plant.on_bad_command, "hold");
+}
+
+}  // namespace
+}  // namespace aerocosim

@@ -4,7 +4,7 @@
 #  1. one multi-process run of scenarios/rc_tracking.yaml for SIM_SECONDS (default 600, ten
 #     minutes of simulated time) on the host's loopback multicast (a group and port of its own,
 #     ttl=0): the resident memory (VmRSS) of each of the four processes, sampled every second,
-#     is printed at 10 %, 50 % and 100 % of the run; it fails if any process grows by more than
+#     is printed at the start and at 10 %, 50 % and 100 % of the run; it fails if any process grows by more than
 #     8 MB from the 10 % mark (the bus histories, 4096 messages a channel, fill up before it) to
 #     the end, or if the run does not complete with exit 0;
 #  2. RUNS (default 500) in-process runs of 1 s, one after the other in one process
@@ -21,8 +21,10 @@ cmake --build "$build" -j2 --target aerocosim aerocosim-plant aerocosim-sensor a
   aerocosim-logger soak_inprocess > /dev/null
 bin=$build/bin
 work=$(mktemp -d)
-url="udpm://239.255.$((RANDOM % 200 + 20)).$((RANDOM % 200 + 20)):$((RANDOM % 20000 + 30000))?ttl=0&recv_buf_size=4194304"
-trap 'pkill -KILL -f "lcm-url $url" 2> /dev/null; rm -rf "$work"' EXIT
+bus="udpm://239.255.$((RANDOM % 200 + 20)).$((RANDOM % 200 + 20)):$((RANDOM % 20000 + 30000))"
+url="$bus?ttl=0&recv_buf_size=4194304"
+pattern="lcm-url $bus"  # the processes of this run (no regex characters in it, unlike $url)
+trap 'pkill -KILL -f "$pattern" 2> /dev/null || true; rm -rf "$work"' EXIT
 status=0
 
 sed "s/^duration_s: 10\$/duration_s: $sim_s/" scenarios/rc_tracking.yaml > "$work/long.yaml"
@@ -34,7 +36,7 @@ launcher=$!
 : > "$work/rss.txt"
 while kill -0 "$launcher" 2> /dev/null; do
   for c in plant sensor controller logger; do
-    pid=$(pgrep -f "aerocosim-$c .*lcm-url $url" | head -1 || true)
+    pid=$(pgrep -f "aerocosim-$c .*$pattern" | head -1 || true)
     [ -n "$pid" ] || continue
     rss=$(awk '/^VmRSS:/ { print $2 }' "/proc/$pid/status" 2> /dev/null || true)
     [ -n "$rss" ] && echo "$(date +%s) $c $rss" >> "$work/rss.txt"
@@ -47,13 +49,13 @@ wall=$(($(date +%s) - start))
 tail -12 "$work/long.txt"
 if [ "$code" -ne 0 ]; then echo "soak 1: FAIL: the run ended with exit $code"; status=1; fi
 for c in plant sensor controller logger; do
-  awk -v c="$c" -v bound="$bound_kb" '
+  awk -v c="$c" -v bound="$bound_kb" 'BEGIN { n = 0 }
     $2 == c { t[n] = $1; r[n] = $3; n++ }
     END {
       if (n < 10) { printf "  %-10s too few samples (%d)\n", c, n; exit 1 }
       a = r[int(n * 0.1)]; m = r[int(n * 0.5)]; e = r[n - 1]
-      printf "  %-10s RSS at 10%% %6d kB, 50%% %6d kB, end %6d kB: growth %d kB (bound %d kB) %s\n",
-             c, a, m, e, e - a, bound, (e - a <= bound) ? "flat" : "GROWS"
+      printf "  %-10s RSS at start %6d kB, 10%% %6d kB, 50%% %6d kB, end %6d kB: growth from 10%% %d kB (bound %d kB) %s\n",
+             c, r[0], a, m, e, e - a, bound, (e - a <= bound) ? "flat" : "GROWS"
       exit !(e - a <= bound)
     }' "$work/rss.txt" || status=1
 done

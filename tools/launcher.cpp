@@ -1,8 +1,8 @@
 #include "tools/launcher.h"
 
 #include <lcm/lcm-cpp.hpp>
-#include <signal.h>
 #include <fcntl.h>
+#include <signal.h>
 #include <sys/prctl.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
@@ -271,8 +271,9 @@ void runMultiProcess(const std::string& scenario_file, const std::string& dir, c
       stopAll(children);
       throw RunError("run stopped by a signal; every component was stopped", stoppedBySignalCode());
     }
-    // A component that is stopped (SIGSTOP, a debugger) stalls the lockstep silently: after
-    // a second of it, stop the run and say which one.
+    // A component that is stopped (SIGSTOP, a debugger) or hung (busy, blocked) stalls the
+    // lockstep silently: after a second of the one, or lockstep.hang_after_s of the other,
+    // stop the run and say which one.
     for (auto& c : children)
       if (c.running) readHeartbeat(c);
     if (WallClock::now() - last_check > std::chrono::milliseconds(100)) {

@@ -4,7 +4,7 @@
 # fail MESSAGE ends the test; left says whether a process of the test's bus is still running.
 work=$(mktemp -d)
 url="udpm://239.255.$((RANDOM % 200 + 20)).$((RANDOM % 200 + 20)):$((RANDOM % 20000 + 30000))"
-cleanup() { pkill -KILL -f "lcm-url $url" 2> /dev/null; rm -rf "$work"; }
+cleanup() { pkill -KILL -f "lcm-url $url" 2> /dev/null || true; rm -rf "$work"; }
 trap cleanup EXIT
 fail() { echo "FAIL: $*"; exit 1; }
 left() { pgrep -f "lcm-url $url" > /dev/null; }

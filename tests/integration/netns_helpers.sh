@@ -5,10 +5,9 @@
 # Usage: make_netns NAME; then `inns CMD...` runs CMD inside it (or on the host), "${netns_exec[@]}"
 # prefixes a command that must be exec'd directly (so $! is the program itself), and every
 # program the test starts is given the test's bus: $lcm_url (or $lcm_group and $lcm_port).
-netns_cleanup() {
-  [ -n "${ns:-}" ] && ip netns del "$ns" 2> /dev/null
-  [ -n "${work:-}" ] && rm -rf "$work"
-  return 0
+netns_cleanup() {  # never fails (under set -e a failing command would end the trap early)
+  if [ -n "${ns:-}" ]; then ip netns del "$ns" 2> /dev/null || true; fi
+  if [ -n "${work:-}" ]; then rm -rf "$work"; fi
 }
 make_netns() {
   ns=$1

@@ -17,7 +17,7 @@ command -v nft > /dev/null || { echo "skipped: nft (Debian nftables) is not inst
 work=$(mktemp -d)
 make_netns aerocosim-nft-$hook-$one_in-$$
 table=aerocosim_loss_$$
-if [ -z "$ns" ]; then trap 'nft delete table inet "$table" 2> /dev/null; netns_cleanup' EXIT; fi
+if [ -z "$ns" ]; then trap 'nft delete table inet "$table" 2> /dev/null || true; netns_cleanup' EXIT; fi
 inns nft add table inet "$table" || { echo "skipped: nftables does not work here"; exit 77; }
 inns nft add chain inet "$table" c "{ type filter hook $hook priority 0; }"
 inns nft add rule inet "$table" c udp dport "$lcm_port" numgen random mod "$one_in" 0 counter drop

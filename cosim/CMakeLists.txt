@@ -20,6 +20,7 @@ add_library(aerocosim_cosim
   bus.cpp
   lockstep.cpp
   process_loop.cpp
+  progress.cpp
   vehicle_registry.cpp
   process_main.cpp
   provenance.cpp)

@@ -24,7 +24,8 @@ gtest_discover_tests(test_plant)
 
 # End-to-end: drive the real command line (its processes must be built first).
 add_executable(test_integration integration/test_runs.cpp integration/test_model_cli.cpp integration/test_sweep.cpp
-  integration/test_sensors.cpp integration/test_omni_runs.cpp integration/test_logs.cpp integration/test_grasp.cpp)
+  integration/test_sensors.cpp integration/test_omni_runs.cpp integration/test_logs.cpp integration/test_grasp.cpp
+  integration/test_bus_counts.cpp)
 target_include_directories(test_integration PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(test_integration PRIVATE aerocosim_models aerocosim_lcmtypes nlohmann_json::nlohmann_json GTest::gtest_main)
 target_compile_definitions(test_integration PRIVATE
@@ -133,3 +134,39 @@ target_compile_definitions(test_cli PRIVATE
   AEROCOSIM_CMAKE_COMMAND="${CMAKE_COMMAND}")
 add_dependencies(test_cli aerocosim aerocosim-plant aerocosim-sensor aerocosim-controller aerocosim-logger)
 gtest_discover_tests(test_cli PROPERTIES TIMEOUT 300)
+
+# Under AddressSanitizer + UBSan (-DAEROCOSIM_SANITIZE=ON, a separate build tree; run by
+# scripts/sanitize.sh): the tests that take hostile input (scenario and YAML parsing, the bus and
+# lockstep under malformed traffic, the plant component with bad commands, udpm garbage) and one
+# short multi-process run with the log readers. Any sanitizer report fails the test.
+if(AEROCOSIM_SANITIZE)
+  set(sanitizer_env
+    "ASAN_OPTIONS=halt_on_error=1:detect_leaks=1:detect_stack_use_after_return=1:strict_init_order=1"
+    "UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1")
+  foreach(exe test_cosim test_bus_hostile test_plant)
+    add_test(NAME Sanitize.${exe} COMMAND ${exe})
+  endforeach()
+  add_test(NAME Sanitize.test_bus_udpm
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/bus_udpm_in_netns.sh $<TARGET_FILE:test_bus_udpm>)
+  add_test(NAME Sanitize.MultiProcessRunAndLogReaders
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/sanitized_run.sh ${PROJECT_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR})
+  set_tests_properties(Sanitize.test_cosim Sanitize.test_bus_hostile Sanitize.test_plant Sanitize.test_bus_udpm
+                       Sanitize.MultiProcessRunAndLogReaders
+                       PROPERTIES LABELS sanitize ENVIRONMENT "${sanitizer_env}" TIMEOUT 600)
+  set_tests_properties(Sanitize.test_bus_udpm PROPERTIES SKIP_RETURN_CODE 77)
+  # What those tests need, as one target (one make call builds it with full parallelism).
+  add_custom_target(sanitize_tests)
+  add_dependencies(sanitize_tests test_cosim test_bus_hostile test_plant test_bus_udpm
+                   aerocosim aerocosim-plant aerocosim-sensor aerocosim-controller aerocosim-logger)
+endif()
+
+# A component alive but making no progress (a busy loop, a blocked call; AEROCOSIM_TEST_STALL):
+# noticed within about a second of lockstep.hang_after_s, named with its tick, the run stopped.
+add_test(NAME Runs.HungComponentIsNamedAndTheRunStopped
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/hang_during_a_run.sh ${PROJECT_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR})
+set_tests_properties(Runs.HungComponentIsNamedAndTheRunStopped PROPERTIES TIMEOUT 180 RUN_SERIAL TRUE)
+
+# Soak (not in the suite: scripts/soak.sh builds and runs it): many in-process runs in one
+# process with the resident memory checked.
+add_executable(soak_inprocess EXCLUDE_FROM_ALL soak/soak_inprocess.cpp)
+target_link_libraries(soak_inprocess PRIVATE aerocosim_tools)

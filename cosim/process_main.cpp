@@ -24,7 +24,9 @@ int processMain(int argc, char** argv, const std::string& process_name, const Pr
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    // --help is a success; any other refusal is a usage error, exit 2 as for `aerocosim`.
+    const int code = app.exit(e);
+    return code == 0 ? 0 : 2;
   }
   installStopSignalHandlers();
   try {

@@ -312,6 +312,13 @@ TEST(Cli, UsageErrorsExitTwoWithAHint) {
     EXPECT_EQ(help.exit_code, 0) << help.output;
     EXPECT_NE(help.output.find("Usage:"), std::string::npos) << help.output;
   }
+  // The process executables too: a bad option is a usage error (2), --help a success.
+  for (const char* exe : {"aerocosim-plant", "aerocosim-sensor", "aerocosim-controller", "aerocosim-logger"}) {
+    const std::string bin = std::string(AEROCOSIM_BIN_DIR) + "/" + exe;
+    EXPECT_EQ(runCommand(bin + " --scenario x.yaml --no-such-option").exit_code, 2) << exe;
+    EXPECT_EQ(runCommand(bin).exit_code, 2) << exe;  // --scenario is required
+    EXPECT_EQ(runCommand(bin + " --help").exit_code, 0) << exe;
+  }
   EXPECT_NE(runCommand(aerocosim() + " run --help").output.find("--set"), std::string::npos);
   EXPECT_NE(runCommand(aerocosim() + " sweep --help").output.find("--no-progress"), std::string::npos);
   EXPECT_NE(runCommand(aerocosim() + " info --help").output.find("--json"), std::string::npos);

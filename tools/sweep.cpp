@@ -146,7 +146,7 @@ int sweepCommand(const SweepOptions& o) {
   if (progress) std::fprintf(stderr, "\n");
 
   // Tabulate: the vehicle's headline metrics (its analyzer names them), then the effort of
-  // each input, for every point; failed points keep their row, with the first error line.
+  // each input and the time it spent saturated, for every point; failed points keep their row, with the first error line.
   for (auto& p : points) {
     if (p.exit_code != 0) continue;
     std::ifstream in(p.dir + "/run/summary.json");
@@ -162,6 +162,8 @@ int sweepCommand(const SweepOptions& o) {
                            "/headline/" + std::to_string(i) + "/value");
     for (auto it = p.summary["effort"].begin(); it != p.summary["effort"].end(); ++it)
       columns.emplace_back("effort_" + it.key(), "/effort/" + it.key());
+    for (auto it = p.summary["saturation_s"].begin(); it != p.summary["saturation_s"].end(); ++it)
+      columns.emplace_back("saturated_" + it.key() + "[s]", "/saturation_s/" + it.key());
     break;
   }
   try {

@@ -21,6 +21,9 @@ TEST(Sweep, RunsTheGridAndTellsStableFromDiverged) {
   EXPECT_NE(j[1]["status"], "stable") << j[1].dump();
   EXPECT_EQ(runCommand("test -e " + dir + "/grid/point-000/run/log.lcm").exit_code, 1) << "logs dropped by default";
   EXPECT_EQ(runCommand("grep -c , " + dir + "/grid/sweep.csv").output, "3\n");
+  const std::string header = runCommand("head -1 " + dir + "/grid/sweep.csv").output;
+  for (const char* u : {"u_t", "u_r", "tau"})
+    EXPECT_NE(header.find(std::string("saturated_") + u + "[s]"), std::string::npos) << header;
 }
 
 TEST(Sweep, RejectsAnUnknownKeyOrAnInvalidValueBeforeRunning) {

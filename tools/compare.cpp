@@ -59,6 +59,13 @@ int printOmniTable(const std::vector<nlohmann::json>& runs, const std::vector<st
   std::printf("(each phase at its end; over its last %.0f s: mean thrust excess, tilt of the mean propeller axes "
               "from the vertical, mean of the largest instantaneous tilt (wander))\n",
               5.0);
+  // The whole run's time at each actuator limit.
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    std::printf("%-28s saturated [s]:", shortName(dirs[i]).c_str());
+    for (auto it = runs[i]["saturation_s"].begin(); it != runs[i]["saturation_s"].end(); ++it)
+      std::printf(" %s %.2f", it.key().c_str(), it.value().get<double>());
+    std::printf("\n");
+  }
   return reportIncomplete(runs, dirs);
 }
 

@@ -91,6 +91,8 @@ TEST(OmniRuns, SweepAndCompareTabulateOmniRuns) {
   const CommandResult c = runCommand(aerocosim() + " compare " + dir + "/a " + dir + "/a");
   EXPECT_EQ(c.exit_code, 0) << c.output;
   EXPECT_NE(c.output.find("thrust excess"), std::string::npos) << c.output;
+  EXPECT_NE(c.output.find("saturated [s]: f2 "), std::string::npos) << c.output;
+  EXPECT_NE(c.output.find(" u_v2 "), std::string::npos) << c.output;
 }
 
 TEST(OmniRuns, BadOmniScenarioNamesTheKey) {

@@ -71,4 +71,16 @@ inline nlohmann::json runAndSummarize(const std::string& scenario, const std::st
   return readJson(out + "/summary.json");
 }
 
+/// The scenario as four processes over udpm (--netns, or its loopback fallback) into DIR/multi
+/// and in one process into DIR/in; expects identical payloads (`aerocosim diff`) and returns
+/// the multi-process run's summary.
+inline nlohmann::json runMultiProcessAndInProcessAlike(const std::string& scenario, const std::string& dir) {
+  const auto multi = runAndSummarize(scenario, dir + "/multi", "--netns");
+  runAndSummarize(scenario, dir + "/in", "--inprocess");
+  EXPECT_EQ(multi["mode"], "multiprocess");
+  const CommandResult d = runCommand(aerocosim() + " diff " + dir + "/multi " + dir + "/in");
+  EXPECT_EQ(d.exit_code, 0) << d.output;
+  return multi;
+}
+
 }  // namespace aerocosim::testing

@@ -66,11 +66,7 @@ TEST(OmniRuns, ZeroDynamicsConverge) {
 TEST(OmniRuns, MultiProcessOverUdpmMatchesInProcess) {
   const std::string dir = freshDir("omni-udpm");
   const std::string sc = scenarioWith(dir, "omni_pjd1.yaml", "duration_s: 130", "duration_s: 1");
-  const auto multi = runAndSummarize(sc, dir + "/multi", "--netns");
-  runAndSummarize(sc, dir + "/in", "--inprocess");
-  EXPECT_EQ(multi["mode"], "multiprocess");
-  const CommandResult d = runCommand(aerocosim() + " diff " + dir + "/multi " + dir + "/in");
-  EXPECT_EQ(d.exit_code, 0) << d.output;
+  runMultiProcessAndInProcessAlike(sc, dir);
 }
 
 // The tools that read many runs work for the omni MAV too: a sweep tabulates its headline

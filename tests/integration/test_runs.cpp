@@ -117,13 +117,9 @@ TEST(Runs, SameSeedGivesIdenticalPayloadsAndAnotherSeedDoesNot) {
 TEST(Runs, MultiProcessOverUdpmMatchesInProcess) {
   const std::string dir = freshDir("udpm");
   const std::string sc = scenarioWith(dir, "rc_tracking.yaml", "duration_s: 10", "duration_s: 3");
-  const auto multi = runAndSummarize(sc, dir + "/multi", "--netns");
-  runAndSummarize(sc, dir + "/in", "--inprocess");
-  EXPECT_EQ(multi["mode"], "multiprocess");
+  const auto multi = runMultiProcessAndInProcessAlike(sc, dir);
   EXPECT_LT(multi["rms_error"]["p_m"].get<double>(), 0.02);
   EXPECT_GT(multi["real_time_factor"].get<double>(), 0.0);
-  const CommandResult d = runCommand(aerocosim() + " diff " + dir + "/multi " + dir + "/in");
-  EXPECT_EQ(d.exit_code, 0) << d.output;
 }
 
 // One datagram in 50 never leaves its publisher, and every receiver loses one in 37 more:
@@ -132,11 +128,8 @@ TEST(Runs, LostDatagramsAreRepaired) {
   const std::string dir = freshDir("lossy");
   const std::string sc = scenarioWith(dir, "rc_tracking.yaml", "duration_s: 10",
                                       "duration_s: 1\nlockstep:\n  drop_one_in: 50\n  receive_drop_one_in: 37");
-  runAndSummarize(sc, dir + "/multi", "--netns");
-  runAndSummarize(sc, dir + "/in", "--inprocess");
-  const CommandResult d = runCommand(aerocosim() + " diff " + dir + "/multi " + dir + "/in");
-  EXPECT_EQ(d.exit_code, 0) << d.output;
-  EXPECT_EQ(readJson(dir + "/multi/summary.json")["lost_messages"].get<int>(), 0);
+  const auto multi = runMultiProcessAndInProcessAlike(sc, dir);
+  EXPECT_EQ(multi["lost_messages"].get<int>(), 0);
 }
 
 TEST(Runs, BadScenarioFailsNamingTheKeyAndWritesNothing) {

@@ -12,15 +12,23 @@
 
 namespace aerocosim {
 
+namespace {
+
+/// The scenario's law (its case, gains, EG compensator) on the parameters it believes.
+DflLaw lawOf(const PvtolConfig& c, const PvtolArmParams& believed) {
+  return DflLaw(c.controllerCase(), believed, {c.controller.x_m, c.controller.z_m, c.controller.theta12},
+                CompensatorParams{c.controller.compensator_Jr, c.controller.compensator_kr});
+}
+
+}  // namespace
+
 PvtolController::PvtolController(const Scenario& s)
     : config_(pvtolConfig(s)),
       step_s_(s.stepSeconds()),
       delay_s_(s.controller_delay_ticks * s.stepSeconds()),
       period_s_(std::llround(s.rates.plant_hz / s.rates.controller_hz) * s.stepSeconds()),
       trajectory_(config_.trajectory),
-      law_(config_.controllerCase(), config_.params,
-           {config_.controller.x_m, config_.controller.z_m, config_.controller.theta12},
-           CompensatorParams{config_.controller.compensator_Jr, config_.controller.compensator_kr}) {
+      law_(lawOf(config_, config_.params)) {
   // The controller's own states and its last new input start where the flatness map of the
   // reference puts them at A_0 (the hover input, for a reference that starts at rest).
   const FlatState start = flatnessMap(law_, trajectory_.jets(delay_s_));
@@ -69,9 +77,7 @@ void PvtolController::act(const tick_t& tick, ControllerContext& ctx) {
   const PvtolGrasp& grasp = config_.grasp;
   if (grasp.enabled && grasp.controller_knows_mass && !law_holds_object_ && t + delay >= grasp.t_g_s - 0.5e-9) {
     // The commands acting from the grasp on are computed with the link carrying the object.
-    law_ = DflLaw(config_.controllerCase(), pvtol::withGraspedObject(config_.params, grasp.object_mass_kg),
-                  {config_.controller.x_m, config_.controller.z_m, config_.controller.theta12},
-                  CompensatorParams{config_.controller.compensator_Jr, config_.controller.compensator_kr});
+    law_ = lawOf(config_, pvtol::withGraspedObject(config_.params, grasp.object_mass_kg));
     law_holds_object_ = true;
     ctx.event("model_switch", "the law takes the grasped object into its model", grasp.object_mass_kg);
   }

@@ -46,10 +46,14 @@ void PvtolPlantModel::derivatives(double /*t*/, const double* x, const double* u
   // (work in = energy change) holds to the integrator's accuracy, not a sampling one.
   pvtol::inputPower(now(), x, x + n, u, xdot + 2 * n);
   if (config_.grasp.enabled) {
-    // The impact force's power F . v_E is internal work (between the robot and the object).
-    const pvtol::Rotated<double> e = pvtol::rotate(std::sin(x[3]), std::cos(x[3]), Eigen::Vector2d(now().d2 + now().de));
-    const Eigen::Vector2d v_e(x[n] + e.dx * x[n + 3], x[n + 1] + e.dz * x[n + 3]);
-    xdot[2 * n + 3] = impact_ ? impact_force_.dot(v_e) : 0.0;
+    // The impact force's power F . v_E is internal work (between the robot and the object);
+    // v_E = v_M + R'(theta12) (d2 + de) theta12' (as in pvtol::points).
+    double power = 0.0;
+    if (impact_) {
+      const pvtol::Rotated<double> e = pvtol::rotate(std::sin(x[3]), std::cos(x[3]), Eigen::Vector2d(now().d2 + now().de));
+      power = impact_force_.dot(Eigen::Vector2d(x[n] + e.dx * x[n + 3], x[n + 1] + e.dz * x[n + 3]));
+    }
+    xdot[2 * n + 3] = power;
   }
 }
 
@@ -71,9 +75,9 @@ bool PvtolPlantModel::afterStep(double t, double* x) {
     }
   const PvtolGrasp& g = config_.grasp;
   if (!g.enabled) return false;
-  const double half_step = 0.5e-9;  // times are on ticks (checked when the scenario is read)
+  const double on_tick = 0.5e-9;  // [s] rounding of t; the times are on ticks (checked when the scenario is read)
   const Eigen::Map<const Eigen::VectorXd> q(x, nq_), qd(x + nq_, nq_);
-  if (!holding_ && t >= g.t_g_s - half_step) {
+  if (!holding_ && t >= g.t_g_s - on_tick) {
     const Eigen::Vector2d v_e = pvtol::points(truth_, q, qd).v_e;
     const double energy_before = pvtol::totalEnergy(truth_, q, qd);
     holding_ = impact_ = true;
@@ -88,7 +92,7 @@ bool PvtolPlantModel::afterStep(double t, double* x) {
     events_.push_back({"grasp", detail, t});
     return true;
   }
-  if (impact_ && t >= g.t_g_s + g.impact_time_s - half_step) {
+  if (impact_ && t >= g.t_g_s + g.impact_time_s - on_tick) {
     impact_ = false;
     events_.push_back({"impact_end", "the object moves with the end effector", t});
     return true;

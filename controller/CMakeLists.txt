@@ -1,7 +1,8 @@
 # Control math (pure) and the controller component.
-add_library(aerocosim_control composite_trajectory.cpp outer_loop.cpp dfl_structure.cpp dfl_law.cpp flatness_map.cpp)
+add_library(aerocosim_control composite_trajectory.cpp outer_loop.cpp dfl_structure.cpp dfl_law.cpp flatness_map.cpp
+            flat_output_spline.cpp flat_output_plan.cpp)
 target_include_directories(aerocosim_control PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(aerocosim_control PUBLIC aerocosim_models)
+target_link_libraries(aerocosim_control PUBLIC aerocosim_models PRIVATE nlohmann_json::nlohmann_json)
 
 add_library(aerocosim_controller controller_component.cpp)
 target_link_libraries(aerocosim_controller PUBLIC aerocosim_vehicles)

@@ -170,3 +170,7 @@ set_tests_properties(Runs.HungComponentIsNamedAndTheRunStopped PROPERTIES TIMEOU
 # process with the resident memory checked.
 add_executable(soak_inprocess EXCLUDE_FROM_ALL soak/soak_inprocess.cpp)
 target_link_libraries(soak_inprocess PRIVATE aerocosim_tools)
+
+add_executable(test_planner planner/test_throw_planner.cpp)
+target_link_libraries(test_planner PRIVATE aerocosim_planner GTest::gtest_main)
+gtest_discover_tests(test_planner PROPERTIES TIMEOUT 300)

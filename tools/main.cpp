@@ -17,6 +17,7 @@
 #include "tools/log_export.h"
 #include "tools/model_probe.h"
 #include "tools/omni_model_probe.h"
+#include "tools/plan_command.h"
 #include "tools/run_info.h"
 #include "tools/scenario_catalog.h"
 #include "tools/sweep.h"
@@ -106,6 +107,28 @@ int main(int argc, char** argv) {
                    "2: DIR is no directory or holds no log.lcm.");
   info_cmd->add_option("dir", info_dir, "run directory")->required();
   info_cmd->add_flag("--json", info_json, "print JSON");
+
+  PlanThrowOptions plan_throw;
+  auto* plan_cmd = app.add_subcommand("plan", "optimal trajectories through flatness (paper 000, Sec. VII)");
+  plan_cmd->require_subcommand(1);
+  auto* plan_throw_cmd = plan_cmd->add_subcommand(
+      "throw", "the farthest throw (97)-(100) for RC or EC, with IPOPT; writes plan.json and the trajectory");
+  plan_throw_cmd->add_option("--case", plan_throw.plant_case, "RC or EC")->required();
+  plan_throw_cmd->add_option("--ke", plan_throw.ke, "[Nm/rad] EC's spring stiffness (Table III: 3..30)")
+      ->capture_default_str();
+  plan_throw_cmd->add_option("--tL", plan_throw.release_s, "[s] release time t_L")->capture_default_str();
+  plan_throw_cmd->add_option("--end", plan_throw.end_s, "[s] the plan comes to rest here, after the release")
+      ->capture_default_str();
+  plan_throw_cmd->add_option("--object-mass", plan_throw.object_mass_kg, "[kg] the object carried until t_L")
+      ->capture_default_str();
+  plan_throw_cmd->add_flag("--hold-altitude", plan_throw.hold_altitude, "keep z_m at z_m* = -1 m throughout");
+  plan_throw_cmd->add_option("--segment", plan_throw.segment_s, "[s] spline knot spacing")->capture_default_str();
+  plan_throw_cmd->add_option("--grid", plan_throw.grid_s, "[s] spacing of the points where bounds are enforced")
+      ->capture_default_str();
+  plan_throw_cmd->add_option("--out", plan_throw.out, "directory for plan.json, trajectory.json, trajectory.csv")
+      ->required();
+  plan_throw_cmd->add_flag("--quiet", plan_throw.quiet, "no per-round progress on stderr");
+  plan_throw_cmd->footer("Exit 0: solved, files written; 1: IPOPT failed (plan.json says how); 2: bad options.");
 
   std::string analyze_dir;
   bool analyze_json = false;
@@ -240,6 +263,7 @@ int main(int argc, char** argv) {
     return 0;
   }
   if (*info_cmd) return infoCommand(info_dir, info_json);
+  if (*plan_throw_cmd) return planThrowCommand(plan_throw);
   if (*analyze_cmd) {
     try {
       const RunMetrics m = analyzeRun(analyze_dir);

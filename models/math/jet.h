@@ -4,27 +4,34 @@
 /// Evaluating a model on jets gives its exact time derivatives x^(k) = k! c[k]
 /// (Taylor-mode automatic differentiation), which the DFL controllers and the
 /// trajectory generators use instead of numerical differentiation.
+///
+/// The coefficients are doubles, or any scalar with the same arithmetic (S): the throw planner
+/// runs the flatness map on jets of Tangent numbers (models/math/tangent.h) to get the exact
+/// first derivatives of states and inputs with respect to the flat outputs' derivatives.
 
 #include <array>
 #include <cmath>
+#include <type_traits>
 
 namespace aerocosim {
 
-template <int N>
+template <int N, typename S = double>
 struct Jet {
-  std::array<double, N + 1> c{};
+  std::array<S, N + 1> c{};
 
   Jet() = default;
-  Jet(double v) { c[0] = v; }  // NOLINT: constants promote implicitly, as in arithmetic
+  Jet(double v) { c[0] = S(v); }  // NOLINT: constants promote implicitly, as in arithmetic
+  template <typename T = S, typename = std::enable_if_t<!std::is_same_v<T, double>>>
+  Jet(const S& v) { c[0] = v; }  // NOLINT: so do the coefficients' own scalars
   /// A jet with value v and first derivative d (time itself is Jet(t, 1)).
   static Jet variable(double v, double d) {
     Jet j(v);
-    if constexpr (N >= 1) j.c[1] = d;
+    if constexpr (N >= 1) j.c[1] = S(d);
     return j;
   }
-  double value() const { return c[0]; }
+  const S& value() const { return c[0]; }
   /// k-th time derivative x^(k) = k! c[k].
-  double derivative(int k) const {
+  S derivative(int k) const {
     double f = 1.0;
     for (int i = 2; i <= k; ++i) f *= i;
     return f * c[k];
@@ -55,7 +62,7 @@ struct Jet {
   friend Jet operator/(const Jet& a, const Jet& b) {
     Jet r;
     for (int k = 0; k <= N; ++k) {
-      double acc = a.c[k];
+      S acc = a.c[k];
       for (int j = 1; j <= k; ++j) acc -= b.c[j] * r.c[k - j];
       r.c[k] = acc / b.c[0];
     }
@@ -67,14 +74,16 @@ struct Jet {
 };
 
 /// sin and cos together (each recurrence needs the other).
-template <int N>
-void sincos(const Jet<N>& a, Jet<N>& s, Jet<N>& co) {
-  s = Jet<N>();
-  co = Jet<N>();
-  s.c[0] = std::sin(a.c[0]);
-  co.c[0] = std::cos(a.c[0]);
+template <int N, typename S>
+void sincos(const Jet<N, S>& a, Jet<N, S>& s, Jet<N, S>& co) {
+  using std::cos;
+  using std::sin;
+  s = Jet<N, S>();
+  co = Jet<N, S>();
+  s.c[0] = sin(a.c[0]);
+  co.c[0] = cos(a.c[0]);
   for (int k = 1; k <= N; ++k) {
-    double ss = 0.0, cc = 0.0;
+    S ss(0.0), cc(0.0);
     for (int j = 1; j <= k; ++j) {
       ss += j * a.c[j] * co.c[k - j];
       cc -= j * a.c[j] * s.c[k - j];
@@ -83,14 +92,15 @@ void sincos(const Jet<N>& a, Jet<N>& s, Jet<N>& co) {
     co.c[k] = cc / k;
   }
 }
-template <int N> Jet<N> sin(const Jet<N>& a) { Jet<N> s, c; sincos(a, s, c); return s; }
-template <int N> Jet<N> cos(const Jet<N>& a) { Jet<N> s, c; sincos(a, s, c); return c; }
-template <int N>
-Jet<N> sqrt(const Jet<N>& a) {
-  Jet<N> r;
-  r.c[0] = std::sqrt(a.c[0]);
+template <int N, typename S> Jet<N, S> sin(const Jet<N, S>& a) { Jet<N, S> s, c; sincos(a, s, c); return s; }
+template <int N, typename S> Jet<N, S> cos(const Jet<N, S>& a) { Jet<N, S> s, c; sincos(a, s, c); return c; }
+template <int N, typename S>
+Jet<N, S> sqrt(const Jet<N, S>& a) {
+  using std::sqrt;
+  Jet<N, S> r;
+  r.c[0] = sqrt(a.c[0]);
   for (int k = 1; k <= N; ++k) {
-    double acc = a.c[k];
+    S acc = a.c[k];
     for (int j = 1; j < k; ++j) acc -= r.c[j] * r.c[k - j];
     r.c[k] = acc / (2.0 * r.c[0]);
   }
@@ -98,11 +108,12 @@ Jet<N> sqrt(const Jet<N>& a) {
 }
 
 /// atan2 on jets: phi' = (x y' - y x') / (x^2 + y^2), integrated term by term.
-template <int N>
-Jet<N> atan2(const Jet<N>& y, const Jet<N>& x) {
-  const Jet<N> rate = (x * y.timeDerivative() - y * x.timeDerivative()) / (x * x + y * y);
-  Jet<N> phi;
-  phi.c[0] = std::atan2(y.c[0], x.c[0]);
+template <int N, typename S>
+Jet<N, S> atan2(const Jet<N, S>& y, const Jet<N, S>& x) {
+  using std::atan2;
+  const Jet<N, S> rate = (x * y.timeDerivative() - y * x.timeDerivative()) / (x * x + y * y);
+  Jet<N, S> phi;
+  phi.c[0] = atan2(y.c[0], x.c[0]);
   for (int k = 1; k <= N; ++k) phi.c[k] = rate.c[k - 1] / k;
   return phi;
 }
@@ -111,8 +122,8 @@ inline void sincos(double a, double& s, double& c) { s = std::sin(a); c = std::c
 inline double value(double x) { return x; }
 template <int N> double value(const Jet<N>& x) { return x.c[0]; }
 inline bool isExactlyZero(double x) { return x == 0.0; }
-template <int N> bool isExactlyZero(const Jet<N>& x) {
-  for (double v : x.c) if (v != 0.0) return false;
+template <int N, typename S> bool isExactlyZero(const Jet<N, S>& x) {
+  for (const S& v : x.c) if (!isExactlyZero(v)) return false;
   return true;
 }
 

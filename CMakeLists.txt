@@ -47,6 +47,7 @@ enable_testing()
 # Dependencies point down: tools -> components -> vehicles -> cosim -> lcmtypes; models depend on
 # Eigen only; the pure control math (controller/, aerocosim_control) sits beside models.
 add_subdirectory(lcmtypes)
+add_subdirectory(python)
 if(AEROCOSIM_SANITIZE AND AEROCOSIM_SANITIZE_REUSE)
   # The libraries of the Release tree, with the usage requirements their CMakeLists give them.
   function(aerocosim_prebuilt name file)

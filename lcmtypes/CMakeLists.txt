@@ -45,3 +45,22 @@ if(Java_JAVAC_EXECUTABLE AND Java_JAR_EXECUTABLE AND EXISTS ${LCM_JAR})
 else()
   message(WARNING "javac/jar or ${LCM_JAR} not found: no Java types jar, lcm-spy will not decode")
 endif()
+
+# Python classes of the same types, for the log reader in python/ (aerocosim_log): the
+# generated code needs only the standard library (struct, io) to decode.
+set(AEROCOSIM_PYTHON_DIR ${PROJECT_BINARY_DIR}/python CACHE INTERNAL "where the Python packages are put together")
+set(py_files ${AEROCOSIM_PYTHON_DIR}/aerocosim/__init__.py)
+foreach(f ${AEROCOSIM_LCM_FILES})
+  get_filename_component(name ${f} NAME_WE)
+  list(APPEND py_files ${AEROCOSIM_PYTHON_DIR}/aerocosim/${name}.py)
+endforeach()
+add_custom_command(
+  OUTPUT ${py_files}
+  # lcm-gen adds to an existing __init__.py; a fresh one lists exactly the types of this build.
+  COMMAND ${CMAKE_COMMAND} -E rm -f ${AEROCOSIM_PYTHON_DIR}/aerocosim/__init__.py
+  COMMAND ${LCM_GEN} --python --ppath ${AEROCOSIM_PYTHON_DIR} ${lcm_paths}
+  DEPENDS ${lcm_paths}
+  COMMENT "lcm-gen: Python types")
+add_custom_target(aerocosim_lcmtypes_python ALL DEPENDS ${py_files})
+install(DIRECTORY ${AEROCOSIM_PYTHON_DIR}/aerocosim DESTINATION ${CMAKE_INSTALL_DATADIR}/aerocosim/python
+        FILES_MATCHING PATTERN "*.py")

@@ -170,3 +170,17 @@ set_tests_properties(Runs.HungComponentIsNamedAndTheRunStopped PROPERTIES TIMEOU
 # process with the resident memory checked.
 add_executable(soak_inprocess EXCLUDE_FROM_ALL soak/soak_inprocess.cpp)
 target_link_libraries(soak_inprocess PRIVATE aerocosim_tools)
+
+# The Python log reader (python/aerocosim_log) on a real run, against `aerocosim export` and
+# `aerocosim info`. Debian's python3 first: numpy for it comes from python3-numpy.
+find_program(AEROCOSIM_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
+find_program(AEROCOSIM_PYTHON3 python3)
+if(AEROCOSIM_PYTHON3)
+  add_test(NAME Python.LogReaderMatchesTheExport
+           COMMAND ${AEROCOSIM_PYTHON3} -m unittest -v test_aerocosim_log
+           WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(Python.LogReaderMatchesTheExport PROPERTIES TIMEOUT 120 ENVIRONMENT
+    "PYTHONPATH=${AEROCOSIM_PYTHON_DIR};AEROCOSIM_BIN=${PROJECT_BINARY_DIR}/bin/aerocosim;AEROCOSIM_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+else()
+  message(WARNING "no python3: the Python log reader's test is not run")
+endif()

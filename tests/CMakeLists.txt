@@ -25,7 +25,7 @@ gtest_discover_tests(test_plant)
 # End-to-end: drive the real command line (its processes must be built first).
 add_executable(test_integration integration/test_runs.cpp integration/test_model_cli.cpp integration/test_sweep.cpp
   integration/test_sensors.cpp integration/test_omni_runs.cpp integration/test_logs.cpp integration/test_grasp.cpp
-  integration/test_bus_counts.cpp)
+  integration/test_bus_counts.cpp integration/test_rerun_controller.cpp)
 target_include_directories(test_integration PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(test_integration PRIVATE aerocosim_models aerocosim_lcmtypes nlohmann_json::nlohmann_json GTest::gtest_main)
 target_compile_definitions(test_integration PRIVATE
@@ -183,4 +183,15 @@ if(AEROCOSIM_PYTHON3)
     "PYTHONPATH=${AEROCOSIM_PYTHON_DIR};AEROCOSIM_BIN=${PROJECT_BINARY_DIR}/bin/aerocosim;AEROCOSIM_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
 else()
   message(WARNING "no python3: the Python log reader's test is not run")
+endif()
+
+# `aerocosim replay` onto a private bus: a listener hears every message byte for byte, the
+# timing follows --speed, URLs that could leave the host are refused.
+add_executable(aerocosim-test-listener integration/bus_listener.cpp)
+target_link_libraries(aerocosim-test-listener PRIVATE PkgConfig::LCM)
+if(AEROCOSIM_PYTHON3)
+  add_test(NAME Replay.PublishesTheLogByteForByte
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/replay_onto_a_bus.sh ${PROJECT_BINARY_DIR}/bin
+                   ${AEROCOSIM_PYTHON3} $<TARGET_FILE:aerocosim-test-listener>)
+  set_tests_properties(Replay.PublishesTheLogByteForByte PROPERTIES TIMEOUT 120)
 endif()

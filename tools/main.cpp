@@ -1,5 +1,6 @@
 /// @file
-/// aerocosim: the command line (run, scenarios, info, analyze, export, compare, diff, sweep, model, spy).
+/// aerocosim: the command line (run, scenarios, info, analyze, export, compare, diff, sweep, model, spy,
+/// replay, logplayer-gui, rerun-controller).
 #include <CLI/CLI.hpp>
 #include <unistd.h>
 
@@ -11,12 +12,15 @@
 #include "cosim/provenance.h"
 #include "tools/cli_util.h"
 #include "tools/compare.h"
+#include "tools/java_tool.h"
 #include "tools/launcher.h"
 #include "tools/log_analysis.h"
 #include "tools/log_compare.h"
 #include "tools/log_export.h"
 #include "tools/model_probe.h"
 #include "tools/omni_model_probe.h"
+#include "tools/replay.h"
+#include "tools/rerun_controller.h"
 #include "tools/run_info.h"
 #include "tools/scenario_catalog.h"
 #include "tools/sweep.h"
@@ -201,6 +205,46 @@ int main(int argc, char** argv) {
   auto* spy_cmd = app.add_subcommand("spy", "lcm-spy with every aerocosim channel decoded");
   spy_cmd->add_option("--lcm-url", spy_url, "LCM URL to watch");
 
+  ReplayOptions replay;
+  auto* replay_cmd = app.add_subcommand("replay", "publish a run's log back onto the bus, with its timing (for lcm-spy, "
+                                                  "or to drive a component from logged data)");
+  replay_cmd->add_option("dir", replay.run_dir, "run directory (or a .lcm file)")->required();
+  replay_cmd->add_option("--speed", replay.speed, "times the run's simulated pace (the log's time stamps); 0: as fast "
+                                                  "as possible")
+      ->check(finiteNonNegative())
+      ->capture_default_str();
+  replay_cmd->add_option("--channels", replay.channels, "only channels whose whole name matches this regular expression, "
+                                                        "e.g. 'PLANT_STATE|SENSOR_.*'");
+  replay_cmd->add_option("--lcm-url", replay.lcm_url, std::string("LCM URL to publish on (default ") + kDefaultLcmUrl +
+                                                          ": this host only)");
+  replay_cmd->add_flag("--allow-routed", replay.allow_routed, "accept a udpm ttl above 1 (routers may forward the replay "
+                                                              "beyond this link)");
+  replay_cmd->footer("Never off the host by default: memq:// is refused (no other process would hear it), udpm ttl=1\n"
+                     "reaches this link's hosts (said once), ttl>1 needs --allow-routed, tcpq only to loopback.\n"
+                     "Exit 0: replayed; 1: the log could not be read or no channel matched; 2: bad input; 130/143: stopped.");
+
+  std::string gui_dir, gui_url, gui_channels;
+  bool gui_paused = false, gui_allow_routed = false;
+  auto* gui_cmd = app.add_subcommand("logplayer-gui", "lcm-logplayer-gui on a run's log (Debian's wrapper dies on Java 17)");
+  gui_cmd->add_option("dir", gui_dir, "run directory (or a .lcm file)")->required();
+  gui_cmd->add_option("--lcm-url", gui_url, std::string("LCM URL to play onto (default ") + kDefaultLcmUrl + ")");
+  gui_cmd->add_option("--channels", gui_channels, "play only channels matching this regular expression");
+  gui_cmd->add_flag("--paused", gui_paused, "start paused");
+  gui_cmd->add_flag("--allow-routed", gui_allow_routed, "accept a udpm ttl above 1");
+
+  std::string rerun_dir;
+  std::vector<std::string> rerun_sets;
+  auto* rerun_cmd = app.add_subcommand("rerun-controller", "feed a run's logged measurements to its controller again and "
+                                                           "compare the commands with the logged ones");
+  rerun_cmd->add_option("dir", rerun_dir, "run directory (log.lcm and scenario.yaml)")->required();
+  rerun_cmd->add_option("--set", rerun_sets, "KEY=VALUE: change the run's scenario for the rerun (repeatable; e.g. a "
+                                             "gain, to see what it changes)")
+      ->allow_extra_args(false);
+  rerun_cmd->footer("The controller of this build, made from DIR/scenario.yaml, runs in lockstep on a private memq://\n"
+                    "bus fed the log's ticks and measurements. Prints the max |difference| per command entry and\n"
+                    "the first differing tick. Exit 0: byte-identical outputs; 1: they differ; 2: bad input or a\n"
+                    "rerun that could not be completed.");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -327,17 +371,38 @@ int main(int argc, char** argv) {
     }
   }
   if (*spy_cmd) {
-    // Debian's lcm-spy wrapper passes -Xincgc (rejected by Java 17); start the class directly.
-    const std::string jar = executableDir() + "/../share/aerocosim/aerocosim_types.jar";
-    const std::string cp = "/usr/share/java/lcm.jar:/usr/share/java/jchart2d.jar:" + jar;
-    std::vector<std::string> args = {"java", "-cp", cp, "lcm.spy.Spy"};
-    if (!spy_url.empty()) args.insert(args.end(), {"--lcm-url", spy_url});
-    std::vector<char*> a;
-    for (auto& s : args) a.push_back(s.data());
-    a.push_back(nullptr);
-    execvp("java", a.data());
-    std::cerr << "aerocosim spy: cannot start java (install default-jre)" << std::endl;
-    return 1;
+    std::vector<std::string> args;
+    if (!spy_url.empty()) args = {"--lcm-url", spy_url};
+    return execJava({"/usr/share/java/lcm.jar", "/usr/share/java/jchart2d.jar", typesJarPath()}, "lcm.spy.Spy", args,
+                    "aerocosim spy");
+  }
+  if (*replay_cmd) return replayCommand(replay);
+  if (*gui_cmd) {
+    const std::string url = gui_url.empty() ? kDefaultLcmUrl : gui_url;
+    if (const std::string why = replayUrlProblem(url, gui_allow_routed); !why.empty()) {
+      std::cerr << "aerocosim logplayer-gui: --lcm-url " << url << ": " << why << std::endl;
+      return 2;
+    }
+    const std::string log = replaySourceLog(gui_dir);
+    if (log.empty()) {
+      std::cerr << "aerocosim logplayer-gui: " << gui_dir << ": no log here (give a run directory or a .lcm file)" << std::endl;
+      return 2;
+    }
+    std::vector<std::string> args = {"--lcm-url=" + url};
+    if (gui_paused) args.push_back("--paused");
+    if (!gui_channels.empty()) args.insert(args.end(), {"--filter=" + gui_channels, "--invert-filter"});
+    args.push_back(log);
+    return execJava({"/usr/share/java/lcm.jar"}, "lcm.logging.LogPlayer", args, "aerocosim logplayer-gui");
+  }
+  if (*rerun_cmd) {
+    std::vector<Override> overrides;
+    try {
+      for (const auto& t : rerun_sets) overrides.push_back(parseOverride(t, "--set"));
+    } catch (const std::exception& e) {
+      std::cerr << "aerocosim rerun-controller: " << e.what() << std::endl;
+      return 2;
+    }
+    return rerunControllerCommand(rerun_dir, overrides);
   }
   return 0;
 }

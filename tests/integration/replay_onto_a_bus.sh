@@ -24,7 +24,7 @@ replay_heard() {
   shift
   "${netns_exec[@]}" "$listener" "$lcm_url" "$heard" 2> "$work/listener.txt" &
   local logger=$!
-  for _ in $(seq 100); do grep -q listening "$work/listener.txt" && break; sleep 0.05; done
+  for _ in $(seq 100); do grep -qs listening "$work/listener.txt" && break; sleep 0.05; done
   inns "$bin/aerocosim" replay "$work/run" --lcm-url "$lcm_url" "$@" 2> "$work/replay.txt" ||
     { cat "$work/replay.txt"; kill -INT "$logger"; fail "replay $*"; }
   sleep 0.5  # the last datagrams reached the logger

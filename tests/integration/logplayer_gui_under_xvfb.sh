@@ -1,0 +1,61 @@
+#!/usr/bin/env bash
+# `aerocosim logplayer-gui` under a virtual X server (Debian xvfb): LCM's log player window
+# comes up (Debian's lcm-logplayer-gui dies on Java 17's refusal of -Xincgc), is screenshotted
+# into ARTIFACT_DIR/logplayer-gui.png, and plays the run onto the test's private bus, where a
+# listener hears it.
+# Usage: logplayer_gui_under_xvfb.sh BIN_DIR LISTENER ARTIFACT_DIR
+set -euo pipefail
+bin=$1
+listener=$2
+artifacts=$3
+here=$(cd "$(dirname "$0")" && pwd)
+for tool in Xvfb xwininfo import java; do
+  command -v "$tool" > /dev/null || { echo "skipped: no $tool (scripts/setup.sh installs xvfb, x11-utils, imagemagick, default-jre)"; exit 77; }
+done
+work=$(mktemp -d)
+source "$here/netns_helpers.sh"
+make_netns "aerocosim-gui-$$"
+xvfb=""
+gui=""
+logger=""
+stop_all() {
+  for p in $gui $logger $xvfb; do kill "$p" 2> /dev/null || true; done
+  netns_cleanup
+}
+trap stop_all EXIT
+fail() { echo "FAIL: $*"; exit 1; }
+
+"$bin/aerocosim" run rc_tracking --inprocess --no-progress --set duration_s=0.5 --out "$work/run" > /dev/null 2>&1 ||
+  fail "the run to play"
+
+# A free display: Xvfb picks it and writes its number to fd 3.
+Xvfb -displayfd 3 -screen 0 800x600x24 -nolisten tcp 3> "$work/display" 2> "$work/xvfb.txt" &
+xvfb=$!
+for _ in $(seq 100); do [ -s "$work/display" ] && break; sleep 0.05; done
+[ -s "$work/display" ] || { cat "$work/xvfb.txt"; fail "Xvfb did not start"; }
+export DISPLAY=":$(cat "$work/display")"
+for _ in $(seq 100); do xwininfo -root > /dev/null 2>&1 && break; sleep 0.05; done  # accepting clients
+
+"${netns_exec[@]}" "$listener" "$lcm_url" "$work/heard.lcm" 2> "$work/listener.txt" &
+logger=$!
+for _ in $(seq 100); do grep -qs listening "$work/listener.txt" && break; sleep 0.05; done
+"${netns_exec[@]}" "$bin/aerocosim" logplayer-gui "$work/run" --lcm-url "$lcm_url" > "$work/gui.txt" 2>&1 &
+gui=$!
+for _ in $(seq 200); do
+  xwininfo -name LogPlayer > /dev/null 2>&1 && break
+  kill -0 "$gui" 2> /dev/null || { cat "$work/gui.txt"; fail "the log player died"; }
+  sleep 0.1
+done
+xwininfo -name LogPlayer > /dev/null 2>&1 || { cat "$work/gui.txt"; fail "no LogPlayer window after 20 s"; }
+sleep 2  # drawn, and the 0.5 s log played
+mkdir -p "$artifacts"
+import -window root "$artifacts/logplayer-gui.png"
+colors=$(convert "$artifacts/logplayer-gui.png" -format %k info:)
+[ "$colors" -gt 10 ] || fail "the screenshot has $colors colours: an empty window"
+kill -0 "$gui" 2> /dev/null || fail "the log player ended by itself"
+kill "$gui"
+kill -INT "$logger"
+wait "$logger" || true
+heard=$(sed -n 's/^\([0-9]*\) messages$/\1/p' "$work/listener.txt")
+[ "${heard:-0}" -gt 100 ] || fail "the listener heard ${heard:-no} messages from the log player"
+echo "logplayer-gui: window up (screenshot $artifacts/logplayer-gui.png, $colors colours), $heard messages played"

@@ -8,6 +8,8 @@ and the message bytes (https://lcm-proj.github.io/lcm/content/log-file-format.ht
 """
 
 import collections
+import os
+import mmap
 import struct
 import warnings
 
@@ -51,16 +53,23 @@ def read_events(path, strict=False):
     strict=True both raise LogFormatError instead.
     """
     with open(path, "rb") as f:
-        blob = f.read()
-    size = len(blob)
+        size = os.fstat(f.fileno()).st_size
+        if size == 0:
+            return
+        # Mapped, not read: a long run's log can be hundreds of MB.
+        with mmap.mmap(f.fileno(), 0, access=mmap.ACCESS_READ) as blob:
+            yield from _events(path, blob, size, strict)
+
+
+def _events(path, blob, size, strict):
     offset = 0
     while offset < size:
         if size - offset < _HEADER.size:
-            if blob.startswith(_SYNC_BYTES, offset) or size - offset < len(_SYNC_BYTES):
+            if blob[offset:offset + 4] == _SYNC_BYTES or size - offset < len(_SYNC_BYTES):
                 _truncated(path, offset, size, strict)
                 return
             # A short tail without a sync word is garbage, handled below.
-        if not blob.startswith(_SYNC_BYTES, offset):
+        if blob[offset:offset + 4] != _SYNC_BYTES:
             found = blob.find(_SYNC_BYTES, offset + 1)
             end = size if found < 0 else found
             what = "%s: no LCM sync word 0x%08X at byte offset %d (%d bytes that are no event%s)" % (

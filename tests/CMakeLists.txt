@@ -198,7 +198,9 @@ endif()
 
 # `aerocosim logplayer-gui` under Xvfb: the window comes up (screenshot kept in
 # test-artifacts/logplayer-gui.png) and plays the run onto the test's bus.
-add_test(NAME Replay.LogplayerGuiShowsAWindowAndPlays
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/logplayer_gui_under_xvfb.sh ${PROJECT_BINARY_DIR}/bin
-                 $<TARGET_FILE:aerocosim-test-listener> ${PROJECT_BINARY_DIR}/test-artifacts)
-set_tests_properties(Replay.LogplayerGuiShowsAWindowAndPlays PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
+if(AEROCOSIM_PYTHON3)
+  add_test(NAME Replay.LogplayerGuiShowsAWindowAndPlays
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/logplayer_gui_under_xvfb.sh ${PROJECT_BINARY_DIR}/bin
+                   ${AEROCOSIM_PYTHON3} $<TARGET_FILE:aerocosim-test-listener> ${PROJECT_BINARY_DIR}/test-artifacts)
+  set_tests_properties(Replay.LogplayerGuiShowsAWindowAndPlays PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
+endif()

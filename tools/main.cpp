@@ -388,9 +388,11 @@ int main(int argc, char** argv) {
       std::cerr << "aerocosim logplayer-gui: " << gui_dir << ": no log here (give a run directory or a .lcm file)" << std::endl;
       return 2;
     }
-    std::vector<std::string> args = {"--lcm-url=" + url};
+    // "--lcm-url URL" as two words: LogPlayer's option parser cuts "--lcm-url=URL" at the URL's
+    // own '=' ("?ttl=0" becomes "?ttl", silently the default).
+    std::vector<std::string> args = {"--lcm-url", url};
     if (gui_paused) args.push_back("--paused");
-    if (!gui_channels.empty()) args.insert(args.end(), {"--filter=" + gui_channels, "--invert-filter"});
+    if (!gui_channels.empty()) args.insert(args.end(), {"--filter", gui_channels, "--invert-filter"});
     args.push_back(log);
     return execJava({"/usr/share/java/lcm.jar"}, "lcm.logging.LogPlayer", args, "aerocosim logplayer-gui");
   }

@@ -1,13 +1,14 @@
 #!/usr/bin/env bash
 # `aerocosim logplayer-gui` under a virtual X server (Debian xvfb): LCM's log player window
 # comes up (Debian's lcm-logplayer-gui dies on Java 17's refusal of -Xincgc), is screenshotted
-# into ARTIFACT_DIR/logplayer-gui.png, and plays the run onto the test's private bus, where a
-# listener hears it.
-# Usage: logplayer_gui_under_xvfb.sh BIN_DIR LISTENER ARTIFACT_DIR
+# into ARTIFACT_DIR/logplayer-gui.png, and plays the run's channels chosen by --channels onto
+# the test's private bus, where a listener hears exactly those, byte for byte.
+# Usage: logplayer_gui_under_xvfb.sh BIN_DIR PYTHON3 LISTENER ARTIFACT_DIR
 set -euo pipefail
 bin=$1
-listener=$2
-artifacts=$3
+python=$2
+listener=$3
+artifacts=$4
 here=$(cd "$(dirname "$0")" && pwd)
 for tool in Xvfb xwininfo import java; do
   command -v "$tool" > /dev/null || { echo "skipped: no $tool (scripts/setup.sh installs xvfb, x11-utils, imagemagick, default-jre)"; exit 77; }
@@ -39,7 +40,8 @@ for _ in $(seq 100); do xwininfo -root > /dev/null 2>&1 && break; sleep 0.05; do
 "${netns_exec[@]}" "$listener" "$lcm_url" "$work/heard.lcm" 2> "$work/listener.txt" &
 logger=$!
 for _ in $(seq 100); do grep -qs listening "$work/listener.txt" && break; sleep 0.05; done
-"${netns_exec[@]}" "$bin/aerocosim" logplayer-gui "$work/run" --lcm-url "$lcm_url" > "$work/gui.txt" 2>&1 &
+played='PLANT_STATE|TICK|RUN_META'
+"${netns_exec[@]}" "$bin/aerocosim" logplayer-gui "$work/run" --lcm-url "$lcm_url" --channels "$played" > "$work/gui.txt" 2>&1 &
 gui=$!
 for _ in $(seq 200); do
   xwininfo -name LogPlayer > /dev/null 2>&1 && break
@@ -47,7 +49,14 @@ for _ in $(seq 200); do
   sleep 0.1
 done
 xwininfo -name LogPlayer > /dev/null 2>&1 || { cat "$work/gui.txt"; fail "no LogPlayer window after 20 s"; }
-sleep 2  # drawn, and the 0.5 s log played
+# Drawn, and the 0.5 s log played: what the listener hears stops growing.
+size=-1
+for _ in $(seq 30); do
+  sleep 0.5
+  now=$(stat -c %s "$work/heard.lcm" 2> /dev/null || echo 0)
+  [ "$now" -gt 0 ] && [ "$now" -eq "$size" ] && break
+  size=$now
+done
 mkdir -p "$artifacts"
 import -window root "$artifacts/logplayer-gui.png"
 colors=$(convert "$artifacts/logplayer-gui.png" -format %k info:)
@@ -56,6 +65,6 @@ kill -0 "$gui" 2> /dev/null || fail "the log player ended by itself"
 kill "$gui"
 kill -INT "$logger"
 wait "$logger" || true
-heard=$(sed -n 's/^\([0-9]*\) messages$/\1/p' "$work/listener.txt")
-[ "${heard:-0}" -gt 100 ] || fail "the listener heard ${heard:-no} messages from the log player"
-echo "logplayer-gui: window up (screenshot $artifacts/logplayer-gui.png, $colors colours), $heard messages played"
+PYTHONPATH="$bin/../python" "$python" "$here/events_equal.py" "$work/run/log.lcm" "$work/heard.lcm" "$played" ||
+  fail "the log player did not play exactly the $played messages"
+echo "logplayer-gui: window up (screenshot $artifacts/logplayer-gui.png, $colors colours), played $played"

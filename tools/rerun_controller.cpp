@@ -120,13 +120,15 @@ RerunComparison rerunController(const std::string& run_dir, const std::vector<Ov
   for (const auto& e : events)
     if (controller_channels.count(e.channel) && isDecision(e.channel)) logged[e.channel].push_back(e.bytes);
   struct Capture {
+    const std::set<std::string>* keep;
     std::map<std::string, std::vector<std::string>>* into;
     void handle(const lcm::ReceiveBuffer* rbuf, const std::string& channel) {
-      (*into)[channel].emplace_back(static_cast<const char*>(rbuf->data), rbuf->data_size);
+      if (keep->count(channel) && isDecision(channel))
+        (*into)[channel].emplace_back(static_cast<const char*>(rbuf->data), rbuf->data_size);
     }
-  } capture{&rerun};
-  // Every channel (the log fed back too: only the controller's channels are compared, and
-  // those are never fed).
+  } capture{&controller_channels, &rerun};
+  // Every channel, kept if it is one of the controller's (those are never fed, so what is
+  // kept is what the controller published).
   bus.subscribe(".*", &Capture::handle, &capture);
 
   ControllerComponent controller(bus, scenario);
@@ -160,8 +162,7 @@ RerunComparison rerunController(const std::string& run_dir, const std::vector<Ov
   c.input_names = meta.input_names;
   std::set<std::string> outputs;
   for (const auto& [ch, _] : logged) outputs.insert(ch);
-  for (const auto& ch : controller_channels)
-    if (rerun.count(ch) && isDecision(ch)) outputs.insert(ch);
+  for (const auto& [ch, _] : rerun) outputs.insert(ch);
   for (const auto& ch : outputs) {
     auto cmp = compareChannel(ch, logged[ch], rerun[ch]);
     if (ch == channels::kActuatorCmd)

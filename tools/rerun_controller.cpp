@@ -170,7 +170,9 @@ RerunComparison rerunController(const std::string& run_dir, const std::vector<Ov
     else
       c.other_outputs.push_back(cmp);
   }
-  if (c.commands.channel.empty()) c.commands = compareChannel(channels::kActuatorCmd, {}, {});
+  if (logged[channels::kActuatorCmd].empty())
+    throw std::invalid_argument(log_path + ": no " + channels::kActuatorCmd + " in the " + std::to_string(last_logged_tick + 1) +
+                                " ticks it holds: nothing to compare (a log cut before the controller's first command?)");
   const auto& a = logged[channels::kActuatorCmd];
   const auto& b = rerun[channels::kActuatorCmd];
   c.max_abs_difference.assign(meta.input_names.size(), 0.0);

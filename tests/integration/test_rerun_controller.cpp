@@ -54,6 +54,12 @@ TEST(RerunController, BadInputExits2) {
   const CommandResult r = rerun(dir + "/run", "--set no.such.key=1");
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("no key 'no'"), std::string::npos) << r.output;
+  // A log cut before the first command has nothing to compare: not "identical".
+  runCommand("mkdir -p " + dir + "/cut && cp " + dir + "/run/scenario.yaml " + dir + "/cut/ && head -c 3000 " + dir +
+             "/run/log.lcm > " + dir + "/cut/log.lcm");
+  const CommandResult cut = rerun(dir + "/cut");
+  EXPECT_EQ(cut.exit_code, 2) << cut.output;
+  EXPECT_NE(cut.output.find("nothing to compare"), std::string::npos) << cut.output;
 }
 
 }  // namespace

@@ -29,13 +29,23 @@ fail() { echo "FAIL: $*"; exit 1; }
 "$bin/aerocosim" run rc_tracking --inprocess --no-progress --set duration_s=0.5 --out "$work/run" > /dev/null 2>&1 ||
   fail "the run to play"
 
-# A free display: Xvfb picks it and writes its number to fd 3.
-Xvfb -displayfd 3 -screen 0 800x600x24 -nolisten tcp 3> "$work/display" 2> "$work/xvfb.txt" &
-xvfb=$!
-for _ in $(seq 100); do [ -s "$work/display" ] && break; sleep 0.05; done
-[ -s "$work/display" ] || { cat "$work/xvfb.txt"; fail "Xvfb did not start"; }
-export DISPLAY=":$(cat "$work/display")"
-for _ in $(seq 100); do xwininfo -root > /dev/null 2>&1 && break; sleep 0.05; done  # accepting clients
+# A display of the test's own, away from the low numbers desktops and other tools take; another
+# number if that one is in use (Xvfb then exits at once).
+for _ in 1 2 3 4 5; do
+  display=":$((100 + RANDOM % 800))"
+  Xvfb "$display" -screen 0 800x600x24 -nolisten tcp 2> "$work/xvfb.txt" &
+  xvfb=$!
+  export DISPLAY=$display
+  # Accepting clients where the player runs (in the namespace X is reached by its socket file).
+  for _ in $(seq 200); do
+    inns xwininfo -root > /dev/null 2>&1 && break
+    kill -0 "$xvfb" 2> /dev/null || break
+    sleep 0.05
+  done
+  kill -0 "$xvfb" 2> /dev/null && break
+done
+inns xwininfo -root > /dev/null 2> "$work/xwininfo.txt" ||
+  { cat "$work/xvfb.txt" "$work/xwininfo.txt"; ls -la /tmp/.X11-unix; fail "X display $DISPLAY not reachable"; }
 
 "${netns_exec[@]}" "$listener" "$lcm_url" "$work/heard.lcm" 2> "$work/listener.txt" &
 logger=$!

@@ -25,7 +25,7 @@ gtest_discover_tests(test_plant)
 # End-to-end: drive the real command line (its processes must be built first).
 add_executable(test_integration integration/test_runs.cpp integration/test_model_cli.cpp integration/test_sweep.cpp
   integration/test_sensors.cpp integration/test_omni_runs.cpp integration/test_logs.cpp integration/test_grasp.cpp
-  integration/test_bus_counts.cpp)
+  integration/test_bus_counts.cpp integration/test_rerun_controller.cpp)
 target_include_directories(test_integration PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(test_integration PRIVATE aerocosim_models aerocosim_lcmtypes nlohmann_json::nlohmann_json GTest::gtest_main)
 target_compile_definitions(test_integration PRIVATE
@@ -115,7 +115,7 @@ add_test(NAME Runs.ReplayOfAnEarlierLogDuringARunIsIgnored
 set_tests_properties(Runs.ReplayOfAnEarlierLogDuringARunIsIgnored PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
 
 # The command line's habits (did you mean, shortest numbers, output files, --set key paths).
-add_executable(test_tools tools/test_cli_util.cpp)
+add_executable(test_tools tools/test_cli_util.cpp tools/test_replay_url.cpp)
 target_link_libraries(test_tools PRIVATE aerocosim_tools aerocosim_test_main)
 target_compile_definitions(test_tools PRIVATE AEROCOSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(test_tools)
@@ -174,3 +174,37 @@ target_link_libraries(soak_inprocess PRIVATE aerocosim_tools)
 add_executable(test_planner planner/test_throw_planner.cpp)
 target_link_libraries(test_planner PRIVATE aerocosim_planner GTest::gtest_main)
 gtest_discover_tests(test_planner PROPERTIES TIMEOUT 300)
+
+# The Python log reader (python/aerocosim_log) on a real run, against `aerocosim export` and
+# `aerocosim info`. Debian's python3 first: numpy for it comes from python3-numpy.
+find_program(AEROCOSIM_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
+find_program(AEROCOSIM_PYTHON3 python3)
+if(AEROCOSIM_PYTHON3)
+  add_test(NAME Python.LogReaderMatchesTheExport
+           COMMAND ${AEROCOSIM_PYTHON3} -m unittest -v test_aerocosim_log
+           WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(Python.LogReaderMatchesTheExport PROPERTIES TIMEOUT 120 ENVIRONMENT
+    "PYTHONPATH=${AEROCOSIM_PYTHON_DIR};AEROCOSIM_BIN=${PROJECT_BINARY_DIR}/bin/aerocosim;AEROCOSIM_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+else()
+  message(WARNING "no python3: the Python log reader's test is not run")
+endif()
+
+# `aerocosim replay` onto a private bus: a listener hears every message byte for byte, the
+# timing follows --speed, URLs that could leave the host are refused.
+add_executable(aerocosim-test-listener integration/bus_listener.cpp)
+target_link_libraries(aerocosim-test-listener PRIVATE PkgConfig::LCM)
+if(AEROCOSIM_PYTHON3)
+  add_test(NAME Replay.PublishesTheLogByteForByte
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/replay_onto_a_bus.sh ${PROJECT_BINARY_DIR}/bin
+                   ${AEROCOSIM_PYTHON3} $<TARGET_FILE:aerocosim-test-listener>)
+  set_tests_properties(Replay.PublishesTheLogByteForByte PROPERTIES TIMEOUT 120)
+endif()
+
+# `aerocosim logplayer-gui` under Xvfb: the window comes up (screenshot kept in
+# test-artifacts/logplayer-gui.png) and plays the run onto the test's bus.
+if(AEROCOSIM_PYTHON3)
+  add_test(NAME Replay.LogplayerGuiShowsAWindowAndPlays
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/logplayer_gui_under_xvfb.sh ${PROJECT_BINARY_DIR}/bin
+                   ${AEROCOSIM_PYTHON3} $<TARGET_FILE:aerocosim-test-listener> ${PROJECT_BINARY_DIR}/test-artifacts)
+  set_tests_properties(Replay.LogplayerGuiShowsAWindowAndPlays PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
+endif()

@@ -5,7 +5,10 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "aerocosim/event_t.hpp"
 #include "aerocosim/plant_state_t.hpp"
+#include "cosim/channels.h"
+#include "vehicles/pvtol_arm/pvtol_config.h"
 #include "aerocosim/reference_t.hpp"
 #include "vehicles/pvtol_arm/pvtol_channels.h"
 #include "models/pvtol_arm/pvtol_arm_model.h"
@@ -19,7 +22,11 @@ constexpr const char* kComOutputs[4] = {"x_c", "z_c", "theta12", "p_c"};
 
 }  // namespace
 
-PvtolAnalyzer::PvtolAnalyzer(const Scenario& s) : truth_(trueParameters(s)) {}
+PvtolAnalyzer::PvtolAnalyzer(const Scenario& s) : truth_(trueParameters(s)) {
+  const PvtolThrow& th = pvtolConfig(s).throwing;
+  throwing_ = th.enabled;
+  if (throwing_) planned_throw_m_ = th.loaded->planned_distance_past_ee_m;
+}
 
 void PvtolAnalyzer::onPlantState(const plant_state_t& s) {
   truth_q_[s.header.tick] = s.q;
@@ -36,6 +43,14 @@ void PvtolAnalyzer::onMessage(const std::string& channel, const void* data, int 
     if (r.decode(data, 0, size) < 0) return;
     reference_[r.header.tick] = {r.y[0], r.y[1], r.y[2]};
     center_of_mass_ = r.center_of_mass != 0;
+  } else if (throwing_ && channel == channels::forParticipant(channels::kEventPrefix, "plant")) {
+    event_t e;
+    if (e.decode(data, 0, size) < 0) return;
+    if (e.kind == "release") released_ = true;
+    if (e.kind == "landing") {
+      landed_ = true;
+      throw_m_ = e.value;  // past the end effector at the release
+    }
   }
 }
 
@@ -77,6 +92,15 @@ void PvtolAnalyzer::finish(nlohmann::json& j) {
   j["peak_elastic_energy"] = peak_elastic_energy_;
   j["reference_samples"] = samples;
   j["tracking_error_m"] = max_p;
+  if (throwing_) {
+    j["throw"] = {{"released", released_},
+                  {"landed", landed_},
+                  {"planned_distance_past_ee_m", planned_throw_m_},
+                  {"throw_distance_m", landed_ ? nlohmann::json(throw_m_) : nlohmann::json()},
+                  {"ratio_to_plan", landed_ && planned_throw_m_ > 0 ? nlohmann::json(throw_m_ / planned_throw_m_)
+                                                                    : nlohmann::json()}};
+    j["throw_distance_m"] = landed_ ? nlohmann::json(throw_m_) : nlohmann::json();
+  }
   auto head = [&](const std::string& name, const char* unit, double value) {
     j["headline"].push_back({{"name", name}, {"unit", unit}, {"value", value}});
   };
@@ -100,6 +124,15 @@ std::string PvtolAnalyzer::humanSummary(const nlohmann::json& j) const {
     << deg("max_error") << " deg\n";
   o << "  peak rates: link " << j["peak_rate"]["link"].get<double>() << ", motor "
     << j["peak_rate"]["motor"].get<double>() << ", PVTOL " << j["peak_rate"]["pvtol"].get<double>() << " rad/s\n";
+  if (j.contains("throw")) {
+    const auto& t = j["throw"];
+    if (t["landed"].get<bool>())
+      o << "  throw: the object landed " << t["throw_distance_m"].get<double>() << " m past the end effector (planned "
+        << t["planned_distance_past_ee_m"].get<double>() << " m, ratio " << t["ratio_to_plan"].get<double>() << ")\n";
+    else
+      o << "  throw: " << (t["released"].get<bool>() ? "released, but the run ended before the object landed"
+                                                      : "the run ended before the release") << "\n";
+  }
   if (j["peak_spring_deflection"].get<double>() > 0)
     o << "  spring: peak deflection " << j["peak_spring_deflection"].get<double>() * 180 / M_PI
       << " deg, peak elastic energy " << j["peak_elastic_energy"].get<double>() << " J\n";

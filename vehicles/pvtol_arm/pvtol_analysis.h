@@ -2,7 +2,8 @@
 /// @file
 /// The PVTOL part of `aerocosim analyze`: tracking errors of the flat outputs (of P_M, or of
 /// the system CoM for the RG/EG laws) against the reference, peak link / motor / PVTOL rates,
-/// spring deflection and elastic energy.
+/// spring deflection and elastic energy; for a throw (vehicle.throw), the distance the object
+/// flew past the end effector (the plant's landing event) against the plan's.
 
 #include <array>
 #include <unordered_map>
@@ -28,6 +29,8 @@ class PvtolAnalyzer : public LogAnalyzer {
   bool center_of_mass_ = false;
   double peak_link_rate_ = 0, peak_motor_rate_ = 0, peak_pvtol_rate_ = 0;
   double peak_deflection_ = 0, peak_elastic_energy_ = 0;
+  bool throwing_ = false, released_ = false, landed_ = false;
+  double planned_throw_m_ = 0, throw_m_ = 0;
 };
 
 }  // namespace aerocosim

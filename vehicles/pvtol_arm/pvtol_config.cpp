@@ -1,6 +1,7 @@
 #include "vehicles/pvtol_arm/pvtol_config.h"
 
 #include <cctype>
+#include <filesystem>
 #include <cmath>
 
 namespace aerocosim {
@@ -88,6 +89,11 @@ template <typename V> void visitFields(V& v, PvtolGrasp& g) {
   v.field("impact_time_s", g.impact_time_s, Check::positive());
   v.field("controller_knows_mass", g.controller_knows_mass);
 }
+template <typename V> void visitFields(V& v, PvtolThrow& t) {
+  v.field("enabled", t.enabled);
+  v.field("plan", t.plan);
+  v.field("controller_knows_mass", t.controller_knows_mass);
+}
 template <typename V> void visitFields(V& v, PvtolConfig& c) {
   v.field("case", c.plant_case);
   v.section("params", c.params);
@@ -98,6 +104,7 @@ template <typename V> void visitFields(V& v, PvtolConfig& c) {
   v.section("controller", c.controller);
   v.section("trajectory", c.trajectory);
   v.section("grasp", c.grasp);
+  v.section("throw", c.throwing);
 }
 
 namespace {
@@ -107,6 +114,26 @@ std::string ownLaw(PvtolCase c) {
   std::string t = caseName(c) + "_dfl";
   for (char& ch : t) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
   return t;
+}
+
+/// Reads vehicle.throw.plan (relative to the scenario file's folder; kept absolute, so the
+/// resolved scenario in a run directory finds it too) and starts the reference where it starts.
+void loadThrowPlan(PvtolConfig& c, const FieldReader& r) {
+  if (c.throwing.plan.empty()) r.failAt("throw.plan", "is missing: name a trajectory.json of `aerocosim plan throw`");
+  std::filesystem::path path(c.throwing.plan);
+  if (path.is_relative()) {
+    const std::filesystem::path origin(r.origin());
+    const std::filesystem::path base = std::filesystem::exists(origin) ? origin.parent_path() : std::filesystem::path();
+    path = std::filesystem::absolute(base / path).lexically_normal();
+  }
+  c.throwing.plan = path.string();
+  try {
+    c.throwing.loaded = std::make_shared<const FlatOutputPlan>(readFlatOutputPlan(c.throwing.plan));
+  } catch (const std::exception& e) {
+    r.failAt("throw.plan", e.what());
+  }
+  const FlatOutputReference y0 = c.throwing.loaded->spline.at(c.throwing.loaded->spline.t0());
+  c.trajectory.start = {y0.d[0][0], y0.d[0][1], y0.d[0][2]};
 }
 
 /// Checks that involve several fields.
@@ -142,6 +169,16 @@ void validateTogether(const PvtolConfig& c, const Scenario& run, const FieldRead
     if (c.grasp.t_g_s + c.grasp.impact_time_s > run.duration_s)
       r.failAt("grasp.t_g_s", "the grasp and its impact must end within duration_s");
   }
+  if (c.throwing.enabled) {
+    if (c.grasp.enabled) r.failAt("throw.enabled", "a run either grasps or throws; disable vehicle.grasp");
+    if (!c.trajectory.moves.empty() || !c.trajectory.sines.empty())
+      r.failAt("trajectory", "has moves or sines, but with vehicle.throw the plan is the reference; remove them");
+    const double h = run.stepSeconds(), t_L = c.throwing.loaded->release_time_s;
+    if (std::fabs(t_L / h - std::round(t_L / h)) > 1e-6)
+      r.failAt("throw.plan", "the plan's release time " + std::to_string(t_L) + " s is not on a plant tick (" +
+                                 std::to_string(h) + " s); plan with --tL on a tick");
+    if (t_L >= run.duration_s) r.failAt("throw.plan", "the plan releases after duration_s; run longer");
+  }
   for (std::size_t i = 0; i < c.trajectory.sines.size(); ++i) {
     const auto& sn = c.trajectory.sines[i];
     if (sn.t1_s - sn.t0_s < 2.0 * sn.fade_s)
@@ -172,6 +209,7 @@ std::shared_ptr<const PvtolConfig> PvtolConfig::read(FieldReader& section, const
   c->controller.type = ownLaw(c->plant_case);  // unless the scenario names another
   visitFields(section, *c);
   c->params.joint = isElastic(c->plant_case) ? JointType::Elastic : JointType::Rigid;
+  if (c->throwing.enabled) loadThrowPlan(*c, section);
   validateTogether(*c, run, section);
   return c;
 }

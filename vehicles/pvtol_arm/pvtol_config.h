@@ -9,6 +9,7 @@
 #include <string>
 
 #include "controller/composite_trajectory.h"
+#include "controller/flat_output_plan.h"
 #include "controller/outer_loop.h"
 #include "cosim/scenario.h"
 #include "models/pvtol_arm/pvtol_arm_params.h"
@@ -69,6 +70,18 @@ struct PvtolGrasp {
   bool controller_knows_mass = true;
 };
 
+/// Aerial throwing (paper 000, Sec. VIII-D): the reference is a plan written by `aerocosim plan
+/// throw` (its trajectory.json); the end effector holds the plan's object from the start and
+/// lets go at the plan's t_L, after which the plant flies it ballistically to the plan's ground
+/// height z_g (events release, landing).
+struct PvtolThrow {
+  bool enabled = false;
+  std::string plan;  ///< trajectory.json of a plan; relative paths from the scenario file's folder
+  /// The law models the object until t_L (then the empty-handed arm); otherwise never.
+  bool controller_knows_mass = true;
+  std::shared_ptr<const FlatOutputPlan> loaded;  ///< the plan read (not a field)
+};
+
 class PvtolConfig : public VehicleConfig {
  public:
   static constexpr const char* kType = "pvtol_arm";
@@ -82,6 +95,7 @@ class PvtolConfig : public VehicleConfig {
   PvtolControllerConfig controller;
   TrajectoryConfig trajectory;
   PvtolGrasp grasp;
+  PvtolThrow throwing;
 
   std::string type() const override { return kType; }
   std::string variant() const override { return caseName(plant_case); }

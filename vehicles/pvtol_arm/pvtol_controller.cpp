@@ -27,8 +27,13 @@ PvtolController::PvtolController(const Scenario& s)
       step_s_(s.stepSeconds()),
       delay_s_(s.controller_delay_ticks * s.stepSeconds()),
       period_s_(std::llround(s.rates.plant_hz / s.rates.controller_hz) * s.stepSeconds()),
-      trajectory_(config_.trajectory),
+      trajectory_(config_),
       law_(lawOf(config_, config_.params)) {
+  const PvtolThrow& th = config_.throwing;
+  if (th.enabled && th.controller_knows_mass) {  // the object is at P_E until the release
+    law_ = lawOf(config_, pvtol::withGraspedObject(config_.params, th.loaded->object_mass_kg));
+    law_holds_object_ = true;
+  }
   // The controller's own states and its last new input start where the flatness map of the
   // reference puts them at A_0 (the hover input, for a reference that starts at rest).
   const FlatState start = flatnessMap(law_, trajectory_.jets(delay_s_));
@@ -80,6 +85,13 @@ void PvtolController::act(const tick_t& tick, ControllerContext& ctx) {
     law_ = lawOf(config_, pvtol::withGraspedObject(config_.params, grasp.object_mass_kg));
     law_holds_object_ = true;
     ctx.event("model_switch", "the law takes the grasped object into its model", grasp.object_mass_kg);
+  }
+  const PvtolThrow& th = config_.throwing;
+  if (th.enabled && law_holds_object_ && t + delay >= th.loaded->release_time_s - 0.5e-9) {
+    // The commands acting from the release on are computed for the empty-handed arm.
+    law_ = lawOf(config_, config_.params);
+    law_holds_object_ = false;
+    ctx.event("model_switch", "the law lets the thrown object go from its model", th.loaded->object_mass_kg);
   }
   const double back = (t - attitude_->header.sim_time_ns * 1e-9) + delay;  // sample -> A_k
   DflState sample = law_.advanceIntegrators(ext_, ubar_prev_, -back);

@@ -11,7 +11,7 @@
 #include "aerocosim/sensor_attitude_t.hpp"
 #include "aerocosim/sensor_joint_t.hpp"
 #include "aerocosim/sensor_position_t.hpp"
-#include "controller/composite_trajectory.h"
+#include "vehicles/pvtol_arm/pvtol_reference.h"
 #include "controller/dfl_law.h"
 #include "cosim/vehicle.h"
 #include "vehicles/pvtol_arm/pvtol_config.h"
@@ -30,7 +30,7 @@ class PvtolController : public ControllerCore {
 
   const PvtolConfig& config_;
   double step_s_, delay_s_, period_s_;
-  CompositeTrajectory trajectory_;
+  PvtolReference trajectory_;
   DflLaw law_;
   DflState ext_;  ///< extension and compensator at the start of the next application interval
   Eigen::Vector3d ubar_prev_ = Eigen::Vector3d::Zero();
@@ -39,7 +39,7 @@ class PvtolController : public ControllerCore {
   std::optional<sensor_attitude_t> attitude_;
   std::optional<sensor_joint_t> joint_;
   bool guard_active_ = false;
-  bool law_holds_object_ = false;  ///< switched to the grasped model (vehicle.grasp)
+  bool law_holds_object_ = false;  ///< the law models an object at P_E (grasped, or still to be thrown)
 };
 
 }  // namespace aerocosim

@@ -25,11 +25,13 @@ PvtolPlantModel::PvtolPlantModel(const Scenario& s)
     : config_(pvtolConfig(s)),
       truth_(trueParameters(s)),
       nq_(truth_.nq()),
-      grasped_(pvtol::withGraspedObject(truth_, config_.grasp.object_mass_kg)) {}
+      grasped_(pvtol::withGraspedObject(truth_, config_.throwing.enabled ? config_.throwing.loaded->object_mass_kg
+                                                                        : config_.grasp.object_mass_kg)),
+      holding_(config_.throwing.enabled) {}
 
 void PvtolPlantModel::initialState(double* x, double* u) const {
   const pvtol::Equilibrium eq =
-      pvtol::hoverEquilibrium(truth_, config_.trajectory.start, config_.referenceIsCenterOfMass());
+      pvtol::hoverEquilibrium(now(), config_.trajectory.start, config_.referenceIsCenterOfMass());
   std::fill(x, x + stateSize(), 0.0);
   for (int i = 0; i < nq_; ++i) x[i] = eq.q[i];
   for (int j = 0; j < 3; ++j) u[j] = eq.u[j];
@@ -45,7 +47,7 @@ void PvtolPlantModel::derivatives(double /*t*/, const double* x, const double* u
   // The work of each input is integrated with the state, so the energy balance of a run
   // (work in = energy change) holds to the integrator's accuracy, not a sampling one.
   pvtol::inputPower(now(), x, x + n, u, xdot + 2 * n);
-  if (config_.grasp.enabled) {
+  if (tracksInternalWork()) {
     // The impact force's power F . v_E is internal work (between the robot and the object);
     // v_E = v_M + R'(theta12) (d2 + de) theta12' (as in pvtol::points).
     double power = 0.0;
@@ -73,9 +75,53 @@ bool PvtolPlantModel::afterStep(double t, double* x) {
       throw std::runtime_error("plant: the state diverged at t = " + std::to_string(t) + " s (" + what + " = " +
                                std::to_string(x[i]) + ")");
     }
+  if (config_.grasp.enabled) return afterGraspStep(t, x);
+  if (config_.throwing.enabled) return afterThrowStep(t, x);
+  return false;
+}
+
+namespace {
+constexpr double kOnTick = 0.5e-9;  // [s] rounding of t; event times are on ticks (checked when the scenario is read)
+}
+
+bool PvtolPlantModel::afterThrowStep(double t, double* x) {
+  const FlatOutputPlan& plan = *config_.throwing.loaded;
+  const Eigen::Map<const Eigen::VectorXd> q(x, nq_), qd(x + nq_, nq_);
+  if (!released_ && t >= plan.release_time_s - kOnTick) {
+    const pvtol::Points pts = pvtol::points(grasped_, q, qd);
+    const double energy_before = pvtol::totalEnergy(grasped_, q, qd);
+    holding_ = false;
+    released_ = true;
+    // The object takes its kinetic and potential energy with it: internal work of the release.
+    x[2 * nq_ + 3] += pvtol::totalEnergy(truth_, q, qd) - energy_before;
+    // Ballistic flight in NED (z down), erratum 9: z_e + zdot_e s + g s^2 / 2 = z_g.
+    const double g = truth_.g, ze = pts.p_e.y(), vz = pts.v_e.y();
+    const double flight = (-vz + std::sqrt(vz * vz + 2.0 * g * (plan.z_ground_m - ze))) / g;
+    release_x_e_ = pts.p_e.x();
+    landing_t_ = t + flight;
+    landing_x_ = pts.p_e.x() + pts.v_e.x() * flight;
+    char detail[200];
+    std::snprintf(detail, sizeof(detail),
+                  "end effector lets %.3f kg go at (%.3f, %.3f) m with (%.3f, %.3f) m/s; it lands at x = %.3f m after "
+                  "%.3f s",
+                  plan.object_mass_kg, pts.p_e.x(), ze, pts.v_e.x(), vz, landing_x_, flight);
+    events_.push_back({"release", detail, landing_x_ - release_x_e_});
+    return true;
+  }
+  if (released_ && !landed_ && t >= landing_t_ - kOnTick) {
+    landed_ = true;
+    char detail[160];
+    std::snprintf(detail, sizeof(detail), "the thrown object reached z_g = %.3f m at t = %.4f s, x = %.4f m (%.4f m "
+                  "past the end effector at the release)", plan.z_ground_m, landing_t_, landing_x_,
+                  landing_x_ - release_x_e_);
+    events_.push_back({"landing", detail, landing_x_ - release_x_e_});
+  }
+  return false;
+}
+
+bool PvtolPlantModel::afterGraspStep(double t, double* x) {
   const PvtolGrasp& g = config_.grasp;
-  if (!g.enabled) return false;
-  const double on_tick = 0.5e-9;  // [s] rounding of t; the times are on ticks (checked when the scenario is read)
+  const double on_tick = kOnTick;
   const Eigen::Map<const Eigen::VectorXd> q(x, nq_), qd(x + nq_, nq_);
   if (!holding_ && t >= g.t_g_s - on_tick) {
     const Eigen::Vector2d v_e = pvtol::points(truth_, q, qd).v_e;
@@ -122,8 +168,8 @@ void PvtolPlantModel::fillState(const double* x, const double* u_applied, plant_
   m.input_power.resize(3);
   pvtol::inputPower(p, x, x + nq_, u_applied, m.input_power.data());
   m.work.assign(x + 2 * nq_, x + 2 * nq_ + 3);
-  // No friction and the joint spring has its potential: only the grasp does internal work.
-  m.internal_work = config_.grasp.enabled ? x[2 * nq_ + 3] : 0.0;
+  // No friction and the joint spring has its potential: only a grasp or a release does internal work.
+  m.internal_work = tracksInternalWork() ? x[2 * nq_ + 3] : 0.0;
   m.n_extra = 2;
   m.extra = {deflection, spring_torque};
 }

@@ -10,6 +10,12 @@
 /// and applies the impact force over T_i (models/pvtol_arm/pvtol_arm_grasp.h); both switches
 /// happen between steps and restart the integrator, and each raises an event (grasp,
 /// impact_end).
+///
+/// With `vehicle.throw` the link carries the plan's object from the start; at the plan's t_L
+/// (on a tick) the model switches back to the empty-handed link and the object flies on
+/// ballistically from the end effector's true position and velocity (exact: constant gravity)
+/// to the ground z_g. Events: release, then landing at the first tick at or after it lands, with
+/// the distance past the end effector (the paper's d_f) as its value.
 
 #include "cosim/vehicle.h"
 #include <Eigen/Core>
@@ -24,7 +30,7 @@ class PvtolPlantModel : public PlantModel {
  public:
   explicit PvtolPlantModel(const Scenario& s);
 
-  int stateSize() const override { return 2 * nq_ + 3 + (config_.grasp.enabled ? 1 : 0); }
+  int stateSize() const override { return 2 * nq_ + 3 + (tracksInternalWork() ? 1 : 0); }
   int inputSize() const override { return 3; }
   void initialState(double* x, double* u) const override;
   void derivatives(double t, const double* x, const double* u, double* xdot) const override;
@@ -40,8 +46,13 @@ class PvtolPlantModel : public PlantModel {
   const PvtolArmParams& trueParams() const { return truth_; }
 
  private:
-  /// The parameters in force: the link with the object once it is held.
+  /// The parameters in force: the link with the object while it is held.
   const PvtolArmParams& now() const { return holding_ ? grasped_ : truth_; }
+  /// A grasp or a throw changes the robot's mass: x carries the internal work (the energy the
+  /// object brings or takes that no input does), so the energy balance still closes.
+  bool tracksInternalWork() const { return config_.grasp.enabled || config_.throwing.enabled; }
+  bool afterGraspStep(double t, double* x);
+  bool afterThrowStep(double t, double* x);
 
   const PvtolConfig& config_;
   PvtolArmParams truth_;
@@ -51,6 +62,10 @@ class PvtolPlantModel : public PlantModel {
   bool impact_ = false;                          ///< the impact force acts (t_g <= t < t_g + T_i)
   Eigen::Vector2d impact_force_ = Eigen::Vector2d::Zero();  ///< [N, world] at P_E
   std::vector<Event> events_;
+  bool released_ = false, landed_ = false;
+  double landing_t_ = 0.0;       ///< [s] when the thrown object reaches z_g
+  double landing_x_ = 0.0;       ///< [m] where
+  double release_x_e_ = 0.0;     ///< [m] x of the end effector at the release
 };
 
 /// Canonical coordinate names with units: x_m[m], z_m[m], theta1[rad], theta12[rad], theta1m[rad].

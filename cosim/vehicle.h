@@ -7,7 +7,8 @@
 ///  - integrate its first-order plant model with SUNDIALS (PlantModel, plant/),
 ///  - sample its measurement map (MeasurementMap, sensors/),
 ///  - run its control laws (ControllerCore, controller/),
-///  - analyse its logs (LogAnalyzer, tools/).
+///  - analyse its logs (LogAnalyzer, tools/),
+///  - tabulate its logs for export and reports (LogTabulator, cosim/log_tabulator.h).
 /// In the spirit of Drake's System / Integrator split: the model computes derivatives, the
 /// host owns the solver, the bus and the clock.
 
@@ -21,6 +22,7 @@
 
 #include "aerocosim/plant_state_t.hpp"
 #include "aerocosim/tick_t.hpp"
+#include "cosim/log_tabulator.h"
 #include "cosim/yaml_fields.h"
 
 namespace aerocosim {
@@ -134,6 +136,7 @@ class Vehicle {
   virtual std::unique_ptr<MeasurementMap> makeSensors(const Scenario& s) const = 0;
   virtual std::unique_ptr<ControllerCore> makeController(const Scenario& s) const = 0;
   virtual std::unique_ptr<LogAnalyzer> makeAnalyzer(const Scenario& s) const = 0;
+  virtual std::unique_ptr<LogTabulator> makeTabulator(const Scenario& s) const = 0;
 };
 
 }  // namespace aerocosim

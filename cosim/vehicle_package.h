@@ -3,7 +3,7 @@
 /// The usual shape of a vehicle package: one class per interface of cosim/vehicle.h, each
 /// constructed from the scenario. A vehicle then only names its parts, says what it is and
 /// declares its channels:
-///   class MyVehicle : public VehiclePackage<MyConfig, MyPlant, MySensors, MyController, MyAnalyzer> {...};
+///   class MyVehicle : public VehiclePackage<MyConfig, MyPlant, MySensors, MyController, MyAnalyzer, MyTabulator> {...};
 
 #include <memory>
 
@@ -11,7 +11,8 @@
 
 namespace aerocosim {
 
-template <typename Config, typename Plant, typename Sensors, typename Controller, typename Analyzer>
+template <typename Config, typename Plant, typename Sensors, typename Controller, typename Analyzer,
+          typename Tabulator>
 class VehiclePackage : public Vehicle {
  public:
   std::string type() const override { return Config::kType; }
@@ -26,6 +27,9 @@ class VehiclePackage : public Vehicle {
     return std::make_unique<Controller>(s);
   }
   std::unique_ptr<LogAnalyzer> makeAnalyzer(const Scenario& s) const override { return std::make_unique<Analyzer>(s); }
+  std::unique_ptr<LogTabulator> makeTabulator(const Scenario& s) const override {
+    return std::make_unique<Tabulator>(s);
+  }
 };
 
 }  // namespace aerocosim

@@ -6,6 +6,7 @@ packages=(
   liblcm-dev libglib2.0-dev liblcm-bin liblcm-java libjchart2d-java default-jdk-headless
   libeigen3-dev libsundials-dev libspdlog-dev libgtest-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
   iproute2 procps nftables
+  gnuplot-nox chromium
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -135,6 +135,19 @@ target_compile_definitions(test_cli PRIVATE
 add_dependencies(test_cli aerocosim aerocosim-plant aerocosim-sensor aerocosim-controller aerocosim-logger)
 gtest_discover_tests(test_cli PROPERTIES TIMEOUT 300)
 
+# Results a person reads: the tidy export (same columns for every case, units, held references,
+# --channels, --every, --csv) and the HTML report rendered in headless Chromium (a screenshot is
+# kept as test-runs/report-screenshot.png).
+add_executable(test_results integration/test_export.cpp integration/test_report.cpp)
+target_include_directories(test_results PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(test_results PRIVATE nlohmann_json::nlohmann_json GTest::gtest_main)
+target_compile_definitions(test_results PRIVATE
+  AEROCOSIM_BIN_DIR="${PROJECT_BINARY_DIR}/bin"
+  AEROCOSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  AEROCOSIM_TEST_OUT_DIR="${PROJECT_BINARY_DIR}/test-runs")
+add_dependencies(test_results aerocosim aerocosim-plant aerocosim-sensor aerocosim-controller aerocosim-logger)
+gtest_discover_tests(test_results PROPERTIES TIMEOUT 300)
+
 # Under AddressSanitizer + UBSan (-DAEROCOSIM_SANITIZE=ON, a separate build tree; run by
 # scripts/sanitize.sh): the tests that take hostile input (scenario and YAML parsing, the bus and
 # lockstep under malformed traffic, the plant component with bad commands, udpm garbage) and one

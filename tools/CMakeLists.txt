@@ -17,7 +17,7 @@ ${type_entries}
 ")
 
 add_library(aerocosim_tools cli_util.cpp compare.cpp launcher.cpp log_analysis.cpp log_compare.cpp log_export.cpp
-  model_probe.cpp omni_model_probe.cpp run_info.cpp scenario_catalog.cpp scenario_overrides.cpp sweep.cpp)
+  model_probe.cpp report.cpp report_plots.cpp report_tables.cpp run_series.cpp omni_model_probe.cpp run_info.cpp scenario_catalog.cpp scenario_overrides.cpp sweep.cpp)
 target_include_directories(aerocosim_tools PUBLIC ${PROJECT_SOURCE_DIR} PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/gen)
 target_link_libraries(aerocosim_tools PUBLIC aerocosim_plant aerocosim_sensors aerocosim_controller aerocosim_logger
   nlohmann_json::nlohmann_json)

@@ -1,5 +1,5 @@
 /// @file
-/// aerocosim: the command line (run, scenarios, info, analyze, export, compare, diff, sweep, model, spy).
+/// aerocosim: the command line (run, scenarios, info, analyze, export, report, compare, diff, sweep, model, spy).
 #include <CLI/CLI.hpp>
 #include <unistd.h>
 
@@ -16,6 +16,7 @@
 #include "tools/log_compare.h"
 #include "tools/log_export.h"
 #include "tools/model_probe.h"
+#include "tools/report.h"
 #include "tools/omni_model_probe.h"
 #include "tools/run_info.h"
 #include "tools/scenario_catalog.h"
@@ -167,10 +168,33 @@ int main(int argc, char** argv) {
   closed_loop_cmd->add_option("--step", omni_probe.step_s, "plant step for the per_step reading [s]")->capture_default_str();
   closed_loop_cmd->add_flag("--json", omni_probe.json, "print JSON");
 
-  std::string export_dir, export_out;
-  auto* export_cmd = app.add_subcommand("export", "a run's time series as CSV (one row per plant tick)");
+  std::string export_dir, export_out, export_csv_dir;
+  ExportOptions export_options;
+  auto* export_cmd = app.add_subcommand(
+      "export", "a run's time series as tidy CSV: one row per plant tick, name[unit] headers (docs/export.md)");
   export_cmd->add_option("dir", export_dir, "run directory")->required();
-  export_cmd->add_option("--out", export_out, "CSV file to write (default: standard output)");
+  auto* export_out_opt = export_cmd->add_option("--out", export_out, "CSV file to write (default: standard output)");
+  export_cmd->add_option("--csv", export_csv_dir,
+                         "directory to write ticks.csv, one <CHANNEL>.csv per sensor channel and events.csv into")
+      ->excludes(export_out_opt);
+  export_cmd->add_option("--channels", export_options.columns_regex,
+                         "REGEX: keep the columns (and, with --csv, the sensor channels) whose name matches; "
+                         "t and tick always, e.g. --channels '^(x_m|z_m|e_)'");
+  export_cmd->add_option("--every", export_options.every, "keep every N-th plant tick (default 1)")
+      ->check(CLI::PositiveNumber);
+  export_cmd->footer("Exit 0: written; 1: the log is missing, unreadable or incomplete (what was read is written);\n"
+                     "2: bad options, or an output file that exists (nothing is overwritten).");
+
+  ReportOptions report;
+  auto* report_cmd = app.add_subcommand(
+      "report", "an HTML page comparing runs (and sweeps): figures by gnuplot, metrics side by side, aliasing");
+  report_cmd->add_option("runs", report.inputs, "run directories and sweep directories (of one vehicle)")->required();
+  report_cmd->add_option("--out", report.out_dir, "directory to write index.html, plots/ and data/ into (new or empty)")
+      ->required();
+  report_cmd->add_option("--title", report.title, "the page's title (default: the runs' names)");
+  report_cmd->footer("Open DIR/index.html in a browser; nothing is fetched from the network (docs/report.md).\n"
+                     "Exit 0: written; 1: a log is unreadable or incomplete (the report shows what was logged),\n"
+                     "or gnuplot is missing or failed; 2: bad input (nothing written).");
 
   std::vector<std::string> compare_dirs;
   bool compare_json = false;
@@ -259,10 +283,22 @@ int main(int argc, char** argv) {
     }
   }
   if (*compare_cmd) return compareCommand(compare_dirs, compare_json);
+  if (*report_cmd) return reportCommand(report);
   if (*export_cmd) {
     try {
+      if (!export_csv_dir.empty()) {
+        int files = 0;
+        try {
+          files = exportRunCsvDirectory(export_dir, export_csv_dir, export_options);
+        } catch (const std::invalid_argument& e) {
+          std::cerr << "aerocosim export: " << e.what() << std::endl;
+          return 2;
+        }
+        std::cerr << "aerocosim export: " << files << " files in " << export_csv_dir << std::endl;
+        return 0;
+      }
       if (export_out.empty()) {
-        exportRunCsv(export_dir, std::cout);
+        exportRunCsv(export_dir, std::cout, export_options);
         return 0;
       }
       if (::access(export_out.c_str(), F_OK) == 0) {
@@ -274,10 +310,13 @@ int main(int argc, char** argv) {
       OutputFile out(export_out);
       long rows = 0;
       try {
-        rows = exportRunCsv(export_dir, out.stream());
+        rows = exportRunCsv(export_dir, out.stream(), export_options);
       } catch (const IncompleteLog&) {
         out.commit();
         throw;
+      } catch (const std::invalid_argument& e) {
+        std::cerr << "aerocosim export: " << e.what() << std::endl;
+        return 2;
       }
       out.commit();
       std::cerr << "aerocosim export: " << rows << " rows in " << export_out << std::endl;

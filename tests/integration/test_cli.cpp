@@ -307,7 +307,7 @@ TEST(Cli, UsageErrorsExitTwoWithAHint) {
     EXPECT_EQ(r.exit_code, 2) << c.args << ": " << r.output;
     EXPECT_NE(r.output.find(c.hint), std::string::npos) << c.args << ": " << r.output;
   }
-  for (const std::string cmd : {"info", "scenarios", "run", "sweep", "export"}) {
+  for (const std::string cmd : {"info", "scenarios", "run", "sweep", "export", "report"}) {
     const CommandResult help = runCommand(aerocosim() + " " + cmd + " --help");
     EXPECT_EQ(help.exit_code, 0) << help.output;
     EXPECT_NE(help.output.find("Usage:"), std::string::npos) << help.output;

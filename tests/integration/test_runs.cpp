@@ -188,7 +188,7 @@ TEST(Runs, AnalyzeReportsTheSummaryKeys) {
   const CommandResult csv = runCommand(aerocosim() + " export " + dir + "/run --out " + dir + "/run.csv");
   ASSERT_EQ(csv.exit_code, 0) << csv.output;
   EXPECT_EQ(runCommand("wc -l < " + dir + "/run.csv").output, "1002\n");
-  EXPECT_EQ(runCommand("head -1 " + dir + "/run.csv | cut -d, -f1-4").output, "t_s,tick,x_m,z_m\n");
+  EXPECT_EQ(runCommand("head -1 " + dir + "/run.csv | cut -d, -f1-4").output, "t[s],tick[-],x_m[m],z_m[m]\n");
   EXPECT_EQ(runCommand(aerocosim() + " export " + dir + "/run --out " + dir + "/run.csv").exit_code, 2)
       << "an existing file is not overwritten";
   const CommandResult missing = runCommand(aerocosim() + " analyze " + dir + "/nothing");

@@ -9,10 +9,12 @@
 #include "vehicles/omni_mav/omni_controller.h"
 #include "vehicles/omni_mav/omni_plant_model.h"
 #include "vehicles/omni_mav/omni_sensors.h"
+#include "vehicles/omni_mav/omni_tabulator.h"
 
 namespace aerocosim {
 
-class OmniVehicle : public VehiclePackage<OmniConfig, OmniPlantModel, OmniSensors, OmniController, OmniAnalyzer> {
+class OmniVehicle : public VehiclePackage<OmniConfig, OmniPlantModel, OmniSensors, OmniController, OmniAnalyzer,
+                                           OmniTabulator> {
  public:
   std::string description() const override;
   void declareChannels() const override;

@@ -9,11 +9,13 @@
 #include "vehicles/pvtol_arm/pvtol_controller.h"
 #include "vehicles/pvtol_arm/pvtol_plant_model.h"
 #include "vehicles/pvtol_arm/pvtol_sensors.h"
+#include "vehicles/pvtol_arm/pvtol_tabulator.h"
 
 namespace aerocosim {
 
 class PvtolVehicle
-    : public VehiclePackage<PvtolConfig, PvtolPlantModel, PvtolSensors, PvtolController, PvtolAnalyzer> {
+    : public VehiclePackage<PvtolConfig, PvtolPlantModel, PvtolSensors, PvtolController, PvtolAnalyzer,
+                            PvtolTabulator> {
  public:
   std::string description() const override;
   void declareChannels() const override;

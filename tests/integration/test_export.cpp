@@ -1,0 +1,157 @@
+// `aerocosim export` for real: the same header for the rigid and the elastic PVTOL, units in
+// it, the reference held on every row, error columns, --channels, --every, --csv, the omni MAV.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "integration/run_helpers.h"
+
+namespace aerocosim::testing {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::vector<std::string> split(const std::string& line) {
+  std::vector<std::string> out;
+  std::string cell;
+  for (char c : line) {
+    if (c == ',') out.push_back(cell), cell.clear();
+    else cell += c;
+  }
+  out.push_back(cell);
+  return out;
+}
+
+struct Csv {
+  std::vector<std::string> header;
+  std::vector<std::vector<std::string>> rows;
+  int column(const std::string& name) const {
+    for (std::size_t i = 0; i < header.size(); ++i)
+      if (header[i] == name) return static_cast<int>(i);
+    ADD_FAILURE() << "no column " << name;
+    return 0;
+  }
+  double at(std::size_t row, const std::string& name) const { return std::stod(rows[row][column(name)]); }
+};
+
+Csv readCsv(const std::string& path) {
+  Csv c;
+  std::ifstream in(path);
+  std::string line;
+  std::getline(in, line);
+  c.header = split(line);
+  while (std::getline(in, line)) c.rows.push_back(split(line));
+  return c;
+}
+
+std::string shortRun(const std::string& dir, const std::string& name, const std::string& duration = "1") {
+  const std::string out = dir + "/" + name;
+  const CommandResult r = runCommand(aerocosim() + " run " + name + " --inprocess --no-progress --set duration_s=" +
+                                     duration + " --out " + out);
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  return out;
+}
+
+TEST(Export, RigidAndElasticPvtolHaveOneHeaderWithUnitsAndHeldReferences) {
+  const std::string dir = freshDir("export-rc-ec");
+  for (const char* name : {"rc_tracking", "ec_tracking"}) {
+    const CommandResult r = runCommand(aerocosim() + " export " + shortRun(dir, name) + " --out " + dir + "/" + name + ".csv");
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+  }
+  const Csv rc = readCsv(dir + "/rc_tracking.csv"), ec = readCsv(dir + "/ec_tracking.csv");
+  EXPECT_EQ(rc.header, ec.header) << "the same columns for every case of the vehicle";
+  ASSERT_EQ(rc.rows.size(), 1001u);
+  ASSERT_EQ(ec.rows.size(), 1001u);
+  for (const auto& h : rc.header) {
+    EXPECT_EQ(h.back(), ']') << h << " carries its unit";
+    EXPECT_NE(h.find('['), std::string::npos) << h;
+  }
+  for (const char* h : {"t[s]", "tick[-]", "x_m[m]", "theta1m[rad]", "theta1m_dot[rad/s]", "u_t[N]", "tau_saturated[-]",
+                        "spring_deflection[rad]", "x_ref[m]", "theta12_ref[rad]", "e_x[m]", "e_theta12[rad]", "e_p[m]"})
+    EXPECT_NO_FATAL_FAILURE(rc.column(h)) << h;
+  const int motor = rc.column("theta1m[rad]"), ref = rc.column("x_ref[m]");
+  std::size_t referenced = 0;
+  for (std::size_t i = 0; i < rc.rows.size(); ++i) {
+    EXPECT_EQ(rc.rows[i][motor], "") << "a rigid joint has no motor angle (row " << i << ")";
+    EXPECT_NE(ec.rows[i][motor], "") << "the elastic one has (row " << i << ")";
+    if (!rc.rows[i][ref].empty()) {
+      ++referenced;
+      // The RC law tracks P_M: the error is the held reference minus x_m of the same row.
+      EXPECT_NEAR(rc.at(i, "e_x[m]"), rc.at(i, "x_ref[m]") - rc.at(i, "x_m[m]"), 1e-12) << "row " << i;
+      EXPECT_NEAR(rc.at(i, "e_p[m]"), std::hypot(rc.at(i, "e_x[m]"), rc.at(i, "e_z[m]")), 1e-12);
+    } else {
+      EXPECT_EQ(referenced, 0u) << "once published, the reference is held on every row (row " << i << ")";
+    }
+  }
+  // The controller samples every 2nd tick at 500 Hz; held, the reference is on all but the first rows.
+  EXPECT_GE(referenced, 999u);
+  EXPECT_EQ(rc.rows[1000][rc.column("ref_point[-]")], "0");
+}
+
+TEST(Export, ChannelsEveryAndOneFilePerSensorChannel) {
+  const std::string dir = freshDir("export-options");
+  const std::string run = shortRun(dir, "ec_tracking");
+  const CommandResult thin = runCommand(aerocosim() + " export " + run + " --channels '^(x_m|e_p)$' --every 10 --out " +
+                                        dir + "/thin.csv");
+  ASSERT_EQ(thin.exit_code, 0) << thin.output;
+  const Csv t = readCsv(dir + "/thin.csv");
+  EXPECT_EQ(t.header, (std::vector<std::string>{"t[s]", "tick[-]", "x_m[m]", "e_p[m]"}));
+  ASSERT_EQ(t.rows.size(), 101u);
+  EXPECT_EQ(t.rows[3][1], "30");
+  EXPECT_EQ(t.rows[3][0], "0.03");
+
+  const CommandResult files = runCommand(aerocosim() + " export " + run + " --csv " + dir + "/files");
+  ASSERT_EQ(files.exit_code, 0) << files.output;
+  for (const char* f : {"ticks.csv", "SENSOR_POSITION.csv", "SENSOR_ATTITUDE.csv", "SENSOR_JOINT.csv", "events.csv"})
+    EXPECT_TRUE(fs::exists(dir + "/files/" + f)) << f;
+  const Csv position = readCsv(dir + "/files/SENSOR_POSITION.csv");
+  EXPECT_EQ(position.header,
+            (std::vector<std::string>{"t[s]", "tick[-]", "x_c1[m]", "z_c1[m]", "x_c1_dot[m/s]", "z_c1_dot[m/s]"}));
+  EXPECT_NEAR(static_cast<double>(position.rows.size()), 31.0, 1.0) << "30 Hz over 1 s";
+  const Csv joint = readCsv(dir + "/files/SENSOR_JOINT.csv");
+  EXPECT_NEAR(static_cast<double>(joint.rows.size()), 501.0, 1.0) << "500 Hz over 1 s";
+  EXPECT_NE(joint.rows[5][joint.column("theta_m[rad]")], "") << "the elastic joint's motor encoder";
+  EXPECT_EQ(readCsv(dir + "/files/ticks.csv").rows.size(), 1001u);
+
+  // Only the position sensor, by its channel name: one sensor file (and the events).
+  const CommandResult some = runCommand(aerocosim() + " export " + run + " --channels SENSOR_POSITION --csv " + dir + "/some");
+  ASSERT_EQ(some.exit_code, 0) << some.output;
+  EXPECT_TRUE(fs::exists(dir + "/some/SENSOR_POSITION.csv"));
+  EXPECT_FALSE(fs::exists(dir + "/some/SENSOR_JOINT.csv"));
+  EXPECT_FALSE(fs::exists(dir + "/some/ticks.csv"));
+
+  // Bad options are usage errors that leave nothing behind.
+  const CommandResult none = runCommand(aerocosim() + " export " + run + " --channels '^nothing$' --out " + dir + "/n.csv");
+  EXPECT_EQ(none.exit_code, 2) << none.output;
+  EXPECT_NE(none.output.find("matches no column"), std::string::npos) << none.output;
+  EXPECT_NE(none.output.find("theta1m"), std::string::npos) << "it lists the columns: " << none.output;
+  EXPECT_FALSE(fs::exists(dir + "/n.csv"));
+  const CommandResult bad = runCommand(aerocosim() + " export " + run + " --channels '(' --out " + dir + "/b.csv");
+  EXPECT_EQ(bad.exit_code, 2) << bad.output;
+  EXPECT_NE(bad.output.find("not a regular expression"), std::string::npos) << bad.output;
+  EXPECT_EQ(runCommand(aerocosim() + " export " + run + " --every 0 --out " + dir + "/z.csv").exit_code, 2);
+  const CommandResult again = runCommand(aerocosim() + " export " + run + " --csv " + dir + "/files");
+  EXPECT_EQ(again.exit_code, 2) << "existing files are not overwritten: " << again.output;
+}
+
+TEST(Export, OmniHasItsOwnColumnsAndSetPointErrors) {
+  const std::string dir = freshDir("export-omni");
+  const CommandResult r = runCommand(aerocosim() + " export " + shortRun(dir, "omni_pjd2") + " --out " + dir + "/o.csv");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const Csv o = readCsv(dir + "/o.csv");
+  ASSERT_EQ(o.rows.size(), 1001u);
+  for (const char* h : {"x[m]", "quat_w[-]", "roll[rad]", "q51[rad]", "tilt5[rad]", "thrust_ratio[-]", "f2[N]",
+                        "u_v1[rad/s]", "u_v1_saturated[-]", "x_ref[m]", "yaw_ref[rad]", "e_p[m]", "e_att[rad]"})
+    EXPECT_NO_FATAL_FAILURE(o.column(h)) << h;
+  const std::size_t last = o.rows.size() - 1;
+  EXPECT_NEAR(o.at(last, "e_z[m]"), o.at(last, "z_ref[m]") - o.at(last, "z[m]"), 1e-12);
+  EXPECT_GE(o.at(last, "e_att[rad]"), 0.0);
+  EXPECT_EQ(o.rows[last][o.column("phase[-]")], "0");
+}
+
+}  // namespace
+}  // namespace aerocosim::testing

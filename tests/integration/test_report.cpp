@@ -1,0 +1,139 @@
+// `aerocosim report` for real: RC vs EC into an HTML page, rendered by headless Chromium, every
+// image loaded (the page marks those that did not), a screenshot kept in the build's test-runs
+// directory; the omni MAV and a sweep's envelopes; bad input.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <set>
+#include <sstream>
+#include <string>
+
+#include "integration/run_helpers.h"
+
+namespace aerocosim::testing {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string readText(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+bool isPng(const std::string& path) { return readText(path).rfind("\x89PNG\r\n\x1a\n", 0) == 0; }
+
+std::string shortRun(const std::string& dir, const std::string& name, const std::string& duration) {
+  const std::string out = dir + "/" + name;
+  const CommandResult r = runCommand(aerocosim() + " run " + name + " --inprocess --no-progress --set duration_s=" +
+                                     duration + " --out " + out);
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  return out;
+}
+
+/// Every <img src> of the page: each must be a PNG file beside it.
+std::set<std::string> imagesOf(const std::string& page) {
+  std::set<std::string> srcs;
+  const std::regex img("<img src=\"([^\"]+)\"");
+  for (auto it = std::sregex_iterator(page.begin(), page.end(), img); it != std::sregex_iterator(); ++it)
+    srcs.insert((*it)[1]);
+  return srcs;
+}
+
+/// Chromium (Debian package `chromium`, installed by scripts/setup.sh): never skipped quietly.
+std::string chromium() {
+  for (const char* name : {"chromium", "chromium-browser"})
+    if (runCommand(std::string("command -v ") + name).exit_code == 0) return name;
+  return "";
+}
+
+void expectEveryImageFile(const std::string& report) {
+  const std::string page = readText(report + "/index.html");
+  const auto srcs = imagesOf(page);
+  EXPECT_FALSE(srcs.empty());
+  for (const auto& s : srcs) {
+    EXPECT_TRUE(fs::exists(report + "/" + s)) << s;
+    EXPECT_TRUE(isPng(report + "/" + s)) << s << " is a PNG";
+    EXPECT_EQ(s.find(':'), std::string::npos) << "a file beside the page, nothing from the network: " << s;
+  }
+  EXPECT_EQ(page.find("http://"), std::string::npos) << "self-contained";
+  EXPECT_EQ(page.find("https://"), std::string::npos) << "self-contained";
+}
+
+TEST(Report, RigidVersusElasticRendersInHeadlessChromiumWithEveryImage) {
+  const std::string browser = chromium();
+  ASSERT_FALSE(browser.empty()) << "chromium is not installed: the report's test renders the page in headless "
+                                   "Chromium (apt-get install chromium; scripts/setup.sh installs it)";
+  const std::string dir = freshDir("report-rc-ec");
+  const std::string rc = shortRun(dir, "rc_tracking", "3"), ec = shortRun(dir, "ec_tracking", "3");
+  const CommandResult r = runCommand(aerocosim() + " report " + rc + " " + ec + " --out " + dir + "/report");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  expectEveryImageFile(dir + "/report");
+  const std::string page = readText(dir + "/report/index.html");
+  for (const char* want : {"Flat outputs and references", "Tracking errors", "Inputs, limits and saturation",
+                           "Angular velocities (link vs motor)", "Spring deflection and energy", "Stroboscopic sketches",
+                           "Metrics", "Aliasing", "elastic joint", "ec_tracking (EC) / rc_tracking (RC) [-]",
+                           "rms_p_m [m]", "effort_u_t [N^2 s]"})
+    EXPECT_NE(page.find(want), std::string::npos) << want;
+
+  // Headless Chromium loads the page from file://; the page's own script marks every image
+  // that did not decode (naturalWidth 0) and counts them on <body>.
+  const std::string url = "file://" + fs::absolute(dir + "/report/index.html").string();
+  const std::string flags = " --headless --no-sandbox --disable-gpu --hide-scrollbars --virtual-time-budget=10000 ";
+  const CommandResult dom = runCommand(browser + flags + "--dump-dom '" + url + "' 2>/dev/null");
+  ASSERT_EQ(dom.exit_code, 0) << dom.output;
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(dom.output, m, std::regex("data-images=\"(\\d+)\" data-broken-images=\"(\\d+)\"")))
+      << "the page's load script did not run in Chromium:\n" << dom.output.substr(0, 2000);
+  EXPECT_EQ(std::stoul(m[1]), imagesOf(page).size()) << "every image of the page";
+  EXPECT_EQ(m[2], "0") << "images that did not load in Chromium";
+  // The screenshot is kept with the test's runs (test-runs/report-screenshot.png).
+  const std::string shot = std::string(AEROCOSIM_TEST_OUT_DIR) + "/report-screenshot.png";
+  fs::remove(shot);
+  const CommandResult png = runCommand(browser + flags + "--window-size=1280,2400 --screenshot=" + shot + " '" + url +
+                                       "' 2>/dev/null");
+  ASSERT_EQ(png.exit_code, 0) << png.output;
+  EXPECT_TRUE(isPng(shot)) << shot;
+  EXPECT_GT(fs::file_size(shot), 20000u) << "a page with figures, not a blank one";
+}
+
+TEST(Report, OmniRunAndSweepEnvelopes) {
+  const std::string dir = freshDir("report-omni-sweep");
+  const std::string omni = shortRun(dir, "omni_pjd2", "1");
+  const CommandResult r = runCommand(aerocosim() + " report " + omni + " --out " + dir + "/omni");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  expectEveryImageFile(dir + "/omni");
+  const std::string page = readText(dir + "/omni/index.html");
+  for (const char* want : {"base position and its set-point", "attitude error", "Propeller tilt and thrust",
+                           "input f2", "final_position_error [m]", "no elastic joint", "Stroboscopic sketches"})
+    EXPECT_NE(page.find(want), std::string::npos) << want;
+
+  const CommandResult sweep =
+      runCommand(aerocosim() + " sweep ec_tracking --vary duration_s=1 --vary vehicle.params.ke=8,12,20 --keep-logs "
+                               "--no-progress --jobs 2 --out " + dir + "/sweep");
+  ASSERT_EQ(sweep.exit_code, 0) << sweep.output;
+  const CommandResult s = runCommand(aerocosim() + " report " + dir + "/sweep --out " + dir + "/sweep-report");
+  ASSERT_EQ(s.exit_code, 0) << s.output;
+  expectEveryImageFile(dir + "/sweep-report");
+  const std::string sp = readText(dir + "/sweep-report/index.html");
+  EXPECT_NE(sp.find("Envelopes over the 3 points"), std::string::npos);
+  EXPECT_NE(sp.find("min-max"), std::string::npos);
+  EXPECT_NE(readText(dir + "/sweep-report/plots/plots.gp").find("filledcurves"), std::string::npos);
+
+  // Bad input: mixed vehicles, not a run, an output directory in use; nothing written.
+  const CommandResult mixed = runCommand(aerocosim() + " report " + omni + " " + dir + "/sweep/point-000/run --out " +
+                                         dir + "/mixed");
+  EXPECT_EQ(mixed.exit_code, 2) << mixed.output;
+  EXPECT_NE(mixed.output.find("one vehicle"), std::string::npos) << mixed.output;
+  const CommandResult nothing = runCommand(aerocosim() + " report " + dir + " --out " + dir + "/x");
+  EXPECT_EQ(nothing.exit_code, 2) << nothing.output;
+  EXPECT_NE(nothing.output.find("neither a run directory"), std::string::npos) << nothing.output;
+  const CommandResult used = runCommand(aerocosim() + " report " + omni + " --out " + dir + "/omni");
+  EXPECT_EQ(used.exit_code, 2) << used.output;
+}
+
+}  // namespace
+}  // namespace aerocosim::testing

@@ -1,0 +1,63 @@
+#pragma once
+/// @file
+/// The report's figures, drawn by gnuplot (Debian gnuplot-nox): a script that writes one PNG
+/// per figure from tab-separated data files next to it, kept in the report directory so a
+/// figure can be redrawn or restyled by hand (`cd DIR && gnuplot plots/plots.gp`).
+
+#include <string>
+#include <vector>
+
+namespace aerocosim {
+
+/// One curve of a time plot: column `y` (1-based) of a data file against column 1 (t).
+struct Curve {
+  std::string file;  ///< relative to the report directory
+  int y_column;
+  std::string title;
+  int color;         ///< gnuplot line colour index (1...)
+  int dash = 1;      ///< dash type (1 solid)
+  bool points = false;  ///< small points instead of a line (saturation marks)
+  /// Drawn only where this column (1-based, 0: always) is > 0.5 (where an input saturated).
+  int where_column = 0;
+};
+
+/// A shaded min-max band between two columns of a data file, against column 1.
+struct Band {
+  std::string file;
+  int lo_column, hi_column;
+  std::string title;
+  int color;
+};
+
+struct VerticalMark {
+  double t;
+  std::string label;
+  int color;
+};
+
+class GnuplotScript {
+ public:
+  explicit GnuplotScript(std::string report_dir);
+  /// A figure against time; returns the PNG's path relative to the report directory.
+  std::string timePlot(const std::string& title, const std::string& y_label, const std::vector<Curve>& curves,
+                       const std::vector<Band>& bands = {}, const std::vector<double>& horizontal_lines = {},
+                       const std::vector<VerticalMark>& marks = {});
+  /// A stroboscopic sketch: segments (x0 y0 dx dy t, from `segments_file`) coloured by time,
+  /// over the path of a point (x y, from `path_file`); equal axes; y down when flip_y.
+  std::string sketch(const std::string& title, const std::string& segments_file, const std::string& path_file,
+                     const std::string& x_label, const std::string& y_label, bool flip_y);
+  /// Runs gnuplot on the script; throws std::runtime_error with gnuplot's message if it fails
+  /// or is not installed.
+  void render() const;
+
+ private:
+  std::string nextPng();
+  std::string dir_;
+  std::string text_;
+  int figures_ = 0;
+};
+
+/// Where gnuplot is on the PATH; "" if not installed.
+std::string findOnPath(const std::string& program);
+
+}  // namespace aerocosim

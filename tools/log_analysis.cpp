@@ -35,13 +35,20 @@ std::string withoutUnit(const std::string& name) { return name.substr(0, name.fi
 
 std::string logPathOf(const std::string& run_dir) { return run_dir + "/log.lcm"; }
 
-RunMetrics analyzeRun(const std::string& run_dir) {
+std::unique_ptr<lcm::LogFile> openRunLog(const std::string& run_dir) {
   const std::string path = logPathOf(run_dir);
   struct stat st;
   if (::stat(path.c_str(), &st) != 0)
     throw std::runtime_error(path + ": no log here (is " + run_dir + " the --out directory of a run?)");
-  lcm::LogFile log(path, "r");
-  if (!log.good()) throw std::runtime_error(path + ": cannot open the log");
+  auto log = std::make_unique<lcm::LogFile>(path, "r");
+  if (!log->good()) throw std::runtime_error(path + ": cannot open the log");
+  return log;
+}
+
+RunMetrics analyzeRun(const std::string& run_dir) {
+  const std::string path = logPathOf(run_dir);
+  const auto opened = openRunLog(run_dir);
+  lcm::LogFile& log = *opened;
 
   nlohmann::json j;
   std::map<std::string, int64_t> messages_per_channel, last_seq;

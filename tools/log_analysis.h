@@ -7,7 +7,12 @@
 
 #include <nlohmann/json.hpp>
 
+#include <memory>
 #include <string>
+
+namespace lcm {
+class LogFile;
+}
 
 namespace aerocosim {
 
@@ -28,5 +33,7 @@ std::string withoutUnit(const std::string& name);
 
 /// Where a run directory keeps its log.
 std::string logPathOf(const std::string& run_dir);
+/// The run's log, open for reading; throws std::runtime_error naming it if it is missing or unreadable.
+std::unique_ptr<lcm::LogFile> openRunLog(const std::string& run_dir);
 
 }  // namespace aerocosim

@@ -134,18 +134,30 @@ struct Figure {
   std::string section, png, caption;
 };
 
-/// Curves of one panel over the runs: one colour per column for a single run; with several
-/// runs one colour per run and one dash per column.
+/// Curves of one panel over the runs. A reference (`<q>_ref`) takes the colour of its quantity
+/// <q>, dashed. One run: one colour per quantity. Several runs and one quantity: one colour per
+/// run; several quantities: one colour per quantity and one dash per run.
 std::vector<Curve> panelCurves(const std::vector<const ReportRun*>& runs, const std::vector<std::string>& columns) {
+  auto baseOf = [](const std::string& c) {
+    const std::string suffix = "_ref";
+    return c.size() > suffix.size() && c.compare(c.size() - suffix.size(), suffix.size(), suffix) == 0
+               ? c.substr(0, c.size() - suffix.size())
+               : c;
+  };
+  std::vector<std::string> quantities;
+  for (const auto& c : columns)
+    if (std::find(quantities.begin(), quantities.end(), baseOf(c)) == quantities.end()) quantities.push_back(baseOf(c));
+  static const int run_dashes[] = {1, 4, 5, 3};
   std::vector<Curve> curves;
-  static const int dashes[] = {1, 2, 3, 4, 5, 6};
   for (std::size_t i = 0; i < runs.size(); ++i)
-    for (std::size_t k = 0; k < columns.size(); ++k) {
-      if (!runs[i]->series.ticks.hasData(columns[k])) continue;
-      const int col = columnOf(runs[i]->series, columns[k]);
-      const bool one = runs.size() == 1;
-      curves.push_back({runs[i]->data_file, col, one ? columns[k] : runs[i]->label + ": " + columns[k],
-                        one ? static_cast<int>(k) + 1 : static_cast<int>(i) + 1, one ? 1 : dashes[k % 6]});
+    for (const auto& c : columns) {
+      if (!runs[i]->series.ticks.hasData(c)) continue;
+      const int q = static_cast<int>(std::find(quantities.begin(), quantities.end(), baseOf(c)) - quantities.begin());
+      const bool ref = baseOf(c) != c, one_run = runs.size() == 1, one_quantity = quantities.size() == 1;
+      const int color = one_run || !one_quantity ? q + 1 : static_cast<int>(i) + 1;
+      const int dash = ref ? 2 : (one_run || one_quantity ? 1 : run_dashes[i % 4]);
+      curves.push_back({runs[i]->data_file, columnOf(runs[i]->series, c), one_run ? c : runs[i]->label + ": " + c,
+                        color, dash});
     }
   return curves;
 }
@@ -166,9 +178,10 @@ void inputFigures(const std::vector<const ReportRun*>& runs, GnuplotScript& gp, 
         if (!std::isnan(v)) lo = std::min(lo, v), hi = std::max(hi, v);
       const int c = static_cast<int>(i) + 1;
       curves.push_back({runs[i]->data_file, columnOf(s, name), runs[i]->label + ": " + name, c});
-      curves.push_back({runs[i]->data_file, columnOf(s, name), runs[i]->label + ": saturated", c, 1, true,
-                        columnOf(s, name + "_saturated")});
       const double sat = runs[i]->metrics["saturation_s"].value(name, 0.0);
+      if (sat > 0)
+        curves.push_back({runs[i]->data_file, columnOf(s, name), runs[i]->label + ": saturated", c, 1, true,
+                          columnOf(s, name + "_saturated")});
       saturated += (saturated.empty() ? "" : ", ") + runs[i]->label + " " + number(sat, 3) + " s";
     }
     if (curves.empty()) continue;
@@ -183,7 +196,7 @@ void inputFigures(const std::vector<const ReportRun*>& runs, GnuplotScript& gp, 
         else off_scale += (off_scale.empty() ? "" : ", ") + number(v, 4);
       }
     }
-    std::string title = "input " + name + " applied, dots where saturated (time saturated: " + saturated + ")";
+    std::string title = "input " + name + " applied, dots where the limits cut the command (time saturated: " + saturated + ")";
     if (!off_scale.empty()) title += "; limits " + off_scale + " " + unit + " off the scale";
     figs.push_back({"inputs", gp.timePlot(title, name + " [" + unit + "]", curves, {}, lines, marks), title});
   }
@@ -273,7 +286,8 @@ void sweepFigures(const ReportSweep& sw, int index, const std::string& out_dir, 
       bands.push_back({file, base, base + 1, cols[k] + " min-max", color});
       curves.push_back({file, base + 2, cols[k] + " mean", color});
     }
-    const std::string title = baseName(sw.dir) + ", " + std::to_string(sw.points.size()) + " points: " + panel.title;
+    const std::string title =
+        baseName(sw.dir) + ", " + std::to_string(sw.points.size()) + " points, min-max band and mean: " + panel.title;
     figs.push_back({"sweep" + std::to_string(index), gp.timePlot(title, "[" + panel.unit + "]", curves, bands), title});
   }
 }

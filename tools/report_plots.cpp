@@ -24,7 +24,7 @@ std::string quoted(const std::string& s) {
 
 const char* kPreamble =
     "# Written by `aerocosim report`; run from the report directory: gnuplot plots/plots.gp\n"
-    "set terminal pngcairo size 860,300 font 'sans,9' noenhanced\n"
+    "set terminal pngcairo size 1000,330 font 'sans,9' noenhanced\n"
     "set datafile separator '\\t'\n"
     "set datafile missing 'NaN'\n"
     "set grid lc rgb '#dddddd'\n"
@@ -105,13 +105,13 @@ std::string GnuplotScript::sketch(const std::string& title, const std::string& s
                                   const std::string& y_label, bool flip_y) {
   const std::string png = nextPng();
   std::ostringstream o;
-  o << "\nset output " << quoted(png) << "\nset terminal pngcairo size 860,420 font 'sans,9' noenhanced\n"
+  o << "\nset output " << quoted(png) << "\nset terminal pngcairo size 1000,440 font 'sans,9' noenhanced\n"
     << "set title " << quoted(title) << "\nset xlabel " << quoted(x_label) << "\nset ylabel " << quoted(y_label)
     << "\nunset arrow\nunset label\nset size ratio -1\nset xrange [*:*]\nset yrange [*:*] "
     << (flip_y ? "reverse" : "noreverse") << "\nset colorbox\nset cblabel 't [s]'\nset palette rgb 33,13,10\n";
   o << "plot " << quoted(path_file) << " using 1:2 with lines lc rgb '#aaaaaa' dt 1 title 'end point path', \\\n     "
     << quoted(segments_file) << " using 1:2:3:4:5 with vectors nohead lw 1.8 lc palette title 'snapshots'\n";
-  o << "set terminal pngcairo size 860,300 font 'sans,9' noenhanced\nset size noratio\nunset colorbox\n";
+  o << "set terminal pngcairo size 1000,330 font 'sans,9' noenhanced\nset size noratio\nunset colorbox\n";
   text_ += o.str();
   return png;
 }

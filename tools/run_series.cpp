@@ -1,7 +1,6 @@
 #include "tools/run_series.h"
 
 #include <lcm/lcm-cpp.hpp>
-#include <sys/stat.h>
 
 #include <algorithm>
 #include <cmath>
@@ -47,7 +46,7 @@ void addGenericColumns(const run_meta_t& meta, SeriesTable& t) {
 }
 
 void genericRow(const plant_state_t& s, std::vector<double>& row) {
-  row.push_back(s.header.sim_time_ns * 1e-9);
+  row.push_back(s.header.sim_time_ns / 1e9);
   row.push_back(static_cast<double>(s.header.tick));
   for (int k = 0; k < s.nu; ++k) {
     row.push_back(s.u_applied[k]);
@@ -107,11 +106,8 @@ std::vector<double> RunSeries::vehicleRow(std::size_t r) const {
 
 RunSeries loadRunSeries(const std::string& run_dir) {
   const std::string path = logPathOf(run_dir);
-  struct stat st;
-  if (::stat(path.c_str(), &st) != 0)
-    throw std::runtime_error(path + ": no log here (is " + run_dir + " the --out directory of a run?)");
-  lcm::LogFile log(path, "r");
-  if (!log.good()) throw std::runtime_error(path + ": cannot open the log");
+  const auto opened = openRunLog(run_dir);
+  lcm::LogFile& log = *opened;
   RunSeries r;
   r.run_dir = run_dir;
   bool have_meta = false;
@@ -175,7 +171,7 @@ RunSeries loadRunSeries(const std::string& run_dir) {
     if (channels::startsWith(ch, channels::kEventPrefix)) {
       event_t e;
       if (e.decode(ev->data, 0, ev->datalen) >= 0)
-        r.events.push_back({e.header.sim_time_ns * 1e-9, e.header.tick, ch, e.source, e.kind, e.detail, e.value});
+        r.events.push_back({e.header.sim_time_ns / 1e9, e.header.tick, ch, e.source, e.kind, e.detail, e.value});
       continue;
     }
     for (auto& sensor : r.sensors) {
@@ -183,7 +179,7 @@ RunSeries loadRunSeries(const std::string& run_dir) {
       std::vector<double> srow(2 + sensor.channel.columns.size(), kNaN);
       if (!stamped || !r.tabulator->sensorRow(ch, ev->data, ev->datalen, srow.data() + 2))
         throw std::runtime_error(path + ": cannot decode event " + std::to_string(ev->eventnum) + " on " + ch);
-      srow[0] = h.sim_time_ns * 1e-9;
+      srow[0] = h.sim_time_ns / 1e9;
       srow[1] = static_cast<double>(h.tick);
       sensor.table.appendRow(srow);
     }

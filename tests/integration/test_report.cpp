@@ -120,7 +120,7 @@ TEST(Report, OmniRunAndSweepEnvelopes) {
   expectEveryImageFile(dir + "/sweep-report");
   const std::string sp = readText(dir + "/sweep-report/index.html");
   EXPECT_NE(sp.find("Envelopes over the 3 points"), std::string::npos);
-  EXPECT_NE(sp.find("min-max"), std::string::npos);
+  EXPECT_NE(sp.find("min-max band and mean: x of the joint P_M"), std::string::npos);
   EXPECT_NE(readText(dir + "/sweep-report/plots/plots.gp").find("filledcurves"), std::string::npos);
 
   // Bad input: mixed vehicles, not a run, an output directory in use; nothing written.

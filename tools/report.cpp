@@ -132,30 +132,35 @@ std::vector<LogTabulator::Panel> panelsOf(const std::vector<const ReportRun*>& r
 
 struct Figure {
   std::string section, png, caption;
+  std::string note = "";  ///< shown under the figure
 };
 
-/// Curves of one panel over the runs. A reference (`<q>_ref`) takes the colour of its quantity
-/// <q>, dashed. One run: one colour per quantity. Several runs and one quantity: one colour per
-/// run; several quantities: one colour per quantity and one dash per run.
+/// Curves of one panel over the runs. A reference (`<q>_ref`) takes the colour of its quantity,
+/// dashed: of <q> if the panel has it, else of the panel's k-th other column for its k-th
+/// reference (x_m with x_ref). One run: one colour per quantity. Several runs and one quantity:
+/// one colour per run; several quantities: one colour per quantity and one dash per run.
 std::vector<Curve> panelCurves(const std::vector<const ReportRun*>& runs, const std::vector<std::string>& columns) {
-  auto baseOf = [](const std::string& c) {
-    const std::string suffix = "_ref";
-    return c.size() > suffix.size() && c.compare(c.size() - suffix.size(), suffix.size(), suffix) == 0
-               ? c.substr(0, c.size() - suffix.size())
-               : c;
+  const std::string suffix = "_ref";
+  auto isRef = [&](const std::string& c) {
+    return c.size() > suffix.size() && c.compare(c.size() - suffix.size(), suffix.size(), suffix) == 0;
   };
-  std::vector<std::string> quantities;
-  for (const auto& c : columns)
-    if (std::find(quantities.begin(), quantities.end(), baseOf(c)) == quantities.end()) quantities.push_back(baseOf(c));
+  std::vector<std::string> quantities, refs;
+  for (const auto& c : columns) (isRef(c) ? refs : quantities).push_back(c);
+  auto quantityOf = [&](const std::string& c) -> int {
+    if (!isRef(c)) return static_cast<int>(std::find(quantities.begin(), quantities.end(), c) - quantities.begin());
+    const auto named = std::find(quantities.begin(), quantities.end(), c.substr(0, c.size() - suffix.size()));
+    if (named != quantities.end()) return static_cast<int>(named - quantities.begin());
+    const int k = static_cast<int>(std::find(refs.begin(), refs.end(), c) - refs.begin());
+    return k < static_cast<int>(quantities.size()) ? k : static_cast<int>(quantities.size()) + k;
+  };
   static const int run_dashes[] = {1, 4, 5, 3};
   std::vector<Curve> curves;
   for (std::size_t i = 0; i < runs.size(); ++i)
     for (const auto& c : columns) {
       if (!runs[i]->series.ticks.hasData(c)) continue;
-      const int q = static_cast<int>(std::find(quantities.begin(), quantities.end(), baseOf(c)) - quantities.begin());
-      const bool ref = baseOf(c) != c, one_run = runs.size() == 1, one_quantity = quantities.size() == 1;
-      const int color = one_run || !one_quantity ? q + 1 : static_cast<int>(i) + 1;
-      const int dash = ref ? 2 : (one_run || one_quantity ? 1 : run_dashes[i % 4]);
+      const bool one_run = runs.size() == 1, one_quantity = quantities.size() <= 1;
+      const int color = one_run || !one_quantity ? quantityOf(c) + 1 : static_cast<int>(i) + 1;
+      const int dash = isRef(c) ? 2 : (one_run || one_quantity ? 1 : run_dashes[i % 4]);
       curves.push_back({runs[i]->data_file, columnOf(runs[i]->series, c), one_run ? c : runs[i]->label + ": " + c,
                         color, dash});
     }
@@ -196,9 +201,10 @@ void inputFigures(const std::vector<const ReportRun*>& runs, GnuplotScript& gp, 
         else off_scale += (off_scale.empty() ? "" : ", ") + number(v, 4);
       }
     }
-    std::string title = "input " + name + " applied, dots where the limits cut the command (time saturated: " + saturated + ")";
-    if (!off_scale.empty()) title += "; limits " + off_scale + " " + unit + " off the scale";
-    figs.push_back({"inputs", gp.timePlot(title, name + " [" + unit + "]", curves, {}, lines, marks), title});
+    const std::string title = "input " + name + " as applied (dots: the limits cut the command)";
+    std::string note = "Time saturated: " + saturated;
+    if (!off_scale.empty()) note += "; limits " + off_scale + " " + unit + " (off the scale)";
+    figs.push_back({"inputs", gp.timePlot(title, name + " [" + unit + "]", curves, {}, lines, marks), title, note});
   }
 }
 
@@ -242,7 +248,9 @@ void sketchFigure(const ReportRun& run, const std::string& out_dir, int index, G
   const auto plane = s.tabulator->sketchPlane();
   const std::string title = "stroboscopic sketch, " + run.label + ": " + std::to_string(kSnapshots) +
                             " snapshots over " + number(t.back(), 3) + " s, coloured by time";
-  figs.push_back({"sketch", gp.sketch(title, seg_file, path_file, plane.x_label, plane.y_label, plane.flip_y), title});
+  figs.push_back({"sketch", gp.sketch(title, seg_file, path_file, plane.x_label, plane.y_label, plane.flip_y), title,
+                  "The vehicle at each snapshot as its package draws it (PVTOL: body, offset to the joint and link; "
+                  "omni MAV: arms to the propellers and their thrust axes), over the path of its end point (grey)."});
 }
 
 /// Min-max bands across a sweep's points, with their mean, for the output and error panels.
@@ -299,7 +307,7 @@ void writeHtml(std::ostream& o, const std::string& title, const std::vector<Repo
        "table{border-collapse:collapse;margin:0.5em 0 1em;font-size:0.85em}"
        "th,td{border:1px solid #bbb;padding:2px 6px;text-align:right}th{background:#eee}"
        "td.l,th.l{text-align:left}.warn{color:#b00;font-weight:bold}.ok{color:#070}"
-       "img{display:block;margin:0.4em 0;max-width:100%}.broken{color:#b00}h2{border-bottom:1px solid #ccc}</style>\n"
+       "img{display:block;margin:0.4em 0 0;max-width:100%}.cap{margin:0 0 1em;font-size:0.8em;color:#555}.broken{color:#b00}h2{border-bottom:1px solid #ccc}</style>\n"
     // After load, mark every image that did not decode (the report's test reads these marks).
     << "<script>window.addEventListener('load',function(){var n=0,im=document.images;"
        "for(var i=0;i<im.length;++i)if(!im[i].complete||im[i].naturalWidth===0){++n;"
@@ -392,6 +400,7 @@ void writeHtml(std::ostream& o, const std::string& title, const std::vector<Repo
       if (!head) o << "<h2>" << html(heading) << "</h2>\n";
       head = true;
       o << "<img src=\"" << html(f.png) << "\" alt=\"" << html(f.caption) << "\">\n";
+      if (!f.note.empty()) o << "<p class=cap>" << html(f.note) << "</p>\n";
     }
     shown.insert(key);
   };

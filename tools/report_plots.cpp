@@ -68,13 +68,17 @@ std::string GnuplotScript::timePlot(const std::string& title, const std::string&
   const std::string png = nextPng();
   std::ostringstream o;
   o << "\nset output " << quoted(png) << "\nset title " << quoted(title) << "\nset xlabel 't [s]'\nset ylabel "
-    << quoted(y_label) << "\nset size noratio\nset yrange [*:*] noreverse\nset xrange [*:*]\nunset colorbox\n";
+    << quoted(y_label) << "\nset size noratio\nset yrange [*:*] noreverse\nset xrange [*:*]\nunset colorbox\n"
+    // The same plot area in every time figure (the key beside it varies in width), so they line up.
+    << "set lmargin at screen 0.08\nset rmargin at screen 0.70\n";
   o << "unset arrow\nunset label\n";
-  for (const auto& m : marks) {
+  for (std::size_t i = 0; i < marks.size(); ++i) {
+    const VerticalMark& m = marks[i];
     o << "set arrow from " << shortestNumber(m.t) << ", graph 0 to " << shortestNumber(m.t)
       << ", graph 1 nohead dt 3 lc " << m.color << "\n";
-    o << "set label " << quoted(m.label) << " at " << shortestNumber(m.t) << ", graph 0.96 left offset 0.3,0 tc lt "
-      << m.color << " font 'sans,7'\n";
+    // Labels of events close in time are stacked, not drawn over each other.
+    o << "set label " << quoted(m.label) << " at " << shortestNumber(m.t) << ", graph " << 0.95 - 0.07 * (i % 4)
+      << " left offset 0.3,0 tc lt " << m.color << " font 'sans,7'\n";
   }
   std::vector<std::string> items;
   for (const auto& b : bands)
@@ -107,7 +111,7 @@ std::string GnuplotScript::sketch(const std::string& title, const std::string& s
   std::ostringstream o;
   o << "\nset output " << quoted(png) << "\nset terminal pngcairo size 1000,440 font 'sans,9' noenhanced\n"
     << "set title " << quoted(title) << "\nset xlabel " << quoted(x_label) << "\nset ylabel " << quoted(y_label)
-    << "\nunset arrow\nunset label\nset size ratio -1\nset xrange [*:*]\nset yrange [*:*] "
+    << "\nunset arrow\nunset label\nunset lmargin\nunset rmargin\nset size ratio -1\nset xrange [*:*]\nset yrange [*:*] "
     << (flip_y ? "reverse" : "noreverse") << "\nset colorbox\nset cblabel 't [s]'\nset palette rgb 33,13,10\n";
   o << "plot " << quoted(path_file) << " using 1:2 with lines lc rgb '#aaaaaa' dt 1 title 'end point path', \\\n     "
     << quoted(segments_file) << " using 1:2:3:4:5 with vectors nohead lw 1.8 lc palette title 'snapshots'\n";

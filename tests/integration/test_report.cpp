@@ -68,15 +68,19 @@ TEST(Report, RigidVersusElasticRendersInHeadlessChromiumWithEveryImage) {
   ASSERT_FALSE(browser.empty()) << "chromium is not installed: the report's test renders the page in headless "
                                    "Chromium (apt-get install chromium; scripts/setup.sh installs it)";
   const std::string dir = freshDir("report-rc-ec");
-  const std::string rc = shortRun(dir, "rc_tracking", "3"), ec = shortRun(dir, "ec_tracking", "3");
-  const CommandResult r = runCommand(aerocosim() + " report " + rc + " " + ec + " --out " + dir + "/report");
+  // RC vs EC tracking, and a grasp (t_g = 2.67 s) for the events.
+  const std::string rc = shortRun(dir, "rc_tracking", "3"), ec = shortRun(dir, "ec_tracking", "3"),
+                    grasp = shortRun(dir, "rc_grasp", "3");
+  const CommandResult r =
+      runCommand(aerocosim() + " report " + rc + " " + ec + " " + grasp + " --out " + dir + "/report");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   expectEveryImageFile(dir + "/report");
   const std::string page = readText(dir + "/report/index.html");
   for (const char* want : {"Flat outputs and references", "Tracking errors", "Inputs, limits and saturation",
                            "Angular velocities (link vs motor)", "Spring deflection and energy", "Stroboscopic sketches",
                            "Metrics", "Aliasing", "elastic joint", "ec_tracking (EC) / rc_tracking (RC) [-]",
-                           "rms_p_m [m]", "effort_u_t [N^2 s]"})
+                           "rms_p_m [m]", "effort_u_t [N^2 s]", "rc_grasp (RC) / rc_tracking (RC) [-]", "Events",
+                           ">grasp<", ">impact_end<", ">model_switch<"})
     EXPECT_NE(page.find(want), std::string::npos) << want;
 
   // Headless Chromium loads the page from file://; the page's own script marks every image
@@ -108,7 +112,7 @@ TEST(Report, OmniRunAndSweepEnvelopes) {
   expectEveryImageFile(dir + "/omni");
   const std::string page = readText(dir + "/omni/index.html");
   for (const char* want : {"base position and its set-point", "attitude error", "Propeller tilt and thrust",
-                           "input f2", "final_position_error [m]", "no elastic joint", "Stroboscopic sketches"})
+                           "input f2 as applied", "final_position_error [m]", "no elastic joint", "Stroboscopic sketches"})
     EXPECT_NE(page.find(want), std::string::npos) << want;
 
   const CommandResult sweep =

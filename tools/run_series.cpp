@@ -25,11 +25,9 @@ std::pair<std::string, std::string> splitUnit(const std::string& named) {
   return {named.substr(0, open), named.substr(open + 1, named.size() - open - 2)};
 }
 
-/// The tools' own columns of the tick table: time, then each input (applied, commanded,
-/// saturated, power, work), then the energies. The vehicle's columns follow.
+/// The tools' own columns of the tick table, after time and the vehicle's columns: each input
+/// (applied, commanded, saturated, power, work), then the energies.
 void addGenericColumns(const run_meta_t& meta, SeriesTable& t) {
-  t.addColumn("t", "s", "simulation time of the plant tick");
-  t.addColumn("tick", "-", "plant tick index");
   for (const auto& named : meta.input_names) {
     const auto [n, unit] = splitUnit(named);
     t.addColumn(n, unit, "input applied over the step that ends at this tick (after the limits)");
@@ -46,8 +44,6 @@ void addGenericColumns(const run_meta_t& meta, SeriesTable& t) {
 }
 
 void genericRow(const plant_state_t& s, std::vector<double>& row) {
-  row.push_back(s.header.sim_time_ns / 1e9);
-  row.push_back(static_cast<double>(s.header.tick));
   for (int k = 0; k < s.nu; ++k) {
     row.push_back(s.u_applied[k]);
     row.push_back(s.u_cmd[k]);
@@ -100,7 +96,8 @@ std::string RunSeries::incompleteness() const {
 
 std::vector<double> RunSeries::vehicleRow(std::size_t r) const {
   std::vector<double> row;
-  for (std::size_t c = first_vehicle_column; c < ticks.columns().size(); ++c) row.push_back(ticks.columns()[c].values[r]);
+  for (std::size_t c = first_vehicle_column; c < first_vehicle_column + vehicle_columns; ++c)
+    row.push_back(ticks.columns()[c].values[r]);
   return row;
 }
 
@@ -111,7 +108,6 @@ RunSeries loadRunSeries(const std::string& run_dir) {
   RunSeries r;
   r.run_dir = run_dir;
   bool have_meta = false;
-  std::size_t vehicle_columns = 0;
   // A state's row waits until every message stamped with its tick was seen (the controller's
   // reference of tick k is logged after the plant's state of tick k), then is filled: the
   // vehicle's held references are those of the latest tick <= k.
@@ -120,11 +116,11 @@ RunSeries loadRunSeries(const std::string& run_dir) {
   auto flushBefore = [&](int64_t tick) {
     while (!pending.empty() && pending.front().header.tick < tick) {
       const plant_state_t& s = pending.front();
-      row.clear();
+      row.assign(2 + r.vehicle_columns, 0.0);
+      row[0] = s.header.sim_time_ns / 1e9;
+      row[1] = static_cast<double>(s.header.tick);
+      r.tabulator->fillRow(s, row.data() + 2);
       genericRow(s, row);
-      const std::size_t first = row.size();
-      row.resize(first + vehicle_columns);
-      r.tabulator->fillRow(s, row.data() + first);
       r.ticks.appendRow(row);
       pending.pop_front();
     }
@@ -136,11 +132,13 @@ RunSeries loadRunSeries(const std::string& run_dir) {
       if (r.meta.decode(ev->data, 0, ev->datalen) < 0) throw std::runtime_error(path + ": bad RUN_META event");
       r.scenario = std::make_unique<Scenario>(parseScenario(r.meta.scenario_yaml, path + " (RUN_META scenario)"));
       r.tabulator = r.scenario->vehiclePackage().makeTabulator(*r.scenario);
-      addGenericColumns(r.meta, r.ticks);
-      r.first_vehicle_column = static_cast<int>(r.ticks.columns().size());
+      r.ticks.addColumn("t", "s", "simulation time of the plant tick");
+      r.ticks.addColumn("tick", "-", "plant tick index");
+      r.first_vehicle_column = 2;
       const auto cols = r.tabulator->columns();
-      vehicle_columns = cols.size();
+      r.vehicle_columns = cols.size();
       for (const auto& c : cols) r.ticks.addColumn(c.name, c.unit, c.description);
+      addGenericColumns(r.meta, r.ticks);
       for (const auto& sc : r.tabulator->sensorChannels()) {
         RunSeries::Sensor s{sc, {}};
         s.table.addColumn("t", "s", "simulation time of the sample");

@@ -1,8 +1,8 @@
 #pragma once
 /// @file
 /// A run's log as in-memory tables, for `aerocosim export` and `aerocosim report`: the plant
-/// ticks (one row per PLANT_STATE: the tools' vehicle-free columns, then the vehicle's own from
-/// its LogTabulator), one table per sensor channel (one row per message), and the events.
+/// ticks (one row per PLANT_STATE: time, the vehicle's own columns from its LogTabulator, then
+/// the tools' vehicle-free ones), one table per sensor channel (one row per message), and the events.
 /// Columns have a name, an SI unit and a description; NaN marks "does not apply" or "not known".
 
 #include <cstdint>
@@ -64,7 +64,8 @@ struct RunSeries {
   std::unique_ptr<Scenario> scenario;         ///< from RUN_META
   std::unique_ptr<LogTabulator> tabulator;    ///< the vehicle's, over `scenario` (declared after it)
   SeriesTable ticks;                          ///< one row per plant tick
-  int first_vehicle_column = 0;               ///< where the tabulator's columns start in `ticks`
+  std::size_t first_vehicle_column = 2;       ///< where the tabulator's columns start in `ticks` (after t, tick)
+  std::size_t vehicle_columns = 0;            ///< how many there are (the tools' own follow)
   /// The vehicle's part of row `r` of `ticks`, laid out as LogTabulator::fillRow wrote it.
   std::vector<double> vehicleRow(std::size_t r) const;
   struct Sensor {

@@ -3,6 +3,7 @@
 // directory; the omni MAV and a sweep's envelopes; bad input.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <regex>
@@ -102,6 +103,26 @@ TEST(Report, RigidVersusElasticRendersInHeadlessChromiumWithEveryImage) {
   ASSERT_EQ(png.exit_code, 0) << png.output;
   EXPECT_TRUE(isPng(shot)) << shot;
   EXPECT_GT(fs::file_size(shot), 20000u) << "a page with figures, not a blank one";
+}
+
+TEST(Report, FlagsAnElasticModeAboveASensorsNyquistFrequency) {
+  // The joint encoders at 5 Hz (Nyquist 2.5 Hz) under EC's elastic mode near hover (about 4 Hz).
+  const std::string dir = freshDir("report-aliasing");
+  const CommandResult run = runCommand(aerocosim() + " run ec_tracking --inprocess --no-progress --set duration_s=0.5 "
+                                       "--set vehicle.sensor_rates.joint_hz=5 --out " + dir + "/ec");
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  const CommandResult r = runCommand(aerocosim() + " report " + dir + "/ec --out " + dir + "/report");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const std::string page = readText(dir + "/report/index.html");
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(page, m, std::regex("elastic joint</td><td>([0-9.]+)</td><td class=l>SENSOR_JOINT</td>"
+                                                    "<td>5</td><td>2.5</td><td>([0-9.]+)</td>.*?ALIASED")))
+      << page.substr(page.find("Aliasing"), 3000);
+  const double mode = std::stod(m[1]), seen = std::stod(m[2]);
+  EXPECT_GT(mode, 3.0);
+  EXPECT_LT(mode, 6.0);
+  EXPECT_NEAR(seen, std::fabs(mode - 5.0), 2e-3) << "folded into [0, 2.5] Hz";
+  EXPECT_NE(page.find("SENSOR_POSITION</td><td>30</td><td>15</td>"), std::string::npos);
 }
 
 TEST(Report, OmniRunAndSweepEnvelopes) {

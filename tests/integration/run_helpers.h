@@ -71,6 +71,15 @@ inline nlohmann::json runAndSummarize(const std::string& scenario, const std::st
   return readJson(out + "/summary.json");
 }
 
+/// `aerocosim run NAME --inprocess --set duration_s=SECONDS` into DIR/NAME (expected to succeed); returns the run directory.
+inline std::string shortInProcessRun(const std::string& dir, const std::string& name, const std::string& seconds) {
+  const std::string out = dir + "/" + name;
+  const CommandResult r = runCommand(aerocosim() + " run " + name + " --inprocess --no-progress --set duration_s=" +
+                                     seconds + " --out " + out);
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  return out;
+}
+
 /// The scenario as four processes over udpm (--netns, or its loopback fallback) into DIR/multi
 /// and in one process into DIR/in; expects identical payloads (`aerocosim diff`) and returns
 /// the multi-process run's summary.

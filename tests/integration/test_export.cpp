@@ -48,18 +48,11 @@ Csv readCsv(const std::string& path) {
   return c;
 }
 
-std::string shortRun(const std::string& dir, const std::string& name, const std::string& duration = "1") {
-  const std::string out = dir + "/" + name;
-  const CommandResult r = runCommand(aerocosim() + " run " + name + " --inprocess --no-progress --set duration_s=" +
-                                     duration + " --out " + out);
-  EXPECT_EQ(r.exit_code, 0) << r.output;
-  return out;
-}
-
 TEST(Export, RigidAndElasticPvtolHaveOneHeaderWithUnitsAndHeldReferences) {
   const std::string dir = freshDir("export-rc-ec");
   for (const char* name : {"rc_tracking", "ec_tracking"}) {
-    const CommandResult r = runCommand(aerocosim() + " export " + shortRun(dir, name) + " --out " + dir + "/" + name + ".csv");
+    const std::string run = shortInProcessRun(dir, name, "1");
+    const CommandResult r = runCommand(aerocosim() + " export " + run + " --out " + dir + "/" + name + ".csv");
     ASSERT_EQ(r.exit_code, 0) << r.output;
   }
   const Csv rc = readCsv(dir + "/rc_tracking.csv"), ec = readCsv(dir + "/ec_tracking.csv");
@@ -94,7 +87,7 @@ TEST(Export, RigidAndElasticPvtolHaveOneHeaderWithUnitsAndHeldReferences) {
 
 TEST(Export, ChannelsEveryAndOneFilePerSensorChannel) {
   const std::string dir = freshDir("export-options");
-  const std::string run = shortRun(dir, "ec_tracking");
+  const std::string run = shortInProcessRun(dir, "ec_tracking", "1");
   const CommandResult thin = runCommand(aerocosim() + " export " + run + " --channels '^(x_m|e_p)$' --every 10 --out " +
                                         dir + "/thin.csv");
   ASSERT_EQ(thin.exit_code, 0) << thin.output;
@@ -140,7 +133,8 @@ TEST(Export, ChannelsEveryAndOneFilePerSensorChannel) {
 
 TEST(Export, OmniHasItsOwnColumnsAndSetPointErrors) {
   const std::string dir = freshDir("export-omni");
-  const CommandResult r = runCommand(aerocosim() + " export " + shortRun(dir, "omni_pjd2") + " --out " + dir + "/o.csv");
+  const std::string run = shortInProcessRun(dir, "omni_pjd2", "1");
+  const CommandResult r = runCommand(aerocosim() + " export " + run + " --out " + dir + "/o.csv");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const Csv o = readCsv(dir + "/o.csv");
   ASSERT_EQ(o.rows.size(), 1001u);

@@ -27,13 +27,6 @@ std::string readText(const std::string& path) {
 
 bool isPng(const std::string& path) { return readText(path).rfind("\x89PNG\r\n\x1a\n", 0) == 0; }
 
-std::string shortRun(const std::string& dir, const std::string& name, const std::string& duration) {
-  const std::string out = dir + "/" + name;
-  const CommandResult r = runCommand(aerocosim() + " run " + name + " --inprocess --no-progress --set duration_s=" +
-                                     duration + " --out " + out);
-  EXPECT_EQ(r.exit_code, 0) << r.output;
-  return out;
-}
 
 /// Every <img src> of the page: each must be a PNG file beside it.
 std::set<std::string> imagesOf(const std::string& page) {
@@ -70,8 +63,8 @@ TEST(Report, RigidVersusElasticRendersInHeadlessChromiumWithEveryImage) {
                                    "Chromium (apt-get install chromium; scripts/setup.sh installs it)";
   const std::string dir = freshDir("report-rc-ec");
   // RC vs EC tracking, and a grasp (t_g = 2.67 s) for the events.
-  const std::string rc = shortRun(dir, "rc_tracking", "3"), ec = shortRun(dir, "ec_tracking", "3"),
-                    grasp = shortRun(dir, "rc_grasp", "3");
+  const std::string rc = shortInProcessRun(dir, "rc_tracking", "3"), ec = shortInProcessRun(dir, "ec_tracking", "3"),
+                    grasp = shortInProcessRun(dir, "rc_grasp", "3");
   const CommandResult r =
       runCommand(aerocosim() + " report " + rc + " " + ec + " " + grasp + " --out " + dir + "/report");
   ASSERT_EQ(r.exit_code, 0) << r.output;
@@ -127,7 +120,7 @@ TEST(Report, FlagsAnElasticModeAboveASensorsNyquistFrequency) {
 
 TEST(Report, OmniRunAndSweepEnvelopes) {
   const std::string dir = freshDir("report-omni-sweep");
-  const std::string omni = shortRun(dir, "omni_pjd2", "1");
+  const std::string omni = shortInProcessRun(dir, "omni_pjd2", "1");
   const CommandResult r = runCommand(aerocosim() + " report " + omni + " --out " + dir + "/omni");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   expectEveryImageFile(dir + "/omni");

@@ -359,7 +359,13 @@ void writeHtml(std::ostream& o, const std::string& title, const std::vector<Repo
   // Aliasing.
   o << "<h2>Aliasing</h2>\n";
   bool any_mode = false;
-  for (const auto& r : runs) {
+  // The runs, and each sweep's points (a stiffness sweep moves the mode).
+  std::vector<const ReportRun*> checked;
+  for (const auto& r : runs) checked.push_back(&r);
+  for (const auto& sw : sweeps)
+    for (const auto& p : sw.points) checked.push_back(&p);
+  for (const ReportRun* run : checked) {
+    const ReportRun& r = *run;
     const auto rows = aliasingCheck(r.series);
     if (rows.empty()) continue;
     if (!any_mode)
@@ -379,9 +385,9 @@ void writeHtml(std::ostream& o, const std::string& title, const std::vector<Repo
   }
   if (any_mode) {
     o << "</table>\n<ul>";
-    for (const auto& r : runs)
-      for (const auto& m : r.series.tabulator->modes())
-        o << "<li>" << html(r.label) << ", " << html(m.name) << ": " << html(m.how) << "</li>";
+    for (const ReportRun* r : checked)
+      for (const auto& m : r->series.tabulator->modes())
+        o << "<li>" << html(r->label) << ", " << html(m.name) << ": " << html(m.how) << "</li>";
     o << "</ul>\n";
   } else {
     o << "<p>No run's vehicle has a vibration mode to check (no elastic joint).</p>\n";

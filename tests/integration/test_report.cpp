@@ -10,6 +10,7 @@
 #include <set>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "integration/run_helpers.h"
 
@@ -138,6 +139,14 @@ TEST(Report, OmniRunAndSweepEnvelopes) {
   expectEveryImageFile(dir + "/sweep-report");
   const std::string sp = readText(dir + "/sweep-report/index.html");
   EXPECT_NE(sp.find("Envelopes over the 3 points"), std::string::npos);
+  // The elastic mode of each point: the stiffer the joint, the faster.
+  std::vector<double> modes;
+  const std::regex row("<td class=l>point-00\\d</td><td class=l>elastic joint</td><td>([0-9.]+)</td><td class=l>controller");
+  for (auto it = std::sregex_iterator(sp.begin(), sp.end(), row); it != std::sregex_iterator(); ++it)
+    modes.push_back(std::stod((*it)[1]));
+  ASSERT_EQ(modes.size(), 3u) << sp.substr(sp.find("Aliasing"), 2000);
+  EXPECT_LT(modes[0], modes[1]);
+  EXPECT_LT(modes[1], modes[2]);
   EXPECT_NE(sp.find("min-max band and mean: x of the joint P_M"), std::string::npos);
   EXPECT_NE(readText(dir + "/sweep-report/plots/plots.gp").find("filledcurves"), std::string::npos);
 

@@ -8,6 +8,7 @@ packages=(
   coinor-libipopt-dev
   iproute2 procps nftables
   python3 python3-numpy default-jre xvfb x11-utils imagemagick
+  gnuplot-nox chromium
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -25,7 +25,7 @@ gtest_discover_tests(test_plant)
 # End-to-end: drive the real command line (its processes must be built first).
 add_executable(test_integration integration/test_runs.cpp integration/test_model_cli.cpp integration/test_sweep.cpp
   integration/test_sensors.cpp integration/test_omni_runs.cpp integration/test_logs.cpp integration/test_grasp.cpp
-  integration/test_bus_counts.cpp integration/test_rerun_controller.cpp)
+  integration/test_bus_counts.cpp integration/test_rerun_controller.cpp integration/test_throw.cpp)
 target_include_directories(test_integration PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(test_integration PRIVATE aerocosim_models aerocosim_lcmtypes nlohmann_json::nlohmann_json GTest::gtest_main)
 target_compile_definitions(test_integration PRIVATE
@@ -186,6 +186,7 @@ target_link_libraries(soak_inprocess PRIVATE aerocosim_tools)
 
 add_executable(test_planner planner/test_throw_planner.cpp)
 target_link_libraries(test_planner PRIVATE aerocosim_planner GTest::gtest_main)
+target_compile_definitions(test_planner PRIVATE AEROCOSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(test_planner PROPERTIES TIMEOUT 300)
 
 # The Python log reader (python/aerocosim_log) on a real run, against `aerocosim export` and

@@ -150,5 +150,38 @@ TEST(ThrowPlanner, SmallPlanMeetsEveryBoundOnAFinerGridAndRepeatsExactly) {
   EXPECT_THROW(parseFlatOutputPlan("{\"format\": \"other\"}", "x.json"), std::runtime_error);
 }
 
+// The plans the rc_throw / ec_throw scenarios fly meet every bound of Table V on grids 10x and
+// 100x finer than the planner's, and start and end at rest.
+TEST(ThrowPlanner, CommittedPlansMeetEveryBound) {
+  for (const char* name : {"rc_throw", "ec_throw"}) {
+    const FlatOutputPlan plan = readFlatOutputPlan(std::string(AEROCOSIM_SOURCE_DIR "/scenarios/plans/") + name + ".json");
+    ThrowSpec spec;
+    ASSERT_TRUE(parseCase(plan.plant_case, spec.plant_case)) << name;
+    spec.params = nominalParams(spec.plant_case);
+    if (spec.plant_case == PvtolCase::EC) spec.params.ke = plan.ke;
+    spec.object_mass_kg = plan.object_mass_kg;
+    spec.release_s = plan.release_time_s;
+    spec.end_s = plan.spline.t1();
+    spec.segment_s = plan.spline.segmentLength();
+    spec.hold_altitude = true;
+    const ThrowProblem problem(spec);
+    for (double z : plan.spline.coefficients()[1]) ASSERT_EQ(z, spec.z_star_m) << name;  // the altitude is held
+    Eigen::VectorXd x(problem.variableCount());
+    const int n = FlatOutputSpline::coefficientCount(plan.spline.segments());
+    for (int k = 0; k < n; ++k) {
+      x[k] = plan.spline.coefficients()[0][k];
+      x[n + k] = plan.spline.coefficients()[2][k];
+    }
+    EXPECT_LT(problem.worstViolation(x, spec.grid_s / 10.0).amount, 1e-6) << name;
+    EXPECT_LT(problem.worstViolation(x, spec.grid_s / 100.0).amount, 1e-6) << name;
+    for (double t : {0.0, spec.end_s}) {
+      const FlatOutputReference r = plan.spline.at(t);
+      for (int order = 1; order <= 4; ++order)
+        for (int i = 0; i < 3; ++i) EXPECT_NEAR(r.d[order][i], 0.0, 1e-7) << name << " t " << t << " order " << order;
+    }
+    EXPECT_NEAR(problem.release(x).distance_past_ee_m, plan.planned_distance_past_ee_m, 1e-12) << name;
+  }
+}
+
 }  // namespace
 }  // namespace aerocosim

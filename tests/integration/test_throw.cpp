@@ -1,0 +1,91 @@
+// Aerial throwing through the whole framework (issue 7, Secs. VII, VIII-D): `plan throw` writes
+// a reproducible plan; the rc_throw / ec_throw scenarios fly their committed plans under Table IV
+// conditions, release at t_L on the tick, land near the planned distance, and the elastic arm
+// throws farther than the rigid one, in plan and in simulation.
+#include <gtest/gtest.h>
+
+#include <lcm/lcm-cpp.hpp>
+
+#include "aerocosim/event_t.hpp"
+#include "integration/run_helpers.h"
+
+namespace aerocosim::testing {
+namespace {
+
+std::vector<event_t> plantEventsOf(const std::string& run_dir) {
+  lcm::LogFile log(run_dir + "/log.lcm", "r");
+  std::vector<event_t> out;
+  while (const lcm::LogEvent* ev = log.readNextEvent()) {
+    if (ev->channel != "EVENT_PLANT") continue;
+    event_t e;
+    if (e.decode(ev->data, 0, ev->datalen) >= 0) out.push_back(e);
+  }
+  return out;
+}
+
+nlohmann::json analyzeJson(const std::string& dir) {
+  const CommandResult r = runCommand(aerocosim() + " analyze " + dir + " --json");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  return nlohmann::json::parse(r.output.substr(r.output.find('{')));
+}
+
+std::string fileText(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+TEST(Throw, BothDesignsLandNearTheirPlansAndTheElasticArmThrowsFarther) {
+  const std::string dir = freshDir("throw");
+  runMultiProcessAndInProcessAlike(scenarioPath("rc_throw.yaml"), dir + "/rc");
+  runAndSummarize(scenarioPath("ec_throw.yaml"), dir + "/ec", "--inprocess");
+  double simulated[2], planned[2];
+  int k = 0;
+  for (const std::string run : {dir + "/rc/in", dir + "/ec"}) {
+    const auto events = plantEventsOf(run);
+    ASSERT_EQ(events.size(), 2u) << run;
+    EXPECT_EQ(events[0].kind, "release");
+    EXPECT_EQ(events[0].header.tick, 1000);  // t_L = 1 s at 1 kHz
+    EXPECT_EQ(events[1].kind, "landing");
+    const auto m = analyzeJson(run);
+    ASSERT_TRUE(m["throw"]["landed"].get<bool>()) << m.dump();
+    simulated[k] = m["throw_distance_m"].get<double>();
+    planned[k] = m["throw"]["planned_distance_past_ee_m"].get<double>();
+    EXPECT_NEAR(simulated[k] / planned[k], 1.0, 0.1) << run;  // the issue's 10 %
+    EXPECT_LT(m["energy_balance_error"].get<double>(), 1e-9) << run;  // the object's energy is internal work
+    ++k;
+  }
+  EXPECT_GT(planned[1], planned[0]);
+  EXPECT_GT(simulated[1], simulated[0]);
+}
+
+TEST(Throw, PlanThrowWritesTheSamePlanTwiceAndRefusesBadOptions) {
+  const std::string dir = freshDir("plan-throw");
+  const std::string small = " --case RC --hold-altitude --segment 0.2 --grid 0.02 --quiet --out ";
+  const CommandResult a = runCommand(aerocosim() + " plan throw" + small + dir + "/a");
+  ASSERT_EQ(a.exit_code, 0) << a.output;
+  const CommandResult b = runCommand(aerocosim() + " plan throw" + small + dir + "/b");
+  ASSERT_EQ(b.exit_code, 0) << b.output;
+  for (const char* f : {"trajectory.json", "trajectory.csv"})
+    EXPECT_EQ(fileText(dir + "/a/" + f), fileText(dir + "/b/" + f)) << f;
+  const auto plan = readJson(dir + "/a/plan.json");
+  for (const char* key : {"status", "iterations", "solve_time_s", "max_violation", "distance_m", "distance_past_ee_m"})
+    EXPECT_TRUE(plan.contains(key)) << key;
+  EXPECT_EQ(plan["status"], "solve_succeeded");
+  EXPECT_LT(plan["max_violation"].get<double>(), 1e-6);
+  EXPECT_GT(plan["distance_past_ee_m"].get<double>(), 0.5);
+  // The plan flies: a scenario that follows it.
+  const CommandResult bad_case = runCommand(aerocosim() + " plan throw --case RG --out " + dir + "/c");
+  EXPECT_EQ(bad_case.exit_code, 2) << bad_case.output;
+  EXPECT_NE(bad_case.output.find("RC or EC"), std::string::npos) << bad_case.output;
+  const CommandResult bad_end = runCommand(aerocosim() + " plan throw --case EC --tL 1 --end 1.1 --out " + dir + "/d");
+  EXPECT_EQ(bad_end.exit_code, 2) << bad_end.output;
+  const CommandResult no_plan = runCommand(aerocosim() + " run " + scenarioPath("rc_throw.yaml") +
+                                           " --inprocess --out " + dir + "/run --set vehicle.throw.plan=nowhere.json");
+  EXPECT_EQ(no_plan.exit_code, 2) << no_plan.output;
+  EXPECT_NE(no_plan.output.find("throw.plan"), std::string::npos) << no_plan.output;
+}
+
+}  // namespace
+}  // namespace aerocosim::testing

@@ -7,6 +7,7 @@
 #include <iostream>
 
 #include "tools/log_analysis.h"
+#include "tools/table_vi.h"
 
 namespace aerocosim {
 namespace {
@@ -71,13 +72,23 @@ int printOmniTable(const std::vector<nlohmann::json>& runs, const std::vector<st
 
 }  // namespace
 
-int compareCommand(const std::vector<std::string>& run_dirs, bool json) {
+int compareCommand(const std::vector<std::string>& run_dirs, bool json, bool table_vi) {
   std::vector<nlohmann::json> runs;
   try {
     for (const auto& d : run_dirs) runs.push_back(analyzeRun(d).json);
   } catch (const std::exception& e) {
     std::cerr << "aerocosim compare: " << e.what() << std::endl;
     return 1;
+  }
+  if (table_vi) {
+    std::vector<nlohmann::json> named = runs;
+    for (std::size_t i = 0; i < runs.size(); ++i) named[i]["run"] = run_dirs[i];
+    const nlohmann::json table = tableVi(named);
+    if (json)
+      std::cout << table.dump(2) << "\n";
+    else
+      std::cout << tableViText(table);
+    return 0;
   }
   if (json) {
     nlohmann::json all = nlohmann::json::array();

@@ -8,7 +8,8 @@
 
 namespace aerocosim {
 
-/// Prints the table (or JSON); returns the exit code.
-int compareCommand(const std::vector<std::string>& run_dirs, bool json);
+/// Prints the table (or JSON); table_vi: the paper's Table VI instead (tools/table_vi.h).
+/// Returns the exit code.
+int compareCommand(const std::vector<std::string>& run_dirs, bool json, bool table_vi = false);
 
 }  // namespace aerocosim

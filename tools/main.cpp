@@ -228,6 +228,9 @@ int main(int argc, char** argv) {
   auto* compare_cmd = app.add_subcommand("compare", "runs side by side (Table VI): error, effort, peak link/motor rates");
   compare_cmd->add_option("runs", compare_dirs, "run directories")->required();
   compare_cmd->add_flag("--json", compare_json, "print JSON");
+  bool compare_table_vi = false;
+  compare_cmd->add_flag("--table-vi", compare_table_vi,
+                        "PVTOL: the paper's Table VI (which joint suits tracking, swing, grasp, throw) from the runs");
 
   std::string diff_a, diff_b;
   auto* diff_cmd = app.add_subcommand("diff", "are two runs' messages identical, channel by channel (HEALTH aside)?");
@@ -350,7 +353,7 @@ int main(int argc, char** argv) {
       return 1;
     }
   }
-  if (*compare_cmd) return compareCommand(compare_dirs, compare_json);
+  if (*compare_cmd) return compareCommand(compare_dirs, compare_json, compare_table_vi);
   if (*report_cmd) return reportCommand(report);
   if (*export_cmd) {
     try {

@@ -87,5 +87,29 @@ TEST(Throw, PlanThrowWritesTheSamePlanTwiceAndRefusesBadOptions) {
   EXPECT_NE(no_plan.output.find("throw.plan"), std::string::npos) << no_plan.output;
 }
 
+// Table VI from the tools: the tracking, swing, grasp and throw runs of both designs give the
+// paper's four verdicts, each with the figure behind it; a missing design is said, not guessed.
+TEST(Throw, CompareTableViGivesThePapersVerdictsFromTheRuns) {
+  const std::string dir = freshDir("table-vi");
+  std::string runs;
+  for (const char* s : {"rc_tracking", "ec_tracking", "rc_swing", "ec_swing", "rc_grasp", "ec_grasp_stiff", "rc_throw",
+                        "ec_throw"}) {
+    runAndSummarize(scenarioPath(std::string(s) + ".yaml"), dir + "/" + s, "--inprocess");
+    runs += " " + dir + "/" + s;
+  }
+  const CommandResult r = runCommand(aerocosim() + " compare --table-vi --json" + runs);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto table = nlohmann::json::parse(r.output.substr(r.output.find('[')));
+  ASSERT_EQ(table.size(), 4u);
+  for (const auto& row : table) {
+    ASSERT_TRUE(row["rigid"]["value"].is_number()) << row.dump();
+    ASSERT_TRUE(row["elastic"]["value"].is_number()) << row.dump();
+    EXPECT_TRUE(row["agrees_with_paper"].get<bool>()) << row.dump();
+  }
+  const CommandResult text = runCommand(aerocosim() + " compare --table-vi " + dir + "/rc_tracking " + dir + "/rc_throw");
+  EXPECT_EQ(text.exit_code, 0) << text.output;
+  EXPECT_NE(text.output.find("needs an elastic tracking run"), std::string::npos) << text.output;
+}
+
 }  // namespace
 }  // namespace aerocosim::testing

@@ -23,8 +23,13 @@ constexpr const char* kComOutputs[4] = {"x_c", "z_c", "theta12", "p_c"};
 }  // namespace
 
 PvtolAnalyzer::PvtolAnalyzer(const Scenario& s) : truth_(trueParameters(s)) {
-  const PvtolThrow& th = pvtolConfig(s).throwing;
+  const PvtolConfig& c = pvtolConfig(s);
+  const PvtolThrow& th = c.throwing;
   throwing_ = th.enabled;
+  // Table VI's tasks: a swing hovers and only oscillates the arm (no moves, sines on theta12).
+  bool arm_only = c.trajectory.moves.empty() && !c.trajectory.sines.empty();
+  for (const auto& sn : c.trajectory.sines) arm_only = arm_only && sn.output == "theta12";
+  task_ = th.enabled ? "throw" : c.grasp.enabled ? "grasp" : arm_only ? "swing" : "tracking";
   if (throwing_) planned_throw_m_ = th.loaded->planned_distance_past_ee_m;
 }
 
@@ -92,6 +97,7 @@ void PvtolAnalyzer::finish(nlohmann::json& j) {
   j["peak_elastic_energy"] = peak_elastic_energy_;
   j["reference_samples"] = samples;
   j["tracking_error_m"] = max_p;
+  j["task"] = task_;
   if (throwing_) {
     j["throw"] = {{"released", released_},
                   {"landed", landed_},

@@ -29,6 +29,7 @@ class PvtolAnalyzer : public LogAnalyzer {
   bool center_of_mass_ = false;
   double peak_link_rate_ = 0, peak_motor_rate_ = 0, peak_pvtol_rate_ = 0;
   double peak_deflection_ = 0, peak_elastic_energy_ = 0;
+  std::string task_;  ///< tracking, swing, grasp or throw (Table VI's columns)
   bool throwing_ = false, released_ = false, landed_ = false;
   double planned_throw_m_ = 0, throw_m_ = 0;
 };

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <iostream>
 
+#include "cosim/number_text.h"
 #include "planner/throw_plan_files.h"
 #include "tools/cli_util.h"
 
@@ -69,7 +70,7 @@ int planThrowCommand(const PlanThrowOptions& o) {
     table.commit();
     summary.commit();
     std::cout << "plan throw " << caseName(spec.plant_case)
-              << (spec.plant_case == PvtolCase::EC ? " (k_e " + std::to_string(spec.params.ke) + " Nm/rad)" : "")
+              << (spec.plant_case == PvtolCase::EC ? " (k_e " + shortestNumber(spec.params.ke) + " Nm/rad)" : "")
               << (spec.hold_altitude ? ", altitude held" : "") << ": " << plan.status << " in " << plan.iterations
               << " iterations, " << plan.solve_time_s << " s\n"
               << "  distance d = " << plan.release.distance_m << " m, past the end effector d_f = "

@@ -41,6 +41,24 @@ TEST(Grasp, RigidArmGraspsAtTheTickAndTheKnownMassTracksBetter) {
     EXPECT_LT(known["rms_error"][y].get<double>(), unknown["rms_error"][y].get<double>()) << y;
 }
 
+// Fig. 7: the elastic arm grasps with the soft and the stiff spring (multi-process and
+// in-process alike), and tracks worse than the rigid arm (Table VI: rigid is better for grasping).
+TEST(Grasp, ElasticArmGraspsWithBothSpringsAndTheRigidArmTracksBetter) {
+  const std::string dir = freshDir("grasp-ec");
+  const auto soft = runMultiProcessAndInProcessAlike(scenarioPath("ec_grasp_soft.yaml"), dir + "/soft");
+  const auto stiff = runAndSummarize(scenarioPath("ec_grasp_stiff.yaml"), dir + "/stiff", "--inprocess");
+  const auto rigid = runAndSummarize(scenarioPath("rc_grasp.yaml"), dir + "/rigid", "--inprocess");
+  for (const auto* m : {&soft, &stiff}) {
+    EXPECT_LT((*m)["rms_error"]["p_m"].get<double>(), 0.05) << m->dump();
+    EXPECT_LT((*m)["max_error"]["p_m"].get<double>(), 0.2) << m->dump();
+    EXPECT_LT((*m)["energy_balance_error"].get<double>(), 1e-9);
+    EXPECT_GT((*m)["rms_error"]["p_m"].get<double>(), rigid["rms_error"]["p_m"].get<double>());
+  }
+  const auto events = plantEvents(dir + "/soft/in");
+  ASSERT_EQ(events.size(), 2u);
+  EXPECT_EQ(events[0].header.tick, 2670);
+}
+
 TEST(Grasp, GraspOffTheTickGridIsRefused) {
   const std::string dir = freshDir("grasp-bad");
   const CommandResult r = runCommand(aerocosim() + " run " + scenarioPath("rc_grasp.yaml") + " --inprocess --out " +

@@ -92,7 +92,7 @@ TEST(Throw, PlanThrowWritesTheSamePlanTwiceAndRefusesBadOptions) {
 TEST(Throw, CompareTableViGivesThePapersVerdictsFromTheRuns) {
   const std::string dir = freshDir("table-vi");
   std::string runs;
-  for (const char* s : {"rc_tracking", "ec_tracking", "rc_swing", "ec_swing", "rc_grasp", "ec_grasp_stiff", "rc_throw",
+  for (const char* s : {"rc_tracking", "ec_tracking", "rc_swing", "ec_swing", "rc_grasp", "ec_grasp_soft", "rc_throw",
                         "ec_throw"}) {
     runAndSummarize(scenarioPath(std::string(s) + ".yaml"), dir + "/" + s, "--inprocess");
     runs += " " + dir + "/" + s;

@@ -124,14 +124,14 @@ std::string statusName(Ipopt::ApplicationReturnStatus s) {
 
 }  // namespace
 
-ThrowPlan planThrow(const ThrowSpec& spec, std::ostream* progress) {
+ThrowPlan planThrow(const ThrowSpec& spec, std::ostream* progress, const FlatOutputSpline* start_from) {
   constexpr double kRefineAbove = 1e-7;  // below the 1e-6, above IPOPT's tolerances
   constexpr int kMaxRounds = 8;
   const auto start = std::chrono::steady_clock::now();
   ThrowPlan plan;
   plan.check_spacing_s = spec.grid_s / 10.0;
   std::vector<ThrowGridPoint> extra;
-  Eigen::VectorXd x = ThrowProblem(spec).restGuess();
+  Eigen::VectorXd x = start_from ? ThrowProblem(spec).variablesOf(*start_from) : ThrowProblem(spec).restGuess();
   for (int round = 0;; ++round) {
     ThrowProblem problem(spec, extra);
     Ipopt::SmartPtr<ThrowTnlp> nlp = new ThrowTnlp(problem, x);

@@ -27,7 +27,8 @@ struct ThrowPlan {
   Eigen::VectorXd x;           ///< the coefficients of the free outputs
 };
 
-/// progress: if given, one line per IPOPT round.
-ThrowPlan planThrow(const ThrowSpec& spec, std::ostream* progress = nullptr);
+/// progress: if given, one line per IPOPT round. start: the flat outputs to start from (e.g. a
+/// neighbouring plan, for continuation in k_e); the rest point when null.
+ThrowPlan planThrow(const ThrowSpec& spec, std::ostream* progress = nullptr, const FlatOutputSpline* start = nullptr);
 
 }  // namespace aerocosim

@@ -188,6 +188,21 @@ Eigen::VectorXd ThrowProblem::restGuess() const {
   return x;
 }
 
+Eigen::VectorXd ThrowProblem::variablesOf(const FlatOutputSpline& s) const {
+  if (s.segments() != segments_ || std::abs(s.segmentLength() - spec_.segment_s) > 1e-12 || s.t0() != 0.0)
+    throw std::invalid_argument("the starting plan has " + std::to_string(s.segments()) + " segments of " +
+                                std::to_string(s.segmentLength()) + " s from t = " + std::to_string(s.t0()) +
+                                "; this problem needs " + std::to_string(segments_) + " of " +
+                                std::to_string(spec_.segment_s) + " s from 0 (same --end and --segment)");
+  if (spec_.hold_altitude)
+    for (double z : s.coefficients()[1])
+      if (z != spec_.z_star_m) throw std::invalid_argument("the starting plan moves z_m, but --hold-altitude holds it");
+  Eigen::VectorXd x(variableCount());
+  for (int fi = 0; fi < static_cast<int>(free_.size()); ++fi)
+    for (int k = 0; k < n_coef_; ++k) x[fi * n_coef_ + k] = s.coefficients()[free_[fi]][k];
+  return x;
+}
+
 void ThrowProblem::constraintBounds(Eigen::VectorXd& lower, Eigen::VectorXd& upper) const {
   lower.resize(constraintCount());
   upper.resize(constraintCount());

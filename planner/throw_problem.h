@@ -99,6 +99,9 @@ class ThrowProblem {
   int jacobianNonzeros() const { return static_cast<int>(jac_row_.size()); }
   /// The rest point: every coefficient at y0 (feasible; the solver's start).
   Eigen::VectorXd restGuess() const;
+  /// The variables of a spline of this problem's span (throws std::invalid_argument naming what
+  /// differs: knots, span, or a z_m that is not held when the problem holds it).
+  Eigen::VectorXd variablesOf(const FlatOutputSpline& s) const;
   void constraintBounds(Eigen::VectorXd& lower, Eigen::VectorXd& upper) const;
   void jacobianStructure(std::vector<int>& rows, std::vector<int>& cols) const { rows = jac_row_; cols = jac_col_; }
 

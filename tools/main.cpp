@@ -133,6 +133,8 @@ int main(int argc, char** argv) {
   plan_throw_cmd->add_option("--out", plan_throw.out, "directory for plan.json, trajectory.json, trajectory.csv")
       ->required();
   plan_throw_cmd->add_flag("--quiet", plan_throw.quiet, "no per-round progress on stderr");
+  plan_throw_cmd->add_option("--warm-start", plan_throw.warm_start,
+                             "start from this trajectory.json (a neighbouring plan: continuation in k_e)");
   plan_throw_cmd->footer("Exit 0: solved, files written; 1: IPOPT failed (plan.json says how); 2: bad options.");
 
   std::string analyze_dir;

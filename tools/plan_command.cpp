@@ -3,6 +3,7 @@
 #include <cmath>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 
 #include "cosim/number_text.h"
 #include "planner/throw_plan_files.h"
@@ -51,8 +52,18 @@ int planThrowCommand(const PlanThrowOptions& o) {
     return 2;
   }
   try {
+    std::optional<FlatOutputPlan> start;
+    if (!o.warm_start.empty()) {
+      start = readFlatOutputPlan(o.warm_start);
+      try {
+        ThrowProblem(spec).variablesOf(start->spline);
+      } catch (const std::invalid_argument& e) {
+        std::cerr << "aerocosim plan throw: --warm-start " << o.warm_start << ": " << e.what() << std::endl;
+        return 2;
+      }
+    }
     std::filesystem::create_directories(o.out);
-    const ThrowPlan plan = planThrow(spec, o.quiet ? nullptr : &std::cerr);
+    const ThrowPlan plan = planThrow(spec, o.quiet ? nullptr : &std::cerr, start ? &start->spline : nullptr);
     const std::filesystem::path dir(o.out);
     OutputFile summary((dir / "plan.json").string());
     summary.stream() << throwPlanJson(spec, plan);

@@ -7,21 +7,11 @@
 #include <lcm/lcm-cpp.hpp>
 
 #include "aerocosim/event_t.hpp"
+#include "integration/plant_events.h"
 #include "integration/run_helpers.h"
 
 namespace aerocosim::testing {
 namespace {
-
-std::vector<event_t> plantEvents(const std::string& run_dir) {
-  lcm::LogFile log(run_dir + "/log.lcm", "r");
-  std::vector<event_t> out;
-  while (const lcm::LogEvent* ev = log.readNextEvent()) {
-    if (ev->channel != "EVENT_PLANT") continue;
-    event_t e;
-    if (e.decode(ev->data, 0, ev->datalen) >= 0) out.push_back(e);
-  }
-  return out;
-}
 
 TEST(Grasp, RigidArmGraspsAtTheTickAndTheKnownMassTracksBetter) {
   const std::string dir = freshDir("grasp-rc");

@@ -7,21 +7,11 @@
 #include <lcm/lcm-cpp.hpp>
 
 #include "aerocosim/event_t.hpp"
+#include "integration/plant_events.h"
 #include "integration/run_helpers.h"
 
 namespace aerocosim::testing {
 namespace {
-
-std::vector<event_t> plantEventsOf(const std::string& run_dir) {
-  lcm::LogFile log(run_dir + "/log.lcm", "r");
-  std::vector<event_t> out;
-  while (const lcm::LogEvent* ev = log.readNextEvent()) {
-    if (ev->channel != "EVENT_PLANT") continue;
-    event_t e;
-    if (e.decode(ev->data, 0, ev->datalen) >= 0) out.push_back(e);
-  }
-  return out;
-}
 
 nlohmann::json analyzeJson(const std::string& dir) {
   const CommandResult r = runCommand(aerocosim() + " analyze " + dir + " --json");
@@ -43,7 +33,7 @@ TEST(Throw, BothDesignsLandNearTheirPlansAndTheElasticArmThrowsFarther) {
   double simulated[2], planned[2];
   int k = 0;
   for (const std::string run : {dir + "/rc/in", dir + "/ec"}) {
-    const auto events = plantEventsOf(run);
+    const auto events = plantEvents(run);
     ASSERT_EQ(events.size(), 2u) << run;
     EXPECT_EQ(events[0].kind, "release");
     EXPECT_EQ(events[0].header.tick, 1000);  // t_L = 1 s at 1 kHz

@@ -13,7 +13,7 @@ namespace aerocosim {
 
 class ControllerComponent : public LockstepParticipant {
  public:
-  ControllerComponent(lcm::LCM& lcm, const Scenario& scenario);
+  ControllerComponent(BusRef bus, const Scenario& scenario);
   static Schedule scheduleFor(const Scenario& s);
 
  private:

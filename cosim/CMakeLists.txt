@@ -17,6 +17,7 @@ add_library(aerocosim_cosim
   scenario.cpp
   channels.cpp
   run_identity.cpp
+  transport.cpp
   bus.cpp
   lockstep.cpp
   process_loop.cpp

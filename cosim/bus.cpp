@@ -196,6 +196,13 @@ int handleTimeout(lcm::LCM& lcm, int timeout_ms) {
   return status;
 }
 
+int handleTimeout(Transport& bus, int timeout_ms) {
+  rethrowHandlerFailure();
+  const int status = bus.handleTimeout(timeout_ms);
+  rethrowHandlerFailure();
+  return status;
+}
+
 bool peekHeader(const void* data, std::size_t size, RawHeader& out) {
   if (size < 8 + 32) return false;
   const auto* p = static_cast<const uint8_t*>(data) + 8;
@@ -208,38 +215,62 @@ bool peekHeader(const void* data, std::size_t size, RawHeader& out) {
 
 // ------------------------------------------------------------------ Publisher
 
-Publisher::Publisher(lcm::LCM& lcm, std::string name, int64_t run_id)
-    : lcm_(lcm), name_(std::move(name)), run_id_(run_id) {
-  resend_sub_ = lcm_.subscribe(channels::kResendPrefix + ".*", &Publisher::onResendRequest, this);
+Publisher::Publisher(BusRef bus, std::string name, int64_t run_id)
+    : bus_(bus),
+      channel_(*bus),
+      name_(std::move(name)),
+      resend_channel_(bus->channelId(channels::forParticipant(channels::kResendPrefix, name_))),
+      run_id_(run_id) {
+  resend_sub_ = bus_->subscribePattern(channels::kResendPrefix + ".*", &Publisher::onResendRequest, this);
 }
 
 Publisher::~Publisher() {
-  if (resend_sub_) lcm_.unsubscribe(resend_sub_);
+  if (resend_sub_ >= 0) bus_->unsubscribe(resend_sub_);
 }
 
-bool Publisher::transmit(const std::string& channel, const void* data, std::size_t size) {
+Publisher::Outgoing& Publisher::outgoing(ChannelId channel) {
+  const auto c = static_cast<std::size_t>(channel);
+  if (c >= out_.size()) out_.resize(c + 1);
+  Outgoing& o = out_[c];
+  if (!o.known) {
+    o.known = true;
+    o.timing = channels::isTimingDependent(bus_->channelName(channel));
+  }
+  return o;
+}
+
+void Publisher::addByName(ChannelId channel) {
+  const std::string& name = bus_->channelName(channel);
+  const auto at = std::lower_bound(by_name_.begin(), by_name_.end(), name,
+                                   [&](ChannelId id, const std::string& n) { return bus_->channelName(id) < n; });
+  by_name_.insert(at, channel);
+}
+
+SeqMap Publisher::lastSeq() const {
+  SeqMap m;
+  for (ChannelId id : by_name_) m[bus_->channelName(id)] = out_[static_cast<std::size_t>(id)].seq;
+  return m;
+}
+
+bool Publisher::transmit(ChannelId channel, const void* data, std::size_t size) {
   // A refused send (nftables on the output hook, ENOBUFS, a full socket) is a lost message:
   // tried again a few times, then left to the repair path (the bytes stay in the history).
   for (int attempt = 0; attempt < kSendAttempts; ++attempt) {
-    if (lcm_.publish(channel, data, static_cast<unsigned int>(size)) == 0) return true;
+    if (bus_->publish(channel, data, size)) return true;
     ++refused_attempts_;
   }
   if (failed_sends_++ == 0)
     std::fprintf(stderr,
                  "aerocosim: %s: the system refused to send on %s (%d tries); treated as a lost message and "
                  "repaired by resends; further refusals are counted\n",
-                 name_.c_str(), channel.c_str(), kSendAttempts);
+                 name_.c_str(), bus_->channelName(channel).c_str(), kSendAttempts);
   return false;
 }
 
-void Publisher::send(const std::string& channel, std::string bytes) {
+void Publisher::send(ChannelId channel, const std::string& bytes) {
   rethrowIfOutsideDispatch();
   const bool dropped = drop_one_in_ > 0 && ++first_transmissions_ % drop_one_in_ == 0;
   if (!dropped) transmit(channel, bytes.data(), bytes.size());
-  if (channels::isTimingDependent(channel)) return;
-  auto& h = history_[channel];
-  h.push_back(std::move(bytes));
-  if (h.size() > kHistory) h.pop_front();
 }
 
 void Publisher::requestResend(const std::string& channel, int64_t first, int64_t last) {
@@ -254,22 +285,26 @@ void Publisher::requestResend(const std::string& channel, int64_t first, int64_t
   ++resend_requests_;
   std::string bytes(static_cast<std::size_t>(r.getEncodedSize()), '\0');
   if (r.encode(bytes.data(), 0, static_cast<int>(bytes.size())) < 0) return;  // cannot happen: sized above
-  transmit(channels::forParticipant(channels::kResendPrefix, name_), bytes.data(), bytes.size());
+  transmit(resend_channel_, bytes.data(), bytes.size());
 }
 
-void Publisher::republishLatest(const std::string& channel) {
+void Publisher::republishLatest(const std::string& channel) { republishLatest(channel_(channel)); }
+
+void Publisher::republishLatest(ChannelId channel) {
   rethrowIfOutsideDispatch();
-  const auto it = history_.find(channel);
-  if (it == history_.end() || it->second.empty()) return;
-  const std::string& bytes = it->second.back();
+  const auto c = static_cast<std::size_t>(channel);
+  if (c >= out_.size() || out_[c].kept() == 0) return;
+  Outgoing& o = out_[c];
+  const std::string& bytes = o.slot(o.seq);
   transmit(channel, bytes.data(), bytes.size());
 }
 
-void Publisher::onResendRequest(const lcm::ReceiveBuffer* rbuf, const std::string&) {
+void Publisher::onResendRequest(void* self, ChannelId, const lcm::ReceiveBuffer* rbuf) {
+  auto* me = static_cast<Publisher*>(self);
   if (t_handler_failure) return;  // a handler failed: nothing more until it is rethrown
   DispatchScope scope;
   try {
-    serveResendRequest(rbuf);
+    me->serveResendRequest(rbuf);
   } catch (...) {  // never through liblcm (bus.h)
     keepHandlerFailure();
   }
@@ -285,15 +320,15 @@ void Publisher::serveResendRequest(const lcm::ReceiveBuffer* rbuf) {
   }
   resend_t r;
   if (r.decode(rbuf->data, 0, static_cast<int>(rbuf->data_size)) < 0 || r.header.run_id != run_id_) return;
-  const auto seq_it = last_seq_.find(r.channel);
-  const auto hist_it = history_.find(r.channel);
-  if (seq_it == last_seq_.end() || hist_it == history_.end()) return;  // not ours
-  const auto& h = hist_it->second;
-  const int64_t newest = seq_it->second, oldest = newest - static_cast<int64_t>(h.size()) + 1;
+  const ChannelId channel = bus_->channelId(r.channel);
+  const auto c = static_cast<std::size_t>(channel);
+  if (c >= out_.size() || out_[c].kept() == 0) return;  // not ours
+  Outgoing& o = out_[c];
+  const int64_t newest = o.seq, oldest = newest - o.kept() + 1;
   const int64_t last = r.last_seq < 0 ? newest : std::min(r.last_seq, newest);
   for (int64_t s = std::max(r.first_seq, oldest); s <= last; ++s) {
-    const std::string& bytes = h[static_cast<std::size_t>(s - oldest)];
-    transmit(r.channel, bytes.data(), bytes.size());
+    const std::string& bytes = o.slot(s);
+    transmit(channel, bytes.data(), bytes.size());
     ++resends_served_;
   }
 }
@@ -301,7 +336,7 @@ void Publisher::serveResendRequest(const lcm::ReceiveBuffer* rbuf) {
 // ------------------------------------------------------------------ Inbox
 
 Inbox::~Inbox() {
-  for (auto* s : subs_) lcm_.unsubscribe(s);
+  for (int s : subs_) bus_->unsubscribe(s);
   // A handler failure nobody asked for (the owner stopped calling the bus): never silent.
   if (t_handler_failure && t_dispatch_depth == 0) {
     try {
@@ -314,28 +349,40 @@ Inbox::~Inbox() {
   }
 }
 
-void Inbox::add(const std::string& channel, std::function<void(const lcm::ReceiveBuffer*)> f, Check check) {
+Inbox::Incoming& Inbox::incoming(ChannelId channel) {
+  const auto c = static_cast<std::size_t>(channel);
+  if (c >= in_.size()) in_.resize(c + 1);
+  return in_[c];
+}
+
+void Inbox::add(const std::string& channel, std::unique_ptr<TypedBase> typed) {
   if (any_) throw std::logic_error("Inbox: onAny() and on() cannot be mixed");
-  if (!typed_.emplace(channel, std::move(f)).second) throw std::logic_error("Inbox: channel subscribed twice: " + channel);
-  checks_[channel] = check;
-  subs_.push_back(lcm_.subscribe(channel, &Inbox::handle, this));
+  const ChannelId id = bus_->channelId(channel);
+  Incoming& in = incoming(id);
+  if (in.typed) throw std::logic_error("Inbox: channel subscribed twice: " + channel);
+  in.typed = std::move(typed);
+  subs_.push_back(bus_->subscribe(id, &Inbox::onMessage, this));
 }
 
 void Inbox::onAny(std::function<void(const std::string&, const lcm::ReceiveBuffer*)> handler) {
-  if (!typed_.empty()) throw std::logic_error("Inbox: onAny() and on() cannot be mixed");
+  onEvery([h = std::move(handler)](ChannelId, const std::string& ch, const lcm::ReceiveBuffer* rb) { h(ch, rb); });
+}
+
+void Inbox::onEvery(RawHandler handler) {
+  for (const auto& in : in_)
+    if (in.typed) throw std::logic_error("Inbox: onAny() and on() cannot be mixed");
   any_ = std::move(handler);
-  subs_.push_back(lcm_.subscribe(".*", &Inbox::handle, this));
+  subs_.push_back(bus_->subscribePattern(".*", &Inbox::onMessage, this));
 }
 
 bool Inbox::subscribesTo(const std::string& channel) const {
   rethrowIfOutsideDispatch();
-  return any_ || typed_.count(channel) > 0;
+  return subscribesTo(bus_->channelId(channel));
 }
 
 int64_t Inbox::lastSeq(const std::string& channel) const {
   rethrowIfOutsideDispatch();
-  const auto it = tracks_.find(channel);
-  return it == tracks_.end() ? -1 : it->second.delivered;
+  return lastSeq(bus_->channelId(channel));
 }
 
 int64_t Inbox::rejectedMessages() const {
@@ -368,8 +415,9 @@ std::string Inbox::rejectionSummary() const {
   return s;
 }
 
-void Inbox::reject(const std::string& channel, Reject why, std::size_t size) {
-  auto& counts = rejected_.try_emplace(channel).first->second;
+void Inbox::reject(ChannelId channel, Reject why, std::size_t size) {
+  const std::string& name = bus_->channelName(channel);
+  auto& counts = rejected_.try_emplace(name).first->second;
   ++counts[static_cast<std::size_t>(why)];
   bool& reported = reported_[static_cast<std::size_t>(why)];
   if (reported) return;
@@ -380,10 +428,11 @@ void Inbox::reject(const std::string& channel, Reject why, std::size_t size) {
   std::fprintf(stderr,
                "aerocosim: ignoring a malformed message on %s (%s, %s): not one of this run's messages; further "
                "ones are counted\n",
-               channel.c_str(), rejectName(why), length.c_str());
+               name.c_str(), rejectName(why), length.c_str());
 }
 
-bool Inbox::accept(const lcm::ReceiveBuffer* rbuf, const std::string& channel) {
+bool Inbox::accept(ChannelId channel, Incoming& in, const lcm::ReceiveBuffer* rbuf, int& slot) {
+  slot = -1;
   if (rbuf->data_size > static_cast<uint32_t>(INT32_MAX)) {
     // liblcm 1.3.1 (_recv_short_message) takes the channel name with strlen() over its receive
     // buffer: a datagram whose name is not terminated inside it gets the name run on into stale
@@ -392,15 +441,18 @@ bool Inbox::accept(const lcm::ReceiveBuffer* rbuf, const std::string& channel) {
     reject(channel, Reject::TooShort, rbuf->data_size);
     return false;
   }
-  Check check;
-  if (any_) {
-    if (!expectedTypeOf(channel, check.hash, check.decodes)) return true;  // not an aerocosim channel
-  } else {
-    const auto it = checks_.find(channel);
-    if (it == checks_.end()) return true;  // cannot happen: only subscribed channels arrive
-    check = it->second;
+  if (in.typed) {
+    // The checks before the decode, then the decode itself (into the message the handler gets).
+    const auto why = checkMessage(rbuf->data, rbuf->data_size, in.typed->hash(), nullptr);
+    if (!why) slot = in.typed->decode(rbuf->data, rbuf->data_size);
+    if (!why && slot >= 0) return true;
+    reject(channel, why ? *why : Reject::Undecodable, rbuf->data_size);
+    return false;
   }
-  const auto why = checkMessage(rbuf->data, rbuf->data_size, check.hash, check.decodes);
+  if (!any_) return true;  // cannot happen: only subscribed channels arrive
+  if (in.kind < 0) in.kind = expectedTypeOf(bus_->channelName(channel), in.hash, in.decodes) ? 1 : 0;
+  if (in.kind == 0) return true;  // not an aerocosim channel
+  const auto why = checkMessage(rbuf->data, rbuf->data_size, in.hash, in.decodes);
   if (!why) return true;
   reject(channel, *why, rbuf->data_size);
   return false;
@@ -408,70 +460,79 @@ bool Inbox::accept(const lcm::ReceiveBuffer* rbuf, const std::string& channel) {
 
 std::string Inbox::pendingGaps() const {
   rethrowIfOutsideDispatch();
+  std::map<std::string, int64_t> open;  // in name order
+  for (std::size_t c = 0; c < in_.size(); ++c)
+    if (!in_[c].held.empty()) open[bus_->channelName(static_cast<ChannelId>(c))] = in_[c].delivered + 1;
   std::string s;
-  for (const auto& [ch, t] : tracks_)
-    if (!t.held.empty()) s += (s.empty() ? "" : ", ") + ch + ": waiting for seq " + std::to_string(t.delivered + 1);
+  for (const auto& [ch, seq] : open) s += (s.empty() ? "" : ", ") + ch + ": waiting for seq " + std::to_string(seq);
   return s;
 }
 
 bool Inbox::hasOpenGaps() const {
   rethrowIfOutsideDispatch();
-  for (const auto& [ch, t] : tracks_)
-    if (!t.held.empty()) return true;
+  for (const auto& in : in_)
+    if (!in.held.empty()) return true;
   return false;
 }
 
 void Inbox::requestOpenGaps() {
   rethrowIfOutsideDispatch();
   if (!request_resend_) return;
-  for (const auto& [ch, t] : tracks_)
-    if (!t.held.empty()) request_resend_(ch, t.delivered + 1, t.held.begin()->first - 1);
+  for (std::size_t c = 0; c < in_.size(); ++c)
+    if (!in_[c].held.empty())
+      request_resend_(bus_->channelName(static_cast<ChannelId>(c)), in_[c].delivered + 1, in_[c].held.begin()->first - 1);
 }
 
-void Inbox::release(const std::map<std::string, int64_t>& covered) {
-  std::deque<Gated> later;
-  for (auto& g : waiting_) {
-    const auto it = covered.find(g.channel);
-    if (it == covered.end() || g.seq > it->second) {
-      later.push_back(std::move(g));
+void Inbox::release(const std::vector<int64_t>& covered) {
+  later_.clear();
+  for (const Gated& g : waiting_) {
+    const auto c = static_cast<std::size_t>(g.channel);
+    if (c >= covered.size() || g.seq > covered[c]) {
+      later_.push_back(g);
       continue;
     }
-    const auto h = typed_.find(g.channel);
-    lcm::ReceiveBuffer rb{const_cast<char*>(g.bytes.data()), static_cast<uint32_t>(g.bytes.size()), 0};
-    if (h != typed_.end()) h->second(&rb);
+    in_[c].typed->deliver(g.slot);
   }
-  waiting_.swap(later);
+  waiting_.swap(later_);
 }
 
-void Inbox::deliver(const lcm::ReceiveBuffer* rbuf, const std::string& channel) {
-  RawHeader h;
-  if (gated_ && !any_ && channel != ungated_ && peekHeader(rbuf->data, rbuf->data_size, h)) {
-    waiting_.push_back(Gated{channel, h.seq, std::string(static_cast<const char*>(rbuf->data), rbuf->data_size)});
-    if (after_each_) after_each_();
-    return;
-  }
-  if (any_) {
-    any_(channel, rbuf);
-  } else {
-    const auto it = typed_.find(channel);
-    if (it != typed_.end()) it->second(rbuf);
+void Inbox::deliver(ChannelId channel, Incoming& in, int slot, const lcm::ReceiveBuffer* rbuf, int64_t seq) {
+  if (gated_ && in.typed && channel != ungated_ && seq >= 0) {
+    waiting_.push_back(Gated{channel, seq, slot});
+  } else if (in.typed) {
+    in.typed->deliver(slot);
+  } else if (any_) {
+    any_(channel, bus_->channelName(channel), rbuf);
   }
   if (after_each_) after_each_();
 }
 
-void Inbox::handle(const lcm::ReceiveBuffer* rbuf, const std::string& channel) {
+void Inbox::onMessage(void* self, ChannelId channel, const lcm::ReceiveBuffer* rbuf) {
+  static_cast<Inbox*>(self)->handle(channel, rbuf);
+}
+
+void Inbox::handle(ChannelId channel, const lcm::ReceiveBuffer* rbuf) {
   if (t_handler_failure) return;  // a handler failed: deliver nothing more until it is rethrown
   DispatchScope scope;
   try {
-    handleChecked(rbuf, channel);
+    handleChecked(channel, rbuf);
   } catch (...) {  // never through liblcm (bus.h)
     keepHandlerFailure();
   }
 }
 
-void Inbox::handleChecked(const lcm::ReceiveBuffer* rbuf, const std::string& channel) {
+void Inbox::handleChecked(ChannelId channel, const lcm::ReceiveBuffer* rbuf) {
   if (lose_one_in_ > 0 && ++received_ % lose_one_in_ == 0) return;  // injected loss
-  if (!accept(rbuf, channel)) return;  // before the run id and the seq mean anything
+  Incoming& in = incoming(channel);
+  int slot = -1;
+  if (!accept(channel, in, rbuf, slot)) return;  // before the run id and the seq mean anything
+  struct FreeUnlessKept {  // a decoded message not handed on (foreign, duplicate...) is freed
+    Incoming& in;
+    int slot;
+    ~FreeUnlessKept() {
+      if (slot >= 0) in.typed->free(slot);
+    }
+  } guard{in, slot};
   RawHeader h;
   const bool has_header = peekHeader(rbuf->data, rbuf->data_size, h);
   if (has_header && run_id_ >= 0 && h.run_id != run_id_) {  // another run on the same bus
@@ -482,36 +543,48 @@ void Inbox::handleChecked(const lcm::ReceiveBuffer* rbuf, const std::string& cha
                    static_cast<long long>(h.run_id));
     return;
   }
-  if (channels::isTimingDependent(channel) || !has_header) {
-    if (!channels::startsWith(channel, channels::kResendPrefix)) deliver(rbuf, channel);
+  const std::string& name = bus_->channelName(channel);
+  if (in.timing < 0) in.timing = channels::isTimingDependent(name) ? 1 : 0;
+  if (in.timing || !has_header) {
+    if (in.resend < 0) in.resend = channels::startsWith(name, channels::kResendPrefix) ? 1 : 0;
+    if (!in.resend) {
+      guard.slot = -1;  // handed on
+      deliver(channel, in, slot, rbuf, -1);
+    }
     return;
   }
-  Track& t = tracks_[channel];
-  if (h.seq < 0 || h.seq > t.delivered + static_cast<int64_t>(Publisher::kHistory)) {
+  if (h.seq < 0 || h.seq > in.delivered + static_cast<int64_t>(Publisher::kHistory)) {
     // No publisher numbers below 0 or could repair a gap wider than its history.
     reject(channel, Reject::SeqOutOfReach, rbuf->data_size);
     return;
   }
-  if (h.seq <= t.delivered) return;  // a duplicate (a resend someone else asked for)
-  if (h.seq > t.delivered + 1) {     // ahead of a gap: hold it, ask for the gap once
-    const bool first_report = t.held.empty() || t.held.begin()->first > h.seq;
-    t.held.emplace(h.seq, std::string(static_cast<const char*>(rbuf->data), rbuf->data_size));
+  if (h.seq <= in.delivered) return;  // a duplicate (a resend someone else asked for)
+  if (h.seq > in.delivered + 1) {     // ahead of a gap: hold it, ask for the gap once
+    const bool first_report = in.held.empty() || in.held.begin()->first > h.seq;
+    if (in.held.count(h.seq)) return;  // held already
+    in.held.emplace(h.seq, std::make_pair(slot, slot >= 0 ? std::string()
+                                                          : std::string(static_cast<const char*>(rbuf->data),
+                                                                        rbuf->data_size)));
+    guard.slot = -1;  // kept
     if (first_report && request_resend_) {
-      request_resend_(channel, t.delivered + 1, t.held.begin()->first - 1);
+      request_resend_(name, in.delivered + 1, in.held.begin()->first - 1);
       ++repaired_;
     }
     return;
   }
-  t.delivered = h.seq;
-  deliver(rbuf, channel);
+  in.delivered = h.seq;
+  guard.slot = -1;  // handed on
+  deliver(channel, in, slot, rbuf, h.seq);
   // Release what was held behind the gap, in order.
-  Track& tr = tracks_[channel];  // handlers may have added tracks
-  while (!tr.held.empty() && tr.held.begin()->first == tr.delivered + 1) {
-    const std::string bytes = std::move(tr.held.begin()->second);
+  for (;;) {
+    Incoming& tr = in_[static_cast<std::size_t>(channel)];  // handlers may have added channels
+    if (tr.held.empty() || tr.held.begin()->first != tr.delivered + 1) break;
+    auto [held_slot, bytes] = std::move(tr.held.begin()->second);
+    const int64_t seq = tr.held.begin()->first;
     tr.held.erase(tr.held.begin());
-    tr.delivered++;
+    tr.delivered = seq;
     lcm::ReceiveBuffer rb{const_cast<char*>(bytes.data()), static_cast<uint32_t>(bytes.size()), rbuf->recv_utime};
-    deliver(&rb, channel);
+    deliver(channel, tr, held_slot, &rb, seq);
   }
 }
 

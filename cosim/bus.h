@@ -15,9 +15,12 @@
 
 #include <lcm/lcm-cpp.hpp>
 
+#include "aerocosim/resend_t.hpp"
+#include "cosim/transport.h"
+
 #include <array>
 #include <cstdint>
-#include <deque>
+#include <algorithm>
 #include <exception>
 #include <functional>
 #include <map>
@@ -70,7 +73,7 @@ template <typename Msg>
 bool decodesAs(const void* data, std::size_t size) {
   if (size > static_cast<std::size_t>(INT32_MAX)) return false;
   try {
-    Msg msg;
+    thread_local Msg msg;  // reused: its arrays and strings keep their capacity (no allocation per check)
     return msg.decode(data, 0, static_cast<int>(size)) == static_cast<int>(size);
   } catch (const std::exception&) {  // e.g. an absurd array count: bad_alloc / length_error
     return false;
@@ -87,39 +90,106 @@ void registerChannel(const std::string& channel) {
 
 /// lcm.handleTimeout(), then rethrows what a bus handler raised meanwhile (see the file note).
 int handleTimeout(lcm::LCM& lcm, int timeout_ms);
+int handleTimeout(Transport& bus, int timeout_ms);
 /// Rethrows (once) the first exception a bus handler raised on this thread and kept.
 void rethrowHandlerFailure();
+
+/// The transport a component's Publisher and Inbox share: an lcm::LCM (wrapped in an
+/// LcmTransport the BusRef owns, shared by its copies) or a Transport of the caller's (the
+/// DirectTransport of an in-process run). Implicit from either, so components and tests
+/// take `BusRef` and are handed whichever they have.
+class BusRef {
+ public:
+  BusRef(lcm::LCM& lcm) : owned_(std::make_shared<LcmTransport>(lcm)), transport_(owned_.get()) {}  // NOLINT
+  BusRef(Transport& transport) : transport_(&transport) {}                                          // NOLINT
+  Transport& operator*() const { return *transport_; }
+  Transport* operator->() const { return transport_; }
+
+ private:
+  std::shared_ptr<Transport> owned_;
+  Transport* transport_;
+};
+
+/// A channel name -> its id on a transport, resolved once per name object: callers pass the
+/// same `const std::string` constants message after message, so the cache is keyed by the
+/// string's address and confirmed by one comparison with the name it stands for (no map of
+/// names is searched per message).
+class ChannelCache {
+ public:
+  explicit ChannelCache(Transport& t) : t_(t) {}
+  ChannelId operator()(const std::string& name) {
+    for (const auto& e : entries_)
+      if (e.name == &name && name == t_.channelName(e.id)) return e.id;
+    const ChannelId id = t_.channelId(name);
+    if (entries_.size() < kEntries)
+      entries_.push_back({&name, id});
+    else
+      entries_[next_++ % kEntries] = {&name, id};
+    return id;
+  }
+
+ private:
+  static constexpr std::size_t kEntries = 16;
+  struct Entry {
+    const std::string* name;
+    ChannelId id;
+  };
+  Transport& t_;
+  std::vector<Entry> entries_;
+  std::size_t next_ = 0;
+};
 
 class Publisher {
  public:
   /// name: who publishes (used for the resend-request channel RESEND_<NAME>).
-  Publisher(lcm::LCM& lcm, std::string name, int64_t run_id);
+  Publisher(BusRef bus, std::string name, int64_t run_id);
   ~Publisher();
   Publisher(const Publisher&) = delete;
   Publisher& operator=(const Publisher&) = delete;
 
   template <typename Msg>
   void publish(const std::string& channel, Msg& msg, int64_t tick, int64_t sim_time_ns) {
-    int64_t& seq = last_seq_.try_emplace(channel, -1).first->second;
+    publish(channel_(channel), msg, tick, sim_time_ns);
+  }
+  /// The same by channel id (Transport::channelId): what the runtime's own channels use.
+  template <typename Msg>
+  void publish(ChannelId channel, Msg& msg, int64_t tick, int64_t sim_time_ns) {
+    Outgoing& o = outgoing(channel);
     msg.header.sim_time_ns = sim_time_ns;
     msg.header.tick = tick;
-    msg.header.seq = ++seq;
+    msg.header.seq = o.seq + 1;
     msg.header.run_id = run_id_;
-    std::string bytes(static_cast<std::size_t>(msg.getEncodedSize()), '\0');
-    if (msg.encode(bytes.data(), 0, static_cast<int>(bytes.size())) < 0)
-      throw std::runtime_error("cannot encode a message for channel " + channel);
-    send(channel, std::move(bytes));
+    const int size = msg.getEncodedSize();
+    std::string& bytes = o.timing ? scratch_ : o.slot(o.seq + 1);
+    bytes.resize(static_cast<std::size_t>(size));  // keeps its capacity: no allocation once warm
+    if (msg.encode(bytes.data(), 0, size) < 0)
+      throw std::runtime_error("cannot encode a message for channel " + bus_->channelName(channel));
+    ++o.seq;
+    noteFirst(channel, o);
+    send(channel, bytes);
   }
   /// Asks the publisher of `channel` to send seqs first..last again (last -1: to its latest).
   void requestResend(const std::string& channel, int64_t first, int64_t last);
   /// The message most recently published on a channel, again (same bytes, same seq).
   void republishLatest(const std::string& channel);
+  void republishLatest(ChannelId channel);
 
   /// Fault injection: the n-th, 2n-th... first transmission is not sent (kept in the
   /// history, so a resend repairs it). 0 = off.
   void dropOneIn(int64_t n) { drop_one_in_ = n; }
 
-  const SeqMap& lastSeq() const { return last_seq_; }
+  /// Last seq per channel published (by name; built on each call: for tests and reports).
+  SeqMap lastSeq() const;
+  /// Last seq on a channel (-1: none yet).
+  int64_t lastSeq(ChannelId channel) const {
+    const auto c = static_cast<std::size_t>(channel);
+    return c < out_.size() ? out_[c].seq : -1;
+  }
+  /// The channels published so far, in name order (as a SeqMap iterates them); `version()`
+  /// changes whenever a channel is added, so callers rebuild what they derive only then.
+  const std::vector<ChannelId>& channelsByName() const { return by_name_; }
+  int64_t version() const { return static_cast<int64_t>(by_name_.size()); }
+  Transport& bus() const { return *bus_; }
   int64_t runId() const { return run_id_; }
   long resendsServed() const { return resends_served_; }
   /// Resend requests this publisher sent (requestResend).
@@ -136,18 +206,40 @@ class Publisher {
   static constexpr std::size_t kHistory = 4096;  ///< messages kept per channel for resends
 
  private:
-  void send(const std::string& channel, std::string bytes);
+  /// One channel's numbering and history: the last kHistory messages, slot seq % kHistory.
+  struct Outgoing {
+    int64_t seq = -1;
+    bool known = false;   ///< set up (timing looked up)
+    bool timing = false;  ///< timing-dependent chatter: numbered, never kept
+    std::vector<std::string> history;
+    std::string& slot(int64_t s) {
+      if (history.empty()) history.resize(kHistory);
+      return history[static_cast<std::size_t>(s) % kHistory];
+    }
+    /// Messages kept (the newest is seq).
+    int64_t kept() const { return timing || seq < 0 ? 0 : std::min<int64_t>(seq + 1, kHistory); }
+  };
+  Outgoing& outgoing(ChannelId channel);
+  /// Adds a channel's first message to the name-ordered list.
+  void noteFirst(ChannelId channel, Outgoing& o) {
+    if (o.seq == 0) addByName(channel);
+  }
+  void addByName(ChannelId channel);
+  void send(ChannelId channel, const std::string& bytes);
   /// One transmission, retried up to kSendAttempts; false (and counted) if all were refused.
-  bool transmit(const std::string& channel, const void* data, std::size_t size);
-  void onResendRequest(const lcm::ReceiveBuffer* rbuf, const std::string& channel);
+  bool transmit(ChannelId channel, const void* data, std::size_t size);
+  static void onResendRequest(void* self, ChannelId channel, const lcm::ReceiveBuffer* rbuf);
   void serveResendRequest(const lcm::ReceiveBuffer* rbuf);
 
-  lcm::LCM& lcm_;
+  BusRef bus_;
+  ChannelCache channel_;
   std::string name_;
+  ChannelId resend_channel_;
   int64_t run_id_;
-  SeqMap last_seq_;
-  std::map<std::string, std::deque<std::string>> history_;
-  lcm::Subscription* resend_sub_ = nullptr;
+  std::vector<Outgoing> out_;  ///< by channel id
+  std::vector<ChannelId> by_name_;
+  std::string scratch_;        ///< encodes timing-dependent messages
+  int resend_sub_ = -1;
   long resends_served_ = 0, resend_requests_ = 0, failed_sends_ = 0, refused_attempts_ = 0, rejected_requests_ = 0;
   int64_t drop_one_in_ = 0, first_transmissions_ = 0;
 };
@@ -161,26 +253,24 @@ class Publisher {
 /// hears channels that expectedTypeOf() does not know (LCM_SELF_TEST, other tools') unchecked,
 /// as before; a new runtime channel belongs in expectedTypeOf() (bus.cpp), a vehicle's channel
 /// is declared by its package (registerChannel<Msg>).
+/// A typed message is decoded once, on arrival (that decode is its check), into a message kept
+/// by its subscription; held or gated, it waits decoded, and its handler gets that message.
 class Inbox {
  public:
-  explicit Inbox(lcm::LCM& lcm) : lcm_(lcm) {}
+  explicit Inbox(BusRef bus) : bus_(bus), channel_(*bus) {}
   ~Inbox();
   Inbox(const Inbox&) = delete;
   Inbox& operator=(const Inbox&) = delete;
 
   template <typename Msg>
   void on(const std::string& channel, std::function<void(const Msg&)> handler) {
-    auto decode = [handler](const lcm::ReceiveBuffer* rbuf) {
-      Msg msg;
-      // Checked on arrival (checkMessage), so this cannot fail; a message that still does
-      // not decode is dropped rather than handed on half-filled.
-      if (msg.decode(rbuf->data, 0, static_cast<int>(rbuf->data_size)) < 0) return;
-      handler(msg);
-    };
-    add(channel, std::move(decode), Check{Msg::getHash(), &decodesAs<Msg>});
+    add(channel, std::make_unique<Typed<Msg>>(std::move(handler)));
   }
   /// Every channel (the logger): the raw bytes, in per-channel order.
   void onAny(std::function<void(const std::string&, const lcm::ReceiveBuffer*)> handler);
+  /// The same with the channel's id on bus() as well.
+  using RawHandler = std::function<void(ChannelId, const std::string&, const lcm::ReceiveBuffer*)>;
+  void onEvery(RawHandler handler);
   /// Called after each message, whatever its channel (participants re-check their barrier).
   void afterEach(std::function<void()> f) { after_each_ = std::move(f); }
   /// Messages of another run (another run id on the same LCM URL) are dropped and counted.
@@ -203,14 +293,22 @@ class Inbox {
   /// never depends on how fast the network was. The tick channel itself is never gated.
   void gate(const std::string& ungated_channel) {
     gated_ = true;
-    ungated_ = ungated_channel;
+    ungated_ = channel_(ungated_channel);
   }
-  /// Delivers the held messages with seq <= covered[channel] (channels absent: none).
-  void release(const std::map<std::string, int64_t>& covered);
+  /// Delivers the held messages with seq <= covered[channel id] (channels beyond the array,
+  /// or -1: none).
+  void release(const std::vector<int64_t>& covered);
 
   bool subscribesTo(const std::string& channel) const;
+  bool subscribesTo(ChannelId channel) const {
+    return any_ || (static_cast<std::size_t>(channel) < in_.size() && in_[static_cast<std::size_t>(channel)].typed);
+  }
   /// Last sequence number delivered in order on a channel (-1: none).
   int64_t lastSeq(const std::string& channel) const;
+  int64_t lastSeq(ChannelId channel) const {
+    return static_cast<std::size_t>(channel) < in_.size() ? in_[static_cast<std::size_t>(channel)].delivered : -1;
+  }
+  Transport& bus() const { return *bus_; }
   /// Messages that had to be requested again (repaired gaps).
   int64_t repairedGaps() const { return repaired_; }
   /// Channels with messages held back behind a gap, e.g. "SENSOR_JOINT: waiting for seq 41".
@@ -220,43 +318,96 @@ class Inbox {
   bool hasOpenGaps() const;
 
  private:
-  struct Track {
-    int64_t delivered = -1;
-    std::map<int64_t, std::string> held;  ///< seq -> bytes, ahead of a gap
+  /// A typed subscription: its handler and the decoded messages waiting (held or gated).
+  struct TypedBase {
+    virtual ~TypedBase() = default;
+    /// Decodes the bytes into a free message; its index, or -1 if they do not decode exactly.
+    virtual int decode(const void* data, std::size_t size) = 0;
+    /// Hands message `slot` to the handler, then frees it.
+    virtual void deliver(int slot) = 0;
+    virtual void free(int slot) = 0;
+    virtual int64_t hash() const = 0;
   };
-  struct Check {
+  template <typename Msg>
+  struct Typed final : TypedBase {
+    explicit Typed(std::function<void(const Msg&)> h) : handler(std::move(h)) {}
+    int decode(const void* data, std::size_t size) override {
+      int slot;
+      if (!spare.empty()) {
+        slot = spare.back();
+        spare.pop_back();
+      } else {
+        slot = static_cast<int>(messages.size());
+        messages.push_back(std::make_unique<Msg>());
+      }
+      bool ok = false;
+      try {
+        ok = messages[static_cast<std::size_t>(slot)]->decode(data, 0, static_cast<int>(size)) == static_cast<int>(size);
+      } catch (const std::exception&) {  // an absurd array count: bad_alloc / length_error
+      }
+      if (ok) return slot;
+      spare.push_back(slot);
+      return -1;
+    }
+    void deliver(int slot) override {
+      struct Free {  // even if the handler throws
+        Typed& t;
+        int slot;
+        ~Free() { t.spare.push_back(slot); }
+      } free_after{*this, slot};
+      handler(*messages[static_cast<std::size_t>(slot)]);
+    }
+    void free(int slot) override { spare.push_back(slot); }
+    int64_t hash() const override { return Msg::getHash(); }
+    std::function<void(const Msg&)> handler;
+    std::vector<std::unique_ptr<Msg>> messages;
+    std::vector<int> spare;
+  };
+  /// One channel's state, indexed by channel id.
+  struct Incoming {
+    std::unique_ptr<TypedBase> typed;
+    int64_t delivered = -1;
+    int8_t kind = -1;    ///< raw listener: -1 not looked up yet, 0 not an aerocosim channel, 1 checked
+    int8_t timing = -1;  ///< channels::isTimingDependent (-1: not looked up yet)
+    int8_t resend = -1;  ///< a RESEND_* channel (-1: not looked up yet)
     int64_t hash = 0;
     bool (*decodes)(const void*, std::size_t) = nullptr;
+    std::map<int64_t, std::pair<int, std::string>> held;  ///< seq -> (slot, or raw bytes), ahead of a gap
   };
-  void add(const std::string& channel, std::function<void(const lcm::ReceiveBuffer*)> f, Check check);
-  void handle(const lcm::ReceiveBuffer* rbuf, const std::string& channel);
-  void handleChecked(const lcm::ReceiveBuffer* rbuf, const std::string& channel);
-  void deliver(const lcm::ReceiveBuffer* rbuf, const std::string& channel);
-  /// False (and counted, reported) if the message must not go further.
-  bool accept(const lcm::ReceiveBuffer* rbuf, const std::string& channel);
-  void reject(const std::string& channel, Reject why, std::size_t size);
+  /// A message waiting for its barrier (gated): decoded, in its subscription's slot.
+  struct Gated {
+    ChannelId channel;
+    int64_t seq;
+    int slot;
+  };
+  void add(const std::string& channel, std::unique_ptr<TypedBase> typed);
+  Incoming& incoming(ChannelId channel);
+  static void onMessage(void* self, ChannelId channel, const lcm::ReceiveBuffer* rbuf);
+  void handle(ChannelId channel, const lcm::ReceiveBuffer* rbuf);
+  void handleChecked(ChannelId channel, const lcm::ReceiveBuffer* rbuf);
+  /// Hands on an accepted message: slot >= 0 its decoded message (typed), else the raw bytes.
+  void deliver(ChannelId channel, Incoming& in, int slot, const lcm::ReceiveBuffer* rbuf, int64_t seq);
+  /// The check of checkMessage() for this channel; on success `slot` is the decoded message
+  /// of a typed channel (-1 for a raw listener). False (and counted, reported) if refused.
+  bool accept(ChannelId channel, Incoming& in, const lcm::ReceiveBuffer* rbuf, int& slot);
+  void reject(ChannelId channel, Reject why, std::size_t size);
 
-  lcm::LCM& lcm_;
-  std::vector<lcm::Subscription*> subs_;
-  std::map<std::string, std::function<void(const lcm::ReceiveBuffer*)>> typed_;
-  std::map<std::string, Check> checks_;  ///< typed channels: their type
+  BusRef bus_;
+  ChannelCache channel_;
+  std::vector<int> subs_;
+  std::vector<Incoming> in_;  ///< by channel id
   std::map<std::string, std::array<int64_t, kRejectReasons>> rejected_;
   std::array<bool, kRejectReasons> reported_{};
-  std::function<void(const std::string&, const lcm::ReceiveBuffer*)> any_;
+  RawHandler any_;
   std::function<void()> after_each_;
   std::function<void(const std::string&, int64_t, int64_t)> request_resend_;
-  std::map<std::string, Track> tracks_;
   int64_t repaired_ = 0;
   int64_t run_id_ = -1, foreign_ = 0;
   int64_t lose_one_in_ = 0, received_ = 0;
   bool gated_ = false;
-  std::string ungated_;
-  struct Gated {
-    std::string channel;
-    int64_t seq;
-    std::string bytes;
-  };
-  std::deque<Gated> waiting_;
+  ChannelId ungated_ = -1;
+  std::vector<Gated> waiting_;  ///< in arrival order (capacity kept)
+  std::vector<Gated> later_;    ///< release()'s scratch
 };
 
 }  // namespace aerocosim

@@ -18,18 +18,6 @@ double secondsSince(WallClock::time_point t) {
   return std::chrono::duration<double>(WallClock::now() - t).count();
 }
 
-void fillSeqs(const SeqMap& seqs, const std::string& skip_prefix, int32_t& n, std::vector<std::string>& names,
-              std::vector<int64_t>& last) {
-  names.clear();
-  last.clear();
-  for (const auto& [ch, seq] : seqs) {
-    if (channels::startsWith(ch, skip_prefix)) continue;
-    names.push_back(ch);
-    last.push_back(seq);
-  }
-  n = static_cast<int32_t>(names.size());
-}
-
 }  // namespace
 
 health_t busHealth(const std::string& participant, const Inbox& inbox, const Publisher& publisher) {
@@ -47,25 +35,25 @@ health_t busHealth(const std::string& participant, const Inbox& inbox, const Pub
 
 // ---------------------------------------------------------------- participant
 
-LockstepParticipant::LockstepParticipant(lcm::LCM& lcm, std::string name, Schedule schedule,
+LockstepParticipant::LockstepParticipant(BusRef bus, std::string name, Schedule schedule,
                                          const Scenario& scenario, Listen listen)
     : name_(std::move(name)),
       schedule_(schedule),
       timeout_s_(scenario.lockstep.timeout_s),
-      inbox_(lcm),
-      publisher_(lcm, name_, runIdOf(scenario)),
-      done_channel_(channels::forParticipant(channels::kDonePrefix, name_)),
-      hello_channel_(channels::forParticipant(channels::kHelloPrefix, name_)),
-      health_channel_(channels::forParticipant(channels::kHealthPrefix, name_)),
+      inbox_(bus),
+      publisher_(bus, name_, runIdOf(scenario)),
+      tick_channel_(bus->channelId(channels::kTick)),
+      done_channel_(bus->channelId(channels::forParticipant(channels::kDonePrefix, name_))),
+      hello_channel_(bus->channelId(channels::forParticipant(channels::kHelloPrefix, name_))),
+      health_channel_(bus->channelId(channels::forParticipant(channels::kHealthPrefix, name_))),
       n_ticks_(scenario.numTicks()),
       health_every_(std::max<int64_t>(1, std::llround(scenario.rates.plant_hz))) {
   if (listen == Listen::Everything) {
-    inbox_.onAny([this](const std::string& channel, const lcm::ReceiveBuffer* rbuf) {
-      onRawMessage(channel, rbuf);
-      if (channel == channels::kTick) {
-        tick_t t;
-        if (t.decode(rbuf->data, 0, rbuf->data_size) < 0) throw LockstepError(name_ + ": cannot decode TICK");
-        onTickMessage(t);
+    inbox_.onEvery([this, tick = tick_t{}](ChannelId id, const std::string&, const lcm::ReceiveBuffer* rbuf) mutable {
+      onRawMessage(id, rbuf);
+      if (id == tick_channel_) {
+        if (tick.decode(rbuf->data, 0, rbuf->data_size) < 0) throw LockstepError(name_ + ": cannot decode TICK");
+        onTickMessage(tick);
       }
     });
   } else {
@@ -102,9 +90,9 @@ void LockstepParticipant::poll() {
     if (has_pending_ && now - last_progress_ > kRepairAfter) {
       // A barrier we cannot reach: the messages after our last one never came.
       for (int i = 0; i < pending_.n_channels; ++i) {
-        const std::string& ch = pending_.channel[i];
+        const ChannelId ch = pending_ids_[static_cast<std::size_t>(i)];
         if (inbox_.subscribesTo(ch) && inbox_.lastSeq(ch) < pending_.last_seq[i])
-          publisher_.requestResend(ch, inbox_.lastSeq(ch) + 1, pending_.last_seq[i]);
+          publisher_.requestResend(pending_.channel[i], inbox_.lastSeq(ch) + 1, pending_.last_seq[i]);
       }
       last_repair_ = now;
     }
@@ -119,7 +107,8 @@ void LockstepParticipant::poll() {
     std::ostringstream msg;
     msg << name_ << ": ";
     if (has_pending_) {
-      const std::string ch = missingInput(pending_);
+      const int i = missingInput();
+      const std::string ch = i < 0 ? std::string() : pending_.channel[i];
       msg << "tick " << pending_.header.tick << " waits " << timeout_s_ << " s for " << ch << " (have seq "
           << inbox_.lastSeq(ch) << "; " << (inbox_.pendingGaps().empty() ? "no gap" : inbox_.pendingGaps()) << ")";
     } else {
@@ -139,25 +128,35 @@ void LockstepParticipant::onTickMessage(const tick_t& tick) {
   started_ = true;
   last_progress_ = WallClock::now();
   if (!tick.final_tick && !schedule_.at(tick.header.tick)) return;
-  pending_ = tick;
+  pending_ = tick;  // a copy that reuses pending_'s strings and arrays
+  resolvePendingChannels();
   has_pending_ = true;
 }
 
-std::string LockstepParticipant::missingInput(const tick_t& tick) const {
-  for (int i = 0; i < tick.n_channels; ++i) {
-    const std::string& ch = tick.channel[i];
-    if (inbox_.subscribesTo(ch) && inbox_.lastSeq(ch) < tick.last_seq[i]) return ch;
+void LockstepParticipant::resolvePendingChannels() {
+  if (pending_.channel == pending_names_) return;  // the usual case: the same channels as the last tick
+  pending_names_ = pending_.channel;
+  pending_ids_.clear();
+  for (const auto& ch : pending_names_) pending_ids_.push_back(inbox_.bus().channelId(ch));
+}
+
+int LockstepParticipant::missingInput() const {
+  for (int i = 0; i < pending_.n_channels; ++i) {
+    const ChannelId ch = pending_ids_[static_cast<std::size_t>(i)];
+    if (inbox_.subscribesTo(ch) && inbox_.lastSeq(ch) < pending_.last_seq[i]) return i;
   }
-  return {};
+  return -1;
 }
 
 void LockstepParticipant::tryAct() {
   if (!has_pending_ || finished_) return;
-  if (!missingInput(pending_).empty()) return;
+  if (missingInput() >= 0) return;
   has_pending_ = false;
-  SeqMap covered;
-  for (int i = 0; i < pending_.n_channels; ++i) covered[pending_.channel[i]] = pending_.last_seq[i];
-  inbox_.release(covered);
+  std::fill(covered_.begin(), covered_.end(), -1);
+  covered_.resize(inbox_.bus().channelCount(), -1);
+  for (int i = 0; i < pending_.n_channels; ++i)
+    covered_[static_cast<std::size_t>(pending_ids_[static_cast<std::size_t>(i)])] = pending_.last_seq[i];
+  inbox_.release(covered_);
   const int64_t tick = pending_.header.tick;
   noteProgress(tick);
   stallIfInjected(name_, tick);
@@ -169,10 +168,23 @@ void LockstepParticipant::tryAct() {
     finished_ = true;
     finished_at_ = WallClock::now();
   }
-  done_t d;
-  d.participant = name_;
-  fillSeqs(publisher_.lastSeq(), channels::kHelloPrefix, d.n_channels, d.channel, d.last_seq);
-  publisher_.publish(done_channel_, d, pending_.header.tick, pending_.header.sim_time_ns);
+  // What we published so far (hellos aside): the names only change when a channel is added.
+  if (done_version_ != publisher_.version()) {
+    done_version_ = publisher_.version();
+    done_ids_.clear();
+    done_.channel.clear();
+    for (ChannelId id : publisher_.channelsByName()) {
+      const std::string& ch = inbox_.bus().channelName(id);
+      if (channels::startsWith(ch, channels::kHelloPrefix)) continue;
+      done_ids_.push_back(id);
+      done_.channel.push_back(ch);
+    }
+    done_.n_channels = static_cast<int32_t>(done_ids_.size());
+    done_.last_seq.resize(done_ids_.size());
+    done_.participant = name_;
+  }
+  for (std::size_t i = 0; i < done_ids_.size(); ++i) done_.last_seq[i] = publisher_.lastSeq(done_ids_[i]);
+  publisher_.publish(done_channel_, done_, pending_.header.tick, pending_.header.sim_time_ns);
   last_progress_ = WallClock::now();
 }
 
@@ -189,32 +201,42 @@ void LockstepParticipant::publishHealth(int64_t tick, int64_t sim_time_ns) {
 
 LockstepMaster::LockstepMaster(Inbox& inbox, Publisher& publisher, std::vector<std::string> participants,
                                double timeout_s)
-    : inbox_(inbox), publisher_(publisher), timeout_s_(timeout_s) {
+    : inbox_(inbox), publisher_(publisher), tick_channel_(inbox.bus().channelId(channels::kTick)), timeout_s_(timeout_s) {
   inbox_.expectRun(publisher_.runId());
   inbox_.onGap([this](const std::string& ch, int64_t first, int64_t last) { publisher_.requestResend(ch, first, last); });
+  peers_.reserve(participants.size());
   for (const auto& name : participants) {
-    peers_.push_back(Peer{name, {}, false, -1, {}});
-    inbox_.on<hello_t>(channels::forParticipant(channels::kHelloPrefix, name), [this](const hello_t& h) {
-      Peer* p = find(h.participant);
-      if (!p || p->present) return;
+    const std::string done = channels::forParticipant(channels::kDonePrefix, name);
+    peers_.push_back(Peer{name, inbox_.bus().channelId(done), {}, false, -1, {}, {}, {}});
+    const std::size_t i = peers_.size() - 1;
+    inbox_.on<hello_t>(channels::forParticipant(channels::kHelloPrefix, name), [this, i](const hello_t& h) {
+      Peer& p = peers_[i];
+      if (h.participant != p.name || p.present) return;
       if (h.period_ticks < 1) throw LockstepError(h.participant + ": hello with period " + std::to_string(h.period_ticks));
-      p->present = true;
-      p->schedule = Schedule{h.period_ticks, h.offset_ticks};
+      p.present = true;
+      p.schedule = Schedule{h.period_ticks, h.offset_ticks};
     });
-    inbox_.on<done_t>(channels::forParticipant(channels::kDonePrefix, name), [this](const done_t& d) {
-      Peer* p = find(d.participant);
-      if (!p) return;
-      p->last_done_tick = d.header.tick;
-      for (int i = 0; i < d.n_channels; ++i) p->published[d.channel[i]] = d.last_seq[i];
-    });
+    inbox_.on<done_t>(done, [this, i](const done_t& d) { onDone(peers_[i], d); });
   }
   since_ = WallClock::now();
 }
 
-LockstepMaster::Peer* LockstepMaster::find(const std::string& name) {
-  for (auto& p : peers_)
-    if (p.name == name) return &p;
-  return nullptr;
+void LockstepMaster::onDone(Peer& p, const done_t& d) {
+  if (d.participant != p.name) return;
+  p.last_done_tick = d.header.tick;
+  if (d.channel != p.done_names) {  // a channel was added (rare): resolve the names again
+    p.done_names = d.channel;
+    p.done_ids.clear();
+    for (const auto& ch : d.channel) p.done_ids.push_back(inbox_.bus().channelId(ch));
+  }
+  for (int i = 0; i < d.n_channels; ++i) {
+    const ChannelId id = p.done_ids[static_cast<std::size_t>(i)];
+    auto it = std::find_if(p.published.begin(), p.published.end(), [&](const auto& e) { return e.first == id; });
+    if (it == p.published.end())
+      p.published.emplace_back(id, d.last_seq[i]);
+    else
+      it->second = d.last_seq[i];
+  }
 }
 
 bool LockstepMaster::allPresent() const {
@@ -230,28 +252,58 @@ bool LockstepMaster::isBarrier(int64_t tick, bool final) const {
   return false;
 }
 
-void LockstepMaster::publishTick(int64_t tick, int64_t sim_time_ns, bool final) {
-  SeqMap barrier = publisher_.lastSeq();
-  for (const auto& p : peers_) {
-    for (const auto& [ch, seq] : p.published) barrier[ch] = seq;
-    const std::string done = channels::forParticipant(channels::kDonePrefix, p.name);
-    if (inbox_.lastSeq(done) >= 0) barrier[done] = inbox_.lastSeq(done);
+void LockstepMaster::setBarrier(ChannelId channel, int64_t seq) {
+  const auto c = static_cast<std::size_t>(channel);
+  if (c >= in_barrier_.size()) {
+    in_barrier_.resize(c + 1, 0);
+    barrier_.resize(c + 1, -1);
   }
-  tick_t t;
+  if (in_barrier_[c] == 0) {
+    const std::string& name = inbox_.bus().channelName(channel);
+    if (channels::startsWith(name, channels::kHelloPrefix)) {
+      in_barrier_[c] = -1;  // start-up chatter, never in a barrier
+    } else {
+      in_barrier_[c] = 1;
+      const auto at = std::lower_bound(order_.begin(), order_.end(), name, [&](ChannelId id, const std::string& n) {
+        return inbox_.bus().channelName(id) < n;
+      });
+      order_.insert(at, channel);
+      names_changed_ = true;
+    }
+  }
+  barrier_[c] = seq;
+}
+
+void LockstepMaster::publishTick(int64_t tick, int64_t sim_time_ns, bool final) {
+  // The barrier: what the plant published, then what each peer reported and its last done_t.
+  for (ChannelId id : publisher_.channelsByName()) setBarrier(id, publisher_.lastSeq(id));
+  for (const auto& p : peers_) {
+    for (const auto& [id, seq] : p.published) setBarrier(id, seq);
+    const int64_t done = inbox_.lastSeq(p.done_channel);
+    if (done >= 0) setBarrier(p.done_channel, done);
+  }
+  tick_t& t = tick_;
   t.final_tick = final ? kTickFinal : kTickNormal;
-  fillSeqs(barrier, channels::kHelloPrefix, t.n_channels, t.channel, t.last_seq);
+  if (names_changed_) {
+    names_changed_ = false;
+    t.channel.clear();
+    for (ChannelId id : order_) t.channel.push_back(inbox_.bus().channelName(id));
+    t.n_channels = static_cast<int32_t>(order_.size());
+    t.last_seq.resize(order_.size());
+  }
+  for (std::size_t i = 0; i < order_.size(); ++i) t.last_seq[i] = barrier_[static_cast<std::size_t>(order_[i])];
   pending_tick_ = tick;
   pending_final_ = final;
   since_ = WallClock::now();
-  publisher_.publish(channels::kTick, t, tick, sim_time_ns);
+  publisher_.publish(tick_channel_, t, tick, sim_time_ns);
 }
 
 bool LockstepMaster::tickComplete() const {
   for (const auto& p : peers_) {
     if (!pending_final_ && !p.schedule.at(pending_tick_)) continue;
     if (p.last_done_tick < pending_tick_) return false;
-    for (const auto& [ch, seq] : p.published)
-      if (inbox_.subscribesTo(ch) && inbox_.lastSeq(ch) < seq) return false;
+    for (const auto& [id, seq] : p.published)
+      if (inbox_.subscribesTo(id) && inbox_.lastSeq(id) < seq) return false;
   }
   return true;
 }
@@ -276,15 +328,14 @@ void LockstepMaster::repairIfStalled() {
   const auto now = WallClock::now();
   if (pending_tick_ < 0 || now - since_ < kRepairAfter || now - last_repair_ < kRepairAfter) return;
   last_repair_ = now;
-  publisher_.republishLatest(channels::kTick);  // receivers drop it if they had it
+  publisher_.republishLatest(tick_channel_);  // receivers drop it if they had it
   for (const auto& p : peers_) {
     if (!pending_final_ && !p.schedule.at(pending_tick_)) continue;
-    if (p.last_done_tick < pending_tick_) {
-      const std::string done = channels::forParticipant(channels::kDonePrefix, p.name);
-      publisher_.requestResend(done, inbox_.lastSeq(done) + 1, -1);
-    }
-    for (const auto& [ch, seq] : p.published)
-      if (inbox_.subscribesTo(ch) && inbox_.lastSeq(ch) < seq) publisher_.requestResend(ch, inbox_.lastSeq(ch) + 1, seq);
+    if (p.last_done_tick < pending_tick_)
+      publisher_.requestResend(inbox_.bus().channelName(p.done_channel), inbox_.lastSeq(p.done_channel) + 1, -1);
+    for (const auto& [id, seq] : p.published)
+      if (inbox_.subscribesTo(id) && inbox_.lastSeq(id) < seq)
+        publisher_.requestResend(inbox_.bus().channelName(id), inbox_.lastSeq(id) + 1, seq);
   }
   inbox_.requestOpenGaps();
 }
@@ -293,8 +344,8 @@ void LockstepMaster::publishShutdown(int64_t tick, int64_t sim_time_ns) {
   tick_t t;
   t.final_tick = kTickShutdown;
   t.n_channels = 0;
-  publisher_.publish(channels::kTick, t, tick, sim_time_ns);
-  publisher_.republishLatest(channels::kTick);  // a lost word only costs the grace period
+  publisher_.publish(tick_channel_, t, tick, sim_time_ns);
+  publisher_.republishLatest(tick_channel_);  // a lost word only costs the grace period
 }
 
 }  // namespace aerocosim

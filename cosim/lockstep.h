@@ -55,7 +55,7 @@ class LockstepParticipant {
   enum class Listen { Subscribed, Everything };
 
   /// The run id and the lockstep settings come from the scenario.
-  LockstepParticipant(lcm::LCM& lcm, std::string name, Schedule schedule, const Scenario& scenario,
+  LockstepParticipant(BusRef bus, std::string name, Schedule schedule, const Scenario& scenario,
                       Listen listen = Listen::Subscribed);
   virtual ~LockstepParticipant() = default;
 
@@ -71,8 +71,13 @@ class LockstepParticipant {
   virtual void onTick(const tick_t& tick) = 0;
   /// After onTick on the final tick (flush files...).
   virtual void onFinal(const tick_t& tick) {}
-  /// Listen::Everything only: every message, raw.
-  virtual void onRawMessage(const std::string& channel, const lcm::ReceiveBuffer* rbuf) {}
+  /// Listen::Everything only: every message, raw (channel: its id on inbox().bus()).
+  virtual void onRawMessage(ChannelId channel, const lcm::ReceiveBuffer* rbuf) {}
+  /// In onTick: the last seq the tick's barrier covers on a channel (-1: none).
+  int64_t covered(ChannelId channel) const {
+    const auto c = static_cast<std::size_t>(channel);
+    return c < covered_.size() ? covered_[c] : -1;
+  }
 
   Inbox& inbox() { return inbox_; }
   Publisher& publisher() { return publisher_; }
@@ -81,8 +86,11 @@ class LockstepParticipant {
   void onTickMessage(const tick_t& tick);
   void tryAct();
   void sayHello();
-  /// First barrier channel whose messages have not all arrived, or empty.
-  std::string missingInput(const tick_t& tick) const;
+  /// Index in the pending tick of the first barrier channel whose messages have not all
+  /// arrived, or -1.
+  int missingInput() const;
+  /// The pending tick's channel ids (resolved again only when its list of names changes).
+  void resolvePendingChannels();
   /// HEALTH_<NAME>: this participant's bus counts, once a second of sim time and on its last
   /// tick before the final one (so the final barrier covers it and the log holds it).
   void publishHealth(int64_t tick, int64_t sim_time_ns);
@@ -92,10 +100,16 @@ class LockstepParticipant {
   double timeout_s_;
   Inbox inbox_;
   Publisher publisher_;
-  std::string done_channel_, hello_channel_, health_channel_;
+  ChannelId tick_channel_, done_channel_, hello_channel_, health_channel_;
   int64_t n_ticks_, health_every_, last_health_tick_ = INT64_MIN / 2;
   bool started_ = false, finished_ = false, has_pending_ = false, shutdown_ = false;
   tick_t pending_;
+  std::vector<std::string> pending_names_;  ///< the names pending_ids_ were resolved from
+  std::vector<ChannelId> pending_ids_;
+  std::vector<int64_t> covered_;            ///< by channel id: what the acted-on tick covers
+  done_t done_;                             ///< reused: its names change only with the channels
+  int64_t done_version_ = -1;
+  std::vector<ChannelId> done_ids_;
   int64_t last_tick_seen_ = -1;
   WallClock::time_point last_progress_, last_hello_, last_repair_, finished_at_;
 };
@@ -127,16 +141,28 @@ class LockstepMaster {
  private:
   struct Peer {
     std::string name;
+    ChannelId done_channel = -1;
     Schedule schedule;
     bool present = false;
     int64_t last_done_tick = -1;
-    SeqMap published;  ///< from its latest done_t
+    /// From its done_t's (cumulative): channel ids and their last seqs, in first-seen order.
+    std::vector<std::pair<ChannelId, int64_t>> published;
+    std::vector<std::string> done_names;  ///< the names of its last done_t, resolved to done_ids
+    std::vector<ChannelId> done_ids;
   };
-  Peer* find(const std::string& name);
+  void onDone(Peer& p, const done_t& d);
+  /// Puts a channel's seq into the barrier (a new channel takes its place in name order).
+  void setBarrier(ChannelId channel, int64_t seq);
 
   Inbox& inbox_;
   Publisher& publisher_;
   std::vector<Peer> peers_;
+  ChannelId tick_channel_;
+  std::vector<int64_t> barrier_;      ///< by channel id
+  std::vector<int8_t> in_barrier_;    ///< by channel id: 1 in the barrier, -1 never (HELLO_*), 0 not yet
+  std::vector<ChannelId> order_;      ///< the barrier's channels in name order (as tick_t lists them)
+  bool names_changed_ = true;
+  tick_t tick_;                       ///< reused: its names change only with the channels
   double timeout_s_;
   int64_t pending_tick_ = -1;
   bool pending_final_ = false;

@@ -32,10 +32,10 @@ bool runProcessLoop(lcm::LCM& lcm, const Driven& component) {
   return true;
 }
 
-bool runInProcessLoop(lcm::LCM& lcm, const std::vector<Driven>& components) {
+bool runInProcessLoop(Transport& bus, const std::vector<Driven>& components) {
   for (;;) {
     if (g_stop_requested) return false;
-    while (aerocosim::handleTimeout(lcm, 0) > 0) {
+    while (aerocosim::handleTimeout(bus, 0) > 0) {
     }
     bool all_done = true;
     for (const auto& c : components) {

@@ -5,6 +5,8 @@
 
 #include <lcm/lcm-cpp.hpp>
 
+#include "cosim/transport.h"
+
 #include <atomic>
 #include <functional>
 #include <string>
@@ -28,7 +30,8 @@ struct Driven {
 /// One process: waits for messages (a few ms at most), polls, and beats (cosim/progress.h).
 /// Returns false if stopped by a signal.
 bool runProcessLoop(lcm::LCM& lcm, const Driven& component);
-/// All components on one memq bus: drains the queue, polls everyone, until all are done.
-bool runInProcessLoop(lcm::LCM& lcm, const std::vector<Driven>& components);
+/// All components on one in-process bus (a DirectTransport, or memq wrapped): drains the
+/// queue, polls everyone, until all are done.
+bool runInProcessLoop(Transport& bus, const std::vector<Driven>& components);
 
 }  // namespace aerocosim

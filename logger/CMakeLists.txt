@@ -1,4 +1,4 @@
-add_library(aerocosim_logger logger_component.cpp)
+add_library(aerocosim_logger logger_component.cpp log_writer.cpp)
 target_include_directories(aerocosim_logger PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(aerocosim_logger PUBLIC aerocosim_cosim)
 add_executable(aerocosim-logger main.cpp)

@@ -8,38 +8,43 @@
 
 #include <lcm/lcm-cpp.hpp>
 
-#include <deque>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "cosim/lockstep.h"
 #include "cosim/scenario.h"
+#include "logger/log_writer.h"
 
 namespace aerocosim {
 
 class LoggerComponent : public LockstepParticipant {
  public:
   /// Writes to log_path (created; an existing file is an error, nothing is overwritten).
-  LoggerComponent(lcm::LCM& lcm, const Scenario& scenario, const std::string& log_path);
+  LoggerComponent(BusRef bus, const Scenario& scenario, const std::string& log_path);
   int64_t eventsWritten() const { return events_; }
 
  private:
+  /// A message waiting for a barrier to cover it; the pool's buffers keep their capacity.
   struct Held {
-    std::string channel;
-    int64_t seq;
-    int64_t utime;
-    std::string bytes;
+    ChannelId channel = -1;
+    int64_t seq = 0;
+    int64_t utime = 0;
+    std::vector<char> bytes;
+    std::size_t size = 0;
   };
-  void onTick(const tick_t& tick) override { writeCovered(tick); }
+  void onTick(const tick_t& tick) override { writeCovered(); }
   void onFinal(const tick_t& tick) override;
-  void onRawMessage(const std::string& channel, const lcm::ReceiveBuffer* rbuf) override;
+  void onRawMessage(ChannelId channel, const lcm::ReceiveBuffer* rbuf) override;
   /// Writes, in arrival order, the held messages the tick's barrier covers.
-  void writeCovered(const tick_t& tick);
+  void writeCovered();
   void write(const Held& h);
 
-  std::deque<Held> held_;
+  std::vector<Held> held_;  ///< [0, n_held_) wait, in arrival order; the rest are spare buffers
+  std::size_t n_held_ = 0;
+  std::vector<int8_t> skip_;  ///< by channel id: 1 timing chatter (never logged), 0 logged, -1 not looked up
   std::string path_;
-  std::unique_ptr<lcm::LogFile> log_;
+  std::unique_ptr<LogWriter> log_;
   WallClock::time_point last_flush_ = WallClock::now();
   int64_t events_ = 0;
 };

@@ -17,7 +17,7 @@
 
 namespace aerocosim {
 
-PlantComponent::PlantComponent(lcm::LCM& lcm, const Scenario& scenario, std::vector<std::string> participants)
+PlantComponent::PlantComponent(BusRef bus, const Scenario& scenario, std::vector<std::string> participants)
     : scenario_(scenario),
       model_(scenario.vehiclePackage().makePlant(scenario)),
       nx_(model_->stateSize()),
@@ -25,8 +25,10 @@ PlantComponent::PlantComponent(lcm::LCM& lcm, const Scenario& scenario, std::vec
       n_ticks_(scenario.numTicks()),
       step_ns_(scenario.stepNanoseconds()),
       health_every_(std::max<int64_t>(1, std::llround(scenario.rates.plant_hz))),
-      inbox_(lcm),
-      pub_(lcm, "plant", runIdOf(scenario)),
+      inbox_(bus),
+      pub_(bus, "plant", runIdOf(scenario)),
+      state_channel_(bus->channelId(channels::kPlantState)),
+      health_channel_(bus->channelId(channels::kHealth)),
       master_(inbox_, pub_, std::move(participants), scenario.lockstep.timeout_s) {
   command_line_ = launchCommandLine({});  // the launch `aerocosim run` recorded, if any
   pub_.dropOneIn(scenario.lockstep.drop_one_in);
@@ -57,7 +59,16 @@ PlantComponent::PlantComponent(lcm::LCM& lcm, const Scenario& scenario, std::vec
       }
       return;
     }
-    commands_.push_back(Command{c.header.tick + scenario_.controller_delay_ticks, c.u});
+    if (commands_count_ == commands_.size()) {  // full: grow, keeping the order (start-up only)
+      std::vector<Command> bigger(std::max<std::size_t>(8, 2 * commands_.size()));
+      for (std::size_t i = 0; i < commands_count_; ++i)
+        bigger[i] = std::move(commands_[(commands_head_ + i) % commands_.size()]);
+      commands_.swap(bigger);
+      commands_head_ = 0;
+    }
+    Command& next = commands_[(commands_head_ + commands_count_++) % commands_.size()];
+    next.apply_tick = c.header.tick + scenario_.controller_delay_ticks;
+    next.u.assign(c.u.begin(), c.u.end());
   });
   x_.assign(nx_, 0.0);
   u_cmd_.assign(nu_, 0.0);
@@ -156,9 +167,10 @@ void PlantComponent::runToBarrier() {
 void PlantComponent::step() {
   // The command in force over [t_k, t_k+1]: the latest one whose application tick has come.
   bool changed = false;
-  while (!commands_.empty() && commands_.front().apply_tick <= tick_) {
-    u_cmd_ = commands_.front().u;
-    commands_.pop_front();
+  while (commands_count_ > 0 && commands_[commands_head_].apply_tick <= tick_) {
+    u_cmd_.assign(commands_[commands_head_].u.begin(), commands_[commands_head_].u.end());
+    commands_head_ = (commands_head_ + 1) % commands_.size();
+    --commands_count_;
     changed = true;
   }
   if (changed) {
@@ -191,11 +203,11 @@ void PlantComponent::publishEvent(const std::string& kind, const std::string& de
 void PlantComponent::publishState() {
   plant_state_t& m = state_msg_;  // reused: its arrays keep their capacity
   m.nu = nu_;
-  m.u_cmd = u_cmd_;
-  m.u_applied = u_applied_;
-  m.saturated = saturated_;
+  m.u_cmd.assign(u_cmd_.begin(), u_cmd_.end());
+  m.u_applied.assign(u_applied_.begin(), u_applied_.end());
+  m.saturated.assign(saturated_.begin(), saturated_.end());
   model_->fillState(x_.data(), u_applied_.data(), m);
-  pub_.publish(channels::kPlantState, m, tick_, tick_ * step_ns_);
+  pub_.publish(state_channel_, m, tick_, tick_ * step_ns_);
 }
 
 void PlantComponent::publishHealth(const std::string& status) {
@@ -207,7 +219,7 @@ void PlantComponent::publishHealth(const std::string& status) {
   h.n_ticks = n_ticks_;
   h.rejected_commands = rejected_commands_;
   h.status = status;
-  pub_.publish(channels::kHealth, h, tick_, tick_ * step_ns_);
+  pub_.publish(health_channel_, h, tick_, tick_ * step_ns_);
 }
 
 PlantReport PlantComponent::report() const {

@@ -29,7 +29,7 @@ struct PlantReport {
 class PlantComponent {
  public:
   /// participants: names that must say hello before tick 0 (e.g. sensor, controller, logger).
-  PlantComponent(lcm::LCM& lcm, const Scenario& scenario, std::vector<std::string> participants);
+  PlantComponent(BusRef bus, const Scenario& scenario, std::vector<std::string> participants);
 
   /// Advances as far as the protocol allows; throws LockstepError on a timeout.
   void poll();
@@ -68,6 +68,7 @@ class PlantComponent {
   int64_t n_ticks_, step_ns_, health_every_;
   Inbox inbox_;
   Publisher pub_;
+  ChannelId state_channel_, health_channel_;
   LockstepMaster master_;
   std::unique_ptr<OdeIntegrator> integrator_;
   std::vector<double> x_;  ///< the model's state
@@ -76,7 +77,10 @@ class PlantComponent {
   int64_t rejected_commands_ = 0;
   std::string failure_;  ///< commands of the wrong size or not finite (held the last valid one)
   plant_state_t state_msg_;
-  std::deque<Command> commands_;
+  /// Commands not yet applied, oldest first: a ring whose vectors keep their capacity (no
+  /// allocation per command).
+  std::vector<Command> commands_;
+  std::size_t commands_head_ = 0, commands_count_ = 0;
   int64_t tick_ = 0;
   Phase phase_ = Phase::WaitHellos;
   WallClock::time_point wall_start_, wall_end_;

@@ -12,11 +12,11 @@ Schedule SensorComponent::scheduleFor(const Scenario& s, const MeasurementMap& s
   return Schedule{std::max<int64_t>(1, static_cast<int64_t>(std::floor(s.rates.plant_hz / fastest + 1e-9))), 0};
 }
 
-SensorComponent::SensorComponent(lcm::LCM& lcm, const Scenario& scenario)
-    : SensorComponent(lcm, scenario, scenario.vehiclePackage().makeSensors(scenario)) {}
+SensorComponent::SensorComponent(BusRef bus, const Scenario& scenario)
+    : SensorComponent(bus, scenario, scenario.vehiclePackage().makeSensors(scenario)) {}
 
-SensorComponent::SensorComponent(lcm::LCM& lcm, const Scenario& scenario, std::unique_ptr<MeasurementMap> sensors)
-    : LockstepParticipant(lcm, "sensor", scheduleFor(scenario, *sensors), scenario), sensors_(std::move(sensors)) {
+SensorComponent::SensorComponent(BusRef bus, const Scenario& scenario, std::unique_ptr<MeasurementMap> sensors)
+    : LockstepParticipant(bus, "sensor", scheduleFor(scenario, *sensors), scenario), sensors_(std::move(sensors)) {
   inbox().on<plant_state_t>(channels::kPlantState, [this](const plant_state_t& m) {
     latest_ = m;
     has_state_ = true;

@@ -13,12 +13,12 @@ namespace aerocosim {
 
 class SensorComponent : public LockstepParticipant {
  public:
-  SensorComponent(lcm::LCM& lcm, const Scenario& scenario);
+  SensorComponent(BusRef bus, const Scenario& scenario);
   /// Ticks between sensor actions: the plant rate over the fastest sensor rate.
   static Schedule scheduleFor(const Scenario& s, const MeasurementMap& sensors);
 
  private:
-  SensorComponent(lcm::LCM& lcm, const Scenario& scenario, std::unique_ptr<MeasurementMap> sensors);
+  SensorComponent(BusRef bus, const Scenario& scenario, std::unique_ptr<MeasurementMap> sensors);
   void onTick(const tick_t& tick) override;
 
   std::unique_ptr<MeasurementMap> sensors_;

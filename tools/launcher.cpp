@@ -112,13 +112,12 @@ void printProgress(const PlantReport& r, int64_t n_ticks, double step_s) {
 // ------------------------------------------------------------------ in one process
 
 void runInProcess(const Scenario& s, const std::string& dir, bool progress, double pace) {
-  lcm::LCM lcm("memq://");
-  if (!lcm.good()) throw RunError("cannot open LCM memq://", 1);
-  PlantComponent plant(lcm, s, kParticipants);
+  DirectTransport bus;  // delivery by function call, memq's order: the same payloads as memq://
+  PlantComponent plant(bus, s, kParticipants);
   plant.setPace(pace);
-  SensorComponent sensor(lcm, s);
-  ControllerComponent controller(lcm, s);
-  LoggerComponent logger(lcm, s, logPathOf(dir));
+  SensorComponent sensor(bus, s);
+  ControllerComponent controller(bus, s);
+  LoggerComponent logger(bus, s, logPathOf(dir));
   auto last_print = WallClock::now();
   auto plantPoll = [&] {
     plant.poll();
@@ -133,7 +132,7 @@ void runInProcess(const Scenario& s, const std::string& dir, bool progress, doub
       {"controller", [&] { controller.poll(); }, [&] { return controller.finished(); }},
       {"logger", [&] { logger.poll(); }, [&] { return logger.finished(); }},
   };
-  const bool completed = runInProcessLoop(lcm, all);
+  const bool completed = runInProcessLoop(bus, all);
   if (progress) std::fprintf(stderr, "\n");
   if (!completed) throw RunError("run stopped by a signal", stoppedBySignalCode());
   if (!plant.failure().empty()) throw RunError("the run was stopped: " + plant.failure(), 1);

@@ -1,0 +1,127 @@
+#pragma once
+/// @file
+/// What the bus (cosim/bus.h) sends and receives through: raw bytes on named channels. Two
+/// implementations behind one seam:
+///  - LcmTransport: an lcm::LCM (udpm:// between processes, memq:// or file:// for tests);
+///  - DirectTransport: every component of a run in one process. A publish copies the encoded
+///    bytes into a queue (buffers reused, no allocation in steady state) and handle() hands
+///    them to the subscribers by function call: no pipe, no wake-up, no syscall per message.
+///    Delivery order is memq's (one FIFO queue, subscribers in subscription order), so the
+///    payloads of a run are the same on both.
+/// Channels are interned: a name is resolved to a ChannelId once, and the hot paths (publish,
+/// dispatch, sequence tracking) index arrays by id instead of searching maps of names.
+
+#include <lcm/lcm-cpp.hpp>
+
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <regex>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+namespace aerocosim {
+
+using ChannelId = int32_t;
+
+class Transport {
+ public:
+  /// A subscriber: called with the channel and the bytes (valid during the call only).
+  using Handler = void (*)(void* context, ChannelId channel, const lcm::ReceiveBuffer* rbuf);
+
+  virtual ~Transport() = default;
+  Transport() = default;
+  Transport(const Transport&) = delete;
+  Transport& operator=(const Transport&) = delete;
+
+  /// The id of a channel name on this transport (interned on first use; ids are dense from 0).
+  ChannelId channelId(const std::string& name);
+  const std::string& channelName(ChannelId id) const { return names_[static_cast<std::size_t>(id)]; }
+  std::size_t channelCount() const { return names_.size(); }
+
+  /// Sends bytes on a channel; false if the system refused (the caller counts and retries).
+  virtual bool publish(ChannelId channel, const void* data, std::size_t size) = 0;
+  /// Subscribes to one channel, or (pattern) to every channel whose whole name matches an
+  /// LCM-style regular expression. Returns a handle for unsubscribe().
+  virtual int subscribe(ChannelId channel, Handler handler, void* context) = 0;
+  virtual int subscribePattern(const std::string& regex, Handler handler, void* context) = 0;
+  virtual void unsubscribe(int handle) = 0;
+  /// Dispatches waiting messages: > 0 some were handled, 0 none within timeout_ms, < 0 error.
+  virtual int handleTimeout(int timeout_ms) = 0;
+
+ protected:
+  /// Called when a name is interned (DirectTransport matches it against its patterns).
+  virtual void onNewChannel(ChannelId) {}
+
+ private:
+  std::vector<std::string> names_;
+  std::unordered_map<std::string, ChannelId> ids_;
+};
+
+/// Over an lcm::LCM (not owned).
+class LcmTransport final : public Transport {
+ public:
+  explicit LcmTransport(lcm::LCM& lcm) : lcm_(lcm) {}
+  ~LcmTransport() override;
+
+  bool publish(ChannelId channel, const void* data, std::size_t size) override;
+  int subscribe(ChannelId channel, Handler handler, void* context) override;
+  int subscribePattern(const std::string& regex, Handler handler, void* context) override;
+  void unsubscribe(int handle) override;
+  int handleTimeout(int timeout_ms) override { return lcm_.handleTimeout(timeout_ms); }
+  lcm::LCM& lcm() { return lcm_; }
+
+ private:
+  struct Sub {
+    LcmTransport* owner;
+    ChannelId channel;  ///< -1: a pattern (the id is looked up from the name per message)
+    Handler handler;
+    void* context;
+    lcm::Subscription* lcm_sub = nullptr;
+  };
+  static void onMessage(const lcm::ReceiveBuffer* rbuf, const std::string& channel, Sub* sub);
+  int add(std::unique_ptr<Sub> sub, const std::string& lcm_channel);
+
+  lcm::LCM& lcm_;
+  std::vector<std::unique_ptr<Sub>> subs_;
+};
+
+/// All components in one process (see the file note). Not thread-safe: one thread drives it.
+class DirectTransport final : public Transport {
+ public:
+  DirectTransport() = default;
+  bool publish(ChannelId channel, const void* data, std::size_t size) override;
+  int subscribe(ChannelId channel, Handler handler, void* context) override;
+  int subscribePattern(const std::string& regex, Handler handler, void* context) override;
+  void unsubscribe(int handle) override;
+  /// Dispatches the oldest waiting message (as memq's handle does): 1, or 0 if none waits.
+  int handleTimeout(int timeout_ms) override;
+  /// Messages published so far (for benchmarks: messages per sim second).
+  int64_t published() const { return published_; }
+
+ private:
+  struct Sub {
+    Handler handler = nullptr;
+    void* context = nullptr;
+    bool active = false;
+    bool pattern = false;
+    std::regex regex;
+    ChannelId channel = -1;
+  };
+  struct Slot {
+    ChannelId channel = -1;
+    std::vector<char> bytes;  ///< capacity kept between uses
+    std::size_t size = 0;
+  };
+  void onNewChannel(ChannelId id) override;
+  bool matches(const Sub& s, ChannelId id) const;
+
+  std::vector<Sub> subs_;
+  std::vector<std::vector<int>> by_channel_;  ///< channel id -> subscriptions, in subscription order
+  std::vector<Slot> ring_;                    ///< queue [head_, head_ + count_) modulo size
+  std::size_t head_ = 0, count_ = 0;
+  int64_t published_ = 0;
+};
+
+}  // namespace aerocosim

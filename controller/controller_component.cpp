@@ -14,10 +14,12 @@ Schedule ControllerComponent::scheduleFor(const Scenario& s) {
 ControllerComponent::ControllerComponent(BusRef bus, const Scenario& scenario)
     : LockstepParticipant(bus, "controller", scheduleFor(scenario), scenario),
       core_(scenario.vehiclePackage().makeController(scenario)) {
-  core_->subscribe(inbox());
+  core_->subscribe(inbox());  // the floor too: its inputs are received and decoded as usual
+  floor_ = RecordedOutputs::fromEnvironment("controller");
 }
 
 void ControllerComponent::onTick(const tick_t& tick) {
+  if (floor_) return floor_->publishAt(tick.header.tick, tick.header.sim_time_ns, publisher());
   ControllerContext ctx{publisher(), [&](const std::string& kind, const std::string& detail, double value) {
                           event_t e;
                           e.source = name();

@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "cosim/lockstep.h"
+#include "cosim/protocol_floor.h"
 #include "cosim/scenario.h"
 
 namespace aerocosim {
@@ -20,6 +21,7 @@ class ControllerComponent : public LockstepParticipant {
   void onTick(const tick_t& tick) override;
 
   std::unique_ptr<ControllerCore> core_;
+  std::unique_ptr<RecordedOutputs> floor_;  ///< the protocol floor (cosim/protocol_floor.h)
 };
 
 }  // namespace aerocosim

@@ -273,6 +273,25 @@ void Publisher::send(ChannelId channel, const std::string& bytes) {
   if (!dropped) transmit(channel, bytes.data(), bytes.size());
 }
 
+void Publisher::publishEncoded(const std::string& name, const void* data, std::size_t size, int64_t tick,
+                               int64_t sim_time_ns) {
+  if (size < kMinMessageBytes) throw std::runtime_error("publishEncoded: a message of " + name + " without a header");
+  const ChannelId channel = channel_(name);
+  Outgoing& o = outgoing(channel);
+  std::string& bytes = o.timing ? scratch_ : o.slot(o.seq + 1);
+  bytes.assign(static_cast<const char*>(data), size);
+  auto put = [&](std::size_t at, int64_t v) {
+    for (int i = 7; i >= 0; --i) bytes[at + 7 - static_cast<std::size_t>(i)] = static_cast<char>((static_cast<uint64_t>(v) >> (8 * i)) & 0xff);
+  };
+  put(8, sim_time_ns);
+  put(16, tick);
+  put(24, o.seq + 1);
+  put(32, run_id_);
+  ++o.seq;
+  noteFirst(channel, o);
+  send(channel, bytes);
+}
+
 void Publisher::requestResend(const std::string& channel, int64_t first, int64_t last) {
   rethrowIfOutsideDispatch();
   resend_t r;

@@ -168,6 +168,10 @@ class Publisher {
     noteFirst(channel, o);
     send(channel, bytes);
   }
+  /// An already encoded message of this channel's type (cosim/protocol_floor.h): its header
+  /// restamped (time, tick, this channel's next seq, our run id), then kept and sent as publish() does.
+  void publishEncoded(const std::string& channel, const void* data, std::size_t size, int64_t tick,
+                      int64_t sim_time_ns);
   /// Asks the publisher of `channel` to send seqs first..last again (last -1: to its latest).
   void requestResend(const std::string& channel, int64_t first, int64_t last);
   /// The message most recently published on a channel, again (same bytes, same seq).

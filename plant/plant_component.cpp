@@ -79,6 +79,7 @@ PlantComponent::PlantComponent(BusRef bus, const Scenario& scenario, std::vector
                                                 scenario.stepSeconds(), scenario.integrator.rtol,
                                                 scenario.integrator.atol);
   integrator_->reset(0.0, x_.data());
+  floor_ = RecordedOutputs::fromEnvironment("plant");
 }
 
 void PlantComponent::rhs(double t, const double* x, double* xdot, void* self) {
@@ -180,6 +181,7 @@ void PlantComponent::step() {
   noteProgress(tick_);
   stallIfInjected("plant", tick_);
   ++tick_;
+  if (floor_) return;  // the protocol floor: no math
   const double t = tick_ * scenario_.stepSeconds();
   integrator_->advanceTo(t, x_.data());
   try {
@@ -201,6 +203,10 @@ void PlantComponent::publishEvent(const std::string& kind, const std::string& de
 }
 
 void PlantComponent::publishState() {
+  if (floor_) {
+    floor_->publishAt(tick_, tick_ * step_ns_, pub_);
+    return;
+  }
   plant_state_t& m = state_msg_;  // reused: its arrays keep their capacity
   m.nu = nu_;
   m.u_cmd.assign(u_cmd_.begin(), u_cmd_.end());

@@ -13,6 +13,7 @@
 
 #include "cosim/bus.h"
 #include "cosim/lockstep.h"
+#include "cosim/protocol_floor.h"
 #include "cosim/scenario.h"
 #include "cosim/vehicle.h"
 #include "plant/ode_integrator.h"
@@ -86,6 +87,8 @@ class PlantComponent {
   WallClock::time_point wall_start_, wall_end_;
   double pace_ = 0.0;
   std::string command_line_;
+  /// The protocol floor (cosim/protocol_floor.h): no integration, the logged truth republished.
+  std::unique_ptr<RecordedOutputs> floor_;
 };
 
 }  // namespace aerocosim

@@ -7,6 +7,7 @@
 
 #include "aerocosim/plant_state_t.hpp"
 #include "cosim/lockstep.h"
+#include "cosim/protocol_floor.h"
 #include "cosim/scenario.h"
 
 namespace aerocosim {
@@ -23,6 +24,7 @@ class SensorComponent : public LockstepParticipant {
 
   std::unique_ptr<MeasurementMap> sensors_;
   plant_state_t latest_;
+  std::unique_ptr<RecordedOutputs> floor_;  ///< the protocol floor (cosim/protocol_floor.h)
   bool has_state_ = false;
 };
 

@@ -16,7 +16,7 @@ ${type_includes}
 ${type_entries}
 ")
 
-add_library(aerocosim_tools cli_util.cpp compare.cpp launcher.cpp log_analysis.cpp log_compare.cpp log_export.cpp
+add_library(aerocosim_tools bench.cpp cli_util.cpp compare.cpp launcher.cpp log_analysis.cpp log_compare.cpp log_export.cpp
   model_probe.cpp omni_model_probe.cpp run_info.cpp scenario_catalog.cpp scenario_overrides.cpp sweep.cpp)
 target_include_directories(aerocosim_tools PUBLIC ${PROJECT_SOURCE_DIR} PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/gen)
 target_link_libraries(aerocosim_tools PUBLIC aerocosim_plant aerocosim_sensors aerocosim_controller aerocosim_logger

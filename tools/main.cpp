@@ -9,6 +9,7 @@
 
 #include "cosim/process_main.h"
 #include "cosim/provenance.h"
+#include "tools/bench.h"
 #include "tools/cli_util.h"
 #include "tools/compare.h"
 #include "tools/launcher.h"
@@ -197,6 +198,17 @@ int main(int argc, char** argv) {
   sweep_cmd->add_option("--unstable-error", sweep.unstable_error_m, "max position error [m] that marks a point unstable");
   sweep.jobs = static_cast<int>(std::max(1L, sysconf(_SC_NPROCESSORS_ONLN)));
 
+  BenchOptions bench;
+  auto* bench_cmd = app.add_subcommand(
+      "bench", "real-time factors and peak memory: in-process, multi-process, protocol floor, compute floor");
+  bench_cmd->add_option("--scenario", bench.scenarios,
+                        "scenario name or file (repeatable; default rc_tracking ec_tracking eg_tracking omni_pjd2)");
+  bench_cmd->add_option("--duration", bench.duration_s, "sim seconds per run (default: the scenario's)")
+      ->check(CLI::PositiveNumber);
+  bench_cmd->add_option("--repeat", bench.repeats, "runs per figure, the best reported (default 1)")
+      ->check(CLI::Range(1, 100));
+  bench_cmd->add_flag("--json", bench.json, "JSON per scenario: inprocess_rtf, multiprocess_rtf, floor_rtf, compute_rtf, peak_rss_mb");
+
   std::string spy_url;
   auto* spy_cmd = app.add_subcommand("spy", "lcm-spy with every aerocosim channel decoded");
   spy_cmd->add_option("--lcm-url", spy_url, "LCM URL to watch");
@@ -213,6 +225,7 @@ int main(int argc, char** argv) {
     return usageError(app, e, argc, argv);
   }
 
+  if (*bench_cmd) return benchCommand(bench);
   if (*run_cmd) {
     try {
       run.scenario_path = findScenario(run.scenario_path);

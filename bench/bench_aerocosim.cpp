@@ -10,6 +10,10 @@
 #include "models/omni_mav/omni_mav_model.h"
 #include "models/pvtol_arm/pvtol_arm_model.h"
 #include "plant/ode_integrator.h"
+#include "aerocosim/plant_state_t.hpp"
+#include "aerocosim/tick_t.hpp"
+#include "cosim/bus.h"
+#include "cosim/transport.h"
 
 namespace {
 
@@ -105,6 +109,53 @@ int main() {
     }, 5000);
     std::printf("%-44s %9.2f us\n", ("omni " + omni::designName(d) + " DFL + backstepping law").c_str(), ns / 1000.0);
   }
-  std::printf("\nwhole runs: bench/run_benchmarks.sh (in-process and multi-process real-time factors)\n");
+  // The runtime: encode / decode of the two messages of every tick, and one message through
+  // the in-process bus (Publisher -> DirectTransport -> Inbox: encode, copy, decode, seq check).
+  {
+    plant_state_t m{};
+    m.nq = 4;
+    m.q.assign(4, 0.1);
+    m.nv = 4;
+    m.v.assign(4, 0.2);
+    m.nu = 3;
+    m.u_cmd.assign(3, 1.0);
+    m.u_applied.assign(3, 1.0);
+    m.saturated.assign(3, 0);
+    m.input_power.assign(3, 0.0);
+    m.work.assign(3, 0.0);
+    m.n_extra = 2;
+    m.extra.assign(2, 0.0);
+    tick_t t{};
+    for (const char* ch : {"ACTUATOR_CMD", "DONE_CONTROLLER", "DONE_LOGGER", "DONE_SENSOR", "HEALTH", "PLANT_STATE",
+                           "REFERENCE", "SENSOR_ATTITUDE", "SENSOR_JOINT", "SENSOR_POSITION", "TICK"}) {
+      t.channel.push_back(ch);
+      t.last_seq.push_back(12345);
+    }
+    t.n_channels = static_cast<int32_t>(t.channel.size());
+    std::string buf;
+    auto encodeDecode = [&](auto& msg, const char* name) {
+      buf.resize(static_cast<std::size_t>(msg.getEncodedSize()));
+      const double enc = nanosecondsPerCall([&](int) { g_sink = g_sink + msg.encode(buf.data(), 0, static_cast<int>(buf.size())); }, 200000);
+      auto copy = msg;
+      const double dec = nanosecondsPerCall([&](int) { g_sink = g_sink + copy.decode(buf.data(), 0, static_cast<int>(buf.size())); }, 200000);
+      std::printf("%-44s %9.1f ns\n", (std::string(name) + " encode (" + std::to_string(buf.size()) + " B)").c_str(), enc);
+      std::printf("%-44s %9.1f ns\n", (std::string(name) + " decode").c_str(), dec);
+    };
+    encodeDecode(m, "plant_state_t");
+    encodeDecode(t, "tick_t, 11 channels");
+    DirectTransport bus;
+    Publisher pub(bus, "plant", 1);
+    Inbox inbox(bus);
+    inbox.expectRun(1);
+    inbox.on<plant_state_t>("PLANT_STATE", [](const plant_state_t& s) { g_sink = g_sink + s.q[0]; });
+    const std::string channel = "PLANT_STATE";
+    const double ns = nanosecondsPerCall([&](int i) {
+      pub.publish(channel, m, i, i);
+      while (bus.handleTimeout(0) > 0) {
+      }
+    }, 200000);
+    std::printf("%-44s %9.1f ns\n", "plant_state_t through the in-process bus", ns);
+  }
+  std::printf("\nwhole runs: aerocosim bench (docs/performance.md); bench/run_benchmarks.sh (in-process and multi-process real-time factors)\n");
   return 0;
 }

@@ -278,7 +278,7 @@ void Publisher::publishEncoded(const std::string& name, const void* data, std::s
   if (size < kMinMessageBytes) throw std::runtime_error("publishEncoded: a message of " + name + " without a header");
   const ChannelId channel = channel_(name);
   Outgoing& o = outgoing(channel);
-  std::string& bytes = o.timing ? scratch_ : o.slot(o.seq + 1);
+  std::string& bytes = o.timing ? scratch_ : o.slot(o.seq + 1, size);
   bytes.assign(static_cast<const char*>(data), size);
   auto put = [&](std::size_t at, int64_t v) {
     for (int i = 7; i >= 0; --i) bytes[at + 7 - static_cast<std::size_t>(i)] = static_cast<char>((static_cast<uint64_t>(v) >> (8 * i)) & 0xff);

@@ -72,9 +72,25 @@ bool expectedTypeOf(const std::string& channel, int64_t& hash, bool (*&decodes)(
 template <typename Msg>
 bool decodesAs(const void* data, std::size_t size) {
   if (size > static_cast<std::size_t>(INT32_MAX)) return false;
+  // Reused messages, one per recent size: a channel's messages keep their size, so each check
+  // decodes into a message that held one like it, whose arrays and strings have the capacity
+  // (no allocation per check, whichever channels of this type alternate).
+  struct Scratch {
+    Msg msg;
+    std::size_t size = 0;
+  };
+  constexpr std::size_t kScratch = 8;
+  thread_local std::array<Scratch, kScratch> scratch;
+  thread_local std::size_t next = 0;
+  Scratch* s = nullptr;
+  for (auto& c : scratch)
+    if (c.size == size) s = &c;
+  if (!s) {
+    s = &scratch[next++ % kScratch];
+    s->size = size;
+  }
   try {
-    thread_local Msg msg;  // reused: its arrays and strings keep their capacity (no allocation per check)
-    return msg.decode(data, 0, static_cast<int>(size)) == static_cast<int>(size);
+    return s->msg.decode(data, 0, static_cast<int>(size)) == static_cast<int>(size);
   } catch (const std::exception&) {  // e.g. an absurd array count: bad_alloc / length_error
     return false;
   }
@@ -160,7 +176,7 @@ class Publisher {
     msg.header.seq = o.seq + 1;
     msg.header.run_id = run_id_;
     const int size = msg.getEncodedSize();
-    std::string& bytes = o.timing ? scratch_ : o.slot(o.seq + 1);
+    std::string& bytes = o.timing ? scratch_ : o.slot(o.seq + 1, static_cast<std::size_t>(size));
     bytes.resize(static_cast<std::size_t>(size));  // keeps its capacity: no allocation once warm
     if (msg.encode(bytes.data(), 0, size) < 0)
       throw std::runtime_error("cannot encode a message for channel " + bus_->channelName(channel));
@@ -216,10 +232,18 @@ class Publisher {
     bool known = false;   ///< set up (timing looked up)
     bool timing = false;  ///< timing-dependent chatter: numbered, never kept
     std::vector<std::string> history;
-    std::string& slot(int64_t s) {
+    /// The slot of seq s, for a message of `size` bytes. Every slot is sized at once (twice
+    /// the largest message so far), so the ring does not allocate as it fills; a message that
+    /// outgrows them (a barrier gaining channels: rare) sizes them all again.
+    std::string& slot(int64_t s, std::size_t size = 0) {
       if (history.empty()) history.resize(kHistory);
+      if (size > reserved) {
+        reserved = std::max<std::size_t>(64, 2 * size);
+        for (auto& h : history) h.reserve(reserved);
+      }
       return history[static_cast<std::size_t>(s) % kHistory];
     }
+    std::size_t reserved = 0;
     /// Messages kept (the newest is seq).
     int64_t kept() const { return timing || seq < 0 ? 0 : std::min<int64_t>(seq + 1, kHistory); }
   };

@@ -25,7 +25,7 @@ gtest_discover_tests(test_plant)
 # End-to-end: drive the real command line (its processes must be built first).
 add_executable(test_integration integration/test_runs.cpp integration/test_model_cli.cpp integration/test_sweep.cpp
   integration/test_sensors.cpp integration/test_omni_runs.cpp integration/test_logs.cpp integration/test_grasp.cpp
-  integration/test_bus_counts.cpp)
+  integration/test_bus_counts.cpp integration/test_bench.cpp)
 target_include_directories(test_integration PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(test_integration PRIVATE aerocosim_models aerocosim_lcmtypes nlohmann_json::nlohmann_json GTest::gtest_main)
 target_compile_definitions(test_integration PRIVATE
@@ -170,3 +170,10 @@ set_tests_properties(Runs.HungComponentIsNamedAndTheRunStopped PROPERTIES TIMEOU
 # process with the resident memory checked.
 add_executable(soak_inprocess EXCLUDE_FROM_ALL soak/soak_inprocess.cpp)
 target_link_libraries(soak_inprocess PRIVATE aerocosim_tools)
+
+# The runtime off the hot path (issue 10): no allocation per tick in steady state.
+add_executable(test_runtime runtime/test_steady_state_allocations.cpp)
+target_link_libraries(test_runtime PRIVATE aerocosim_plant aerocosim_sensors aerocosim_controller aerocosim_logger
+  aerocosim_test_main)
+target_compile_definitions(test_runtime PRIVATE AEROCOSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(test_runtime PROPERTIES TIMEOUT 300)

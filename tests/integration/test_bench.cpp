@@ -1,0 +1,41 @@
+// `aerocosim bench` on a short run: every figure is there, positive, and the figures agree
+// with each other (no timing thresholds: a busy machine only scales them all).
+#include <gtest/gtest.h>
+
+#include "integration/run_helpers.h"
+
+namespace aerocosim::testing {
+namespace {
+
+TEST(Bench, JsonHoldsEveryFigureAndTheFloorsAreNotSlowerThanTheRuns) {
+  const CommandResult r = runCommand(aerocosim() + " bench --scenario rc_tracking --scenario omni_pjd2 --duration 0.5 --json");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const nlohmann::json j = nlohmann::json::parse(r.output.substr(r.output.find('{')));
+  for (const char* scenario : {"rc_tracking", "omni_pjd2"}) {
+    ASSERT_TRUE(j.contains(scenario)) << r.output;
+    const auto& s = j.at(scenario);
+    for (const char* key : {"inprocess_rtf", "multiprocess_rtf", "floor_rtf", "compute_rtf", "peak_rss_mb"}) {
+      ASSERT_TRUE(s.contains(key)) << scenario << " " << key;
+      EXPECT_GT(s.at(key).get<double>(), 0.0) << scenario << " " << key;
+    }
+    EXPECT_DOUBLE_EQ(s.at("duration_s").get<double>(), 0.5);
+    const std::string transport = s.at("multiprocess_transport");
+    EXPECT_TRUE(transport == "netns" || transport == "host loopback") << transport;
+    // The compute floor does the in-process run's math and none of its messaging; the
+    // protocol floor does the multi-process run's messaging and none of its math. Each is
+    // faster, up to the noise of a shared machine (the factor 2 of slack).
+    EXPECT_GT(2.0 * s.at("compute_rtf").get<double>(), s.at("inprocess_rtf").get<double>()) << s.dump();
+    EXPECT_GT(2.0 * s.at("floor_rtf").get<double>(), s.at("multiprocess_rtf").get<double>()) << s.dump();
+    // One process is faster than four over the network.
+    EXPECT_GT(2.0 * s.at("inprocess_rtf").get<double>(), s.at("multiprocess_rtf").get<double>()) << s.dump();
+  }
+}
+
+TEST(Bench, AnUnknownScenarioIsAUsageError) {
+  const CommandResult r = runCommand(aerocosim() + " bench --scenario no_such_scenario --duration 0.1");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("no_such_scenario"), std::string::npos) << r.output;
+}
+
+}  // namespace
+}  // namespace aerocosim::testing

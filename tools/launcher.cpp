@@ -436,7 +436,7 @@ int runCommand(const RunOptions& o) {
     const std::string url = o.lcm_url.empty() ? kDefaultLcmUrl : o.lcm_url;
     std::fprintf(stderr, "aerocosim: %s, %s %s, %.3f s, seed %llu, %s -> %s\n", resolved.name.c_str(),
                  resolved.vehicle->type().c_str(), resolved.vehicle->variant().c_str(), resolved.duration_s,
-                 static_cast<unsigned long long>(resolved.seed), o.inprocess ? "in-process (memq://)" : url.c_str(),
+                 static_cast<unsigned long long>(resolved.seed), o.inprocess ? "in-process (direct transport)" : url.c_str(),
                  dir.c_str());
     const auto t0 = WallClock::now();
     if (o.inprocess)
@@ -448,7 +448,7 @@ int runCommand(const RunOptions& o) {
     nlohmann::json j = toJson(m);
     j["status"] = "complete";
     j["mode"] = mode;
-    j["lcm_url"] = o.inprocess ? "memq://" : url;
+    j["lcm_url"] = o.inprocess ? "in-process (direct transport, no LCM)" : url;
     j["launcher_wall_s"] = wall;
     j["scenario"] = o.scenario_path;
     j["provenance"] = launchProvenance();

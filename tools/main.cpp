@@ -89,7 +89,7 @@ int main(int argc, char** argv) {
                       "KEY=VALUE: override a key of the resolved scenario (repeatable; the keys of `sweep --vary`), "
                       "e.g. --set vehicle.params.d1[0]=0.05 --set duration_s=2")
       ->allow_extra_args(false);  // one KEY=VALUE each: a scenario after it stays the scenario
-  run_cmd->add_flag("--inprocess", run.inprocess, "all components in one process over memq://");
+  run_cmd->add_flag("--inprocess", run.inprocess, "all components in one process (direct in-process transport: memq's order, no syscalls)");
   run_cmd->add_flag("--netns", run.netns, "run in a private network namespace (root)");
   run_cmd->add_option("--lcm-url", run.lcm_url, "LCM URL of a multi-process run");
   run_cmd->add_flag("--no-progress", [&](int64_t) { run.progress = false; }, "no progress line");

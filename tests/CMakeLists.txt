@@ -172,7 +172,7 @@ add_executable(soak_inprocess EXCLUDE_FROM_ALL soak/soak_inprocess.cpp)
 target_link_libraries(soak_inprocess PRIVATE aerocosim_tools)
 
 # The runtime off the hot path (issue 10): no allocation per tick in steady state.
-add_executable(test_runtime runtime/test_steady_state_allocations.cpp)
+add_executable(test_runtime runtime/test_steady_state_allocations.cpp runtime/test_direct_transport.cpp)
 target_link_libraries(test_runtime PRIVATE aerocosim_plant aerocosim_sensors aerocosim_controller aerocosim_logger
   aerocosim_test_main)
 target_compile_definitions(test_runtime PRIVATE AEROCOSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,6 +1,6 @@
 /// @file
 /// soak_inprocess: many in-process runs (`aerocosim run --inprocess`, the launcher's own code:
-/// components over memq, log, analysis, summary) one after the other in ONE process, with the
+/// components on the direct transport, log, analysis, summary) one after the other in ONE process, with the
 /// resident memory printed after the first run, at the middle and at the end. Whatever a run
 /// leaks (buses, components, integrators, logs, analysis) piles up here. Fails (exit 1) if the
 /// memory grows by more than the bound between the first run and the last, or if a run fails.

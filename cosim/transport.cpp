@@ -15,6 +15,11 @@ ChannelId Transport::channelId(const std::string& name) {
   return id;
 }
 
+ChannelId Transport::findChannel(const std::string& name) const {
+  const auto it = ids_.find(name);
+  return it == ids_.end() ? -1 : it->second;
+}
+
 // ------------------------------------------------------------------ over lcm::LCM
 
 LcmTransport::~LcmTransport() {
@@ -27,7 +32,18 @@ bool LcmTransport::publish(ChannelId channel, const void* data, std::size_t size
 }
 
 void LcmTransport::onMessage(const lcm::ReceiveBuffer* rbuf, const std::string& channel, Sub* sub) {
-  const ChannelId id = sub->channel >= 0 ? sub->channel : sub->owner->channelId(channel);
+  ChannelId id = sub->channel;
+  if (id < 0) {
+    LcmTransport& t = *sub->owner;
+    id = t.findChannel(channel);
+    if (id < 0) {
+      if (t.channelCount() >= kMaxChannels) {
+        ++t.refused_new_channels_;
+        return;
+      }
+      id = t.channelId(channel);
+    }
+  }
   sub->handler(sub->context, id, rbuf);
 }
 

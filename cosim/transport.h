@@ -37,6 +37,8 @@ class Transport {
 
   /// The id of a channel name on this transport (interned on first use; ids are dense from 0).
   ChannelId channelId(const std::string& name);
+  /// The id if the name is interned already, else -1.
+  ChannelId findChannel(const std::string& name) const;
   const std::string& channelName(ChannelId id) const { return names_[static_cast<std::size_t>(id)]; }
   std::size_t channelCount() const { return names_.size(); }
 
@@ -71,6 +73,10 @@ class LcmTransport final : public Transport {
   void unsubscribe(int handle) override;
   int handleTimeout(int timeout_ms) override { return lcm_.handleTimeout(timeout_ms); }
   lcm::LCM& lcm() { return lcm_; }
+  /// A pattern subscriber hears any name on the bus; names are interned for good, so a flood of
+  /// made-up ones is refused beyond this many channels (dropped and counted, never interned).
+  static constexpr std::size_t kMaxChannels = 4096;
+  int64_t refusedNewChannels() const { return refused_new_channels_; }
 
  private:
   struct Sub {
@@ -85,6 +91,7 @@ class LcmTransport final : public Transport {
 
   lcm::LCM& lcm_;
   std::vector<std::unique_ptr<Sub>> subs_;
+  int64_t refused_new_channels_ = 0;
 };
 
 /// All components in one process (see the file note). Not thread-safe: one thread drives it.

@@ -7,19 +7,21 @@
 #include <memory>
 
 #include "cosim/lockstep.h"
+#include "cosim/protocol_floor.h"
 #include "cosim/scenario.h"
 
 namespace aerocosim {
 
 class ControllerComponent : public LockstepParticipant {
  public:
-  ControllerComponent(lcm::LCM& lcm, const Scenario& scenario);
+  ControllerComponent(BusRef bus, const Scenario& scenario);
   static Schedule scheduleFor(const Scenario& s);
 
  private:
   void onTick(const tick_t& tick) override;
 
   std::unique_ptr<ControllerCore> core_;
+  std::unique_ptr<RecordedOutputs> floor_;  ///< the protocol floor (cosim/protocol_floor.h)
 };
 
 }  // namespace aerocosim

@@ -17,7 +17,9 @@ add_library(aerocosim_cosim
   scenario.cpp
   channels.cpp
   run_identity.cpp
+  transport.cpp
   bus.cpp
+  protocol_floor.cpp
   lockstep.cpp
   process_loop.cpp
   progress.cpp

@@ -7,22 +7,24 @@
 
 #include "aerocosim/plant_state_t.hpp"
 #include "cosim/lockstep.h"
+#include "cosim/protocol_floor.h"
 #include "cosim/scenario.h"
 
 namespace aerocosim {
 
 class SensorComponent : public LockstepParticipant {
  public:
-  SensorComponent(lcm::LCM& lcm, const Scenario& scenario);
+  SensorComponent(BusRef bus, const Scenario& scenario);
   /// Ticks between sensor actions: the plant rate over the fastest sensor rate.
   static Schedule scheduleFor(const Scenario& s, const MeasurementMap& sensors);
 
  private:
-  SensorComponent(lcm::LCM& lcm, const Scenario& scenario, std::unique_ptr<MeasurementMap> sensors);
+  SensorComponent(BusRef bus, const Scenario& scenario, std::unique_ptr<MeasurementMap> sensors);
   void onTick(const tick_t& tick) override;
 
   std::unique_ptr<MeasurementMap> sensors_;
   plant_state_t latest_;
+  std::unique_ptr<RecordedOutputs> floor_;  ///< the protocol floor (cosim/protocol_floor.h)
   bool has_state_ = false;
 };
 

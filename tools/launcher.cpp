@@ -112,13 +112,12 @@ void printProgress(const PlantReport& r, int64_t n_ticks, double step_s) {
 // ------------------------------------------------------------------ in one process
 
 void runInProcess(const Scenario& s, const std::string& dir, bool progress, double pace) {
-  lcm::LCM lcm("memq://");
-  if (!lcm.good()) throw RunError("cannot open LCM memq://", 1);
-  PlantComponent plant(lcm, s, kParticipants);
+  DirectTransport bus;  // delivery by function call, memq's order: the same payloads as memq://
+  PlantComponent plant(bus, s, kParticipants);
   plant.setPace(pace);
-  SensorComponent sensor(lcm, s);
-  ControllerComponent controller(lcm, s);
-  LoggerComponent logger(lcm, s, logPathOf(dir));
+  SensorComponent sensor(bus, s);
+  ControllerComponent controller(bus, s);
+  LoggerComponent logger(bus, s, logPathOf(dir));
   auto last_print = WallClock::now();
   auto plantPoll = [&] {
     plant.poll();
@@ -133,7 +132,7 @@ void runInProcess(const Scenario& s, const std::string& dir, bool progress, doub
       {"controller", [&] { controller.poll(); }, [&] { return controller.finished(); }},
       {"logger", [&] { logger.poll(); }, [&] { return logger.finished(); }},
   };
-  const bool completed = runInProcessLoop(lcm, all);
+  const bool completed = runInProcessLoop(bus, all);
   if (progress) std::fprintf(stderr, "\n");
   if (!completed) throw RunError("run stopped by a signal", stoppedBySignalCode());
   if (!plant.failure().empty()) throw RunError("the run was stopped: " + plant.failure(), 1);
@@ -437,7 +436,7 @@ int runCommand(const RunOptions& o) {
     const std::string url = o.lcm_url.empty() ? kDefaultLcmUrl : o.lcm_url;
     std::fprintf(stderr, "aerocosim: %s, %s %s, %.3f s, seed %llu, %s -> %s\n", resolved.name.c_str(),
                  resolved.vehicle->type().c_str(), resolved.vehicle->variant().c_str(), resolved.duration_s,
-                 static_cast<unsigned long long>(resolved.seed), o.inprocess ? "in-process (memq://)" : url.c_str(),
+                 static_cast<unsigned long long>(resolved.seed), o.inprocess ? "in-process (direct transport)" : url.c_str(),
                  dir.c_str());
     const auto t0 = WallClock::now();
     if (o.inprocess)
@@ -449,7 +448,7 @@ int runCommand(const RunOptions& o) {
     nlohmann::json j = toJson(m);
     j["status"] = "complete";
     j["mode"] = mode;
-    j["lcm_url"] = o.inprocess ? "memq://" : url;
+    j["lcm_url"] = o.inprocess ? "in-process (direct transport, no LCM)" : url;
     j["launcher_wall_s"] = wall;
     j["scenario"] = o.scenario_path;
     j["provenance"] = launchProvenance();

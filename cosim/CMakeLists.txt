@@ -25,6 +25,8 @@ add_library(aerocosim_cosim
   progress.cpp
   vehicle_registry.cpp
   process_main.cpp
-  provenance.cpp)
+  provenance.cpp
+  verbosity.cpp)
 target_include_directories(aerocosim_cosim PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(aerocosim_cosim PUBLIC aerocosim_build_info aerocosim_lcmtypes aerocosim_models yaml-cpp CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(aerocosim_cosim PUBLIC aerocosim_build_info aerocosim_lcmtypes aerocosim_models yaml-cpp CLI11::CLI11 nlohmann_json::nlohmann_json
+  PRIVATE spdlog::spdlog)

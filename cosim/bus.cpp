@@ -1,5 +1,7 @@
 #include "cosim/bus.h"
 
+#include "cosim/verbosity.h"
+
 #include "aerocosim/actuator_cmd_t.hpp"
 #include "aerocosim/done_t.hpp"
 #include "aerocosim/event_t.hpp"
@@ -260,7 +262,7 @@ bool Publisher::transmit(ChannelId channel, const void* data, std::size_t size) 
     ++refused_attempts_;
   }
   if (failed_sends_++ == 0)
-    std::fprintf(stderr,
+    logWarning(
                  "aerocosim: %s: the system refused to send on %s (%d tries); treated as a lost message and "
                  "repaired by resends; further refusals are counted\n",
                  name_.c_str(), bus_->channelName(channel).c_str(), kSendAttempts);
@@ -361,9 +363,9 @@ Inbox::~Inbox() {
     try {
       rethrowHandlerFailure();
     } catch (const std::exception& e) {
-      std::fprintf(stderr, "aerocosim: a message handler failed and the error was never reported: %s\n", e.what());
+      logWarning("aerocosim: a message handler failed and the error was never reported: %s\n", e.what());
     } catch (...) {
-      std::fprintf(stderr, "aerocosim: a message handler failed and the error was never reported\n");
+      logWarning("aerocosim: a message handler failed and the error was never reported\n");
     }
   }
 }
@@ -444,7 +446,7 @@ void Inbox::reject(ChannelId channel, Reject why, std::size_t size) {
   const std::string length = size > static_cast<std::size_t>(INT32_MAX) ? std::string("a wrapped length: its channel "
                                                                                     "name was not terminated")
                                                                        : std::to_string(size) + " bytes";
-  std::fprintf(stderr,
+  logWarning(
                "aerocosim: ignoring a malformed message on %s (%s, %s): not one of this run's messages; further "
                "ones are counted\n",
                name.c_str(), rejectName(why), length.c_str());
@@ -556,7 +558,7 @@ void Inbox::handleChecked(ChannelId channel, const lcm::ReceiveBuffer* rbuf) {
   const bool has_header = peekHeader(rbuf->data, rbuf->data_size, h);
   if (has_header && run_id_ >= 0 && h.run_id != run_id_) {  // another run on the same bus
     if (foreign_++ == 0)
-      std::fprintf(stderr,
+      logWarning(
                    "aerocosim: ignoring messages of another run (run id %lld) on this LCM URL; give concurrent "
                    "runs their own --lcm-url\n",
                    static_cast<long long>(h.run_id));

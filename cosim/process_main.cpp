@@ -6,6 +6,7 @@
 
 #include "cosim/process_loop.h"
 #include "cosim/progress.h"
+#include "cosim/verbosity.h"
 
 namespace aerocosim {
 
@@ -21,6 +22,10 @@ int processMain(int argc, char** argv, const std::string& process_name, const Pr
   app.add_option("--pace", o.pace, "at most this many times real time (plant; 0: as fast as possible)")
       ->check(finiteNonNegative());
   app.add_option("--heartbeat-fd", o.heartbeat_fd, "the heartbeat file the launcher watches for progress (cosim/progress.h)");
+  int verbose = 0;
+  bool quiet = false;
+  app.add_flag("-v,--verbose", verbose, "say more on stderr (twice: trace)");
+  app.add_flag("-q,--quiet", quiet, "only errors and warnings on stderr");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -28,7 +33,9 @@ int processMain(int argc, char** argv, const std::string& process_name, const Pr
     const int code = app.exit(e);
     return code == 0 ? 0 : 2;
   }
+  setVerbosity(verbose, quiet);
   installStopSignalHandlers();
+  logDebug("%s: scenario %s, LCM %s", process_name.c_str(), o.scenario_path.c_str(), o.lcm_url.c_str());
   try {
     setHeartbeatFd(o.heartbeat_fd);
     const Scenario scenario = loadScenarioFile(o.scenario_path);
@@ -38,11 +45,11 @@ int processMain(int argc, char** argv, const std::string& process_name, const Pr
                                " (no multicast route? run with --netns as root, or --inprocess)");
     body(lcm, scenario, o);
   } catch (const std::exception& e) {
-    std::cerr << process_name << ": error: " << e.what() << std::endl;
+    logError(process_name + ": error: " + e.what());
     return 1;
   }
   if (g_stop_requested) {
-    std::cerr << process_name << ": stopped by a signal" << std::endl;
+    logWarning("%s: stopped by a signal", process_name.c_str());
     return 3;
   }
   return 0;

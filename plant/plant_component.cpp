@@ -1,5 +1,7 @@
 #include "plant/plant_component.h"
 
+#include "cosim/verbosity.h"
+
 #include <algorithm>
 #include <cstdio>
 #include <cmath>
@@ -46,7 +48,7 @@ PlantComponent::PlantComponent(BusRef bus, const Scenario& scenario, std::vector
                                                    std::to_string(nu_);
         const std::string then = stop ? "the run stops at the next tick (plant.on_bad_command: stop)"
                                       : "the last valid command stays held (plant.on_bad_command: hold)";
-        std::fprintf(stderr, "aerocosim-plant: %s at tick %lld; %s\n", what.c_str(),
+        logWarning("aerocosim-plant: %s at tick %lld; %s\n", what.c_str(),
                      static_cast<long long>(c.header.tick), then.c_str());
         // A fault event in the log, once; the count is in HEALTH.
         publishEvent("command_rejected", what + "; " + then, static_cast<double>(c.header.tick));

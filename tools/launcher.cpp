@@ -24,6 +24,7 @@
 #include "cosim/provenance.h"
 #include "cosim/run_identity.h"
 #include "cosim/scenario.h"
+#include "cosim/verbosity.h"
 #include "logger/logger_component.h"
 #include "plant/plant_component.h"
 #include "sensors/sensor_component.h"
@@ -255,6 +256,8 @@ void runMultiProcess(const std::string& scenario_file, const std::string& dir, c
     if (sp.name == "plant" && progress) args.push_back("--progress");
     if (sp.name == "plant" && pace > 0) args.insert(args.end(), {"--pace", std::to_string(pace)});
     args.insert(args.end(), {"--heartbeat-fd", std::to_string(c.heartbeat.fd)});
+    const auto verbosity = verbosityFlags();  // every process says as much as aerocosim was told to
+    args.insert(args.end(), verbosity.begin(), verbosity.end());
     children.back().pid = spawn(bin + "/aerocosim-" + sp.name, args, c.heartbeat.fd);
     children.back().running = true;
   }
@@ -346,8 +349,8 @@ int runOnHostLoopbackInstead(const RunOptions& o, const std::string& why) {
   const uint64_t r = static_cast<uint64_t>(newRunId());
   const std::string url = "udpm://239.255." + std::to_string(1 + r % 254) + "." + std::to_string(1 + (r >> 8) % 254) +
                           ":" + std::to_string(20000 + (r >> 16) % 40000) + "?ttl=0&recv_buf_size=4194304";
-  std::fprintf(stderr, "aerocosim: no private network namespace (%s); running on this host's loopback multicast at %s\n",
-               why.c_str(), url.c_str());
+  logWarning("aerocosim: no private network namespace (%s); running on this host's loopback multicast at %s",
+             why.c_str(), url.c_str());
   return runAndWait(relaunchArgs(o, {"--lcm-url", url}));
 }
 
@@ -434,10 +437,10 @@ int runCommand(const RunOptions& o) {
     const Scenario resolved = loadScenarioFile(scenario_file);  // exactly what the processes read
     const bool progress = o.progress && isatty(STDERR_FILENO);
     const std::string url = o.lcm_url.empty() ? kDefaultLcmUrl : o.lcm_url;
-    std::fprintf(stderr, "aerocosim: %s, %s %s, %.3f s, seed %llu, %s -> %s\n", resolved.name.c_str(),
-                 resolved.vehicle->type().c_str(), resolved.vehicle->variant().c_str(), resolved.duration_s,
-                 static_cast<unsigned long long>(resolved.seed), o.inprocess ? "in-process (direct transport)" : url.c_str(),
-                 dir.c_str());
+    logInfo("aerocosim: %s, %s %s, %.3f s, seed %llu, %s -> %s", resolved.name.c_str(),
+            resolved.vehicle->type().c_str(), resolved.vehicle->variant().c_str(), resolved.duration_s,
+            static_cast<unsigned long long>(resolved.seed), o.inprocess ? "in-process (direct transport)" : url.c_str(),
+            dir.c_str());
     const auto t0 = WallClock::now();
     if (o.inprocess)
       runInProcess(resolved, dir, progress, o.pace);

@@ -10,6 +10,7 @@
 
 #include "cosim/process_main.h"
 #include "cosim/provenance.h"
+#include "cosim/verbosity.h"
 #include "tools/bench.h"
 #include "tools/cli_util.h"
 #include "tools/compare.h"
@@ -80,6 +81,12 @@ int main(int argc, char** argv) {
   aerocosim::registerBuiltinVehicles();
   CLI::App app{"aerocosim: co-simulation of aerial manipulators over LCM"};
   app.require_subcommand(1);
+  // -v / -q anywhere on the line: every process of a run says as much (cosim/verbosity.h).
+  int verbose = 0;
+  bool quiet = false;
+  app.add_flag("-v,--verbose", verbose, "say more on stderr, in every process of a run (twice: trace)");
+  app.add_flag("-q", quiet, "only errors and warnings on stderr, in every process of a run");
+  app.fallthrough();
   app.set_version_flag("--version", "aerocosim " + versionLine(), "print the version, git revision and build, then exit");
 
   RunOptions run;
@@ -320,6 +327,7 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     return usageError(app, e, argc, argv);
   }
+  setVerbosity(verbose, quiet);
 
   if (*bench_cmd) return benchCommand(bench);
   if (*run_cmd) {

@@ -144,6 +144,26 @@ TEST(Cli, EveryProcessOfAMultiProcessRunRecordsTheLaunchAsTyped) {
   EXPECT_EQ(diff.exit_code, 0) << diff.output;
 }
 
+// -q leaves only errors and warnings, -v makes every process of a multi-process run say more
+// (its scenario and LCM URL), anywhere on the command line; the results do not change.
+TEST(Cli, VerbosityReachesEveryProcess) {
+  const std::string dir = freshDir("verbosity");
+  const std::string run = " run " + scenarioPath("rc_tracking.yaml") + " --set duration_s=0.3";
+  const CommandResult quiet = runCommand(aerocosim() + " -q" + run + " --inprocess --out " + dir + "/q");
+  EXPECT_EQ(quiet.exit_code, 0) << quiet.output;
+  EXPECT_EQ(quiet.output.find("aerocosim: rc_tracking"), std::string::npos) << quiet.output;  // the start line
+  const CommandResult normal = runCommand(aerocosim() + run + " --inprocess --out " + dir + "/n");
+  EXPECT_NE(normal.output.find("aerocosim: rc_tracking"), std::string::npos) << normal.output;
+  const CommandResult verbose = runCommand(aerocosim() + run + " --out " + dir + "/v -v");
+  EXPECT_EQ(verbose.exit_code, 0) << verbose.output;
+  EXPECT_EQ(quiet.output.find("scenario /"), std::string::npos) << quiet.output;
+  for (const char* process : {"plant", "sensor", "controller", "logger"})
+    EXPECT_NE(verbose.output.find(std::string("aerocosim-") + process + ": scenario "), std::string::npos)
+        << process << "\n" << verbose.output;
+  const CommandResult d = runCommand(aerocosim() + " diff " + dir + "/v " + dir + "/n");
+  EXPECT_EQ(d.exit_code, 0) << d.output;
+}
+
 TEST(Cli, InfoSaysTruncatedOrFailedAndRefusesWhatIsNoRun) {
   const std::string dir = freshDir("info-bad");
   const std::string whole = shortRun(dir, "rc_tracking");

@@ -97,21 +97,24 @@ FlatOutputReference FlatOutputSpline::at(double t) const {
 }
 
 FlatOutputSpline::Basis FlatOutputSpline::basis(double t, int max_order) const {
+  if (max_order < 0 || max_order > kTrajectoryOrder)
+    throw std::invalid_argument("flat-output spline: basis derivatives up to order " + std::to_string(max_order) +
+                                ", at most " + std::to_string(kTrajectoryOrder));
   Basis b;
   double u;
   locate(t, b.segment, u);
   const auto& poly = uniformBsplineBasis();
-  b.w.assign(max_order + 1, {});
-  for (int k = 0; k <= D; ++k) {
-    // d^r/du^r of sum_j p_j u^j, then (1/h)^r for time.
-    for (int r = 0; r <= max_order; ++r) {
+  for (int r = 0; r <= max_order; ++r) {
+    const double h_r = std::pow(segment_s_, r);  // d/dt = (1/h) d/du
+    for (int k = 0; k <= D; ++k) {
+      // d^r/du^r of sum_j p_j u^j by Horner, with the falling factorials j (j-1) .. (j-r+1).
       double acc = 0.0;
       for (int j = D; j >= r; --j) {
         double falling = 1.0;
         for (int m = 0; m < r; ++m) falling *= (j - m);
         acc = acc * u + falling * poly[k][j];
       }
-      b.w[r][k] = acc / std::pow(segment_s_, r);
+      b.w[r][k] = acc / h_r;
     }
   }
   return b;

@@ -34,10 +34,11 @@ class FlatOutputSpline {
   FlatOutputReference at(double t) const;
 
   /// Where t falls: the segment s (its coefficients are s .. s + kDegree) and the basis
-  /// weights of its derivatives: w[r][k] = d^r/dt^r N_k at t, r = 0..max_order.
+  /// weights of its derivatives: w[r][k] = d^r/dt^r N_k at t, r = 0..max_order (<= 6; the
+  /// rows above max_order are left 0).
   struct Basis {
     int segment = 0;
-    std::vector<std::array<double, kDegree + 1>> w;
+    std::array<std::array<double, kDegree + 1>, kTrajectoryOrder + 1> w{};
   };
   Basis basis(double t, int max_order) const;
 

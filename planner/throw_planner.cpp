@@ -164,13 +164,13 @@ ThrowPlan planThrow(const ThrowSpec& spec, std::ostream* progress, const FlatOut
                 << problem.constraintCount() << " constraints, worst violation " << plan.violation_fine.amount
                 << " (" << quantityName(plan.violation_fine.quantity) << " at t = " << plan.violation_fine.t
                 << " s, on a grid 100x finer)" << std::endl;
+    plan.release = problem.release(x);
     if (!plan.succeeded || over.empty() || round + 1 >= kMaxRounds) break;
     extra.insert(extra.end(), over.begin(), over.end());
     ++plan.refinements;
   }
   plan.extra_points = static_cast<int>(extra.size());
   plan.x = x;
-  plan.release = ThrowProblem(spec, extra).release(x);
   plan.solve_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return plan;
 }

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <type_traits>
 
 #include "controller/flatness_jets.h"
 #include "models/math/tangent.h"
@@ -20,30 +21,42 @@ constexpr double kFactorial[kOrders] = {1.0, 1.0, 2.0, 6.0, 24.0};
 
 using Derivatives = std::array<std::array<double, 3>, kOrders>;  // d[r][i] = y_i^(r)
 
-/// Jets of the flat outputs whose Taylor coefficients are the variables y_i^(r) / r!.
-std::array<GradJet, 3> outputJets(const Derivatives& d) {
-  std::array<GradJet, 3> y;
+/// Jets of the flat outputs with Taylor coefficients y_i^(r) / r!: of doubles, or of Tangent
+/// numbers whose direction i * kOrders + r is the variable y_i^(r).
+template <class S>
+std::array<Jet<kOrders - 1, S>, 3> outputJets(const Derivatives& d) {
+  std::array<Jet<kOrders - 1, S>, 3> y;
   for (int i = 0; i < 3; ++i)
-    for (int r = 0; r < kOrders; ++r)
-      y[i].c[r] = Grad::variable(d[r][i] / kFactorial[r], i * kOrders + r, 1.0 / kFactorial[r]);
+    for (int r = 0; r < kOrders; ++r) {
+      if constexpr (std::is_same_v<S, double>)
+        y[i].c[r] = d[r][i] / kFactorial[r];
+      else
+        y[i].c[r] = S::variable(d[r][i] / kFactorial[r], i * kOrders + r, 1.0 / kFactorial[r]);
+    }
   return y;
 }
 
-/// The bounded quantities (ThrowQuantity order) with their gradients in y_i^(r).
-std::array<Grad, kQuantities> quantitiesAt(const PvtolArmParams& p, const Derivatives& d) {
-  const auto y = outputJets(d);
-  const FlatJets<GradJet> f = flatJets(p, false, y);
-  std::array<Grad, kQuantities> v;
+/// The bounded quantities (ThrowQuantity order) of the flatness map f of the outputs y.
+template <class S>
+std::array<S, kQuantities> quantitiesOf(const PvtolArmParams& p, const std::array<Jet<kOrders - 1, S>, 3>& y,
+                                        const FlatJets<Jet<kOrders - 1, S>>& f) {
+  std::array<S, kQuantities> v;
   v[static_cast<int>(ThrowQuantity::XM)] = y[0].value();
   v[static_cast<int>(ThrowQuantity::ZM)] = y[1].value();
   v[static_cast<int>(ThrowQuantity::Theta1)] = f.q[2].value();
   v[static_cast<int>(ThrowQuantity::Theta12)] = y[2].value();
   // psi = theta_e = theta12 - theta1m, the spring's deflection (Sec. VII-B)
-  v[static_cast<int>(ThrowQuantity::Psi)] = p.joint == JointType::Elastic ? f.q[3].value() - f.q[4].value() : Grad(0.0);
+  v[static_cast<int>(ThrowQuantity::Psi)] = p.joint == JointType::Elastic ? S(f.q[3].value() - f.q[4].value()) : S(0.0);
   v[static_cast<int>(ThrowQuantity::Ut)] = f.ut.value();
   v[static_cast<int>(ThrowQuantity::Ur)] = f.ur.value();
   v[static_cast<int>(ThrowQuantity::Tau)] = f.tau.value();
   return v;
+}
+
+/// The quantities with their gradients in y_i^(r).
+std::array<Grad, kQuantities> quantitiesAt(const PvtolArmParams& p, const Derivatives& d) {
+  const auto y = outputJets<Grad>(d);
+  return quantitiesOf<Grad>(p, y, flatJets(p, false, y));
 }
 
 /// (100) at the release, with the gradient of d in y_i^(r).
@@ -51,7 +64,7 @@ struct ReleaseGrad {
   Grad xe, ze, vxe, vze, tf, d;
 };
 ReleaseGrad releaseAt(const PvtolArmParams& p, const Derivatives& d, double z_ground) {
-  const auto y = outputJets(d);
+  const auto y = outputJets<Grad>(d);
   GradJet s12, c12;
   sincos(y[2], s12, c12);
   const auto arm = pvtol::rotate(s12, c12, Eigen::Vector2d(p.d2 + p.de));  // P_E - P_M = R12 (d2 + de)
@@ -97,6 +110,11 @@ ThrowProblem::ThrowProblem(const ThrowSpec& spec, const std::vector<ThrowGridPoi
     throw std::invalid_argument("throw planner: the plan's end must be a whole number of segments");
   n_coef_ = FlatOutputSpline::coefficientCount(segments_);
   free_ = spec.hold_altitude ? std::vector<int>{0, 2} : std::vector<int>{0, 1, 2};
+  // The basis weights depend on the times only: computed once, for every evaluation.
+  shape_ = spline(restGuess());
+  start_basis_ = shape_.basis(0.0, kOrders - 1);
+  end_basis_ = shape_.basis(spec.end_s, kOrders - 1);
+  release_basis_ = shape_.basis(spec.release_s, kOrders - 1);
 
   // The grid, both sides of the release; trapezoid weights of the running cost on each side.
   const int n_before = static_cast<int>(std::lround(spec.release_s / spec.grid_s));
@@ -131,12 +149,11 @@ ThrowProblem::ThrowProblem(const ThrowSpec& spec, const std::vector<ThrowGridPoi
     }
   // Jacobian structure: a rest row touches its output's 8 coefficients of the end segment; a
   // bound row all free outputs' 8 coefficients of its point's segment.
-  const FlatOutputSpline shape = spline(restGuess());
   for (int r = 0; r < constraintCount(); ++r) {
     row_jac_start_.push_back(static_cast<int>(jac_row_.size()));
     const Row& row = rows_[r];
-    const double t = row.kind == Row::Rest ? row.t : points_[row.point].t;
-    const int s = shape.basis(t, 0).segment;
+    const int s = row.kind == Row::Bound ? points_[row.point].basis.segment
+                                         : (row.t == 0.0 ? start_basis_ : end_basis_).segment;
     for (int fi = 0; fi < static_cast<int>(free_.size()); ++fi) {
       if (row.kind == Row::Rest && free_[fi] != row.output) continue;
       for (int k = 0; k <= FlatOutputSpline::kDegree; ++k) {
@@ -148,7 +165,9 @@ ThrowProblem::ThrowProblem(const ThrowSpec& spec, const std::vector<ThrowGridPoi
   row_jac_start_.push_back(static_cast<int>(jac_row_.size()));
 }
 
-void ThrowProblem::addPoint(double t, bool holding, double weight) { points_.push_back({t, holding, weight}); }
+void ThrowProblem::addPoint(double t, bool holding, double weight) {
+  points_.push_back({t, holding, weight, shape_.basis(t, kOrders - 1)});  // fixed for every evaluation
+}
 
 bool ThrowProblem::enforced(ThrowQuantity q, const Point& p) const {
   // (97) bounds the workspace (x_m, z_m) over [t0, t_L] only: after the release the robot may
@@ -261,14 +280,14 @@ void ThrowProblem::evaluate(const Eigen::VectorXd& x, Evaluation& out) const {
   int r = 0;
   for (; r < constraintCount() && rows_[r].kind == Row::Rest; ++r) {
     const Row& row = rows_[r];
-    const auto b = s.basis(row.t, kOrders - 1);
+    const FlatOutputSpline::Basis& b = row.t == 0.0 ? start_basis_ : end_basis_;
     out.g[r] = derivativesAt(s, b)[row.order][row.output];
     int e = row_jac_start_[r];
     for (int k = 0; k <= FlatOutputSpline::kDegree; ++k) out.jacobian[e++] = b.w[row.order][k];
   }
   for (int p = 0; p < static_cast<int>(points_.size()); ++p) {
     const Point& pt = points_[p];
-    const auto b = s.basis(pt.t, kOrders - 1);
+    const FlatOutputSpline::Basis& b = pt.basis;
     const auto v = quantitiesAt(pt.holding ? holding_params_ : empty_params_, derivativesAt(s, b));
     for (; r < constraintCount() && rows_[r].point == p; ++r) {
       const Grad& q = v[static_cast<int>(rows_[r].quantity)];
@@ -291,7 +310,7 @@ void ThrowProblem::evaluate(const Eigen::VectorXd& x, Evaluation& out) const {
     }
   }
   // -d^2 at the release, holding the object.
-  const auto b = s.basis(spec_.release_s, kOrders - 1);
+  const FlatOutputSpline::Basis& b = release_basis_;
   const ReleaseGrad rel = releaseAt(holding_params_, derivativesAt(s, b), spec_.z_ground_m);
   const Grad jd = rel.d * rel.d;
   out.objective -= jd.value();
@@ -301,7 +320,7 @@ void ThrowProblem::evaluate(const Eigen::VectorXd& x, Evaluation& out) const {
 
 ReleaseState ThrowProblem::release(const Eigen::VectorXd& x) const {
   const FlatOutputSpline s = spline(x);
-  const ReleaseGrad r = releaseAt(holding_params_, derivativesAt(s, s.basis(spec_.release_s, kOrders - 1)), spec_.z_ground_m);
+  const ReleaseGrad r = releaseAt(holding_params_, derivativesAt(s, release_basis_), spec_.z_ground_m);
   ReleaseState out;
   out.p_e = {r.xe.value(), r.ze.value()};
   out.v_e = {r.vxe.value(), r.vze.value()};
@@ -314,9 +333,7 @@ ReleaseState ThrowProblem::release(const Eigen::VectorXd& x) const {
 ThrowSample ThrowProblem::sample(const FlatOutputSpline& s, double t, bool holding) const {
   const PvtolArmParams& p = holding ? holding_params_ : empty_params_;
   const Derivatives d = derivativesAt(s, s.basis(t, kOrders - 1));
-  std::array<Jet<kOrders - 1>, 3> y;
-  for (int i = 0; i < 3; ++i)
-    for (int r = 0; r < kOrders; ++r) y[i].c[r] = d[r][i] / kFactorial[r];
+  const auto y = outputJets<double>(d);
   const auto f = flatJets(p, false, y);
   ThrowSample out;
   out.t = t;
@@ -326,8 +343,10 @@ ThrowSample ThrowProblem::sample(const FlatOutputSpline& s, double t, bool holdi
     out.q[i] = f.q[i].value();
     out.qd[i] = f.q[i].derivative(1);
   }
-  out.u = {f.ut.value(), f.ur.value(), f.tau.value()};
-  out.psi = p.joint == JointType::Elastic ? out.q[3] - out.q[4] : 0.0;
+  const auto v = quantitiesOf<double>(p, y, f);
+  out.u = {v[static_cast<int>(ThrowQuantity::Ut)], v[static_cast<int>(ThrowQuantity::Ur)],
+           v[static_cast<int>(ThrowQuantity::Tau)]};
+  out.psi = v[static_cast<int>(ThrowQuantity::Psi)];
   return out;
 }
 
@@ -338,24 +357,16 @@ ThrowProblem::Violation ThrowProblem::worstViolation(const Eigen::VectorXd& x, d
   const auto qs = quantities();
   Violation worst;
   auto check = [&](double t, bool holding) {
-    const ThrowSample smp = sample(s, t, holding);
+    const PvtolArmParams& p = holding ? holding_params_ : empty_params_;
+    const auto y = outputJets<double>(derivativesAt(s, s.basis(t, kOrders - 1)));
+    const auto v = quantitiesOf<double>(p, y, flatJets(p, false, y));
     double worst_here = 0.0;
     for (ThrowQuantity q : qs) {
-      if (!enforced(q, Point{t, holding, 0.0})) continue;
-      double v = 0.0;
-      switch (q) {
-        case ThrowQuantity::XM: v = smp.y[0][0]; break;
-        case ThrowQuantity::ZM: v = smp.y[0][1]; break;
-        case ThrowQuantity::Theta1: v = smp.q[2]; break;
-        case ThrowQuantity::Theta12: v = smp.y[0][2]; break;
-        case ThrowQuantity::Psi: v = smp.psi; break;
-        case ThrowQuantity::Ut: v = smp.u[0]; break;
-        case ThrowQuantity::Ur: v = smp.u[1]; break;
-        case ThrowQuantity::Tau: v = smp.u[2]; break;
-      }
+      if (!enforced(q, Point{t, holding, 0.0, {}})) continue;
       double lo, hi;
       bounds(q, lo, hi);
-      const double amount = std::max(lo - v, v - hi);
+      const double value = v[static_cast<int>(q)];
+      const double amount = std::max(lo - value, value - hi);
       worst_here = std::max(worst_here, amount);
       if (amount > worst.amount) worst = {amount, t, q};
     }

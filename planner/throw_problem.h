@@ -136,7 +136,8 @@ class ThrowProblem {
   struct Point {
     double t;
     bool holding;
-    double weight;  ///< trapezoid weight of the running cost (0 for extra points)
+    double weight;                  ///< trapezoid weight of the running cost (0 for extra points)
+    FlatOutputSpline::Basis basis;  ///< the spline's basis weights at t
   };
   void addPoint(double t, bool holding, double weight);
   bool enforced(ThrowQuantity q, const Point& p) const;
@@ -148,6 +149,8 @@ class ThrowProblem {
   PvtolArmParams holding_params_, empty_params_;
   int segments_, n_coef_;
   std::vector<int> free_;  ///< the outputs whose coefficients are variables (z_m is fixed when held)
+  FlatOutputSpline shape_{0.0, 1.0, 1, {std::vector<double>(8), std::vector<double>(8), std::vector<double>(8)}};
+  FlatOutputSpline::Basis start_basis_, end_basis_, release_basis_;  ///< at 0, t_end, t_L
   std::vector<Point> points_;
   std::vector<Row> rows_;
   std::vector<int> jac_row_, jac_col_;

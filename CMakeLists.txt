@@ -86,6 +86,7 @@ add_subdirectory(plant)
 add_subdirectory(sensors)
 add_subdirectory(logger)
 add_subdirectory(tools)
+add_subdirectory(examples/java)
 add_subdirectory(tests)
 add_subdirectory(bench)
 

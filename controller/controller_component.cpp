@@ -11,8 +11,8 @@ Schedule ControllerComponent::scheduleFor(const Scenario& s) {
   return Schedule{std::llround(s.rates.plant_hz / s.rates.controller_hz), 0};
 }
 
-ControllerComponent::ControllerComponent(BusRef bus, const Scenario& scenario)
-    : LockstepParticipant(bus, "controller", scheduleFor(scenario), scenario),
+ControllerComponent::ControllerComponent(BusRef bus, const Scenario& scenario, RunMode mode)
+    : LockstepParticipant(bus, "controller", scheduleFor(scenario), scenario, Listen::Subscribed, mode),
       core_(scenario.vehiclePackage().makeController(scenario)) {
   core_->subscribe(inbox());  // the floor too: its inputs are received and decoded as usual
   floor_ = RecordedOutputs::fromEnvironment("controller");

@@ -2,7 +2,8 @@
 /// @file
 /// The controller host: a lockstep participant that runs the vehicle's controller core
 /// (cosim/vehicle.h) every plant_hz / controller_hz ticks, on the sensors' ticks (it uses
-/// the samples the barrier covers, i.e. those of the previous sensor ticks).
+/// the samples the barrier covers, i.e. those of the previous sensor ticks). In real time it
+/// acts when the TICK of one of its ticks arrives, on the newest samples it has.
 
 #include <memory>
 
@@ -14,7 +15,7 @@ namespace aerocosim {
 
 class ControllerComponent : public LockstepParticipant {
  public:
-  ControllerComponent(BusRef bus, const Scenario& scenario);
+  ControllerComponent(BusRef bus, const Scenario& scenario, RunMode mode = {});
   static Schedule scheduleFor(const Scenario& s);
 
  private:

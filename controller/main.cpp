@@ -8,8 +8,8 @@
 int main(int argc, char** argv) {
   aerocosim::registerBuiltinVehicles();
   return aerocosim::processMain(argc, argv, "aerocosim-controller", [](lcm::LCM& lcm, const aerocosim::Scenario& s,
-                                                                        const aerocosim::ProcessOptions&) {
-    aerocosim::ControllerComponent controller(lcm, s);
+                                                                        const aerocosim::ProcessOptions& o) {
+    aerocosim::ControllerComponent controller(lcm, s, aerocosim::runModeOf(o));
     aerocosim::runProcessLoop(lcm, {"controller", [&] { controller.poll(); }, [&] { return controller.finished(); }});
   });
 }

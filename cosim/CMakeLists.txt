@@ -22,6 +22,7 @@ add_library(aerocosim_cosim
   protocol_floor.cpp
   lockstep.cpp
   process_loop.cpp
+  realtime.cpp
   progress.cpp
   vehicle_registry.cpp
   process_main.cpp

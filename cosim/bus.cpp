@@ -8,6 +8,7 @@
 #include "aerocosim/health_t.hpp"
 #include "aerocosim/hello_t.hpp"
 #include "aerocosim/plant_state_t.hpp"
+#include "aerocosim/realtime_t.hpp"
 #include "aerocosim/reference_t.hpp"
 #include "aerocosim/resend_t.hpp"
 #include "aerocosim/run_meta_t.hpp"
@@ -174,6 +175,7 @@ bool expectedTypeOf(const std::string& channel, int64_t& hash, bool (*&decodes)(
   if (channel == c::kRunMeta) return set(known<run_meta_t>());
   if (channel == c::kHealth) return set(known<health_t>());
   if (channel == c::kActuatorCmd) return set(known<actuator_cmd_t>());
+  if (channel == c::kRealtime) return set(known<realtime_t>());
   for (const auto& [name, type] : vehicleChannels())
     if (channel == name) return set(type);
   if (c::startsWith(channel, c::kEventPrefix)) return set(known<event_t>());

@@ -16,6 +16,8 @@ bool isTimingDependent(const std::string& channel) {
   return startsWith(channel, kHelloPrefix) || startsWith(channel, kResendPrefix) || channel == kLcmSelfTest;
 }
 
-bool isWallClock(const std::string& channel) { return channel == kHealth || startsWith(channel, kHealthPrefix); }
+bool isWallClock(const std::string& channel) {
+  return channel == kHealth || startsWith(channel, kHealthPrefix) || channel == kRealtime;
+}
 
 }  // namespace aerocosim::channels

@@ -12,6 +12,7 @@ inline const std::string kTick = "TICK";                 ///< tick_t, plant
 inline const std::string kPlantState = "PLANT_STATE";    ///< plant_state_t, plant, every step
 inline const std::string kRunMeta = "RUN_META";          ///< run_meta_t, plant, once before tick 0
 inline const std::string kHealth = "HEALTH";             ///< health_t, plant, wall-clock progress and bus counts
+inline const std::string kRealtime = "REALTIME";       ///< realtime_t, plant, real-time runs only: pacing and deadlines
 inline const std::string kHealthPrefix = "HEALTH_";      ///< health_t, HEALTH_<PARTICIPANT>: its bus counts
 inline const std::string kActuatorCmd = "ACTUATOR_CMD";  ///< actuator_cmd_t, controller
 inline const std::string kEventPrefix = "EVENT_";        ///< event_t, EVENT_<PARTICIPANT>
@@ -26,7 +27,7 @@ bool startsWith(const std::string& s, const std::string& prefix);
 /// Control chatter whose count depends on wall-clock timing (hellos, resend requests, LCM's
 /// self test): never sequence-checked, never logged.
 bool isTimingDependent(const std::string& channel);
-/// HEALTH and HEALTH_<PARTICIPANT>: logged (at deterministic ticks, so every barrier stays the
+/// HEALTH, HEALTH_<PARTICIPANT> (and REALTIME): logged (at deterministic ticks, so every barrier stays the
 /// same) but carrying wall-clock facts and repair counts, so payload comparisons leave them out.
 bool isWallClock(const std::string& channel);
 

@@ -36,9 +36,10 @@ health_t busHealth(const std::string& participant, const Inbox& inbox, const Pub
 // ---------------------------------------------------------------- participant
 
 LockstepParticipant::LockstepParticipant(BusRef bus, std::string name, Schedule schedule,
-                                         const Scenario& scenario, Listen listen)
+                                         const Scenario& scenario, Listen listen, RunMode mode)
     : name_(std::move(name)),
       schedule_(schedule),
+      mode_(mode),
       timeout_s_(scenario.lockstep.timeout_s),
       inbox_(bus),
       publisher_(bus, name_, runIdOf(scenario)),
@@ -58,7 +59,8 @@ LockstepParticipant::LockstepParticipant(BusRef bus, std::string name, Schedule 
     });
   } else {
     inbox_.on<tick_t>(channels::kTick, [this](const tick_t& t) { onTickMessage(t); });
-    inbox_.gate(channels::kTick);  // inputs reach onTick only as far as the barrier covers them
+    // Inputs reach onTick only as far as the barrier covers them; in real time, as they come.
+    if (!mode.realtime()) inbox_.gate(channels::kTick);
   }
   inbox_.afterEach([this] { tryAct(); });
   inbox_.expectRun(publisher_.runId());
@@ -79,11 +81,19 @@ void LockstepParticipant::sayHello() {
 }
 
 bool LockstepParticipant::finished() const {
+  if (realtime()) return ended_;
   return finished_ && (shutdown_ || WallClock::now() - finished_at_ > kShutdownGrace);
 }
 
 void LockstepParticipant::poll() {
-  if (finished_) return;
+  if (finished_) {
+    // Real time: messages sent on the final tick are still coming until the plant's last word.
+    if (realtime() && !ended_ && (shutdown_ || WallClock::now() - finished_at_ > kShutdownGrace)) {
+      onEnd();
+      ended_ = true;
+    }
+    return;
+  }
   if (!started_ && WallClock::now() - last_hello_ > kHelloInterval) sayHello();
   const auto now = WallClock::now();
   if (now - last_repair_ > kRepairAfter) {
@@ -130,7 +140,7 @@ void LockstepParticipant::onTickMessage(const tick_t& tick) {
   if (!tick.final_tick && !schedule_.at(tick.header.tick)) return;
   pending_ = tick;  // a copy that reuses pending_'s strings and arrays
   resolvePendingChannels();
-  has_pending_ = true;
+  has_pending_ = true;  // acted on after this message (afterEach); in real time at once: no barrier
 }
 
 void LockstepParticipant::resolvePendingChannels() {
@@ -152,11 +162,13 @@ void LockstepParticipant::tryAct() {
   if (!has_pending_ || finished_) return;
   if (missingInput() >= 0) return;
   has_pending_ = false;
-  std::fill(covered_.begin(), covered_.end(), -1);
-  covered_.resize(inbox_.bus().channelCount(), -1);
-  for (int i = 0; i < pending_.n_channels; ++i)
-    covered_[static_cast<std::size_t>(pending_ids_[static_cast<std::size_t>(i)])] = pending_.last_seq[i];
-  inbox_.release(covered_);
+  if (!realtime()) {
+    std::fill(covered_.begin(), covered_.end(), -1);
+    covered_.resize(inbox_.bus().channelCount(), -1);
+    for (int i = 0; i < pending_.n_channels; ++i)
+      covered_[static_cast<std::size_t>(pending_ids_[static_cast<std::size_t>(i)])] = pending_.last_seq[i];
+    inbox_.release(covered_);
+  }
   const int64_t tick = pending_.header.tick;
   noteProgress(tick);
   stallIfInjected(name_, tick);
@@ -167,6 +179,10 @@ void LockstepParticipant::tryAct() {
     onFinal(pending_);
     finished_ = true;
     finished_at_ = WallClock::now();
+  }
+  if (realtime()) {  // nobody waits for an answer
+    last_progress_ = WallClock::now();
+    return;
   }
   // What we published so far (hellos aside): the names only change when a channel is added.
   if (done_version_ != publisher_.version()) {
@@ -338,6 +354,17 @@ void LockstepMaster::repairIfStalled() {
         publisher_.requestResend(inbox_.bus().channelName(id), inbox_.lastSeq(id) + 1, seq);
   }
   inbox_.requestOpenGaps();
+}
+
+void LockstepMaster::publishClock(int64_t tick, int64_t sim_time_ns, bool final) {
+  tick_t& t = tick_;
+  t.final_tick = final ? kTickFinal : kTickNormal;
+  t.n_channels = 0;
+  t.channel.clear();
+  t.last_seq.clear();
+  names_changed_ = true;  // publishTick would have to list its channels again
+  publisher_.publish(tick_channel_, t, tick, sim_time_ns);
+  if (final) publisher_.republishLatest(tick_channel_);  // the end must not hang on one datagram
 }
 
 void LockstepMaster::publishShutdown(int64_t tick, int64_t sim_time_ns) {

@@ -24,6 +24,7 @@
 #include "aerocosim/hello_t.hpp"
 #include "aerocosim/tick_t.hpp"
 #include "cosim/bus.h"
+#include "cosim/realtime.h"
 #include "cosim/scenario.h"
 
 namespace aerocosim {
@@ -50,13 +51,15 @@ health_t busHealth(const std::string& participant, const Inbox& inbox, const Pub
 
 /// Base of every component except the plant: it takes part in the barrier protocol and
 /// calls onTick() on its scheduled ticks once the inputs up to the barrier have arrived.
+/// In real time (RunMode, cosim/realtime.h) it runs free: onTick() as soon as the TICK of one
+/// of its ticks arrives, on the newest inputs (nothing gated, no done_t).
 class LockstepParticipant {
  public:
   enum class Listen { Subscribed, Everything };
 
   /// The run id and the lockstep settings come from the scenario.
   LockstepParticipant(BusRef bus, std::string name, Schedule schedule, const Scenario& scenario,
-                      Listen listen = Listen::Subscribed);
+                      Listen listen = Listen::Subscribed, RunMode mode = {});
   virtual ~LockstepParticipant() = default;
 
   /// Timers: repeats hello before tick 0, fails on timeouts. Call between lcm handles.
@@ -64,6 +67,7 @@ class LockstepParticipant {
   /// After the final tick, a participant stays to answer resend requests until the plant
   /// says the run is over (or a grace period passes, if that word is lost).
   bool finished() const;
+  bool realtime() const { return mode_.realtime(); }
   const std::string& name() const { return name_; }
   const Schedule& schedule() const { return schedule_; }
 
@@ -71,6 +75,9 @@ class LockstepParticipant {
   virtual void onTick(const tick_t& tick) = 0;
   /// After onTick on the final tick (flush files...).
   virtual void onFinal(const tick_t& tick) {}
+  /// Real time: when the plant has said the run is over (or the grace period passed); what
+  /// arrived after the final tick has been heard.
+  virtual void onEnd() {}
   /// Listen::Everything only: every message, raw (channel: its id on inbox().bus()).
   virtual void onRawMessage(ChannelId channel, const lcm::ReceiveBuffer* rbuf) {}
   /// In onTick: the last seq the tick's barrier covers on a channel (-1: none).
@@ -97,12 +104,13 @@ class LockstepParticipant {
 
   std::string name_;
   Schedule schedule_;
+  RunMode mode_;
   double timeout_s_;
   Inbox inbox_;
   Publisher publisher_;
   ChannelId tick_channel_, done_channel_, hello_channel_, health_channel_;
   int64_t n_ticks_, health_every_, last_health_tick_ = INT64_MIN / 2;
-  bool started_ = false, finished_ = false, has_pending_ = false, shutdown_ = false;
+  bool started_ = false, finished_ = false, has_pending_ = false, shutdown_ = false, ended_ = false;
   tick_t pending_;
   std::vector<std::string> pending_names_;  ///< the names pending_ids_ were resolved from
   std::vector<ChannelId> pending_ids_;
@@ -128,6 +136,8 @@ class LockstepMaster {
   bool isBarrier(int64_t tick, bool final) const;
   /// Publishes tick_t for k and starts waiting for the scheduled participants.
   void publishTick(int64_t tick, int64_t sim_time_ns, bool final);
+  /// Real time: tick_t for k as a clock (no barrier, nobody waited for).
+  void publishClock(int64_t tick, int64_t sim_time_ns, bool final);
   /// True when every participant scheduled at the pending tick has answered and the
   /// messages it lists (on channels the plant subscribes to) have arrived.
   bool tickComplete() const;

@@ -3,6 +3,10 @@
 #include "cosim/bus.h"
 #include "cosim/progress.h"
 
+#include <poll.h>
+#include <sys/prctl.h>
+
+#include <algorithm>
 #include <csignal>
 
 namespace aerocosim {
@@ -43,6 +47,58 @@ bool runInProcessLoop(Transport& bus, const std::vector<Driven>& components) {
       all_done = all_done && c.done();
     }
     if (all_done) return true;
+  }
+}
+
+namespace {
+
+/// The kernel may defer a timed wake-up by the thread's timer slack (50 us by default): a
+/// paced loop asks for none.
+void noTimerSlack() { prctl(PR_SET_TIMERSLACK, 1UL, 0UL, 0UL, 0UL); }
+
+constexpr auto kLongestWait = std::chrono::milliseconds(5);  // signals and timers are looked at this often
+
+}  // namespace
+
+bool runPacedProcessLoop(lcm::LCM& lcm, const Driven& component, const std::function<WallClock::time_point()>& due) {
+  noTimerSlack();
+  const int fd = lcm.getFileno();
+  while (!component.done()) {
+    if (g_stop_requested) return false;
+    const auto now = WallClock::now();
+    const auto next = due();
+    const auto wake = next - kSpinBefore;
+    if (now < wake) {  // wait for a message, or until the spin begins
+      const auto wait = std::chrono::duration_cast<std::chrono::nanoseconds>(
+          std::min<WallClock::duration>(wake - now, kLongestWait));
+      const timespec ts{0, static_cast<long>(wait.count())};
+      pollfd p{fd, POLLIN, 0};
+      if (ppoll(&p, 1, &ts, nullptr) > 0) aerocosim::handleTimeout(lcm, 0);
+    } else if (now < next) {  // spinning: take what arrives, without blocking
+      aerocosim::handleTimeout(lcm, 0);
+    }
+    component.poll();
+    heartbeat();
+  }
+  return true;
+}
+
+bool runPacedInProcessLoop(Transport& bus, const std::vector<Driven>& components,
+                           const std::function<WallClock::time_point()>& due) {
+  noTimerSlack();
+  for (;;) {
+    if (g_stop_requested) return false;
+    bool all_done = true;
+    for (const auto& c : components) {
+      c.poll();
+      all_done = all_done && c.done();
+    }
+    if (all_done) return true;
+    int delivered = 0;  // the participants act as their messages are delivered
+    while (aerocosim::handleTimeout(bus, 0) > 0) ++delivered;
+    // Nothing was left to deliver: nothing happens before the plant's next tick (participants'
+    // timers are coarser than a few milliseconds).
+    if (delivered == 0) sleepUntil(std::min(due(), WallClock::now() + kLongestWait));
   }
 }
 

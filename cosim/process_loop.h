@@ -5,6 +5,7 @@
 
 #include <lcm/lcm-cpp.hpp>
 
+#include "cosim/lockstep.h"
 #include "cosim/transport.h"
 
 #include <atomic>
@@ -30,8 +31,16 @@ struct Driven {
 /// One process: waits for messages (a few ms at most), polls, and beats (cosim/progress.h).
 /// Returns false if stopped by a signal.
 bool runProcessLoop(lcm::LCM& lcm, const Driven& component);
+/// One paced process (the real-time plant): waits for messages until `due()` is near, spins the
+/// last microseconds (cosim/realtime.h), then polls, so poll() runs on time and commands that
+/// arrived meanwhile are in. Returns false if stopped by a signal.
+bool runPacedProcessLoop(lcm::LCM& lcm, const Driven& component, const std::function<WallClock::time_point()>& due);
 /// All components on one in-process bus (a DirectTransport, or memq wrapped): drains the
 /// queue, polls everyone, until all are done.
 bool runInProcessLoop(Transport& bus, const std::vector<Driven>& components);
+/// The same in real time: when nothing is left to deliver, sleeps until `due()` (the plant's
+/// next tick).
+bool runPacedInProcessLoop(Transport& bus, const std::vector<Driven>& components,
+                           const std::function<WallClock::time_point()>& due);
 
 }  // namespace aerocosim

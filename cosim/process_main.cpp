@@ -21,6 +21,12 @@ int processMain(int argc, char** argv, const std::string& process_name, const Pr
   app.add_flag("--progress", o.progress, "print progress on stderr (plant)");
   app.add_option("--pace", o.pace, "at most this many times real time (plant; 0: as fast as possible)")
       ->check(finiteNonNegative());
+  app.add_option("--realtime", o.realtime,
+                 "real time at this speed (sim s per wall s): the plant paces to the wall clock, the others run free "
+                 "(docs/realtime.md; 0: lockstep)")
+      ->check(finiteNonNegative());
+  app.add_option("--rt-priority", o.rt_priority, "real time: run under SCHED_FIFO at this priority, memory locked (root)")
+      ->check(CLI::Range(0, 99));
   app.add_option("--heartbeat-fd", o.heartbeat_fd, "the heartbeat file the launcher watches for progress (cosim/progress.h)");
   int verbose = 0;
   bool quiet = false;
@@ -35,6 +41,10 @@ int processMain(int argc, char** argv, const std::string& process_name, const Pr
   }
   setVerbosity(verbose, quiet);
   installStopSignalHandlers();
+  if (o.rt_priority > 0) {
+    const std::string why = useRealtimeScheduling(o.rt_priority);
+    if (!why.empty()) logWarning("%s: no real-time scheduling (%s); going on without", process_name.c_str(), why.c_str());
+  }
   logDebug("%s: scenario %s, LCM %s", process_name.c_str(), o.scenario_path.c_str(), o.lcm_url.c_str());
   try {
     setHeartbeatFd(o.heartbeat_fd);

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "cosim/realtime.h"
 #include "cosim/scenario.h"
 
 namespace aerocosim {
@@ -23,6 +24,8 @@ struct ProcessOptions {
   std::vector<std::string> participants;  ///< plant only: who must say hello
   bool progress = false;                  ///< plant only: print sim time and speed on stderr
   double pace = 0.0;                      ///< plant only: at most this many times real time (0: free)
+  double realtime = 0.0;                  ///< real time at this speed (cosim/realtime.h; 0: lockstep)
+  int rt_priority = 0;                    ///< real time: SCHED_FIFO at this priority (0: the default scheduler)
   int heartbeat_fd = -1;                  ///< where the loop beats for the launcher (-1: nowhere)
 };
 
@@ -46,6 +49,8 @@ inline CLI::Validator finiteNonNegative() {
 
 /// The default LCM URL of multi-process runs: multicast that stays on this host.
 inline const char* kDefaultLcmUrl = "udpm://239.255.76.67:7667?ttl=0&recv_buf_size=4194304";
+
+inline RunMode runModeOf(const ProcessOptions& o) { return RunMode{o.realtime}; }
 
 using ProcessBody = std::function<void(lcm::LCM& lcm, const Scenario& scenario, const ProcessOptions& options)>;
 

@@ -5,6 +5,7 @@
 /// It takes part in the lockstep, so the run cannot end before everything is written.
 /// Messages are written when a barrier covers them: the log holds exactly what was
 /// published before the final tick, whatever the transport's timing (deterministic logs).
+/// In real time (no barriers) every message is written as it arrives, until the plant's last word.
 
 #include <lcm/lcm-cpp.hpp>
 
@@ -21,7 +22,7 @@ namespace aerocosim {
 class LoggerComponent : public LockstepParticipant {
  public:
   /// Writes to log_path (created; an existing file is an error, nothing is overwritten).
-  LoggerComponent(BusRef bus, const Scenario& scenario, const std::string& log_path);
+  LoggerComponent(BusRef bus, const Scenario& scenario, const std::string& log_path, RunMode mode = {});
   int64_t eventsWritten() const { return events_; }
 
  private:
@@ -35,6 +36,10 @@ class LoggerComponent : public LockstepParticipant {
   };
   void onTick(const tick_t& tick) override { writeCovered(); }
   void onFinal(const tick_t& tick) override;
+  void onEnd() override { closeLog(); }
+  void closeLog();
+  /// At least every 0.2 s of wall time.
+  void flushIfDue();
   void onRawMessage(ChannelId channel, const lcm::ReceiveBuffer* rbuf) override;
   /// Writes, in arrival order, the held messages the tick's barrier covers.
   void writeCovered();

@@ -12,7 +12,7 @@ int main(int argc, char** argv) {
   return aerocosim::processMain(argc, argv, "aerocosim-logger", [](lcm::LCM& lcm, const aerocosim::Scenario& s,
                                                                     const aerocosim::ProcessOptions& o) {
     if (o.log_path.empty()) throw std::runtime_error("--log is required");
-    aerocosim::LoggerComponent logger(lcm, s, o.log_path);
+    aerocosim::LoggerComponent logger(lcm, s, o.log_path, aerocosim::runModeOf(o));
     aerocosim::runProcessLoop(lcm, {"logger", [&] { logger.poll(); }, [&] { return logger.finished(); }});
   });
 }

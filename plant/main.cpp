@@ -1,5 +1,6 @@
 /// @file
-/// aerocosim-plant: the plant process (SUNDIALS-integrated truth, lockstep time master).
+/// aerocosim-plant: the plant process (SUNDIALS-integrated truth, lockstep time master; in real
+/// time, paced to the wall clock).
 #include <cstdio>
 #include <stdexcept>
 
@@ -16,6 +17,7 @@ int main(int argc, char** argv) {
   return processMain(argc, argv, "aerocosim-plant", [&](lcm::LCM& lcm, const Scenario& s, const ProcessOptions& o) {
     PlantComponent plant(lcm, s, o.participants);
     plant.setPace(o.pace);
+    plant.setRealtime(o.realtime);
     plant.setCommandLine(command_line);
     auto last_print = WallClock::now();
     auto poll = [&] {
@@ -27,7 +29,9 @@ int main(int argc, char** argv) {
         last_print = WallClock::now();
       }
     };
-    const bool completed = runProcessLoop(lcm, {"plant", poll, [&] { return plant.finished(); }});
+    const Driven driven{"plant", poll, [&] { return plant.finished(); }};
+    const bool completed = o.realtime > 0 ? runPacedProcessLoop(lcm, driven, [&] { return plant.nextDue(); })
+                                          : runProcessLoop(lcm, driven);
     if (completed && !plant.failure().empty()) throw std::runtime_error("the run was stopped: " + plant.failure());
   });
 }

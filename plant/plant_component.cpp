@@ -11,6 +11,7 @@
 #include "aerocosim/event_t.hpp"
 #include "aerocosim/health_t.hpp"
 #include "aerocosim/plant_state_t.hpp"
+#include "aerocosim/realtime_t.hpp"
 #include "aerocosim/run_meta_t.hpp"
 #include "cosim/channels.h"
 #include "cosim/progress.h"
@@ -68,6 +69,7 @@ PlantComponent::PlantComponent(BusRef bus, const Scenario& scenario, std::vector
       commands_.swap(bigger);
       commands_head_ = 0;
     }
+    if (realtime_) realtime_->commandArrived(c.header.tick, tick_);
     Command& next = commands_[(commands_head_ + commands_count_++) % commands_.size()];
     next.apply_tick = c.header.tick + scenario_.controller_delay_ticks;
     next.u.assign(c.u.begin(), c.u.end());
@@ -89,6 +91,20 @@ void PlantComponent::rhs(double t, const double* x, double* xdot, void* self) {
   me->model_->derivatives(t, x, me->u_applied_.data(), xdot);
 }
 
+void PlantComponent::setRealtime(double speed) {
+  if (speed <= 0.0) return;
+  const int64_t command_period = std::max<int64_t>(1, std::llround(scenario_.rates.plant_hz / scenario_.rates.controller_hz));
+  realtime_ = std::make_unique<RealtimeStats>(speed, scenario_.stepSeconds(), command_period,
+                                              scenario_.controller_delay_ticks);
+  realtime_channel_ = inbox_.bus().channelId(channels::kRealtime);
+}
+
+WallClock::time_point PlantComponent::nextDue() const {
+  if (phase_ == Phase::Running) return realtime_->due(tick_);
+  if (phase_ == Phase::Linger) return linger_until_;
+  return WallClock::now();
+}
+
 void PlantComponent::poll() {
   switch (phase_) {
     case Phase::WaitHellos:
@@ -97,6 +113,21 @@ void PlantComponent::poll() {
       } else {
         master_.checkTimeout("start-up");
       }
+      return;
+    case Phase::Running: {
+      const auto now = WallClock::now();
+      if (now >= realtime_->due(tick_)) return realtimeTick();
+      // A command held behind a lost datagram waits for its resend: ask again now and then.
+      if (now - last_gap_request_ > kRepairAfter && inbox_.hasOpenGaps()) {
+        inbox_.requestOpenGaps();
+        last_gap_request_ = now;
+      }
+      return;
+    }
+    case Phase::Linger:
+      if (WallClock::now() < linger_until_) return;
+      master_.publishShutdown(tick_, tick_ * step_ns_);
+      phase_ = Phase::Finished;
       return;
     case Phase::WaitDone:
       if (!master_.tickComplete()) {
@@ -146,7 +177,33 @@ void PlantComponent::start() {
   meta.started_utc = p.started_utc;
   pub_.publish(channels::kRunMeta, meta, 0, 0);
   wall_start_ = WallClock::now();
+  if (realtime_) {
+    phase_ = Phase::Running;
+    return;
+  }
   runToBarrier();
+}
+
+void PlantComponent::realtimeTick() {
+  realtime_->tickStarted(tick_);
+  publishState();
+  const bool final = tick_ >= n_ticks_;
+  if (final || tick_ % health_every_ == 0) {
+    publishHealth(!final ? "running" : failure_.empty() ? "finished" : "failed: " + failure_);
+    realtime_->fill(realtime_msg_);
+    pub_.publish(realtime_channel_, realtime_msg_, tick_, tick_ * step_ns_);
+  }
+  if (master_.isBarrier(tick_, final)) master_.publishClock(tick_, tick_ * step_ns_, final);
+  if (final) {
+    wall_end_ = WallClock::now();
+    // What the participants send on the final tick (their last HEALTH_*) still reaches the
+    // logger before the plant says the run is over.
+    linger_until_ = wall_end_ + std::chrono::milliseconds(300);
+    phase_ = Phase::Linger;
+    return;
+  }
+  realtime_->inputChosen(tick_);
+  step();
 }
 
 void PlantComponent::runToBarrier() {
@@ -233,7 +290,7 @@ void PlantComponent::publishHealth(const std::string& status) {
 PlantReport PlantComponent::report() const {
   PlantReport r;
   r.ticks_done = tick_;
-  const auto end = phase_ == Phase::Finished ? wall_end_ : WallClock::now();
+  const auto end = phase_ == Phase::Finished || phase_ == Phase::Linger ? wall_end_ : WallClock::now();
   r.wall_s = phase_ == Phase::WaitHellos ? 0.0 : std::chrono::duration<double>(end - wall_start_).count();
   r.real_time_factor = r.wall_s > 0 ? tick_ * scenario_.stepSeconds() / r.wall_s : 0.0;
   r.rhs_evaluations = integrator_->rhsEvaluations();

@@ -14,6 +14,7 @@
 #include "cosim/bus.h"
 #include "cosim/lockstep.h"
 #include "cosim/protocol_floor.h"
+#include "cosim/realtime.h"
 #include "cosim/scenario.h"
 #include "cosim/vehicle.h"
 #include "plant/ode_integrator.h"
@@ -45,12 +46,22 @@ class PlantComponent {
   /// Pace the run to `speed` times real time at most (0: as fast as possible). The lockstep
   /// and every payload stay the same; only the wall clock changes (live watching, lcm-spy).
   void setPace(double speed) { pace_ = speed; }
+  /// Real time (cosim/realtime.h, docs/realtime.md): tick k starts at t_k / speed of wall time
+  /// after tick 0 whether or not anyone has answered; the newest command that has arrived is
+  /// applied, the last one held otherwise (a deadline miss, counted on REALTIME). Call before
+  /// the first poll(). speed 0: lockstep.
+  void setRealtime(double speed);
+  /// When poll() has its next thing to do on the wall clock (now, if it waits for messages):
+  /// what a paced loop sleeps until.
+  WallClock::time_point nextDue() const;
   /// The launch's command line, recorded in RUN_META's provenance (default: the one
   /// `aerocosim run` recorded for its processes, see cosim/provenance.h).
   void setCommandLine(std::string command_line) { command_line_ = std::move(command_line); }
 
  private:
-  enum class Phase { WaitHellos, WaitDone, Finished };
+  /// Running and Linger: real time only (ticks on the wall clock; after the final tick, the
+  /// participants' last messages reach the logger before the plant says the run is over).
+  enum class Phase { WaitHellos, WaitDone, Running, Linger, Finished };
   struct Command {
     int64_t apply_tick;
     std::vector<double> u;
@@ -62,6 +73,8 @@ class PlantComponent {
   void publishEvent(const std::string& kind, const std::string& detail, double value);
   void publishState();
   void publishHealth(const std::string& status);
+  /// Real time: one tick on the wall clock (state, health, clock, input, step).
+  void realtimeTick();
 
   const Scenario& scenario_;
   std::unique_ptr<PlantModel> model_;
@@ -86,6 +99,10 @@ class PlantComponent {
   Phase phase_ = Phase::WaitHellos;
   WallClock::time_point wall_start_, wall_end_;
   double pace_ = 0.0;
+  std::unique_ptr<RealtimeStats> realtime_;  ///< real time only
+  ChannelId realtime_channel_ = -1;
+  realtime_t realtime_msg_;
+  WallClock::time_point linger_until_, last_gap_request_;
   std::string command_line_;
   /// The protocol floor (cosim/protocol_floor.h): no integration, the logged truth republished.
   std::unique_ptr<RecordedOutputs> floor_;

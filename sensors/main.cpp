@@ -8,8 +8,8 @@
 int main(int argc, char** argv) {
   aerocosim::registerBuiltinVehicles();
   return aerocosim::processMain(argc, argv, "aerocosim-sensor", [](lcm::LCM& lcm, const aerocosim::Scenario& s,
-                                                                    const aerocosim::ProcessOptions&) {
-    aerocosim::SensorComponent sensor(lcm, s);
+                                                                    const aerocosim::ProcessOptions& o) {
+    aerocosim::SensorComponent sensor(lcm, s, aerocosim::runModeOf(o));
     aerocosim::runProcessLoop(lcm, {"sensor", [&] { sensor.poll(); }, [&] { return sensor.finished(); }});
   });
 }

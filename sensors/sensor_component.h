@@ -2,6 +2,7 @@
 /// @file
 /// The sensor host: a lockstep participant that hands the truth of each sensor tick to the
 /// vehicle's measurement map (cosim/vehicle.h), which samples, adds its noise and publishes.
+/// In real time it samples as each PLANT_STATE of a sensor tick arrives.
 
 #include <memory>
 
@@ -14,13 +15,14 @@ namespace aerocosim {
 
 class SensorComponent : public LockstepParticipant {
  public:
-  SensorComponent(BusRef bus, const Scenario& scenario);
+  SensorComponent(BusRef bus, const Scenario& scenario, RunMode mode = {});
   /// Ticks between sensor actions: the plant rate over the fastest sensor rate.
   static Schedule scheduleFor(const Scenario& s, const MeasurementMap& sensors);
 
  private:
-  SensorComponent(BusRef bus, const Scenario& scenario, std::unique_ptr<MeasurementMap> sensors);
+  SensorComponent(BusRef bus, const Scenario& scenario, RunMode mode, std::unique_ptr<MeasurementMap> sensors);
   void onTick(const tick_t& tick) override;
+  void sample(int64_t tick, int64_t sim_time_ns);
 
   std::unique_ptr<MeasurementMap> sensors_;
   plant_state_t latest_;

@@ -26,7 +26,7 @@ gtest_discover_tests(test_plant)
 add_executable(test_integration integration/test_runs.cpp integration/test_model_cli.cpp integration/test_sweep.cpp
   integration/test_sensors.cpp integration/test_omni_runs.cpp integration/test_logs.cpp integration/test_grasp.cpp
   integration/test_bus_counts.cpp integration/test_rerun_controller.cpp integration/test_throw.cpp
-  integration/test_bench.cpp)
+  integration/test_bench.cpp integration/test_realtime.cpp)
 target_include_directories(test_integration PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(test_integration PRIVATE aerocosim_models aerocosim_lcmtypes nlohmann_json::nlohmann_json GTest::gtest_main)
 target_compile_definitions(test_integration PRIVATE
@@ -230,3 +230,13 @@ target_link_libraries(test_runtime PRIVATE aerocosim_plant aerocosim_sensors aer
   aerocosim_test_main)
 target_compile_definitions(test_runtime PRIVATE AEROCOSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(test_runtime PROPERTIES TIMEOUT 300)
+
+# Real time (issue 9 part 1) and the message contract (part 2): the Java controller example in the
+# C++ controller's place over udpm, in real time (misses counted, jitter reported) and in lockstep.
+if(AEROCOSIM_JAVA_EXAMPLES_JAR AND AEROCOSIM_PYTHON3)
+  add_test(NAME Runs.JavaControllerInRealTimeAndLockstep
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/java_controller_run.sh ${PROJECT_BINARY_DIR}/bin
+                   "${AEROCOSIM_JAVA_EXAMPLES_JAR}:${PROJECT_BINARY_DIR}/share/aerocosim/aerocosim_types.jar:/usr/share/java/lcm.jar"
+                   ${AEROCOSIM_PYTHON3})
+  set_tests_properties(Runs.JavaControllerInRealTimeAndLockstep PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
+endif()

@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -28,6 +29,7 @@
 #include "logger/logger_component.h"
 #include "plant/plant_component.h"
 #include "sensors/sensor_component.h"
+#include "cosim/number_text.h"
 #include "tools/log_analysis.h"
 #include "tools/run_info.h"
 
@@ -112,13 +114,14 @@ void printProgress(const PlantReport& r, int64_t n_ticks, double step_s) {
 
 // ------------------------------------------------------------------ in one process
 
-void runInProcess(const Scenario& s, const std::string& dir, bool progress, double pace) {
+void runInProcess(const Scenario& s, const std::string& dir, bool progress, double pace, RunMode mode) {
   DirectTransport bus;  // delivery by function call, memq's order: the same payloads as memq://
   PlantComponent plant(bus, s, kParticipants);
   plant.setPace(pace);
-  SensorComponent sensor(bus, s);
-  ControllerComponent controller(bus, s);
-  LoggerComponent logger(bus, s, logPathOf(dir));
+  plant.setRealtime(mode.realtime_speed);
+  SensorComponent sensor(bus, s, mode);
+  ControllerComponent controller(bus, s, mode);
+  LoggerComponent logger(bus, s, logPathOf(dir), mode);
   auto last_print = WallClock::now();
   auto plantPoll = [&] {
     plant.poll();
@@ -133,7 +136,8 @@ void runInProcess(const Scenario& s, const std::string& dir, bool progress, doub
       {"controller", [&] { controller.poll(); }, [&] { return controller.finished(); }},
       {"logger", [&] { logger.poll(); }, [&] { return logger.finished(); }},
   };
-  const bool completed = runInProcessLoop(bus, all);
+  const bool completed =
+      mode.realtime() ? runPacedInProcessLoop(bus, all, [&] { return plant.nextDue(); }) : runInProcessLoop(bus, all);
   if (progress) std::fprintf(stderr, "\n");
   if (!completed) throw RunError("run stopped by a signal", stoppedBySignalCode());
   if (!plant.failure().empty()) throw RunError("the run was stopped: " + plant.failure(), 1);
@@ -210,8 +214,25 @@ void stopAll(std::vector<Child>& children) {
   }
 }
 
+/// An external controller (--controller-cmd) learns the run from its environment: what it
+/// needs to say hello, stamp its messages and keep to its schedule (docs/messages.md).
+void exportRunEnvironment(const Scenario& s, const std::string& scenario_file, const std::string& url, RunMode mode) {
+  const std::map<std::string, std::string> env = {
+      {"AEROCOSIM_LCM_URL", url},
+      {"AEROCOSIM_RUN_ID", std::to_string(s.run_id)},
+      {"AEROCOSIM_SCENARIO", scenario_file},
+      {"AEROCOSIM_MODE", mode.realtime() ? "realtime" : "lockstep"},
+      {"AEROCOSIM_PLANT_HZ", shortestNumber(s.rates.plant_hz)},
+      {"AEROCOSIM_CONTROLLER_HZ", shortestNumber(s.rates.controller_hz)},
+      {"AEROCOSIM_DELAY_TICKS", std::to_string(s.controller_delay_ticks)},
+      {"AEROCOSIM_N_TICKS", std::to_string(s.numTicks())},
+  };
+  for (const auto& [key, value] : env) ::setenv(key.c_str(), value.c_str(), 1);
+}
+
 void runMultiProcess(const std::string& scenario_file, const std::string& dir, const std::string& url,
-                     bool progress, double pace, double hang_after_s) {
+                     bool progress, double pace, double hang_after_s, RunMode mode, const std::string& controller_cmd,
+                     int rt_priority) {
   const std::string bin = executableDir();
   const std::vector<std::string> common = {"--scenario", scenario_file, "--lcm-url", url};
   auto with = [&](std::vector<std::string> extra) {
@@ -231,9 +252,11 @@ void runMultiProcess(const std::string& scenario_file, const std::string& dir, c
       {"controller", common},
       {"plant", with({"--participants", participants})},
   };
+  auto external = [&](const Spec& sp) { return sp.name == "controller" && !controller_cmd.empty(); };
   for (const auto& sp : specs) {
     const std::string exe = bin + "/aerocosim-" + sp.name;
-    if (::access(exe.c_str(), X_OK) != 0) throw RunError(exe + " not found: build all targets (cmake --build build)", 1);
+    if (!external(sp) && ::access(exe.c_str(), X_OK) != 0)
+      throw RunError(exe + " not found: build all targets (cmake --build build)", 1);
   }
   std::vector<Child> children;
   children.reserve(specs.size());
@@ -252,9 +275,19 @@ void runMultiProcess(const std::string& scenario_file, const std::string& dir, c
       throw RunError(e.what(), 1);
     }
     children.push_back(c);
+    if (external(sp)) {  // the user's process: no heartbeat of ours (never taken for hung)
+      children.back().name = "controller (--controller-cmd)";
+      children.back().pid = spawn("/bin/sh", {"-c", controller_cmd}, c.heartbeat.fd);
+      children.back().running = true;
+      continue;
+    }
     std::vector<std::string> args = sp.args;
     if (sp.name == "plant" && progress) args.push_back("--progress");
     if (sp.name == "plant" && pace > 0) args.insert(args.end(), {"--pace", std::to_string(pace)});
+    if (mode.realtime()) args.insert(args.end(), {"--realtime", shortestNumber(mode.realtime_speed)});
+    // The plant's clock above the sensor and controller; the logger (disk) under the default scheduler.
+    if (rt_priority > 0 && sp.name != "logger")
+      args.insert(args.end(), {"--rt-priority", std::to_string(sp.name == "plant" ? rt_priority : std::max(1, rt_priority - 1))});
     args.insert(args.end(), {"--heartbeat-fd", std::to_string(c.heartbeat.fd)});
     const auto verbosity = verbosityFlags();  // every process says as much as aerocosim was told to
     args.insert(args.end(), verbosity.begin(), verbosity.end());
@@ -393,7 +426,8 @@ nlohmann::json launchProvenance() { return toJson(currentProvenance(launchComman
 
 /// summary.json of a run that did not complete: its status, why, and what the log holds up
 /// to the failure (analysed as far as it can be).
-void writeFailureSummary(const std::string& dir, const std::string& reason, int code, const std::string& mode) {
+void writeFailureSummary(const std::string& dir, const std::string& reason, int code, const std::string& mode,
+                         const std::string& clock) {
   nlohmann::json j;
   try {
     j = analyzeRun(dir).json;
@@ -410,6 +444,7 @@ void writeFailureSummary(const std::string& dir, const std::string& reason, int 
                     : reason;
   j["exit_code"] = code;
   j["mode"] = mode;
+  j["clock"] = clock;
   j["provenance"] = launchProvenance();
   std::ofstream(dir + "/summary.json") << j.dump(2) << "\n";
 }
@@ -421,8 +456,14 @@ int runCommand(const RunOptions& o) {
   recordLaunchCommandLine(o.argv);  // RUN_META and summary.json say how the run was launched
   std::string dir;  // set once the run directory exists
   const std::string mode = o.inprocess ? "inprocess" : "multiprocess";
+  const std::string clock = o.realtime ? "realtime" : "lockstep";
+  const RunMode run_mode{o.realtime ? o.speed : 0.0};
   try {
     Scenario s = loadScenarioWithOverrides(o.scenario_path, o.overrides);
+    if (o.realtime && !(std::isfinite(o.speed) && o.speed > 0.0))
+      throw RunError("--speed must be a finite number > 0 (sim seconds per wall second)", 2);
+    if (!o.controller_cmd.empty() && o.inprocess)
+      throw RunError("--controller-cmd starts a process of its own: it needs a multi-process run (drop --inprocess)", 2);
     if (o.netns) return runInNetworkNamespace(o);
     const std::string out = o.out_dir.empty() ? "runs/" + s.name + "-seed" + std::to_string(s.seed) : o.out_dir;
     if (isDirectoryWithFiles(out))
@@ -442,17 +483,25 @@ int runCommand(const RunOptions& o) {
             static_cast<unsigned long long>(resolved.seed), o.inprocess ? "in-process (direct transport)" : url.c_str(),
             dir.c_str());
     const auto t0 = WallClock::now();
+    if (!o.controller_cmd.empty()) exportRunEnvironment(resolved, scenario_file, url, run_mode);
+    if (o.inprocess && o.rt_priority > 0) {
+      const std::string why = useRealtimeScheduling(o.rt_priority);
+      if (!why.empty()) logWarning("aerocosim: no real-time scheduling (%s); going on without", why.c_str());
+    }
     if (o.inprocess)
-      runInProcess(resolved, dir, progress, o.pace);
+      runInProcess(resolved, dir, progress, o.pace, run_mode);
     else
-      runMultiProcess(scenario_file, dir, url, progress, o.pace, resolved.lockstep.hang_after_s);
+      runMultiProcess(scenario_file, dir, url, progress, o.pace, resolved.lockstep.hang_after_s, run_mode,
+                      o.controller_cmd, o.rt_priority);
     const double wall = std::chrono::duration<double>(WallClock::now() - t0).count();
     const RunMetrics m = analyzeRun(dir);
     nlohmann::json j = toJson(m);
     j["status"] = "complete";
     j["mode"] = mode;
+    j["clock"] = clock;  // lockstep, or realtime (then "realtime" holds the pacing and deadline figures)
     j["lcm_url"] = o.inprocess ? "in-process (direct transport, no LCM)" : url;
     j["launcher_wall_s"] = wall;
+    if (!o.controller_cmd.empty()) j["controller_cmd"] = o.controller_cmd;
     j["scenario"] = o.scenario_path;
     j["provenance"] = launchProvenance();
     writeFile(dir + "/summary.json", j.dump(2) + "\n");
@@ -463,11 +512,11 @@ int runCommand(const RunOptions& o) {
     return 2;
   } catch (const RunError& e) {
     std::cerr << "aerocosim run: " << e.what() << std::endl;
-    if (!dir.empty() && e.code != 2) writeFailureSummary(dir, e.what(), e.code, mode);
+    if (!dir.empty() && e.code != 2) writeFailureSummary(dir, e.what(), e.code, mode, clock);
     return e.code;
   } catch (const std::exception& e) {
     std::cerr << "aerocosim run: error: " << e.what() << std::endl;
-    if (!dir.empty()) writeFailureSummary(dir, e.what(), 1, mode);
+    if (!dir.empty()) writeFailureSummary(dir, e.what(), 1, mode, clock);
     return 1;
   }
 }

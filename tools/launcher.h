@@ -22,6 +22,12 @@ struct RunOptions {
   bool netns = false;              ///< run inside a private network namespace (root)
   bool progress = true;            ///< on a terminal only
   double pace = 0.0;               ///< at most this many times real time (0: as fast as possible)
+  bool realtime = false;           ///< real time (docs/realtime.md): the plant paced, the others free
+  double speed = 1.0;              ///< real time: sim seconds per wall second
+  int rt_priority = 0;             ///< real time: SCHED_FIFO priority of every process of ours (0: none)
+  /// Multi-process: this shell command takes the controller's place (docs/messages.md); it is
+  /// told the bus and the run by AEROCOSIM_* environment variables.
+  std::string controller_cmd;
   std::vector<std::string> argv;   ///< the original command line (for --netns re-exec)
 };
 

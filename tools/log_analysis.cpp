@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "aerocosim/health_t.hpp"
+#include "aerocosim/realtime_t.hpp"
 #include "aerocosim/plant_state_t.hpp"
 #include "aerocosim/run_meta_t.hpp"
 #include "cosim/bus.h"
@@ -61,6 +62,7 @@ RunMetrics analyzeRun(const std::string& run_dir) {
   double energy0 = 0.0, energy_change = 0.0, balance_error = 0.0, duration = 0.0, rtf = 0.0, wall = 0.0;
   nlohmann::json bus = nlohmann::json::object();  // participant -> its latest bus counts
   std::string plant_status;
+  nlohmann::json realtime;  // null: a lockstep run
   while (const lcm::LogEvent* ev = log.readNextEvent()) {
     const std::string& ch = ev->channel;
     messages_per_channel[ch]++;
@@ -82,7 +84,18 @@ RunMetrics analyzeRun(const std::string& run_dir) {
     if (!vehicle) continue;  // nothing before RUN_META can be interpreted
     if (ch != channels::kPlantState) {
       vehicle->onMessage(ch, ev->data, ev->datalen);
-      if (channels::isWallClock(ch)) {
+      if (ch == channels::kRealtime) {  // real-time runs: the plant's latest pacing and deadline figures
+        const auto rm = decodeOrThrow<realtime_t>(ev, path);
+        realtime = {{"speed", rm.speed},
+                    {"period_s", rm.period_s},
+                    {"ticks", rm.ticks},
+                    {"jitter_us", {{"p50", rm.jitter_p50_us}, {"p99", rm.jitter_p99_us}, {"max", rm.jitter_max_us}}},
+                    {"overruns", rm.overruns},
+                    {"commands_received", rm.commands_received},
+                    {"commands_due", rm.commands_due},
+                    {"deadline_misses", rm.deadline_misses},
+                    {"late_commands", rm.late_commands}};
+      } else if (channels::isWallClock(ch)) {
         const auto hm = decodeOrThrow<health_t>(ev, path);
         if (ch == channels::kHealth) {
           rtf = hm.real_time_factor;
@@ -141,6 +154,7 @@ RunMetrics analyzeRun(const std::string& run_dir) {
   if (!plant_status.empty()) j["plant_status"] = plant_status;  // "finished", "failed: ..." (last HEALTH)
   j["real_time_factor"] = rtf;
   j["wall_s"] = wall;
+  if (!realtime.is_null()) j["realtime"] = realtime;
   j["messages_per_channel"] = messages_per_channel;
   RunMetrics m;
   vehicle->finish(j);
@@ -184,6 +198,14 @@ std::string humanSummary(const RunMetrics& m) {
       << " of another run, " << b.value("failed_sends", 0) << " refused sends";
     if (b.contains("rejected_commands")) o << ", " << b.value("rejected_commands", 0) << " commands refused";
     o << "\n";
+  }
+  if (j.contains("realtime")) {
+    const auto& r = j["realtime"];
+    o << "  real time at " << r["speed"].get<double>() << "x: tick jitter p50 / p99 / max " << std::setprecision(0)
+      << r["jitter_us"]["p50"].get<double>() << " / " << r["jitter_us"]["p99"].get<double>() << " / "
+      << r["jitter_us"]["max"].get<double>() << " us, " << r["overruns"].get<int64_t>() << " ticks over a period late; "
+      << r["deadline_misses"].get<int64_t>() << " deadline misses of " << r["commands_due"].get<int64_t>()
+      << " commands due, " << r["late_commands"].get<int64_t>() << " late\n";
   }
   return o.str();
 }

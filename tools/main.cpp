@@ -106,8 +106,23 @@ int main(int argc, char** argv) {
   run_cmd->add_flag("--netns", run.netns, "run in a private network namespace (root)");
   run_cmd->add_option("--lcm-url", run.lcm_url, "LCM URL of a multi-process run");
   run_cmd->add_flag("--no-progress", [&](int64_t) { run.progress = false; }, "no progress line");
-  run_cmd->add_option("--pace", run.pace, "run at most this many times real time (1: live, for lcm-spy)")
+  auto* pace_opt = run_cmd->add_option("--pace", run.pace, "lockstep at most this many times real time (1: live, for lcm-spy)")
       ->check(finiteNonNegative());
+  auto* realtime_opt = run_cmd->add_flag("--realtime", run.realtime,
+                                         "real time: the plant paced to the wall clock, the others free; late commands "
+                                         "held and counted, tick jitter in summary.json (docs/realtime.md)");
+  realtime_opt->excludes(pace_opt);
+  run_cmd->add_option("--speed", run.speed, "real time: sim seconds per wall second (default 1)")
+      ->check(CLI::PositiveNumber)
+      ->needs(realtime_opt);
+  run_cmd->add_option("--rt-priority", run.rt_priority,
+                      "real time: every process of the run under SCHED_FIFO at this priority, memory locked (root; "
+                      "lower jitter on a loaded machine)")
+      ->check(CLI::Range(1, 99))
+      ->needs(realtime_opt);
+  run_cmd->add_option("--controller-cmd", run.controller_cmd,
+                      "shell command run in the controller's place (multi-process; told the bus and run by AEROCOSIM_* "
+                      "variables; docs/messages.md), e.g. examples/java");
 
   auto* scenarios_cmd = app.add_subcommand("scenarios", "list the scenarios `run NAME` finds, with their descriptions");
 

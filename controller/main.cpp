@@ -10,6 +10,6 @@ int main(int argc, char** argv) {
   return aerocosim::processMain(argc, argv, "aerocosim-controller", [](lcm::LCM& lcm, const aerocosim::Scenario& s,
                                                                         const aerocosim::ProcessOptions& o) {
     aerocosim::ControllerComponent controller(lcm, s, aerocosim::runModeOf(o));
-    aerocosim::runProcessLoop(lcm, {"controller", [&] { controller.poll(); }, [&] { return controller.finished(); }});
+    aerocosim::runProcessLoop(lcm, {"controller", [&] { controller.poll(); }, [&] { return controller.finished(); }}, o.realtime > 0);
   });
 }

@@ -62,7 +62,9 @@ LockstepParticipant::LockstepParticipant(BusRef bus, std::string name, Schedule 
     // Inputs reach onTick only as far as the barrier covers them; in real time, as they come.
     if (!mode.realtime()) inbox_.gate(channels::kTick);
   }
-  inbox_.afterEach([this] { tryAct(); });
+  // Lockstep: act as soon as the barrier is reached. Real time: in poll(), once the loop has
+  // taken every message waiting, so a participant that fell behind acts on its newest tick only.
+  if (!mode.realtime()) inbox_.afterEach([this] { tryAct(); });
   inbox_.expectRun(publisher_.runId());
   inbox_.onGap([this](const std::string& ch, int64_t first, int64_t last) { publisher_.requestResend(ch, first, last); });
   publisher_.dropOneIn(scenario.lockstep.drop_one_in);
@@ -86,6 +88,7 @@ bool LockstepParticipant::finished() const {
 }
 
 void LockstepParticipant::poll() {
+  if (realtime()) tryAct();
   if (finished_) {
     // Real time: messages sent on the final tick are still coming until the plant's last word.
     if (realtime() && !ended_ && (shutdown_ || WallClock::now() - finished_at_ > kShutdownGrace)) {
@@ -131,6 +134,10 @@ void LockstepParticipant::poll() {
 void LockstepParticipant::onTickMessage(const tick_t& tick) {
   if (tick.final_tick == kTickShutdown) {
     shutdown_ = true;
+    if (realtime() && !finished_) {  // the final tick itself was lost: nobody waits for it
+      finished_ = true;
+      finished_at_ = WallClock::now();
+    }
     return;
   }
   if (finished_ || tick.header.tick <= last_tick_seen_) return;
@@ -140,7 +147,7 @@ void LockstepParticipant::onTickMessage(const tick_t& tick) {
   if (!tick.final_tick && !schedule_.at(tick.header.tick)) return;
   pending_ = tick;  // a copy that reuses pending_'s strings and arrays
   resolvePendingChannels();
-  has_pending_ = true;  // acted on after this message (afterEach); in real time at once: no barrier
+  has_pending_ = true;  // acted on after this message (afterEach); in real time at the next poll()
 }
 
 void LockstepParticipant::resolvePendingChannels() {

@@ -26,10 +26,12 @@ void installStopSignalHandlers() {
   std::signal(SIGTERM, onStopSignal);
 }
 
-bool runProcessLoop(lcm::LCM& lcm, const Driven& component) {
+bool runProcessLoop(lcm::LCM& lcm, const Driven& component, bool drain) {
   while (!component.done()) {
     if (g_stop_requested) return false;
-    aerocosim::handleTimeout(lcm, 5);
+    if (aerocosim::handleTimeout(lcm, 5) > 0 && drain)
+      while (aerocosim::handleTimeout(lcm, 0) > 0) {
+      }
     component.poll();
     heartbeat();
   }

@@ -30,7 +30,9 @@ struct Driven {
 
 /// One process: waits for messages (a few ms at most), polls, and beats (cosim/progress.h).
 /// Returns false if stopped by a signal.
-bool runProcessLoop(lcm::LCM& lcm, const Driven& component);
+/// drain: take every message waiting before each poll (real-time participants: a backlog is
+/// read at once, and only its newest tick acted on).
+bool runProcessLoop(lcm::LCM& lcm, const Driven& component, bool drain = false);
 /// One paced process (the real-time plant): waits for messages until `due()` is near, spins the
 /// last microseconds (cosim/realtime.h), then polls, so poll() runs on time and commands that
 /// arrived meanwhile are in. Returns false if stopped by a signal.

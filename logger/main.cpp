@@ -13,6 +13,6 @@ int main(int argc, char** argv) {
                                                                     const aerocosim::ProcessOptions& o) {
     if (o.log_path.empty()) throw std::runtime_error("--log is required");
     aerocosim::LoggerComponent logger(lcm, s, o.log_path, aerocosim::runModeOf(o));
-    aerocosim::runProcessLoop(lcm, {"logger", [&] { logger.poll(); }, [&] { return logger.finished(); }});
+    aerocosim::runProcessLoop(lcm, {"logger", [&] { logger.poll(); }, [&] { return logger.finished(); }}, o.realtime > 0);
   });
 }

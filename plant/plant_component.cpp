@@ -126,7 +126,14 @@ void PlantComponent::poll() {
     }
     case Phase::Linger:
       if (WallClock::now() < linger_until_) return;
-      master_.publishShutdown(tick_, tick_ * step_ns_);
+      if (!shutdown_sent_) {
+        // Then a while longer, serving resends: a participant that lost the final TICK holds
+        // the shutdown behind that gap until the repair comes.
+        master_.publishShutdown(tick_, tick_ * step_ns_);
+        shutdown_sent_ = true;
+        linger_until_ = WallClock::now() + std::chrono::milliseconds(200);
+        return;
+      }
       phase_ = Phase::Finished;
       return;
     case Phase::WaitDone:

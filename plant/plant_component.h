@@ -103,6 +103,7 @@ class PlantComponent {
   ChannelId realtime_channel_ = -1;
   realtime_t realtime_msg_;
   WallClock::time_point linger_until_, last_gap_request_;
+  bool shutdown_sent_ = false;
   std::string command_line_;
   /// The protocol floor (cosim/protocol_floor.h): no integration, the logged truth republished.
   std::unique_ptr<RecordedOutputs> floor_;

@@ -10,6 +10,6 @@ int main(int argc, char** argv) {
   return aerocosim::processMain(argc, argv, "aerocosim-sensor", [](lcm::LCM& lcm, const aerocosim::Scenario& s,
                                                                     const aerocosim::ProcessOptions& o) {
     aerocosim::SensorComponent sensor(lcm, s, aerocosim::runModeOf(o));
-    aerocosim::runProcessLoop(lcm, {"sensor", [&] { sensor.poll(); }, [&] { return sensor.finished(); }});
+    aerocosim::runProcessLoop(lcm, {"sensor", [&] { sensor.poll(); }, [&] { return sensor.finished(); }}, o.realtime > 0);
   });
 }

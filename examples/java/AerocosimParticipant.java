@@ -45,7 +45,7 @@ public final class AerocosimParticipant implements LCMSubscriber {
   private final Map<String, Long> received = new HashMap<>();   // input channel -> last seq delivered
   private final Map<String, List<Object[]>> waiting = new HashMap<>();  // lockstep: {seq, bytes} past the barrier
   private long helloSeq = -1;
-  private long lastTick = -1;
+  private long lastTick = -1, newestInputTick = -1;
   private tick_t pending;        // lockstep: a tick whose barrier has not been reached yet
   private volatile boolean started = false, finished = false, shutdown = false;
   private long pendingSince = 0;
@@ -133,6 +133,7 @@ public final class AerocosimParticipant implements LCMSubscriber {
         if (h.seq <= last) return;  // a duplicate (or a resend we had)
         if (h.seq > last + 1) request(channel, last + 1, h.seq - 1);  // a gap: ask for it, keep the newest
         received.put(channel, h.seq);
+        newestInputTick = Math.max(newestInputTick, h.tick);
         if (lockstep)  // gated: it reaches the component once a barrier covers it
           waiting.computeIfAbsent(channel, c -> new ArrayList<>()).add(new Object[] {h.seq, data});
         else  // real time: as it comes
@@ -153,6 +154,9 @@ public final class AerocosimParticipant implements LCMSubscriber {
     lastTick = t.header.tick;
     started = true;
     if (t.final_tick == 0 && t.header.tick % periodTicks != 0) return;
+    // Real time: a tick older than inputs already here is stale (we fell behind): the newer
+    // TICK is on its way, act on that one.
+    if (!lockstep && t.final_tick == 0 && t.header.tick < newestInputTick) return;
     pending = t;
     pendingSince = System.nanoTime();
   }

@@ -90,14 +90,17 @@ bool runPacedInProcessLoop(Transport& bus, const std::vector<Driven>& components
   noTimerSlack();
   for (;;) {
     if (g_stop_requested) return false;
+    // What each one publishes is delivered before the next one polls: the plant's tick reaches
+    // the sensor and the controller, and their answers reach the plant, before its next tick
+    // (also when it catches up after a stall).
     bool all_done = true;
+    int delivered = 0;
     for (const auto& c : components) {
       c.poll();
       all_done = all_done && c.done();
+      while (aerocosim::handleTimeout(bus, 0) > 0) ++delivered;
     }
     if (all_done) return true;
-    int delivered = 0;  // the participants act as their messages are delivered
-    while (aerocosim::handleTimeout(bus, 0) > 0) ++delivered;
     // Nothing was left to deliver: nothing happens before the plant's next tick (participants'
     // timers are coarser than a few milliseconds).
     if (delivered == 0) sleepUntil(std::min(due(), WallClock::now() + kLongestWait));

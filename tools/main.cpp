@@ -116,8 +116,8 @@ int main(int argc, char** argv) {
       ->check(CLI::PositiveNumber)
       ->needs(realtime_opt);
   run_cmd->add_option("--rt-priority", run.rt_priority,
-                      "real time: every process of the run under SCHED_FIFO at this priority, memory locked (root; "
-                      "lower jitter on a loaded machine)")
+                      "real time: the plant under SCHED_FIFO at this priority, sensor and controller one below, memory "
+                      "locked (root; lower jitter on a loaded machine)")
       ->check(CLI::Range(1, 99))
       ->needs(realtime_opt);
   run_cmd->add_option("--controller-cmd", run.controller_cmd,

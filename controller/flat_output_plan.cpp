@@ -11,7 +11,8 @@ namespace {
 constexpr const char* kFormat = "aerocosim-flat-output-plan";
 }
 
-std::string flatOutputPlanJson(const FlatOutputPlan& plan) {
+namespace {
+nlohmann::ordered_json planJson(const FlatOutputPlan& plan) {
   nlohmann::ordered_json j;
   j["format"] = kFormat;
   j["version"] = 1;
@@ -27,8 +28,13 @@ std::string flatOutputPlanJson(const FlatOutputPlan& plan) {
   j["object_mass_kg"] = plan.object_mass_kg;
   j["z_ground_m"] = plan.z_ground_m;
   j["planned_distance_past_ee_m"] = plan.planned_distance_past_ee_m;
-  return j.dump(1) + "\n";
+  return j;
 }
+}  // namespace
+
+std::string flatOutputPlanJson(const FlatOutputPlan& plan) { return planJson(plan).dump(1) + "\n"; }
+
+std::string flatOutputPlanJsonLine(const FlatOutputPlan& plan) { return planJson(plan).dump(); }
 
 FlatOutputPlan parseFlatOutputPlan(const std::string& text, const std::string& origin) {
   nlohmann::json j;

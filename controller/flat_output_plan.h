@@ -28,6 +28,8 @@ struct FlatOutputPlan {
 
 /// Deterministic text (same plan, same bytes).
 std::string flatOutputPlanJson(const FlatOutputPlan& plan);
+/// The same on one line (a scenario carries a plan in it this way).
+std::string flatOutputPlanJsonLine(const FlatOutputPlan& plan);
 /// Throws std::runtime_error naming `origin` and the key at fault.
 FlatOutputPlan parseFlatOutputPlan(const std::string& text, const std::string& origin);
 FlatOutputPlan readFlatOutputPlan(const std::string& path);

@@ -53,6 +53,7 @@ std::string throwPlanJson(const ThrowSpec& spec, const ThrowPlan& plan) {
   problem["grid_s"] = spec.grid_s;
   problem["z_star_m"] = spec.z_star_m;
   problem["z_ground_m"] = spec.z_ground_m;
+  problem["max_iterations"] = spec.max_iterations;
   const ThrowBounds& b = spec.bounds;
   problem["bounds"] = {{"x_m_m", {b.x_m[0], b.x_m[1]}},
                        {"z_m_m", {b.z_m[0], b.z_m[1]}},

@@ -143,7 +143,11 @@ ThrowPlan planThrow(const ThrowSpec& spec, std::ostream* progress, const FlatOut
     app->Options()->SetNumericValue("tol", 1e-6);
     app->Options()->SetNumericValue("constr_viol_tol", 1e-9);
     app->Options()->SetNumericValue("bound_relax_factor", 1e-10);  // bounds hold to ~1e-9, not 1e-8 |bound|
-    app->Options()->SetIntegerValue("max_iter", 3000);
+    app->Options()->SetIntegerValue("max_iter", spec.max_iterations);
+    // MUMPS' automatic fill-reducing ordering picks SCOTCH here, whose randomised
+    // heuristics made two solves of the same problem differ in the last bits (and after
+    // a few hundred iterations, in the plan); approximate minimum degree is deterministic.
+    app->Options()->SetIntegerValue("mumps_pivot_order", 0);
     // No options file: a stray ./ipopt.opt must not change the plan (same input, same plan).
     std::istringstream no_options;
     if (app->Initialize(no_options) != Ipopt::Solve_Succeeded) throw std::runtime_error("throw planner: IPOPT did not initialise");

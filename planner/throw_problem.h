@@ -57,6 +57,7 @@ struct ThrowSpec {
   /// slowly. 1e-3 regularises that and moves the distance by far less than a centimetre.
   double input_regularization = 1e-3;
   ThrowBounds bounds;
+  int max_iterations = 3000;  ///< IPOPT's limit for each solve (a refinement round is one)
 };
 
 /// The bounded quantities at a point, in this order (psi only for EC).

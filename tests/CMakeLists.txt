@@ -116,7 +116,7 @@ add_test(NAME Runs.ReplayOfAnEarlierLogDuringARunIsIgnored
 set_tests_properties(Runs.ReplayOfAnEarlierLogDuringARunIsIgnored PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
 
 # The command line's habits (did you mean, shortest numbers, output files, --set key paths).
-add_executable(test_tools tools/test_cli_util.cpp tools/test_replay_url.cpp)
+add_executable(test_tools tools/test_cli_util.cpp tools/test_replay_url.cpp tools/test_report_tables.cpp)
 target_link_libraries(test_tools PRIVATE aerocosim_tools aerocosim_test_main)
 target_compile_definitions(test_tools PRIVATE AEROCOSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(test_tools)

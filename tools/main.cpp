@@ -140,6 +140,9 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   plan_throw_cmd->add_option("--out", plan_throw.out, "directory for plan.json, trajectory.json, trajectory.csv")
       ->required();
+  plan_throw_cmd->add_option("--max-iter", plan_throw.max_iterations, "IPOPT's iteration limit for each solve")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
   plan_throw_cmd->add_flag("--quiet", plan_throw.quiet, "no per-round progress on stderr");
   plan_throw_cmd->add_option("--warm-start", plan_throw.warm_start,
                              "start from this trajectory.json (a neighbouring plan: continuation in k_e)");

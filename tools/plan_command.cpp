@@ -44,6 +44,7 @@ int planThrowCommand(const PlanThrowOptions& o) {
   spec.hold_altitude = o.hold_altitude;
   spec.segment_s = o.segment_s;
   spec.grid_s = o.grid_s;
+  spec.max_iterations = o.max_iterations;
   try {
     ThrowProblem check(spec);  // refuses an end that is no whole number of segments, with the reason
   } catch (const std::exception& e) {

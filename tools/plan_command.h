@@ -16,6 +16,7 @@ struct PlanThrowOptions {
   bool hold_altitude = false;
   double segment_s = 0.1;
   double grid_s = 0.01;
+  int max_iterations = 3000;  ///< IPOPT's, per solve
   std::string warm_start;  ///< a trajectory.json to start from (continuation), or ""
   std::string out;
   bool quiet = false;

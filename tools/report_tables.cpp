@@ -54,6 +54,10 @@ std::vector<MetricRow> sideBySide(const std::vector<nlohmann::json>& metrics,
       add("link_velocity_amplification", "-", ptr("/link_velocity_amplification"));
     if (m.contains("peak_spring_deflection")) add("peak_spring_deflection", "rad", ptr("/peak_spring_deflection"));
     if (m.contains("peak_elastic_energy")) add("peak_elastic_energy", "J", ptr("/peak_elastic_energy"));
+    if (m.contains("throw")) {
+      add("throw_distance_m", "m", ptr("/throw_distance_m"));
+      add("planned_throw_distance_m", "m", ptr("/throw/planned_distance_past_ee_m"));
+    }
   }
   for (const auto& m : metrics) {
     if (!m.contains("effort")) continue;

@@ -32,7 +32,7 @@ TEST(Throw, BothDesignsLandNearTheirPlansAndTheElasticArmThrowsFarther) {
   runAndSummarize(scenarioPath("ec_throw.yaml"), dir + "/ec", "--inprocess");
   double simulated[2], planned[2];
   int k = 0;
-  for (const std::string run : {dir + "/rc/in", dir + "/ec"}) {
+  for (const std::string& run : {dir + "/rc/in", dir + "/ec"}) {
     const auto events = plantEvents(run);
     ASSERT_EQ(events.size(), 2u) << run;
     EXPECT_EQ(events[0].kind, "release");
@@ -65,7 +65,6 @@ TEST(Throw, PlanThrowWritesTheSamePlanTwiceAndRefusesBadOptions) {
   EXPECT_EQ(plan["status"], "solve_succeeded");
   EXPECT_LT(plan["max_violation"].get<double>(), 1e-6);
   EXPECT_GT(plan["distance_past_ee_m"].get<double>(), 0.5);
-  // The plan flies: a scenario that follows it.
   const CommandResult bad_case = runCommand(aerocosim() + " plan throw --case RG --out " + dir + "/c");
   EXPECT_EQ(bad_case.exit_code, 2) << bad_case.output;
   EXPECT_NE(bad_case.output.find("RC or EC"), std::string::npos) << bad_case.output;
@@ -75,6 +74,24 @@ TEST(Throw, PlanThrowWritesTheSamePlanTwiceAndRefusesBadOptions) {
                                            " --inprocess --out " + dir + "/run --set vehicle.throw.plan=nowhere.json");
   EXPECT_EQ(no_plan.exit_code, 2) << no_plan.output;
   EXPECT_NE(no_plan.output.find("throw.plan"), std::string::npos) << no_plan.output;
+}
+
+// A run directory stands alone: its resolved scenario carries the plan, so the run is analysed
+// (and re-run) after the plan file is gone.
+TEST(Throw, ARunDirectoryCarriesItsPlan) {
+  const std::string dir = freshDir("throw-carried");
+  ASSERT_EQ(runCommand("mkdir -p " + dir + "/s/plans && cp " + scenarioPath("rc_throw.yaml") + " " + dir + "/s/ && cp " +
+                       scenarioPath("plans/rc_throw.json") + " " + dir + "/s/plans/")
+                .exit_code,
+            0);
+  const CommandResult r =
+      runCommand(aerocosim() + " run " + dir + "/s/rc_throw.yaml --inprocess --set duration_s=2 --out " + dir + "/run");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  ASSERT_EQ(runCommand("rm -r " + dir + "/s").exit_code, 0);
+  EXPECT_EQ(fileText(dir + "/run/scenario.yaml").find("rc_throw.json"), std::string::npos) << "no path to the plan";
+  const auto m = analyzeJson(dir + "/run");
+  ASSERT_TRUE(m["throw"]["landed"].get<bool>()) << m.dump();
+  EXPECT_GT(m["throw_distance_m"].get<double>(), 1.0);
 }
 
 // Table VI from the tools: the tracking, swing, grasp and throw runs of both designs give the

@@ -116,22 +116,30 @@ std::string ownLaw(PvtolCase c) {
   return t;
 }
 
-/// Reads vehicle.throw.plan (relative to the scenario file's folder; kept absolute, so the
-/// resolved scenario in a run directory finds it too) and starts the reference where it starts.
+/// Reads vehicle.throw.plan: a path (relative to the scenario file's folder) or the plan itself
+/// as JSON text. The plan read is kept as its text, so the resolved scenario of a run directory
+/// (and RUN_META) carries it: the run stands alone when the plan file moves or changes.
+/// Starts the reference where the plan starts.
 void loadThrowPlan(PvtolConfig& c, const FieldReader& r) {
-  if (c.throwing.plan.empty()) r.failAt("throw.plan", "is missing: name a trajectory.json of `aerocosim plan throw`");
-  std::filesystem::path path(c.throwing.plan);
-  if (path.is_relative()) {
-    const std::filesystem::path origin(r.origin());
-    const std::filesystem::path base = std::filesystem::exists(origin) ? origin.parent_path() : std::filesystem::path();
-    path = std::filesystem::absolute(base / path).lexically_normal();
-  }
-  c.throwing.plan = path.string();
+  std::string& plan = c.throwing.plan;
+  if (plan.empty()) r.failAt("throw.plan", "is missing: name a trajectory.json of `aerocosim plan throw`");
   try {
-    c.throwing.loaded = std::make_shared<const FlatOutputPlan>(readFlatOutputPlan(c.throwing.plan));
+    if (plan.front() == '{') {
+      c.throwing.loaded = std::make_shared<const FlatOutputPlan>(parseFlatOutputPlan(plan, "the inline plan"));
+    } else {
+      std::filesystem::path path(plan);
+      if (path.is_relative()) {
+        const std::filesystem::path origin(r.origin());
+        const std::filesystem::path base =
+            std::filesystem::exists(origin) ? origin.parent_path() : std::filesystem::path();
+        path = std::filesystem::absolute(base / path).lexically_normal();
+      }
+      c.throwing.loaded = std::make_shared<const FlatOutputPlan>(readFlatOutputPlan(path.string()));
+    }
   } catch (const std::exception& e) {
     r.failAt("throw.plan", e.what());
   }
+  plan = flatOutputPlanJsonLine(*c.throwing.loaded);
   const FlatOutputReference y0 = c.throwing.loaded->spline.at(c.throwing.loaded->spline.t0());
   c.trajectory.start = {y0.d[0][0], y0.d[0][1], y0.d[0][2]};
 }

@@ -76,7 +76,9 @@ struct PvtolGrasp {
 /// height z_g (events release, landing).
 struct PvtolThrow {
   bool enabled = false;
-  std::string plan;  ///< trajectory.json of a plan; relative paths from the scenario file's folder
+  /// trajectory.json of a plan (relative paths from the scenario file's folder), or the plan's
+  /// JSON text itself: once loaded, the text (the resolved scenario carries the plan).
+  std::string plan;
   /// The law models the object until t_L (then the empty-handed arm); otherwise never.
   bool controller_knows_mass = true;
   std::shared_ptr<const FlatOutputPlan> loaded;  ///< the plan read (not a field)

@@ -7,6 +7,7 @@ packages=(
   libeigen3-dev libsundials-dev libspdlog-dev libgtest-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
   coinor-libipopt-dev
   iproute2 procps nftables
+  slurm-wlm munge
   python3 python3-numpy default-jre xvfb x11-utils imagemagick
   gnuplot-nox chromium
 )

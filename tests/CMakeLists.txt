@@ -230,3 +230,13 @@ target_link_libraries(test_runtime PRIVATE aerocosim_plant aerocosim_sensors aer
   aerocosim_test_main)
 target_compile_definitions(test_runtime PRIVATE AEROCOSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(test_runtime PROPERTIES TIMEOUT 300)
+
+# Multi-host: one run split over two network namespaces joined by a veth pair (root; skipped otherwise).
+add_test(NAME Runs.SplitOverTwoHostsGivesTheSamePayloads
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/multi_host_run.sh ${PROJECT_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR})
+set_tests_properties(Runs.SplitOverTwoHostsGivesTheSamePayloads PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
+
+# A sweep as a Slurm job array on a one-node Slurm started for the test (root; skipped otherwise).
+add_test(NAME Sweep.ThroughASlurmJobArray
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/sweep_on_slurm.sh ${PROJECT_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR})
+set_tests_properties(Sweep.ThroughASlurmJobArray PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 180)

@@ -8,6 +8,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstring>
@@ -28,6 +29,7 @@
 #include "logger/logger_component.h"
 #include "plant/plant_component.h"
 #include "sensors/sensor_component.h"
+#include "tools/cli_util.h"
 #include "tools/log_analysis.h"
 #include "tools/run_info.h"
 
@@ -211,7 +213,7 @@ void stopAll(std::vector<Child>& children) {
 }
 
 void runMultiProcess(const std::string& scenario_file, const std::string& dir, const std::string& url,
-                     bool progress, double pace, double hang_after_s) {
+                     bool progress, double pace, double hang_after_s, const std::vector<std::string>& components) {
   const std::string bin = executableDir();
   const std::vector<std::string> common = {"--scenario", scenario_file, "--lcm-url", url};
   auto with = [&](std::vector<std::string> extra) {
@@ -225,12 +227,19 @@ void runMultiProcess(const std::string& scenario_file, const std::string& dir, c
   };
   std::string participants;
   for (const auto& p : kParticipants) participants += (participants.empty() ? "" : ",") + p;
-  const std::vector<Spec> specs = {
+  std::vector<Spec> specs = {
       {"logger", with({"--log", logPathOf(dir)})},
       {"sensor", common},
       {"controller", common},
       {"plant", with({"--participants", participants})},
   };
+  // --components: this host's share of the run (the plant still waits for every participant).
+  if (!components.empty())
+    specs.erase(std::remove_if(specs.begin(), specs.end(),
+                               [&](const Spec& sp) {
+                                 return std::find(components.begin(), components.end(), sp.name) == components.end();
+                               }),
+                specs.end());
   for (const auto& sp : specs) {
     const std::string exe = bin + "/aerocosim-" + sp.name;
     if (::access(exe.c_str(), X_OK) != 0) throw RunError(exe + " not found: build all targets (cmake --build build)", 1);
@@ -414,6 +423,54 @@ void writeFailureSummary(const std::string& dir, const std::string& reason, int 
   std::ofstream(dir + "/summary.json") << j.dump(2) << "\n";
 }
 
+const std::vector<std::string> kComponents = {"plant", "sensor", "controller", "logger"};
+
+bool hasLogger(const RunOptions& o) {
+  return o.components.empty() || std::find(o.components.begin(), o.components.end(), "logger") != o.components.end();
+}
+
+/// --components and --run-id: known names, each once, multi-process, and a run id shared by the hosts.
+void checkComponents(const RunOptions& o) {
+  for (std::size_t i = 0; i < o.components.size(); ++i) {
+    const std::string& c = o.components[i];
+    if (std::find(kComponents.begin(), kComponents.end(), c) == kComponents.end())
+      throw RunError("--components: unknown component '" + c + "'" + didYouMean(c, kComponents) +
+                         "; the components are plant, sensor, controller, logger",
+                     2);
+    if (std::find(o.components.begin(), o.components.begin() + i, c) != o.components.begin() + i)
+      throw RunError("--components: " + c + " is named twice", 2);
+  }
+  if (!o.components.empty() && o.inprocess)
+    throw RunError("--components splits a multi-process run over hosts; it does not go with --inprocess", 2);
+  if (!o.components.empty() && o.components.size() < kComponents.size() && o.run_id == 0)
+    throw RunError("--components " + o.components.front() + ",...: every host of a split run needs the same --run-id N "
+                   "(any integer > 0, e.g. $(date +%s%N)), or the components would drop each other's messages as "
+                   "another run's",
+                   2);
+  if (o.run_id != 0 && o.components.empty())
+    throw RunError("--run-id is for a run split over hosts (--components); a whole run gets a fresh id", 2);
+}
+
+/// summary.json of a host's share of a split run without the logger: the log (and its
+/// analysis) is on the host that runs the logger.
+int writePartSummary(const RunOptions& o, const std::string& dir, const std::string& url, double wall_s) {
+  std::string names;
+  for (const auto& c : o.components) names += (names.empty() ? "" : ",") + c;
+  nlohmann::json j;
+  j["status"] = "complete";
+  j["mode"] = "multiprocess";
+  j["components"] = o.components;
+  j["run_id"] = o.run_id;
+  j["lcm_url"] = url;
+  j["launcher_wall_s"] = wall_s;
+  j["scenario"] = o.scenario_path;
+  j["provenance"] = launchProvenance();
+  writeFile(dir + "/summary.json", j.dump(2) + "\n");
+  std::cout << "components " << names << " of run " << o.run_id << " finished; the log is where the logger ran; "
+            << "scenario and summary.json in " << dir << "\n";
+  return 0;
+}
+
 }  // namespace
 
 int runCommand(const RunOptions& o) {
@@ -423,6 +480,7 @@ int runCommand(const RunOptions& o) {
   const std::string mode = o.inprocess ? "inprocess" : "multiprocess";
   try {
     Scenario s = loadScenarioWithOverrides(o.scenario_path, o.overrides);
+    checkComponents(o);
     if (o.netns) return runInNetworkNamespace(o);
     const std::string out = o.out_dir.empty() ? "runs/" + s.name + "-seed" + std::to_string(s.seed) : o.out_dir;
     if (isDirectoryWithFiles(out))
@@ -431,7 +489,7 @@ int runCommand(const RunOptions& o) {
     dir = out;
     // Every launch is told apart from every other on the bus (twin launches, a replayed log
     // of the same scenario): the run id is fresh; the scenario hash says which experiment.
-    s.run_id = newRunId();
+    s.run_id = o.run_id != 0 ? o.run_id : newRunId();  // --run-id: the hosts of a split run share one
     const std::string scenario_file = dir + "/scenario.yaml";
     writeFile(scenario_file, dumpScenario(s));
     const Scenario resolved = loadScenarioFile(scenario_file);  // exactly what the processes read
@@ -445,13 +503,15 @@ int runCommand(const RunOptions& o) {
     if (o.inprocess)
       runInProcess(resolved, dir, progress, o.pace);
     else
-      runMultiProcess(scenario_file, dir, url, progress, o.pace, resolved.lockstep.hang_after_s);
+      runMultiProcess(scenario_file, dir, url, progress, o.pace, resolved.lockstep.hang_after_s, o.components);
     const double wall = std::chrono::duration<double>(WallClock::now() - t0).count();
+    if (!hasLogger(o)) return writePartSummary(o, dir, url, wall);
     const RunMetrics m = analyzeRun(dir);
     nlohmann::json j = toJson(m);
     j["status"] = "complete";
     j["mode"] = mode;
     j["lcm_url"] = o.inprocess ? "in-process (direct transport, no LCM)" : url;
+    if (!o.components.empty()) j["components"] = o.components;
     j["launcher_wall_s"] = wall;
     j["scenario"] = o.scenario_path;
     j["provenance"] = launchProvenance();

@@ -23,6 +23,10 @@ struct RunOptions {
   bool progress = true;            ///< on a terminal only
   double pace = 0.0;               ///< at most this many times real time (0: as fast as possible)
   std::vector<std::string> argv;   ///< the original command line (for --netns re-exec)
+  /// Multi-host (docs/multi_host.md): only these of plant, sensor, controller, logger start
+  /// here (empty: all); the rest run elsewhere on the same LCM URL, with the same run id.
+  std::vector<std::string> components;
+  int64_t run_id = 0;              ///< --run-id: the id every host of a split run uses (0: a fresh one)
 };
 
 /// Returns the process exit code: 0 success, 1 a run failure, 2 bad input.

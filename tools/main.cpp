@@ -28,6 +28,7 @@
 #include "tools/run_info.h"
 #include "tools/scenario_catalog.h"
 #include "tools/sweep.h"
+#include "tools/sweep_file.h"
 #include "vehicles/builtin_vehicles.h"
 
 namespace {
@@ -106,6 +107,12 @@ int main(int argc, char** argv) {
   run_cmd->add_flag("--netns", run.netns, "run in a private network namespace (root)");
   run_cmd->add_option("--lcm-url", run.lcm_url, "LCM URL of a multi-process run");
   run_cmd->add_flag("--no-progress", [&](int64_t) { run.progress = false; }, "no progress line");
+  run_cmd->add_option("--components", run.components,
+                      "multi-host: start only these of plant,sensor,controller,logger here (docs/multi_host.md)")
+      ->delimiter(',')
+      ->allow_extra_args(false);
+  run_cmd->add_option("--run-id", run.run_id, "with --components: the run id every host of the split run uses (> 0)")
+      ->check(CLI::PositiveNumber);
   run_cmd->add_option("--pace", run.pace, "run at most this many times real time (1: live, for lcm-spy)")
       ->check(finiteNonNegative());
 
@@ -248,17 +255,48 @@ int main(int argc, char** argv) {
   diff_cmd->add_option("run_b", diff_b, "run directory")->required();
 
   SweepOptions sweep;
-  std::vector<std::string> sweep_axes;
-  auto* sweep_cmd = app.add_subcommand("sweep", "run a scenario over a grid of values, in parallel, and tabulate");
-  sweep_cmd->add_option("scenario", sweep.scenario_path, "scenario YAML, or a scenario's name")->required();
+  std::string sweep_input, sweep_seeds, sweep_dir;
+  std::vector<std::string> sweep_axes, sweep_sets;
+  long sweep_index = -1;
+  auto* sweep_cmd = app.add_subcommand(
+      "sweep", "Monte-Carlo over seeds and grids over scenario keys: runs in parallel (or a Slurm job array), tabulated");
+  sweep_cmd->footer(
+      "  aerocosim sweep SWEEP.yaml [--out DIR] [options]           a sweep file (docs/sweep.md)\n"
+      "  aerocosim sweep SCENARIO --vary KEY=V1,V2 [--seeds N] --out DIR [options]\n"
+      "  aerocosim sweep ... --slurm [--no-submit | --wait]          as a Slurm job array\n"
+      "  aerocosim sweep collect DIR                                 the tables from DIR's results\n"
+      "Writes DIR/sweep.csv and sweep.json (a row per run), DIR/aggregate.csv (per grid point: counts and each\n"
+      "metric's mean, std, min, max over the seeds), a directory per run. Exit 0: every run ran (stable,\n"
+      "unstable or diverged); 1: a run failed (listed, and kept in the tables); 2: bad input (nothing run).");
+  sweep_cmd->add_option("input", sweep_input, "a SWEEP.yaml, or a scenario YAML or name (with --vary / --seeds)");
   sweep_cmd->add_option("--vary", sweep_axes, "KEY=V1,V2,... (repeat for a grid), e.g. vehicle.params.d1[0]=-0.08,0,0.08")
-      ->required()
       ->allow_extra_args(false);
-  sweep_cmd->add_option("--out", sweep.out_dir, "sweep directory")->required();
-  sweep_cmd->add_option("--jobs", sweep.jobs, "points run at a time (default: the number of cores)");
-  sweep_cmd->add_flag("--keep-logs", sweep.keep_logs, "keep every point's log.lcm");
-  sweep_cmd->add_flag("--no-progress", [&](int64_t) { sweep.progress = false; }, "no \"points done\" line");
-  sweep_cmd->add_option("--unstable-error", sweep.unstable_error_m, "max position error [m] that marks a point unstable");
+  sweep_cmd->add_option("--set", sweep_sets, "KEY=VALUE on every run (repeatable), e.g. duration_s=2")
+      ->allow_extra_args(false);
+  sweep_cmd->add_option("--seeds", sweep_seeds,
+                        "Monte-Carlo: N seeds from --base-seed (default the scenario's), or a list S1,S2,...");
+  uint64_t sweep_base_seed = 0;
+  auto* base_seed_opt = sweep_cmd->add_option("--base-seed", sweep_base_seed, "first seed of --seeds N");
+  sweep_cmd->add_option("--out", sweep.out_dir, "sweep directory (must not exist)");
+  auto* jobs_opt = sweep_cmd->add_option("--jobs", sweep.jobs, "runs at a time (default: the number of cores)")
+                       ->check(CLI::PositiveNumber);
+  sweep_cmd->add_flag("--multiprocess", sweep.spec.multiprocess, "four processes per run, each run on its own LCM URL");
+  sweep_cmd->add_flag("--netns", sweep.spec.netns, "with --multiprocess: each run in a private network namespace (root)");
+  sweep_cmd->add_flag("--keep-logs", sweep.spec.keep_logs, "keep every run's log.lcm (for `aerocosim report` envelopes)");
+  sweep_cmd->add_flag("--no-progress", [&](int64_t) { sweep.progress = false; }, "no progress bar");
+  auto* unstable_opt = sweep_cmd->add_option("--unstable-error", sweep.spec.unstable_error_m,
+                                             "max position error [m] that marks a run unstable (default 0.5)");
+  sweep_cmd->add_flag("--slurm", sweep.slurm, "write DIR/slurm/sweep.sbatch, a job array of one task a run, and submit it");
+  sweep_cmd->add_flag("--no-submit", sweep.no_submit, "with --slurm: only write the script");
+  sweep_cmd->add_flag("--wait", sweep.wait, "with --slurm: wait until every task has ended, then collect");
+  sweep_cmd->add_option("--sbatch", sweep.sbatch_args, "with --slurm: an #SBATCH option (repeatable), e.g. --partition=big")
+      ->allow_extra_args(false);
+  auto* collect_cmd = sweep_cmd->add_subcommand("collect", "the tables of a sweep directory from its runs' results");
+  collect_cmd->add_option("dir", sweep_dir, "sweep directory")->required();
+  auto* run_point_cmd =
+      sweep_cmd->add_subcommand("run-point", "run one point of a planned sweep (what each Slurm task does)");
+  run_point_cmd->add_option("dir", sweep_dir, "sweep directory")->required();
+  run_point_cmd->add_option("index", sweep_index, "the point (0 to N-1; a Slurm task's SLURM_ARRAY_TASK_ID)")->required();
   sweep.jobs = static_cast<int>(std::max(1L, sysconf(_SC_NPROCESSORS_ONLN)));
 
   BenchOptions bench;
@@ -421,9 +459,53 @@ int main(int argc, char** argv) {
     }
   }
   if (*sweep_cmd) {
+    if (*collect_cmd) return sweepCollectCommand(sweep_dir);
+    if (*run_point_cmd) return sweepRunPointCommand(sweep_dir, sweep_index);
     try {
-      sweep.scenario_path = findScenario(sweep.scenario_path);
-      for (const auto& a : sweep_axes) sweep.axes.push_back(parseSweepAxis(a));
+      if (sweep_input.empty()) throw std::invalid_argument("give a SWEEP.yaml or a scenario (`aerocosim sweep --help`)");
+      if (isSweepFile(sweep_input)) {
+        SweepFile f = readSweepFile(sweep_input);
+        const SweepOptions given = sweep;
+        sweep.spec = f.spec;
+        // The command line adds to the file, or wins over it.
+        if (f.jobs && jobs_opt->count() == 0) sweep.jobs = *f.jobs;
+        if (sweep.out_dir.empty()) sweep.out_dir = f.out_dir;
+        sweep.spec.multiprocess |= given.spec.multiprocess;
+        sweep.spec.netns |= given.spec.netns;
+        sweep.spec.keep_logs |= given.spec.keep_logs;
+        if (unstable_opt->count()) sweep.spec.unstable_error_m = given.spec.unstable_error_m;
+      } else {
+        sweep.spec.scenario_path = findScenario(sweep_input);
+      }
+      for (const auto& a : sweep_axes) sweep.spec.axes.push_back(parseSweepAxis(a));
+      for (const auto& t : sweep_sets) sweep.spec.fixed.push_back(parseOverride(t, "--set"));
+      if (!sweep_seeds.empty()) {
+        const auto count = [&](const std::string& v) {  // a whole number >= 0, or a clear error
+          if (v.empty() || v.size() > 18 || v.find_first_not_of("0123456789") != std::string::npos)
+            throw std::invalid_argument("--seeds " + sweep_seeds + ": '" + v + "' is not a whole number >= 0 (--seeds "
+                                        "takes N or S1,S2,...)");
+          return std::stoull(v);
+        };
+        if (sweep_seeds.find(',') != std::string::npos) {
+          if (base_seed_opt->count()) throw std::invalid_argument("--base-seed goes with --seeds N, not with a list");
+          sweep.spec.seeds.clear();
+          for (const auto& v : parseSweepAxis("seed=" + sweep_seeds).values) sweep.spec.seeds.push_back(count(v));
+        } else {
+          const auto n = count(sweep_seeds);
+          if (n < 1 || n > 100000) throw std::invalid_argument("--seeds " + sweep_seeds + ": give 1 to 100000");
+          sweep.spec.seeds = consecutiveSeeds(
+              base_seed_opt->count() ? sweep_base_seed
+                                     : loadScenarioWithOverrides(sweep.spec.scenario_path, sweep.spec.fixed).seed,
+              static_cast<int>(n));
+        }
+      } else if (base_seed_opt->count()) {
+        throw std::invalid_argument("--base-seed needs --seeds N");
+      }
+      if (sweep.out_dir.empty()) throw std::invalid_argument("give --out DIR (or out: in the sweep file)");
+      if ((sweep.no_submit || sweep.wait || !sweep.sbatch_args.empty()) && !sweep.slurm)
+        throw std::invalid_argument("--no-submit, --wait and --sbatch go with --slurm");
+      if (sweep.spec.netns && !sweep.spec.multiprocess)
+        throw std::invalid_argument("--netns goes with --multiprocess (an in-process run uses no network)");
     } catch (const std::exception& e) {
       std::cerr << "aerocosim sweep: " << e.what() << std::endl;
       return 2;

@@ -43,6 +43,7 @@ struct ReportSweep {
   std::string dir;
   std::vector<ReportRun> points;  ///< those whose log was kept
   std::vector<std::vector<std::string>> csv;  ///< sweep.csv, cells
+  std::vector<std::vector<std::string>> aggregate;  ///< aggregate.csv (per grid point over its seeds), if any
 };
 
 std::string html(const std::string& s) {
@@ -442,13 +443,21 @@ void writeHtml(std::ostream& o, const std::string& title, const std::vector<Repo
     const std::string key = "sweep" + std::to_string(g);
     for (const auto& f : figs)
       if (f.section == key) o << "<img src=\"" << html(f.png) << "\" alt=\"" << html(f.caption) << "\">\n";
-    o << "<table>";
-    for (std::size_t r = 0; r < sw.csv.size(); ++r) {
-      o << "<tr>";
-      for (const auto& c : sw.csv[r]) o << (r == 0 ? "<th>" : "<td>") << html(c) << (r == 0 ? "</th>" : "</td>");
-      o << "</tr>\n";
+    auto table = [&](const std::vector<std::vector<std::string>>& cells) {
+      o << "<table>";
+      for (std::size_t r = 0; r < cells.size(); ++r) {
+        o << "<tr>";
+        for (const auto& c : cells[r]) o << (r == 0 ? "<th>" : "<td>") << html(c) << (r == 0 ? "</th>" : "</td>");
+        o << "</tr>\n";
+      }
+      o << "</table>\n";
+    };
+    table(sw.csv);
+    if (!sw.aggregate.empty()) {
+      o << "<p>Per grid point, over its seeds (aggregate.csv): runs by status, and each metric's mean, sample "
+        << "standard deviation, minimum and maximum over the completed runs.</p>\n";
+      table(sw.aggregate);
     }
-    o << "</table>\n";
   }
   o << "<p style=\"color:#777;font-size:0.8em\">Written by <code>aerocosim report</code>; the figures are redrawn "
        "with <code>gnuplot plots/plots.gp</code> from this directory (data in <code>data/</code>).</p>\n"
@@ -497,7 +506,8 @@ int reportCommand(const ReportOptions& o) {
       if (name != variant) runs.back().label = name + " (" + variant + ")";
     }
     for (const auto& d : sweep_dirs) {
-      ReportSweep sw{d, {}, readCsv(d + "/sweep.csv")};
+      ReportSweep sw{d, {}, readCsv(d + "/sweep.csv"), {}};
+      if (fs::exists(d + "/aggregate.csv")) sw.aggregate = readCsv(d + "/aggregate.csv");
       std::vector<std::string> points;
       for (const auto& e : fs::directory_iterator(d))
         if (fs::exists(e.path() / "run" / "log.lcm")) points.push_back(e.path().string() + "/run");

@@ -1,25 +1,26 @@
 #include "tools/sweep.h"
 
-#include <nlohmann/json.hpp>
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include <cmath>
+#include <cerrno>
+#include <chrono>
 #include <cstdio>
-#include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <map>
-#include <sstream>
 #include <stdexcept>
 
 #include "cosim/scenario.h"
-#include "tools/cli_util.h"
-#include "tools/launcher.h"
-#include "tools/scenario_overrides.h"
+#include "tools/sweep_collect.h"
+#include "tools/sweep_plan.h"
+#include "tools/sweep_point.h"
+#include "tools/sweep_progress.h"
+#include "tools/sweep_slurm.h"
 
 namespace aerocosim {
 namespace {
+
+using Clock = std::chrono::steady_clock;
 
 std::vector<std::string> splitTopLevel(const std::string& s) {
   // Commas split values, except inside [...] (flow sequences such as [0.04, 0.02]).
@@ -40,21 +41,34 @@ std::vector<std::string> splitTopLevel(const std::string& s) {
   return out;
 }
 
-struct Point {
-  std::vector<std::string> values;
-  std::string dir;
-  pid_t pid = -1;
-  int exit_code = -1;
-  nlohmann::json summary;
-  std::string status;
-};
-
-std::string firstLineOf(const std::string& path) {
-  std::ifstream in(path);
-  std::string line, last;
-  while (std::getline(in, line))
-    if (!line.empty()) last = line;
-  return last;
+/// Runs the points here, `jobs` at a time, with a progress bar; every point gets its result.
+void runHere(const SweepPlan& plan, int jobs, bool progress) {
+  SweepProgress bar(plan.points.size(), progress);
+  std::map<pid_t, std::pair<std::size_t, Clock::time_point>> running;
+  std::size_t next = 0;
+  const auto t0 = Clock::now();
+  while (next < plan.points.size() || !running.empty()) {
+    while (running.size() < static_cast<std::size_t>(std::max(1, jobs)) && next < plan.points.size()) {
+      running[startPoint(plan, next)] = {next, Clock::now()};
+      ++next;
+    }
+    int status = 0;
+    const pid_t pid = wait(&status);
+    if (pid < 0) {
+      if (errno == EINTR) continue;
+      throw std::runtime_error("waiting for the runs failed");
+    }
+    const auto it = running.find(pid);
+    if (it == running.end()) continue;
+    const double wall = std::chrono::duration<double>(Clock::now() - it->second.second).count();
+    const int code = finishPoint(plan, it->second.first, status, wall);
+    running.erase(it);
+    bar.runEnded(code != 0);
+  }
+  bar.finish();
+  const double wall = std::chrono::duration<double>(Clock::now() - t0).count();
+  std::printf("%zu runs in %.2f s wall, %d at a time (%s)\n", plan.points.size(), wall, std::max(1, jobs),
+              plan.spec.multiprocess ? "multi-process, an LCM URL each" : "in-process");
 }
 
 }  // namespace
@@ -69,163 +83,85 @@ SweepAxis parseSweepAxis(const std::string& text) {
   return a;
 }
 
+std::vector<uint64_t> consecutiveSeeds(uint64_t base, int n) {
+  std::vector<uint64_t> seeds;
+  for (int i = 0; i < n; ++i) seeds.push_back(base + static_cast<uint64_t>(i));
+  return seeds;
+}
+
 int sweepCommand(const SweepOptions& o) {
-  std::vector<Point> points;
-  std::string base_text;
+  SweepPlan plan;
   try {
-    base_text = dumpScenario(loadScenarioFile(o.scenario_path));  // the resolved scenario: every key there
-    if (o.axes.empty()) throw std::invalid_argument("give at least one --vary KEY=V1,V2,...");
-    // The cartesian product of the axes, first axis slowest.
-    std::vector<std::vector<std::string>> combos{{}};
-    for (const auto& axis : o.axes) {
-      std::vector<std::vector<std::string>> next;
-      for (const auto& c : combos)
-        for (const auto& v : axis.values) {
-          auto d = c;
-          d.push_back(v);
-          next.push_back(d);
-        }
-      combos = next;
-    }
-    if (std::filesystem::exists(o.out_dir))
-      throw std::invalid_argument(o.out_dir + " already exists; choose another --out (nothing was overwritten)");
-    // Every point is valid before anything is written or run.
-    std::vector<std::string> texts;
-    for (std::size_t i = 0; i < combos.size(); ++i) {
-      std::vector<Override> sets;
-      for (std::size_t a = 0; a < o.axes.size(); ++a) sets.push_back(Override{o.axes[a].key, combos[i][a]});
-      texts.push_back(applyOverrides(base_text, sets));
-      char name[32];
-      std::snprintf(name, sizeof(name), "point-%03zu", i);
-      Point p;
-      p.values = combos[i];
-      p.dir = o.out_dir + "/" + name;
-      parseScenario(texts.back(), o.scenario_path + ", sweep point " + std::to_string(i) + " (" + describe(sets) + ")");
-      points.push_back(p);
-    }
-    for (std::size_t i = 0; i < points.size(); ++i) {
-      std::filesystem::create_directories(points[i].dir);  // throws filesystem_error naming the path
-      std::ofstream(points[i].dir + "/scenario-in.yaml") << texts[i];
-    }
-  } catch (const ScenarioError& e) {
+    for (const auto& a : o.spec.axes)
+      if (a.key == "seed" && !o.spec.seeds.empty())
+        throw std::invalid_argument("seed is both an axis and the Monte-Carlo's seeds; give one of them");
+    plan = planSweep(o.spec, o.out_dir);
+  } catch (const std::exception& e) {  // ScenarioError, bad options: nothing was written
     std::cerr << "aerocosim sweep: " << e.what() << std::endl;
     return 2;
+  }
+  try {
+    if (o.slurm) {
+      const std::string script = writeSlurmArray(plan, o.sbatch_args);
+      if (o.no_submit) {
+        std::printf("wrote %s (%zu tasks); submit it with `sbatch %s`, then `aerocosim sweep collect %s`\n",
+                    script.c_str(), plan.points.size(), script.c_str(), plan.dir.c_str());
+        return 0;
+      }
+      const auto t0 = Clock::now();
+      const std::string job = submitSlurmArray(script, o.wait);
+      if (!o.wait) {
+        std::printf("submitted Slurm job array %s (%zu tasks, %s); when it has ended: aerocosim sweep collect %s\n",
+                    job.c_str(), plan.points.size(), script.c_str(), plan.dir.c_str());
+        return 0;
+      }
+      std::printf("Slurm job array %s: %zu tasks in %.2f s wall\n", job.c_str(), plan.points.size(),
+                  std::chrono::duration<double>(Clock::now() - t0).count());
+    } else {
+      runHere(plan, o.jobs, o.progress);
+    }
   } catch (const std::exception& e) {
-    std::cerr << "aerocosim sweep: " << e.what() << std::endl;
-    return 2;
-  }
-
-  // Run the points, `jobs` at a time, each `aerocosim run --inprocess` in its own process.
-  const std::string self = executableDir() + "/aerocosim";
-  const bool progress = o.progress && isatty(STDERR_FILENO);
-  std::size_t next = 0, running = 0, done = 0;
-  while (done < points.size()) {
-    while (running < static_cast<std::size_t>(std::max(1, o.jobs)) && next < points.size()) {
-      Point& p = points[next++];
-      p.pid = fork();
-      if (p.pid == 0) {
-        const std::string log = p.dir + "/run.txt";
-        if (!std::freopen(log.c_str(), "w", stdout) || !std::freopen(log.c_str(), "a", stderr)) _exit(126);
-        execl(self.c_str(), self.c_str(), "run", (p.dir + "/scenario-in.yaml").c_str(), "--inprocess", "--out",
-              (p.dir + "/run").c_str(), "--no-progress", static_cast<char*>(nullptr));
-        _exit(127);
-      }
-      ++running;
-    }
-    int status = 0;
-    const pid_t pid = wait(&status);
-    if (pid < 0) break;
-    for (auto& p : points) {
-      if (p.pid != pid) continue;
-      p.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-      --running;
-      ++done;
-      if (progress) std::fprintf(stderr, "\r  sweep: %zu / %zu points done ", done, points.size());
-    }
-  }
-  if (progress) std::fprintf(stderr, "\n");
-
-  // Tabulate: the vehicle's headline metrics (its analyzer names them), then the effort of
-  // each input and the time it spent saturated, for every point; failed points keep their row, with the first error line.
-  for (auto& p : points) {
-    if (p.exit_code != 0) continue;
-    std::ifstream in(p.dir + "/run/summary.json");
-    in >> p.summary;
-    p.status = p.summary.value("tracking_error_m", 0.0) > o.unstable_error_m ? "unstable" : "stable";
-  }
-  std::vector<std::pair<std::string, std::string>> columns;  // (name[unit], json pointer)
-  for (const auto& p : points) {
-    if (p.exit_code != 0) continue;
-    const auto& headline = p.summary["headline"];
-    for (std::size_t i = 0; i < headline.size(); ++i)
-      columns.emplace_back(headline[i]["name"].get<std::string>() + "[" + headline[i]["unit"].get<std::string>() + "]",
-                           "/headline/" + std::to_string(i) + "/value");
-    for (auto it = p.summary["effort"].begin(); it != p.summary["effort"].end(); ++it)
-      columns.emplace_back("effort_" + it.key(), "/effort/" + it.key());
-    for (auto it = p.summary["saturation_s"].begin(); it != p.summary["saturation_s"].end(); ++it)
-      columns.emplace_back("saturated_" + it.key() + "[s]", "/saturation_s/" + it.key());
-    break;
-  }
-  try {
-    nlohmann::json all = nlohmann::json::array();
-    OutputFile csv_file(o.out_dir + "/sweep.csv");  // sweep.csv and sweep.json appear whole, or not at all
-    std::ostream& csv = csv_file.stream();
-    csv << "point";
-    for (const auto& a : o.axes) csv << "," << a.key;
-    csv << ",status";
-    for (const auto& c : columns) csv << "," << c.first;
-    csv << "\n";
-    std::printf("%-6s", "point");
-    for (const auto& a : o.axes) std::printf(" %16s", a.key.c_str());
-    std::printf(" %-9s", "status");
-    for (const auto& c : columns) std::printf(" %14.14s", c.first.c_str());
-    std::printf("\n");
-    for (std::size_t i = 0; i < points.size(); ++i) {
-      Point& p = points[i];
-      nlohmann::json row;
-      for (std::size_t a = 0; a < o.axes.size(); ++a) row["values"][o.axes[a].key] = p.values[a];
-      if (p.exit_code == 0) {
-        row["summary"] = p.summary;
-      } else {
-        p.status = "diverged";
-        row["error"] = firstLineOf(p.dir + "/run.txt");
-      }
-      row["status"] = p.status;
-      all.push_back(row);
-      if (!o.keep_logs) std::remove((p.dir + "/run/log.lcm").c_str());
-      char name[32];
-      std::snprintf(name, sizeof(name), "%03zu", i);
-      csv << name;
-      std::printf("%-6s", name);
-      for (const auto& v : p.values) {
-        csv << ",\"" << v << "\"";
-        std::printf(" %16s", v.c_str());
-      }
-      csv << "," << p.status;
-      std::printf(" %-9s", p.status.c_str());
-      if (p.exit_code != 0) {
-        for (std::size_t c = 0; c < columns.size(); ++c) csv << ",";
-        std::printf(" %s", row["error"].get<std::string>().c_str());
-      } else {
-        for (const auto& c : columns) {
-          const double v = p.summary.value(nlohmann::json::json_pointer(c.second), 0.0);
-          csv << "," << shortestNumber(v);
-          std::printf(" %14.6g", v);
-        }
-      }
-      csv << "\n";
-      std::printf("\n");
-    }
-    OutputFile json_file(o.out_dir + "/sweep.json");
-    json_file.stream() << all.dump(2) << "\n";
-    csv_file.commit();
-    json_file.commit();
-    std::printf("sweep.csv, sweep.json and the point directories are in %s\n", o.out_dir.c_str());
-  } catch (const std::exception& e) {  // sweep.csv or sweep.json could not be written
     std::cerr << "aerocosim sweep: " << e.what() << std::endl;
     return 1;
   }
-  return 0;
+  return collectSweep(plan);
+}
+
+int sweepRunPointCommand(const std::string& dir, long index) {
+  SweepPlan plan;
+  try {
+    plan = loadSweepPlan(dir);
+    if (index < 0 || index >= static_cast<long>(plan.points.size()))
+      throw std::invalid_argument("point " + std::to_string(index) + " is not in " + dir + " (it has points 0 to " +
+                                  std::to_string(plan.points.size() - 1) + ")");
+  } catch (const std::exception& e) {
+    std::cerr << "aerocosim sweep run-point: " << e.what() << std::endl;
+    return 2;
+  }
+  try {
+    const auto t0 = Clock::now();
+    const pid_t pid = startPoint(plan, static_cast<std::size_t>(index));
+    int status = 0;
+    while (waitpid(pid, &status, 0) < 0)
+      if (errno != EINTR) throw std::runtime_error("waiting for the run failed");
+    const int code = finishPoint(plan, static_cast<std::size_t>(index), status,
+                                 std::chrono::duration<double>(Clock::now() - t0).count());
+    std::printf("%s: exit code %d (its output: %s/run.txt)\n", plan.pointDir(index).c_str(), code,
+                plan.pointDir(index).c_str());
+    return code;
+  } catch (const std::exception& e) {
+    std::cerr << "aerocosim sweep run-point: " << e.what() << std::endl;
+    return 1;
+  }
+}
+
+int sweepCollectCommand(const std::string& dir) {
+  try {
+    return collectSweep(loadSweepPlan(dir));
+  } catch (const std::exception& e) {
+    std::cerr << "aerocosim sweep collect: " << e.what() << std::endl;
+    return 2;
+  }
 }
 
 }  // namespace aerocosim

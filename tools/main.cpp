@@ -293,10 +293,13 @@ int main(int argc, char** argv) {
       ->allow_extra_args(false);
   auto* collect_cmd = sweep_cmd->add_subcommand("collect", "the tables of a sweep directory from its runs' results");
   collect_cmd->add_option("dir", sweep_dir, "sweep directory")->required();
+  collect_cmd->footer("Writes sweep.csv, aggregate.csv and sweep.json as a local sweep does. Exit 0: every run ran;\n"
+                      "1: a run failed or has no result yet (listed); 2: DIR holds no plan.json.");
   auto* run_point_cmd =
       sweep_cmd->add_subcommand("run-point", "run one point of a planned sweep (what each Slurm task does)");
   run_point_cmd->add_option("dir", sweep_dir, "sweep directory")->required();
   run_point_cmd->add_option("index", sweep_index, "the point (0 to N-1; a Slurm task's SLURM_ARRAY_TASK_ID)")->required();
+  run_point_cmd->footer("Writes the point's run/, run.txt and point.json. Exit: the run's (2: no plan, no such point).");
   sweep.jobs = static_cast<int>(std::max(1L, sysconf(_SC_NPROCESSORS_ONLN)));
 
   BenchOptions bench;

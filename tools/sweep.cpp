@@ -9,6 +9,7 @@
 #include <iostream>
 #include <map>
 #include <stdexcept>
+#include <thread>
 
 #include "cosim/scenario.h"
 #include "tools/sweep_collect.h"
@@ -53,7 +54,12 @@ void runHere(const SweepPlan& plan, int jobs, bool progress) {
       ++next;
     }
     int status = 0;
-    const pid_t pid = wait(&status);
+    const pid_t pid = waitpid(-1, &status, WNOHANG);
+    if (pid == 0) {  // none ended yet: the bar's clock goes on
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+      bar.redraw();
+      continue;
+    }
     if (pid < 0) {
       if (errno == EINTR) continue;
       throw std::runtime_error("waiting for the runs failed");

@@ -18,12 +18,17 @@ void SweepProgress::runEnded(bool failed) {
   draw();
 }
 
+void SweepProgress::redraw() {
+  if (std::chrono::steady_clock::now() - drawn_ > std::chrono::milliseconds(500)) draw();
+}
+
 void SweepProgress::finish() {
   if (enabled_) std::fprintf(stderr, "\n");
 }
 
-void SweepProgress::draw() const {
+void SweepProgress::draw() {
   if (!enabled_) return;
+  drawn_ = std::chrono::steady_clock::now();
   constexpr int kWidth = 30;
   const int filled = total_ == 0 ? kWidth : static_cast<int>(kWidth * done_ / total_);
   const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();

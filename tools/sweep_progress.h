@@ -14,14 +14,16 @@ class SweepProgress {
   SweepProgress(std::size_t total, bool enabled);
   /// A run ended (failed: it did not complete).
   void runEnded(bool failed);
+  /// Draws again if half a second has passed since the last time (the clock and the estimate).
+  void redraw();
   /// Ends the line.
   void finish();
 
  private:
-  void draw() const;
+  void draw();
   std::size_t total_, done_ = 0, failed_ = 0;
   bool enabled_;
-  std::chrono::steady_clock::time_point start_;
+  std::chrono::steady_clock::time_point start_, drawn_;
 };
 
 }  // namespace aerocosim

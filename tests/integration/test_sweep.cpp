@@ -3,7 +3,6 @@
 
 #include <cmath>
 #include <fstream>
-#include <sstream>
 #include <vector>
 
 #include "integration/run_helpers.h"
@@ -11,16 +10,19 @@
 namespace aerocosim::testing {
 namespace {
 
-/// A CSV file as rows of cells (no quoted commas in what these tests read).
+/// A CSV file as rows of cells (a quoted cell may hold commas: "[0, 0]").
 std::vector<std::vector<std::string>> readCsvCells(const std::string& path) {
   std::ifstream in(path);
   std::vector<std::vector<std::string>> rows;
   std::string line;
   while (std::getline(in, line)) {
-    std::vector<std::string> cells;
-    std::stringstream ss(line);
-    std::string c;
-    while (std::getline(ss, c, ',')) cells.push_back(c);
+    std::vector<std::string> cells(1);
+    bool quoted = false;
+    for (char c : line) {
+      if (c == '"') quoted = !quoted;
+      else if (c == ',' && !quoted) cells.emplace_back();
+      else cells.back() += c;
+    }
     rows.push_back(cells);
   }
   return rows;
@@ -159,10 +161,10 @@ TEST(Sweep, SlurmNoSubmitWritesAJobArrayWhoseTasksRunThePoints) {
 
 TEST(Sweep, RejectsABadSweepFileNamingTheKey) {
   const std::string dir = freshDir("sweep-badfile");
-  writeText(dir + "/a.yaml", "scenario: rc_tracking\ngird:\n  seed: [1, 2]\n");
+  writeText(dir + "/a.yaml", "scenario: rc_tracking\nseed: 4\n");
   const CommandResult typo = runCommand(aerocosim() + " sweep " + dir + "/a.yaml --out " + dir + "/a");
   EXPECT_EQ(typo.exit_code, 2);
-  EXPECT_NE(typo.output.find("unknown key 'gird' (did you mean 'grid'?)"), std::string::npos) << typo.output;
+  EXPECT_NE(typo.output.find("unknown key 'seed' (did you mean 'seeds'?)"), std::string::npos) << typo.output;
   writeText(dir + "/b.yaml", "scenario: rc_tracking\nseeds: 0\n");
   const CommandResult zero = runCommand(aerocosim() + " sweep " + dir + "/b.yaml --out " + dir + "/b");
   EXPECT_EQ(zero.exit_code, 2);

@@ -53,6 +53,7 @@ int usageError(const CLI::App& app, const CLI::ParseError& e, int argc, char** a
     const auto names = subcommandNames(*node);
     if (names.empty()) break;
     if (std::find(names.begin(), names.end(), word) == names.end()) {
+      if (node->get_require_subcommand_min() == 0) break;  // a positional (sweep SCENARIO, beside sweep collect)
       std::cerr << path << ": '" << word << "' is not a command" << didYouMean(word, names) << "; `" << path
                 << " --help` lists them" << std::endl;
       return 2;

@@ -113,6 +113,11 @@ TEST(Sweep, MonteCarloFromASweepFileAggregatesEachGridPointOverItsSeeds) {
   EXPECT_EQ(readJson(dir + "/mc/point-004/run/summary.json")["status"], "complete");
   const CommandResult seed_line = runCommand("grep '^seed: 21$' " + dir + "/mc/point-004/run/scenario.yaml");
   EXPECT_EQ(seed_line.exit_code, 0) << seed_line.output;
+  // The report shows the envelope data (the logs were not kept: tables only).
+  const CommandResult report = runCommand(aerocosim() + " report " + dir + "/mc --out " + dir + "/report");
+  ASSERT_EQ(report.exit_code, 0) << report.output;
+  const CommandResult table = runCommand("grep -c '<th>rms_p_m\\[m\\]:std</th>' " + dir + "/report/index.html");
+  EXPECT_EQ(table.output, "1\n") << "aggregate.csv as a table in the report";
 }
 
 TEST(Sweep, AFailedRunIsListedKeptInTheTablesAndFailsTheSweep) {

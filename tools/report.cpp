@@ -44,6 +44,8 @@ struct ReportSweep {
   std::vector<ReportRun> points;  ///< those whose log was kept
   std::vector<std::vector<std::string>> csv;  ///< sweep.csv, cells
   std::vector<std::vector<std::string>> aggregate;  ///< aggregate.csv (per grid point over its seeds), if any
+  /// A Monte-Carlo's points (by directory name): their grid point and its values ("ke=8"), from sweep.json.
+  std::map<std::string, std::pair<int, std::string>> grid_point_of;
 };
 
 std::string html(const std::string& s) {
@@ -254,32 +256,33 @@ void sketchFigure(const ReportRun& run, const std::string& out_dir, int index, G
                   "omni MAV: arms to the propellers and their thrust axes), over the path of its end point (grey)."});
 }
 
-/// Min-max bands across a sweep's points, with their mean, for the output and error panels.
-void sweepFigures(const ReportSweep& sw, int index, const std::string& out_dir, GnuplotScript& gp,
-                  std::vector<Figure>& figs) {
-  if (sw.points.empty()) return;
-  std::size_t rows = sw.points[0].series.ticks.rows();
-  for (const auto& p : sw.points) rows = std::min(rows, p.series.ticks.rows());
+/// Min-max bands across a group of a sweep's points, with their mean, for the output and error
+/// panels; `what` says which points ("7 points", "grid point 2 (ke=8), 8 seeds").
+void bandFigures(const ReportSweep& sw, const std::vector<const ReportRun*>& points, const std::string& what,
+                 int index, const std::string& out_dir, GnuplotScript& gp, std::vector<Figure>& figs) {
+  if (points.empty()) return;
+  std::size_t rows = points[0]->series.ticks.rows();
+  for (const auto* p : points) rows = std::min(rows, p->series.ticks.rows());
   const std::size_t stride = std::max<std::size_t>(1, rows / kPlotRows);
-  for (const auto& panel : sw.points[0].series.tabulator->panels()) {
+  for (const auto& panel : points[0]->series.tabulator->panels()) {
     if (panel.key != "outputs" && panel.key != "errors") continue;
     std::vector<std::string> cols;
     for (const auto& c : panel.columns)
-      if (sw.points[0].series.ticks.hasData(c)) cols.push_back(c);
+      if (points[0]->series.ticks.hasData(c)) cols.push_back(c);
     if (cols.empty()) continue;
     const std::string file = "data/sweep" + std::to_string(index) + "_" + std::to_string(figs.size()) + ".tsv";
     std::ofstream out(out_dir + "/" + file);
     out << "# t[s]";
     for (const auto& c : cols) out << " " << c << ":min " << c << ":max " << c << ":mean";
     out << "\n";
-    const auto& t = sw.points[0].series.ticks.column("t").values;
+    const auto& t = points[0]->series.ticks.column("t").values;
     for (std::size_t r = 0; r < rows; r += stride) {
       out << t[r];
       for (const auto& c : cols) {
         double lo = std::numeric_limits<double>::infinity(), hi = -lo, sum = 0;
         int n = 0;
-        for (const auto& p : sw.points) {
-          const double v = p.series.ticks.column(c).values[r];
+        for (const auto* p : points) {
+          const double v = p->series.ticks.column(c).values[r];
           if (std::isnan(v)) continue;
           lo = std::min(lo, v), hi = std::max(hi, v), sum += v, ++n;
         }
@@ -296,9 +299,31 @@ void sweepFigures(const ReportSweep& sw, int index, const std::string& out_dir, 
       curves.push_back({file, base + 2, cols[k] + " mean", color});
     }
     const std::string title =
-        baseName(sw.dir) + ", " + std::to_string(sw.points.size()) + " points, min-max band and mean: " + panel.title;
+        baseName(sw.dir) + ", " + what + ", min-max band and mean: " + panel.title;
     figs.push_back({"sweep" + std::to_string(index), gp.timePlot(title, "[" + panel.unit + "]", curves, bands), title});
   }
+}
+
+/// The bands of a sweep: over all its kept points, and for a Monte-Carlo over a few grid points,
+/// over each grid point's seeds as well (the envelope of each setting, like the PVTOL paper's Fig. 5).
+void sweepFigures(const ReportSweep& sw, int index, const std::string& out_dir, GnuplotScript& gp,
+                  std::vector<Figure>& figs) {
+  std::vector<const ReportRun*> all;
+  std::map<int, std::vector<const ReportRun*>> by_grid_point;
+  for (const auto& p : sw.points) {
+    all.push_back(&p);
+    const auto g = sw.grid_point_of.find(p.label);
+    if (g != sw.grid_point_of.end()) by_grid_point[g->second.first].push_back(&p);
+  }
+  bandFigures(sw, all, std::to_string(all.size()) + " points", index, out_dir, gp, figs);
+  constexpr std::size_t kMostGridPoints = 6;  // beyond that, the table says it better than figures
+  if (by_grid_point.size() < 2 || by_grid_point.size() > kMostGridPoints) return;
+  for (const auto& [g, points] : by_grid_point)
+    if (points.size() > 1)
+      bandFigures(sw, points,
+                  "grid point " + std::to_string(g) + " (" + sw.grid_point_of.at(points[0]->label).second + "), " +
+                      std::to_string(points.size()) + " seeds",
+                  index, out_dir, gp, figs);
 }
 
 void writeHtml(std::ostream& o, const std::string& title, const std::vector<ReportRun>& runs,
@@ -506,8 +531,18 @@ int reportCommand(const ReportOptions& o) {
       if (name != variant) runs.back().label = name + " (" + variant + ")";
     }
     for (const auto& d : sweep_dirs) {
-      ReportSweep sw{d, {}, readCsv(d + "/sweep.csv"), {}};
+      ReportSweep sw{d, {}, readCsv(d + "/sweep.csv"), {}, {}};
       if (fs::exists(d + "/aggregate.csv")) sw.aggregate = readCsv(d + "/aggregate.csv");
+      std::ifstream sweep_json(d + "/sweep.json");
+      const nlohmann::json rows = nlohmann::json::parse(sweep_json, nullptr, false);
+      if (rows.is_array())
+        for (const auto& row : rows) {
+          if (!row.contains("seed") || !row.contains("point") || !row.contains("grid_point")) continue;
+          std::string values;
+          for (auto it = row["values"].begin(); it != row["values"].end(); ++it)
+            values += (values.empty() ? "" : ", ") + it.key() + "=" + it.value().get<std::string>();
+          sw.grid_point_of[row["point"].get<std::string>()] = {row["grid_point"].get<int>(), values};
+        }
       std::vector<std::string> points;
       for (const auto& e : fs::directory_iterator(d))
         if (fs::exists(e.path() / "run" / "log.lcm")) points.push_back(e.path().string() + "/run");

@@ -77,7 +77,8 @@ TEST(Sweep, MonteCarloFromASweepFileAggregatesEachGridPointOverItsSeeds) {
             "set: {duration_s: 1}\n"
             "seeds: 3\n"
             "base_seed: 20\n"
-            "jobs: 2\n");
+            "jobs: 2\n"
+            "keep_logs: true\n");
   const CommandResult r = runCommand(aerocosim() + " sweep " + dir + "/mc.yaml --out " + dir + "/mc --no-progress");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const auto runs = readCsvCells(dir + "/mc/sweep.csv");
@@ -113,11 +114,15 @@ TEST(Sweep, MonteCarloFromASweepFileAggregatesEachGridPointOverItsSeeds) {
   EXPECT_EQ(readJson(dir + "/mc/point-004/run/summary.json")["status"], "complete");
   const CommandResult seed_line = runCommand("grep '^seed: 21$' " + dir + "/mc/point-004/run/scenario.yaml");
   EXPECT_EQ(seed_line.exit_code, 0) << seed_line.output;
-  // The report shows the envelope data (the logs were not kept: tables only).
+  // The report shows the envelope data: aggregate.csv, and bands over each grid point's seeds.
   const CommandResult report = runCommand(aerocosim() + " report " + dir + "/mc --out " + dir + "/report");
   ASSERT_EQ(report.exit_code, 0) << report.output;
   const CommandResult table = runCommand("grep -c '<th>rms_p_m\\[m\\]:std</th>' " + dir + "/report/index.html");
   EXPECT_EQ(table.output, "1\n") << "aggregate.csv as a table in the report";
+  const CommandResult bands =
+      runCommand("grep -c 'alt=\"mc, grid point 1 (vehicle.params.d1=\\[0.04, 0.04\\]), 3 seeds, min-max band' " +
+                 dir + "/report/index.html");
+  EXPECT_NE(bands.output, "0\n") << "no band over grid point 1's seeds: " << bands.output;
 }
 
 TEST(Sweep, AFailedRunIsListedKeptInTheTablesAndFailsTheSweep) {

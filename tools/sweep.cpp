@@ -1,5 +1,6 @@
 #include "tools/sweep.h"
 
+#include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -11,6 +12,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "cosim/process_loop.h"
 #include "cosim/scenario.h"
 #include "tools/sweep_collect.h"
 #include "tools/sweep_plan.h"
@@ -42,14 +44,23 @@ std::vector<std::string> splitTopLevel(const std::string& s) {
   return out;
 }
 
-/// Runs the points here, `jobs` at a time, with a progress bar; every point gets its result.
-void runHere(const SweepPlan& plan, int jobs, bool progress) {
+/// Runs the points here, `jobs` at a time, with a progress bar; every point started gets its
+/// result. On SIGINT / SIGTERM no more start, the running ones are passed the signal (they stop
+/// and say so) and waited for; returns false then.
+bool runHere(const SweepPlan& plan, int jobs, bool progress) {
+  installStopSignalHandlers();
   SweepProgress bar(plan.points.size(), progress);
   std::map<pid_t, std::pair<std::size_t, Clock::time_point>> running;
   std::size_t next = 0;
+  bool forwarded = false;
   const auto t0 = Clock::now();
-  while (next < plan.points.size() || !running.empty()) {
-    while (running.size() < static_cast<std::size_t>(std::max(1, jobs)) && next < plan.points.size()) {
+  while ((next < plan.points.size() && !g_stop_requested) || !running.empty()) {
+    if (g_stop_requested && !forwarded) {
+      for (const auto& r : running) kill(r.first, g_stop_signal ? g_stop_signal.load() : SIGTERM);
+      forwarded = true;
+    }
+    while (!g_stop_requested && running.size() < static_cast<std::size_t>(std::max(1, jobs)) &&
+           next < plan.points.size()) {
       running[startPoint(plan, next)] = {next, Clock::now()};
       ++next;
     }
@@ -73,8 +84,14 @@ void runHere(const SweepPlan& plan, int jobs, bool progress) {
   }
   bar.finish();
   const double wall = std::chrono::duration<double>(Clock::now() - t0).count();
+  if (g_stop_requested) {
+    std::fprintf(stderr, "aerocosim sweep: stopped by a signal after %.2f s: %zu of %zu runs started, the running ones "
+                 "stopped; the tables follow\n", wall, next, plan.points.size());
+    return false;
+  }
   std::printf("%zu runs in %.2f s wall, %d at a time (%s)\n", plan.points.size(), wall, std::max(1, jobs),
               plan.spec.multiprocess ? "multi-process, an LCM URL each" : "in-process");
+  return true;
 }
 
 }  // namespace
@@ -123,8 +140,9 @@ int sweepCommand(const SweepOptions& o) {
       }
       std::printf("Slurm job array %s: %zu tasks in %.2f s wall\n", job.c_str(), plan.points.size(),
                   std::chrono::duration<double>(Clock::now() - t0).count());
-    } else {
-      runHere(plan, o.jobs, o.progress);
+    } else if (!runHere(plan, o.jobs, o.progress)) {
+      collectSweep(plan);
+      return 128 + (g_stop_signal ? g_stop_signal.load() : SIGTERM);  // 130 / 143, as shells report it
     }
   } catch (const std::exception& e) {
     std::cerr << "aerocosim sweep: " << e.what() << std::endl;
@@ -145,11 +163,15 @@ int sweepRunPointCommand(const std::string& dir, long index) {
     return 2;
   }
   try {
+    installStopSignalHandlers();  // a cancelled task: the run is passed the signal, stops, and says so
     const auto t0 = Clock::now();
     const pid_t pid = startPoint(plan, static_cast<std::size_t>(index));
     int status = 0;
-    while (waitpid(pid, &status, 0) < 0)
+    bool forwarded = false;
+    while (waitpid(pid, &status, 0) < 0) {
       if (errno != EINTR) throw std::runtime_error("waiting for the run failed");
+      if (g_stop_requested && !forwarded) kill(pid, g_stop_signal ? g_stop_signal.load() : SIGTERM), forwarded = true;
+    }
     const int code = finishPoint(plan, static_cast<std::size_t>(index), status,
                                  std::chrono::duration<double>(Clock::now() - t0).count());
     std::printf("%s: exit code %d (its output: %s/run.txt)\n", plan.pointDir(index).c_str(), code,

@@ -127,11 +127,13 @@ TEST(Sweep, MonteCarloFromASweepFileAggregatesEachGridPointOverItsSeeds) {
 
 TEST(Sweep, AFailedRunIsListedKeptInTheTablesAndFailsTheSweep) {
   const std::string dir = freshDir("sweep-fail");
-  // Multi-process runs, each on an LCM URL of its own; the controller blocks 1.5 s at tick 100:
-  // the run that allows a hang of 0.5 s is stopped (failed), the one that allows 5 s completes.
+  // Multi-process runs, each on an LCM URL of its own (as root each in a private network
+  // namespace too; otherwise on the host's loopback, ttl=0); the controller blocks 1.5 s at tick
+  // 100: the run that allows a hang of 0.5 s is stopped (failed), the one that allows 5 s completes.
   const CommandResult r = runCommand("AEROCOSIM_TEST_STALL=controller@100:1.5 " + aerocosim() +
                                      " sweep rc_tracking --set duration_s=0.5 --vary lockstep.hang_after_s=0.5,5 "
-                                     "--multiprocess --jobs 2 --no-progress --out " + dir + "/f");
+                                     "--multiprocess " + std::string(isRoot() ? "--netns " : "") +
+                                     "--jobs 2 --no-progress --out " + dir + "/f");
   EXPECT_EQ(r.exit_code, 1) << r.output;
   EXPECT_NE(r.output.find("1 of 2 runs FAILED"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find(dir + "/f/point-000 (exit code 1)"), std::string::npos) << r.output;

@@ -61,7 +61,9 @@ std::string submitSlurmArray(const std::string& script, bool wait) {
   // --parsable: the job id first ("123" or "123;cluster"); --wait exits non-zero when a task failed.
   const std::string first = output.substr(0, output.find_first_of(";\n"));
   const bool has_id = !first.empty() && first.find_first_not_of("0123456789") == std::string::npos;
-  if (!has_id) throw std::runtime_error("sbatch " + script + " refused the job array: " + output);
+  if (!has_id)
+    throw std::runtime_error("sbatch " + script + " refused the job array: " + output + "\n(the script stays: submit it "
+                             "with sbatch where Slurm is set up, then `aerocosim sweep collect` the sweep directory)");
   if (!wait && !(WIFEXITED(status) && WEXITSTATUS(status) == 0))
     throw std::runtime_error("sbatch " + script + " failed: " + output);
   return first;

@@ -74,6 +74,12 @@ TEST(Throw, PlanThrowWritesTheSamePlanTwiceAndRefusesBadOptions) {
                                            " --inprocess --out " + dir + "/run --set vehicle.throw.plan=nowhere.json");
   EXPECT_EQ(no_plan.exit_code, 2) << no_plan.output;
   EXPECT_NE(no_plan.output.find("throw.plan"), std::string::npos) << no_plan.output;
+  const CommandResult other_spring = runCommand(aerocosim() + " run " + scenarioPath("ec_throw.yaml") +
+                                                " --inprocess --out " + dir + "/run30 --set vehicle.params.ke=30");
+  EXPECT_EQ(other_spring.exit_code, 2) << other_spring.output;
+  EXPECT_NE(other_spring.output.find("planned for EC with k_e 8 Nm/rad, but the vehicle is EC with k_e 30"),
+            std::string::npos)
+      << other_spring.output;
 }
 
 // A run directory stands alone: its resolved scenario carries the plan, so the run is analysed

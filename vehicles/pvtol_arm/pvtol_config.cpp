@@ -4,6 +4,8 @@
 #include <filesystem>
 #include <cmath>
 
+#include "cosim/number_text.h"
+
 namespace aerocosim {
 
 // ---- the one list of the PVTOL section's fields, shared by FieldReader and FieldWriter ----
@@ -186,6 +188,18 @@ void validateTogether(const PvtolConfig& c, const Scenario& run, const FieldRead
       r.failAt("throw.plan", "the plan's release time " + std::to_string(t_L) + " s is not on a plant tick (" +
                                  std::to_string(h) + " s); plan with --tL on a tick");
     if (t_L >= run.duration_s) r.failAt("throw.plan", "the plan releases after duration_s; run longer");
+    // A plan is the optimum of one model: flown by another it is a reference, not that optimum.
+    const FlatOutputPlan& plan = *c.throwing.loaded;
+    const bool elastic = isElastic(c.plant_case);
+    const auto model = [](const std::string& name, bool with_spring, double ke) {
+      return name + (with_spring ? " with k_e " + shortestNumber(ke) + " Nm/rad" : "");
+    };
+    if (plan.plant_case != caseName(c.plant_case) || (elastic && std::fabs(plan.ke - c.params.ke) > 1e-9))
+      r.failAt("throw.plan", "was planned for " + model(plan.plant_case, plan.plant_case == "EC", plan.ke) +
+                                 ", but the vehicle is " + model(caseName(c.plant_case), elastic, c.params.ke) +
+                                 "; plan for this vehicle (`aerocosim plan throw --case " + caseName(c.plant_case) +
+                                 (elastic ? " --ke " + shortestNumber(c.params.ke) : "") +
+                                 "`) or set vehicle.case and vehicle.params.ke to the plan's");
   }
   for (std::size_t i = 0; i < c.trajectory.sines.size(); ++i) {
     const auto& sn = c.trajectory.sines[i];

@@ -30,9 +30,10 @@ TEST(Throw, BothDesignsLandNearTheirPlansAndTheElasticArmThrowsFarther) {
   const std::string dir = freshDir("throw");
   runMultiProcessAndInProcessAlike(scenarioPath("rc_throw.yaml"), dir + "/rc");
   runAndSummarize(scenarioPath("ec_throw.yaml"), dir + "/ec", "--inprocess");
-  double simulated[2], planned[2];
+  runAndSummarize(scenarioPath("ec30_throw.yaml"), dir + "/ec30", "--inprocess");
+  double simulated[3], planned[3];
   int k = 0;
-  for (const std::string& run : {dir + "/rc/in", dir + "/ec"}) {
+  for (const std::string& run : {dir + "/rc/in", dir + "/ec", dir + "/ec30"}) {
     const auto events = plantEvents(run);
     ASSERT_EQ(events.size(), 2u) << run;
     EXPECT_EQ(events[0].kind, "release");
@@ -44,10 +45,14 @@ TEST(Throw, BothDesignsLandNearTheirPlansAndTheElasticArmThrowsFarther) {
     planned[k] = m["throw"]["planned_distance_past_ee_m"].get<double>();
     EXPECT_NEAR(simulated[k] / planned[k], 1.0, 0.1) << run;  // the 10 %
     EXPECT_LT(m["energy_balance_error"].get<double>(), 1e-9) << run;  // the object's energy is internal work
+    EXPECT_EQ(m["headline"].back()["name"], "throw_distance_m") << run;  // so sweeps and reports tabulate it
     ++k;
   }
-  EXPECT_GT(planned[1], planned[0]);
-  EXPECT_GT(simulated[1], simulated[0]);
+  // Both springs throw farther than the rigid arm, the soft one (k_e 8) farthest.
+  EXPECT_GT(planned[1], planned[2]);
+  EXPECT_GT(planned[2], planned[0]);
+  EXPECT_GT(simulated[1], simulated[2]);
+  EXPECT_GT(simulated[2], simulated[0]);
 }
 
 TEST(Throw, PlanThrowWritesTheSamePlanTwiceAndRefusesBadOptions) {

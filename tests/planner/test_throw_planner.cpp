@@ -150,10 +150,10 @@ TEST(ThrowPlanner, SmallPlanMeetsEveryBoundOnAFinerGridAndRepeatsExactly) {
   EXPECT_THROW(parseFlatOutputPlan("{\"format\": \"other\"}", "x.json"), std::runtime_error);
 }
 
-// The plans the rc_throw / ec_throw scenarios fly meet every bound of Table V on grids 10x and
+// The plans the rc_throw / ec_throw / ec30_throw scenarios fly meet every bound of Table V on grids 10x and
 // 100x finer than the planner's, and start and end at rest.
 TEST(ThrowPlanner, CommittedPlansMeetEveryBound) {
-  for (const char* name : {"rc_throw", "ec_throw"}) {
+  for (const char* name : {"rc_throw", "ec_throw", "ec30_throw"}) {
     const FlatOutputPlan plan = readFlatOutputPlan(std::string(AEROCOSIM_SOURCE_DIR "/scenarios/plans/") + name + ".json");
     ThrowSpec spec;
     ASSERT_TRUE(parseCase(plan.plant_case, spec.plant_case)) << name;

@@ -114,6 +114,7 @@ void PvtolAnalyzer::finish(nlohmann::json& j) {
   head(std::string("max_") + names[3], "m", max_p);
   head("rms_theta12", "rad", j["rms_error"]["theta12"]);
   head("max_theta12", "rad", max_error[2]);
+  if (landed_) head("throw_distance_m", "m", throw_m_);  // last: a run that lands has one more column
 }
 
 std::string PvtolAnalyzer::humanSummary(const nlohmann::json& j) const {

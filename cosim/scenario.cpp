@@ -24,7 +24,7 @@ template <typename V> void visitFields(V& v, Rates& r) {
   v.field("controller_hz", r.controller_hz, Check::positive());
 }
 template <typename V> void visitFields(V& v, IntegratorConfig& c) {
-  v.field("method", c.method, Check::oneOf({"erk8", "erk4", "cvode"}));
+  v.field("method", c.method, Check::oneOf({"erk8", "erk4", "rk6", "cvode"}));
   v.field("rtol", c.rtol, Check::positive());
   v.field("atol", c.atol, Check::positive());
 }

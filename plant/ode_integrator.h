@@ -1,12 +1,17 @@
 #pragma once
 /// @file
-/// SUNDIALS adapter: advances dx/dt = f(t, x) over one communication step.
-/// "erk8": ARKODE ERKStep, Fehlberg 13-7-8 (8th order) at a fixed step, like the paper's
-/// ode8 at 1 kHz. "erk4": ARKODE's Zonneveld 5-3-4 (fourth order) at the same fixed step
-/// (5 right-hand sides a step instead of 13). "cvode": CVODE BDF with a dense Newton solver and tolerances.
-/// The adapter owns the solver objects; the model stays a pure function.
+/// Advances dx/dt = f(t, x) over one communication step.
+/// "erk8": Fehlberg 13-7-8 (8th order) at a fixed step, like the paper's ode8 at 1 kHz (12
+/// right-hand sides a step). "erk4": Zonneveld 5-3-4, i.e. the classical fourth-order method
+/// (4 a step). Both by plant/fixed_step_rk.h, bit for bit what ARKODE 5.4's ERKStep computes
+/// with these tables (it did until issue 10). "rk6": Butcher's sixth-order method (7 a step).
+/// "cvode": SUNDIALS CVODE BDF with a dense Newton solver and tolerances.
+/// The integrator owns the solver objects; the model stays a pure function.
 
+#include <memory>
 #include <string>
+
+#include "plant/fixed_step_rk.h"
 
 namespace aerocosim {
 
@@ -24,7 +29,7 @@ class OdeIntegrator {
   void reset(double t, const double* x);
   /// Integrates from the current time to t_out; x receives the state at t_out.
   void advanceTo(double t_out, double* x);
-  long rhsEvaluations() const { return evaluations_; }
+  long rhsEvaluations() const { return rk_ ? rk_->rhsEvaluations() : evaluations_; }
   /// The right-hand side as SUNDIALS calls it.
   void evaluate(double t, const double* x, double* xdot) {
     ++evaluations_;
@@ -35,11 +40,10 @@ class OdeIntegrator {
   int n_;
   Rhs rhs_;
   void* user_;
-  bool cvode_;
-  double step_;  ///< [s] fixed step (erk8, erk4)
-  void* ctx_ = nullptr;   // SUNContext
-  void* y_ = nullptr;     // N_Vector
-  void* mem_ = nullptr;   // ERKStep or CVODE memory
+  std::unique_ptr<FixedStepRk> rk_;  ///< the fixed-step methods
+  void* ctx_ = nullptr;   // SUNContext (cvode)
+  void* y_ = nullptr;     // N_Vector (cvode)
+  void* mem_ = nullptr;   // CVODE memory
   void* A_ = nullptr;     // SUNMatrix (cvode)
   void* LS_ = nullptr;    // SUNLinearSolver (cvode)
   long evaluations_ = 0;

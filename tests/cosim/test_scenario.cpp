@@ -74,7 +74,7 @@ TEST(Scenario, WrongTypeIsNamed) {
             std::string::npos);
   EXPECT_NE(errorOf(pvtol("  case: RX\n")).find("vehicle.case: 'RX' is not allowed; use one of: RC, RG, EC, EG"),
             std::string::npos);
-  EXPECT_NE(errorOf(pvtol("", "integrator:\n  method: euler\n")).find("use one of: erk8, erk4, cvode"), std::string::npos);
+  EXPECT_NE(errorOf(pvtol("", "integrator:\n  method: euler\n")).find("use one of: erk8, erk4, rk6, cvode"), std::string::npos);
   EXPECT_NE(errorOf(pvtol("", "seed: -3\n")).find("seed: must be a non-negative integer"), std::string::npos);
 }
 

@@ -1,0 +1,97 @@
+#include "plant/fixed_step_rk.h"
+
+#include <cmath>
+#include <cstring>
+#include <stdexcept>
+#include <string>
+
+namespace aerocosim {
+
+FixedStepRk::FixedStepRk(int n, Rhs rhs, void* user, const ExplicitTableau& tableau, double step_s)
+    : n_(n), rhs_(rhs), user_(user), tableau_(tableau), h_(step_s) {
+  if (!(step_s > 0.0)) throw std::invalid_argument("FixedStepRk: the step must be positive");
+  const int s = tableau.stages;
+  hA_.assign(static_cast<std::size_t>(s) * s, 0.0);
+  hb_.assign(s, 0.0);
+  for (int i = 0; i < s; ++i) {
+    for (int j = 0; j < i; ++j) hA_[i * s + j] = h_ * tableau.A[i][j];
+    hb_[i] = h_ * tableau.b[i];
+  }
+  dead_.assign(s, 0);
+  for (int k = 1; k < s; ++k) {
+    bool used = tableau.b[k] != 0.0 || (tableau.last_stage_starts_next_step && k == s - 1);
+    for (int i = k + 1; i < s; ++i) used = used || tableau.A[i][k] != 0.0;
+    dead_[k] = !used;
+  }
+  evaluated_.assign(s, 0);
+  stages_.assign(static_cast<std::size_t>(s) * n, 0.0);
+  on_demand_.assign(static_cast<std::size_t>(s) * n, 0.0);
+  y_.assign(n, 0.0);
+  x_.assign(n, 0.0);
+}
+
+void FixedStepRk::reset(double t, const double* x) {
+  std::memcpy(x_.data(), x, sizeof(double) * n_);
+  t_ = t;
+  restarted_ = true;
+}
+
+void FixedStepRk::combine(const double* w, int stages, double* out) {
+  const double* x = x_.data();
+  const double* F0 = F(0);
+  for (int i = 0; i < n_; ++i) out[i] = w[0] * F0[i];
+  for (int k = 1; k < stages; ++k) {
+    if (dead_[k]) {  // its weight is +0: the term matters only where the partial sum is -0
+      for (int i = 0; i < n_; ++i) {
+        if (out[i] == 0.0 && std::signbit(out[i])) {
+          if (!evaluated_[k]) evaluateStage(k);
+          out[i] += w[k] * F(k)[i];
+        }
+      }
+      continue;
+    }
+    const double wk = w[k];
+    const double* Fk = F(k);
+    for (int i = 0; i < n_; ++i) out[i] += wk * Fk[i];
+  }
+  for (int i = 0; i < n_; ++i) out[i] += x[i];
+}
+
+void FixedStepRk::evaluateStage(int k) {
+  // A dead stage evaluated on demand builds its Y apart: y_ may hold the stage being built.
+  double* y = dead_[k] ? &on_demand_[static_cast<std::size_t>(k) * n_] : y_.data();
+  combine(&hA_[static_cast<std::size_t>(k) * tableau_.stages], k, y);
+  rhs_(t_ + tableau_.c[k] * h_, y, F(k), user_);
+  ++evaluations_;
+  evaluated_[k] = 1;
+}
+
+void FixedStepRk::step() {
+  const int s = tableau_.stages;
+  std::memset(evaluated_.data(), 0, evaluated_.size());
+  if (!restarted_ && tableau_.last_stage_starts_next_step) {
+    std::memcpy(F(0), F(s - 1), sizeof(double) * n_);
+  } else {
+    rhs_(t_, x_.data(), F(0), user_);
+    ++evaluations_;
+  }
+  evaluated_[0] = 1;
+  for (int k = 1; k < s; ++k)
+    if (!dead_[k]) evaluateStage(k);
+  combine(hb_.data(), s, y_.data());
+  x_.swap(y_);
+  t_ = t_ + h_;
+  restarted_ = false;
+}
+
+void FixedStepRk::advanceTo(double t_out, double* x) {
+  do {
+    step();
+  } while (t_ < t_out - 0.5 * h_);
+  if (std::fabs(t_ - t_out) > 1e-6 * h_)  // rounding of the summed steps aside
+    throw std::logic_error("FixedStepRk: a fixed-step method reaches only multiples of its step; asked for " +
+                           std::to_string(t_out) + ", reached " + std::to_string(t_));
+  std::memcpy(x, x_.data(), sizeof(double) * n_);
+}
+
+}  // namespace aerocosim

@@ -1,7 +1,10 @@
 #include "controller/dfl_law.h"
 
 #include <Eigen/LU>
+#include <algorithm>
 #include <cmath>
+#include <iterator>
+#include <type_traits>
 
 #include "controller/taylor_expansion.h"
 #include "models/pvtol_arm/pvtol_arm_dynamics.h"
@@ -40,7 +43,8 @@ DflLaw::DflLaw(PvtolCase model_case, const PvtolArmParams& nominal, const std::a
 }
 
 template <int K>
-void DflLaw::outputJets(const DflState& x, const Eigen::Vector3d& ubar, Jet<K> (&y)[3], Jet<K> (&config)[6]) const {
+void DflLaw::outputJets(const DflState& x, const Eigen::Vector3d& ubar, Jet<K> (&y)[3], Jet<K> (&config)[6],
+                        int first_pass) const {
   const int nq = model_.nq();
   const DflStructure& st = structure_;
   const int n = nq + (st.compensator ? 1 : 0);
@@ -58,13 +62,19 @@ void DflLaw::outputJets(const DflState& x, const Eigen::Vector3d& ubar, Jet<K> (
   const Jet<K> tau = integratorChain<K>(x.u[2], st.integrators[2], ubar[2]);
   const Jet<K> ur_direct = integratorChain<K>(x.u[1], st.integrators[1], ubar[1]);
   const double kr = compensator_.kr, Jr = compensator_.Jr;
-  auto accel = [&](const Jet<K>* q, const Jet<K>* qd, Jet<K>* qdd) {
-    Jet<K> u[3] = {ut, ur_direct, tau};
-    if (st.compensator) u[1] = tau + kr * (q[nq] - q[2]);  // (54): u_r - tau = k_r (th_r - th1)
+  // On jets of any order k <= K (taylor_expansion.h): the inputs cut to it.
+  auto accel = [&](const auto* q, const auto* qd, auto* qdd) {
+    using J = std::remove_const_t<std::remove_pointer_t<decltype(q)>>;
+    constexpr int k = J::kOrder;
+    J u[3] = {ut.template truncated<k>(), ur_direct.template truncated<k>(), tau.template truncated<k>()};
+    if (st.compensator) u[1] = u[2] + kr * (q[nq] - q[2]);  // (54): u_r - tau = k_r (th_r - th1)
     pvtol::forwardDynamics(model_, q, qd, u, qdd);
     if (st.compensator) qdd[nq] = (ubar[1] - kr * (q[nq] - q[2])) / Jr;  // ubar_2 = u_n
   };
-  expandConfiguration<K>(n, q0, qd0, accel, config);
+  if (full_order_expansion_)
+    expandConfigurationAtFullOrder<K>(n, q0, qd0, accel, config);
+  else
+    expandConfiguration<K>(n, q0, qd0, accel, config, first_pass);
   if (st.com_output) {
     // p_c = p_m + (m1 R1 (-d1) + m2 R12 d2) / m_s
     Jet<K> s1, c1, s12, c12;
@@ -92,10 +102,19 @@ DflLinearization DflLaw::linearizeImpl(const DflState& x) const {
     for (int j = 0; j < r; ++j) lin.y[i][j] = y[i].derivative(j);
     lin.h[i] = y[i].derivative(r);
   }
-  // y^(r) is affine in ubar: each column of Gbar is the response to a unit new input.
+  // y^(r) is affine in ubar: each column of Gbar is the response to a unit new input. A unit
+  // ubar_c enters the expansion at pass m_c (the order of its input's integrator chain; u_r
+  // and the compensator's u_n at once): the passes before it are the drift's, resumed.
+  const Jet<K>(&drift)[6] = config;
   for (int c = 0; c < 3; ++c) {
-    outputJets<K>(x, Eigen::Vector3d::Unit(c), y, config);
-    for (int i = 0; i < 3; ++i) lin.Gbar(i, c) = y[i].derivative(structure_.relative_degree[i]) - lin.h[i];
+    Jet<K> yc[3], config_c[6];
+    int first_pass = 0;
+    if (!full_order_expansion_ && !(c == 1 && structure_.compensator)) {
+      first_pass = structure_.integrators[c];
+      std::copy(std::begin(drift), std::end(drift), std::begin(config_c));
+    }
+    outputJets<K>(x, Eigen::Vector3d::Unit(c), yc, config_c, first_pass);
+    for (int i = 0; i < 3; ++i) lin.Gbar(i, c) = yc[i].derivative(structure_.relative_degree[i]) - lin.h[i];
   }
   return lin;
 }

@@ -66,9 +66,16 @@ class DflLaw {
   /// det Gbar in closed form: (17) RG, (43) RC, (68) EG, (88) EC.
   double closedFormDeterminant(const DflState& x) const;
 
+  /// Evaluate the Taylor expansions with every pass at full order, as before issue 10: the
+  /// same results to the bit at several times the cost; the oracle of the tests.
+  void useFullOrderExpansion(bool on) { full_order_expansion_ = on; }
+
  private:
+  /// first_pass > 0: config holds an expansion at x whose inputs agree up to that order
+  /// (expandConfiguration resumes it).
   template <int K>
-  void outputJets(const DflState& x, const Eigen::Vector3d& ubar, Jet<K> (&y)[3], Jet<K> (&config)[6]) const;
+  void outputJets(const DflState& x, const Eigen::Vector3d& ubar, Jet<K> (&y)[3], Jet<K> (&config)[6],
+                  int first_pass = 0) const;
   template <int K>
   DflLinearization linearizeImpl(const DflState& x) const;
   template <int K>
@@ -79,6 +86,7 @@ class DflLaw {
   PvtolArmParams model_;
   std::array<ChannelLoop, 3> loops_;
   CompensatorParams compensator_;
+  bool full_order_expansion_ = false;
 };
 
 }  // namespace aerocosim

@@ -17,6 +17,8 @@ namespace aerocosim {
 
 template <int N, typename S = double>
 struct Jet {
+  static constexpr int kOrder = N;
+  using Scalar = S;
   std::array<S, N + 1> c{};
 
   Jet() = default;
@@ -35,6 +37,17 @@ struct Jet {
     double f = 1.0;
     for (int i = 2; i <= k; ++i) f *= i;
     return f * c[k];
+  }
+  /// The same series cut at order M <= N. Every operation here but timeDerivative computes a
+  /// coefficient from its operands' coefficients of the same or lower order only, in the same
+  /// order of operations at any N, so arithmetic on the cut jets gives the first M + 1
+  /// coefficients bit for bit (what controller/taylor_expansion.h relies on).
+  template <int M>
+  Jet<M, S> truncated() const {
+    static_assert(M <= N, "a jet cannot be extended by truncation");
+    Jet<M, S> t;
+    for (int k = 0; k <= M; ++k) t.c[k] = c[k];
+    return t;
   }
   /// The jet of dx/dt, truncated (its highest coefficient is unknown and left 0).
   Jet timeDerivative() const {

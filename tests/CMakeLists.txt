@@ -8,7 +8,7 @@ add_executable(test_models models/test_pvtol_arm_model.cpp models/test_pvtol_arm
 target_link_libraries(test_models PRIVATE aerocosim_models GTest::gtest_main)
 gtest_discover_tests(test_models)
 
-add_executable(test_control controller/test_dfl_law.cpp controller/test_flatness_map.cpp)
+add_executable(test_control controller/test_dfl_law.cpp controller/test_flatness_map.cpp controller/test_dfl_law_fast_paths.cpp)
 target_link_libraries(test_control PRIVATE aerocosim_control aerocosim_test_main)
 target_compile_definitions(test_control PRIVATE AEROCOSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(test_control)
@@ -18,8 +18,8 @@ target_link_libraries(test_cosim PRIVATE aerocosim_test_main)
 target_compile_definitions(test_cosim PRIVATE AEROCOSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(test_cosim)
 
-add_executable(test_plant plant/test_ode_integrator.cpp plant/test_plant_component.cpp)
-target_link_libraries(test_plant PRIVATE aerocosim_plant aerocosim_test_main)
+add_executable(test_plant plant/test_ode_integrator.cpp plant/test_plant_component.cpp plant/test_fixed_step_rk.cpp)
+target_link_libraries(test_plant PRIVATE aerocosim_plant aerocosim_test_main SUNDIALS::arkode_shared)
 gtest_discover_tests(test_plant)
 
 # End-to-end: drive the real command line (its processes must be built first).

@@ -32,7 +32,7 @@ volatile double g_sink = 0.0;  // keeps the optimizer from removing the work
 
 int main() {
   using namespace aerocosim;
-  std::printf("%-44s %12s\n", "benchmark", "per call");
+  std::printf("%-56s %12s\n", "benchmark", "per call");
   for (PvtolCase c : {PvtolCase::RC, PvtolCase::EG}) {
     const PvtolArmParams p = nominalParams(c);
     double q[5] = {0.1, -1, 0.2, 0.3, 0.25}, qd[5] = {0.5, 0, 1, -2, 0.4}, u[3] = {15, 0.1, 0.4}, qdd[5];
@@ -41,7 +41,7 @@ int main() {
       pvtol::forwardDynamics(p, q, qd, u, qdd);
       g_sink = g_sink + qdd[2];
     }, 2000000);
-    std::printf("%-44s %9.1f ns\n", ("model forwardDynamics, case " + caseName(c)).c_str(), ns);
+    std::printf("%-56s %9.1f ns\n", ("model forwardDynamics, case " + caseName(c)).c_str(), ns);
   }
   {
     struct Sys {
@@ -53,7 +53,7 @@ int main() {
         pvtol::forwardDynamics(s->p, x, x + 4, s->u, xdot + 4);
       }
     } sys;
-    for (const char* method : {"erk8", "cvode"}) {
+    for (const char* method : {"erk8", "erk4", "rk6", "cvode"}) {
       double x[8] = {0, -1, 0, 0, 0, 0, 0, 0};
       OdeIntegrator integ(8, &Sys::rhs, &sys, method, 1e-3, 1e-10, 1e-12);
       integ.reset(0.0, x);
@@ -62,23 +62,30 @@ int main() {
         integ.reset(k * 1e-3, x);  // the plant resets at every input change
         integ.advanceTo((k + 1) * 1e-3, x);
       }, steps);
-      std::printf("%-44s %9.2f us  (%ld rhs evaluations a step)\n",
+      std::printf("%-56s %9.2f us  (%ld rhs evaluations a step)\n",
                   (std::string("plant step 1 ms, ") + method + ", reset each step").c_str(), ns / 1000.0,
                   integ.rhsEvaluations() / steps);
     }
   }
-  for (PvtolCase c : {PvtolCase::RC, PvtolCase::EC, PvtolCase::RG, PvtolCase::EG}) {
-    const std::array<ChannelGains, 3> gains{ChannelGains{3.0, true}, ChannelGains{3.0, true}, ChannelGains{6.0, true}};
-    const DflLaw law(c, nominalParams(c), gains);
-    FlatOutputReference ref;
-    ref.d[0] = {0.0, -1.0, 0.0};
-    const DflState x = law.hover(Eigen::Vector3d(0.0, -1.0, 0.1));
-    const double ns = nanosecondsPerCall([&](int i) {
-      const DflState mid = law.predict(x, Eigen::Vector3d::Zero(), 2e-3 + 1e-12 * i);
-      const auto r = law.compute(mid, ref, Eigen::Vector3d::Zero());
-      g_sink = g_sink + r.ubar[0];
-    }, 20000);
-    std::printf("%-44s %9.2f us\n", (caseName(c) + " DFL law (predict + linearize + solve)").c_str(), ns / 1000.0);
+  // The laws as the controller runs them, and (full order) as they ran before issue 10: the
+  // same results to the bit (tests/controller/test_dfl_law_fast_paths.cpp).
+  for (bool full_order : {false, true}) {
+    for (PvtolCase c : {PvtolCase::RC, PvtolCase::EC, PvtolCase::RG, PvtolCase::EG}) {
+      const std::array<ChannelGains, 3> gains{ChannelGains{3.0, true}, ChannelGains{3.0, true}, ChannelGains{6.0, true}};
+      DflLaw law(c, nominalParams(c), gains);
+      law.useFullOrderExpansion(full_order);
+      FlatOutputReference ref;
+      ref.d[0] = {0.0, -1.0, 0.0};
+      const DflState x = law.hover(Eigen::Vector3d(0.0, -1.0, 0.1));
+      const double ns = nanosecondsPerCall([&](int i) {
+        const DflState mid = law.predict(x, Eigen::Vector3d::Zero(), 2e-3 + 1e-12 * i);
+        const auto r = law.compute(mid, ref, Eigen::Vector3d::Zero());
+        g_sink = g_sink + r.ubar[0];
+      }, 20000);
+      std::printf("%-56s %9.2f us\n",
+                  (caseName(c) + " DFL law (predict + linearize + solve)" + (full_order ? ", full order" : "")).c_str(),
+                  ns / 1000.0);
+    }
   }
   // The omni MAV: both dynamics methods, and one evaluation of the DFL + backstepping law.
   for (omni::OmniDesign d : {omni::OmniDesign::PJD1, omni::OmniDesign::PJD2}) {
@@ -95,7 +102,7 @@ int main() {
         s.qt[0] = 0.1 + 1e-9 * i;
         g_sink = g_sink + omni::accelerations(P, s, u, method).p_dd[0];
       }, 200000);
-      std::printf("%-44s %9.2f us\n",
+      std::printf("%-56s %9.2f us\n",
                   ("omni " + omni::designName(d) + " accelerations, " +
                    (method == omni::DynamicsMethod::ArticulatedBody ? "ABA (22)-(26)" : "mass matrix (3)")).c_str(),
                   ns / 1000.0);
@@ -107,7 +114,7 @@ int main() {
       s.qt[0] = 0.1 + 1e-9 * i;
       g_sink = g_sink + law.compute(s, u.f, sp, omni::Vector6d::Zero()).f_dot[0];
     }, 5000);
-    std::printf("%-44s %9.2f us\n", ("omni " + omni::designName(d) + " DFL + backstepping law").c_str(), ns / 1000.0);
+    std::printf("%-56s %9.2f us\n", ("omni " + omni::designName(d) + " DFL + backstepping law").c_str(), ns / 1000.0);
   }
   // The runtime: encode / decode of the two messages of every tick, and one message through
   // the in-process bus (Publisher -> DirectTransport -> Inbox: encode, copy, decode, seq check).
@@ -138,8 +145,8 @@ int main() {
       const double enc = nanosecondsPerCall([&](int) { g_sink = g_sink + msg.encode(buf.data(), 0, static_cast<int>(buf.size())); }, 200000);
       auto copy = msg;
       const double dec = nanosecondsPerCall([&](int) { g_sink = g_sink + copy.decode(buf.data(), 0, static_cast<int>(buf.size())); }, 200000);
-      std::printf("%-44s %9.1f ns\n", (std::string(name) + " encode (" + std::to_string(buf.size()) + " B)").c_str(), enc);
-      std::printf("%-44s %9.1f ns\n", (std::string(name) + " decode").c_str(), dec);
+      std::printf("%-56s %9.1f ns\n", (std::string(name) + " encode (" + std::to_string(buf.size()) + " B)").c_str(), enc);
+      std::printf("%-56s %9.1f ns\n", (std::string(name) + " decode").c_str(), dec);
     };
     encodeDecode(m, "plant_state_t");
     encodeDecode(t, "tick_t, 11 channels");
@@ -154,7 +161,7 @@ int main() {
       while (bus.handleTimeout(0) > 0) {
       }
     }, 200000);
-    std::printf("%-44s %9.1f ns\n", "plant_state_t through the in-process bus", ns);
+    std::printf("%-56s %9.1f ns\n", "plant_state_t through the in-process bus", ns);
   }
   std::printf("\nwhole runs: aerocosim bench (docs/performance.md); bench/run_benchmarks.sh (in-process and multi-process real-time factors)\n");
   return 0;

@@ -129,7 +129,7 @@ void PvtolController::act(const tick_t& tick, ControllerContext& ctx) {
   DflState at_mid_and_next[2];
   law_.predict(at_start, r.ubar, times, 2, at_mid_and_next);
   const Eigen::Vector3d u = law_.inputs(at_mid_and_next[0], r.ubar);
-  actuator_cmd_t cmd;
+  actuator_cmd_t& cmd = cmd_;  // reused: its array keeps its capacity (no allocation per tick)
   cmd.nu = 3;
   cmd.u.assign(u.data(), u.data() + 3);
   ctx.out.publish(channels::kActuatorCmd, cmd, tick.header.tick, tick.header.sim_time_ns);

@@ -8,6 +8,7 @@
 #include <Eigen/Core>
 #include <optional>
 
+#include "aerocosim/actuator_cmd_t.hpp"
 #include "aerocosim/sensor_attitude_t.hpp"
 #include "aerocosim/sensor_joint_t.hpp"
 #include "aerocosim/sensor_position_t.hpp"
@@ -40,6 +41,7 @@ class PvtolController : public ControllerCore {
   std::optional<sensor_joint_t> joint_;
   bool guard_active_ = false;
   bool law_holds_object_ = false;  ///< the law models an object at P_E (grasped, or still to be thrown)
+  actuator_cmd_t cmd_;
 };
 
 }  // namespace aerocosim

@@ -33,7 +33,12 @@ double PvtolSensors::fastestRateHz() const {
 void PvtolSensors::sample(const plant_state_t& truth, int64_t k, int64_t t_ns, Publisher& out) {
   const double t = t_ns * 1e-9;
   const int n = truth.nq;
-  const Eigen::Map<const Eigen::VectorXd> q(truth.q.data(), n), qd(truth.v.data(), n);
+  // Copied into vectors kept across samples: pvtol::points takes VectorXd, and a Map passed
+  // to it would build two temporaries, an allocation each.
+  q_ = Eigen::Map<const Eigen::VectorXd>(truth.q.data(), n);
+  qd_ = Eigen::Map<const Eigen::VectorXd>(truth.v.data(), n);
+  const Eigen::VectorXd& q = q_;
+  const Eigen::VectorXd& qd = qd_;
   const Noise& nz = config_.noise;
 
   if (position_clock_.due(t)) {

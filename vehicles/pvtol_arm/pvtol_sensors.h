@@ -7,6 +7,8 @@
 ///  - IMU: theta1, theta1_dot (SENSOR_ATTITUDE, 500 Hz)
 ///  - encoders: link (and motor, elastic joint) angle and rate relative to the PVTOL (SENSOR_JOINT, 500 Hz)
 
+#include <Eigen/Core>
+
 #include "cosim/gaussian_noise.h"
 #include "cosim/sample_clock.h"
 #include "cosim/vehicle.h"
@@ -26,6 +28,7 @@ class PvtolSensors : public MeasurementMap {
   PvtolArmParams truth_;
   GaussianNoise noise_;
   SampleClock position_clock_, attitude_clock_, joint_clock_;
+  Eigen::VectorXd q_, qd_;  ///< the truth's q and qd (capacity kept)
 };
 
 }  // namespace aerocosim

@@ -26,6 +26,9 @@ Jet<K> integratorChain(const std::array<double, 4>& derivs, int m, double ubar) 
   return j;
 }
 
+/// s^e: std::pow but for e = 0 and 1, where its result is exactly 1 and s anyway.
+double power(double s, int e) { return e == 0 ? 1.0 : e == 1 ? s : std::pow(s, e); }
+
 double factorial(int n) {
   double f = 1.0;
   for (int i = 2; i <= n; ++i) f *= i;
@@ -146,8 +149,8 @@ DflState DflLaw::advanceIntegrators(const DflState& x, const Eigen::Vector3d& ub
     const int m = structure_.integrators[j];
     for (int i = 0; i < m; ++i) {
       double v = 0.0;
-      for (int l = i; l < m; ++l) v += x.u[j][l] * std::pow(s, l - i) / factorial(l - i);
-      v += ubar[j] * std::pow(s, m - i) / factorial(m - i);
+      for (int l = i; l < m; ++l) v += x.u[j][l] * power(s, l - i) / factorial(l - i);
+      v += ubar[j] * power(s, m - i) / factorial(m - i);
       out.u[j][i] = v;
     }
   }

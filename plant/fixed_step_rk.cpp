@@ -23,6 +23,17 @@ FixedStepRk::FixedStepRk(int n, Rhs rhs, void* user, const ExplicitTableau& tabl
     for (int i = k + 1; i < s; ++i) used = used || tableau.A[i][k] != 0.0;
     dead_[k] = !used;
   }
+  stage_terms_.resize(s);
+  for (int i = 0; i < s; ++i)
+    for (int j = 0; j < i; ++j)
+      if (tableau.A[i][j] != 0.0) stage_terms_[i].push_back(j);
+  for (int j = 0; j < s; ++j)
+    if (tableau.b[j] != 0.0) solution_terms_.push_back(j);
+  for (int i = 1; i < s; ++i)
+    if (stage_terms_[i].empty()) throw std::invalid_argument(std::string("FixedStepRk: tableau ") + tableau.name +
+                                                             " has a stage with no weight");
+  if (solution_terms_.empty())
+    throw std::invalid_argument(std::string("FixedStepRk: tableau ") + tableau.name + " has no solution weight");
   evaluated_.assign(s, 0);
   stages_.assign(static_cast<std::size_t>(s) * n, 0.0);
   on_demand_.assign(static_cast<std::size_t>(s) * n, 0.0);
@@ -36,31 +47,33 @@ void FixedStepRk::reset(double t, const double* x) {
   restarted_ = true;
 }
 
-void FixedStepRk::combine(const double* w, int stages, double* out) {
+void FixedStepRk::combine(const double* w, const std::vector<int>& terms, int stages, double* out) {
   const double* x = x_.data();
-  const double* F0 = F(0);
-  for (int i = 0; i < n_; ++i) out[i] = w[0] * F0[i];
-  for (int k = 1; k < stages; ++k) {
-    if (dead_[k]) {  // its weight is +0: the term matters only where the partial sum is -0
-      for (int i = 0; i < n_; ++i) {
-        if (out[i] == 0.0 && std::signbit(out[i])) {
-          if (!evaluated_[k]) evaluateStage(k);
-          out[i] += w[k] * F(k)[i];
-        }
-      }
-      continue;
-    }
-    const double wk = w[k];
-    const double* Fk = F(k);
-    for (int i = 0; i < n_; ++i) out[i] += wk * Fk[i];
+  const int count = static_cast<int>(terms.size());
+  for (int i = 0; i < n_; ++i) {
+    double z = w[terms[0]] * F(terms[0])[i];
+    for (int t = 1; t < count; ++t) z += w[terms[t]] * F(terms[t])[i];
+    z += x[i];
+    out[i] = z != 0.0 ? z : combineExactly(w, stages, i);  // a zero: its sign, as ARKODE's
   }
-  for (int i = 0; i < n_; ++i) out[i] += x[i];
+}
+
+double FixedStepRk::combineExactly(const double* w, int stages, int i) {
+  double z = w[0] * F(0)[i];
+  for (int k = 1; k < stages; ++k) {
+    if (dead_[k] && !evaluated_[k]) {
+      if (!(z == 0.0 && std::signbit(z))) continue;  // 0 * F_k leaves any other sum as it is
+      evaluateStage(k);
+    }
+    z += w[k] * F(k)[i];
+  }
+  return z + x_[i];
 }
 
 void FixedStepRk::evaluateStage(int k) {
   // A dead stage evaluated on demand builds its Y apart: y_ may hold the stage being built.
   double* y = dead_[k] ? &on_demand_[static_cast<std::size_t>(k) * n_] : y_.data();
-  combine(&hA_[static_cast<std::size_t>(k) * tableau_.stages], k, y);
+  combine(&hA_[static_cast<std::size_t>(k) * tableau_.stages], stage_terms_[k], k, y);
   rhs_(t_ + tableau_.c[k] * h_, y, F(k), user_);
   ++evaluations_;
   evaluated_[k] = 1;
@@ -78,7 +91,7 @@ void FixedStepRk::step() {
   evaluated_[0] = 1;
   for (int k = 1; k < s; ++k)
     if (!dead_[k]) evaluateStage(k);
-  combine(hb_.data(), s, y_.data());
+  combine(hb_.data(), solution_terms_, s, y_.data());
   x_.swap(y_);
   t_ = t_ + h_;
   restarted_ = false;

@@ -8,11 +8,14 @@
 /// (w_0 F_0 + w_1 F_1 + ... + x, like N_VLinearCombination), the stage times t + c_i h, the
 /// step's time t + h, and ARKODE's last-stage reuse where the tableau asks for it.
 ///
-/// One saving ARKODE does not make: a stage whose every weight is zero (Fehlberg's stage 11,
-/// Zonneveld's stage 5: they serve only the embedded error estimate) is not evaluated. Adding
-/// its term 0 * F_k to a partial sum z leaves z unchanged unless z is -0 (the sign of F_k then
-/// decides the sign of the zero), so in that one case the stage is evaluated after all and the
-/// term added: the results stay ARKODE's for every finite right-hand side.
+/// Two savings ARKODE does not make, neither of which changes a bit. Each sum skips its
+/// zero-weight terms: a term 0 * F changes a partial sum only if the sum is a zero (it may
+/// flip -0 to +0), and such a difference is wiped out by the next nonzero term; so the skipping
+/// sum equals the full one wherever the result is not a zero, and where it is a zero (rare:
+/// a component at rest) the component is summed again with every term, signs of zeros and
+/// all. And a stage whose every weight is zero (Fehlberg's 11th, Zonneveld's 5th: they serve
+/// only the embedded error estimate) is evaluated only if such a re-summation needs it. Both
+/// hold for every finite right-hand side.
 
 #include <vector>
 
@@ -39,8 +42,11 @@ class FixedStepRk {
   void step();
   /// F_k = f(t + c_k h, Y_k), Y_k from the stages before it.
   void evaluateStage(int k);
-  /// out = sum_j w[j] F_j + x over the stages j < stages, in ARKODE's order.
-  void combine(const double* w, int stages, double* out);
+  /// out = sum_j w[j] F_j + x over the stages j < stages, in ARKODE's order; terms lists the
+  /// stages of the nonzero weights.
+  void combine(const double* w, const std::vector<int>& terms, int stages, double* out);
+  /// Component i of that sum with every term, zero weights included (dead stages evaluated).
+  double combineExactly(const double* w, int stages, int i);
   double* F(int k) { return &stages_[static_cast<std::size_t>(k) * n_]; }
 
   int n_;
@@ -50,6 +56,8 @@ class FixedStepRk {
   double h_;
   std::vector<double> hA_, hb_;    ///< h A (row-major), h b: ARKODE's stage coefficients
   std::vector<char> dead_;         ///< stages with every weight zero
+  std::vector<std::vector<int>> stage_terms_;  ///< per stage, the stages of its nonzero weights
+  std::vector<int> solution_terms_;            ///< the same for the solution
   std::vector<char> evaluated_;    ///< in the current step
   std::vector<double> stages_, y_, x_;
   std::vector<double> on_demand_;  ///< the Y of dead stages evaluated on demand, one row each

@@ -6,3 +6,6 @@ target_link_libraries(aerocosim_plant PUBLIC aerocosim_vehicles
 add_executable(aerocosim-plant main.cpp)
 target_link_libraries(aerocosim-plant PRIVATE aerocosim_plant)
 install(TARGETS aerocosim-plant RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# The RK sums vectorize only with epilogues, which -O2's very cheap cost model refuses; the
+# vector code computes the same roundings (no reassociation).
+set_source_files_properties(fixed_step_rk.cpp PROPERTIES COMPILE_OPTIONS "-fvect-cost-model=dynamic")

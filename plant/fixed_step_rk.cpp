@@ -48,14 +48,22 @@ void FixedStepRk::reset(double t, const double* x) {
 }
 
 void FixedStepRk::combine(const double* w, const std::vector<int>& terms, int stages, double* out) {
-  const double* x = x_.data();
-  const int count = static_cast<int>(terms.size());
-  for (int i = 0; i < n_; ++i) {
-    double z = w[terms[0]] * F(terms[0])[i];
-    for (int t = 1; t < count; ++t) z += w[terms[t]] * F(terms[t])[i];
-    z += x[i];
-    out[i] = z != 0.0 ? z : combineExactly(w, stages, i);  // a zero: its sign, as ARKODE's
+  // Term by term over the components (the loops vectorize; each component still sums in
+  // ARKODE's order).
+  const int n = n_;
+  double* __restrict z = out;
+  const double* __restrict F0 = F(terms[0]);
+  const double w0 = w[terms[0]];
+  for (int i = 0; i < n; ++i) z[i] = w0 * F0[i];
+  for (std::size_t t = 1; t < terms.size(); ++t) {
+    const double* __restrict Ft = F(terms[t]);
+    const double wt = w[terms[t]];
+    for (int i = 0; i < n; ++i) z[i] += wt * Ft[i];
   }
+  const double* __restrict x = x_.data();
+  for (int i = 0; i < n; ++i) z[i] += x[i];
+  for (int i = 0; i < n; ++i)
+    if (z[i] == 0.0) z[i] = combineExactly(w, stages, i);  // a zero: its sign, as ARKODE's
 }
 
 double FixedStepRk::combineExactly(const double* w, int stages, int i) {

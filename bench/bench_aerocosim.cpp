@@ -68,7 +68,7 @@ int main() {
     }
   }
   // The laws as the controller runs them, and (full order) as they ran before issue 10: the
-  // same results to the bit (tests/controller/test_dfl_law_fast_paths.cpp).
+  // same results to the bit (tests/controller/test_dfl_law.cpp).
   for (bool full_order : {false, true}) {
     for (PvtolCase c : {PvtolCase::RC, PvtolCase::EC, PvtolCase::RG, PvtolCase::EG}) {
       const std::array<ChannelGains, 3> gains{ChannelGains{3.0, true}, ChannelGains{3.0, true}, ChannelGains{6.0, true}};

@@ -56,7 +56,7 @@ void expandConfiguration(int n, const double* q0, const double* qd0, Accel&& acc
 }
 
 /// The same with every pass at order K: the implementation before issue 10, kept as the
-/// oracle of the tests (tests/controller/test_taylor_expansion.cpp).
+/// oracle of the tests (tests/controller/test_dfl_law.cpp).
 template <int K, int MaxN, typename Accel>
 void expandConfigurationAtFullOrder(int n, const double* q0, const double* qd0, Accel&& accel,
                                     Jet<K> (&q)[MaxN]) {

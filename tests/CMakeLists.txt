@@ -8,7 +8,7 @@ add_executable(test_models models/test_pvtol_arm_model.cpp models/test_pvtol_arm
 target_link_libraries(test_models PRIVATE aerocosim_models GTest::gtest_main)
 gtest_discover_tests(test_models)
 
-add_executable(test_control controller/test_dfl_law.cpp controller/test_flatness_map.cpp controller/test_dfl_law_fast_paths.cpp)
+add_executable(test_control controller/test_dfl_law.cpp controller/test_flatness_map.cpp)
 target_link_libraries(test_control PRIVATE aerocosim_control aerocosim_test_main)
 target_compile_definitions(test_control PRIVATE AEROCOSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(test_control)

@@ -18,8 +18,8 @@ target_link_libraries(test_cosim PRIVATE aerocosim_test_main)
 target_compile_definitions(test_cosim PRIVATE AEROCOSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(test_cosim)
 
-add_executable(test_plant plant/test_ode_integrator.cpp plant/test_plant_component.cpp)
-target_link_libraries(test_plant PRIVATE aerocosim_plant aerocosim_test_main)
+add_executable(test_plant plant/test_ode_integrator.cpp plant/test_plant_component.cpp plant/test_fixed_step_rk.cpp)
+target_link_libraries(test_plant PRIVATE aerocosim_plant aerocosim_test_main SUNDIALS::arkode_shared)
 gtest_discover_tests(test_plant)
 
 # End-to-end: drive the real command line (its processes must be built first).
@@ -116,7 +116,7 @@ add_test(NAME Runs.ReplayOfAnEarlierLogDuringARunIsIgnored
 set_tests_properties(Runs.ReplayOfAnEarlierLogDuringARunIsIgnored PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
 
 # The command line's habits (did you mean, shortest numbers, output files, --set key paths).
-add_executable(test_tools tools/test_cli_util.cpp tools/test_replay_url.cpp)
+add_executable(test_tools tools/test_cli_util.cpp tools/test_replay_url.cpp tools/test_report_tables.cpp)
 target_link_libraries(test_tools PRIVATE aerocosim_tools aerocosim_test_main)
 target_compile_definitions(test_tools PRIVATE AEROCOSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(test_tools)
@@ -240,3 +240,13 @@ if(AEROCOSIM_JAVA_EXAMPLES_JAR AND AEROCOSIM_PYTHON3)
                    ${AEROCOSIM_PYTHON3})
   set_tests_properties(Runs.JavaControllerInRealTimeAndLockstep PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
 endif()
+
+# Multi-host: one run split over two network namespaces joined by a veth pair (root; skipped otherwise).
+add_test(NAME Runs.SplitOverTwoHostsGivesTheSamePayloads
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/multi_host_run.sh ${PROJECT_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR})
+set_tests_properties(Runs.SplitOverTwoHostsGivesTheSamePayloads PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
+
+# A sweep as a Slurm job array on a one-node Slurm started for the test (root; skipped otherwise).
+add_test(NAME Sweep.ThroughASlurmJobArray
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/sweep_on_slurm.sh ${PROJECT_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR})
+set_tests_properties(Sweep.ThroughASlurmJobArray PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 180)

@@ -30,9 +30,10 @@ TEST(Throw, BothDesignsLandNearTheirPlansAndTheElasticArmThrowsFarther) {
   const std::string dir = freshDir("throw");
   runMultiProcessAndInProcessAlike(scenarioPath("rc_throw.yaml"), dir + "/rc");
   runAndSummarize(scenarioPath("ec_throw.yaml"), dir + "/ec", "--inprocess");
-  double simulated[2], planned[2];
+  runAndSummarize(scenarioPath("ec30_throw.yaml"), dir + "/ec30", "--inprocess");
+  double simulated[3], planned[3];
   int k = 0;
-  for (const std::string run : {dir + "/rc/in", dir + "/ec"}) {
+  for (const std::string& run : {dir + "/rc/in", dir + "/ec", dir + "/ec30"}) {
     const auto events = plantEvents(run);
     ASSERT_EQ(events.size(), 2u) << run;
     EXPECT_EQ(events[0].kind, "release");
@@ -44,10 +45,14 @@ TEST(Throw, BothDesignsLandNearTheirPlansAndTheElasticArmThrowsFarther) {
     planned[k] = m["throw"]["planned_distance_past_ee_m"].get<double>();
     EXPECT_NEAR(simulated[k] / planned[k], 1.0, 0.1) << run;  // the 10 %
     EXPECT_LT(m["energy_balance_error"].get<double>(), 1e-9) << run;  // the object's energy is internal work
+    EXPECT_EQ(m["headline"].back()["name"], "throw_distance_m") << run;  // so sweeps and reports tabulate it
     ++k;
   }
-  EXPECT_GT(planned[1], planned[0]);
-  EXPECT_GT(simulated[1], simulated[0]);
+  // Both springs throw farther than the rigid arm, the soft one (k_e 8) farthest.
+  EXPECT_GT(planned[1], planned[2]);
+  EXPECT_GT(planned[2], planned[0]);
+  EXPECT_GT(simulated[1], simulated[2]);
+  EXPECT_GT(simulated[2], simulated[0]);
 }
 
 TEST(Throw, PlanThrowWritesTheSamePlanTwiceAndRefusesBadOptions) {
@@ -65,7 +70,6 @@ TEST(Throw, PlanThrowWritesTheSamePlanTwiceAndRefusesBadOptions) {
   EXPECT_EQ(plan["status"], "solve_succeeded");
   EXPECT_LT(plan["max_violation"].get<double>(), 1e-6);
   EXPECT_GT(plan["distance_past_ee_m"].get<double>(), 0.5);
-  // The plan flies: a scenario that follows it.
   const CommandResult bad_case = runCommand(aerocosim() + " plan throw --case RG --out " + dir + "/c");
   EXPECT_EQ(bad_case.exit_code, 2) << bad_case.output;
   EXPECT_NE(bad_case.output.find("RC or EC"), std::string::npos) << bad_case.output;
@@ -75,6 +79,30 @@ TEST(Throw, PlanThrowWritesTheSamePlanTwiceAndRefusesBadOptions) {
                                            " --inprocess --out " + dir + "/run --set vehicle.throw.plan=nowhere.json");
   EXPECT_EQ(no_plan.exit_code, 2) << no_plan.output;
   EXPECT_NE(no_plan.output.find("throw.plan"), std::string::npos) << no_plan.output;
+  const CommandResult other_spring = runCommand(aerocosim() + " run " + scenarioPath("ec_throw.yaml") +
+                                                " --inprocess --out " + dir + "/run30 --set vehicle.params.ke=30");
+  EXPECT_EQ(other_spring.exit_code, 2) << other_spring.output;
+  EXPECT_NE(other_spring.output.find("planned for EC with k_e 8 Nm/rad, but the vehicle is EC with k_e 30"),
+            std::string::npos)
+      << other_spring.output;
+}
+
+// A run directory stands alone: its resolved scenario carries the plan, so the run is analysed
+// (and re-run) after the plan file is gone.
+TEST(Throw, ARunDirectoryCarriesItsPlan) {
+  const std::string dir = freshDir("throw-carried");
+  ASSERT_EQ(runCommand("mkdir -p " + dir + "/s/plans && cp " + scenarioPath("rc_throw.yaml") + " " + dir + "/s/ && cp " +
+                       scenarioPath("plans/rc_throw.json") + " " + dir + "/s/plans/")
+                .exit_code,
+            0);
+  const CommandResult r =
+      runCommand(aerocosim() + " run " + dir + "/s/rc_throw.yaml --inprocess --set duration_s=2 --out " + dir + "/run");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  ASSERT_EQ(runCommand("rm -r " + dir + "/s").exit_code, 0);
+  EXPECT_EQ(fileText(dir + "/run/scenario.yaml").find("rc_throw.json"), std::string::npos) << "no path to the plan";
+  const auto m = analyzeJson(dir + "/run");
+  ASSERT_TRUE(m["throw"]["landed"].get<bool>()) << m.dump();
+  EXPECT_GT(m["throw_distance_m"].get<double>(), 1.0);
 }
 
 // Table VI from the tools: the tracking, swing, grasp and throw runs of both designs give the

@@ -4,6 +4,8 @@
 #include <filesystem>
 #include <cmath>
 
+#include "cosim/number_text.h"
+
 namespace aerocosim {
 
 // ---- the one list of the PVTOL section's fields, shared by FieldReader and FieldWriter ----
@@ -116,22 +118,30 @@ std::string ownLaw(PvtolCase c) {
   return t;
 }
 
-/// Reads vehicle.throw.plan (relative to the scenario file's folder; kept absolute, so the
-/// resolved scenario in a run directory finds it too) and starts the reference where it starts.
+/// Reads vehicle.throw.plan: a path (relative to the scenario file's folder) or the plan itself
+/// as JSON text. The plan read is kept as its text, so the resolved scenario of a run directory
+/// (and RUN_META) carries it: the run stands alone when the plan file moves or changes.
+/// Starts the reference where the plan starts.
 void loadThrowPlan(PvtolConfig& c, const FieldReader& r) {
-  if (c.throwing.plan.empty()) r.failAt("throw.plan", "is missing: name a trajectory.json of `aerocosim plan throw`");
-  std::filesystem::path path(c.throwing.plan);
-  if (path.is_relative()) {
-    const std::filesystem::path origin(r.origin());
-    const std::filesystem::path base = std::filesystem::exists(origin) ? origin.parent_path() : std::filesystem::path();
-    path = std::filesystem::absolute(base / path).lexically_normal();
-  }
-  c.throwing.plan = path.string();
+  std::string& plan = c.throwing.plan;
+  if (plan.empty()) r.failAt("throw.plan", "is missing: name a trajectory.json of `aerocosim plan throw`");
   try {
-    c.throwing.loaded = std::make_shared<const FlatOutputPlan>(readFlatOutputPlan(c.throwing.plan));
+    if (plan.front() == '{') {
+      c.throwing.loaded = std::make_shared<const FlatOutputPlan>(parseFlatOutputPlan(plan, "the inline plan"));
+    } else {
+      std::filesystem::path path(plan);
+      if (path.is_relative()) {
+        const std::filesystem::path origin(r.origin());
+        const std::filesystem::path base =
+            std::filesystem::exists(origin) ? origin.parent_path() : std::filesystem::path();
+        path = std::filesystem::absolute(base / path).lexically_normal();
+      }
+      c.throwing.loaded = std::make_shared<const FlatOutputPlan>(readFlatOutputPlan(path.string()));
+    }
   } catch (const std::exception& e) {
     r.failAt("throw.plan", e.what());
   }
+  plan = flatOutputPlanJsonLine(*c.throwing.loaded);
   const FlatOutputReference y0 = c.throwing.loaded->spline.at(c.throwing.loaded->spline.t0());
   c.trajectory.start = {y0.d[0][0], y0.d[0][1], y0.d[0][2]};
 }
@@ -178,6 +188,18 @@ void validateTogether(const PvtolConfig& c, const Scenario& run, const FieldRead
       r.failAt("throw.plan", "the plan's release time " + std::to_string(t_L) + " s is not on a plant tick (" +
                                  std::to_string(h) + " s); plan with --tL on a tick");
     if (t_L >= run.duration_s) r.failAt("throw.plan", "the plan releases after duration_s; run longer");
+    // A plan is the optimum of one model: flown by another it is a reference, not that optimum.
+    const FlatOutputPlan& plan = *c.throwing.loaded;
+    const bool elastic = isElastic(c.plant_case);
+    const auto model = [](const std::string& name, bool with_spring, double ke) {
+      return name + (with_spring ? " with k_e " + shortestNumber(ke) + " Nm/rad" : "");
+    };
+    if (plan.plant_case != caseName(c.plant_case) || (elastic && std::fabs(plan.ke - c.params.ke) > 1e-9))
+      r.failAt("throw.plan", "was planned for " + model(plan.plant_case, plan.plant_case == "EC", plan.ke) +
+                                 ", but the vehicle is " + model(caseName(c.plant_case), elastic, c.params.ke) +
+                                 "; plan for this vehicle (`aerocosim plan throw --case " + caseName(c.plant_case) +
+                                 (elastic ? " --ke " + shortestNumber(c.params.ke) : "") +
+                                 "`) or set vehicle.case and vehicle.params.ke to the plan's");
   }
   for (std::size_t i = 0; i < c.trajectory.sines.size(); ++i) {
     const auto& sn = c.trajectory.sines[i];

@@ -147,13 +147,19 @@ ThrowProblem::ThrowProblem(const ThrowSpec& spec, const std::vector<ThrowGridPoi
       row.quantity = q;
       rows_.push_back(row);
     }
+  // (97) with J_d = d^2 rewards a throw backwards (d < 0) as much as one forwards; the task
+  // (Figs. 8, 9) throws in +x. Without this row a solve can wander between the two (the soft
+  // springs' did, and never converged).
+  rows_.push_back(Row{Row::Forward});
   // Jacobian structure: a rest row touches its output's 8 coefficients of the end segment; a
-  // bound row all free outputs' 8 coefficients of its point's segment.
+  // bound row all free outputs' 8 coefficients of its point's segment, the forward row those of
+  // the release's segment.
   for (int r = 0; r < constraintCount(); ++r) {
     row_jac_start_.push_back(static_cast<int>(jac_row_.size()));
     const Row& row = rows_[r];
-    const int s = row.kind == Row::Bound ? points_[row.point].basis.segment
-                                         : (row.t == 0.0 ? start_basis_ : end_basis_).segment;
+    const int s = row.kind == Row::Bound     ? points_[row.point].basis.segment
+                  : row.kind == Row::Forward ? release_basis_.segment
+                                             : (row.t == 0.0 ? start_basis_ : end_basis_).segment;
     for (int fi = 0; fi < static_cast<int>(free_.size()); ++fi) {
       if (row.kind == Row::Rest && free_[fi] != row.output) continue;
       for (int k = 0; k <= FlatOutputSpline::kDegree; ++k) {
@@ -229,6 +235,9 @@ void ThrowProblem::constraintBounds(Eigen::VectorXd& lower, Eigen::VectorXd& upp
     const Row& row = rows_[r];
     if (row.kind == Row::Rest) {
       lower[r] = upper[r] = row.target;
+    } else if (row.kind == Row::Forward) {
+      lower[r] = 0.0;
+      upper[r] = 2e19;  // IPOPT's infinity
     } else {
       bounds(row.quantity, lower[r], upper[r]);
     }
@@ -309,9 +318,13 @@ void ThrowProblem::evaluate(const Eigen::VectorXd& x, Evaluation& out) const {
           out.gradient[fi * n_coef_ + b.segment + k] += pt.weight * chain(running, b, fi, k);
     }
   }
-  // -d^2 at the release, holding the object.
+  // The forward row and -d^2 at the release, holding the object.
   const FlatOutputSpline::Basis& b = release_basis_;
   const ReleaseGrad rel = releaseAt(holding_params_, derivativesAt(s, b), spec_.z_ground_m);
+  out.g[r] = rel.vxe.value();
+  int e = row_jac_start_[r];
+  for (int fi = 0; fi < nf; ++fi)
+    for (int k = 0; k <= FlatOutputSpline::kDegree; ++k) out.jacobian[e++] = chain(rel.vxe, b, fi, k);
   const Grad jd = rel.d * rel.d;
   out.objective -= jd.value();
   for (int fi = 0; fi < nf; ++fi)

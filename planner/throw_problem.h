@@ -128,7 +128,7 @@ class ThrowProblem {
 
  private:
   struct Row {
-    enum Kind { Rest, Bound } kind;
+    enum Kind { Rest, Bound, Forward } kind;  // Forward: xdot_e(t_L) >= 0, the last row
     int output = 0, order = 0;   // Rest: y_output^(order)(t) = target
     double t = 0.0, target = 0.0;
     int point = -1;              // Bound: index into points_

@@ -27,6 +27,8 @@ Provenance currentProvenance(const std::string& command_line);
 /// "0.1.0 (revision 9123782abcde-dirty, Release build of 2026-12-14)".
 std::string versionLine();
 
+/// One word for the shell: as it is when it holds nothing the shell reads, else in single quotes.
+std::string shellQuoted(const std::string& word);
 /// The words of a command line joined, each shell-quoted where it needs to be.
 std::string joinCommandLine(const std::vector<std::string>& words);
 

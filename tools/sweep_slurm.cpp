@@ -6,21 +6,12 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "cosim/provenance.h"  // shellQuoted
 #include "tools/cli_util.h"
 #include "tools/launcher.h"
 #include "tools/report_plots.h"  // findOnPath
 
 namespace aerocosim {
-namespace {
-
-/// 'text' for the shell, whatever it holds.
-std::string shellQuoted(const std::string& text) {
-  std::string q = "'";
-  for (char c : text) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
-
-}  // namespace
 
 std::string writeSlurmArray(const SweepPlan& plan, const std::vector<std::string>& sbatch_args) {
   const std::string dir = plan.dir + "/slurm";

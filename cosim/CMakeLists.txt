@@ -18,6 +18,8 @@ add_library(aerocosim_cosim
   channels.cpp
   run_identity.cpp
   transport.cpp
+  lcm_channel_filter.cpp
+  udpm_transport.cpp
   bus.cpp
   protocol_floor.cpp
   lockstep.cpp

@@ -26,11 +26,11 @@ void installStopSignalHandlers() {
   std::signal(SIGTERM, onStopSignal);
 }
 
-bool runProcessLoop(lcm::LCM& lcm, const Driven& component, bool drain) {
+bool runProcessLoop(Transport& bus, const Driven& component, bool drain) {
   while (!component.done()) {
     if (g_stop_requested) return false;
-    if (aerocosim::handleTimeout(lcm, 5) > 0 && drain)
-      while (aerocosim::handleTimeout(lcm, 0) > 0) {
+    if (aerocosim::handleTimeout(bus, 5) > 0 && drain)
+      while (aerocosim::handleTimeout(bus, 0) > 0) {
       }
     component.poll();
     heartbeat();
@@ -62,9 +62,9 @@ constexpr auto kLongestWait = std::chrono::milliseconds(5);  // signals and time
 
 }  // namespace
 
-bool runPacedProcessLoop(lcm::LCM& lcm, const Driven& component, const std::function<WallClock::time_point()>& due) {
+bool runPacedProcessLoop(Transport& bus, const Driven& component, const std::function<WallClock::time_point()>& due) {
   noTimerSlack();
-  const int fd = lcm.getFileno();
+  const int fd = bus.waitFd();
   while (!component.done()) {
     if (g_stop_requested) return false;
     const auto now = WallClock::now();
@@ -75,9 +75,14 @@ bool runPacedProcessLoop(lcm::LCM& lcm, const Driven& component, const std::func
           std::min<WallClock::duration>(wake - now, kLongestWait));
       const timespec ts{0, static_cast<long>(wait.count())};
       pollfd p{fd, POLLIN, 0};
-      if (ppoll(&p, 1, &ts, nullptr) > 0) aerocosim::handleTimeout(lcm, 0);
+      if (fd < 0) {  // nothing to wait on: look every 0.1 ms
+        sleepUntil(std::min(wake, now + std::chrono::microseconds(100)));
+        aerocosim::handleTimeout(bus, 0);
+      } else if (ppoll(&p, 1, &ts, nullptr) > 0) {
+        aerocosim::handleTimeout(bus, 0);
+      }
     } else if (now < next) {  // spinning: take what arrives, without blocking
-      aerocosim::handleTimeout(lcm, 0);
+      aerocosim::handleTimeout(bus, 0);
     }
     component.poll();
     heartbeat();

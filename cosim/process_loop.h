@@ -1,9 +1,7 @@
 #pragma once
 /// @file
 /// The loops that drive components: one component per process over udpm, or all of them
-/// in one process over memq. The components are the same classes in both.
-
-#include <lcm/lcm-cpp.hpp>
+/// in one process on the direct transport. The components are the same classes in both.
 
 #include "cosim/lockstep.h"
 #include "cosim/transport.h"
@@ -32,11 +30,11 @@ struct Driven {
 /// Returns false if stopped by a signal.
 /// drain: take every message waiting before each poll (real-time participants: a backlog is
 /// read at once, and only its newest tick acted on).
-bool runProcessLoop(lcm::LCM& lcm, const Driven& component, bool drain = false);
+bool runProcessLoop(Transport& bus, const Driven& component, bool drain = false);
 /// One paced process (the real-time plant): waits for messages until `due()` is near, spins the
 /// last microseconds (cosim/realtime.h), then polls, so poll() runs on time and commands that
 /// arrived meanwhile are in. Returns false if stopped by a signal.
-bool runPacedProcessLoop(lcm::LCM& lcm, const Driven& component, const std::function<WallClock::time_point()>& due);
+bool runPacedProcessLoop(Transport& bus, const Driven& component, const std::function<WallClock::time_point()>& due);
 /// All components on one in-process bus (a DirectTransport, or memq wrapped): drains the
 /// queue, polls everyone, until all are done.
 bool runInProcessLoop(Transport& bus, const std::vector<Driven>& components);

@@ -2,10 +2,12 @@
 
 #include <CLI/CLI.hpp>
 
+#include <cstdlib>
 #include <iostream>
 
 #include "cosim/process_loop.h"
 #include "cosim/progress.h"
+#include "cosim/udpm_transport.h"
 #include "cosim/verbosity.h"
 
 namespace aerocosim {
@@ -49,11 +51,18 @@ int processMain(int argc, char** argv, const std::string& process_name, const Pr
   try {
     setHeartbeatFd(o.heartbeat_fd);
     const Scenario scenario = loadScenarioFile(o.scenario_path);
-    lcm::LCM lcm(o.lcm_url);
-    if (!lcm.good())
-      throw std::runtime_error("cannot open LCM at " + o.lcm_url +
-                               " (no multicast route? run with --netns as root, or --inprocess)");
-    body(lcm, scenario, o);
+    const char* udpm = std::getenv("AEROCOSIM_UDPM");
+    if (isUdpmUrl(o.lcm_url) && !(udpm && std::string(udpm) == "liblcm")) {
+      UdpmTransport bus(o.lcm_url);
+      body(bus, scenario, o);
+    } else {
+      lcm::LCM lcm(o.lcm_url);
+      if (!lcm.good())
+        throw std::runtime_error("cannot open LCM at " + o.lcm_url +
+                                 " (no multicast route? run with --netns as root, or --inprocess)");
+      LcmTransport bus(lcm);
+      body(bus, scenario, o);
+    }
   } catch (const std::exception& e) {
     logError(process_name + ": error: " + e.what());
     return 1;

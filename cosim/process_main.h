@@ -1,10 +1,9 @@
 #pragma once
 /// @file
 /// The shared body of the process executables (aerocosim-plant, -sensor, -controller,
-/// -logger): options, scenario, LCM, and errors reported with the process' name.
+/// -logger): options, scenario, the bus, and errors reported with the process' name.
 
 #include <CLI/CLI.hpp>
-#include <lcm/lcm-cpp.hpp>
 
 #include <cmath>
 
@@ -14,6 +13,7 @@
 
 #include "cosim/realtime.h"
 #include "cosim/scenario.h"
+#include "cosim/transport.h"
 
 namespace aerocosim {
 
@@ -52,9 +52,11 @@ inline const char* kDefaultLcmUrl = "udpm://239.255.76.67:7667?ttl=0&recv_buf_si
 
 inline RunMode runModeOf(const ProcessOptions& o) { return RunMode{o.realtime}; }
 
-using ProcessBody = std::function<void(lcm::LCM& lcm, const Scenario& scenario, const ProcessOptions& options)>;
+using ProcessBody = std::function<void(Transport& bus, const Scenario& scenario, const ProcessOptions& options)>;
 
-/// Parses the options, loads the scenario, opens LCM and runs body; returns the exit code.
+/// Parses the options, loads the scenario, opens the bus and runs body; returns the exit code.
+/// A udpm:// URL is spoken by cosim/udpm_transport.h (AEROCOSIM_UDPM=liblcm in the environment:
+/// by liblcm's own udpm provider, to compare); any other URL by liblcm.
 int processMain(int argc, char** argv, const std::string& process_name, const ProcessBody& body);
 
 }  // namespace aerocosim

@@ -2,7 +2,8 @@
 /// @file
 /// What the bus (cosim/bus.h) sends and receives through: raw bytes on named channels. Two
 /// implementations behind one seam:
-///  - LcmTransport: an lcm::LCM (udpm:// between processes, memq:// or file:// for tests);
+///  - LcmTransport: an lcm::LCM (memq:// or file:// for tests, udpm:// by liblcm's own provider);
+///    between processes the runtime speaks udpm itself (cosim/udpm_transport.h);
 ///  - DirectTransport: every component of a run in one process. A publish copies the encoded
 ///    bytes into a queue (buffers reused, no allocation in steady state) and handle() hands
 ///    them to the subscribers by function call: no pipe, no wake-up, no syscall per message.
@@ -51,6 +52,9 @@ class Transport {
   virtual void unsubscribe(int handle) = 0;
   /// Dispatches waiting messages: > 0 some were handled, 0 none within timeout_ms, < 0 error.
   virtual int handleTimeout(int timeout_ms) = 0;
+  /// A descriptor that turns readable when a message waits (for a loop that also waits for a
+  /// clock, as the paced plant does); -1 if there is none (then call handleTimeout(0)).
+  virtual int waitFd() { return -1; }
 
  protected:
   /// Called when a name is interned (DirectTransport matches it against its patterns).
@@ -72,6 +76,7 @@ class LcmTransport final : public Transport {
   int subscribePattern(const std::string& regex, Handler handler, void* context) override;
   void unsubscribe(int handle) override;
   int handleTimeout(int timeout_ms) override { return lcm_.handleTimeout(timeout_ms); }
+  int waitFd() override { return lcm_.getFileno(); }
   lcm::LCM& lcm() { return lcm_; }
   /// A pattern subscriber hears any name on the bus; names are interned for good, so a flood of
   /// made-up ones is refused beyond this many channels (dropped and counted, never interned).

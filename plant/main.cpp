@@ -14,8 +14,8 @@ int main(int argc, char** argv) {
   aerocosim::registerBuiltinVehicles();
   using namespace aerocosim;
   const std::string command_line = launchCommandLine(std::vector<std::string>(argv, argv + argc));
-  return processMain(argc, argv, "aerocosim-plant", [&](lcm::LCM& lcm, const Scenario& s, const ProcessOptions& o) {
-    PlantComponent plant(lcm, s, o.participants);
+  return processMain(argc, argv, "aerocosim-plant", [&](Transport& bus, const Scenario& s, const ProcessOptions& o) {
+    PlantComponent plant(bus, s, o.participants);
     plant.setPace(o.pace);
     plant.setRealtime(o.realtime);
     plant.setCommandLine(command_line);
@@ -30,8 +30,8 @@ int main(int argc, char** argv) {
       }
     };
     const Driven driven{"plant", poll, [&] { return plant.finished(); }};
-    const bool completed = o.realtime > 0 ? runPacedProcessLoop(lcm, driven, [&] { return plant.nextDue(); })
-                                          : runProcessLoop(lcm, driven);
+    const bool completed = o.realtime > 0 ? runPacedProcessLoop(bus, driven, [&] { return plant.nextDue(); })
+                                          : runProcessLoop(bus, driven);
     if (completed && !plant.failure().empty()) throw std::runtime_error("the run was stopped: " + plant.failure());
   });
 }

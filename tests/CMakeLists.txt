@@ -64,11 +64,17 @@ gtest_discover_tests(test_bus_hostile)
 
 # The same over real udpm, in a private network namespace (root; skipped otherwise): what
 # made liblcm abort (ringbuffer.c:212) must not.
-add_executable(test_bus_udpm integration/test_bus_udpm.cpp)
+# And the runtime's own udpm transport against liblcm's: the wire both ways, the kernel filter.
+add_executable(test_bus_udpm integration/test_bus_udpm.cpp integration/test_udpm_transport.cpp)
 target_link_libraries(test_bus_udpm PRIVATE aerocosim_cosim GTest::gtest_main)
 add_test(NAME Bus.UdpmSurvivesGarbageAndFailingHandlers
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/bus_udpm_in_netns.sh $<TARGET_FILE:test_bus_udpm>)
-set_tests_properties(Bus.UdpmSurvivesGarbageAndFailingHandlers PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 60)
+set_tests_properties(Bus.UdpmSurvivesGarbageAndFailingHandlers PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 60
+                     ENVIRONMENT GTEST_FILTER=BusUdpm.*)
+add_test(NAME Bus.OwnUdpmTransportSpeaksLiblcmsWire
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/bus_udpm_in_netns.sh $<TARGET_FILE:test_bus_udpm>)
+set_tests_properties(Bus.OwnUdpmTransportSpeaksLiblcmsWire PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 60
+                     ENVIRONMENT GTEST_FILTER=Udpm*)
 
 # A stray program spraying malformed datagrams on every channel during a multi-process run.
 add_executable(aerocosim-test-garbage integration/garbage_sender.cpp)

@@ -53,7 +53,7 @@ int processMain(int argc, char** argv, const std::string& process_name, const Pr
     const Scenario scenario = loadScenarioFile(o.scenario_path);
     const char* udpm = std::getenv("AEROCOSIM_UDPM");
     if (isUdpmUrl(o.lcm_url) && !(udpm && std::string(udpm) == "liblcm")) {
-      UdpmTransport bus(o.lcm_url);
+      UdpmTransport bus(o.lcm_url, udpmSpinMicros());
       body(bus, scenario, o);
     } else {
       lcm::LCM lcm(o.lcm_url);

@@ -2,10 +2,12 @@
 
 #include <arpa/inet.h>
 #include <poll.h>
+#include <sched.h>
 #include <sys/uio.h>
 #include <time.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <chrono>
 #include <cstring>
@@ -62,6 +64,16 @@ bool parseInt(const std::string& text, long lo, long hi, long& out) {
 
 bool isUdpmUrl(const std::string& url) { return url.rfind("udpm://", 0) == 0; }
 
+int udpmSpinMicros() {
+  const char* text = std::getenv("AEROCOSIM_SPIN_US");
+  if (!text) return 50;  // measured: docs/performance.md
+  long v = 0;
+  if (!parseInt(text, 0, 100000, v))
+    throw std::invalid_argument(std::string("AEROCOSIM_SPIN_US='") + text +
+                                "' is not a number of microseconds from 0 to 100000 (unset it for the default, 50)");
+  return static_cast<int>(v);
+}
+
 UdpmAddress parseUdpmUrl(const std::string& url) {
   if (!isUdpmUrl(url)) throw std::invalid_argument("'" + url + "' is not a udpm:// URL");
   UdpmAddress a;
@@ -110,7 +122,7 @@ UdpmAddress parseUdpmUrl(const std::string& url) {
   return a;
 }
 
-UdpmTransport::UdpmTransport(const std::string& url) {
+UdpmTransport::UdpmTransport(const std::string& url, int spin_us) : spin_us_(std::max(spin_us, 0)) {
   const UdpmAddress a = parseUdpmUrl(url);
   fd_ = socket(AF_INET, SOCK_DGRAM | SOCK_CLOEXEC, 0);
   if (fd_ < 0) throw std::runtime_error(errnoText("cannot open a UDP socket for " + url));
@@ -408,14 +420,25 @@ bool UdpmTransport::receiveBatch() {
 }
 
 int UdpmTransport::handleTimeout(int timeout_ms) {
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::milliseconds(std::max(timeout_ms, 0));
+  using Clock = std::chrono::steady_clock;
+  const auto deadline = Clock::now() + std::chrono::milliseconds(std::max(timeout_ms, 0));
   for (;;) {
     while (batch_next_ < batch_size_)
       if (deliver(batch_next_++)) return 1;
     if (!receiveBatch()) return -1;
     if (batch_size_ > 0) continue;
-    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
-    if (timeout_ms <= 0 || left.count() <= 0) return 0;
+    const auto now = Clock::now();
+    if (timeout_ms <= 0 || now >= deadline) return 0;
+    if (spin_us_ > 0) {  // look a little longer before sleeping, giving the core to anyone who wants it
+      const auto spin_end = std::min(deadline, now + std::chrono::microseconds(spin_us_));
+      while (batch_size_ == 0 && Clock::now() < spin_end) {
+        sched_yield();
+        if (!receiveBatch()) return -1;
+      }
+      if (batch_size_ > 0) continue;
+    }
+    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - Clock::now());
+    if (left.count() <= 0) return 0;
     pollfd p{fd_, POLLIN, 0};
     const int ready = poll(&p, 1, static_cast<int>(left.count()));
     if (ready == 0 || (ready < 0 && errno == EINTR)) return 0;  // a signal: let the loop look at it

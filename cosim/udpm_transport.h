@@ -6,6 +6,10 @@
 ///    costs two wake-ups (the receive thread's and then the main thread's);
 ///  - the kernel drops what the process does not read (lcm_channel_filter.h), so a process
 ///    wakes only for its own inputs: the controller no longer wakes for each plant tick's truth;
+///  - a process about to sleep first looks for datagrams a few tens of microseconds
+///    (`spin_us`), yielding its core meanwhile: on a virtual machine the wake-up of a halted
+///    core costs tens of microseconds, as much as the peer's whole answer, and in lockstep the
+///    answer usually comes within that time;
 ///  - datagrams are taken in batches (recvmmsg) when several wait.
 /// What is handed to the subscribers (channel and bytes) is what liblcm hands them, in arrival
 /// order, so payloads and logs are unchanged.
@@ -37,11 +41,16 @@ struct UdpmAddress {
 /// Parses a udpm:// URL; throws std::invalid_argument naming the part that is wrong.
 UdpmAddress parseUdpmUrl(const std::string& url);
 bool isUdpmUrl(const std::string& url);
+/// How long a process looks for a datagram before it sleeps: 50 us, or AEROCOSIM_SPIN_US from
+/// the environment (0: never; for a machine where every core is wanted). Throws
+/// std::invalid_argument naming the variable if it is not a number of microseconds.
+int udpmSpinMicros();
 
 class UdpmTransport final : public Transport {
  public:
   /// Joins the URL's group; throws std::runtime_error with the reason if it cannot.
-  explicit UdpmTransport(const std::string& url);
+  /// spin_us: how long handleTimeout looks for a datagram before it sleeps (0: sleeps at once).
+  explicit UdpmTransport(const std::string& url, int spin_us = 0);
   ~UdpmTransport() override;
 
   bool publish(ChannelId channel, const void* data, std::size_t size) override;
@@ -97,6 +106,7 @@ class UdpmTransport final : public Transport {
   ChannelId routeOf(std::string_view channel);
 
   int fd_ = -1;
+  int spin_us_ = 0;
   sockaddr_in dest_{};
   uint32_t send_seqno_ = 0;
   bool filter_active_ = false;

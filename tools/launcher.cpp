@@ -26,6 +26,7 @@
 #include "cosim/provenance.h"
 #include "cosim/run_identity.h"
 #include "cosim/scenario.h"
+#include "cosim/udpm_transport.h"
 #include "cosim/verbosity.h"
 #include "logger/logger_component.h"
 #include "plant/plant_component.h"
@@ -486,6 +487,17 @@ void checkComponents(const RunOptions& o) {
     throw RunError("--run-id is for a run split over hosts (--components); a whole run gets a fresh id", 2);
 }
 
+/// The bus of a multi-process run, before anything is written: a udpm URL the processes can
+/// parse, and a spin time they can read (cosim/udpm_transport.h).
+void checkTransport(const std::string& url) {
+  try {
+    if (isUdpmUrl(url)) parseUdpmUrl(url);
+    udpmSpinMicros();
+  } catch (const std::invalid_argument& e) {
+    throw RunError(std::string(e.what()) + " (nothing was written)", 2);
+  }
+}
+
 /// summary.json of a host's share of a split run without the logger: the log (and its
 /// analysis) is on the host that runs the logger.
 int writePartSummary(const RunOptions& o, const std::string& dir, const std::string& url, double wall_s) {
@@ -522,6 +534,7 @@ int runCommand(const RunOptions& o) {
     if (!o.controller_cmd.empty() && o.inprocess)
       throw RunError("--controller-cmd starts a process of its own: it needs a multi-process run (drop --inprocess)", 2);
     checkComponents(o);
+    if (!o.inprocess) checkTransport(o.lcm_url.empty() ? kDefaultLcmUrl : o.lcm_url);
     if (o.netns) return runInNetworkNamespace(o);
     const std::string out = o.out_dir.empty() ? "runs/" + s.name + "-seed" + std::to_string(s.seed) : o.out_dir;
     if (isDirectoryWithFiles(out))

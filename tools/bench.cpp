@@ -36,6 +36,7 @@ namespace fs = std::filesystem;
 struct RunFigures {
   double rtf = 0.0;
   double peak_rss_mb = 0.0;
+  nlohmann::json wakeups;  ///< multi-process: each component's wake-ups (summary.json "processes")
   std::string stderr_text;
 };
 
@@ -71,6 +72,8 @@ RunFigures runChild(const std::vector<std::string>& args, const std::string& dir
   std::ifstream in(dir + "/summary.json");
   const nlohmann::json j = nlohmann::json::parse(in);
   r.rtf = j.at("real_time_factor").get<double>();
+  if (j.contains("processes"))
+    for (const auto& [name, usage] : j.at("processes").items()) r.wakeups[name] = usage.at("wakeups");
   // ru_maxrss [kB] from wait4: the largest of the child and the descendants it waited for
   // (the launcher waits for its components).
   r.peak_rss_mb = std::max(ru.ru_maxrss, 0L) / 1024.0;
@@ -214,6 +217,7 @@ int benchCommand(const BenchOptions& o) {
         return a;
       };
       double in_rtf = 0, multi_rtf = 0, floor_rtf = 0, compute_rtf = 0, rss = 0;
+      nlohmann::json multi_wakeups, floor_wakeups;  // those of the fastest run
       std::string transport = "netns", inproc_log;
       for (int r = 0; r < o.repeats; ++r) {
         const std::string tag = name + "-" + std::to_string(r);
@@ -224,12 +228,14 @@ int benchCommand(const BenchOptions& o) {
         if (inproc_log.empty()) inproc_log = in_dir + "/log.lcm";
         const std::string multi_dir = (work / ("multi-" + tag)).string();
         const RunFigures multi = runChild(argsFor("--netns", multi_dir), multi_dir);
+        if (multi.rtf > multi_rtf) multi_wakeups = multi.wakeups;
         multi_rtf = std::max(multi_rtf, multi.rtf);
         rss = std::max(rss, multi.peak_rss_mb);
         if (multi.stderr_text.find("no private network namespace") != std::string::npos) transport = "host loopback";
         const std::string floor_dir = (work / ("floor-" + tag)).string();
         const RunFigures floor =
             runChild(argsFor("--netns", floor_dir), floor_dir, {"AEROCOSIM_PROTOCOL_FLOOR=" + inproc_log});
+        if (floor.rtf > floor_rtf) floor_wakeups = floor.wakeups;
         floor_rtf = std::max(floor_rtf, floor.rtf);
         compute_rtf = std::max(compute_rtf, computeFloorRtf(scenario));
       }
@@ -240,12 +246,27 @@ int benchCommand(const BenchOptions& o) {
       j["compute_rtf"] = compute_rtf;
       j["peak_rss_mb"] = rss;
       j["multiprocess_transport"] = transport;
-      j["duration_s"] = scenario.duration_s;
+      const double duration = o.duration_s > 0 ? o.duration_s : scenario.duration_s;
+      j["duration_s"] = duration;
+      // How often the processes slept and were woken, per simulated second (what a barrier costs
+      // across processes is mostly these): in all, and each one's.
+      const auto perSimSecond = [&](const nlohmann::json& wakeups, const char* key) {
+        double total = 0;
+        for (const auto& [process, n] : wakeups.items()) {
+          j[std::string(key) + "_by_process"][process] = n.get<double>() / duration;
+          total += n.get<double>();
+        }
+        j[key] = total / duration;
+      };
+      perSimSecond(multi_wakeups, "multiprocess_wakeups_per_sim_s");
+      perSimSecond(floor_wakeups, "floor_wakeups_per_sim_s");
       out[name] = j;
       if (!o.json)
         std::cout << name << " (" << scenario.duration_s << " s): in-process " << fmt(in_rtf) << "x, multi-process "
                   << fmt(multi_rtf) << "x (" << transport << "), protocol floor " << fmt(floor_rtf)
-                  << "x, compute floor " << fmt(compute_rtf) << "x, peak RSS " << fmt(rss) << " MB" << std::endl;
+                  << "x, compute floor " << fmt(compute_rtf) << "x, peak RSS " << fmt(rss) << " MB; wake-ups per sim s "
+                  << fmt(j["multiprocess_wakeups_per_sim_s"].get<double>()) << " (floor "
+                  << fmt(j["floor_wakeups_per_sim_s"].get<double>()) << ")" << std::endl;
     }
   } catch (const std::exception& e) {
     std::cerr << "aerocosim bench: " << e.what() << std::endl;

@@ -4,6 +4,7 @@
 #include <fcntl.h>
 #include <signal.h>
 #include <sys/prctl.h>
+#include <sys/resource.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -232,7 +233,19 @@ void exportRunEnvironment(const Scenario& s, const std::string& scenario_file, c
   for (const auto& [key, value] : env) ::setenv(key.c_str(), value.c_str(), 1);
 }
 
-void runMultiProcess(const std::string& scenario_file, const std::string& dir, const std::string& url,
+/// What a component process cost, from the kernel (wait4): its CPU time and how often it slept
+/// (voluntary context switches: its wake-ups) or was preempted.
+nlohmann::json processUsage(const struct rusage& ru) {
+  const auto seconds = [](const timeval& t) { return static_cast<double>(t.tv_sec) + t.tv_usec * 1e-6; };
+  return {{"cpu_user_s", seconds(ru.ru_utime)},
+          {"cpu_system_s", seconds(ru.ru_stime)},
+          {"wakeups", ru.ru_nvcsw},
+          {"preemptions", ru.ru_nivcsw},
+          {"peak_rss_mb", std::max(ru.ru_maxrss, 0L) / 1024.0}};
+}
+
+/// Runs the component processes until they end; returns each one's processUsage by name.
+nlohmann::json runMultiProcess(const std::string& scenario_file, const std::string& dir, const std::string& url,
                      bool progress, double pace, double hang_after_s, RunMode mode, const std::string& controller_cmd,
                      int rt_priority,
                      const std::vector<std::string>& components) {
@@ -311,6 +324,7 @@ void runMultiProcess(const std::string& scenario_file, const std::string& dir, c
     return int64_t{-1};
   };
   std::size_t left = children.size();
+  nlohmann::json usage = nlohmann::json::object();
   auto last_check = WallClock::now();
   std::map<pid_t, WallClock::time_point> stopped_since;
   while (left > 0) {
@@ -355,7 +369,8 @@ void runMultiProcess(const std::string& scenario_file, const std::string& dir, c
       }
     }
     int status = 0;
-    const pid_t pid = waitpid(-1, &status, WNOHANG);
+    struct rusage ru {};
+    const pid_t pid = wait4(-1, &status, WNOHANG, &ru);
     if (pid <= 0) {
       std::this_thread::sleep_for(std::chrono::milliseconds(5));
       continue;
@@ -364,6 +379,7 @@ void runMultiProcess(const std::string& scenario_file, const std::string& dir, c
       if (c.pid != pid || !c.running) continue;
       c.running = false;
       --left;
+      usage[c.name] = processUsage(ru);
       if (!(WIFEXITED(status) && WEXITSTATUS(status) == 0)) {
         stopAll(children);
         throw RunError("the " + c.name + " process (pid " + std::to_string(pid) + ") " + describeExit(status) +
@@ -373,6 +389,7 @@ void runMultiProcess(const std::string& scenario_file, const std::string& dir, c
     }
   }
   if (progress) std::fprintf(stderr, "\n");
+  return usage;
 }
 
 // ------------------------------------------------------------------ network namespace
@@ -559,11 +576,12 @@ int runCommand(const RunOptions& o) {
       const std::string why = useRealtimeScheduling(o.rt_priority);
       if (!why.empty()) logWarning("aerocosim: no real-time scheduling (%s); going on without", why.c_str());
     }
+    nlohmann::json processes;
     if (o.inprocess)
       runInProcess(resolved, dir, progress, o.pace, run_mode);
     else
-      runMultiProcess(scenario_file, dir, url, progress, o.pace, resolved.lockstep.hang_after_s, run_mode,
-                      o.controller_cmd, o.rt_priority, o.components);
+      processes = runMultiProcess(scenario_file, dir, url, progress, o.pace, resolved.lockstep.hang_after_s, run_mode,
+                                  o.controller_cmd, o.rt_priority, o.components);
     const double wall = std::chrono::duration<double>(WallClock::now() - t0).count();
     if (!hasLogger(o)) return writePartSummary(o, dir, url, wall);
     const RunMetrics m = analyzeRun(dir);
@@ -574,6 +592,7 @@ int runCommand(const RunOptions& o) {
     j["lcm_url"] = o.inprocess ? "in-process (direct transport, no LCM)" : url;
     if (!o.components.empty()) j["components"] = o.components;
     j["launcher_wall_s"] = wall;
+    if (!processes.is_null()) j["processes"] = processes;  // each one's CPU time, wake-ups, preemptions
     if (!o.controller_cmd.empty()) j["controller_cmd"] = o.controller_cmd;
     j["scenario"] = o.scenario_path;
     j["provenance"] = launchProvenance();

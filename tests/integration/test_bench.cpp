@@ -19,6 +19,17 @@ TEST(Bench, JsonHoldsEveryFigureAndTheFloorsAreNotSlowerThanTheRuns) {
       EXPECT_GT(s.at(key).get<double>(), 0.0) << scenario << " " << key;
     }
     EXPECT_DOUBLE_EQ(s.at("duration_s").get<double>(), 0.5);
+    // Wake-ups per sim second of the multi-process runs: each process's, adding up to the total.
+    for (const char* key : {"multiprocess_wakeups_per_sim_s", "floor_wakeups_per_sim_s"}) {
+      const auto& by = s.at(std::string(key) + "_by_process");
+      double sum = 0;
+      for (const char* process : {"plant", "sensor", "controller", "logger"}) {
+        ASSERT_TRUE(by.contains(process)) << key << " " << by.dump();
+        EXPECT_GE(by.at(process).get<double>(), 0.0);
+        sum += by.at(process).get<double>();
+      }
+      EXPECT_NEAR(s.at(key).get<double>(), sum, 1e-9 * (1 + sum)) << key;
+    }
     const std::string transport = s.at("multiprocess_transport");
     EXPECT_TRUE(transport == "netns" || transport == "host loopback") << transport;
     // The compute floor does the in-process run's math and none of its messaging; the

@@ -120,6 +120,14 @@ TEST(Runs, MultiProcessOverUdpmMatchesInProcess) {
   const auto multi = runMultiProcessAndInProcessAlike(sc, dir);
   EXPECT_LT(multi["rms_error"]["p_m"].get<double>(), 0.02);
   EXPECT_GT(multi["real_time_factor"].get<double>(), 0.0);
+  // What each process cost, from the kernel: every one of them worked, and slept or yielded.
+  for (const char* process : {"plant", "sensor", "controller", "logger"}) {
+    ASSERT_TRUE(multi["processes"].contains(process)) << multi["processes"].dump();
+    const auto& p = multi["processes"][process];
+    EXPECT_GT(p["cpu_user_s"].get<double>() + p["cpu_system_s"].get<double>(), 0.0) << process;
+    EXPECT_GT(p["wakeups"].get<int64_t>() + p["preemptions"].get<int64_t>(), 0) << process;
+    EXPECT_GT(p["peak_rss_mb"].get<double>(), 1.0) << process;
+  }
 }
 
 // One datagram in 50 never leaves its publisher, and every receiver loses one in 37 more:

@@ -19,6 +19,7 @@ add_library(aerocosim_cosim
   run_identity.cpp
   transport.cpp
   lcm_channel_filter.cpp
+  subscription_table.cpp
   udpm_transport.cpp
   bus.cpp
   protocol_floor.cpp

@@ -223,62 +223,32 @@ bool UdpmTransport::publish(ChannelId channel, const void* data, std::size_t siz
 
 // ------------------------------------------------------------------ subscriptions
 
-bool UdpmTransport::matches(const Sub& s, ChannelId id) const {
-  if (!s.pattern) return s.channel == id;
-  const std::string& name = channelName(id);
-  if (s.literal_prefix) return name.compare(0, s.prefix.size(), s.prefix) == 0;
-  return std::regex_match(name, s.regex);
-}
-
 void UdpmTransport::onNewChannel(ChannelId id) {
+  table_.onNewChannel(*this, id);
   stable_names_.push_back(channelName(id));
   ids_by_view_.emplace(std::string_view(stable_names_.back()), id);
-  by_channel_.emplace_back();
-  for (std::size_t i = 0; i < subs_.size(); ++i)
-    if (subs_[i].active && matches(subs_[i], id)) by_channel_.back().push_back(static_cast<int>(i));
 }
 
 int UdpmTransport::subscribe(ChannelId channel, Handler handler, void* context) {
-  Sub s;
-  s.handler = handler;
-  s.context = context;
-  s.active = true;
-  s.channel = channel;
-  subs_.push_back(std::move(s));
-  const int handle = static_cast<int>(subs_.size()) - 1;
-  by_channel_[static_cast<std::size_t>(channel)].push_back(handle);
+  const int handle = table_.add(*this, channel, handler, context);
   installFilter();
   return handle;
 }
 
 int UdpmTransport::subscribePattern(const std::string& regex, Handler handler, void* context) {
-  Sub s;
-  s.handler = handler;
-  s.context = context;
-  s.active = true;
-  s.pattern = true;
-  s.literal_prefix = literalPrefixOf(regex, s.prefix);
-  if (!s.literal_prefix) s.regex = std::regex(regex, std::regex::ECMAScript | std::regex::optimize);
-  subs_.push_back(std::move(s));
-  const int handle = static_cast<int>(subs_.size()) - 1;
-  for (std::size_t id = 0; id < by_channel_.size(); ++id)
-    if (matches(subs_.back(), static_cast<ChannelId>(id))) by_channel_[id].push_back(handle);
+  const int handle = table_.addPattern(*this, regex, handler, context);
   installFilter();
   return handle;
 }
 
 void UdpmTransport::unsubscribe(int handle) {
-  if (handle < 0 || handle >= static_cast<int>(subs_.size()) || !subs_[static_cast<std::size_t>(handle)].active) return;
-  subs_[static_cast<std::size_t>(handle)].active = false;
-  for (auto& list : by_channel_)
-    for (std::size_t i = 0; i < list.size(); ++i)
-      if (list[i] == handle) list.erase(list.begin() + static_cast<std::ptrdiff_t>(i--));
+  table_.remove(handle);
   installFilter();
 }
 
 void UdpmTransport::installFilter() {
   LcmChannelSelection sel;
-  for (const auto& s : subs_) {
+  for (const auto& s : table_.subscriptions()) {
     if (!s.active) continue;
     if (!s.pattern)
       sel.exact.push_back(channelName(s.channel));
@@ -312,12 +282,7 @@ ChannelId UdpmTransport::routeOf(std::string_view channel) {
   // A name we never saw: worth interning only if a pattern wants it (the kernel filter lets
   // through names no exact subscription has only for patterns, or when it is off).
   const std::string name(channel);
-  bool wanted = false;
-  for (const auto& s : subs_)
-    if (s.active && s.pattern &&
-        (s.literal_prefix ? name.compare(0, s.prefix.size(), s.prefix) == 0 : std::regex_match(name, s.regex)))
-      wanted = true;
-  if (!wanted) return -1;
+  if (!table_.patternWants(name)) return -1;
   if (channelCount() >= kMaxChannels) {
     ++refused_new_channels_;
     return -1;
@@ -328,15 +293,7 @@ ChannelId UdpmTransport::routeOf(std::string_view channel) {
 bool UdpmTransport::dispatch(std::string_view channel, const char* data, std::size_t size, int64_t recv_utime) {
   const ChannelId id = routeOf(channel);
   if (id < 0) return false;
-  const auto c = static_cast<std::size_t>(id);
-  if (by_channel_[c].empty()) return false;
-  const lcm::ReceiveBuffer rb{const_cast<char*>(data), static_cast<uint32_t>(size), recv_utime};
-  // Indexed afresh each time: a handler may subscribe or intern a channel (vectors grow).
-  for (std::size_t i = 0; i < by_channel_[c].size(); ++i) {
-    const Sub& sub = subs_[static_cast<std::size_t>(by_channel_[c][i])];
-    if (sub.active) sub.handler(sub.context, id, &rb);
-  }
-  return true;
+  return table_.deliver(id, lcm::ReceiveBuffer{const_cast<char*>(data), static_cast<uint32_t>(size), recv_utime});
 }
 
 bool UdpmTransport::deliverFragment(const char* p, std::size_t n, const sockaddr_in& from, int64_t recv_utime) {

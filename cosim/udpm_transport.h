@@ -20,12 +20,12 @@
 #include <cstddef>
 #include <cstdint>
 #include <deque>
-#include <regex>
 #include <string>
 #include <string_view>
 #include <unordered_map>
 #include <vector>
 
+#include "cosim/subscription_table.h"
 #include "cosim/transport.h"
 
 namespace aerocosim {
@@ -72,16 +72,6 @@ class UdpmTransport final : public Transport {
   bool kernelFilterActive() const { return filter_active_; }
 
  private:
-  struct Sub {
-    Handler handler = nullptr;
-    void* context = nullptr;
-    bool active = false;
-    bool pattern = false;
-    std::regex regex;
-    std::string prefix;  ///< a pattern "PREFIX.*": matched without the regex
-    bool literal_prefix = false;
-    ChannelId channel = -1;
-  };
   /// A long message being put together from the fragments of one sender.
   struct Reassembly {
     sockaddr_in from{};
@@ -95,7 +85,6 @@ class UdpmTransport final : public Transport {
   static constexpr std::size_t kDatagramMax = 65536;
 
   void onNewChannel(ChannelId id) override;
-  bool matches(const Sub& s, ChannelId id) const;
   void installFilter();
   /// Takes what waits in the socket (without blocking) into the batch; false on a socket error.
   bool receiveBatch();
@@ -111,8 +100,7 @@ class UdpmTransport final : public Transport {
   uint32_t send_seqno_ = 0;
   bool filter_active_ = false;
 
-  std::vector<Sub> subs_;
-  std::vector<std::vector<int>> by_channel_;  ///< channel id -> subscriptions, in subscription order
+  SubscriptionTable table_;
   std::deque<std::string> stable_names_;     ///< the interned names, where the views below point
   std::unordered_map<std::string_view, ChannelId> ids_by_view_;
 

@@ -54,6 +54,20 @@ int processMain(int argc, char** argv, const std::string& process_name, const Pr
     const char* udpm = std::getenv("AEROCOSIM_UDPM");
     if (isUdpmUrl(o.lcm_url) && !(udpm && std::string(udpm) == "liblcm")) {
       UdpmTransport bus(o.lcm_url, udpmSpinMicros());
+      // What never reached a handler is still said (the bus counts the rest in HEALTH).
+      struct Report {
+        const UdpmTransport& bus;
+        const std::string& name;
+        ~Report() {
+          if (bus.malformedDatagrams() > 0)
+            logWarning("%s: ignored %lld datagrams that were no whole LCM message (cut short, no channel name, "
+                       "a fragment out of place)",
+                       name.c_str(), static_cast<long long>(bus.malformedDatagrams()));
+          if (bus.refusedNewChannels() > 0)
+            logWarning("%s: ignored %lld messages on channel names beyond the first %zu", name.c_str(),
+                       static_cast<long long>(bus.refusedNewChannels()), UdpmTransport::kMaxChannels);
+        }
+      } report{bus, process_name};
       body(bus, scenario, o);
     } else {
       lcm::LCM lcm(o.lcm_url);

@@ -168,6 +168,45 @@ TEST(UdpmTransport, AProcessThatReadsEverythingCountsLcmFramedGarbageAndDelivers
   EXPECT_EQ(got.by_channel["GOOD"], std::vector<std::string>{"payload"});
 }
 
+/// An LC03 fragment header: seqno, message size, offset, fragment number and count.
+std::string fragment(uint32_t seqno, uint32_t size, uint32_t offset, uint16_t number, uint16_t count) {
+  std::string d = "LC03";
+  for (uint32_t v : {seqno, size, offset}) {
+    const uint32_t be = htonl(v);
+    d.append(reinterpret_cast<const char*>(&be), 4);
+  }
+  for (uint16_t v : {number, count}) {
+    const uint16_t be = htons(v);
+    d.append(reinterpret_cast<const char*>(&be), 2);
+  }
+  return d;
+}
+
+// liblcm 1.3.1 checks a fragment with 32-bit sums that wrap (an offset near 2^32 made it copy
+// gigabytes in its receive thread); none of these may crash, hang or deliver anything.
+TEST(UdpmTransport, ForgedFragmentsAreDroppedAndAWholeMessageStillComesThrough) {
+  if (!haveUdpm()) GTEST_SKIP() << "no udpm at " << url();
+  UdpmTransport dut(url());
+  Received got;
+  got.t = &dut;
+  dut.subscribe(dut.channelId("BIG"), &Received::on, &got);
+  const std::string body(100, 'b');
+  sendRaw(fragment(1, 200, 0xfffffff0u, 0, 2) + "BIG" + std::string(1, '\0') + body);  // offset wraps
+  sendRaw(fragment(2, 200, 0, 0, 2) + "BIG" + std::string(1, '\0') + std::string(300, 'x'));  // more than its size
+  sendRaw(fragment(3, 200, 0, 0, 0) + "BIG" + std::string(1, '\0') + body);  // no fragments
+  sendRaw(fragment(4, 200, 0, 3, 2) + body);                                  // number beyond the count
+  sendRaw(fragment(5, 200, 0, 0, 2) + "BIG_UNTERMINATED");                    // fragment 0 without its name's end
+  sendRaw(fragment(6, 200, 100, 1, 2) + body);                                // its first fragment never came
+  sendRaw(fragment(7, 0xffffffffu, 0, 0, 2) + "BIG" + std::string(1, '\0') + body);  // beyond 16 MB
+  // Then a real two-fragment message of 70 kB from liblcm.
+  lcm::LCM sender(url());
+  const std::string big = randomBytes(70000, 3);
+  sender.publish("BIG", big.data(), static_cast<unsigned>(big.size()));
+  pump(dut, 100);
+  EXPECT_EQ(got.by_channel["BIG"], std::vector<std::string>{big});
+  EXPECT_EQ(dut.malformedDatagrams(), 6);  // all but the orphan second fragment, which is only dropped
+}
+
 TEST(UdpmTransport, ThePublisherAndTheInboxRunOverIt) {
   if (!haveUdpm()) GTEST_SKIP() << "no udpm at " << url();
   UdpmTransport a(url()), b(url());

@@ -296,6 +296,18 @@ bool UdpmTransport::dispatch(std::string_view channel, const char* data, std::si
   return table_.deliver(id, lcm::ReceiveBuffer{const_cast<char*>(data), static_cast<uint32_t>(size), recv_utime});
 }
 
+std::size_t UdpmTransport::heldFragmentBytes() const {
+  std::size_t held = 0;
+  for (const auto& r : reassembly_)
+    if (r.used) held += r.data.size();
+  return held;
+}
+
+void UdpmTransport::release(Reassembly& r) {
+  r.used = false;
+  std::vector<char>().swap(r.data);  // long messages are rare: keep no megabytes between them
+}
+
 bool UdpmTransport::deliverFragment(const char* p, std::size_t n, const sockaddr_in& from, int64_t recv_utime) {
   if (n < kLongHeader) return ++malformed_, false;
   const uint32_t seqno = be32(p + 4), size = be32(p + 8), offset = be32(p + 12);
@@ -317,6 +329,11 @@ bool UdpmTransport::deliverFragment(const char* p, std::size_t n, const sockaddr
           break;
         }
     }
+    // As liblcm, at most 16 MB wait for their fragments in all: forged first fragments from many
+    // senders cannot make a process hold more; the others' messages are given up for this one.
+    if (heldFragmentBytes() - (slot->used ? slot->data.size() : 0) + size > kLongMessageMax)
+      for (auto& r : reassembly_)
+        if (&r != slot) release(r);
     slot->used = true;
     slot->from = from;
     slot->seqno = seqno;
@@ -329,13 +346,14 @@ bool UdpmTransport::deliverFragment(const char* p, std::size_t n, const sockaddr
     return false;  // its first fragment was lost: the message is (as with liblcm)
   }
   if (offset > size || length > size - offset) {
-    slot->used = false;
+    release(*slot);
     return ++malformed_, false;
   }
   std::memcpy(slot->data.data() + offset, body, length);
   if (--slot->fragments_left > 0) return false;
-  slot->used = false;
-  return dispatch(slot->channel, slot->data.data(), slot->data.size(), recv_utime);
+  const bool delivered = dispatch(slot->channel, slot->data.data(), slot->data.size(), recv_utime);
+  release(*slot);
+  return delivered;
 }
 
 bool UdpmTransport::deliver(int i) {

@@ -68,6 +68,8 @@ class UdpmTransport final : public Transport {
   /// What the kernel handed us (after its filter), and of that what was not LCM's or was cut.
   int64_t datagramsReceived() const { return datagrams_; }
   int64_t malformedDatagrams() const { return malformed_; }
+  /// Bytes held for long messages whose fragments are still to come (at most 16 MB in all).
+  std::size_t heldFragmentBytes() const;
   /// Whether the kernel filters for us (false: it refused the program; every datagram comes).
   bool kernelFilterActive() const { return filter_active_; }
 
@@ -91,6 +93,7 @@ class UdpmTransport final : public Transport {
   /// Hands datagram i of the batch to its subscribers: true if anyone had it.
   bool deliver(int i);
   bool dispatch(std::string_view channel, const char* data, std::size_t size, int64_t recv_utime);
+  void release(Reassembly& r);
   bool deliverFragment(const char* p, std::size_t n, const sockaddr_in& from, int64_t recv_utime);
   ChannelId routeOf(std::string_view channel);
 

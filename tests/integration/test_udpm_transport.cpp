@@ -207,6 +207,27 @@ TEST(UdpmTransport, ForgedFragmentsAreDroppedAndAWholeMessageStillComesThrough) 
   EXPECT_EQ(dut.malformedDatagrams(), 6);  // all but the orphan second fragment, which is only dropped
 }
 
+// First fragments of 8 MB messages from many senders, never completed: what waits stays within
+// liblcm's 16 MB in all, and a real long message still comes through.
+TEST(UdpmTransport, ForgedFirstFragmentsHoldNoMoreThanSixteenMegabytes) {
+  if (!haveUdpm()) GTEST_SKIP() << "no udpm at " << url();
+  UdpmTransport dut(url());
+  Received got;
+  got.t = &dut;
+  dut.subscribe(dut.channelId("BIG"), &Received::on, &got);
+  for (uint32_t k = 0; k < 8; ++k) {  // each from a socket of its own: 8 senders
+    sendRaw(fragment(k, 8u << 20, 0, 0, 200) + "BIG" + std::string(1, '\0') + "x");
+    pump(dut, 5);
+    EXPECT_LE(dut.heldFragmentBytes(), std::size_t{16} << 20);
+  }
+  EXPECT_GT(dut.heldFragmentBytes(), 0u);
+  lcm::LCM sender(url());
+  const std::string big = randomBytes(70000, 4);
+  sender.publish("BIG", big.data(), static_cast<unsigned>(big.size()));
+  pump(dut, 100);
+  EXPECT_EQ(got.by_channel["BIG"], std::vector<std::string>{big});
+}
+
 TEST(UdpmTransport, ThePublisherAndTheInboxRunOverIt) {
   if (!haveUdpm()) GTEST_SKIP() << "no udpm at " << url();
   UdpmTransport a(url()), b(url());

@@ -16,19 +16,24 @@
 #include "cosim/channels.h"
 
 #include <cstdio>
+#include <cstring>
 
 namespace aerocosim {
 namespace {
 
+// One load and a byte swap (GCC does not fuse the byte-by-byte loop; every message's header
+// is read this way by each of its receivers).
 int64_t readBigEndian64(const uint8_t* p) {
-  uint64_t v = 0;
-  for (int i = 0; i < 8; ++i) v = (v << 8) | p[i];
+  uint64_t v;
+  std::memcpy(&v, p, sizeof v);
+  if constexpr (__BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__) v = __builtin_bswap64(v);
   return static_cast<int64_t>(v);
 }
 
 int32_t readBigEndian32(const uint8_t* p) {
-  uint32_t v = 0;
-  for (int i = 0; i < 4; ++i) v = (v << 8) | p[i];
+  uint32_t v;
+  std::memcpy(&v, p, sizeof v);
+  if constexpr (__BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__) v = __builtin_bswap32(v);
   return static_cast<int32_t>(v);
 }
 
@@ -224,7 +229,8 @@ Publisher::Publisher(BusRef bus, std::string name, int64_t run_id)
       channel_(*bus),
       name_(std::move(name)),
       resend_channel_(bus->channelId(channels::forParticipant(channels::kResendPrefix, name_))),
-      run_id_(run_id) {
+      run_id_(run_id),
+      direct_(dynamic_cast<DirectTransport*>(&*bus)) {
   resend_sub_ = bus_->subscribePattern(channels::kResendPrefix + ".*", &Publisher::onResendRequest, this);
 }
 
@@ -256,7 +262,8 @@ SeqMap Publisher::lastSeq() const {
   return m;
 }
 
-bool Publisher::transmit(ChannelId channel, const void* data, std::size_t size) {
+bool Publisher::transmit(ChannelId channel, const void* data, std::size_t size, bool encoded_here) {
+  if (encoded_here && direct_) return direct_->publishEncodedHere(channel, data, size);
   // A refused send (nftables on the output hook, ENOBUFS, a full socket) is a lost message:
   // tried again a few times, then left to the repair path (the bytes stay in the history).
   for (int attempt = 0; attempt < kSendAttempts; ++attempt) {
@@ -271,10 +278,10 @@ bool Publisher::transmit(ChannelId channel, const void* data, std::size_t size) 
   return false;
 }
 
-void Publisher::send(ChannelId channel, const std::string& bytes) {
+void Publisher::send(ChannelId channel, const char* data, std::size_t size, bool encoded_here) {
   rethrowIfOutsideDispatch();
   const bool dropped = drop_one_in_ > 0 && ++first_transmissions_ % drop_one_in_ == 0;
-  if (!dropped) transmit(channel, bytes.data(), bytes.size());
+  if (!dropped) transmit(channel, data, size, encoded_here);
 }
 
 void Publisher::publishEncoded(const std::string& name, const void* data, std::size_t size, int64_t tick,
@@ -282,8 +289,8 @@ void Publisher::publishEncoded(const std::string& name, const void* data, std::s
   if (size < kMinMessageBytes) throw std::runtime_error("publishEncoded: a message of " + name + " without a header");
   const ChannelId channel = channel_(name);
   Outgoing& o = outgoing(channel);
-  std::string& bytes = o.timing ? scratch_ : o.slot(o.seq + 1, size);
-  bytes.assign(static_cast<const char*>(data), size);
+  char* bytes = buffer(o, size);
+  std::memcpy(bytes, data, size);
   auto put = [&](std::size_t at, int64_t v) {
     for (int i = 7; i >= 0; --i) bytes[at + 7 - static_cast<std::size_t>(i)] = static_cast<char>((static_cast<uint64_t>(v) >> (8 * i)) & 0xff);
   };
@@ -293,7 +300,7 @@ void Publisher::publishEncoded(const std::string& name, const void* data, std::s
   put(32, run_id_);
   ++o.seq;
   noteFirst(channel, o);
-  send(channel, bytes);
+  send(channel, bytes, size, /*encoded_here=*/false);  // a recorded log's bytes: checked as any
 }
 
 void Publisher::requestResend(const std::string& channel, int64_t first, int64_t last) {
@@ -317,9 +324,8 @@ void Publisher::republishLatest(ChannelId channel) {
   rethrowIfOutsideDispatch();
   const auto c = static_cast<std::size_t>(channel);
   if (c >= out_.size() || out_[c].kept() == 0) return;
-  Outgoing& o = out_[c];
-  const std::string& bytes = o.slot(o.seq);
-  transmit(channel, bytes.data(), bytes.size());
+  const Outgoing& o = out_[c];
+  transmit(channel, o.history.data(o.seq), o.history.size(o.seq));
 }
 
 void Publisher::onResendRequest(void* self, ChannelId, const lcm::ReceiveBuffer* rbuf) {
@@ -350,8 +356,7 @@ void Publisher::serveResendRequest(const lcm::ReceiveBuffer* rbuf) {
   const int64_t newest = o.seq, oldest = newest - o.kept() + 1;
   const int64_t last = r.last_seq < 0 ? newest : std::min(r.last_seq, newest);
   for (int64_t s = std::max(r.first_seq, oldest); s <= last; ++s) {
-    const std::string& bytes = o.slot(s);
-    transmit(channel, bytes.data(), bytes.size());
+    transmit(channel, o.history.data(s), o.history.size(s));
     ++resends_served_;
   }
 }
@@ -475,7 +480,10 @@ bool Inbox::accept(ChannelId channel, Incoming& in, const lcm::ReceiveBuffer* rb
   if (!any_) return true;  // cannot happen: only subscribed channels arrive
   if (in.kind < 0) in.kind = expectedTypeOf(bus_->channelName(channel), in.hash, in.decodes) ? 1 : 0;
   if (in.kind == 0) return true;  // not an aerocosim channel
-  const auto why = checkMessage(rbuf->data, rbuf->data_size, in.hash, in.decodes);
+  // Bytes our own Publisher encoded in this process decode by construction: the check keeps
+  // its length, fingerprint and count tests and leaves out only the decode (the same verdict).
+  const bool encoded_here = direct_ && direct_->dispatchingEncodedHere();
+  const auto why = checkMessage(rbuf->data, rbuf->data_size, in.hash, encoded_here ? nullptr : in.decodes);
   if (!why) return true;
   reject(channel, *why, rbuf->data_size);
   return false;

@@ -16,6 +16,7 @@
 #include <lcm/lcm-cpp.hpp>
 
 #include "aerocosim/resend_t.hpp"
+#include "cosim/message_history.h"
 #include "cosim/transport.h"
 
 #include <array>
@@ -176,13 +177,12 @@ class Publisher {
     msg.header.seq = o.seq + 1;
     msg.header.run_id = run_id_;
     const int size = msg.getEncodedSize();
-    std::string& bytes = o.timing ? scratch_ : o.slot(o.seq + 1, static_cast<std::size_t>(size));
-    bytes.resize(static_cast<std::size_t>(size));  // keeps its capacity: no allocation once warm
-    if (msg.encode(bytes.data(), 0, size) < 0)
+    char* bytes = buffer(o, static_cast<std::size_t>(size));
+    if (msg.encode(bytes, 0, size) < 0)
       throw std::runtime_error("cannot encode a message for channel " + bus_->channelName(channel));
     ++o.seq;
     noteFirst(channel, o);
-    send(channel, bytes);
+    send(channel, bytes, static_cast<std::size_t>(size), /*encoded_here=*/true);
   }
   /// An already encoded message of this channel's type (cosim/protocol_floor.h): its header
   /// restamped (time, tick, this channel's next seq, our run id), then kept and sent as publish() does.
@@ -231,31 +231,28 @@ class Publisher {
     int64_t seq = -1;
     bool known = false;   ///< set up (timing looked up)
     bool timing = false;  ///< timing-dependent chatter: numbered, never kept
-    std::vector<std::string> history;
-    /// The slot of seq s, for a message of `size` bytes. Every slot is sized at once (twice
-    /// the largest message so far), so the ring does not allocate as it fills; a message that
-    /// outgrows them (a barrier gaining channels: rare) sizes them all again.
-    std::string& slot(int64_t s, std::size_t size = 0) {
-      if (history.empty()) history.resize(kHistory);
-      if (size > reserved) {
-        reserved = std::max<std::size_t>(64, 2 * size);
-        for (auto& h : history) h.reserve(reserved);
-      }
-      return history[static_cast<std::size_t>(s) % kHistory];
-    }
-    std::size_t reserved = 0;
+    MessageHistory history{kHistory};
     /// Messages kept (the newest is seq).
     int64_t kept() const { return timing || seq < 0 ? 0 : std::min<int64_t>(seq + 1, kHistory); }
   };
+  /// Where the next message of a channel (seq o.seq + 1, `size` bytes) is encoded: its history
+  /// slot, or for timing chatter a scratch buffer.
+  char* buffer(Outgoing& o, std::size_t size) {
+    if (!o.timing) return o.history.prepare(o.seq + 1, size);
+    scratch_.resize(size);  // keeps its capacity: no allocation once warm
+    return scratch_.data();
+  }
   Outgoing& outgoing(ChannelId channel);
   /// Adds a channel's first message to the name-ordered list.
   void noteFirst(ChannelId channel, Outgoing& o) {
     if (o.seq == 0) addByName(channel);
   }
   void addByName(ChannelId channel);
-  void send(ChannelId channel, const std::string& bytes);
+  /// A first transmission (unless a drop is injected). encoded_here: the bytes are an lcm-gen
+  /// encode of this process (DirectTransport::publishEncodedHere).
+  void send(ChannelId channel, const char* data, std::size_t size, bool encoded_here);
   /// One transmission, retried up to kSendAttempts; false (and counted) if all were refused.
-  bool transmit(ChannelId channel, const void* data, std::size_t size);
+  bool transmit(ChannelId channel, const void* data, std::size_t size, bool encoded_here = false);
   static void onResendRequest(void* self, ChannelId channel, const lcm::ReceiveBuffer* rbuf);
   void serveResendRequest(const lcm::ReceiveBuffer* rbuf);
 
@@ -266,6 +263,7 @@ class Publisher {
   int64_t run_id_;
   std::vector<Outgoing> out_;  ///< by channel id
   std::vector<ChannelId> by_name_;
+  DirectTransport* direct_;    ///< the bus, if it is one process's (else null)
   std::string scratch_;        ///< encodes timing-dependent messages
   int resend_sub_ = -1;
   long resends_served_ = 0, resend_requests_ = 0, failed_sends_ = 0, refused_attempts_ = 0, rejected_requests_ = 0;
@@ -285,7 +283,7 @@ class Publisher {
 /// by its subscription; held or gated, it waits decoded, and its handler gets that message.
 class Inbox {
  public:
-  explicit Inbox(BusRef bus) : bus_(bus), channel_(*bus) {}
+  explicit Inbox(BusRef bus) : bus_(bus), channel_(*bus), direct_(dynamic_cast<const DirectTransport*>(&*bus)) {}
   ~Inbox();
   Inbox(const Inbox&) = delete;
   Inbox& operator=(const Inbox&) = delete;
@@ -422,6 +420,7 @@ class Inbox {
 
   BusRef bus_;
   ChannelCache channel_;
+  const DirectTransport* direct_;  ///< the bus, if it is one process's (else null)
   std::vector<int> subs_;
   std::vector<Incoming> in_;  ///< by channel id
   std::map<std::string, std::array<int64_t, kRejectReasons>> rejected_;

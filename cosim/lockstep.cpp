@@ -145,16 +145,22 @@ void LockstepParticipant::onTickMessage(const tick_t& tick) {
   started_ = true;
   last_progress_ = WallClock::now();
   if (!tick.final_tick && !schedule_.at(tick.header.tick)) return;
-  pending_ = tick;  // a copy that reuses pending_'s strings and arrays
-  resolvePendingChannels();
+  // A copy whose names (the usual tick lists the same channels as the last) are assigned and
+  // resolved only when they changed.
+  pending_.header = tick.header;
+  pending_.final_tick = tick.final_tick;
+  pending_.n_channels = tick.n_channels;
+  pending_.last_seq = tick.last_seq;
+  if (pending_.channel != tick.channel) {
+    pending_.channel = tick.channel;
+    resolvePendingChannels();
+  }
   has_pending_ = true;  // acted on after this message (afterEach); in real time at the next poll()
 }
 
 void LockstepParticipant::resolvePendingChannels() {
-  if (pending_.channel == pending_names_) return;  // the usual case: the same channels as the last tick
-  pending_names_ = pending_.channel;
   pending_ids_.clear();
-  for (const auto& ch : pending_names_) pending_ids_.push_back(inbox_.bus().channelId(ch));
+  for (const auto& ch : pending_.channel) pending_ids_.push_back(inbox_.bus().channelId(ch));
 }
 
 int LockstepParticipant::missingInput() const {

@@ -96,7 +96,7 @@ class LockstepParticipant {
   /// Index in the pending tick of the first barrier channel whose messages have not all
   /// arrived, or -1.
   int missingInput() const;
-  /// The pending tick's channel ids (resolved again only when its list of names changes).
+  /// The pending tick's channel ids, resolved from its names (called when they change).
   void resolvePendingChannels();
   /// HEALTH_<NAME>: this participant's bus counts, once a second of sim time and on its last
   /// tick before the final one (so the final barrier covers it and the log holds it).
@@ -112,7 +112,6 @@ class LockstepParticipant {
   int64_t n_ticks_, health_every_, last_health_tick_ = INT64_MIN / 2;
   bool started_ = false, finished_ = false, has_pending_ = false, shutdown_ = false, ended_ = false;
   tick_t pending_;
-  std::vector<std::string> pending_names_;  ///< the names pending_ids_ were resolved from
   std::vector<ChannelId> pending_ids_;
   std::vector<int64_t> covered_;            ///< by channel id: what the acted-on tick covers
   done_t done_;                             ///< reused: its names change only with the channels

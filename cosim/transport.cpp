@@ -126,6 +126,7 @@ bool DirectTransport::publish(ChannelId channel, const void* data, std::size_t s
   if (s.bytes.size() < size) s.bytes.resize(size);
   if (size > 0) std::memcpy(s.bytes.data(), data, size);
   s.size = size;
+  s.encoded_here = false;
   ++count_;
   ++published_;
   return true;
@@ -140,11 +141,14 @@ int DirectTransport::handleTimeout(int) {
   const lcm::ReceiveBuffer rb{const_cast<char*>(s.bytes.data()), static_cast<uint32_t>(s.size), 0};
   struct Pop {  // even if a handler throws
     DirectTransport& t;
+    bool was_encoded_here;
     ~Pop() {
       t.head_ = (t.head_ + 1) % t.ring_.size();
       --t.count_;
+      t.dispatching_encoded_here_ = was_encoded_here;
     }
-  } pop{*this};
+  } pop{*this, dispatching_encoded_here_};
+  dispatching_encoded_here_ = s.encoded_here;
   // Indexed afresh each time: a handler may subscribe or intern a channel (vectors grow).
   const auto c = static_cast<std::size_t>(channel);
   for (std::size_t i = 0; i < by_channel_[c].size(); ++i) {

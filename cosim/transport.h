@@ -99,6 +99,16 @@ class DirectTransport final : public Transport {
  public:
   DirectTransport() = default;
   bool publish(ChannelId channel, const void* data, std::size_t size) override;
+  /// The same for bytes that an lcm-gen encode of this process just produced (Publisher): they
+  /// decode exactly as the type their fingerprint names, so a subscriber that only checks them
+  /// (a raw listener: the logger) may skip its check's decode (dispatchingEncodedHere()).
+  bool publishEncodedHere(ChannelId channel, const void* data, std::size_t size) {
+    publish(channel, data, size);
+    ring_[(head_ + count_ - 1) % ring_.size()].encoded_here = true;
+    return true;
+  }
+  /// During a dispatch: whether the message was published by publishEncodedHere().
+  bool dispatchingEncodedHere() const { return dispatching_encoded_here_; }
   int subscribe(ChannelId channel, Handler handler, void* context) override;
   int subscribePattern(const std::string& regex, Handler handler, void* context) override;
   void unsubscribe(int handle) override;
@@ -120,6 +130,7 @@ class DirectTransport final : public Transport {
     ChannelId channel = -1;
     std::vector<char> bytes;  ///< capacity kept between uses
     std::size_t size = 0;
+    bool encoded_here = false;
   };
   void onNewChannel(ChannelId id) override;
   bool matches(const Sub& s, ChannelId id) const;
@@ -129,6 +140,7 @@ class DirectTransport final : public Transport {
   std::vector<Slot> ring_;                    ///< queue [head_, head_ + count_) modulo size
   std::size_t head_ = 0, count_ = 0;
   int64_t published_ = 0;
+  bool dispatching_encoded_here_ = false;
 };
 
 }  // namespace aerocosim

@@ -1,14 +1,56 @@
 #include "plant/fixed_step_rk.h"
 
+#include <array>
 #include <cmath>
 #include <cstring>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 namespace aerocosim {
 
+namespace {
+
+/// out = sum_t w[terms[t]] F_{terms[t]} + x for a state of N components: every component
+/// summed in the same order as the general loop (the same bits), the partial sums held in
+/// registers across the terms, which a size known only at run time does not allow. True if
+/// some component of the result is a zero.
+template <int N>
+bool sumOfSize(const double* w, const int* terms, std::size_t n_terms, const double* stages, const double* x,
+               double* out) {
+  double z[N];
+  const double* F0 = stages + static_cast<std::size_t>(terms[0]) * N;
+  const double w0 = w[terms[0]];
+  for (int i = 0; i < N; ++i) z[i] = w0 * F0[i];
+  for (std::size_t t = 1; t < n_terms; ++t) {
+    const double* Ft = stages + static_cast<std::size_t>(terms[t]) * N;
+    const double wt = w[terms[t]];
+    for (int i = 0; i < N; ++i) z[i] += wt * Ft[i];
+  }
+  bool zero = false;
+  for (int i = 0; i < N; ++i) {
+    out[i] = z[i] + x[i];
+    zero |= out[i] == 0.0;
+  }
+  return zero;
+}
+
+constexpr int kLargestFixedSize = 24;  // the PVTOL states are 11 to 14 long, the omni MAV's 20s
+
+template <std::size_t... I>
+constexpr std::array<FixedStepRk::Sum, sizeof...(I)> sumsOfSizes(std::index_sequence<I...>) {
+  return {&sumOfSize<static_cast<int>(I) + 1>...};
+}
+
+FixedStepRk::Sum sumFor(int n) {
+  static constexpr auto sums = sumsOfSizes(std::make_index_sequence<kLargestFixedSize>{});
+  return n >= 1 && n <= kLargestFixedSize ? sums[static_cast<std::size_t>(n - 1)] : nullptr;
+}
+
+}  // namespace
+
 FixedStepRk::FixedStepRk(int n, Rhs rhs, void* user, const ExplicitTableau& tableau, double step_s)
-    : n_(n), rhs_(rhs), user_(user), tableau_(tableau), h_(step_s) {
+    : n_(n), rhs_(rhs), user_(user), tableau_(tableau), h_(step_s), sum_(sumFor(n)) {
   if (!(step_s > 0.0)) throw std::invalid_argument("FixedStepRk: the step must be positive");
   const int s = tableau.stages;
   hA_.assign(static_cast<std::size_t>(s) * s, 0.0);
@@ -52,16 +94,20 @@ void FixedStepRk::combine(const double* w, const std::vector<int>& terms, int st
   // ARKODE's order).
   const int n = n_;
   double* __restrict z = out;
-  const double* __restrict F0 = F(terms[0]);
-  const double w0 = w[terms[0]];
-  for (int i = 0; i < n; ++i) z[i] = w0 * F0[i];
-  for (std::size_t t = 1; t < terms.size(); ++t) {
-    const double* __restrict Ft = F(terms[t]);
-    const double wt = w[terms[t]];
-    for (int i = 0; i < n; ++i) z[i] += wt * Ft[i];
+  if (sum_) {
+    if (!sum_(w, terms.data(), terms.size(), stages_.data(), x_.data(), z)) return;  // no zero to sign
+  } else {
+    const double* __restrict F0 = F(terms[0]);
+    const double w0 = w[terms[0]];
+    for (int i = 0; i < n; ++i) z[i] = w0 * F0[i];
+    for (std::size_t t = 1; t < terms.size(); ++t) {
+      const double* __restrict Ft = F(terms[t]);
+      const double wt = w[terms[t]];
+      for (int i = 0; i < n; ++i) z[i] += wt * Ft[i];
+    }
+    const double* __restrict x = x_.data();
+    for (int i = 0; i < n; ++i) z[i] += x[i];
   }
-  const double* __restrict x = x_.data();
-  for (int i = 0; i < n; ++i) z[i] += x[i];
   for (int i = 0; i < n; ++i)
     if (z[i] == 0.0) z[i] = combineExactly(w, stages, i);  // a zero: its sign, as ARKODE's
 }

@@ -17,6 +17,7 @@
 /// only the embedded error estimate) is evaluated only if such a re-summation needs it. Both
 /// hold for every finite right-hand side.
 
+#include <cstddef>
 #include <vector>
 
 #include "plant/explicit_tableaus.h"
@@ -27,6 +28,9 @@ class FixedStepRk {
  public:
   /// f(t, x, xdot, user): the right-hand side; must not allocate.
   using Rhs = void (*)(double t, const double* x, double* xdot, void* user);
+  /// combine()'s sum for one state size: (w, terms, number of terms, stages, x, out); true if
+  /// a component of out is a zero.
+  using Sum = bool (*)(const double*, const int*, std::size_t, const double*, const double*, double*);
 
   FixedStepRk(int n, Rhs rhs, void* user, const ExplicitTableau& tableau, double step_s);
 
@@ -54,6 +58,7 @@ class FixedStepRk {
   void* user_;
   const ExplicitTableau& tableau_;
   double h_;
+  Sum sum_;                        ///< the sum for this state size, if one is compiled for it
   std::vector<double> hA_, hb_;    ///< h A (row-major), h b: ARKODE's stage coefficients
   std::vector<char> dead_;         ///< stages with every weight zero
   std::vector<std::vector<int>> stage_terms_;  ///< per stage, the stages of its nonzero weights

@@ -35,13 +35,28 @@ struct Terms {
   T rhs[kMaxQ];
 };
 
-/// Fills M and rhs. q, qd have p.nq() entries, u = [u_t u_r tau].
+/// The sines and cosines of theta1 and theta12 at a configuration: the dynamics and the input
+/// powers of one evaluation share them (the plant's right-hand side needs both).
 template <typename T>
-void computeTerms(const PvtolArmParams& p, const T* q, const T* qd, const T* u, Terms<T>& t) {
-  const int n = p.nq();
+struct Angles {
   T s1, c1, s12, c12;
-  sincos(q[2], s1, c1);
-  sincos(q[3], s12, c12);
+};
+template <typename T>
+Angles<T> anglesOf(const T* q) {
+  Angles<T> a;
+  sincos(q[2], a.s1, a.c1);
+  sincos(q[3], a.s12, a.c12);
+  return a;
+}
+
+/// Fills M and rhs at q whose angles are `an` (anglesOf(q)).
+template <typename T>
+void computeTerms(const PvtolArmParams& p, const Angles<T>& an, const T* q, const T* qd, const T* u, Terms<T>& t) {
+  const int n = p.nq();
+  const T& s1 = an.s1;
+  const T& c1 = an.c1;
+  const T& s12 = an.s12;
+  const T& c12 = an.c12;
   const Eigen::Vector2d r1 = -p.d1;            // P_C1 relative to P_M, in F1
   const Rotated<T> a = rotate(s1, c1, r1);     // PVTOL CoM offset
   const Rotated<T> b = rotate(s12, c12, p.d2); // link CoM offset
@@ -82,24 +97,40 @@ void computeTerms(const PvtolArmParams& p, const T* q, const T* qd, const T* u, 
   }
 }
 
-/// Mechanical power of each input, P_j = u_j (G_j . qd): thrust, PVTOL torque, motor torque.
+/// Fills M and rhs. q, qd have p.nq() entries, u = [u_t u_r tau].
 template <typename T>
-void inputPower(const PvtolArmParams& p, const T* q, const T* qd, const T* u, T* power) {
-  T s1, c1;
-  sincos(q[2], s1, c1);
+void computeTerms(const PvtolArmParams& p, const T* q, const T* qd, const T* u, Terms<T>& t) {
+  computeTerms(p, anglesOf(q), q, qd, u, t);
+}
+
+/// Mechanical power of each input, P_j = u_j (G_j . qd): thrust, PVTOL torque, motor torque.
+/// (s1, c1: the sine and cosine of theta1.)
+template <typename T>
+void inputPower(const PvtolArmParams& p, const T& s1, const T& c1, const T* qd, const T* u, T* power) {
   const int motor = p.joint == JointType::Rigid ? 3 : 4;  // the coordinate the motor torque drives
   power[0] = u[0] * (-s1 * qd[0] - c1 * qd[1] + (p.dG.x() - p.d1.x()) * qd[2]);
   power[1] = u[1] * qd[2];
   power[2] = u[2] * (qd[motor] - qd[2]);
 }
+template <typename T>
+void inputPower(const PvtolArmParams& p, const T* q, const T* qd, const T* u, T* power) {
+  T s1, c1;
+  sincos(q[2], s1, c1);
+  inputPower(p, s1, c1, qd, u, power);
+}
 
 /// qdd = M^-1 (G u - c - g + f_E).
+/// (an: anglesOf(q).)
 template <typename T>
-void forwardDynamics(const PvtolArmParams& p, const T* q, const T* qd, const T* u, T* qdd) {
+void forwardDynamics(const PvtolArmParams& p, const Angles<T>& an, const T* q, const T* qd, const T* u, T* qdd) {
   Terms<T> t;
-  computeTerms(p, q, qd, u, t);
+  computeTerms(p, an, q, qd, u, t);
   solveSpdInPlace(t.M, t.rhs, p.nq());
   for (int i = 0; i < p.nq(); ++i) qdd[i] = t.rhs[i];
+}
+template <typename T>
+void forwardDynamics(const PvtolArmParams& p, const T* q, const T* qd, const T* u, T* qdd) {
+  forwardDynamics(p, anglesOf(q), q, qd, u, qdd);
 }
 
 }  // namespace aerocosim::pvtol

@@ -2,6 +2,8 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
+#include <cmath>
+#include <cstring>
 #include <random>
 
 #include "models/pvtol_arm/pvtol_arm_model.h"
@@ -174,6 +176,35 @@ TEST(PvtolArmModel, InputPowerIsTheWorkRateOfEachInput) {
     double power[3];
     inputPower(p, s.q.data(), s.qd.data(), s.u.data(), power);
     for (int j = 0; j < 3; ++j) EXPECT_NEAR(power[j], s.u[j] * G.col(j).dot(s.qd), 1e-12) << caseName(c) << " input " << j;
+  });
+}
+
+}  // namespace
+}  // namespace aerocosim::pvtol
+
+namespace aerocosim::pvtol {
+namespace {
+
+bool sameBits(const double* a, const double* b, int n) { return std::memcmp(a, b, sizeof(double) * n) == 0; }
+
+// The plant's right-hand side computes the sines once for the dynamics and the input powers:
+// each must be, to the bit, what it gives from its own std::sin and std::cos (as before).
+TEST(PvtolArmModel, SharedAnglesGiveTheBitsOfSeparateSines) {
+  forRandomModelsAndStates(8, 20, [](PvtolCase c, const PvtolArmParams& p, const RandomState& s) {
+    const double* q = s.q.data();
+    const Angles<double> shared = anglesOf(q);
+    const double s1 = std::sin(q[2]), c1 = std::cos(q[2]), s12 = std::sin(q[3]), c12 = std::cos(q[3]);
+    const Angles<double> separate{s1, c1, s12, c12};
+    EXPECT_TRUE(sameBits(&shared.s1, &separate.s1, 1) && sameBits(&shared.c1, &separate.c1, 1) &&
+                sameBits(&shared.s12, &separate.s12, 1) && sameBits(&shared.c12, &separate.c12, 1))
+        << caseName(c);
+    double qdd_shared[kMaxQ], qdd_own[kMaxQ], power_shared[3], power_own[3];
+    forwardDynamics(p, shared, q, s.qd.data(), s.u.data(), qdd_shared);
+    forwardDynamics(p, separate, q, s.qd.data(), s.u.data(), qdd_own);
+    EXPECT_TRUE(sameBits(qdd_shared, qdd_own, p.nq())) << caseName(c);
+    inputPower(p, shared.s1, shared.c1, s.qd.data(), s.u.data(), power_shared);
+    inputPower(p, s1, c1, s.qd.data(), s.u.data(), power_own);
+    EXPECT_TRUE(sameBits(power_shared, power_own, 3)) << caseName(c);
   });
 }
 

@@ -40,13 +40,15 @@ void PvtolPlantModel::initialState(double* x, double* u) const {
 void PvtolPlantModel::derivatives(double /*t*/, const double* x, const double* u, double* xdot) const {
   const int n = nq_;
   for (int i = 0; i < n; ++i) xdot[i] = x[n + i];
+  // One sincos per angle for the dynamics and the input powers (the same values either computes).
+  const pvtol::Angles<double> an = pvtol::anglesOf(x);
   if (impact_)
     pvtol::forwardDynamicsWithEndEffectorForce(now(), x, x + n, u, impact_force_, xdot + n);
   else
-    pvtol::forwardDynamics(now(), x, x + n, u, xdot + n);
+    pvtol::forwardDynamics(now(), an, x, x + n, u, xdot + n);
   // The work of each input is integrated with the state, so the energy balance of a run
   // (work in = energy change) holds to the integrator's accuracy, not a sampling one.
-  pvtol::inputPower(now(), x, x + n, u, xdot + 2 * n);
+  pvtol::inputPower(now(), an.s1, an.c1, x + n, u, xdot + 2 * n);
   if (tracksInternalWork()) {
     // The impact force's power F . v_E is internal work (between the robot and the object);
     // v_E = v_M + R'(theta12) (d2 + de) theta12' (as in pvtol::points).

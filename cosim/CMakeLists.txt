@@ -19,6 +19,7 @@ add_library(aerocosim_cosim
   run_identity.cpp
   transport.cpp
   bus.cpp
+  name_keeping_decode.cpp
   protocol_floor.cpp
   lockstep.cpp
   process_loop.cpp

@@ -17,6 +17,7 @@
 
 #include "aerocosim/resend_t.hpp"
 #include "cosim/message_history.h"
+#include "cosim/name_keeping_decode.h"
 #include "cosim/transport.h"
 
 #include <array>
@@ -368,7 +369,8 @@ class Inbox {
       }
       bool ok = false;
       try {
-        ok = messages[static_cast<std::size_t>(slot)]->decode(data, 0, static_cast<int>(size)) == static_cast<int>(size);
+        ok = decodeKeepingNames(*messages[static_cast<std::size_t>(slot)], data, static_cast<int>(size)) ==
+             static_cast<int>(size);
       } catch (const std::exception&) {  // an absurd array count: bad_alloc / length_error
       }
       if (ok) return slot;

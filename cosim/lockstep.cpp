@@ -53,7 +53,8 @@ LockstepParticipant::LockstepParticipant(BusRef bus, std::string name, Schedule 
     inbox_.onEvery([this, tick = tick_t{}](ChannelId id, const std::string&, const lcm::ReceiveBuffer* rbuf) mutable {
       onRawMessage(id, rbuf);
       if (id == tick_channel_) {
-        if (tick.decode(rbuf->data, 0, rbuf->data_size) < 0) throw LockstepError(name_ + ": cannot decode TICK");
+        if (decodeKeepingNames(tick, rbuf->data, static_cast<int>(rbuf->data_size)) < 0)
+          throw LockstepError(name_ + ": cannot decode TICK");
         onTickMessage(tick);
       }
     });

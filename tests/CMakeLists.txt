@@ -13,7 +13,8 @@ target_link_libraries(test_control PRIVATE aerocosim_control aerocosim_test_main
 target_compile_definitions(test_control PRIVATE AEROCOSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(test_control)
 
-add_executable(test_cosim cosim/test_scenario.cpp cosim/test_bus.cpp cosim/test_true_parameters.cpp)
+add_executable(test_cosim cosim/test_scenario.cpp cosim/test_bus.cpp cosim/test_true_parameters.cpp
+  cosim/test_name_keeping_decode.cpp)
 target_link_libraries(test_cosim PRIVATE aerocosim_test_main)
 target_compile_definitions(test_cosim PRIVATE AEROCOSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(test_cosim)

@@ -98,8 +98,10 @@ void LockstepParticipant::poll() {
     }
     return;
   }
-  if (!started_ && WallClock::now() - last_hello_ > kHelloInterval) sayHello();
+  // One reading of the clock per poll (the in-process loop polls every participant after
+  // every barrier: each reading is a vDSO call).
   const auto now = WallClock::now();
+  if (!started_ && now - last_hello_ > kHelloInterval) sayHello();
   if (now - last_repair_ > kRepairAfter) {
     if (has_pending_ && now - last_progress_ > kRepairAfter) {
       // A barrier we cannot reach: the messages after our last one never came.
@@ -117,7 +119,7 @@ void LockstepParticipant::poll() {
       last_repair_ = now;
     }
   }
-  if (secondsSince(last_progress_) > timeout_s_) {
+  if (std::chrono::duration<double>(now - last_progress_).count() > timeout_s_) {
     std::ostringstream msg;
     msg << name_ << ": ";
     if (has_pending_) {

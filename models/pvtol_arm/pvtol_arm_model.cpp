@@ -84,9 +84,14 @@ Eigen::Vector2d comAcceleration(const PvtolArmParams& p, const Eigen::VectorXd& 
 // The energies are evaluated every plant step (PLANT_STATE): no allocation here.
 double kineticEnergy(const PvtolArmParams& p, const Eigen::Ref<const Eigen::VectorXd>& q,
                      const Eigen::Ref<const Eigen::VectorXd>& qd) {
+  return kineticEnergy(p, anglesOf(q.data()), q, qd);
+}
+
+double kineticEnergy(const PvtolArmParams& p, const Angles<double>& an, const Eigen::Ref<const Eigen::VectorXd>& q,
+                     const Eigen::Ref<const Eigen::VectorXd>& qd) {
   Terms<double> t;
   const double u0[3] = {0.0, 0.0, 0.0};
-  computeTerms(p, q.data(), qd.data(), u0, t);
+  computeTerms(p, an, q.data(), qd.data(), u0, t);
   double twice = 0.0;
   for (int i = 0; i < p.nq(); ++i)
     for (int j = 0; j < p.nq(); ++j) twice += qd[i] * t.M[i][j] * qd[j];
@@ -94,8 +99,12 @@ double kineticEnergy(const PvtolArmParams& p, const Eigen::Ref<const Eigen::Vect
 }
 
 double potentialEnergy(const PvtolArmParams& p, const Eigen::Ref<const Eigen::VectorXd>& q) {
-  const Rotated<double> a = rotate(std::sin(q[2]), std::cos(q[2]), Eigen::Vector2d(-p.d1));
-  const Rotated<double> l = rotate(std::sin(q[3]), std::cos(q[3]), p.d2);
+  return potentialEnergy(p, anglesOf(q.data()), q);
+}
+
+double potentialEnergy(const PvtolArmParams& p, const Angles<double>& an, const Eigen::Ref<const Eigen::VectorXd>& q) {
+  const Rotated<double> a = rotate(an.s1, an.c1, Eigen::Vector2d(-p.d1));
+  const Rotated<double> l = rotate(an.s12, an.c12, p.d2);
   // -g sum m_i z_i with z_c1 = z_m + (R1 (-d1))_z, z_c2 = z_m + (R12 d2)_z, the motor at z_m.
   double v = -p.g * (p.ms() * q[1] + p.m1 * a.z + p.m2 * l.z);
   if (p.joint == JointType::Elastic) v += 0.5 * p.ke * (q[3] - q[4]) * (q[3] - q[4]);

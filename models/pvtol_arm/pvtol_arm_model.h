@@ -37,6 +37,11 @@ double kineticEnergy(const PvtolArmParams& p, const Eigen::Ref<const Eigen::Vect
                      const Eigen::Ref<const Eigen::VectorXd>& qd);
 /// Gravity (z = 0 reference, z down) plus spring energy.
 double potentialEnergy(const PvtolArmParams& p, const Eigen::Ref<const Eigen::VectorXd>& q);
+/// The same two at q whose angles are `an` (anglesOf(q)): the plant's truth message needs
+/// both and the input powers at every tick, from one sine and cosine per angle.
+double kineticEnergy(const PvtolArmParams& p, const Angles<double>& an, const Eigen::Ref<const Eigen::VectorXd>& q,
+                     const Eigen::Ref<const Eigen::VectorXd>& qd);
+double potentialEnergy(const PvtolArmParams& p, const Angles<double>& an, const Eigen::Ref<const Eigen::VectorXd>& q);
 double totalEnergy(const PvtolArmParams& p, const Eigen::Ref<const Eigen::VectorXd>& q,
                    const Eigen::Ref<const Eigen::VectorXd>& qd);
 

@@ -160,15 +160,16 @@ void PvtolPlantModel::fillState(const double* x, const double* u_applied, plant_
   m.v.assign(x + nq_, x + 2 * nq_);
   const Eigen::Map<const Eigen::VectorXd> q(x, nq_), qd(x + nq_, nq_);
   const PvtolArmParams& p = now();
-  m.kinetic_energy = pvtol::kineticEnergy(p, q, qd);
+  const pvtol::Angles<double> an = pvtol::anglesOf(x);  // one sincos per angle for the energies and powers
+  m.kinetic_energy = pvtol::kineticEnergy(p, an, q, qd);
   const bool elastic = p.joint == JointType::Elastic;
   const double deflection = elastic ? q[3] - q[4] : 0.0;
   const double spring_torque = elastic ? p.ke * deflection : 0.0;
   m.elastic_energy = 0.5 * spring_torque * deflection;
-  m.gravity_energy = pvtol::potentialEnergy(p, q) - m.elastic_energy;
+  m.gravity_energy = pvtol::potentialEnergy(p, an, q) - m.elastic_energy;
   m.energy = m.kinetic_energy + m.gravity_energy + m.elastic_energy;
   m.input_power.resize(3);
-  pvtol::inputPower(p, x, x + nq_, u_applied, m.input_power.data());
+  pvtol::inputPower(p, an.s1, an.c1, x + nq_, u_applied, m.input_power.data());
   m.work.assign(x + 2 * nq_, x + 2 * nq_ + 3);
   // No friction and the joint spring has its potential: only a grasp or a release does internal work.
   m.internal_work = tracksInternalWork() ? x[2 * nq_ + 3] : 0.0;

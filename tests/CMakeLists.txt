@@ -226,7 +226,8 @@ if(AEROCOSIM_PYTHON3)
 endif()
 
 # The runtime off the hot path (issue 10): no allocation per tick in steady state.
-add_executable(test_runtime runtime/test_steady_state_allocations.cpp runtime/test_direct_transport.cpp)
+add_executable(test_runtime runtime/test_steady_state_allocations.cpp runtime/test_direct_transport.cpp
+  runtime/test_direct_transport_checks.cpp)
 target_link_libraries(test_runtime PRIVATE aerocosim_plant aerocosim_sensors aerocosim_controller aerocosim_logger
   aerocosim_test_main)
 target_compile_definitions(test_runtime PRIVATE AEROCOSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -282,6 +282,8 @@ class Publisher {
 /// is declared by its package (registerChannel<Msg>).
 /// A typed message is decoded once, on arrival (that decode is its check), into a message kept
 /// by its subscription; held or gated, it waits decoded, and its handler gets that message.
+/// On the direct transport a raw listener's check of a message that a Publisher of this process
+/// encoded leaves out the decode, which cannot fail (DirectTransport::publishEncodedHere).
 class Inbox {
  public:
   explicit Inbox(BusRef bus) : bus_(bus), channel_(*bus), direct_(dynamic_cast<const DirectTransport*>(&*bus)) {}

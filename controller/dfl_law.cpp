@@ -2,8 +2,10 @@
 
 #include <Eigen/LU>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <iterator>
+#include <stdexcept>
 #include <type_traits>
 
 #include "controller/taylor_expansion.h"
@@ -145,12 +147,22 @@ void DflLaw::predictImpl(const DflState& x, const Eigen::Vector3d& ubar, const d
 
 DflState DflLaw::advanceIntegrators(const DflState& x, const Eigen::Vector3d& ubar, double s) const {
   DflState out = x;
+  // s^e and e! for every e the chains take, each computed once (per term, the same pow(s, 2)
+  // was called again for each chain and row: the same values).
+  int top = 0;
+  for (int j = 0; j < 3; ++j) top = std::max(top, structure_.integrators[j]);
+  if (top >= kMaxRelativeDegree) throw std::logic_error("DflLaw: an integrator chain longer than its relative degree");
+  std::array<double, kMaxRelativeDegree> pw{}, fact{};
+  for (int e = 0; e <= top; ++e) {
+    pw[e] = power(s, e);
+    fact[e] = factorial(e);
+  }
   for (int j = 0; j < 3; ++j) {  // the integrator chains are polynomials in s
     const int m = structure_.integrators[j];
     for (int i = 0; i < m; ++i) {
       double v = 0.0;
-      for (int l = i; l < m; ++l) v += x.u[j][l] * power(s, l - i) / factorial(l - i);
-      v += ubar[j] * power(s, m - i) / factorial(m - i);
+      for (int l = i; l < m; ++l) v += x.u[j][l] * pw[l - i] / fact[l - i];
+      v += ubar[j] * pw[m - i] / fact[m - i];
       out.u[j][i] = v;
     }
   }

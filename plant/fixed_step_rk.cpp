@@ -35,7 +35,7 @@ bool sumOfSize(const double* w, const int* terms, std::size_t n_terms, const dou
   return zero;
 }
 
-constexpr int kLargestFixedSize = 24;  // the PVTOL states are 11 to 14 long, the omni MAV's 20s
+constexpr int kLargestFixedSize = 24;  // the PVTOL states are 11 to 14 long (the omni MAV's 40: the general loop)
 
 template <std::size_t... I>
 constexpr std::array<FixedStepRk::Sum, sizeof...(I)> sumsOfSizes(std::index_sequence<I...>) {

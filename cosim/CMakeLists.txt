@@ -22,6 +22,7 @@ add_library(aerocosim_cosim
   subscription_table.cpp
   udpm_transport.cpp
   bus.cpp
+  name_keeping_decode.cpp
   protocol_floor.cpp
   lockstep.cpp
   process_loop.cpp

@@ -53,7 +53,8 @@ LockstepParticipant::LockstepParticipant(BusRef bus, std::string name, Schedule 
     inbox_.onEvery([this, tick = tick_t{}](ChannelId id, const std::string&, const lcm::ReceiveBuffer* rbuf) mutable {
       onRawMessage(id, rbuf);
       if (id == tick_channel_) {
-        if (tick.decode(rbuf->data, 0, rbuf->data_size) < 0) throw LockstepError(name_ + ": cannot decode TICK");
+        if (decodeKeepingNames(tick, rbuf->data, static_cast<int>(rbuf->data_size)) < 0)
+          throw LockstepError(name_ + ": cannot decode TICK");
         onTickMessage(tick);
       }
     });
@@ -97,8 +98,10 @@ void LockstepParticipant::poll() {
     }
     return;
   }
-  if (!started_ && WallClock::now() - last_hello_ > kHelloInterval) sayHello();
+  // One reading of the clock per poll (the in-process loop polls every participant after
+  // every barrier: each reading is a vDSO call).
   const auto now = WallClock::now();
+  if (!started_ && now - last_hello_ > kHelloInterval) sayHello();
   if (now - last_repair_ > kRepairAfter) {
     if (has_pending_ && now - last_progress_ > kRepairAfter) {
       // A barrier we cannot reach: the messages after our last one never came.
@@ -116,7 +119,7 @@ void LockstepParticipant::poll() {
       last_repair_ = now;
     }
   }
-  if (secondsSince(last_progress_) > timeout_s_) {
+  if (std::chrono::duration<double>(now - last_progress_).count() > timeout_s_) {
     std::ostringstream msg;
     msg << name_ << ": ";
     if (has_pending_) {
@@ -145,16 +148,22 @@ void LockstepParticipant::onTickMessage(const tick_t& tick) {
   started_ = true;
   last_progress_ = WallClock::now();
   if (!tick.final_tick && !schedule_.at(tick.header.tick)) return;
-  pending_ = tick;  // a copy that reuses pending_'s strings and arrays
-  resolvePendingChannels();
+  // A copy whose names (the usual tick lists the same channels as the last) are assigned and
+  // resolved only when they changed.
+  pending_.header = tick.header;
+  pending_.final_tick = tick.final_tick;
+  pending_.n_channels = tick.n_channels;
+  pending_.last_seq = tick.last_seq;
+  if (pending_.channel != tick.channel) {
+    pending_.channel = tick.channel;
+    resolvePendingChannels();
+  }
   has_pending_ = true;  // acted on after this message (afterEach); in real time at the next poll()
 }
 
 void LockstepParticipant::resolvePendingChannels() {
-  if (pending_.channel == pending_names_) return;  // the usual case: the same channels as the last tick
-  pending_names_ = pending_.channel;
   pending_ids_.clear();
-  for (const auto& ch : pending_names_) pending_ids_.push_back(inbox_.bus().channelId(ch));
+  for (const auto& ch : pending_.channel) pending_ids_.push_back(inbox_.bus().channelId(ch));
 }
 
 int LockstepParticipant::missingInput() const {

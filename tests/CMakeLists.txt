@@ -13,7 +13,8 @@ target_link_libraries(test_control PRIVATE aerocosim_control aerocosim_test_main
 target_compile_definitions(test_control PRIVATE AEROCOSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(test_control)
 
-add_executable(test_cosim cosim/test_scenario.cpp cosim/test_bus.cpp cosim/test_true_parameters.cpp)
+add_executable(test_cosim cosim/test_scenario.cpp cosim/test_bus.cpp cosim/test_true_parameters.cpp
+  cosim/test_name_keeping_decode.cpp)
 target_link_libraries(test_cosim PRIVATE aerocosim_test_main)
 target_compile_definitions(test_cosim PRIVATE AEROCOSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(test_cosim)
@@ -231,7 +232,8 @@ if(AEROCOSIM_PYTHON3)
 endif()
 
 # The runtime off the hot path (issue 10): no allocation per tick in steady state.
-add_executable(test_runtime runtime/test_steady_state_allocations.cpp runtime/test_direct_transport.cpp)
+add_executable(test_runtime runtime/test_steady_state_allocations.cpp runtime/test_direct_transport.cpp
+  runtime/test_direct_transport_checks.cpp)
 target_link_libraries(test_runtime PRIVATE aerocosim_plant aerocosim_sensors aerocosim_controller aerocosim_logger
   aerocosim_test_main)
 target_compile_definitions(test_runtime PRIVATE AEROCOSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

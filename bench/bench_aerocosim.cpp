@@ -13,7 +13,7 @@
 #include "aerocosim/plant_state_t.hpp"
 #include "aerocosim/tick_t.hpp"
 #include "cosim/bus.h"
-#include "cosim/transport.h"
+#include "cosim/direct_transport.h"
 
 namespace {
 

@@ -18,6 +18,7 @@ add_library(aerocosim_cosim
   channels.cpp
   run_identity.cpp
   transport.cpp
+  direct_transport.cpp
   lcm_channel_filter.cpp
   subscription_table.cpp
   udpm_transport.cpp

@@ -18,6 +18,7 @@
 #include "aerocosim/resend_t.hpp"
 #include "cosim/message_history.h"
 #include "cosim/name_keeping_decode.h"
+#include "cosim/direct_transport.h"
 #include "cosim/transport.h"
 
 #include <array>

@@ -1,14 +1,11 @@
 #pragma once
 /// @file
-/// What the bus (cosim/bus.h) sends and receives through: raw bytes on named channels. Two
-/// implementations behind one seam:
+/// What the bus (cosim/bus.h) sends and receives through: raw bytes on named channels, behind
+/// one seam:
 ///  - LcmTransport: an lcm::LCM (memq:// or file:// for tests, udpm:// by liblcm's own provider);
 ///    between processes the runtime speaks udpm itself (cosim/udpm_transport.h);
-///  - DirectTransport: every component of a run in one process. A publish copies the encoded
-///    bytes into a queue (buffers reused, no allocation in steady state) and handle() hands
-///    them to the subscribers by function call: no pipe, no wake-up, no syscall per message.
-///    Delivery order is memq's (one FIFO queue, subscribers in subscription order), so the
-///    payloads of a run are the same on both.
+///  - DirectTransport (cosim/direct_transport.h): every component of a run in one process, by
+///    function call.
 /// Channels are interned: a name is resolved to a ChannelId once, and the hot paths (publish,
 /// dispatch, sequence tracking) index arrays by id instead of searching maps of names.
 
@@ -17,7 +14,6 @@
 #include <cstddef>
 #include <cstdint>
 #include <memory>
-#include <regex>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -97,55 +93,6 @@ class LcmTransport final : public Transport {
   lcm::LCM& lcm_;
   std::vector<std::unique_ptr<Sub>> subs_;
   int64_t refused_new_channels_ = 0;
-};
-
-/// All components in one process (see the file note). Not thread-safe: one thread drives it.
-class DirectTransport final : public Transport {
- public:
-  DirectTransport() = default;
-  bool publish(ChannelId channel, const void* data, std::size_t size) override;
-  /// The same for bytes that an lcm-gen encode of this process just produced (Publisher): they
-  /// decode exactly as the type their fingerprint names, so a subscriber that only checks them
-  /// (a raw listener: the logger) may skip its check's decode (dispatchingEncodedHere()).
-  bool publishEncodedHere(ChannelId channel, const void* data, std::size_t size) {
-    publish(channel, data, size);
-    ring_[(head_ + count_ - 1) % ring_.size()].encoded_here = true;
-    return true;
-  }
-  /// During a dispatch: whether the message was published by publishEncodedHere().
-  bool dispatchingEncodedHere() const { return dispatching_encoded_here_; }
-  int subscribe(ChannelId channel, Handler handler, void* context) override;
-  int subscribePattern(const std::string& regex, Handler handler, void* context) override;
-  void unsubscribe(int handle) override;
-  /// Dispatches the oldest waiting message (as memq's handle does): 1, or 0 if none waits.
-  int handleTimeout(int timeout_ms) override;
-  /// Messages published so far (for benchmarks: messages per sim second).
-  int64_t published() const { return published_; }
-
- private:
-  struct Sub {
-    Handler handler = nullptr;
-    void* context = nullptr;
-    bool active = false;
-    bool pattern = false;
-    std::regex regex;
-    ChannelId channel = -1;
-  };
-  struct Slot {
-    ChannelId channel = -1;
-    std::vector<char> bytes;  ///< capacity kept between uses
-    std::size_t size = 0;
-    bool encoded_here = false;
-  };
-  void onNewChannel(ChannelId id) override;
-  bool matches(const Sub& s, ChannelId id) const;
-
-  std::vector<Sub> subs_;
-  std::vector<std::vector<int>> by_channel_;  ///< channel id -> subscriptions, in subscription order
-  std::vector<Slot> ring_;                    ///< queue [head_, head_ + count_) modulo size
-  std::size_t head_ = 0, count_ = 0;
-  int64_t published_ = 0;
-  bool dispatching_encoded_here_ = false;
 };
 
 }  // namespace aerocosim

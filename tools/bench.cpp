@@ -21,7 +21,7 @@
 #include "controller/controller_component.h"
 #include "cosim/channels.h"
 #include "cosim/run_identity.h"
-#include "cosim/transport.h"
+#include "cosim/direct_transport.h"
 #include "plant/ode_integrator.h"
 #include "sensors/sensor_component.h"
 #include "tools/launcher.h"

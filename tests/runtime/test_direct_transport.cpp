@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "cosim/transport.h"
+#include "cosim/direct_transport.h"
 
 namespace aerocosim {
 namespace {

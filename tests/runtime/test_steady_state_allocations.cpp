@@ -17,7 +17,7 @@
 #include "controller/controller_component.h"
 #include "cosim/process_loop.h"
 #include "cosim/scenario.h"
-#include "cosim/transport.h"
+#include "cosim/direct_transport.h"
 #include "logger/log_writer.h"
 #include "logger/logger_component.h"
 #include "plant/plant_component.h"

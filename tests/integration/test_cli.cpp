@@ -320,13 +320,23 @@ TEST(Cli, UsageErrorsExitTwoWithAHint) {
       {"sweep rc_tracking --vary seed=1,2 --out /nonexistent/x --no-progres", "(did you mean '--no-progress'?)"},
       {"info", "dir is required"},
       {"run rc_tracking --pace nan", "--pace"},
+      {"run rc_tracking --lcm-url udpm://10.1.2.3:7667 --out /tmp/aerocosim-bad-url-run",
+       "'10.1.2.3' is not a multicast IPv4 address"},
+      {"run rc_tracking --lcm-url 'udpm://239.255.76.67:7667?ttl=0&rcvbuf=9' --out /tmp/aerocosim-bad-url-run",
+       "unknown option 'rcvbuf'"},
+      {"AEROCOSIM_SPIN_US=soon run rc_tracking --out /tmp/aerocosim-bad-url-run", "AEROCOSIM_SPIN_US='soon'"},
       {"", "A subcommand is required"},
   };
   for (const auto& c : cases) {
-    const CommandResult r = runCommand(aerocosim() + " " + c.args);
+    // "VAR=value args": the variable in the command's environment.
+    const bool env = c.args.rfind("AEROCOSIM_", 0) == 0;
+    const std::string cmd = env ? c.args.substr(0, c.args.find(' ')) + " " + aerocosim() + c.args.substr(c.args.find(' '))
+                                : aerocosim() + " " + c.args;
+    const CommandResult r = runCommand(cmd);
     EXPECT_EQ(r.exit_code, 2) << c.args << ": " << r.output;
     EXPECT_NE(r.output.find(c.hint), std::string::npos) << c.args << ": " << r.output;
   }
+  EXPECT_NE(runCommand("test -e /tmp/aerocosim-bad-url-run").exit_code, 0) << "a refused bus wrote a run directory";
   for (const std::string cmd : {"info", "scenarios", "run", "sweep", "export", "report"}) {
     const CommandResult help = runCommand(aerocosim() + " " + cmd + " --help");
     EXPECT_EQ(help.exit_code, 0) << help.output;

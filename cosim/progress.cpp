@@ -100,7 +100,12 @@ void heartbeat() {
 
 void stallIfInjected(const std::string& component, int64_t tick) {
   const Stall& s = injectedStall();
-  if (s.tick != tick || s.component != component) return;
+  // Once, at the first tick the component acts at from the given one on: in lockstep that is
+  // the tick itself; in real time a participant that fell behind skips ticks, and a stall that
+  // waited for an exact one could silently never happen.
+  static bool fired = false;
+  if (fired || tick < s.tick || s.tick < 0 || s.component != component) return;
+  fired = true;
   if (s.seconds < 0.0) {
     std::fprintf(stderr, "%s: AEROCOSIM_TEST_STALL: busy-looping for ever at tick %lld\n", component.c_str(),
                  static_cast<long long>(tick));

@@ -9,13 +9,13 @@ ChannelId Transport::channelId(const std::string& name) {
   const auto it = ids_.find(name);
   if (it != ids_.end()) return it->second;
   const auto id = static_cast<ChannelId>(names_.size());
-  names_.push_back(name);
-  ids_.emplace(name, id);
+  names_.push_back(std::make_unique<const std::string>(name));
+  ids_.emplace(std::string_view(*names_.back()), id);
   onNewChannel(id);
   return id;
 }
 
-ChannelId Transport::findChannel(const std::string& name) const {
+ChannelId Transport::findChannel(std::string_view name) const {
   const auto it = ids_.find(name);
   return it == ids_.end() ? -1 : it->second;
 }

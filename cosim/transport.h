@@ -15,6 +15,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <string_view>
 #include <unordered_map>
 #include <vector>
 
@@ -34,9 +35,9 @@ class Transport {
 
   /// The id of a channel name on this transport (interned on first use; ids are dense from 0).
   ChannelId channelId(const std::string& name);
-  /// The id if the name is interned already, else -1.
-  ChannelId findChannel(const std::string& name) const;
-  const std::string& channelName(ChannelId id) const { return names_[static_cast<std::size_t>(id)]; }
+  /// The id if the name is interned already, else -1 (a view: the bytes of a datagram will do).
+  ChannelId findChannel(std::string_view name) const;
+  const std::string& channelName(ChannelId id) const { return *names_[static_cast<std::size_t>(id)]; }
   std::size_t channelCount() const { return names_.size(); }
 
   /// Sends bytes on a channel; false if the system refused (the caller counts and retries).
@@ -57,8 +58,8 @@ class Transport {
   virtual void onNewChannel(ChannelId) {}
 
  private:
-  std::vector<std::string> names_;
-  std::unordered_map<std::string, ChannelId> ids_;
+  std::vector<std::unique_ptr<const std::string>> names_;  ///< each name in place for good...
+  std::unordered_map<std::string_view, ChannelId> ids_;    ///< ...so these views of them stay valid
 };
 
 /// Over an lcm::LCM (not owned).

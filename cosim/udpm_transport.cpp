@@ -169,6 +169,12 @@ UdpmTransport::UdpmTransport(const std::string& url, int spin_us) : spin_us_(std
   msgs_.resize(kBatch);
   iovs_.resize(kBatch);
   froms_.resize(kBatch);
+  for (std::size_t k = 0; k < static_cast<std::size_t>(kBatch); ++k) {  // where each datagram of a batch goes
+    iovs_[k] = {buffers_.data() + k * kDatagramMax, kDatagramMax};
+    msgs_[k].msg_hdr.msg_iov = &iovs_[k];
+    msgs_[k].msg_hdr.msg_iovlen = 1;
+    msgs_[k].msg_hdr.msg_name = &froms_[k];
+  }
   reassembly_.resize(kReassemblySlots);
   installFilter();
 }
@@ -223,12 +229,6 @@ bool UdpmTransport::publish(ChannelId channel, const void* data, std::size_t siz
 
 // ------------------------------------------------------------------ subscriptions
 
-void UdpmTransport::onNewChannel(ChannelId id) {
-  table_.onNewChannel(*this, id);
-  stable_names_.push_back(channelName(id));
-  ids_by_view_.emplace(std::string_view(stable_names_.back()), id);
-}
-
 int UdpmTransport::subscribe(ChannelId channel, Handler handler, void* context) {
   const int handle = table_.add(*this, channel, handler, context);
   installFilter();
@@ -277,8 +277,8 @@ void UdpmTransport::installFilter() {
 // ------------------------------------------------------------------ receiving
 
 ChannelId UdpmTransport::routeOf(std::string_view channel) {
-  const auto it = ids_by_view_.find(channel);
-  if (it != ids_by_view_.end()) return it->second;
+  const ChannelId known = findChannel(channel);
+  if (known >= 0) return known;
   // A name we never saw: worth interning only if a pattern wants it (the kernel filter lets
   // through names no exact subscription has only for patterns, or when it is off).
   const std::string name(channel);
@@ -371,15 +371,7 @@ bool UdpmTransport::deliver(int i) {
 }
 
 bool UdpmTransport::receiveBatch() {
-  for (int i = 0; i < kBatch; ++i) {
-    const auto k = static_cast<std::size_t>(i);
-    iovs_[k] = {buffers_.data() + k * kDatagramMax, kDatagramMax};
-    msgs_[k] = mmsghdr{};
-    msgs_[k].msg_hdr.msg_iov = &iovs_[k];
-    msgs_[k].msg_hdr.msg_iovlen = 1;
-    msgs_[k].msg_hdr.msg_name = &froms_[k];
-    msgs_[k].msg_hdr.msg_namelen = sizeof(sockaddr_in);
-  }
+  for (auto& m : msgs_) m.msg_hdr.msg_namelen = sizeof(sockaddr_in);  // the kernel shortens it
   batch_next_ = batch_size_ = 0;
   for (;;) {
     const int got = recvmmsg(fd_, msgs_.data(), kBatch, MSG_DONTWAIT, nullptr);

@@ -19,10 +19,8 @@
 
 #include <cstddef>
 #include <cstdint>
-#include <deque>
 #include <string>
 #include <string_view>
-#include <unordered_map>
 #include <vector>
 
 #include "cosim/subscription_table.h"
@@ -86,7 +84,7 @@ class UdpmTransport final : public Transport {
   static constexpr int kBatch = 16;
   static constexpr std::size_t kDatagramMax = 65536;
 
-  void onNewChannel(ChannelId id) override;
+  void onNewChannel(ChannelId id) override { table_.onNewChannel(*this, id); }
   void installFilter();
   /// Takes what waits in the socket (without blocking) into the batch; false on a socket error.
   bool receiveBatch();
@@ -104,8 +102,6 @@ class UdpmTransport final : public Transport {
   bool filter_active_ = false;
 
   SubscriptionTable table_;
-  std::deque<std::string> stable_names_;     ///< the interned names, where the views below point
-  std::unordered_map<std::string_view, ChannelId> ids_by_view_;
 
   std::vector<char> buffers_;  ///< kBatch datagrams of kDatagramMax bytes
   std::vector<mmsghdr> msgs_;

@@ -68,6 +68,7 @@ gtest_discover_tests(test_bus_hostile)
 # And the runtime's own udpm transport against liblcm's: the wire both ways, the kernel filter.
 add_executable(test_bus_udpm integration/test_bus_udpm.cpp integration/test_udpm_transport.cpp)
 target_link_libraries(test_bus_udpm PRIVATE aerocosim_cosim GTest::gtest_main)
+target_include_directories(test_bus_udpm PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 add_test(NAME Bus.UdpmSurvivesGarbageAndFailingHandlers
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/bus_udpm_in_netns.sh $<TARGET_FILE:test_bus_udpm>)
 set_tests_properties(Bus.UdpmSurvivesGarbageAndFailingHandlers PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 60

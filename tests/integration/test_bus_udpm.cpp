@@ -11,11 +11,6 @@
 // over udpm and then do exactly that: handle on, and destroy the LCM with datagrams queued.
 #include <gtest/gtest.h>
 
-#include <arpa/inet.h>
-#include <netinet/in.h>
-#include <sys/socket.h>
-#include <unistd.h>
-
 #include <chrono>
 #include <cstdlib>
 #include <string>
@@ -23,6 +18,7 @@
 
 #include "aerocosim/event_t.hpp"
 #include "cosim/bus.h"
+#include "integration/raw_datagram.h"
 
 namespace aerocosim {
 namespace {
@@ -37,21 +33,7 @@ void pump(lcm::LCM& lcm, int ms) {
   while (std::chrono::steady_clock::now() < end) lcm.handleTimeout(5);
 }
 
-/// A raw datagram to the URL's group and port, as any program on the host can send.
-void sendRaw(const std::string& bytes) {
-  const int fd = socket(AF_INET, SOCK_DGRAM, 0);
-  unsigned char ttl = 0;
-  setsockopt(fd, IPPROTO_IP, IP_MULTICAST_TTL, &ttl, sizeof(ttl));
-  // The group and port of url(): udpm://GROUP:PORT?...
-  const std::string u = url();
-  const auto colon = u.find(':', 7), query = u.find('?');
-  sockaddr_in dest{};
-  dest.sin_family = AF_INET;
-  dest.sin_port = htons(static_cast<uint16_t>(std::stoi(u.substr(colon + 1, query - colon - 1))));
-  inet_aton(u.substr(7, colon - 7).c_str(), &dest.sin_addr);
-  sendto(fd, bytes.data(), bytes.size(), 0, reinterpret_cast<const sockaddr*>(&dest), sizeof(dest));
-  close(fd);
-}
+void sendRaw(const std::string& bytes) { sendRawDatagram(url(), bytes); }
 
 TEST(BusUdpm, GarbageAndAFailingHandlerNeitherThrowThroughLcmNorAbortIt) {
   const auto t0 = std::chrono::steady_clock::now();

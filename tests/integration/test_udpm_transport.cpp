@@ -6,8 +6,6 @@
 
 #include <arpa/inet.h>
 #include <netinet/in.h>
-#include <sys/socket.h>
-#include <unistd.h>
 
 #include <chrono>
 #include <cstdlib>
@@ -19,6 +17,7 @@
 
 #include "aerocosim/event_t.hpp"
 #include "cosim/bus.h"
+#include "integration/raw_datagram.h"
 #include "cosim/udpm_transport.h"
 
 namespace aerocosim {
@@ -61,19 +60,7 @@ std::string randomBytes(std::size_t n, unsigned seed) {
   return s;
 }
 
-/// A raw datagram to the URL's group and port, as any program on the host can send.
-void sendRaw(const std::string& bytes) {
-  const UdpmAddress a = parseUdpmUrl(url());
-  const int fd = socket(AF_INET, SOCK_DGRAM, 0);
-  unsigned char ttl = 0;
-  setsockopt(fd, IPPROTO_IP, IP_MULTICAST_TTL, &ttl, sizeof(ttl));
-  sockaddr_in dest{};
-  dest.sin_family = AF_INET;
-  dest.sin_port = htons(a.port);
-  dest.sin_addr = a.group;
-  sendto(fd, bytes.data(), bytes.size(), 0, reinterpret_cast<const sockaddr*>(&dest), sizeof(dest));
-  close(fd);
-}
+void sendRaw(const std::string& bytes) { sendRawDatagram(url(), bytes); }
 
 const std::vector<std::size_t> kSizes = {0, 1, 100, 1400, 3000, 65499 - 10, 65499 - 9, 70000, 200000};
 

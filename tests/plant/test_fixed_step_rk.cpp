@@ -19,6 +19,7 @@
 #include "models/pvtol_arm/pvtol_arm_model.h"
 #include "plant/fixed_step_rk.h"
 #include "plant/ode_integrator.h"
+#include "tests/plant/integrate_on_a_grid.h"
 
 namespace aerocosim {
 namespace {
@@ -198,16 +199,7 @@ TEST(FixedStepRk, SignedZerosAreArkodes) {
 }
 
 std::vector<Eigen::VectorXd> integrate(Arm& arm, const std::string& method, double T, double step) {
-  Eigen::VectorXd x = initialState(arm.p.nq());
-  OdeIntegrator dut(static_cast<int>(x.size()), &Arm::rhs, &arm, method, step, 1e-13, 1e-13);
-  dut.reset(0.0, x.data());
-  std::vector<Eigen::VectorXd> out{x};
-  const int steps = static_cast<int>(std::lround(T / step));
-  for (int k = 1; k <= steps; ++k) {
-    dut.advanceTo(k * step, x.data());
-    out.push_back(x);
-  }
-  return out;
+  return integrateOnAGrid(arm, initialState(arm.p.nq()), method, T, step, 1e-13);
 }
 
 // ARKODE 5.4's last-stage reuse in erk8: a step that follows a step starts from the previous

@@ -6,6 +6,7 @@
 
 #include "models/pvtol_arm/pvtol_arm_model.h"
 #include "plant/ode_integrator.h"
+#include "tests/plant/integrate_on_a_grid.h"
 
 namespace aerocosim {
 namespace {
@@ -38,17 +39,7 @@ Eigen::VectorXd initialState(const PvtolArmParams& p) {
 }
 
 std::vector<Eigen::VectorXd> integrate(FreeFlight& sys, const std::string& method, double T, double step) {
-  const Eigen::VectorXd x0 = initialState(sys.p);
-  Eigen::VectorXd x = x0;
-  OdeIntegrator dut(static_cast<int>(x.size()), &FreeFlight::rhs, &sys, method, step, 1e-12, 1e-12);
-  dut.reset(0.0, x.data());
-  std::vector<Eigen::VectorXd> out{x0};
-  const int steps = static_cast<int>(std::lround(T / step));
-  for (int k = 1; k <= steps; ++k) {
-    dut.advanceTo(k * step, x.data());
-    out.push_back(x);
-  }
-  return out;
+  return integrateOnAGrid(sys, initialState(sys.p), method, T, step, 1e-12);
 }
 
 class FreeFlightTest : public ::testing::TestWithParam<PvtolCase> {};

@@ -44,8 +44,10 @@ find_program(LCM_GEN lcm-gen REQUIRED)
 include(GNUInstallDirs)
 enable_testing()
 
-# Dependencies point down: tools -> components -> vehicles -> cosim -> lcmtypes; models depend on
-# Eigen only; the pure control math (controller/, aerocosim_control) sits beside models.
+# Dependencies point down: tools -> components (plant/, sensors/, controller/, logger/) ->
+# vehicles/ -> cosim/ -> lcmtypes/; integrators/ serve the plant; the control laws (controller/)
+# sit on models/, which depend on Eigen only (docs/architecture.md).
+include(cmake/vehicles.cmake)
 add_subdirectory(lcmtypes)
 add_subdirectory(python)
 if(AEROCOSIM_SANITIZE AND AEROCOSIM_SANITIZE_REUSE)
@@ -67,9 +69,11 @@ if(AEROCOSIM_SANITIZE AND AEROCOSIM_SANITIZE_REUSE)
   aerocosim_prebuilt(aerocosim_models models/libaerocosim_models.a Eigen3::Eigen)
   add_subdirectory(cosim)
   aerocosim_prebuilt(aerocosim_control controller/libaerocosim_control.a aerocosim_models)
-  aerocosim_prebuilt(aerocosim_omni_control controller/libaerocosim_omni_control.a aerocosim_models)
-  aerocosim_prebuilt(aerocosim_vehicles vehicles/libaerocosim_vehicles.a
-                     aerocosim_cosim aerocosim_control aerocosim_omni_control aerocosim_models)
+  aerocosim_prebuilt(aerocosim_vehicles vehicles/libaerocosim_vehicles.a aerocosim_cosim aerocosim_control aerocosim_models)
+  # The vehicles' folders still add what takes outside input (a planner's plan files), built
+  # instrumented; the packages themselves are the prebuilt library.
+  set(AEROCOSIM_PREBUILT_VEHICLES ON)
+  add_subdirectory(vehicles)
   # The controller host (controller/CMakeLists.txt, without the laws it would build again).
   add_library(aerocosim_controller controller/controller_component.cpp)
   target_link_libraries(aerocosim_controller PUBLIC aerocosim_vehicles)
@@ -81,7 +85,7 @@ else()
   add_subdirectory(controller)
   add_subdirectory(vehicles)
 endif()
-add_subdirectory(planner)
+add_subdirectory(integrators)
 add_subdirectory(plant)
 add_subdirectory(sensors)
 add_subdirectory(logger)

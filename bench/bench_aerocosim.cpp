@@ -5,11 +5,11 @@
 #include <cstdio>
 #include <string>
 
-#include "controller/dfl_law.h"
-#include "controller/omni/omni_dfl_controller.h"
-#include "models/omni_mav/omni_mav_model.h"
-#include "models/pvtol_arm/pvtol_arm_model.h"
-#include "plant/ode_integrator.h"
+#include "controller/pvtol_arm/dfl_law.h"
+#include "controller/omni_mav/dfl_controller.h"
+#include "models/omni_mav/model.h"
+#include "models/pvtol_arm/model.h"
+#include "integrators/ode_integrator.h"
 #include "aerocosim/plant_state_t.hpp"
 #include "aerocosim/tick_t.hpp"
 #include "cosim/bus.h"
@@ -33,24 +33,24 @@ volatile double g_sink = 0.0;  // keeps the optimizer from removing the work
 int main() {
   using namespace aerocosim;
   std::printf("%-56s %12s\n", "benchmark", "per call");
-  for (PvtolCase c : {PvtolCase::RC, PvtolCase::EG}) {
-    const PvtolArmParams p = nominalParams(c);
+  for (pvtol_arm::Case c : {pvtol_arm::Case::RC, pvtol_arm::Case::EG}) {
+    const pvtol_arm::Params p = nominalParams(c);
     double q[5] = {0.1, -1, 0.2, 0.3, 0.25}, qd[5] = {0.5, 0, 1, -2, 0.4}, u[3] = {15, 0.1, 0.4}, qdd[5];
     const double ns = nanosecondsPerCall([&](int i) {
       q[0] = 1e-9 * i;
-      pvtol::forwardDynamics(p, q, qd, u, qdd);
+      pvtol_arm::forwardDynamics(p, q, qd, u, qdd);
       g_sink = g_sink + qdd[2];
     }, 2000000);
     std::printf("%-56s %9.1f ns\n", ("model forwardDynamics, case " + caseName(c)).c_str(), ns);
   }
   {
     struct Sys {
-      PvtolArmParams p = nominalParams(PvtolCase::RC);
+      pvtol_arm::Params p = nominalParams(pvtol_arm::Case::RC);
       double u[3] = {14.7, 0.0, 0.6};
       static void rhs(double, const double* x, double* xdot, void* self) {
         auto* s = static_cast<Sys*>(self);
         for (int i = 0; i < 4; ++i) xdot[i] = x[4 + i];
-        pvtol::forwardDynamics(s->p, x, x + 4, s->u, xdot + 4);
+        pvtol_arm::forwardDynamics(s->p, x, x + 4, s->u, xdot + 4);
       }
     } sys;
     for (const char* method : {"erk8", "erk4", "rk6", "cvode"}) {
@@ -67,18 +67,18 @@ int main() {
                   integ.rhsEvaluations() / steps);
     }
   }
-  // The laws as the controller runs them, and (full order) as they ran before issue 10: the
-  // same results to the bit (tests/controller/test_dfl_law.cpp).
+  // The laws as the controller runs them, and (full order) as they ran before the fast paths: the
+  // same results to the bit (tests/controller/pvtol_arm/test_dfl_law.cpp).
   for (bool full_order : {false, true}) {
-    for (PvtolCase c : {PvtolCase::RC, PvtolCase::EC, PvtolCase::RG, PvtolCase::EG}) {
+    for (pvtol_arm::Case c : {pvtol_arm::Case::RC, pvtol_arm::Case::EC, pvtol_arm::Case::RG, pvtol_arm::Case::EG}) {
       const std::array<ChannelGains, 3> gains{ChannelGains{3.0, true}, ChannelGains{3.0, true}, ChannelGains{6.0, true}};
-      DflLaw law(c, nominalParams(c), gains);
+      pvtol_arm::DflLaw law(c, nominalParams(c), gains);
       law.useFullOrderExpansion(full_order);
-      FlatOutputReference ref;
+      pvtol_arm::FlatOutputReference ref;
       ref.d[0] = {0.0, -1.0, 0.0};
-      const DflState x = law.hover(Eigen::Vector3d(0.0, -1.0, 0.1));
+      const pvtol_arm::DflState x = law.hover(Eigen::Vector3d(0.0, -1.0, 0.1));
       const double ns = nanosecondsPerCall([&](int i) {
-        const DflState mid = law.predict(x, Eigen::Vector3d::Zero(), 2e-3 + 1e-12 * i);
+        const pvtol_arm::DflState mid = law.predict(x, Eigen::Vector3d::Zero(), 2e-3 + 1e-12 * i);
         const auto r = law.compute(mid, ref, Eigen::Vector3d::Zero());
         g_sink = g_sink + r.ubar[0];
       }, 20000);
@@ -88,33 +88,33 @@ int main() {
     }
   }
   // The omni MAV: both dynamics methods, and one evaluation of the DFL + backstepping law.
-  for (omni::OmniDesign d : {omni::OmniDesign::PJD1, omni::OmniDesign::PJD2}) {
-    const omni::OmniMavParams P = omni::nominalOmniParams(d);
-    omni::State s;
-    s.R = omni::rotationFromRpy<double>(0.2, -0.3, 0.4);
+  for (omni_mav::Design d : {omni_mav::Design::PJD1, omni_mav::Design::PJD2}) {
+    const omni_mav::Params P = omni_mav::nominalOmniParams(d);
+    omni_mav::State s;
+    s.R = omni_mav::rotationFromRpy<double>(0.2, -0.3, 0.4);
     s.qt.setConstant(0.1);
     s.qtd.setConstant(0.2);
     s.w << 0.1, -0.2, 0.3;
-    omni::Input u;
+    omni_mav::Input u;
     u.f.setConstant(P.fbar());
-    for (auto method : {omni::DynamicsMethod::ArticulatedBody, omni::DynamicsMethod::MassMatrix}) {
+    for (auto method : {omni_mav::DynamicsMethod::ArticulatedBody, omni_mav::DynamicsMethod::MassMatrix}) {
       const double ns = nanosecondsPerCall([&](int i) {
         s.qt[0] = 0.1 + 1e-9 * i;
-        g_sink = g_sink + omni::accelerations(P, s, u, method).p_dd[0];
+        g_sink = g_sink + omni_mav::accelerations(P, s, u, method).p_dd[0];
       }, 200000);
       std::printf("%-56s %9.2f us\n",
-                  ("omni " + omni::designName(d) + " accelerations, " +
-                   (method == omni::DynamicsMethod::ArticulatedBody ? "ABA (22)-(26)" : "mass matrix (3)")).c_str(),
+                  ("omni " + omni_mav::designName(d) + " accelerations, " +
+                   (method == omni_mav::DynamicsMethod::ArticulatedBody ? "ABA (22)-(26)" : "mass matrix (3)")).c_str(),
                   ns / 1000.0);
     }
-    const omni::OmniDflController law(P);
-    omni::OmniSetpoint sp;
+    const omni_mav::DflController law(P);
+    omni_mav::Setpoint sp;
     sp.p << 0, 1, 0;
     const double ns = nanosecondsPerCall([&](int i) {
       s.qt[0] = 0.1 + 1e-9 * i;
-      g_sink = g_sink + law.compute(s, u.f, sp, omni::Vector6d::Zero()).f_dot[0];
+      g_sink = g_sink + law.compute(s, u.f, sp, omni_mav::Vector6d::Zero()).f_dot[0];
     }, 5000);
-    std::printf("%-56s %9.2f us\n", ("omni " + omni::designName(d) + " DFL + backstepping law").c_str(), ns / 1000.0);
+    std::printf("%-56s %9.2f us\n", ("omni " + omni_mav::designName(d) + " DFL + backstepping law").c_str(), ns / 1000.0);
   }
   // The runtime: encode / decode of the two messages of every tick, and one message through
   // the in-process bus (Publisher -> DirectTransport -> Inbox: encode, copy, decode, seq check).

@@ -30,9 +30,11 @@ add_library(aerocosim_cosim
   realtime.cpp
   progress.cpp
   vehicle_registry.cpp
+  vehicle_commands.cpp
+  output_file.cpp
   process_main.cpp
   provenance.cpp
   verbosity.cpp)
 target_include_directories(aerocosim_cosim PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(aerocosim_cosim PUBLIC aerocosim_build_info aerocosim_lcmtypes aerocosim_models yaml-cpp CLI11::CLI11 nlohmann_json::nlohmann_json
+target_link_libraries(aerocosim_cosim PUBLIC aerocosim_build_info aerocosim_lcmtypes yaml-cpp Eigen3::Eigen CLI11::CLI11 nlohmann_json::nlohmann_json
   PRIVATE spdlog::spdlog)

@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// The lockstep tick protocol (DESIGN.md, execution mode 1). The plant is the time master:
+/// The lockstep tick protocol (docs/lockstep.md; docs/architecture.md, execution modes). The plant is the time master:
 ///  1. before tick 0 every participant repeats hello_t (its schedule) until the first tick;
 ///  2. at a barrier tick k the master publishes tick_t with, per channel, the last sequence
 ///     number published so far (what it published itself, and what participants reported);

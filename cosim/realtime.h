@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// Real-time mode (DESIGN.md, execution mode 2; docs/realtime.md): the plant paces its ticks
+/// Real-time mode (docs/realtime.md; docs/architecture.md, execution modes): the plant paces its ticks
 /// to the wall clock, at `speed` times real time, and the other components run free (no
 /// barrier, no done_t): they act when the plant's TICK of one of their ticks arrives, on the
 /// newest inputs they have. The plant applies the newest command that has arrived when its tick

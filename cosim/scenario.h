@@ -21,7 +21,7 @@ struct Rates {
 };
 
 struct IntegratorConfig {
-  std::string method = "erk8";  ///< fixed step: "erk8" (Fehlberg 13-7-8), "erk4" (Zonneveld 5-3-4 = classical RK4), "rk6" (Butcher 7-stage); or "cvode" (BDF); plant/ode_integrator.h
+  std::string method = "erk8";  ///< fixed step: "erk8" (Fehlberg 13-7-8), "erk4" (Zonneveld 5-3-4 = classical RK4), "rk6" (Butcher 7-stage); or "cvode" (BDF); integrators/ode_integrator.h
   double rtol = 1e-10;          ///< cvode only
   double atol = 1e-12;          ///< cvode only
 };

@@ -1,10 +1,10 @@
 #pragma once
 /// @file
-/// The vehicle seam (DESIGN.md, "Vehicles: one folder each, behind a seam"). The runtime
+/// The vehicle seam (docs/architecture.md, docs/vehicles.md). The runtime
 /// knows no vehicle: a vehicle package (vehicles/<type>/) implements these interfaces and
 /// registers itself (cosim/vehicle_registry.h); the generic hosts then
 ///  - read and validate its scenario section (VehicleConfig),
-///  - integrate its first-order plant model with SUNDIALS (PlantModel, plant/),
+///  - integrate its first-order plant model (PlantModel, plant/ with integrators/),
 ///  - sample its measurement map (MeasurementMap, sensors/),
 ///  - run its control laws (ControllerCore, controller/),
 ///  - analyse its logs (LogAnalyzer, tools/),

@@ -1,10 +1,6 @@
-# Pure dynamics: Eigen only, no I/O.
-add_library(aerocosim_models
-  pvtol_arm/pvtol_arm_params.cpp
-  pvtol_arm/pvtol_arm_model.cpp
-  pvtol_arm/pvtol_arm_grasp.cpp
-  omni_mav/omni_mav_params.cpp
-  omni_mav/omni_mav_model.cpp
-  omni_mav/omni_mav_equilibrium.cpp)
+# Pure dynamics: Eigen only, no I/O. Each vehicle's folder adds its sources (models/<vehicle>/);
+# models/math/ is header-only.
+add_library(aerocosim_models STATIC)
 target_include_directories(aerocosim_models PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(aerocosim_models PUBLIC Eigen3::Eigen)
+aerocosim_add_vehicle_folders()

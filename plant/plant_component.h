@@ -17,7 +17,7 @@
 #include "cosim/realtime.h"
 #include "cosim/scenario.h"
 #include "cosim/vehicle.h"
-#include "plant/ode_integrator.h"
+#include "integrators/ode_integrator.h"
 
 namespace aerocosim {
 

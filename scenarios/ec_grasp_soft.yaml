@@ -1,4 +1,4 @@
-# Aerial grasping (paper 000, Sec. VIII-C, Fig. 7), Case EC with the soft spring k_e = 8 Nm/rad:
+# Aerial grasping (the PVTOL paper, Sec. VIII-C, Fig. 7), Case EC with the soft spring k_e = 8 Nm/rad:
 # the rc_grasp run (a 0.5 kg object taken at t_g = 2.67 s, Table IV conditions) with the elastic
 # joint; the controller knows the mass from t_g on. ec_grasp_soft and ec_grasp_stiff differ only in
 # k_e. The theta12 channel's poles are at 4 rad/s, not the tracking runs' 10: at 10 rad/s the EC

@@ -1,6 +1,6 @@
-# Omni MAV, design PJD2 (paper 001, Sec. V, Fig. 3): a 1 m step along y_w, then 60 deg about y_w.
+# Omni MAV, design PJD2 (the omni MAV paper, Sec. V, Fig. 3): a 1 m step along y_w, then 60 deg about y_w.
 #
-# The omnidirectional MAV, design PJD2 (paper 001, Sec. V, Fig. 3): from an initial pose off
+# The omnidirectional MAV, design PJD2 (the omni MAV paper, Sec. V, Fig. 3): from an initial pose off
 # the set-point and not an equilibrium (R = Rx(-60) Ry(-30) Rz(60) deg, p = (1, -1, -1) m,
 # joints and servos at 0.1 rad, f(0) = 1.05 f_e), a position step to (0, 1, 0) m at identity
 # attitude for 60 s, then a 60 deg rotation about y_w holding the position, until 130 s.

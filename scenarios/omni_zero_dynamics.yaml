@@ -1,6 +1,6 @@
-# Omni MAV zero dynamics (paper 001, Sec. V, Fig. 4): base held still, pendula swing back from -30 deg.
+# Omni MAV zero dynamics (the omni MAV paper, Sec. V, Fig. 4): base held still, pendula swing back from -30 deg.
 #
-# The zero dynamics of the omni MAV (paper 001, Sec. V, Fig. 4): the base held at the identity
+# The zero dynamics of the omni MAV (the omni MAV paper, Sec. V, Fig. 4): the base held at the identity
 # pose while the passive joints start at -30 deg with 0.1 rad/s each; nominal parameters, no
 # noise. The controller holds the base (its output V_1 -> 0) while the pendula swing back: the
 # joints must converge to their equilibrium (vertical pendula) with the base at rest.

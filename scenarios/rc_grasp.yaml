@@ -1,4 +1,4 @@
-# Aerial grasping (paper 000, Sec. VIII-C, Figs. 6-7), Case RC: a 0.5 kg object taken at t_g = 2.67 s.
+# Aerial grasping (the PVTOL paper, Sec. VIII-C, Figs. 6-7), Case RC: a 0.5 kg object taken at t_g = 2.67 s.
 #
 # The composite trajectory and non-ideal conditions of the tracking runs (Table IV); at t_g the
 # arm is at its largest swing, moving fast in +x, and the end effector takes a resting object:

@@ -1,4 +1,4 @@
-# Aerial throwing (paper 000, Sec. VIII-D, Fig. 9), Case RC: the optimal throw of
+# Aerial throwing (the PVTOL paper, Sec. VIII-D, Fig. 9), Case RC: the optimal throw of
 #   aerocosim plan throw --case RC --hold-altitude --out DIR   (DIR/trajectory.json is plans/rc_throw.json)
 # flown under Table IV conditions. The end effector holds the plan's object (0.1 kg) from the
 # start and lets it go at t_L = 1 s; the plant flies it on to the ground z_g = 0 (NED: 1 m below

@@ -1,41 +1,90 @@
 include(GoogleTest)
 
+# One GoogleTest executable: its sources (paths under tests/, which mirror the source folders),
+# the libraries it links, and
+#   E2E       it drives the real command line: the processes are built first, it is told where
+#             they are (AEROCOSIM_BIN_DIR, AEROCOSIM_TEST_OUT_DIR) and its tests get 300 s each
+#   TIMEOUT   seconds per test (default: ctest's)
+# Every test is told AEROCOSIM_SOURCE_DIR (scenarios, plans) and may include tests/ headers.
+# Sources are relative to the folder whose CMakeLists.txt calls it.
+set(AEROCOSIM_TESTS_DIR ${CMAKE_CURRENT_SOURCE_DIR})
+function(aerocosim_add_gtest name)
+  cmake_parse_arguments(PARSE_ARGV 1 arg "E2E" "TIMEOUT" "SOURCES;LIBS;DEFINITIONS")
+  add_executable(${name} ${arg_SOURCES})
+  target_include_directories(${name} PRIVATE ${AEROCOSIM_TESTS_DIR})
+  target_link_libraries(${name} PRIVATE ${arg_LIBS})
+  target_compile_definitions(${name} PRIVATE AEROCOSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" ${arg_DEFINITIONS})
+  set(timeout ${arg_TIMEOUT})
+  if(arg_E2E)
+    target_compile_definitions(${name} PRIVATE AEROCOSIM_BIN_DIR="${PROJECT_BINARY_DIR}/bin"
+                               AEROCOSIM_TEST_OUT_DIR="${PROJECT_BINARY_DIR}/test-runs")
+    add_dependencies(${name} aerocosim aerocosim-plant aerocosim-sensor aerocosim-controller aerocosim-logger)
+    if(NOT timeout)
+      set(timeout 300)
+    endif()
+  endif()
+  if(timeout)
+    gtest_discover_tests(${name} PROPERTIES TIMEOUT ${timeout})
+  else()
+    gtest_discover_tests(${name})
+  endif()
+endfunction()
+
 # gtest's main with the vehicles registered (scenarios name their vehicle).
 add_library(aerocosim_test_main STATIC test_main.cpp)
 target_link_libraries(aerocosim_test_main PUBLIC aerocosim_vehicles GTest::gtest)
 
-add_executable(test_models models/test_pvtol_arm_model.cpp models/test_pvtol_arm_grasp.cpp)
-target_link_libraries(test_models PRIVATE aerocosim_models GTest::gtest_main)
-gtest_discover_tests(test_models)
+# Each vehicle's tests, in the folders that mirror its sources (tests/models/<vehicle>/,
+# tests/controller/<vehicle>/, tests/vehicles/<vehicle>/), each with its CMakeLists.txt.
+foreach(vehicle IN LISTS AEROCOSIM_VEHICLES)
+  foreach(layer models controller vehicles)
+    if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/${vehicle}/CMakeLists.txt)
+      add_subdirectory(${layer}/${vehicle})
+    endif()
+  endforeach()
+endforeach()
 
-add_executable(test_control controller/test_dfl_law.cpp controller/test_flatness_map.cpp)
-target_link_libraries(test_control PRIVATE aerocosim_control aerocosim_test_main)
-target_compile_definitions(test_control PRIVATE AEROCOSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-gtest_discover_tests(test_control)
+# cosim/: scenarios, the bus, the in-process transport, the runtime off the hot path (no
+# allocation per tick in steady state).
+aerocosim_add_gtest(test_cosim SOURCES cosim/test_scenario.cpp cosim/test_bus.cpp cosim/test_name_keeping_decode.cpp
+                    LIBS aerocosim_test_main)
+aerocosim_add_gtest(test_cosim_inprocess
+                    SOURCES cosim/test_steady_state_allocations.cpp cosim/test_direct_transport.cpp
+                            cosim/test_direct_transport_checks.cpp
+                    LIBS aerocosim_plant aerocosim_sensors aerocosim_controller aerocosim_logger aerocosim_test_main
+                    TIMEOUT 300)
+# The bus under hostile traffic, refused sends and failing handlers (memq, no privileges).
+aerocosim_add_gtest(test_bus_hostile SOURCES cosim/test_bus_hostile.cpp LIBS aerocosim_cosim GTest::gtest_main)
 
-add_executable(test_cosim cosim/test_scenario.cpp cosim/test_bus.cpp cosim/test_true_parameters.cpp
-  cosim/test_name_keeping_decode.cpp)
-target_link_libraries(test_cosim PRIVATE aerocosim_test_main)
-target_compile_definitions(test_cosim PRIVATE AEROCOSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-gtest_discover_tests(test_cosim)
+# integrators/ and plant/: the fixed-step RK and CVODE on systems with known solutions; the plant
+# component with good and bad commands.
+aerocosim_add_gtest(test_integrators SOURCES integrators/test_ode_integrator.cpp integrators/test_fixed_step_rk.cpp
+                    LIBS aerocosim_integrators aerocosim_test_main SUNDIALS::arkode_shared)
+aerocosim_add_gtest(test_plant SOURCES plant/test_plant_component.cpp LIBS aerocosim_plant aerocosim_test_main)
 
-add_executable(test_plant plant/test_ode_integrator.cpp plant/test_plant_component.cpp plant/test_fixed_step_rk.cpp)
-target_link_libraries(test_plant PRIVATE aerocosim_plant aerocosim_test_main SUNDIALS::arkode_shared)
-gtest_discover_tests(test_plant)
+# tools/: the command line's habits (did you mean, shortest numbers, output files, --set key paths).
+aerocosim_add_gtest(test_tools SOURCES tools/test_cli_util.cpp tools/test_replay_url.cpp tools/test_report_tables.cpp
+                    LIBS aerocosim_tools aerocosim_test_main)
 
-# End-to-end: drive the real command line (its processes must be built first).
-add_executable(test_integration integration/test_runs.cpp integration/test_model_cli.cpp integration/test_sweep.cpp
-  integration/test_sensors.cpp integration/test_omni_runs.cpp integration/test_logs.cpp integration/test_grasp.cpp
-  integration/test_bus_counts.cpp integration/test_rerun_controller.cpp integration/test_throw.cpp
-  integration/test_bench.cpp integration/test_realtime.cpp)
-target_include_directories(test_integration PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(test_integration PRIVATE aerocosim_models aerocosim_lcmtypes nlohmann_json::nlohmann_json GTest::gtest_main)
-target_compile_definitions(test_integration PRIVATE
-  AEROCOSIM_BIN_DIR="${PROJECT_BINARY_DIR}/bin"
-  AEROCOSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  AEROCOSIM_TEST_OUT_DIR="${PROJECT_BINARY_DIR}/test-runs")
-add_dependencies(test_integration aerocosim aerocosim-plant aerocosim-sensor aerocosim-controller aerocosim-logger)
-gtest_discover_tests(test_integration PROPERTIES TIMEOUT 300)
+# End-to-end: drive the real command line.
+aerocosim_add_gtest(test_integration E2E
+                    SOURCES integration/test_runs.cpp integration/test_model_cli.cpp integration/test_sweep.cpp
+                            integration/test_sensors.cpp integration/test_omni_runs.cpp integration/test_logs.cpp
+                            integration/test_grasp.cpp integration/test_bus_counts.cpp
+                            integration/test_rerun_controller.cpp integration/test_throw.cpp
+                            integration/test_bench.cpp integration/test_realtime.cpp
+                    LIBS aerocosim_models aerocosim_lcmtypes nlohmann_json::nlohmann_json GTest::gtest_main)
+# The real command line as a person uses it: --version and provenance, info, --set, scenarios
+# by name, usage errors, export's output file.
+aerocosim_add_gtest(test_cli E2E SOURCES integration/test_cli.cpp
+                    LIBS nlohmann_json::nlohmann_json GTest::gtest_main
+                    DEFINITIONS AEROCOSIM_VERSION="${PROJECT_VERSION}" AEROCOSIM_BUILD_DIR="${PROJECT_BINARY_DIR}"
+                                AEROCOSIM_CMAKE_COMMAND="${CMAKE_COMMAND}")
+# Results a person reads: the tidy export (same columns for every case, units, held references,
+# --channels, --every, --csv) and the HTML report rendered in headless Chromium (a screenshot is
+# kept as test-runs/report-screenshot.png).
+aerocosim_add_gtest(test_results E2E SOURCES integration/test_export.cpp integration/test_report.cpp
+                    LIBS nlohmann_json::nlohmann_json GTest::gtest_main)
 
 add_test(NAME Replay.LcmLogplayerReplaysARunLog
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/replay_with_lcm_logplayer.sh ${PROJECT_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR})
@@ -53,20 +102,10 @@ add_test(NAME Runs.TwinLaunchesOnOneBusKeepApart
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/concurrent_runs_share_a_bus.sh ${PROJECT_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR} 7 7)
 set_tests_properties(Runs.TwinLaunchesOnOneBusKeepApart PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
 
-# The omnidirectional MAV model (paper 001): dynamics two ways, invariants, equilibria.
-add_executable(test_omni_mav models/test_omni_mav_dynamics.cpp models/test_omni_mav_equilibrium.cpp)
-target_link_libraries(test_omni_mav PRIVATE aerocosim_models GTest::gtest_main)
-gtest_discover_tests(test_omni_mav)
-
-# The bus under hostile traffic, refused sends and failing handlers (memq, no privileges).
-add_executable(test_bus_hostile cosim/test_bus_hostile.cpp)
-target_link_libraries(test_bus_hostile PRIVATE aerocosim_cosim GTest::gtest_main)
-gtest_discover_tests(test_bus_hostile)
-
 # The same over real udpm, in a private network namespace (root; skipped otherwise): what
 # made liblcm abort (ringbuffer.c:212) must not.
 # And the runtime's own udpm transport against liblcm's: the wire both ways, the kernel filter.
-add_executable(test_bus_udpm integration/test_bus_udpm.cpp integration/test_udpm_transport.cpp)
+add_executable(test_bus_udpm cosim/test_bus_udpm.cpp cosim/test_udpm_transport.cpp)
 target_link_libraries(test_bus_udpm PRIVATE aerocosim_cosim GTest::gtest_main)
 target_include_directories(test_bus_udpm PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 add_test(NAME Bus.UdpmSurvivesGarbageAndFailingHandlers
@@ -97,17 +136,6 @@ foreach(hook output input)
   endforeach()
 endforeach()
 
-# The omni MAV's DFL + backstepping controller (paper 001, Sec. IV-V): exactness, guard, closed loop.
-add_executable(test_omni_control controller/test_omni_dfl_controller.cpp controller/test_omni_closed_loop.cpp)
-target_include_directories(test_omni_control PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(test_omni_control PRIVATE aerocosim_omni_control GTest::gtest_main)
-gtest_discover_tests(test_omni_control)
-
-# The vehicle packages as the hosts see them.
-add_executable(test_vehicles vehicles/test_omni_plant_model.cpp)
-target_link_libraries(test_vehicles PRIVATE aerocosim_test_main)
-gtest_discover_tests(test_vehicles)
-
 # No namespace to be had (a container): --netns falls back to host loopback multicast.
 add_test(NAME Runs.WithoutNamespacesFallsBackToHostLoopback
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/netns_fallback.sh ${PROJECT_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR})
@@ -122,40 +150,6 @@ set_tests_properties(Runs.StoppedComponentAndSignalsEndTheRunCleanly PROPERTIES 
 add_test(NAME Runs.ReplayOfAnEarlierLogDuringARunIsIgnored
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/replay_during_a_run.sh ${PROJECT_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR})
 set_tests_properties(Runs.ReplayOfAnEarlierLogDuringARunIsIgnored PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
-
-# The command line's habits (did you mean, shortest numbers, output files, --set key paths).
-add_executable(test_tools tools/test_cli_util.cpp tools/test_replay_url.cpp tools/test_report_tables.cpp)
-target_link_libraries(test_tools PRIVATE aerocosim_tools aerocosim_test_main)
-target_compile_definitions(test_tools PRIVATE AEROCOSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-gtest_discover_tests(test_tools)
-
-# The real command line as a person uses it: --version and provenance, info, --set, scenarios
-# by name, usage errors, export's output file.
-add_executable(test_cli integration/test_cli.cpp)
-target_include_directories(test_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(test_cli PRIVATE nlohmann_json::nlohmann_json GTest::gtest_main)
-target_compile_definitions(test_cli PRIVATE
-  AEROCOSIM_BIN_DIR="${PROJECT_BINARY_DIR}/bin"
-  AEROCOSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  AEROCOSIM_TEST_OUT_DIR="${PROJECT_BINARY_DIR}/test-runs"
-  AEROCOSIM_VERSION="${PROJECT_VERSION}"
-  AEROCOSIM_BUILD_DIR="${PROJECT_BINARY_DIR}"
-  AEROCOSIM_CMAKE_COMMAND="${CMAKE_COMMAND}")
-add_dependencies(test_cli aerocosim aerocosim-plant aerocosim-sensor aerocosim-controller aerocosim-logger)
-gtest_discover_tests(test_cli PROPERTIES TIMEOUT 300)
-
-# Results a person reads: the tidy export (same columns for every case, units, held references,
-# --channels, --every, --csv) and the HTML report rendered in headless Chromium (a screenshot is
-# kept as test-runs/report-screenshot.png).
-add_executable(test_results integration/test_export.cpp integration/test_report.cpp)
-target_include_directories(test_results PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(test_results PRIVATE nlohmann_json::nlohmann_json GTest::gtest_main)
-target_compile_definitions(test_results PRIVATE
-  AEROCOSIM_BIN_DIR="${PROJECT_BINARY_DIR}/bin"
-  AEROCOSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  AEROCOSIM_TEST_OUT_DIR="${PROJECT_BINARY_DIR}/test-runs")
-add_dependencies(test_results aerocosim aerocosim-plant aerocosim-sensor aerocosim-controller aerocosim-logger)
-gtest_discover_tests(test_results PROPERTIES TIMEOUT 300)
 
 # Under AddressSanitizer + UBSan (-DAEROCOSIM_SANITIZE=ON, a separate build tree; run by
 # scripts/sanitize.sh): the tests that take hostile input (scenario and YAML parsing, the bus and
@@ -193,11 +187,6 @@ set_tests_properties(Runs.HungComponentIsNamedAndTheRunStopped PROPERTIES TIMEOU
 add_executable(soak_inprocess EXCLUDE_FROM_ALL soak/soak_inprocess.cpp)
 target_link_libraries(soak_inprocess PRIVATE aerocosim_tools)
 
-add_executable(test_planner planner/test_throw_planner.cpp)
-target_link_libraries(test_planner PRIVATE aerocosim_planner GTest::gtest_main)
-target_compile_definitions(test_planner PRIVATE AEROCOSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-gtest_discover_tests(test_planner PROPERTIES TIMEOUT 300)
-
 # The Python log reader (python/aerocosim_log) on a real run, against `aerocosim export` and
 # `aerocosim info`. Debian's python3 first: numpy for it comes from python3-numpy.
 find_program(AEROCOSIM_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH)
@@ -232,15 +221,7 @@ if(AEROCOSIM_PYTHON3)
   set_tests_properties(Replay.LogplayerGuiShowsAWindowAndPlays PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
 endif()
 
-# The runtime off the hot path (issue 10): no allocation per tick in steady state.
-add_executable(test_runtime runtime/test_steady_state_allocations.cpp runtime/test_direct_transport.cpp
-  runtime/test_direct_transport_checks.cpp)
-target_link_libraries(test_runtime PRIVATE aerocosim_plant aerocosim_sensors aerocosim_controller aerocosim_logger
-  aerocosim_test_main)
-target_compile_definitions(test_runtime PRIVATE AEROCOSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-gtest_discover_tests(test_runtime PROPERTIES TIMEOUT 300)
-
-# Real time (issue 9 part 1) and the message contract (part 2): the Java controller example in the
+# Real time and the message contract: the Java controller example in the
 # C++ controller's place over udpm, in real time (misses counted, jitter reported) and in lockstep.
 if(AEROCOSIM_JAVA_EXAMPLES_JAR AND AEROCOSIM_PYTHON3)
   add_test(NAME Runs.JavaControllerInRealTimeAndLockstep

@@ -17,13 +17,13 @@ ${type_entries}
 ")
 
 add_library(aerocosim_tools bench.cpp cli_util.cpp compare.cpp java_tool.cpp launcher.cpp log_analysis.cpp
-  log_compare.cpp log_export.cpp model_probe.cpp omni_model_probe.cpp plan_command.cpp replay.cpp report.cpp
+  log_compare.cpp log_export.cpp replay.cpp report.cpp
   report_plots.cpp report_tables.cpp rerun_controller.cpp run_info.cpp run_series.cpp scenario_catalog.cpp
   scenario_overrides.cpp sweep.cpp sweep_collect.cpp sweep_file.cpp sweep_plan.cpp sweep_point.cpp
-  sweep_progress.cpp sweep_slurm.cpp table_vi.cpp)
+  sweep_progress.cpp sweep_slurm.cpp)
 target_include_directories(aerocosim_tools PUBLIC ${PROJECT_SOURCE_DIR} PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/gen)
 target_link_libraries(aerocosim_tools PUBLIC aerocosim_plant aerocosim_sensors aerocosim_controller aerocosim_logger
-  aerocosim_planner nlohmann_json::nlohmann_json)
+  aerocosim_vehicle_commands nlohmann_json::nlohmann_json)
 # Scenarios by name are also looked for in the source tree this build came from.
 set_source_files_properties(scenario_catalog.cpp PROPERTIES COMPILE_DEFINITIONS AEROCOSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 

@@ -22,7 +22,7 @@
 #include "cosim/channels.h"
 #include "cosim/run_identity.h"
 #include "cosim/direct_transport.h"
-#include "plant/ode_integrator.h"
+#include "integrators/ode_integrator.h"
 #include "sensors/sensor_component.h"
 #include "tools/launcher.h"
 #include "tools/scenario_catalog.h"

@@ -1,7 +1,5 @@
 #include "tools/cli_util.h"
 
-#include <unistd.h>
-
 #include <algorithm>
 #include <cstdio>
 #include <stdexcept>
@@ -43,25 +41,6 @@ std::string closestMatch(const std::string& word, const std::vector<std::string>
 std::string didYouMean(const std::string& word, const std::vector<std::string>& candidates) {
   const std::string m = closestMatch(word, candidates);
   return m.empty() ? "" : " (did you mean '" + m + "'?)";
-}
-
-OutputFile::OutputFile(std::string path)
-    : path_(std::move(path)), temporary_(path_ + ".partial-" + std::to_string(getpid())) {
-  out_.open(temporary_, std::ios::binary);
-  if (!out_) throw std::runtime_error("cannot write " + path_ + " (does its directory exist and may it be written?)");
-}
-
-OutputFile::~OutputFile() {
-  if (committed_) return;
-  out_.close();
-  std::remove(temporary_.c_str());
-}
-
-void OutputFile::commit() {
-  out_.close();
-  if (!out_) throw std::runtime_error("cannot write " + path_ + " (disk full?)");
-  if (std::rename(temporary_.c_str(), path_.c_str()) != 0) throw std::runtime_error("cannot create " + path_);
-  committed_ = true;
 }
 
 }  // namespace aerocosim

@@ -19,16 +19,16 @@
 #include "tools/log_analysis.h"
 #include "tools/log_compare.h"
 #include "tools/log_export.h"
-#include "tools/model_probe.h"
 #include "tools/report.h"
-#include "tools/omni_model_probe.h"
-#include "tools/plan_command.h"
 #include "tools/replay.h"
 #include "tools/rerun_controller.h"
 #include "tools/run_info.h"
 #include "tools/scenario_catalog.h"
 #include "tools/sweep.h"
 #include "tools/sweep_file.h"
+#include "cosim/vehicle_commands.h"
+#include "cosim/vehicle_registry.h"
+#include "vehicles/builtin_vehicle_commands.h"
 #include "vehicles/builtin_vehicles.h"
 
 namespace {
@@ -81,6 +81,7 @@ int usageError(const CLI::App& app, const CLI::ParseError& e, int argc, char** a
 
 int main(int argc, char** argv) {
   aerocosim::registerBuiltinVehicles();
+  aerocosim::registerBuiltinVehicleCommands();
   CLI::App app{"aerocosim: co-simulation of aerial manipulators over LCM"};
   app.require_subcommand(1);
   // -v / -q anywhere on the line: every process of a run says as much (cosim/verbosity.h).
@@ -144,92 +145,29 @@ int main(int argc, char** argv) {
   info_cmd->add_option("dir", info_dir, "run directory")->required();
   info_cmd->add_flag("--json", info_json, "print JSON");
 
-  PlanThrowOptions plan_throw;
-  auto* plan_cmd = app.add_subcommand("plan", "optimal trajectories through flatness (paper 000, Sec. VII)");
+  // Each vehicle's own commands (cosim/vehicle_commands.h): its planners under `plan`, its
+  // probes under `model <type>`.
+  std::vector<VehicleCommand> vehicle_commands;
+  auto* plan_cmd = app.add_subcommand("plan", "optimal trajectories of a vehicle (e.g. the PVTOL's throw)");
   plan_cmd->require_subcommand(1);
-  auto* plan_throw_cmd = plan_cmd->add_subcommand(
-      "throw", "the farthest throw (97)-(100) for RC or EC, with IPOPT; writes plan.json and the trajectory");
-  plan_throw_cmd->add_option("--case", plan_throw.plant_case, "RC or EC")->required();
-  plan_throw_cmd->add_option("--ke", plan_throw.ke, "[Nm/rad] EC's spring stiffness (Table III: 3..30)")
-      ->capture_default_str();
-  plan_throw_cmd->add_option("--tL", plan_throw.release_s, "[s] release time t_L")->capture_default_str();
-  plan_throw_cmd->add_option("--end", plan_throw.end_s, "[s] the plan comes to rest here, after the release")
-      ->capture_default_str();
-  plan_throw_cmd->add_option("--object-mass", plan_throw.object_mass_kg, "[kg] the object carried until t_L")
-      ->capture_default_str();
-  plan_throw_cmd->add_flag("--hold-altitude", plan_throw.hold_altitude, "keep z_m at z_m* = -1 m throughout");
-  plan_throw_cmd->add_option("--segment", plan_throw.segment_s, "[s] spline knot spacing")->capture_default_str();
-  plan_throw_cmd->add_option("--grid", plan_throw.grid_s, "[s] spacing of the points where bounds are enforced")
-      ->capture_default_str();
-  plan_throw_cmd->add_option("--out", plan_throw.out, "directory for plan.json, trajectory.json, trajectory.csv")
-      ->required();
-  plan_throw_cmd->add_option("--max-iter", plan_throw.max_iterations, "IPOPT's iteration limit for each solve")
-      ->capture_default_str()
-      ->check(CLI::PositiveNumber);
-  plan_throw_cmd->add_flag("--quiet", plan_throw.quiet, "no per-round progress on stderr");
-  plan_throw_cmd->add_option("--warm-start", plan_throw.warm_start,
-                             "start from this trajectory.json (a neighbouring plan: continuation in k_e)");
-  plan_throw_cmd->footer("Exit 0: solved, files written; 1: IPOPT failed (plan.json says how); 2: bad options.");
+  auto* model_cmd = app.add_subcommand("model", "probe a vehicle's model: `aerocosim model TYPE --help` lists its probes");
+  model_cmd->require_subcommand(1);
+  for (const auto& type : vehicleTypes()) {
+    const VehicleCommands* commands = findVehicleCommands(type);
+    if (!commands) continue;
+    for (auto& c : commands->addPlanners(*plan_cmd)) vehicle_commands.push_back(std::move(c));
+    auto* vehicle_model = model_cmd->add_subcommand(type, findVehicle(type)->description());
+    vehicle_model->require_subcommand(1);
+    auto probes = commands->addModelProbes(*vehicle_model);
+    if (probes.empty()) model_cmd->remove_subcommand(vehicle_model);
+    for (auto& c : probes) vehicle_commands.push_back(std::move(c));
+  }
 
   std::string analyze_dir;
   bool analyze_json = false;
   auto* analyze_cmd = app.add_subcommand("analyze", "metrics of a run directory");
   analyze_cmd->add_option("dir", analyze_dir, "run directory")->required();
   analyze_cmd->add_flag("--json", analyze_json, "print JSON");
-
-  ModelProbeOptions probe;
-  OmniProbeOptions omni_probe;
-  std::string probe_vehicle = "pvtol";
-  auto* model_cmd = app.add_subcommand("model", "probe a vehicle model at a state (PVTOL arm or omni MAV)");
-  model_cmd->require_subcommand(1);
-  for (const char* what : {"accel", "energy"}) {
-    const bool accel = std::string(what) == "accel";
-    auto* sub = model_cmd->add_subcommand(what, accel ? "accelerations (PVTOL: qdd of (1); omni: p_dd, w_d, qt_dd)"
-                                                      : "PVTOL: kinetic, potential, total energy");
-    sub->add_option("--vehicle", probe_vehicle, "pvtol (default) or omni")
-        ->check(CLI::IsMember({"pvtol", "pvtol_arm", "omni", "omni_mav"}));
-    sub->add_option("--case", probe.case_name, "PVTOL: RC, RG, EC or EG");
-    sub->add_option("--d1", probe.d1, "PVTOL: x,z of P_M in F1 [m] (generic cases)")->delimiter(',');
-    sub->add_option("--ke", probe.ke, "PVTOL: joint stiffness [Nm/rad] (elastic cases)");
-    sub->add_option("--q", probe.q, "PVTOL: configuration, comma-separated")->delimiter(',');
-    sub->add_option("--qd", probe.qd, "PVTOL: velocities, comma-separated")->delimiter(',');
-    if (accel) {
-      sub->add_option("--u", probe.u, "PVTOL: u_t,u_r,tau")->delimiter(',');
-      sub->add_option("--design", omni_probe.design, "omni: PJD1 or PJD2");
-      sub->add_option("--p", omni_probe.p, "omni: base CoM x,y,z [m], world (z up)")->delimiter(',');
-      sub->add_option("--quat", omni_probe.quat, "omni: attitude w,x,y,z, base -> world")->delimiter(',');
-      sub->add_option("--v", omni_probe.v, "omni: base CoM velocity [m/s], world")->delimiter(',');
-      sub->add_option("--w", omni_probe.w, "omni: base angular velocity [rad/s], world")->delimiter(',');
-      sub->add_option("--qt", omni_probe.qt, "omni: q21,q22,q31,q32,q41,q42 [rad]")->delimiter(',');
-      sub->add_option("--qtd", omni_probe.qtd, "omni: their rates [rad/s]")->delimiter(',');
-      sub->add_option("--q5", omni_probe.q5, "omni: q51,q52 [rad]")->delimiter(',');
-      sub->add_option("--f", omni_probe.f, "omni: thrusts f2,f3,f4,f5 [N]")->delimiter(',');
-      sub->add_option("--uv", omni_probe.uv, "omni: servo rates u_v1,u_v2 [rad/s]")->delimiter(',');
-    }
-    sub->add_flag("--json", probe.json, "print JSON");
-  }
-  auto* equilibrium_cmd =
-      model_cmd->add_subcommand("equilibrium", "omni MAV: the equilibrium of a design at a base attitude");
-  equilibrium_cmd->add_option("--design", omni_probe.design, "PJD1 or PJD2")->required();
-  equilibrium_cmd->add_option("--rpy", omni_probe.rpy_deg, "roll,pitch,yaw [deg], R = Rz(yaw) Ry(pitch) Rx(roll)")
-      ->delimiter(',')
-      ->required();
-  equilibrium_cmd->add_flag("--json", omni_probe.json, "print JSON");
-  auto* closed_loop_cmd = model_cmd->add_subcommand(
-      "closed-loop", "omni MAV: modes of the closed loop at an equilibrium and its spread under actuator noise");
-  closed_loop_cmd->add_option("--design", omni_probe.design, "PJD1 or PJD2")->required();
-  closed_loop_cmd->add_option("--rpy", omni_probe.rpy_deg, "roll,pitch,yaw [deg], R = Rz(yaw) Ry(pitch) Rx(roll)")
-      ->delimiter(',')
-      ->required();
-  closed_loop_cmd->add_option("--kp", omni_probe.kp, "K_p (92) [1/s]")->capture_default_str();
-  closed_loop_cmd->add_option("--kd", omni_probe.kd, "Kbar_d (105) [1/s]")->capture_default_str();
-  closed_loop_cmd->add_option("--ka", omni_probe.ka, "Kbar_a (105) [1/s^2]")->capture_default_str();
-  closed_loop_cmd->add_option("--ki", omni_probe.ki, "K_I (108) [1/s^3] (the shipped scenarios' 15)")->capture_default_str();
-  closed_loop_cmd->add_option("--noise", omni_probe.noise, "reading of (27)'s mu: per_step or white")->capture_default_str();
-  closed_loop_cmd->add_option("--noise-l", omni_probe.noise_l, "l of (27)")->capture_default_str();
-  closed_loop_cmd->add_option("--noise-k", omni_probe.noise_k, "k of (27) [1/s]")->capture_default_str();
-  closed_loop_cmd->add_option("--step", omni_probe.step_s, "plant step for the per_step reading [s]")->capture_default_str();
-  closed_loop_cmd->add_flag("--json", omni_probe.json, "print JSON");
 
   std::string export_dir, export_out, export_csv_dir;
   ExportOptions export_options;
@@ -261,12 +199,15 @@ int main(int argc, char** argv) {
 
   std::vector<std::string> compare_dirs;
   bool compare_json = false;
-  auto* compare_cmd = app.add_subcommand("compare", "runs side by side (Table VI): error, effort, peak link/motor rates");
+  auto* compare_cmd = app.add_subcommand("compare", "runs of one vehicle side by side: errors, effort, peak rates");
   compare_cmd->add_option("runs", compare_dirs, "run directories")->required();
   compare_cmd->add_flag("--json", compare_json, "print JSON");
-  bool compare_table_vi = false;
-  compare_cmd->add_flag("--table-vi", compare_table_vi,
-                        "PVTOL: the paper's Table VI (which joint suits tracking, swing, grasp, throw) from the runs");
+  std::string compare_table;
+  std::string table_help = "a table of the runs' vehicle instead of its side-by-side one:";
+  for (const auto& type : vehicleTypes())
+    if (const VehicleCommands* commands = findVehicleCommands(type))
+      for (const auto& t : commands->compareTables()) table_help += "\n  " + t.name + " (" + type + "): " + t.description;
+  compare_cmd->add_option("--table", compare_table, table_help);
 
   std::string diff_a, diff_b;
   auto* diff_cmd = app.add_subcommand("diff", "are two runs' messages identical, channel by channel (HEALTH aside)?");
@@ -417,7 +358,8 @@ int main(int argc, char** argv) {
     return 0;
   }
   if (*info_cmd) return infoCommand(info_dir, info_json);
-  if (*plan_throw_cmd) return planThrowCommand(plan_throw);
+  for (const auto& c : vehicle_commands)
+    if (c.command->parsed()) return c.run();
   if (*analyze_cmd) {
     try {
       const RunMetrics m = analyzeRun(analyze_dir);
@@ -436,7 +378,7 @@ int main(int argc, char** argv) {
       return 1;
     }
   }
-  if (*compare_cmd) return compareCommand(compare_dirs, compare_json, compare_table_vi);
+  if (*compare_cmd) return compareCommand(compare_dirs, compare_json, compare_table);
   if (*report_cmd) return reportCommand(report);
   if (*export_cmd) {
     try {
@@ -546,21 +488,6 @@ int main(int argc, char** argv) {
     } catch (const std::exception& e) {
       std::cerr << "aerocosim diff: " << e.what() << std::endl;
       return 2;
-    }
-  }
-  if (*model_cmd) {
-    for (auto* sub : model_cmd->get_subcommands()) {
-      if (sub->get_name() == "equilibrium" || sub->get_name() == "closed-loop")
-        return omniModelProbe(sub->get_name(), omni_probe);
-      if (probe_vehicle.rfind("omni", 0) == 0) {
-        if (sub->get_name() != "accel") {
-          std::cerr << "aerocosim model " << sub->get_name() << ": not available for the omni MAV (use accel or equilibrium)" << std::endl;
-          return 2;
-        }
-        omni_probe.json = probe.json;
-        return omniModelProbe("accel", omni_probe);
-      }
-      return modelProbe(sub->get_name(), probe);
     }
   }
   if (*spy_cmd) {

@@ -4,8 +4,9 @@
 #include <mutex>
 
 #include "cosim/vehicle_registry.h"
-#include "vehicles/omni_mav/omni_vehicle.h"
-#include "vehicles/pvtol_arm/pvtol_vehicle.h"
+#include "vehicles/omni_mav/package.h"
+#include "vehicles/planar_quadrotor/package.h"
+#include "vehicles/pvtol_arm/package.h"
 
 namespace aerocosim {
 
@@ -13,8 +14,9 @@ void registerBuiltinVehicles() {
   static std::once_flag once;
   std::call_once(once, [] {
     // One line per vehicle package.
-    registerVehicle(std::make_unique<PvtolVehicle>());
-    registerVehicle(std::make_unique<OmniVehicle>());
+    registerVehicle(std::make_unique<pvtol_arm::Package>());
+    registerVehicle(std::make_unique<omni_mav::Package>());
+    registerVehicle(std::make_unique<planar_quadrotor::Package>());
   });
 }
 

@@ -41,7 +41,7 @@ struct Jet {
   /// The same series cut at order M <= N. Every operation here but timeDerivative computes a
   /// coefficient from its operands' coefficients of the same or lower order only, in the same
   /// order of operations at any N, so arithmetic on the cut jets gives the first M + 1
-  /// coefficients bit for bit (what controller/taylor_expansion.h relies on).
+  /// coefficients bit for bit (what controller/common/taylor_expansion.h relies on).
   template <int M>
   Jet<M, S> truncated() const {
     static_assert(M <= N, "a jet cannot be extended by truncation");

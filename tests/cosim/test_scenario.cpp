@@ -10,7 +10,7 @@
 
 #include "cosim/run_identity.h"
 #include "cosim/scenario.h"
-#include "vehicles/pvtol_arm/pvtol_config.h"
+#include "vehicles/pvtol_arm/config.h"
 
 namespace aerocosim {
 namespace {
@@ -97,15 +97,15 @@ TEST(Scenario, ResolvedTextIsAFixedPoint) {
   const std::string once = dumpScenario(s);
   const Scenario again = parseScenario(once, "resolved");
   EXPECT_EQ(dumpScenario(again), once);
-  EXPECT_EQ(pvtolConfig(again).trajectory.moves.size(), pvtolConfig(s).trajectory.moves.size());
-  EXPECT_EQ(pvtolConfig(again).params.d2, pvtolConfig(s).params.d2);
-  EXPECT_TRUE(pvtolConfig(again).noise.enabled);
+  EXPECT_EQ(pvtol_arm::configOf(again).trajectory.moves.size(), pvtol_arm::configOf(s).trajectory.moves.size());
+  EXPECT_EQ(pvtol_arm::configOf(again).params.d2, pvtol_arm::configOf(s).params.d2);
+  EXPECT_TRUE(pvtol_arm::configOf(again).noise.enabled);
 }
 
 TEST(Scenario, DefaultsAreTableIII) {
   const Scenario s = parseScenario(pvtol("  case: EG\n"), "test");  // c refers into it (ASan found a dangling one)
-  const PvtolConfig& c = pvtolConfig(s);
-  EXPECT_EQ(c.params.joint, JointType::Elastic);
+  const pvtol_arm::Config& c = pvtol_arm::configOf(s);
+  EXPECT_EQ(c.params.joint, pvtol_arm::JointType::Elastic);
   EXPECT_DOUBLE_EQ(c.params.m1, 1.0);
   EXPECT_DOUBLE_EQ(c.params.Jm, 0.4101);
   EXPECT_DOUBLE_EQ(c.limits.ut_max, 28.0);

@@ -165,8 +165,7 @@ int main(int argc, char** argv) {
       } else {  // a fragment of a "large message" that never completes: random but sane fields
         // liblcm 1.3.1 checks a fragment with 32-bit arithmetic (offset + size <= message size):
         // an offset near 2^32, or a size below its 20-byte header or its channel name, wraps
-        // and it memcpy()s ~4 GB in its receive thread (a crash no caller can prevent; see the
-        // report of issue 6). Those are left out: offsets stay far below 2^31.
+        // and it memcpy()s ~4 GB in its receive thread (a crash no caller can prevent). Those are left out: offsets stay far below 2^31.
         const uint32_t msg_size = 1000 + static_cast<uint32_t>(rng() % 100000);
         const uint32_t offset = static_cast<uint32_t>(rng() % (2 * msg_size));
         const uint16_t frag_no = static_cast<uint16_t>(rng() % 3), frags = static_cast<uint16_t>(50 + rng() % 50);

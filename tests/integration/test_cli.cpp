@@ -315,7 +315,7 @@ TEST(Cli, UsageErrorsExitTwoWithAHint) {
   } cases[] = {
       {"rn rc_tracking", "'rn' is not a command (did you mean 'run'?)"},
       {"infos x", "(did you mean 'info'?)"},
-      {"model accell --case RC", "'accell' is not a command (did you mean 'accel'?)"},
+      {"model pvtol_arm accell --case RC", "'accell' is not a command (did you mean 'accel'?)"},
       {"run rc_tracking --sed 3", "--sed is not an option of `aerocosim run` (did you mean '--seed'?)"},
       {"sweep rc_tracking --vary seed=1,2 --out /nonexistent/x --no-progres", "(did you mean '--no-progress'?)"},
       {"info", "dir is required"},

@@ -1,4 +1,4 @@
-// Aerial grasping through the whole framework (issue 7, Sec. VIII-C): the plant switches to the
+// Aerial grasping through the whole framework (Sec. VIII-C of the PVTOL paper): the plant switches to the
 // link carrying the object at t_g and applies the impact over T_i, both at exact ticks, raising
 // events; the energy balance closes across the switch; a controller that knows the mass tracks
 // better than one that does not (Fig. 6); a grasp off the tick grid is refused.

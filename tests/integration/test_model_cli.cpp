@@ -1,10 +1,10 @@
-// `aerocosim model accel|energy` prints what the library computes.
+// `aerocosim model pvtol_arm accel|energy` prints what the library computes.
 #include <gtest/gtest.h>
 
 #include "integration/run_helpers.h"
-#include "models/omni_mav/omni_mav_equilibrium.h"
-#include "models/omni_mav/omni_mav_model.h"
-#include "models/pvtol_arm/pvtol_arm_model.h"
+#include "models/omni_mav/equilibrium.h"
+#include "models/omni_mav/model.h"
+#include "models/pvtol_arm/model.h"
 
 namespace aerocosim::testing {
 namespace {
@@ -12,20 +12,20 @@ namespace {
 TEST(ModelCli, AccelMatchesTheLibraryForEveryCase) {
   struct Probe {
     const char* args;
-    PvtolCase c;
+    pvtol_arm::Case c;
   };
-  for (const Probe& p : {Probe{"--case RC", PvtolCase::RC}, Probe{"--case RG --d1 0.03,-0.02", PvtolCase::RG},
-                         Probe{"--case EC --ke 12", PvtolCase::EC}, Probe{"--case EG --d1 0.01,0.05 --ke 5", PvtolCase::EG}}) {
-    PvtolArmParams params = nominalParams(p.c);
+  for (const Probe& p : {Probe{"--case RC", pvtol_arm::Case::RC}, Probe{"--case RG --d1 0.03,-0.02", pvtol_arm::Case::RG},
+                         Probe{"--case EC --ke 12", pvtol_arm::Case::EC}, Probe{"--case EG --d1 0.01,0.05 --ke 5", pvtol_arm::Case::EG}}) {
+    pvtol_arm::Params params = nominalParams(p.c);
     const bool elastic = isElastic(p.c);
-    if (p.c == PvtolCase::RG) params.d1 = Eigen::Vector2d(0.03, -0.02);
-    if (p.c == PvtolCase::EG) params.d1 = Eigen::Vector2d(0.01, 0.05);
-    if (p.c == PvtolCase::EC) params.ke = 12;
-    if (p.c == PvtolCase::EG) params.ke = 5;
+    if (p.c == pvtol_arm::Case::RG) params.d1 = Eigen::Vector2d(0.03, -0.02);
+    if (p.c == pvtol_arm::Case::EG) params.d1 = Eigen::Vector2d(0.01, 0.05);
+    if (p.c == pvtol_arm::Case::EC) params.ke = 12;
+    if (p.c == pvtol_arm::Case::EG) params.ke = 5;
     const std::string q = elastic ? "0.1,-1,0.2,0.3,0.25" : "0.1,-1,0.2,0.3";
     const std::string qd = elastic ? "0.5,0,1,-2,0.4" : "0.5,0,1,-2";
     const CommandResult r =
-        runCommand(aerocosim() + " model accel " + p.args + " --q " + q + " --qd " + qd + " --u 15,0.1,0.4 --json");
+        runCommand(aerocosim() + " model pvtol_arm accel " + p.args + " --q " + q + " --qd " + qd + " --u 15,0.1,0.4 --json");
     ASSERT_EQ(r.exit_code, 0) << r.output;
     const auto j = nlohmann::json::parse(r.output);
     Eigen::VectorXd qv(params.nq()), qdv(params.nq());
@@ -36,65 +36,65 @@ TEST(ModelCli, AccelMatchesTheLibraryForEveryCase) {
       qv << 0.1, -1, 0.2, 0.3;
       qdv << 0.5, 0, 1, -2;
     }
-    const Eigen::VectorXd expected = pvtol::accelerations(params, qv, qdv, Eigen::Vector3d(15, 0.1, 0.4));
+    const Eigen::VectorXd expected = pvtol_arm::accelerations(params, qv, qdv, Eigen::Vector3d(15, 0.1, 0.4));
     ASSERT_EQ(j["qdd"].size(), static_cast<std::size_t>(params.nq())) << p.args;
     for (int i = 0; i < params.nq(); ++i) EXPECT_NEAR(j["qdd"][i].get<double>(), expected[i], 1e-12) << p.args;
   }
 }
 
 TEST(ModelCli, EnergyAndBadArguments) {
-  const CommandResult e = runCommand(aerocosim() + " model energy --case RC --q 0,-1,0,0 --json");
+  const CommandResult e = runCommand(aerocosim() + " model pvtol_arm energy --case RC --q 0,-1,0,0 --json");
   ASSERT_EQ(e.exit_code, 0) << e.output;
   const auto j = nlohmann::json::parse(e.output);
   EXPECT_NEAR(j["kinetic"].get<double>(), 0.0, 1e-15);
   EXPECT_NEAR(j["total"].get<double>(), j["potential"].get<double>(), 1e-15);
-  const CommandResult bad = runCommand(aerocosim() + " model accel --case EC --q 0,0,0,0 --u 1,0,0");
+  const CommandResult bad = runCommand(aerocosim() + " model pvtol_arm accel --case EC --q 0,0,0,0 --u 1,0,0");
   EXPECT_EQ(bad.exit_code, 2);
   EXPECT_NE(bad.output.find("--q needs 5"), std::string::npos) << bad.output;
-  const CommandResult offset = runCommand(aerocosim() + " model accel --case RC --d1 0.1,0 --q 0,0,0,0 --u 1,0,0");
+  const CommandResult offset = runCommand(aerocosim() + " model pvtol_arm accel --case RC --d1 0.1,0 --q 0,0,0,0 --u 1,0,0");
   EXPECT_EQ(offset.exit_code, 2);
   EXPECT_NE(offset.output.find("generic cases"), std::string::npos) << offset.output;
 }
 
 TEST(ModelCli, OmniAccelMatchesTheLibrary) {
   const CommandResult r = runCommand(aerocosim() +
-                                     " model accel --vehicle omni --design PJD2 --p 1,-1,2 --quat 0.9,0.1,-0.3,0.2"
+                                     " model omni_mav accel --design PJD2 --p 1,-1,2 --quat 0.9,0.1,-0.3,0.2"
                                      " --v 0.1,0.2,-0.3 --w 0.4,-0.2,0.1 --qt 0.1,-0.2,0.3,0.05,-0.1,0.2"
                                      " --qtd 0.5,0,-0.5,0.2,0.1,-0.3 --q5 0.2,-0.1 --f 7,8,6.5,7.5 --uv 0.3,-0.2 --json");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const auto j = nlohmann::json::parse(r.output);
-  omni::State s;
+  omni_mav::State s;
   s.p << 1, -1, 2;
-  s.R = omni::rotationFromQuaternion<double>(Eigen::Vector4d(0.9, 0.1, -0.3, 0.2));
+  s.R = omni_mav::rotationFromQuaternion<double>(Eigen::Vector4d(0.9, 0.1, -0.3, 0.2));
   s.v << 0.1, 0.2, -0.3;
   s.w << 0.4, -0.2, 0.1;
   s.qt << 0.1, -0.2, 0.3, 0.05, -0.1, 0.2;
   s.qtd << 0.5, 0, -0.5, 0.2, 0.1, -0.3;
   s.q5 << 0.2, -0.1;
-  omni::Input u;
+  omni_mav::Input u;
   u.f << 7, 8, 6.5, 7.5;
   u.uv << 0.3, -0.2;
-  const omni::Accel a = omni::accelerations(omni::nominalOmniParams(omni::OmniDesign::PJD2), s, u);
+  const omni_mav::Accel a = omni_mav::accelerations(omni_mav::nominalOmniParams(omni_mav::Design::PJD2), s, u);
   for (int i = 0; i < 3; ++i) EXPECT_NEAR(j["p_dd"][i].get<double>(), a.p_dd[i], 1e-12);
   for (int i = 0; i < 3; ++i) EXPECT_NEAR(j["w_d"][i].get<double>(), a.w_d[i], 1e-12);
   for (int i = 0; i < 6; ++i) EXPECT_NEAR(j["qt_dd"][i].get<double>(), a.qt_dd[i], 1e-12);
 }
 
 TEST(ModelCli, OmniEquilibriumSaysWhereNoneExists) {
-  const CommandResult pjd1 = runCommand(aerocosim() + " model equilibrium --design PJD1 --rpy 0,60,0 --json");
+  const CommandResult pjd1 = runCommand(aerocosim() + " model omni_mav equilibrium --design PJD1 --rpy 0,60,0 --json");
   ASSERT_EQ(pjd1.exit_code, 0) << pjd1.output;
   const auto j = nlohmann::json::parse(pjd1.output);
   ASSERT_TRUE(j["exists"].get<bool>());
-  const omni::OmniEquilibrium e = omni::equilibrium(omni::nominalOmniParams(omni::OmniDesign::PJD1),
-                                                    omni::rotationFromRpy<double>(0.0, M_PI / 3, 0.0));
+  const omni_mav::Equilibrium e = omni_mav::equilibrium(omni_mav::nominalOmniParams(omni_mav::Design::PJD1),
+                                                    omni_mav::rotationFromRpy<double>(0.0, M_PI / 3, 0.0));
   EXPECT_NEAR(j["thrust_ratio"].get<double>(), e.thrust_ratio, 1e-12);
   EXPECT_GT(j["thrust_ratio"].get<double>(), 1.01);  // internal force (Prop. 1, statement 4)
-  const CommandResult pjd2 = runCommand(aerocosim() + " model equilibrium --design PJD2 --rpy 0,60,0 --json");
+  const CommandResult pjd2 = runCommand(aerocosim() + " model omni_mav equilibrium --design PJD2 --rpy 0,60,0 --json");
   EXPECT_NEAR(nlohmann::json::parse(pjd2.output)["thrust_ratio"].get<double>(), 1.0, 1e-9);
-  const CommandResult none = runCommand(aerocosim() + " model equilibrium --design PJD1 --rpy 0,80,0 --json");
+  const CommandResult none = runCommand(aerocosim() + " model omni_mav equilibrium --design PJD1 --rpy 0,80,0 --json");
   ASSERT_EQ(none.exit_code, 0) << none.output;
   EXPECT_FALSE(nlohmann::json::parse(none.output)["exists"].get<bool>());
-  const CommandResult bad = runCommand(aerocosim() + " model equilibrium --design PJD3 --rpy 0,0,0");
+  const CommandResult bad = runCommand(aerocosim() + " model omni_mav equilibrium --design PJD3 --rpy 0,0,0");
   EXPECT_EQ(bad.exit_code, 2);
   EXPECT_NE(bad.output.find("PJD1 or PJD2"), std::string::npos) << bad.output;
 }
@@ -103,7 +103,7 @@ TEST(ModelCli, OmniEquilibriumSaysWhereNoneExists) {
 // `model closed-loop`: the modes and the spread of the closed loop at an equilibrium; the two
 // readings of (27) scale the spread by the square root of their intensities (31.6 at 1 ms).
 TEST(ModelCli, OmniClosedLoopGivesModesAndSpread) {
-  const std::string base = aerocosim() + " model closed-loop --design PJD2 --rpy 0,60,0 --json";
+  const std::string base = aerocosim() + " model omni_mav closed-loop --design PJD2 --rpy 0,60,0 --json";
   const CommandResult held = runCommand(base);
   ASSERT_EQ(held.exit_code, 0) << held.output;
   const CommandResult white = runCommand(base + " --noise white");
@@ -117,13 +117,13 @@ TEST(ModelCli, OmniClosedLoopGivesModesAndSpread) {
     EXPECT_NEAR(w["stationary_std"]["thrust_commands_n"][i].get<double>() /
                     h["stationary_std"]["thrust_commands_n"][i].get<double>(),
                 ratio, 1e-6 * ratio);
-  const CommandResult text = runCommand(aerocosim() + " model closed-loop --design PJD1 --rpy 0,60,0");
+  const CommandResult text = runCommand(aerocosim() + " model omni_mav closed-loop --design PJD1 --rpy 0,60,0");
   EXPECT_EQ(text.exit_code, 0) << text.output;
   EXPECT_NE(text.output.find("stable"), std::string::npos) << text.output;
   const CommandResult bad = runCommand(base + " --noise pink");
   EXPECT_EQ(bad.exit_code, 2);
   EXPECT_NE(bad.output.find("per_step or white"), std::string::npos) << bad.output;
-  const CommandResult none = runCommand(aerocosim() + " model closed-loop --design PJD1 --rpy 0,80,0 --json");
+  const CommandResult none = runCommand(aerocosim() + " model omni_mav closed-loop --design PJD1 --rpy 0,80,0 --json");
   ASSERT_EQ(none.exit_code, 0) << none.output;
   EXPECT_FALSE(nlohmann::json::parse(none.output)["equilibrium_exists"].get<bool>());
 }

@@ -1,4 +1,4 @@
-// Real-time runs (issue 9 part 1, docs/realtime.md): the plant paced to the wall clock, the
+// Real-time runs (docs/realtime.md): the plant paced to the wall clock, the
 // others free. Timing is reported, never judged here: the tests check that the figures exist
 // and add up, that late and missing commands are counted, that the vehicle still flies, and
 // that bad options are refused before anything is written.

@@ -59,7 +59,7 @@ TEST(Sensors, SampleAtTheirRatesWithTableIVNoise) {
   EXPECT_NEAR(static_cast<double>(positions.size()), 300.0, 1.0);
   EXPECT_NEAR(static_cast<double>(attitudes.size()), 5000.0, 1.0);
   EXPECT_EQ(joints.size(), attitudes.size());
-  // Noise: sigma = 3-sigma / 3 of Table IV; the position is of P_C1 = P_M for Case RC.
+  // pvtol_arm::Noise: sigma = 3-sigma / 3 of Table IV; the position is of P_C1 = P_M for Case RC.
   Stats px, vx, th1, th1d, th2;
   for (const auto& p : positions) {
     const plant_state_t& s = truth.at(p.header.tick);

@@ -1,4 +1,4 @@
-// Aerial throwing through the whole framework (issue 7, Secs. VII, VIII-D): `plan throw` writes
+// Aerial throwing through the whole framework (Secs. VII, VIII-D of the PVTOL paper): `plan throw` writes
 // a reproducible plan; the rc_throw / ec_throw scenarios fly their committed plans under Table IV
 // conditions, release at t_L on the tick, land near the planned distance, and the elastic arm
 // throws farther than the rigid one, in plan and in simulation.
@@ -115,7 +115,7 @@ TEST(Throw, CompareTableViGivesThePapersVerdictsFromTheRuns) {
     runAndSummarize(scenarioPath(std::string(s) + ".yaml"), dir + "/" + s, "--inprocess");
     runs += " " + dir + "/" + s;
   }
-  const CommandResult r = runCommand(aerocosim() + " compare --table-vi --json" + runs);
+  const CommandResult r = runCommand(aerocosim() + " compare --table table-vi --json" + runs);
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const auto table = nlohmann::json::parse(r.output.substr(r.output.find('[')));
   ASSERT_EQ(table.size(), 4u);
@@ -124,7 +124,7 @@ TEST(Throw, CompareTableViGivesThePapersVerdictsFromTheRuns) {
     ASSERT_TRUE(row["elastic"]["value"].is_number()) << row.dump();
     EXPECT_TRUE(row["agrees_with_paper"].get<bool>()) << row.dump();
   }
-  const CommandResult text = runCommand(aerocosim() + " compare --table-vi " + dir + "/rc_tracking " + dir + "/rc_throw");
+  const CommandResult text = runCommand(aerocosim() + " compare --table table-vi " + dir + "/rc_tracking " + dir + "/rc_throw");
   EXPECT_EQ(text.exit_code, 0) << text.output;
   EXPECT_NE(text.output.find("needs an elastic tracking run"), std::string::npos) << text.output;
 }

@@ -1,0 +1,4 @@
+# The PVTOL package as the hosts see it (the true-parameter draw), and its throw planner.
+aerocosim_add_gtest(test_vehicles_pvtol_arm SOURCES test_true_parameters.cpp LIBS aerocosim_test_main)
+aerocosim_add_gtest(test_pvtol_arm_planner SOURCES planner/test_throw_planner.cpp
+                    LIBS aerocosim_pvtol_arm_planner GTest::gtest_main TIMEOUT 300)

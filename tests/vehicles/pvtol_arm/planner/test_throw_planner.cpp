@@ -1,0 +1,187 @@
+// The throw planner: the spline it optimises, the exact derivatives it hands IPOPT, the
+// flatness map it trusts (its states and inputs satisfy the dynamics), and small solves that
+// must meet every bound on a finer grid and repeat bit for bit.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "controller/pvtol_arm/flat_output_plan.h"
+#include "controller/pvtol_arm/flatness_jets.h"
+#include "models/pvtol_arm/grasp.h"
+#include "vehicles/pvtol_arm/planner/throw_plan_files.h"
+#include "vehicles/pvtol_arm/planner/throw_planner.h"
+
+namespace aerocosim::pvtol_arm {
+namespace {
+
+/// A spline of the given span with smooth random-ish coefficients around the hover point.
+FlatOutputSpline wigglySpline(int segments, double h, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::array<std::vector<double>, 3> c;
+  const double y0[3] = {0.0, -1.0, 0.0}, amp[3] = {0.2, 0.1, 0.3};
+  for (int i = 0; i < 3; ++i)
+    for (int k = 0; k < FlatOutputSpline::coefficientCount(segments); ++k) c[i].push_back(y0[i] + amp[i] * u(rng));
+  return FlatOutputSpline(0.0, h, segments, c);
+}
+
+TEST(FlatOutputSpline, BasisIsAPartitionOfUnityAndMatchesItsJets) {
+  const auto& basis = uniformBsplineBasis();
+  for (double u : {0.0, 0.3, 0.77, 1.0}) {
+    double sum = 0.0;
+    for (const auto& p : basis) {
+      double v = 0.0;
+      for (int j = 7; j >= 0; --j) v = v * u + p[j];
+      EXPECT_GE(v, -1e-15);
+      sum += v;
+    }
+    EXPECT_NEAR(sum, 1.0, 1e-14);
+  }
+  const FlatOutputSpline s = wigglySpline(6, 0.2, 1);
+  for (double t : {0.05, 0.41, 0.9, 1.13}) {
+    const auto b = s.basis(t, 4);
+    const FlatOutputReference r = s.at(t);
+    for (int order = 0; order <= 4; ++order)
+      for (int i = 0; i < 3; ++i) {
+        double v = 0.0;
+        for (int k = 0; k <= 7; ++k) v += s.coefficients()[i][b.segment + k] * b.w[order][k];
+        EXPECT_NEAR(v, r.d[order][i], 1e-9 * (1.0 + std::abs(v))) << "t " << t << " order " << order;
+      }
+  }
+}
+
+TEST(FlatOutputSpline, IsSmoothToTheSixthDerivativeAcrossKnots) {
+  const FlatOutputSpline s = wigglySpline(5, 0.25, 2);
+  for (double knot : {0.25, 0.5, 0.75}) {
+    const FlatOutputReference left = s.at(knot - 1e-9), right = s.at(knot + 1e-9);
+    for (int order = 0; order <= 6; ++order)
+      for (int i = 0; i < 3; ++i) {
+        const double scale = 1.0 + std::abs(left.d[order][i]) + std::abs(left.d[std::min(order + 1, 6)][i]) * 1e-9 * 1e3;
+        EXPECT_NEAR(left.d[order][i], right.d[order][i], 1e-5 * scale) << "knot " << knot << " order " << order;
+      }
+  }
+}
+
+ThrowSpec smallSpec(Case c, bool hold) {
+  ThrowSpec spec;
+  spec.plant_case = c;
+  spec.params = nominalParams(c);
+  spec.hold_altitude = hold;
+  spec.segment_s = 0.2;
+  spec.grid_s = 0.02;
+  return spec;
+}
+
+// Every derivative IPOPT is given agrees with central differences of the same evaluation.
+TEST(ThrowProblem, GradientAndJacobianAreExact) {
+  for (Case c : {Case::RC, Case::EC}) {
+    const ThrowProblem problem(smallSpec(c, false));
+    Eigen::VectorXd x = problem.restGuess();
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<double> u(-0.05, 0.05);
+    for (int k = 0; k < x.size(); ++k) x[k] += u(rng);
+    ThrowProblem::Evaluation e0;
+    problem.evaluate(x, e0);
+    std::vector<int> rows, cols;
+    problem.jacobianStructure(rows, cols);
+    Eigen::MatrixXd J = Eigen::MatrixXd::Zero(problem.constraintCount(), problem.variableCount());
+    for (size_t k = 0; k < rows.size(); ++k) J(rows[k], cols[k]) += e0.jacobian[k];
+    double worst_g = 0.0, worst_f = 0.0;
+    for (int k = 0; k < x.size(); ++k) {
+      const double h = 1e-6;
+      Eigen::VectorXd xp = x, xm = x;
+      xp[k] += h;
+      xm[k] -= h;
+      ThrowProblem::Evaluation ep, em;
+      problem.evaluate(xp, ep);
+      problem.evaluate(xm, em);
+      const double df = (ep.objective - em.objective) / (2 * h);
+      worst_f = std::max(worst_f, std::abs(df - e0.gradient[k]) / (1.0 + std::abs(df)));
+      const Eigen::VectorXd dg = (ep.g - em.g) / (2 * h);
+      for (int r = 0; r < problem.constraintCount(); ++r)
+        worst_g = std::max(worst_g, std::abs(dg[r] - J(r, k)) / (1.0 + std::abs(dg[r])));
+    }
+    EXPECT_LT(worst_f, 1e-5) << caseName(c);
+    EXPECT_LT(worst_g, 1e-5) << caseName(c);
+  }
+}
+
+// The planned states and inputs satisfy the dynamics (1): M(q) qdd = G u - c - g, with qdd
+// from the flatness map's own jets, before and after the release.
+TEST(ThrowProblem, PlannedStatesAndInputsSatisfyTheDynamics) {
+  for (Case c : {Case::RC, Case::EC}) {
+    const ThrowSpec spec = smallSpec(c, false);
+    const ThrowProblem problem(spec);
+    const FlatOutputSpline s = wigglySpline(10, 0.2, 4);
+    for (double t : {0.13, 0.77, 1.41}) {
+      const bool holding = t < spec.release_s;
+      const ThrowSample smp = problem.sample(s, t, holding);
+      const Params p = holding ? pvtol_arm::withGraspedObject(spec.params, spec.object_mass_kg) : spec.params;
+      double qdd[5];
+      const double u[3] = {smp.u[0], smp.u[1], smp.u[2]};
+      pvtol_arm::forwardDynamics(p, smp.q.data(), smp.qd.data(), u, qdd);
+      // The configuration's second derivatives from jets of the outputs (order 4 suffices).
+      std::array<Jet<4>, 3> y;
+      const double fact[5] = {1, 1, 2, 6, 24};
+      for (int i = 0; i < 3; ++i)
+        for (int r = 0; r < 5; ++r) y[i].c[r] = smp.y[r][i] / fact[r];
+      const auto f = flatJets(p, false, y);
+      for (int i = 0; i < p.nq(); ++i) EXPECT_NEAR(qdd[i], f.q[i].derivative(2), 1e-8) << caseName(c) << " q" << i;
+    }
+  }
+}
+
+TEST(ThrowPlanner, SmallPlanMeetsEveryBoundOnAFinerGridAndRepeatsExactly) {
+  ThrowSpec spec = smallSpec(Case::RC, true);
+  const ThrowPlan a = planThrow(spec);
+  ASSERT_TRUE(a.succeeded) << a.status;
+  EXPECT_LT(a.violation.amount, 1e-6);
+  // An independent check, 100x finer than the problem's grid.
+  const ThrowProblem problem(spec);
+  EXPECT_LT(problem.worstViolation(a.x, spec.grid_s / 100.0).amount, 1e-6);
+  EXPECT_GT(a.release.distance_past_ee_m, 0.5);  // it throws forward, far
+  EXPECT_NEAR(a.release.distance_m, a.release.p_e.x() + a.release.distance_past_ee_m, 1e-12);
+  const ThrowPlan b = planThrow(spec);
+  EXPECT_EQ(flatOutputPlanJson(throwFlatOutputPlan(spec, a)), flatOutputPlanJson(throwFlatOutputPlan(spec, b)));
+  // The file round-trips.
+  const FlatOutputPlan back = parseFlatOutputPlan(flatOutputPlanJson(throwFlatOutputPlan(spec, a)), "plan");
+  EXPECT_EQ(back.spline.coefficients(), problem.spline(a.x).coefficients());
+  EXPECT_THROW(parseFlatOutputPlan("{\"format\": \"other\"}", "x.json"), std::runtime_error);
+}
+
+// The plans the rc_throw / ec_throw / ec30_throw scenarios fly meet every bound of Table V on grids 10x and
+// 100x finer than the planner's, and start and end at rest.
+TEST(ThrowPlanner, CommittedPlansMeetEveryBound) {
+  for (const char* name : {"rc_throw", "ec_throw", "ec30_throw"}) {
+    const FlatOutputPlan plan = readFlatOutputPlan(std::string(AEROCOSIM_SOURCE_DIR "/scenarios/plans/") + name + ".json");
+    ThrowSpec spec;
+    ASSERT_TRUE(parseCase(plan.plant_case, spec.plant_case)) << name;
+    spec.params = nominalParams(spec.plant_case);
+    if (spec.plant_case == Case::EC) spec.params.ke = plan.ke;
+    spec.object_mass_kg = plan.object_mass_kg;
+    spec.release_s = plan.release_time_s;
+    spec.end_s = plan.spline.t1();
+    spec.segment_s = plan.spline.segmentLength();
+    spec.hold_altitude = true;
+    const ThrowProblem problem(spec);
+    for (double z : plan.spline.coefficients()[1]) ASSERT_EQ(z, spec.z_star_m) << name;  // the altitude is held
+    Eigen::VectorXd x(problem.variableCount());
+    const int n = FlatOutputSpline::coefficientCount(plan.spline.segments());
+    for (int k = 0; k < n; ++k) {
+      x[k] = plan.spline.coefficients()[0][k];
+      x[n + k] = plan.spline.coefficients()[2][k];
+    }
+    EXPECT_LT(problem.worstViolation(x, spec.grid_s / 10.0).amount, 1e-6) << name;
+    EXPECT_LT(problem.worstViolation(x, spec.grid_s / 100.0).amount, 1e-6) << name;
+    for (double t : {0.0, spec.end_s}) {
+      const FlatOutputReference r = plan.spline.at(t);
+      for (int order = 1; order <= 4; ++order)
+        for (int i = 0; i < 3; ++i) EXPECT_NEAR(r.d[order][i], 0.0, 1e-7) << name << " t " << t << " order " << order;
+    }
+    EXPECT_NEAR(problem.release(x).distance_past_ee_m, plan.planned_distance_past_ee_m, 1e-12) << name;
+  }
+}
+
+}  // namespace
+}  // namespace aerocosim::pvtol_arm

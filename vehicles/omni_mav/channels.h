@@ -1,0 +1,14 @@
+#pragma once
+/// @file
+/// The omni MAV's own channels (the runtime's are in cosim/channels.h).
+
+#include <string>
+
+namespace aerocosim::omni_mav::vehicle_channels {
+
+inline const std::string kPosition = "OMNI_POSITION";  ///< omni_position_t, sensor, 30 Hz
+inline const std::string kAttitude = "OMNI_ATTITUDE";  ///< omni_attitude_t, sensor, 500 Hz
+inline const std::string kJoints = "OMNI_JOINTS";      ///< omni_joints_t, sensor, 500 Hz
+inline const std::string kSetpoint = "OMNI_SETPOINT";  ///< pose_setpoint_t, controller, every action
+
+}  // namespace aerocosim::omni_mav::vehicle_channels

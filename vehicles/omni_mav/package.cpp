@@ -1,0 +1,23 @@
+#include "vehicles/omni_mav/package.h"
+
+#include "aerocosim/omni_attitude_t.hpp"
+#include "aerocosim/omni_joints_t.hpp"
+#include "aerocosim/omni_position_t.hpp"
+#include "aerocosim/pose_setpoint_t.hpp"
+#include "cosim/bus.h"
+#include "vehicles/omni_mav/channels.h"
+
+namespace aerocosim::omni_mav {
+
+std::string Package::description() const {
+  return "omnidirectional MAV, three passive pendulum propeller links and one tilted by servos (PJD1, PJD2)";
+}
+
+void Package::declareChannels() const {
+  registerChannel<omni_position_t>(vehicle_channels::kPosition);
+  registerChannel<omni_attitude_t>(vehicle_channels::kAttitude);
+  registerChannel<omni_joints_t>(vehicle_channels::kJoints);
+  registerChannel<pose_setpoint_t>(vehicle_channels::kSetpoint);
+}
+
+}  // namespace aerocosim::omni_mav

@@ -1,0 +1,21 @@
+#include "vehicles/planar_quadrotor/package.h"
+
+#include "aerocosim/reference_t.hpp"
+#include "aerocosim/sensor_attitude_t.hpp"
+#include "aerocosim/sensor_position_t.hpp"
+#include "cosim/bus.h"
+#include "vehicles/planar_quadrotor/channels.h"
+
+namespace aerocosim::planar_quadrotor {
+
+std::string Package::description() const {
+  return "planar quadrotor (a PVTOL without the arm), flatness-based DFL tracking of its position";
+}
+
+void Package::declareChannels() const {
+  registerChannel<sensor_position_t>(kPositionChannel);
+  registerChannel<sensor_attitude_t>(kAttitudeChannel);
+  registerChannel<reference_t>(kReferenceChannel);
+}
+
+}  // namespace aerocosim::planar_quadrotor

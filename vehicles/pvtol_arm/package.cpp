@@ -1,0 +1,23 @@
+#include "vehicles/pvtol_arm/package.h"
+
+#include "aerocosim/reference_t.hpp"
+#include "aerocosim/sensor_attitude_t.hpp"
+#include "aerocosim/sensor_joint_t.hpp"
+#include "aerocosim/sensor_position_t.hpp"
+#include "cosim/bus.h"
+#include "vehicles/pvtol_arm/channels.h"
+
+namespace aerocosim::pvtol_arm {
+
+std::string Package::description() const {
+  return "PVTOL aerial manipulator, rigid or elastic joint (cases RC, RG, EC, EG)";
+}
+
+void Package::declareChannels() const {
+  registerChannel<sensor_position_t>(vehicle_channels::kSensorPosition);
+  registerChannel<sensor_attitude_t>(vehicle_channels::kSensorAttitude);
+  registerChannel<sensor_joint_t>(vehicle_channels::kSensorJoint);
+  registerChannel<reference_t>(vehicle_channels::kReference);
+}
+
+}  // namespace aerocosim::pvtol_arm

@@ -1,0 +1,222 @@
+#include "vehicles/pvtol_arm/tabulator.h"
+
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+#include "aerocosim/event_t.hpp"
+#include "aerocosim/reference_t.hpp"
+#include "aerocosim/sensor_attitude_t.hpp"
+#include "aerocosim/sensor_joint_t.hpp"
+#include "aerocosim/sensor_position_t.hpp"
+#include "cosim/channels.h"
+#include "models/pvtol_arm/grasp.h"
+#include "models/pvtol_arm/model.h"
+#include "vehicles/pvtol_arm/channels.h"
+#include "vehicles/pvtol_arm/elastic_mode.h"
+#include "vehicles/pvtol_arm/true_parameters.h"
+
+namespace aerocosim::pvtol_arm {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+// The row's layout (columns() says the same, in this order).
+enum Col {
+  kXm, kZm, kTheta1, kTheta12, kTheta1m,
+  kXmDot, kZmDot, kTheta1Dot, kTheta12Dot, kTheta1mDot,
+  kXc, kZc, kXe, kZe, kDeflection, kSpringTorque, kObjectHeld,
+  kRefPoint, kXRef, kZRef, kTheta12Ref, kXRefDot, kZRefDot, kTheta12RefDot,
+  kEx, kEz, kETheta12, kEp, kColumns
+};
+
+/// Half the PVTOL body's span drawn in the sketch [m] (Table III gives no size; the paper's Fig. 9 scale).
+constexpr double kBodyHalfSpan = 0.15;
+
+}  // namespace
+
+Tabulator::Tabulator(const Scenario& s)
+    : config_(configOf(s)),
+      truth_(trueParameters(s)),
+      grasped_(pvtol_arm::withGraspedObject(truth_, config_.grasp.object_mass_kg)),
+      step_s_(s.stepSeconds()) {}
+
+std::vector<LogTabulator::Column> Tabulator::columns() const {
+  const std::vector<Column> c = {
+      {"x_m", "m", "joint point P_M, x (NED plane x-z)"},
+      {"z_m", "m", "joint point P_M, z (down)"},
+      {"theta1", "rad", "PVTOL attitude (absolute)"},
+      {"theta12", "rad", "link angle (absolute)"},
+      {"theta1m", "rad", "motor angle (absolute); elastic joint only"},
+      {"x_m_dot", "m/s", "rate of x_m"},
+      {"z_m_dot", "m/s", "rate of z_m"},
+      {"theta1_dot", "rad/s", "PVTOL angular velocity"},
+      {"theta12_dot", "rad/s", "link angular velocity"},
+      {"theta1m_dot", "rad/s", "motor angular velocity; elastic joint only"},
+      {"x_c", "m", "system centre of mass p_c, x (true parameters, the object once held)"},
+      {"z_c", "m", "system centre of mass p_c, z"},
+      {"x_e", "m", "end effector P_E, x"},
+      {"z_e", "m", "end effector P_E, z"},
+      {"spring_deflection", "rad", "theta12 - theta1m; elastic joint only"},
+      {"spring_torque", "Nm", "k_e (theta12 - theta1m), on the link with a minus sign; elastic joint only"},
+      {"object_held", "-", "1 once the end effector holds the grasped object"},
+      {"ref_point", "-", "which point the reference is of: 0 the joint P_M (RC, EC laws), 1 the system CoM (RG, EG)"},
+      {"x_ref", "m", "reference of the flat output x (of ref_point), held between the controller's samples"},
+      {"z_ref", "m", "reference of the flat output z"},
+      {"theta12_ref", "rad", "reference of the link angle"},
+      {"x_ref_dot", "m/s", "its first derivative"},
+      {"z_ref_dot", "m/s", "its first derivative"},
+      {"theta12_ref_dot", "rad/s", "its first derivative"},
+      {"e_x", "m", "x_ref minus the true x of ref_point"},
+      {"e_z", "m", "z_ref minus the true z of ref_point"},
+      {"e_theta12", "rad", "theta12_ref - theta12"},
+      {"e_p", "m", "position error norm sqrt(e_x^2 + e_z^2)"},
+  };
+  return c;
+}
+
+std::vector<LogTabulator::SensorChannel> Tabulator::sensorChannels() const {
+  const SensorRates& r = config_.sensor_rates;
+  return {
+      {vehicle_channels::kSensorPosition, r.position_hz,
+       {{"x_c1", "m", "PVTOL body origin P_C1, x (camera + IMU)"},
+        {"z_c1", "m", "P_C1, z (down)"},
+        {"x_c1_dot", "m/s", "its velocity, x"},
+        {"z_c1_dot", "m/s", "its velocity, z"}}},
+      {vehicle_channels::kSensorAttitude, r.attitude_hz,
+       {{"theta1", "rad", "PVTOL attitude (IMU)"}, {"theta1_dot", "rad/s", "PVTOL angular velocity (gyro)"}}},
+      {vehicle_channels::kSensorJoint, r.joint_hz,
+       {{"theta2", "rad", "link angle relative to the PVTOL (encoder)"},
+        {"theta2_dot", "rad/s", "its rate"},
+        {"theta_m", "rad", "motor angle relative to the PVTOL; elastic joint only"},
+        {"theta_m_dot", "rad/s", "its rate; elastic joint only"}}},
+  };
+}
+
+void Tabulator::onMessage(const std::string& channel, const void* data, int size) {
+  if (channel == vehicle_channels::kReference) {
+    reference_t r;
+    if (r.decode(data, 0, size) < 0) return;
+    for (int i = 0; i < 3; ++i) {
+      reference_[i] = r.y[i];
+      reference_[3 + i] = r.y_d1[i];
+    }
+    reference_com_ = r.center_of_mass != 0;
+    have_reference_ = true;
+  } else if (channels::startsWith(channel, channels::kEventPrefix)) {
+    event_t e;
+    if (e.decode(data, 0, size) >= 0 && e.kind == "grasp" && grasp_tick_ < 0) grasp_tick_ = e.header.tick;
+  }
+}
+
+void Tabulator::fillRow(const plant_state_t& s, double* row) {
+  for (int i = 0; i < kColumns; ++i) row[i] = kNaN;
+  const int n = s.nq;
+  if (n < 4 || s.nv != n) return;  // not a PVTOL state: every column empty
+  for (int i = 0; i < n; ++i) {
+    row[kXm + i] = s.q[i];
+    row[kXmDot + i] = s.v[i];
+  }
+  const bool held = grasp_tick_ >= 0 && s.header.tick >= grasp_tick_;
+  const Params& p = held ? grasped_ : truth_;
+  const Eigen::Map<const Eigen::VectorXd> q(s.q.data(), n), qd(s.v.data(), n);
+  const pvtol_arm::Points pts = pvtol_arm::points(p, q, qd);
+  row[kXc] = pts.p_c.x();
+  row[kZc] = pts.p_c.y();
+  row[kXe] = pts.p_e.x();
+  row[kZe] = pts.p_e.y();
+  if (n == 5 && s.n_extra >= 2) {
+    row[kDeflection] = s.extra[0];
+    row[kSpringTorque] = s.extra[1];
+  }
+  row[kObjectHeld] = held ? 1.0 : 0.0;
+  if (!have_reference_) return;
+  row[kRefPoint] = reference_com_ ? 1.0 : 0.0;
+  for (int i = 0; i < 3; ++i) {
+    row[kXRef + i] = reference_[i];
+    row[kXRefDot + i] = reference_[3 + i];
+  }
+  const Eigen::Vector2d y = reference_com_ ? pts.p_c : pts.p_m;
+  row[kEx] = reference_[0] - y.x();
+  row[kEz] = reference_[1] - y.y();
+  row[kETheta12] = reference_[2] - s.q[3];
+  row[kEp] = std::hypot(row[kEx], row[kEz]);
+}
+
+bool Tabulator::sensorRow(const std::string& channel, const void* data, int size, double* row) const {
+  if (channel == vehicle_channels::kSensorPosition) {
+    sensor_position_t m;
+    if (m.decode(data, 0, size) < 0) return false;
+    row[0] = m.p[0], row[1] = m.p[1], row[2] = m.v[0], row[3] = m.v[1];
+    return true;
+  }
+  if (channel == vehicle_channels::kSensorAttitude) {
+    sensor_attitude_t m;
+    if (m.decode(data, 0, size) < 0) return false;
+    row[0] = m.theta1, row[1] = m.theta1_dot;
+    return true;
+  }
+  if (channel == vehicle_channels::kSensorJoint) {
+    sensor_joint_t m;
+    if (m.decode(data, 0, size) < 0) return false;
+    row[0] = m.theta2, row[1] = m.theta2_dot;
+    row[2] = m.has_motor ? m.theta_m : kNaN;
+    row[3] = m.has_motor ? m.theta_m_dot : kNaN;
+    return true;
+  }
+  return false;
+}
+
+std::vector<LogTabulator::Panel> Tabulator::panels() const {
+  const bool com = config_.referenceIsCenterOfMass();
+  const std::string point = com ? "system CoM p_c" : "joint P_M";
+  std::vector<Panel> p = {
+      {"outputs", "x of the " + point + " and its reference", "m", {com ? "x_c" : "x_m", "x_ref"}},
+      {"outputs", "z of the " + point + " and its reference (down)", "m", {com ? "z_c" : "z_m", "z_ref"}},
+      {"outputs", "link angle and its reference", "rad", {"theta12", "theta12_ref"}},
+      {"errors", "position errors (reference minus truth)", "m", {"e_x", "e_z", "e_p"}},
+      {"errors", "link angle error", "rad", {"e_theta12"}},
+      {"rates", "PVTOL, link and motor angular velocities", "rad/s", {"theta1_dot", "theta12_dot", "theta1m_dot"}},
+  };
+  if (isElastic(config_.plant_case)) {
+    p.push_back({"spring", "spring deflection theta12 - theta1m", "rad", {"spring_deflection"}});
+    p.push_back({"spring", "energy stored in the spring", "J", {"elastic_energy"}});
+  }
+  return p;
+}
+
+std::vector<LogTabulator::Limit> Tabulator::inputLimits() const {
+  const ActuatorLimits& L = config_.limits;
+  return {{"u_t", L.ut_min, L.ut_max}, {"u_r", -L.ur_max, L.ur_max}, {"tau", -L.tau_max, L.tau_max}};
+}
+
+std::vector<LogTabulator::Mode> Tabulator::modes() const {
+  if (!isElastic(config_.plant_case)) return {};
+  const ElasticMode m = elasticModeNearHover(truth_, config_.trajectory.start, config_.referenceIsCenterOfMass());
+  char how[300];
+  std::snprintf(how, sizeof(how),
+                "model (1) linearized at hover, fastest eigenvalue of d qdd / d q (k_e = %.3g Nm/rad, true "
+                "parameters); with the PVTOL held still: %.2f Hz (J_link = %.4g, J_m = %.4g kg m^2)",
+                truth_.ke, m.two_inertia_hz, m.link_inertia, truth_.Jm);
+  return {{"elastic joint", m.frequency_hz, how}};
+}
+
+LogTabulator::SketchPlane Tabulator::sketchPlane() const { return {"x [m]", "z [m] (down)", true}; }
+
+std::vector<LogTabulator::Segment> Tabulator::sketch(const double* row) const {
+  if (std::isnan(row[kXm])) return {};
+  const int n = std::isnan(row[kTheta1m]) ? 4 : 5;
+  Eigen::VectorXd q(n);
+  for (int i = 0; i < n; ++i) q[i] = row[kXm + i];
+  const Params& p = row[kObjectHeld] > 0.5 ? grasped_ : truth_;
+  Params geometry = p;
+  geometry.joint = n == 5 ? JointType::Elastic : JointType::Rigid;
+  const pvtol_arm::Points pts = pvtol_arm::points(geometry, q, Eigen::VectorXd::Zero(n));
+  const pvtol_arm::Rotated<double> half = pvtol_arm::rotate(std::sin(q[2]), std::cos(q[2]), Eigen::Vector2d(kBodyHalfSpan, 0.0));
+  const Eigen::Vector2d c1 = pts.p_c1;
+  return {{c1.x() - half.x, c1.y() - half.z, c1.x() + half.x, c1.y() + half.z, 0},
+          {c1.x(), c1.y(), pts.p_m.x(), pts.p_m.y(), 0},
+          {pts.p_m.x(), pts.p_m.y(), pts.p_e.x(), pts.p_e.y(), 1}};
+}
+
+}  // namespace aerocosim::pvtol_arm

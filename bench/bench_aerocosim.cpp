@@ -53,7 +53,7 @@ int main() {
         pvtol_arm::forwardDynamics(s->p, x, x + 4, s->u, xdot + 4);
       }
     } sys;
-    for (const char* method : {"erk8", "erk4", "rk6", "cvode"}) {
+    for (auto method : {IntegrationMethod::Erk8, IntegrationMethod::Erk4, IntegrationMethod::Rk6, IntegrationMethod::Cvode}) {
       double x[8] = {0, -1, 0, 0, 0, 0, 0, 0};
       OdeIntegrator integ(8, &Sys::rhs, &sys, method, 1e-3, 1e-10, 1e-12);
       integ.reset(0.0, x);
@@ -63,7 +63,7 @@ int main() {
         integ.advanceTo((k + 1) * 1e-3, x);
       }, steps);
       std::printf("%-56s %9.2f us  (%ld rhs evaluations a step)\n",
-                  (std::string("plant step 1 ms, ") + method + ", reset each step").c_str(), ns / 1000.0,
+                  (std::string("plant step 1 ms, ") + methodName(method) + ", reset each step").c_str(), ns / 1000.0,
                   integ.rhsEvaluations() / steps);
     }
   }

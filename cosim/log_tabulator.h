@@ -7,7 +7,7 @@
 /// (references held between their samples), names its sensor channels and their columns, and
 /// tells the report what to draw: which columns share a panel, the inputs' limits, the modes the
 /// sampling must resolve, and a sketch of the vehicle at one instant.
-/// The vehicle-free columns (time, inputs, energies, work) are the tools' own (tools/run_series.h).
+/// The vehicle-free columns (time, inputs, energies, work) are the tools' own (tools/analysis/run_series.h).
 
 #include <string>
 #include <vector>

@@ -24,7 +24,7 @@ template <typename V> void visitFields(V& v, Rates& r) {
   v.field("controller_hz", r.controller_hz, Check::positive());
 }
 template <typename V> void visitFields(V& v, IntegratorConfig& c) {
-  v.field("method", c.method, Check::oneOf({"erk8", "erk4", "rk6", "cvode"}));
+  v.field("method", c.method);
   v.field("rtol", c.rtol, Check::positive());
   v.field("atol", c.atol, Check::positive());
 }
@@ -36,7 +36,7 @@ template <typename V> void visitFields(V& v, LockstepConfig& l) {
   v.field("receive_drop_one_in", l.receive_drop_one_in, Check::range(0, 1000000000));
 }
 template <typename V> void visitFields(V& v, PlantPolicy& p) {
-  v.field("on_bad_command", p.on_bad_command, Check::oneOf({"hold", "stop"}));
+  v.field("on_bad_command", p.on_bad_command);
 }
 /// The run configuration, without the vehicle section (read separately, by its package).
 template <typename V> void visitRunFields(V& v, Scenario& s, bool with_run_id) {

@@ -12,6 +12,7 @@
 
 #include "cosim/vehicle.h"
 #include "cosim/yaml_fields.h"
+#include "integrators/integration_method.h"
 
 namespace aerocosim {
 
@@ -21,7 +22,9 @@ struct Rates {
 };
 
 struct IntegratorConfig {
-  std::string method = "erk8";  ///< fixed step: "erk8" (Fehlberg 13-7-8), "erk4" (Zonneveld 5-3-4 = classical RK4), "rk6" (Butcher 7-stage); or "cvode" (BDF); integrators/ode_integrator.h
+  /// fixed step: erk8 (Fehlberg 13-7-8), erk4 (Zonneveld 5-3-4 = classical RK4), rk6 (Butcher
+  /// 7-stage); or cvode (BDF); integrators/ode_integrator.h
+  IntegrationMethod method = IntegrationMethod::Erk8;
   double rtol = 1e-10;          ///< cvode only
   double atol = 1e-12;          ///< cvode only
 };
@@ -36,12 +39,36 @@ struct LockstepConfig {
   int64_t receive_drop_one_in = 0;  ///< fault injection: every receiver loses 1 datagram in N (0 = off)
 };
 
+/// What the plant does with a command that is not finite or not of the model's input size:
+/// hold keeps the last valid command (counted, one fault event), stop ends the run at the next
+/// tick with a fault event, the log complete up to there and the run marked failed.
+enum class BadCommandPolicy { Hold, Stop };
+
 /// The plant host's policies (any vehicle).
 struct PlantPolicy {
-  /// A command that is not finite or not of the model's input size: "hold" keeps the last valid
-  /// command (counted, one fault event), "stop" ends the run at the next tick with a fault
-  /// event, the log complete up to there and the run marked failed.
-  std::string on_bad_command = "hold";
+  BadCommandPolicy on_bad_command = BadCommandPolicy::Hold;
+};
+
+template <>
+struct TextValue<IntegrationMethod> {
+  static bool parse(const std::string& s, IntegrationMethod& out) { return parseIntegrationMethod(s, out); }
+  static std::string print(IntegrationMethod m) { return methodName(m); }
+  static const char* allowed() { return "erk8, erk4, rk6, cvode"; }
+};
+
+template <>
+struct TextValue<BadCommandPolicy> {
+  static bool parse(const std::string& s, BadCommandPolicy& out) {
+    if (s == "hold")
+      out = BadCommandPolicy::Hold;
+    else if (s == "stop")
+      out = BadCommandPolicy::Stop;
+    else
+      return false;
+    return true;
+  }
+  static std::string print(BadCommandPolicy p) { return p == BadCommandPolicy::Stop ? "stop" : "hold"; }
+  static const char* allowed() { return "hold, stop"; }
 };
 
 struct Scenario {

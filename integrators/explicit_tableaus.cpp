@@ -120,10 +120,13 @@ const ExplicitTableau& butcher7_6() {
   return t;
 }
 
-const ExplicitTableau* explicitTableauOf(const std::string& method) {
-  if (method == "erk8") return &fehlberg13_7_8();
-  if (method == "erk4") return &zonneveld5_3_4();
-  if (method == "rk6") return &butcher7_6();
+const ExplicitTableau* explicitTableauOf(IntegrationMethod method) {
+  switch (method) {
+    case IntegrationMethod::Erk8: return &fehlberg13_7_8();
+    case IntegrationMethod::Erk4: return &zonneveld5_3_4();
+    case IntegrationMethod::Rk6: return &butcher7_6();
+    case IntegrationMethod::Cvode: return nullptr;
+  }
   return nullptr;
 }
 

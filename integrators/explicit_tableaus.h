@@ -13,6 +13,8 @@
 #include <array>
 #include <string>
 
+#include "integrators/integration_method.h"
+
 namespace aerocosim {
 
 struct ExplicitTableau {
@@ -33,7 +35,7 @@ const ExplicitTableau& fehlberg13_7_8();
 const ExplicitTableau& zonneveld5_3_4();
 const ExplicitTableau& butcher7_6();
 
-/// The tableau of an integrator.method ("erk8", "erk4", "rk6"), or nullptr (e.g. "cvode").
-const ExplicitTableau* explicitTableauOf(const std::string& method);
+/// The tableau of a fixed-step method (erk8, erk4, rk6), or nullptr (cvode).
+const ExplicitTableau* explicitTableauOf(IntegrationMethod method);
 
 }  // namespace aerocosim

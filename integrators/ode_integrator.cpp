@@ -23,15 +23,13 @@ int sundialsRhs(realtype t, N_Vector y, N_Vector ydot, void* self) {
 
 }  // namespace
 
-OdeIntegrator::OdeIntegrator(int n, Rhs rhs, void* user, const std::string& method, double fixed_step_s,
+OdeIntegrator::OdeIntegrator(int n, Rhs rhs, void* user, IntegrationMethod method, double fixed_step_s,
                              double rtol, double atol)
     : n_(n), rhs_(rhs), user_(user) {
   if (const ExplicitTableau* tableau = explicitTableauOf(method)) {
     rk_ = std::make_unique<FixedStepRk>(n, rhs, user, *tableau, fixed_step_s);
     return;
   }
-  if (method != "cvode")
-    throw std::invalid_argument("integrator method must be erk8, erk4, rk6 or cvode: " + method);
   SUNContext ctx = nullptr;
   check(SUNContext_Create(nullptr, &ctx), "SUNContext_Create");
   ctx_ = ctx;

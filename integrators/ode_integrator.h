@@ -12,6 +12,7 @@
 #include <string>
 
 #include "integrators/fixed_step_rk.h"
+#include "integrators/integration_method.h"
 
 namespace aerocosim {
 
@@ -20,7 +21,7 @@ class OdeIntegrator {
   /// f(t, x, xdot, user): the right-hand side; must not allocate.
   using Rhs = void (*)(double t, const double* x, double* xdot, void* user);
 
-  OdeIntegrator(int n, Rhs rhs, void* user, const std::string& method, double fixed_step_s, double rtol, double atol);
+  OdeIntegrator(int n, Rhs rhs, void* user, IntegrationMethod method, double fixed_step_s, double rtol, double atol);
   ~OdeIntegrator();
   OdeIntegrator(const OdeIntegrator&) = delete;
   OdeIntegrator& operator=(const OdeIntegrator&) = delete;

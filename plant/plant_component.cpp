@@ -42,7 +42,7 @@ PlantComponent::PlantComponent(BusRef bus, const Scenario& scenario, std::vector
     bool valid = c.nu == nu_;
     for (int j = 0; valid && j < nu_; ++j) valid = std::isfinite(c.u[j]);
     if (!valid) {
-      const bool stop = scenario_.plant.on_bad_command == "stop";
+      const bool stop = scenario_.plant.on_bad_command == BadCommandPolicy::Stop;
       if (rejected_commands_++ == 0) {
         const std::string what = c.nu == nu_ ? "a command input is not finite"
                                              : "a command has " + std::to_string(c.nu) + " inputs, the plant " +

@@ -9,7 +9,7 @@ packages=(
   iproute2 procps nftables
   slurm-wlm munge
   python3 python3-numpy default-jre xvfb x11-utils imagemagick
-  gnuplot-nox chromium
+  gnuplot-nox chromium clang-format
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -63,7 +63,7 @@ aerocosim_add_gtest(test_integrators SOURCES integrators/test_ode_integrator.cpp
 aerocosim_add_gtest(test_plant SOURCES plant/test_plant_component.cpp LIBS aerocosim_plant aerocosim_test_main)
 
 # tools/: the command line's habits (did you mean, shortest numbers, output files, --set key paths).
-aerocosim_add_gtest(test_tools SOURCES tools/test_cli_util.cpp tools/test_replay_url.cpp tools/test_report_tables.cpp
+aerocosim_add_gtest(test_tools SOURCES tools/cli/test_cli_util.cpp tools/live/test_replay_url.cpp tools/report/test_report_tables.cpp
                     LIBS aerocosim_tools aerocosim_test_main)
 
 # End-to-end: drive the real command line.
@@ -240,3 +240,6 @@ set_tests_properties(Runs.SplitOverTwoHostsGivesTheSamePayloads PROPERTIES SKIP_
 add_test(NAME Sweep.ThroughASlurmJobArray
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/sweep_on_slurm.sh ${PROJECT_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR})
 set_tests_properties(Sweep.ThroughASlurmJobArray PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 180)
+
+# The tree's format is .clang-format's (scripts/check_format.sh names the files that are not).
+add_test(NAME Style.SourcesAreFormattedByClangFormat COMMAND ${PROJECT_SOURCE_DIR}/scripts/check_format.sh ${PROJECT_SOURCE_DIR})

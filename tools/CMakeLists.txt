@@ -16,17 +16,23 @@ ${type_includes}
 ${type_entries}
 ")
 
-add_library(aerocosim_tools bench.cpp cli_util.cpp compare.cpp java_tool.cpp launcher.cpp log_analysis.cpp
-  log_compare.cpp log_export.cpp replay.cpp report.cpp
-  report_plots.cpp report_tables.cpp rerun_controller.cpp run_info.cpp run_series.cpp scenario_catalog.cpp
-  scenario_overrides.cpp sweep.cpp sweep_collect.cpp sweep_file.cpp sweep_plan.cpp sweep_point.cpp
-  sweep_progress.cpp sweep_slurm.cpp)
+# One folder per command family; each registers its commands (tools/cli/command.h).
+add_library(aerocosim_tools
+  cli/cli_util.cpp cli/command.cpp cli/vehicle_commands.cpp
+  run/run_commands.cpp run/launcher.cpp run/scenario_catalog.cpp run/scenario_overrides.cpp run/rerun_controller.cpp
+  analysis/analysis_commands.cpp analysis/log_analysis.cpp analysis/log_compare.cpp analysis/log_export.cpp
+  analysis/run_info.cpp analysis/run_series.cpp analysis/compare.cpp
+  report/report_command.cpp report/report.cpp report/report_plots.cpp report/report_tables.cpp
+  sweep/sweep_command.cpp sweep/sweep.cpp sweep/sweep_collect.cpp sweep/sweep_file.cpp sweep/sweep_plan.cpp
+  sweep/sweep_point.cpp sweep/sweep_progress.cpp sweep/sweep_slurm.cpp
+  bench/bench_command.cpp bench/bench.cpp
+  live/live_commands.cpp live/java_tool.cpp live/replay.cpp)
 target_include_directories(aerocosim_tools PUBLIC ${PROJECT_SOURCE_DIR} PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/gen)
 target_link_libraries(aerocosim_tools PUBLIC aerocosim_plant aerocosim_sensors aerocosim_controller aerocosim_logger
-  aerocosim_vehicle_commands nlohmann_json::nlohmann_json)
+  aerocosim_vehicle_commands CLI11::CLI11 nlohmann_json::nlohmann_json)
 # Scenarios by name are also looked for in the source tree this build came from.
-set_source_files_properties(scenario_catalog.cpp PROPERTIES COMPILE_DEFINITIONS AEROCOSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+set_source_files_properties(run/scenario_catalog.cpp PROPERTIES COMPILE_DEFINITIONS AEROCOSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
-add_executable(aerocosim main.cpp)
+add_executable(aerocosim cli/main.cpp)
 target_link_libraries(aerocosim PRIVATE aerocosim_tools CLI11::CLI11)
 install(TARGETS aerocosim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

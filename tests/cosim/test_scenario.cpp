@@ -170,10 +170,10 @@ TEST(Scenario, HangThresholdAndBadCommandPolicyAreValidated) {
   EXPECT_NE(policy.find("plant.on_bad_command: 'halt' is not allowed; use one of: hold, stop"), std::string::npos)
       << policy;
   const Scenario s = parseScenario(pvtol("", "plant:\n  on_bad_command: stop\nlockstep:\n  hang_after_s: 2\n"), "t");
-  EXPECT_EQ(s.plant.on_bad_command, "stop");
+  EXPECT_EQ(s.plant.on_bad_command, BadCommandPolicy::Stop);
   EXPECT_DOUBLE_EQ(s.lockstep.hang_after_s, 2.0);
   const Scenario again = parseScenario(dumpScenario(s), "resolved");  // the resolved text keeps them
-  EXPECT_EQ(again.plant.on_bad_command, "stop");
+  EXPECT_EQ(again.plant.on_bad_command, BadCommandPolicy::Stop);
   EXPECT_DOUBLE_EQ(again.lockstep.hang_after_s, 2.0);
 }
 

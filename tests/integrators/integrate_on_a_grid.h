@@ -13,7 +13,7 @@
 namespace aerocosim {
 
 template <typename System>
-std::vector<Eigen::VectorXd> integrateOnAGrid(System& sys, Eigen::VectorXd x, const std::string& method, double T,
+std::vector<Eigen::VectorXd> integrateOnAGrid(System& sys, Eigen::VectorXd x, IntegrationMethod method, double T,
                                               double step, double tolerance) {
   OdeIntegrator dut(static_cast<int>(x.size()), &System::rhs, &sys, method, step, tolerance, tolerance);
   dut.reset(0.0, x.data());

@@ -120,7 +120,7 @@ TEST(ExplicitTableaus, AreArkodesToTheBit) {
 
 /// Runs both integrators side by side as the plant drives them: a new input every few steps
 /// (restart), a model switch with a restart at switch_tick, irregular restart gaps.
-void expectBitIdenticalToArkode(pvtol_arm::Case c, const char* method, ARKODE_ERKTableID table) {
+void expectBitIdenticalToArkode(pvtol_arm::Case c, IntegrationMethod method, ARKODE_ERKTableID table) {
   Arm arm;
   arm.p = nominalParams(c);
   arm.loaded = pvtol_arm::withGraspedObject(arm.p, 0.15);
@@ -148,7 +148,7 @@ void expectBitIdenticalToArkode(pvtol_arm::Case c, const char* method, ARKODE_ER
     dut.advanceTo((k + 1) * h, x_ours.data());
     ark.advanceTo((k + 1) * h, x_ark.data());
     ASSERT_TRUE(bitwiseEqual(x_ours.data(), x_ark.data(), n))
-        << method << " " << caseName(c) << " step " << k << ": " << (x_ours - x_ark).norm();
+        << methodName(method) << " " << caseName(c) << " step " << k << ": " << (x_ours - x_ark).norm();
   }
   EXPECT_GT(std::fabs(x_ours[0] - initialState(arm.p.nq())[0]), 0.1);  // it moved
   // erk8 skips Fehlberg's stage 11 (weight 0 everywhere), erk4 Zonneveld's stage 5.
@@ -157,12 +157,12 @@ void expectBitIdenticalToArkode(pvtol_arm::Case c, const char* method, ARKODE_ER
 
 TEST(FixedStepRk, Erk8IsArkodesToTheBit) {
   for (pvtol_arm::Case c : {pvtol_arm::Case::RC, pvtol_arm::Case::EC, pvtol_arm::Case::RG, pvtol_arm::Case::EG})
-    expectBitIdenticalToArkode(c, "erk8", ARKODE_FEHLBERG_13_7_8);
+    expectBitIdenticalToArkode(c, IntegrationMethod::Erk8, ARKODE_FEHLBERG_13_7_8);
 }
 
 TEST(FixedStepRk, Erk4IsArkodesToTheBit) {
   for (pvtol_arm::Case c : {pvtol_arm::Case::RC, pvtol_arm::Case::EC})
-    expectBitIdenticalToArkode(c, "erk4", ARKODE_ZONNEVELD_5_3_4);
+    expectBitIdenticalToArkode(c, IntegrationMethod::Erk4, ARKODE_ZONNEVELD_5_3_4);
 }
 
 // Components at rest whose every stage derivative is a zero of either sign, and the time
@@ -178,7 +178,7 @@ struct SignedZeros {
 };
 
 TEST(FixedStepRk, SignedZerosAreArkodes) {
-  for (const auto& [method, table] : {std::pair{"erk8", ARKODE_FEHLBERG_13_7_8}, {"erk4", ARKODE_ZONNEVELD_5_3_4}}) {
+  for (const auto& [method, table] : {std::pair{IntegrationMethod::Erk8, ARKODE_FEHLBERG_13_7_8}, {IntegrationMethod::Erk4, ARKODE_ZONNEVELD_5_3_4}}) {
     double ours[4] = {-0.0, -0.0, 1.0, 0.0}, theirs[4];
     std::memcpy(theirs, ours, sizeof ours);
     FixedStepRk dut(4, &SignedZeros::rhs, nullptr, *explicitTableauOf(method), 1e-3);
@@ -192,13 +192,13 @@ TEST(FixedStepRk, SignedZerosAreArkodes) {
       }
       dut.advanceTo((k + 1) * 1e-3, ours);
       ark.advanceTo((k + 1) * 1e-3, theirs);
-      ASSERT_TRUE(bitwiseEqual(ours, theirs, 4)) << method << " step " << k;
+      ASSERT_TRUE(bitwiseEqual(ours, theirs, 4)) << methodName(method) << " step " << k;
     }
     EXPECT_TRUE(std::signbit(ours[0]));
   }
 }
 
-std::vector<Eigen::VectorXd> integrate(Arm& arm, const std::string& method, double T, double step) {
+std::vector<Eigen::VectorXd> integrate(Arm& arm, IntegrationMethod method, double T, double step) {
   return integrateOnAGrid(arm, initialState(arm.p.nq()), method, T, step, 1e-13);
 }
 
@@ -222,7 +222,7 @@ TEST(FixedStepRk, Erk8sLastStageReuseMattersOnlyAtLongSteps) {
     recompute.reset(0.0, b.data());
     reuse.advanceTo(1.0, a.data());
     recompute.advanceTo(1.0, b.data());
-    const Eigen::VectorXd tight = integrate(arm, "cvode", 1.0, h).back();
+    const Eigen::VectorXd tight = integrate(arm, IntegrationMethod::Cvode, 1.0, h).back();
     std::printf("h %g: |reuse - recompute| = %.2e, |reuse - cvode| = %.2e, |recompute - cvode| = %.2e\n", h,
                 (a - b).norm(), (a - tight).norm(), (b - tight).norm());
     if (h == 1e-3) {
@@ -243,9 +243,9 @@ TEST(FixedStepRk, Rk6IsSixthOrderAndCloseToErk8AndCvode) {
     arm.p = nominalParams(c);
     arm.u = Eigen::Vector3d(14.0, 0.05, 0.3);
     const bool elastic = isElastic(c);
-    const Eigen::VectorXd erk8 = integrate(arm, "erk8", 1.0, 1e-3).back();
-    const Eigen::VectorXd cvode = integrate(arm, "cvode", 1.0, 1e-3).back();
-    const Eigen::VectorXd rk6 = integrate(arm, "rk6", 1.0, 1e-3).back();
+    const Eigen::VectorXd erk8 = integrate(arm, IntegrationMethod::Erk8, 1.0, 1e-3).back();
+    const Eigen::VectorXd cvode = integrate(arm, IntegrationMethod::Cvode, 1.0, 1e-3).back();
+    const Eigen::VectorXd rk6 = integrate(arm, IntegrationMethod::Rk6, 1.0, 1e-3).back();
     const double vs_erk8 = (rk6 - erk8).norm(), vs_cvode = (rk6 - cvode).norm();
     std::printf("%s at 1 ms over 1 s: |rk6 - erk8| = %.2e, |rk6 - cvode| = %.2e, |erk8 - cvode| = %.2e\n",
                 caseName(c).c_str(), vs_erk8, vs_cvode, (erk8 - cvode).norm());
@@ -255,22 +255,25 @@ TEST(FixedStepRk, Rk6IsSixthOrderAndCloseToErk8AndCvode) {
   Arm arm;  // the order, where the error stands well above the rounding: the spring mode
   arm.p = nominalParams(pvtol_arm::Case::EC);
   arm.u = Eigen::Vector3d(14.0, 0.05, 0.3);
-  const Eigen::VectorXd erk8 = integrate(arm, "erk8", 1.0, 1e-3).back();
-  const double e1 = (erk8 - integrate(arm, "rk6", 1.0, 1e-2).back()).norm();
-  const double e2 = (erk8 - integrate(arm, "rk6", 1.0, 5e-3).back()).norm();
+  const Eigen::VectorXd erk8 = integrate(arm, IntegrationMethod::Erk8, 1.0, 1e-3).back();
+  const double e1 = (erk8 - integrate(arm, IntegrationMethod::Rk6, 1.0, 1e-2).back()).norm();
+  const double e2 = (erk8 - integrate(arm, IntegrationMethod::Rk6, 1.0, 5e-3).back()).norm();
   EXPECT_GT(e1 / e2, 48.0) << e1 << " " << e2;
   EXPECT_LT(e1 / e2, 80.0) << e1 << " " << e2;
 }
 
-TEST(OdeIntegrator, UnknownMethodIsRefused) {
-  Arm arm;
-  arm.p = nominalParams(pvtol_arm::Case::RC);
-  try {
-    OdeIntegrator dut(8, &Arm::rhs, &arm, "euler", 1e-3, 1e-10, 1e-12);
-    FAIL() << "accepted euler";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("erk8, erk4, rk6 or cvode"), std::string::npos) << e.what();
+// A scenario names a method by its text (an unknown one is refused there, naming the key:
+// tests/cosim/test_scenario.cpp); every method's name reads back as that method.
+TEST(IntegrationMethod, EveryNameReadsBackAsItsMethodAndNoOtherNameIsOne) {
+  for (auto m : {IntegrationMethod::Erk8, IntegrationMethod::Erk4, IntegrationMethod::Rk6, IntegrationMethod::Cvode}) {
+    IntegrationMethod read = m == IntegrationMethod::Erk8 ? IntegrationMethod::Cvode : IntegrationMethod::Erk8;
+    ASSERT_TRUE(parseIntegrationMethod(methodName(m), read)) << methodName(m);
+    EXPECT_EQ(read, m) << methodName(m);
   }
+  IntegrationMethod untouched = IntegrationMethod::Rk6;
+  EXPECT_FALSE(parseIntegrationMethod("euler", untouched));
+  EXPECT_FALSE(parseIntegrationMethod("ERK8", untouched));
+  EXPECT_EQ(untouched, IntegrationMethod::Rk6);
 }
 
 }  // namespace

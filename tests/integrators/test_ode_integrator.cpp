@@ -38,7 +38,7 @@ Eigen::VectorXd initialState(const pvtol_arm::Params& p) {
   return x;
 }
 
-std::vector<Eigen::VectorXd> integrate(FreeFlight& sys, const std::string& method, double T, double step) {
+std::vector<Eigen::VectorXd> integrate(FreeFlight& sys, IntegrationMethod method, double T, double step) {
   return integrateOnAGrid(sys, initialState(sys.p), method, T, step, 1e-12);
 }
 
@@ -48,7 +48,7 @@ TEST_P(FreeFlightTest, EnergyIsConservedWithoutInputs) {
   FreeFlight sys;
   sys.p = nominalParams(GetParam());
   const int n = sys.p.nq();
-  const auto traj = integrate(sys, "erk8", 5.0, 1e-3);
+  const auto traj = integrate(sys, IntegrationMethod::Erk8, 5.0, 1e-3);
   const double E0 = pvtol_arm::totalEnergy(sys.p, traj.front().head(n), traj.front().tail(n));
   double worst = 0.0;
   for (const auto& x : traj) worst = std::max(worst, std::fabs(pvtol_arm::totalEnergy(sys.p, x.head(n), x.tail(n)) - E0));
@@ -59,7 +59,7 @@ TEST_P(FreeFlightTest, CenterOfMassFallsAtGravity) {
   FreeFlight sys;
   sys.p = nominalParams(GetParam());
   const int n = sys.p.nq();
-  const auto traj = integrate(sys, "erk8", 1.0, 1e-3);
+  const auto traj = integrate(sys, IntegrationMethod::Erk8, 1.0, 1e-3);
   const pvtol_arm::Points p0 = pvtol_arm::points(sys.p, traj.front().head(n), traj.front().tail(n));
   const pvtol_arm::Points p1 = pvtol_arm::points(sys.p, traj.back().head(n), traj.back().tail(n));
   const Eigen::Vector2d expected = p0.p_c + p0.v_c * 1.0 + 0.5 * Eigen::Vector2d(0.0, sys.p.g);
@@ -70,8 +70,8 @@ TEST_P(FreeFlightTest, Erk8AgreesWithTightCvode) {
   FreeFlight sys;
   sys.p = nominalParams(GetParam());
   sys.u = Eigen::Vector3d(14.0, 0.05, 0.3);
-  const auto erk = integrate(sys, "erk8", 1.0, 1e-3);
-  const auto bdf = integrate(sys, "cvode", 1.0, 1e-3);
+  const auto erk = integrate(sys, IntegrationMethod::Erk8, 1.0, 1e-3);
+  const auto bdf = integrate(sys, IntegrationMethod::Cvode, 1.0, 1e-3);
   EXPECT_LT((erk.back() - bdf.back()).norm(), 1e-6);
 }
 
@@ -83,11 +83,11 @@ TEST(Erk4, IsFourthOrderAndCloseToErk8WhereTheDynamicsAreSlow) {
   FreeFlight sys;
   sys.p = nominalParams(pvtol_arm::Case::RC);
   sys.u = Eigen::Vector3d(14.0, 0.05, 0.3);
-  const auto erk = integrate(sys, "erk8", 1.0, 1e-3);
-  EXPECT_LT((erk.back() - integrate(sys, "erk4", 1.0, 1e-3).back()).norm(), 1e-9);
+  const auto erk = integrate(sys, IntegrationMethod::Erk8, 1.0, 1e-3);
+  EXPECT_LT((erk.back() - integrate(sys, IntegrationMethod::Erk4, 1.0, 1e-3).back()).norm(), 1e-9);
   // The order, at steps where its error stands well above erk8's and the rounding.
-  const double e1 = (erk.back() - integrate(sys, "erk4", 1.0, 1e-2).back()).norm();
-  const double e2 = (erk.back() - integrate(sys, "erk4", 1.0, 5e-3).back()).norm();
+  const double e1 = (erk.back() - integrate(sys, IntegrationMethod::Erk4, 1.0, 1e-2).back()).norm();
+  const double e2 = (erk.back() - integrate(sys, IntegrationMethod::Erk4, 1.0, 5e-3).back()).norm();
   EXPECT_GT(e1 / e2, 12.0) << e1 << " " << e2;
   EXPECT_LT(e1 / e2, 20.0) << e1 << " " << e2;
 }

@@ -110,7 +110,7 @@ TEST(PlantComponent, BadCommandWithStopPolicyEndsTheRunAtTheNextTick) {
 // The default, hold, is unchanged: the same bad command leaves the run to its end.
 TEST(PlantComponent, HoldIsTheDefaultBadCommandPolicy) {
   const Scenario s = parseScenario("duration_s: 0.05\nvehicle:\n  type: pvtol_arm\n  case: RC\n", "test");
-  EXPECT_EQ(s.plant.on_bad_command, "hold");
+  EXPECT_EQ(s.plant.on_bad_command, BadCommandPolicy::Hold);
 }
 
 }  // namespace

@@ -14,7 +14,7 @@
 #include <fstream>
 #include <string>
 
-#include "tools/launcher.h"
+#include "tools/run/launcher.h"
 #include "vehicles/builtin_vehicles.h"
 
 namespace {

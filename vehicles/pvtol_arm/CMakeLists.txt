@@ -1,4 +1,4 @@
-# The PVTOL-arm package, its throw planner (planner/: IPOPT) and its commands (cli/).
+# The PVTOL-arm package, its throw planner (vehicles/pvtol_arm/planner/: IPOPT) and its commands (cli/).
 if(NOT AEROCOSIM_PREBUILT_VEHICLES)
   target_sources(aerocosim_vehicles PRIVATE config.cpp true_parameters.cpp plant_model.cpp sensors.cpp controller.cpp
                  analysis.cpp elastic_mode.cpp tabulator.cpp package.cpp)

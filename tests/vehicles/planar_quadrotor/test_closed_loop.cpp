@@ -10,9 +10,9 @@
 #include <string>
 #include <unistd.h>
 
-#include "tools/launcher.h"
-#include "tools/log_analysis.h"
-#include "tools/log_compare.h"
+#include "tools/run/launcher.h"
+#include "tools/analysis/log_analysis.h"
+#include "tools/analysis/log_compare.h"
 
 namespace aerocosim::planar_quadrotor {
 namespace {

@@ -1,0 +1,38 @@
+// The report's side-by-side metrics: every run's figures in one row per metric, a blank (NaN)
+// where a run has none, the throw's distance among them.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "tools/report/report_tables.h"
+
+namespace aerocosim {
+namespace {
+
+const MetricRow* rowNamed(const std::vector<MetricRow>& rows, const std::string& name) {
+  for (const auto& r : rows)
+    if (r.name == name) return &r;
+  return nullptr;
+}
+
+TEST(ReportTables, AThrowRunShowsItsFlownAndPlannedDistanceBesideARunWithout) {
+  const auto tracking = nlohmann::json::parse(R"({"rms_error": {"x_m": 0.01}, "energy_change": 1.0})");
+  const auto thrown = nlohmann::json::parse(
+      R"({"rms_error": {"x_m": 0.02}, "throw": {"planned_distance_past_ee_m": 1.7}, "throw_distance_m": 1.8})");
+  const auto rows = sideBySide({tracking, thrown}, {});
+  const MetricRow* flown = rowNamed(rows, "throw_distance_m");
+  const MetricRow* planned = rowNamed(rows, "planned_throw_distance_m");
+  ASSERT_NE(flown, nullptr);
+  ASSERT_NE(planned, nullptr);
+  EXPECT_EQ(flown->unit, "m");
+  ASSERT_EQ(flown->values.size(), 2u);
+  EXPECT_TRUE(std::isnan(flown->values[0]));
+  EXPECT_EQ(flown->values[1], 1.8);
+  EXPECT_EQ(planned->values[1], 1.7);
+  const MetricRow* rms = rowNamed(rows, "rms_x_m");
+  ASSERT_NE(rms, nullptr);
+  EXPECT_EQ(rms->values, (std::vector<double>{0.01, 0.02}));
+}
+
+}  // namespace
+}  // namespace aerocosim

@@ -1,0 +1,213 @@
+#include "tools/analysis/log_analysis.h"
+
+#include <lcm/lcm-cpp.hpp>
+
+#include <cmath>
+#include <iomanip>
+#include <map>
+#include <memory>
+#include <sstream>
+#include <stdexcept>
+#include <sys/stat.h>
+#include <vector>
+
+#include "aerocosim/health_t.hpp"
+#include "aerocosim/realtime_t.hpp"
+#include "aerocosim/plant_state_t.hpp"
+#include "aerocosim/run_meta_t.hpp"
+#include "cosim/bus.h"
+#include "cosim/channels.h"
+#include "cosim/scenario.h"
+
+namespace aerocosim {
+namespace {
+
+template <typename Msg>
+Msg decodeOrThrow(const lcm::LogEvent* ev, const std::string& path) {
+  Msg m;
+  if (m.decode(ev->data, 0, ev->datalen) < 0)
+    throw std::runtime_error(path + ": cannot decode event " + std::to_string(ev->eventnum) + " on " + ev->channel);
+  return m;
+}
+
+}  // namespace
+
+std::string withoutUnit(const std::string& name) { return name.substr(0, name.find('[')); }
+
+std::string logPathOf(const std::string& run_dir) { return run_dir + "/log.lcm"; }
+
+std::unique_ptr<lcm::LogFile> openRunLog(const std::string& run_dir) {
+  const std::string path = logPathOf(run_dir);
+  struct stat st;
+  if (::stat(path.c_str(), &st) != 0)
+    throw std::runtime_error(path + ": no log here (is " + run_dir + " the --out directory of a run?)");
+  auto log = std::make_unique<lcm::LogFile>(path, "r");
+  if (!log->good()) throw std::runtime_error(path + ": cannot open the log");
+  return log;
+}
+
+RunMetrics analyzeRun(const std::string& run_dir) {
+  const std::string path = logPathOf(run_dir);
+  const auto opened = openRunLog(run_dir);
+  lcm::LogFile& log = *opened;
+
+  nlohmann::json j;
+  std::map<std::string, int64_t> messages_per_channel, last_seq;
+  int64_t lost = 0;
+  run_meta_t meta;
+  std::unique_ptr<Scenario> scenario;
+  std::unique_ptr<LogAnalyzer> vehicle;
+  std::vector<double> effort, saturation_s, work;
+  int64_t last_tick = -1;
+  double energy0 = 0.0, energy_change = 0.0, balance_error = 0.0, duration = 0.0, rtf = 0.0, wall = 0.0;
+  nlohmann::json bus = nlohmann::json::object();  // participant -> its latest bus counts
+  std::string plant_status;
+  nlohmann::json realtime;  // null: a lockstep run
+  while (const lcm::LogEvent* ev = log.readNextEvent()) {
+    const std::string& ch = ev->channel;
+    messages_per_channel[ch]++;
+    RawHeader h;
+    if (peekHeader(ev->data, ev->datalen, h)) {
+      auto it = last_seq.try_emplace(ch, -1).first;
+      if (h.seq > it->second + 1) lost += h.seq - it->second - 1;
+      if (h.seq > it->second) it->second = h.seq;
+    }
+    if (ch == channels::kRunMeta) {
+      meta = decodeOrThrow<run_meta_t>(ev, path);
+      scenario = std::make_unique<Scenario>(parseScenario(meta.scenario_yaml, path + " (RUN_META scenario)"));
+      vehicle = scenario->vehiclePackage().makeAnalyzer(*scenario);
+      effort.assign(meta.nu, 0.0);
+      saturation_s.assign(meta.nu, 0.0);
+      work.assign(meta.nu, 0.0);
+      continue;
+    }
+    if (!vehicle) continue;  // nothing before RUN_META can be interpreted
+    if (ch != channels::kPlantState) {
+      vehicle->onMessage(ch, ev->data, ev->datalen);
+      if (ch == channels::kRealtime) {  // real-time runs: the plant's latest pacing and deadline figures
+        const auto rm = decodeOrThrow<realtime_t>(ev, path);
+        realtime = {{"speed", rm.speed},
+                    {"period_s", rm.period_s},
+                    {"ticks", rm.ticks},
+                    {"jitter_us", {{"p50", rm.jitter_p50_us}, {"p99", rm.jitter_p99_us}, {"max", rm.jitter_max_us}}},
+                    {"overruns", rm.overruns},
+                    {"commands_received", rm.commands_received},
+                    {"commands_due", rm.commands_due},
+                    {"deadline_misses", rm.deadline_misses},
+                    {"late_commands", rm.late_commands}};
+      } else if (channels::isWallClock(ch)) {
+        const auto hm = decodeOrThrow<health_t>(ev, path);
+        if (ch == channels::kHealth) {
+          rtf = hm.real_time_factor;
+          wall = hm.wall_elapsed_s;
+          plant_status = hm.status;
+        }
+        nlohmann::json counts = {{"repaired_gaps", hm.repaired_gaps},     {"resend_requests", hm.resend_requests},
+                                 {"resends_served", hm.resends_served},   {"rejected_messages", hm.rejected_messages},
+                                 {"foreign_messages", hm.foreign_messages}, {"failed_sends", hm.failed_sends},
+                                 {"refused_send_attempts", hm.refused_send_attempts}};
+        if (ch == channels::kHealth) counts["rejected_commands"] = hm.rejected_commands;
+        bus[hm.participant] = counts;
+      }
+      continue;
+    }
+    const auto s = decodeOrThrow<plant_state_t>(ev, path);
+    if (s.nu != meta.nu) throw std::runtime_error(path + ": PLANT_STATE has " + std::to_string(s.nu) + " inputs, RUN_META names " + std::to_string(meta.nu));
+    vehicle->onPlantState(s);
+    if (last_tick < 0) energy0 = s.energy;  // the first state
+    double total_work = s.internal_work;
+    for (int k = 0; k < s.nu; ++k) total_work += s.work[k];
+    balance_error = std::max(balance_error, std::fabs(s.energy - energy0 - total_work));
+    energy_change = s.energy - energy0;
+    work = s.work;
+    last_tick = std::max(last_tick, s.header.tick);
+    duration = std::max(duration, s.header.sim_time_ns * 1e-9);
+    if (s.header.tick > 0) {  // u_applied(k) was held over [t_k-1, t_k]
+      for (int k = 0; k < s.nu; ++k) {
+        effort[k] += s.u_applied[k] * s.u_applied[k] * meta.step_s;
+        saturation_s[k] += s.saturated[k] ? meta.step_s : 0.0;
+      }
+    }
+  }
+  if (!vehicle) throw std::runtime_error(path + ": no RUN_META message (not an aerocosim log, or truncated)");
+  // RUN_META knows how long the run was meant to be: a log that ends before is incomplete
+  // (a killed or failed run, a truncated file), and says so.
+  j["expected_ticks"] = meta.n_ticks;
+  j["last_tick"] = last_tick;
+  j["complete"] = last_tick >= meta.n_ticks;
+  j["vehicle"] = meta.vehicle;
+  j["case"] = meta.case_name;
+  j["seed"] = meta.seed;
+  j["run_id"] = meta.header.run_id;
+  j["scenario_hash"] = meta.scenario_hash;
+  j["duration_s"] = duration;
+  for (int k = 0; k < meta.nu; ++k) {
+    const std::string name = withoutUnit(meta.input_names[k]);
+    j["effort"][name] = effort[k];
+    j["saturation_s"][name] = saturation_s[k];
+    j["work"][name] = work[k];
+  }
+  j["energy_change"] = energy_change;
+  j["energy_balance_error"] = balance_error;
+  j["lost_messages"] = lost;  // gaps left in the log (repaired ones are not lost)
+  j["bus"] = bus;  // what each participant's bus repaired, asked for, served and refused
+  if (!plant_status.empty()) j["plant_status"] = plant_status;  // "finished", "failed: ..." (last HEALTH)
+  j["real_time_factor"] = rtf;
+  j["wall_s"] = wall;
+  if (!realtime.is_null()) j["realtime"] = realtime;
+  j["messages_per_channel"] = messages_per_channel;
+  RunMetrics m;
+  vehicle->finish(j);
+  m.vehicle_summary = vehicle->humanSummary(j);
+  m.json = std::move(j);
+  return m;
+}
+
+std::string humanSummary(const RunMetrics& m) {
+  const nlohmann::json& j = m.json;
+  std::ostringstream o;
+  o.setf(std::ios::fixed);
+  o.precision(3);
+  o << j["vehicle"].get<std::string>() << " " << j["case"].get<std::string>() << ", seed " << j["seed"].get<int64_t>()
+    << ", " << j["duration_s"].get<double>() << " s simulated in " << j["wall_s"].get<double>() << " s ("
+    << std::setprecision(1) << j["real_time_factor"].get<double>() << "x real time)\n";
+  if (!j.value("complete", true))
+    o << "  INCOMPLETE: the log ends at tick " << j["last_tick"].get<int64_t>() << " of "
+      << j["expected_ticks"].get<int64_t>() << " (a stopped or failed run, or a truncated file)\n";
+  o << m.vehicle_summary;
+  o.precision(2);
+  // "name value unit, name value unit" over one metric's entries (one per input).
+  auto perInput = [](const nlohmann::json& entries, const char* unit) {
+    std::ostringstream e;
+    e.setf(std::ios::fixed);
+    e.precision(2);
+    for (auto it = entries.begin(); it != entries.end(); ++it)
+      e << (it == entries.begin() ? "" : ", ") << it.key() << " " << it.value().get<double>() << unit;
+    return e.str();
+  };
+  o << "  effort int u^2 dt: " << perInput(j["effort"], "") << " (input units squared times s); work "
+    << perInput(j["work"], " J") << "\n";
+  o << "  energy change " << j["energy_change"].get<double>() << " J (balance error " << std::scientific
+    << std::setprecision(1) << j["energy_balance_error"].get<double>() << std::fixed << std::setprecision(2)
+    << " J)\n";
+  o << "  saturated: " << perInput(j["saturation_s"], " s") << "; lost messages: " << j["lost_messages"].get<int64_t>() << "\n";
+  for (const auto& [who, b] : j["bus"].items()) {
+    o << "  bus, " << who << ": " << b.value("repaired_gaps", 0) << " gaps repaired, " << b.value("resend_requests", 0)
+      << " resend requests, " << b.value("resends_served", 0) << " resends served, "
+      << b.value("rejected_messages", 0) << " messages refused, " << b.value("foreign_messages", 0)
+      << " of another run, " << b.value("failed_sends", 0) << " refused sends";
+    if (b.contains("rejected_commands")) o << ", " << b.value("rejected_commands", 0) << " commands refused";
+    o << "\n";
+  }
+  if (j.contains("realtime")) {
+    const auto& r = j["realtime"];
+    o << "  real time at " << r["speed"].get<double>() << "x: tick jitter p50 / p99 / max " << std::setprecision(0)
+      << r["jitter_us"]["p50"].get<double>() << " / " << r["jitter_us"]["p99"].get<double>() << " / "
+      << r["jitter_us"]["max"].get<double>() << " us, " << r["overruns"].get<int64_t>() << " ticks over a period late; "
+      << r["deadline_misses"].get<int64_t>() << " deadline misses of " << r["commands_due"].get<int64_t>()
+      << " commands due, " << r["late_commands"].get<int64_t>() << " late\n";
+  }
+  return o.str();
+}
+
+}  // namespace aerocosim

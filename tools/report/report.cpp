@@ -1,0 +1,620 @@
+#include "tools/report/report.h"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <limits>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include "tools/cli/cli_util.h"
+#include "tools/analysis/log_analysis.h"
+#include "tools/report/report_plots.h"
+#include "tools/report/report_tables.h"
+#include "tools/analysis/run_series.h"
+
+namespace aerocosim {
+namespace {
+
+namespace fs = std::filesystem;
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+/// Rows of a data file for the figures (a 10 s run at 1 kHz is thinned to every 3rd tick).
+constexpr std::size_t kPlotRows = 4000;
+/// Snapshots in a stroboscopic sketch, and points of the path under it.
+constexpr int kSnapshots = 12;
+constexpr int kPathPoints = 600;
+/// Events marked on the time figures, per run (every one is in the events table).
+constexpr std::size_t kMarkedEvents = 12;
+
+struct ReportRun {
+  std::string dir, label;
+  RunSeries series;
+  nlohmann::json metrics;
+  std::string data_file;  ///< relative to the report directory
+};
+
+struct ReportSweep {
+  std::string dir;
+  std::vector<ReportRun> points;  ///< those whose log was kept
+  std::vector<std::vector<std::string>> csv;  ///< sweep.csv, cells
+  std::vector<std::vector<std::string>> aggregate;  ///< aggregate.csv (per grid point over its seeds), if any
+  /// A Monte-Carlo's points (by directory name): their grid point and its values ("ke=8"), from sweep.json.
+  std::map<std::string, std::pair<int, std::string>> grid_point_of;
+};
+
+std::string html(const std::string& s) {
+  std::string o;
+  for (char c : s) {
+    if (c == '<') o += "&lt;";
+    else if (c == '>') o += "&gt;";
+    else if (c == '&') o += "&amp;";
+    else if (c == '"') o += "&quot;";
+    else o += c;
+  }
+  return o;
+}
+
+std::string number(double v, int digits = 4) {
+  if (std::isnan(v)) return "&ndash;";
+  char b[40];
+  std::snprintf(b, sizeof(b), "%.*g", digits, v);
+  return b;
+}
+
+std::string baseName(const std::string& dir) {
+  std::string d = dir;
+  while (d.size() > 1 && d.back() == '/') d.pop_back();
+  return fs::path(d).filename().string();
+}
+
+std::vector<std::vector<std::string>> readCsv(const std::string& path) {
+  std::vector<std::vector<std::string>> rows;
+  std::ifstream in(path);
+  std::string line;
+  while (std::getline(in, line)) {
+    std::vector<std::string> cells;
+    std::string cell;
+    bool quoted = false;
+    for (char c : line) {
+      if (c == '"') quoted = !quoted;
+      else if (c == ',' && !quoted) cells.push_back(cell), cell.clear();
+      else cell += c;
+    }
+    cells.push_back(cell);
+    rows.push_back(cells);
+  }
+  return rows;
+}
+
+/// The tick table, thinned to about kPlotRows rows, tab-separated (NaN where empty).
+void writeData(const SeriesTable& t, const std::string& path) {
+  std::ofstream out(path);
+  out << "#";
+  for (const auto& c : t.columns()) out << " " << c.header();
+  out << "\n";
+  const std::size_t stride = std::max<std::size_t>(1, t.rows() / kPlotRows);
+  char b[32];
+  for (std::size_t r = 0; r < t.rows(); r += stride) {
+    for (std::size_t k = 0; k < t.columns().size(); ++k) {
+      const double v = t.columns()[k].values[r];
+      std::snprintf(b, sizeof(b), "%.7g", v);
+      out << (k ? "\t" : "") << (std::isnan(v) ? "NaN" : b);
+    }
+    out << "\n";
+  }
+  if (!out) throw std::runtime_error(path + ": cannot write");
+}
+
+int columnOf(const RunSeries& r, const std::string& name) { return r.ticks.find(name) + 1; }  // 1-based, 0: none
+
+std::vector<VerticalMark> eventMarks(const std::vector<const ReportRun*>& runs) {
+  std::vector<VerticalMark> marks;
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    std::size_t n = 0;
+    for (const auto& e : runs[i]->series.events)
+      if (n++ < kMarkedEvents) marks.push_back({e.t_s, e.kind, static_cast<int>(i) + 1});
+  }
+  return marks;
+}
+
+/// The panels of every run's vehicle, by title, in the order they first appear.
+std::vector<LogTabulator::Panel> panelsOf(const std::vector<const ReportRun*>& runs) {
+  std::vector<LogTabulator::Panel> out;
+  std::set<std::string> seen;
+  for (const auto* r : runs)
+    for (const auto& p : r->series.tabulator->panels())
+      if (seen.insert(p.title).second) out.push_back(p);
+  return out;
+}
+
+struct Figure {
+  std::string section, png, caption;
+  std::string note = "";  ///< shown under the figure
+};
+
+/// Curves of one panel over the runs. A reference (`<q>_ref`) takes the colour of its quantity,
+/// dashed: of <q> if the panel has it, else of the panel's k-th other column for its k-th
+/// reference (x_m with x_ref). One run: one colour per quantity. Several runs and one quantity:
+/// one colour per run; several quantities: one colour per quantity and one dash per run.
+std::vector<Curve> panelCurves(const std::vector<const ReportRun*>& runs, const std::vector<std::string>& columns) {
+  const std::string suffix = "_ref";
+  auto isRef = [&](const std::string& c) {
+    return c.size() > suffix.size() && c.compare(c.size() - suffix.size(), suffix.size(), suffix) == 0;
+  };
+  std::vector<std::string> quantities, refs;
+  for (const auto& c : columns) (isRef(c) ? refs : quantities).push_back(c);
+  auto quantityOf = [&](const std::string& c) -> int {
+    if (!isRef(c)) return static_cast<int>(std::find(quantities.begin(), quantities.end(), c) - quantities.begin());
+    const auto named = std::find(quantities.begin(), quantities.end(), c.substr(0, c.size() - suffix.size()));
+    if (named != quantities.end()) return static_cast<int>(named - quantities.begin());
+    const int k = static_cast<int>(std::find(refs.begin(), refs.end(), c) - refs.begin());
+    return k < static_cast<int>(quantities.size()) ? k : static_cast<int>(quantities.size()) + k;
+  };
+  static const int run_dashes[] = {1, 4, 5, 3};
+  std::vector<Curve> curves;
+  for (std::size_t i = 0; i < runs.size(); ++i)
+    for (const auto& c : columns) {
+      if (!runs[i]->series.ticks.hasData(c)) continue;
+      const bool one_run = runs.size() == 1, one_quantity = quantities.size() <= 1;
+      const int color = one_run || !one_quantity ? quantityOf(c) + 1 : static_cast<int>(i) + 1;
+      const int dash = isRef(c) ? 2 : (one_run || one_quantity ? 1 : run_dashes[i % 4]);
+      curves.push_back({runs[i]->data_file, columnOf(runs[i]->series, c), one_run ? c : runs[i]->label + ": " + c,
+                        color, dash});
+    }
+  return curves;
+}
+
+void inputFigures(const std::vector<const ReportRun*>& runs, GnuplotScript& gp, std::vector<Figure>& figs,
+                  const std::vector<VerticalMark>& marks) {
+  const run_meta_t& meta = runs[0]->series.meta;
+  for (const auto& named : meta.input_names) {
+    const std::string name = withoutUnit(named);
+    const std::string unit = named.size() > name.size() ? named.substr(name.size() + 1, named.size() - name.size() - 2) : "-";
+    std::vector<Curve> curves;
+    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+    std::string saturated;
+    for (std::size_t i = 0; i < runs.size(); ++i) {
+      const RunSeries& s = runs[i]->series;
+      if (s.ticks.find(name) < 0) continue;
+      for (double v : s.ticks.column(name).values)
+        if (!std::isnan(v)) lo = std::min(lo, v), hi = std::max(hi, v);
+      const int c = static_cast<int>(i) + 1;
+      curves.push_back({runs[i]->data_file, columnOf(s, name), runs[i]->label + ": " + name, c});
+      const double sat = runs[i]->metrics["saturation_s"].value(name, 0.0);
+      if (sat > 0)
+        curves.push_back({runs[i]->data_file, columnOf(s, name), runs[i]->label + ": saturated", c, 1, true,
+                          columnOf(s, name + "_saturated")});
+      saturated += (saturated.empty() ? "" : ", ") + runs[i]->label + " " + number(sat, 3) + " s";
+    }
+    if (curves.empty()) continue;
+    // A limit far off the data's range would flatten the curves: named in the title instead.
+    std::vector<double> lines;
+    std::string off_scale;
+    const double span = std::max(hi - lo, 1e-9);
+    for (const auto& L : runs[0]->series.tabulator->inputLimits()) {
+      if (L.input != name) continue;
+      for (double v : {L.lo, L.hi}) {
+        if (v >= lo - 1.5 * span && v <= hi + 1.5 * span) lines.push_back(v);
+        else off_scale += (off_scale.empty() ? "" : ", ") + number(v, 4);
+      }
+    }
+    const std::string title = "input " + name + " as applied (dots: the limits cut the command)";
+    std::string note = "Time saturated: " + saturated;
+    if (!off_scale.empty()) note += "; limits " + off_scale + " " + unit + " (off the scale)";
+    figs.push_back({"inputs", gp.timePlot(title, name + " [" + unit + "]", curves, {}, lines, marks), title, note});
+  }
+}
+
+void energyFigure(const std::vector<const ReportRun*>& runs, GnuplotScript& gp, std::vector<Figure>& figs,
+                  const std::vector<VerticalMark>& marks) {
+  const std::vector<std::string> cols = {"energy", "kinetic_energy", "gravity_energy", "elastic_energy"};
+  const std::string title = "mechanical energy (total, kinetic, gravity, elastic)";
+  figs.push_back({"energy", gp.timePlot(title, "[J]", panelCurves(runs, cols), {}, {}, marks), title});
+}
+
+/// The stroboscopic sketch of one run (like the PVTOL paper's Fig. 9): the vehicle drawn at
+/// kSnapshots instants, over the path of its end point.
+void sketchFigure(const ReportRun& run, const std::string& out_dir, int index, GnuplotScript& gp,
+                  std::vector<Figure>& figs) {
+  const RunSeries& s = run.series;
+  const std::size_t rows = s.ticks.rows();
+  if (rows == 0) return;
+  const auto& t = s.ticks.column("t").values;
+  const std::string seg_file = "data/sketch" + std::to_string(index) + ".tsv";
+  const std::string path_file = "data/path" + std::to_string(index) + ".tsv";
+  std::ofstream seg(out_dir + "/" + seg_file), path(out_dir + "/" + path_file);
+  seg << "# x0 y0 dx dy t[s]\n";
+  path << "# x y\n";
+  bool any = false;
+  for (int k = 0; k < kSnapshots; ++k) {
+    const std::size_t r = (rows - 1) * k / (kSnapshots - 1);
+    for (const auto& g : s.tabulator->sketch(s.vehicleRow(r).data())) {
+      seg << g.x0 << "\t" << g.y0 << "\t" << g.x1 - g.x0 << "\t" << g.y1 - g.y0 << "\t" << t[r] << "\n";
+      any = true;
+    }
+  }
+  for (int k = 0; k < kPathPoints; ++k) {
+    const std::size_t r = (rows - 1) * k / (kPathPoints - 1);
+    const auto segs = s.tabulator->sketch(s.vehicleRow(r).data());
+    if (segs.empty()) continue;
+    const auto arm = std::find_if(segs.begin(), segs.end(), [](const auto& g) { return g.part == 1; });
+    if (arm != segs.end()) path << arm->x1 << "\t" << arm->y1 << "\n";
+    else path << segs[0].x0 << "\t" << segs[0].y0 << "\n";
+  }
+  if (!any) return;
+  const auto plane = s.tabulator->sketchPlane();
+  const std::string title = "stroboscopic sketch, " + run.label + ": " + std::to_string(kSnapshots) +
+                            " snapshots over " + number(t.back(), 3) + " s, coloured by time";
+  figs.push_back({"sketch", gp.sketch(title, seg_file, path_file, plane.x_label, plane.y_label, plane.flip_y), title,
+                  "The vehicle at each snapshot as its package draws it (PVTOL: body, offset to the joint and link; "
+                  "omni MAV: arms to the propellers and their thrust axes), over the path of its end point (grey)."});
+}
+
+/// Min-max bands across a group of a sweep's points, with their mean, for the output and error
+/// panels; `what` says which points ("7 points", "grid point 2 (ke=8), 8 seeds").
+void bandFigures(const ReportSweep& sw, const std::vector<const ReportRun*>& points, const std::string& what,
+                 int index, const std::string& out_dir, GnuplotScript& gp, std::vector<Figure>& figs) {
+  if (points.empty()) return;
+  std::size_t rows = points[0]->series.ticks.rows();
+  for (const auto* p : points) rows = std::min(rows, p->series.ticks.rows());
+  const std::size_t stride = std::max<std::size_t>(1, rows / kPlotRows);
+  for (const auto& panel : points[0]->series.tabulator->panels()) {
+    if (panel.key != "outputs" && panel.key != "errors") continue;
+    std::vector<std::string> cols;
+    for (const auto& c : panel.columns)
+      if (points[0]->series.ticks.hasData(c)) cols.push_back(c);
+    if (cols.empty()) continue;
+    const std::string file = "data/sweep" + std::to_string(index) + "_" + std::to_string(figs.size()) + ".tsv";
+    std::ofstream out(out_dir + "/" + file);
+    out << "# t[s]";
+    for (const auto& c : cols) out << " " << c << ":min " << c << ":max " << c << ":mean";
+    out << "\n";
+    const auto& t = points[0]->series.ticks.column("t").values;
+    for (std::size_t r = 0; r < rows; r += stride) {
+      out << t[r];
+      for (const auto& c : cols) {
+        double lo = std::numeric_limits<double>::infinity(), hi = -lo, sum = 0;
+        int n = 0;
+        for (const auto* p : points) {
+          const double v = p->series.ticks.column(c).values[r];
+          if (std::isnan(v)) continue;
+          lo = std::min(lo, v), hi = std::max(hi, v), sum += v, ++n;
+        }
+        if (n == 0) out << "\tNaN\tNaN\tNaN";
+        else out << "\t" << lo << "\t" << hi << "\t" << sum / n;
+      }
+      out << "\n";
+    }
+    std::vector<Band> bands;
+    std::vector<Curve> curves;
+    for (std::size_t k = 0; k < cols.size(); ++k) {
+      const int base = 2 + 3 * static_cast<int>(k), color = static_cast<int>(k) + 1;
+      bands.push_back({file, base, base + 1, cols[k] + " min-max", color});
+      curves.push_back({file, base + 2, cols[k] + " mean", color});
+    }
+    const std::string title =
+        baseName(sw.dir) + ", " + what + ", min-max band and mean: " + panel.title;
+    figs.push_back({"sweep" + std::to_string(index), gp.timePlot(title, "[" + panel.unit + "]", curves, bands), title});
+  }
+}
+
+/// The bands of a sweep: over all its kept points, and for a Monte-Carlo over a few grid points,
+/// over each grid point's seeds as well (the envelope of each setting, like the PVTOL paper's Fig. 5).
+void sweepFigures(const ReportSweep& sw, int index, const std::string& out_dir, GnuplotScript& gp,
+                  std::vector<Figure>& figs) {
+  std::vector<const ReportRun*> all;
+  std::map<int, std::vector<const ReportRun*>> by_grid_point;
+  for (const auto& p : sw.points) {
+    all.push_back(&p);
+    const auto g = sw.grid_point_of.find(p.label);
+    if (g != sw.grid_point_of.end()) by_grid_point[g->second.first].push_back(&p);
+  }
+  bandFigures(sw, all, std::to_string(all.size()) + " points", index, out_dir, gp, figs);
+  constexpr std::size_t kMostGridPoints = 6;  // beyond that, the table says it better than figures
+  if (by_grid_point.size() < 2 || by_grid_point.size() > kMostGridPoints) return;
+  for (const auto& [g, points] : by_grid_point)
+    if (points.size() > 1)
+      bandFigures(sw, points,
+                  "grid point " + std::to_string(g) + " (" + sw.grid_point_of.at(points[0]->label).second + "), " +
+                      std::to_string(points.size()) + " seeds",
+                  index, out_dir, gp, figs);
+}
+
+void writeHtml(std::ostream& o, const std::string& title, const std::vector<ReportRun>& runs,
+               const std::vector<ReportSweep>& sweeps, const std::vector<Figure>& figs) {
+  o << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>" << html(title) << "</title>\n"
+    << "<style>body{font-family:sans-serif;margin:1.5em;max-width:1200px;color:#222}"
+       "table{border-collapse:collapse;margin:0.5em 0 1em;font-size:0.85em}"
+       "th,td{border:1px solid #bbb;padding:2px 6px;text-align:right}th{background:#eee}"
+       "td.l,th.l{text-align:left}.warn{color:#b00;font-weight:bold}.ok{color:#070}"
+       "img{display:block;margin:0.4em 0 0;max-width:100%}.cap{margin:0 0 1em;font-size:0.8em;color:#555}.broken{color:#b00}h2{border-bottom:1px solid #ccc}</style>\n"
+    // After load, mark every image that did not decode (the report's test reads these marks).
+    << "<script>window.addEventListener('load',function(){var n=0,im=document.images;"
+       "for(var i=0;i<im.length;++i)if(!im[i].complete||im[i].naturalWidth===0){++n;"
+       "im[i].insertAdjacentHTML('afterend','<p class=\"broken\">image missing: '+im[i].getAttribute('src')+'</p>');}"
+       "document.body.setAttribute('data-images',im.length);document.body.setAttribute('data-broken-images',n);});"
+       "</script>\n</head><body>\n<h1>" << html(title) << "</h1>\n";
+  // The runs.
+  o << "<h2>Runs</h2>\n<table><tr><th class=l>run</th><th class=l>directory</th><th class=l>vehicle</th>"
+       "<th class=l>case</th><th>seed [-]</th><th>duration [s]</th><th class=l>status</th><th class=l>revision</th>"
+       "<th class=l>command</th></tr>\n";
+  for (const auto& r : runs) {
+    const run_meta_t& m = r.series.meta;
+    o << "<tr><td class=l>" << html(r.label) << "</td><td class=l>" << html(r.dir) << "</td><td class=l>"
+      << html(m.vehicle) << "</td><td class=l>" << html(m.case_name) << "</td><td>" << m.seed << "</td><td>"
+      << number(r.series.ticks.column("t").values.back(), 6) << "</td><td class=l>"
+      << (r.series.complete() ? "<span class=ok>complete</span>"
+                              : "<span class=warn>" + html(r.series.incompleteness()) + "</span>")
+      << "</td><td class=l>" << html(m.revision) << (m.revision_dirty ? " (dirty)" : "") << "</td><td class=l>"
+      << html(m.command_line) << "</td></tr>\n";
+  }
+  o << "</table>\n";
+  // Metrics side by side.
+  if (!runs.empty()) {
+    std::vector<nlohmann::json> metrics;
+    std::map<std::string, std::string> units;
+    for (const auto& r : runs) metrics.push_back(r.metrics);
+    for (const auto& n : runs[0].series.meta.input_names) {
+      const std::string name = withoutUnit(n);
+      units[name] = n.size() > name.size() ? n.substr(name.size() + 1, n.size() - name.size() - 2) : "-";
+    }
+    o << "<h2>Metrics</h2>\n<p>From <code>aerocosim analyze</code>; differences and ratios against the first run, "
+         "<b>" << html(runs[0].label) << "</b>. Each row's unit is in its name.</p>\n<table><tr><th class=l>metric [unit]</th>";
+    for (const auto& r : runs) o << "<th>" << html(r.label) << " [unit]</th>";
+    for (std::size_t i = 1; i < runs.size(); ++i)
+      o << "<th>" << html(runs[i].label) << " &minus; " << html(runs[0].label) << " [unit]</th><th>"
+        << html(runs[i].label) << " / " << html(runs[0].label) << " [-]</th>";
+    o << "</tr>\n";
+    for (const auto& row : sideBySide(metrics, units)) {
+      o << "<tr><td class=l>" << html(row.name) << " [" << html(row.unit) << "]</td>";
+      for (double v : row.values) o << "<td>" << number(v) << "</td>";
+      for (std::size_t i = 1; i < row.values.size(); ++i) {
+        const double a = row.values[0], b = row.values[i];
+        o << "<td>" << number(b - a) << "</td><td>" << (a != 0 ? number(b / a) : "&ndash;") << "</td>";
+      }
+      o << "</tr>\n";
+    }
+    o << "</table>\n";
+  }
+  // Aliasing.
+  o << "<h2>Aliasing</h2>\n";
+  bool any_mode = false;
+  // The runs, and each sweep's points (a stiffness sweep moves the mode).
+  std::vector<const ReportRun*> checked;
+  for (const auto& r : runs) checked.push_back(&r);
+  for (const auto& sw : sweeps)
+    for (const auto& p : sw.points) checked.push_back(&p);
+  for (const ReportRun* run : checked) {
+    const ReportRun& r = *run;
+    const auto rows = aliasingCheck(r.series);
+    if (rows.empty()) continue;
+    if (!any_mode)
+      o << "<p>Each vibration mode of the vehicle near hover (how it is obtained: below) against the Nyquist "
+           "frequency of each sampler and the controller's delay. A mode above a sampler's Nyquist frequency "
+           "appears in its samples at the folded frequency.</p>\n<table><tr><th class=l>run</th><th class=l>mode</th>"
+           "<th>mode [Hz]</th><th class=l>sampler</th><th>rate [Hz]</th><th>Nyquist [Hz]</th><th>appears at [Hz]</th>"
+           "<th>delay [s]</th><th>delay phase lag at the mode [deg]</th><th class=l>verdict</th></tr>\n";
+    any_mode = true;
+    for (const auto& a : rows)
+      o << "<tr><td class=l>" << html(r.label) << "</td><td class=l>" << html(a.mode) << "</td><td>"
+        << number(a.mode_hz) << "</td><td class=l>" << html(a.sampler) << "</td><td>" << number(a.rate_hz)
+        << "</td><td>" << number(a.nyquist_hz) << "</td><td>" << number(a.alias_hz) << "</td><td>"
+        << number(a.delay_s) << "</td><td>" << number(a.phase_lag_deg, 3) << "</td><td class=l>"
+        << (a.verdict == "resolved" ? "<span class=ok>" : "<span class=warn>") << html(a.verdict)
+        << "</span></td></tr>\n";
+  }
+  if (any_mode) {
+    o << "</table>\n<ul>";
+    for (const ReportRun* r : checked)
+      for (const auto& m : r->series.tabulator->modes())
+        o << "<li>" << html(r->label) << ", " << html(m.name) << ": " << html(m.how) << "</li>";
+    o << "</ul>\n";
+  } else {
+    o << "<p>No run's vehicle has a vibration mode to check (no elastic joint).</p>\n";
+  }
+  // The figures, by section.
+  const std::vector<std::pair<std::string, std::string>> sections = {
+      {"outputs", "Flat outputs and references"}, {"errors", "Tracking errors"},
+      {"inputs", "Inputs, limits and saturation"}, {"rates", "Angular velocities (link vs motor)"},
+      {"spring", "Spring deflection and energy"}, {"energy", "Energy"}, {"tilt", "Propeller tilt and thrust"},
+      {"joints", "Joints"}, {"sketch", "Stroboscopic sketches"}};
+  std::set<std::string> shown;
+  auto section = [&](const std::string& key, const std::string& heading) {
+    bool head = false;
+    for (const auto& f : figs) {
+      if (f.section != key) continue;
+      if (!head) o << "<h2>" << html(heading) << "</h2>\n";
+      head = true;
+      o << "<img src=\"" << html(f.png) << "\" alt=\"" << html(f.caption) << "\">\n";
+      if (!f.note.empty()) o << "<p class=cap>" << html(f.note) << "</p>\n";
+    }
+    shown.insert(key);
+  };
+  for (const auto& [key, heading] : sections) section(key, heading);
+  for (const auto& f : figs)
+    if (!shown.count(f.section) && f.section.rfind("sweep", 0) != 0) section(f.section, f.section);
+  // Events.
+  o << "<h2>Events</h2>\n";
+  std::size_t events = 0;
+  for (const auto& r : runs) events += r.series.events.size();
+  if (events == 0) {
+    o << "<p>No events in these runs.</p>\n";
+  } else {
+    o << "<p>From the EVENT_* channels; the first " << kMarkedEvents
+      << " of each run are marked on the time figures.</p>\n<table><tr><th class=l>run</th><th>t [s]</th>"
+         "<th class=l>source</th><th class=l>kind</th><th class=l>detail</th><th>value [-]</th></tr>\n";
+    for (const auto& r : runs)
+      for (const auto& e : r.series.events)
+        o << "<tr><td class=l>" << html(r.label) << "</td><td>" << number(e.t_s, 6) << "</td><td class=l>"
+          << html(e.source) << "</td><td class=l>" << html(e.kind) << "</td><td class=l>" << html(e.detail)
+          << "</td><td>" << number(e.value) << "</td></tr>\n";
+    o << "</table>\n";
+  }
+  // Sweeps.
+  for (std::size_t g = 0; g < sweeps.size(); ++g) {
+    const ReportSweep& sw = sweeps[g];
+    o << "<h2>Sweep " << html(sw.dir) << "</h2>\n";
+    if (sw.points.empty())
+      o << "<p class=warn>No point kept its log (run the sweep with --keep-logs for envelopes); its table:</p>\n";
+    else
+      o << "<p>Envelopes over the " << sw.points.size() << " points whose log was kept: the band spans the "
+        << "points' minimum to maximum at each instant, the line is their mean.</p>\n";
+    const std::string key = "sweep" + std::to_string(g);
+    for (const auto& f : figs)
+      if (f.section == key) o << "<img src=\"" << html(f.png) << "\" alt=\"" << html(f.caption) << "\">\n";
+    auto table = [&](const std::vector<std::vector<std::string>>& cells) {
+      o << "<table>";
+      for (std::size_t r = 0; r < cells.size(); ++r) {
+        o << "<tr>";
+        for (const auto& c : cells[r]) o << (r == 0 ? "<th>" : "<td>") << html(c) << (r == 0 ? "</th>" : "</td>");
+        o << "</tr>\n";
+      }
+      o << "</table>\n";
+    };
+    table(sw.csv);
+    if (!sw.aggregate.empty()) {
+      o << "<p>Per grid point, over its seeds (aggregate.csv): runs by status, and each metric's mean, sample "
+        << "standard deviation, minimum and maximum over the completed runs.</p>\n";
+      table(sw.aggregate);
+    }
+  }
+  o << "<p style=\"color:#777;font-size:0.8em\">Written by <code>aerocosim report</code>; the figures are redrawn "
+       "with <code>gnuplot plots/plots.gp</code> from this directory (data in <code>data/</code>).</p>\n"
+       "</body></html>\n";
+}
+
+ReportRun loadRun(const std::string& dir, const std::string& label) {
+  ReportRun r{dir, label, loadRunSeries(dir), analyzeRun(dir).json, ""};
+  return r;
+}
+
+}  // namespace
+
+int reportCommand(const ReportOptions& o) {
+  // What each input is: a run (log.lcm) or a sweep (sweep.csv).
+  std::vector<std::string> run_dirs, sweep_dirs;
+  for (const auto& in : o.inputs) {
+    if (fs::exists(in + "/sweep.csv")) sweep_dirs.push_back(in);
+    else if (fs::exists(in + "/log.lcm")) run_dirs.push_back(in);
+    else {
+      std::cerr << "aerocosim report: " << in << " is neither a run directory (no log.lcm) nor a sweep directory "
+                << "(no sweep.csv)" << std::endl;
+      return 2;
+    }
+  }
+  if (fs::exists(o.out_dir) && !(fs::is_directory(o.out_dir) && fs::is_empty(o.out_dir))) {
+    std::cerr << "aerocosim report: " << o.out_dir << " exists and is not empty; choose another --out (nothing was "
+              << "overwritten)" << std::endl;
+    return 2;
+  }
+  if (findOnPath("gnuplot").empty()) {
+    std::cerr << "aerocosim report: gnuplot is not installed (apt-get install gnuplot-nox; scripts/setup.sh installs "
+              << "it)" << std::endl;
+    return 1;
+  }
+  std::vector<ReportRun> runs;
+  std::vector<ReportSweep> sweeps;
+  try {
+    std::map<std::string, int> names;
+    for (const auto& d : run_dirs) names[baseName(d)]++;
+    for (const auto& d : run_dirs) {
+      // A run is called by its directory's name (by its path when two share a name) and its case.
+      const std::string name = names[baseName(d)] > 1 ? d : baseName(d);
+      runs.push_back(loadRun(d, name));
+      const std::string variant = runs.back().series.meta.case_name;
+      if (name != variant) runs.back().label = name + " (" + variant + ")";
+    }
+    for (const auto& d : sweep_dirs) {
+      ReportSweep sw{d, {}, readCsv(d + "/sweep.csv"), {}, {}};
+      if (fs::exists(d + "/aggregate.csv")) sw.aggregate = readCsv(d + "/aggregate.csv");
+      std::ifstream sweep_json(d + "/sweep.json");
+      const nlohmann::json rows = nlohmann::json::parse(sweep_json, nullptr, false);
+      if (rows.is_array())
+        for (const auto& row : rows) {
+          if (!row.contains("seed") || !row.contains("point") || !row.contains("grid_point")) continue;
+          std::string values;
+          for (auto it = row["values"].begin(); it != row["values"].end(); ++it)
+            values += (values.empty() ? "" : ", ") + it.key() + "=" + it.value().get<std::string>();
+          sw.grid_point_of[row["point"].get<std::string>()] = {row["grid_point"].get<int>(), values};
+        }
+      std::vector<std::string> points;
+      for (const auto& e : fs::directory_iterator(d))
+        if (fs::exists(e.path() / "run" / "log.lcm")) points.push_back(e.path().string() + "/run");
+      std::sort(points.begin(), points.end());
+      for (const auto& p : points) {
+        ReportRun r{p, baseName(fs::path(p).parent_path().string()), loadRunSeries(p), nlohmann::json::object(), ""};
+        sw.points.push_back(std::move(r));
+      }
+      sweeps.push_back(std::move(sw));
+    }
+  } catch (const std::exception& e) {
+    std::cerr << "aerocosim report: " << e.what() << std::endl;
+    return 1;
+  }
+  std::string vehicle;
+  std::vector<const ReportRun*> all;
+  for (const auto& r : runs) all.push_back(&r);
+  for (const auto& sw : sweeps)
+    for (const auto& p : sw.points) all.push_back(&p);
+  for (const auto* r : all) {
+    if (vehicle.empty()) vehicle = r->series.meta.vehicle;
+    if (r->series.meta.vehicle != vehicle) {
+      std::cerr << "aerocosim report: " << all[0]->dir << " is a " << vehicle << " run, " << r->dir << " a "
+                << r->series.meta.vehicle << " run; report runs of one vehicle together" << std::endl;
+      return 2;
+    }
+  }
+  std::string title = o.title;
+  if (title.empty()) {
+    for (const auto& r : runs) title += (title.empty() ? "" : " vs ") + r.label;
+    for (const auto& s : sweeps) title += (title.empty() ? "sweep " : " and sweep ") + baseName(s.dir);
+    title = "aerocosim report: " + title;
+  }
+  try {
+    fs::create_directories(o.out_dir + "/data");
+    fs::create_directories(o.out_dir + "/plots");
+    for (std::size_t i = 0; i < runs.size(); ++i) {
+      runs[i].data_file = "data/run" + std::to_string(i) + ".tsv";
+      writeData(runs[i].series.ticks, o.out_dir + "/" + runs[i].data_file);
+    }
+    GnuplotScript gp(o.out_dir);
+    std::vector<Figure> figs;
+    std::vector<const ReportRun*> shown;
+    for (const auto& r : runs) shown.push_back(&r);
+    if (!shown.empty()) {
+      const auto marks = eventMarks(shown);
+      for (const auto& p : panelsOf(shown)) {
+        const auto curves = panelCurves(shown, p.columns);
+        if (curves.empty()) continue;
+        figs.push_back({p.key, gp.timePlot(p.title, "[" + p.unit + "]", curves, {}, {}, marks), p.title});
+      }
+      inputFigures(shown, gp, figs, marks);
+      energyFigure(shown, gp, figs, marks);
+      for (std::size_t i = 0; i < runs.size() && i < 4; ++i) sketchFigure(runs[i], o.out_dir, static_cast<int>(i), gp, figs);
+    }
+    for (std::size_t g = 0; g < sweeps.size(); ++g) sweepFigures(sweeps[g], static_cast<int>(g), o.out_dir, gp, figs);
+    gp.render();
+    OutputFile page(o.out_dir + "/index.html");
+    writeHtml(page.stream(), title, runs, sweeps, figs);
+    page.commit();
+    std::cout << "aerocosim report: " << o.out_dir << "/index.html (" << figs.size() << " figures)" << std::endl;
+  } catch (const std::exception& e) {
+    std::cerr << "aerocosim report: " << e.what() << std::endl;
+    return 1;
+  }
+  int code = 0;
+  for (const auto* r : all)
+    if (!r->series.complete()) {
+      std::cerr << "aerocosim report: " << r->series.incompleteness() << "; the report shows what was logged" << std::endl;
+      code = 1;
+    }
+  return code;
+}
+
+}  // namespace aerocosim

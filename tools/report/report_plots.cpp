@@ -1,0 +1,152 @@
+#include "tools/report/report_plots.h"
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include "tools/cli/cli_util.h"
+
+namespace aerocosim {
+namespace {
+
+/// A gnuplot string literal (single quotes; a quote is doubled).
+std::string quoted(const std::string& s) {
+  std::string q = "'";
+  for (char c : s) q += c == '\'' ? std::string("''") : std::string(1, c);
+  return q + "'";
+}
+
+const char* kPreamble =
+    "# Written by `aerocosim report`; run from the report directory: gnuplot plots/plots.gp\n"
+    "set terminal pngcairo size 1000,330 font 'sans,9' noenhanced\n"
+    "set datafile separator '\\t'\n"
+    "set datafile missing 'NaN'\n"
+    "set grid lc rgb '#dddddd'\n"
+    "set key outside right top box opaque\n"
+    "set border lc rgb '#555555'\n"
+    "set linetype 1 lc rgb '#1f77b4' lw 1.4\n"
+    "set linetype 2 lc rgb '#d62728' lw 1.4\n"
+    "set linetype 3 lc rgb '#2ca02c' lw 1.4\n"
+    "set linetype 4 lc rgb '#9467bd' lw 1.4\n"
+    "set linetype 5 lc rgb '#ff7f0e' lw 1.4\n"
+    "set linetype 6 lc rgb '#8c564b' lw 1.4\n"
+    "set linetype 7 lc rgb '#e377c2' lw 1.4\n"
+    "set linetype 8 lc rgb '#17becf' lw 1.4\n"
+    "set linetype cycle 8\n";
+
+}  // namespace
+
+std::string findOnPath(const std::string& program) {
+  const char* path = std::getenv("PATH");
+  std::stringstream dirs(path ? path : "/usr/bin:/bin");
+  std::string d;
+  while (std::getline(dirs, d, ':')) {
+    const std::string p = (d.empty() ? "." : d) + "/" + program;
+    if (::access(p.c_str(), X_OK) == 0) return p;
+  }
+  return "";
+}
+
+GnuplotScript::GnuplotScript(std::string report_dir) : dir_(std::move(report_dir)), text_(kPreamble) {}
+
+std::string GnuplotScript::nextPng() {
+  char name[32];
+  std::snprintf(name, sizeof(name), "plots/fig%02d.png", ++figures_);
+  return name;
+}
+
+std::string GnuplotScript::timePlot(const std::string& title, const std::string& y_label,
+                                    const std::vector<Curve>& curves, const std::vector<Band>& bands,
+                                    const std::vector<double>& horizontal_lines,
+                                    const std::vector<VerticalMark>& marks) {
+  const std::string png = nextPng();
+  std::ostringstream o;
+  o << "\nset output " << quoted(png) << "\nset title " << quoted(title) << "\nset xlabel 't [s]'\nset ylabel "
+    << quoted(y_label) << "\nset size noratio\nset yrange [*:*] noreverse\nset xrange [*:*]\nunset colorbox\n"
+    // The same plot area in every time figure (the key beside it varies in width), so they line up.
+    << "set lmargin at screen 0.08\nset rmargin at screen 0.70\n";
+  o << "unset arrow\nunset label\n";
+  for (std::size_t i = 0; i < marks.size(); ++i) {
+    const VerticalMark& m = marks[i];
+    o << "set arrow from " << shortestNumber(m.t) << ", graph 0 to " << shortestNumber(m.t)
+      << ", graph 1 nohead dt 3 lc " << m.color << "\n";
+    // Labels of events close in time are stacked, not drawn over each other.
+    o << "set label " << quoted(m.label) << " at " << shortestNumber(m.t) << ", graph " << 0.95 - 0.07 * (i % 4)
+      << " left offset 0.3,0 tc lt " << m.color << " font 'sans,7'\n";
+  }
+  std::vector<std::string> items;
+  for (const auto& b : bands)
+    items.push_back(quoted(b.file) + " using 1:" + std::to_string(b.lo_column) + ":" + std::to_string(b.hi_column) +
+                    " with filledcurves fs transparent solid 0.25 noborder lc " + std::to_string(b.color) +
+                    " title " + quoted(b.title));
+  for (const auto& c : curves) {
+    const std::string y = "$" + std::to_string(c.y_column);
+    const std::string expr = c.where_column > 0
+                                 ? "(column(" + std::to_string(c.where_column) + ") > 0.5 ? " + y + " : NaN)"
+                                 : std::to_string(c.y_column);
+    items.push_back(quoted(c.file) + " using 1:" + expr +
+                    (c.points ? " with points pt 7 ps 0.35" : " with lines dt " + std::to_string(c.dash)) + " lc " +
+                    std::to_string(c.color) + " title " + quoted(c.title));
+  }
+  for (std::size_t i = 0; i < horizontal_lines.size(); ++i)
+    items.push_back(shortestNumber(horizontal_lines[i]) + " with lines dt 2 lc rgb '#333333' " +
+                    (i == 0 ? "title 'limits'" : "notitle"));
+  o << "plot ";
+  for (std::size_t i = 0; i < items.size(); ++i) o << (i ? ", \\\n     " : "") << items[i];
+  o << "\n";
+  text_ += o.str();
+  return png;
+}
+
+std::string GnuplotScript::sketch(const std::string& title, const std::string& segments_file,
+                                  const std::string& path_file, const std::string& x_label,
+                                  const std::string& y_label, bool flip_y) {
+  const std::string png = nextPng();
+  std::ostringstream o;
+  o << "\nset output " << quoted(png) << "\nset terminal pngcairo size 1000,440 font 'sans,9' noenhanced\n"
+    << "set title " << quoted(title) << "\nset xlabel " << quoted(x_label) << "\nset ylabel " << quoted(y_label)
+    << "\nunset arrow\nunset label\nunset lmargin\nunset rmargin\nset size ratio -1\nset xrange [*:*]\nset yrange [*:*] "
+    << (flip_y ? "reverse" : "noreverse") << "\nset colorbox\nset cblabel 't [s]'\nset palette rgb 33,13,10\n";
+  o << "plot " << quoted(path_file) << " using 1:2 with lines lc rgb '#aaaaaa' dt 1 title 'end point path', \\\n     "
+    << quoted(segments_file) << " using 1:2:3:4:5 with vectors nohead lw 1.8 lc palette title 'snapshots'\n";
+  o << "set terminal pngcairo size 1000,330 font 'sans,9' noenhanced\nset size noratio\nunset colorbox\n";
+  text_ += o.str();
+  return png;
+}
+
+void GnuplotScript::render() const {
+  const std::string gnuplot = findOnPath("gnuplot");
+  if (gnuplot.empty())
+    throw std::runtime_error("gnuplot is not installed (apt-get install gnuplot-nox; scripts/setup.sh installs it)");
+  std::filesystem::create_directories(dir_ + "/plots");
+  {
+    std::ofstream script(dir_ + "/plots/plots.gp");
+    script << text_;
+    if (!script) throw std::runtime_error(dir_ + "/plots/plots.gp: cannot write");
+  }
+  const std::string log = dir_ + "/plots/gnuplot.log";
+  const pid_t pid = fork();
+  if (pid == 0) {
+    if (::chdir(dir_.c_str()) != 0) _exit(126);
+    if (!std::freopen("plots/gnuplot.log", "w", stderr) || !std::freopen("/dev/null", "w", stdout)) _exit(126);
+    execl(gnuplot.c_str(), "gnuplot", "plots/plots.gp", static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  int status = 0;
+  if (pid < 0 || waitpid(pid, &status, 0) < 0) throw std::runtime_error("cannot start gnuplot");
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+    std::ifstream in(log);
+    std::string line, last;
+    while (std::getline(in, line))
+      if (!line.empty()) last = line;
+    throw std::runtime_error("gnuplot failed on " + dir_ + "/plots/plots.gp: " + last + " (all of it in " + log + ")");
+  }
+}
+
+}  // namespace aerocosim

@@ -1,0 +1,103 @@
+#include "tools/run/scenario_catalog.h"
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <map>
+
+#include "cosim/scenario.h"
+#include "tools/cli/cli_util.h"
+#include "tools/run/launcher.h"
+
+namespace aerocosim {
+namespace {
+
+namespace fs = std::filesystem;
+
+bool isFile(const std::string& path) {
+  std::error_code ec;
+  return fs::is_regular_file(path, ec);
+}
+
+std::string currentDirectory() {
+  std::error_code ec;
+  const fs::path p = fs::current_path(ec);
+  return ec ? "." : p.string();
+}
+
+bool readsAsScenario(const std::string& path) {
+  try {
+    loadScenarioFile(path);
+    return true;
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+
+}  // namespace
+
+std::vector<std::string> scenarioDirectories() {
+  std::error_code ec;
+  const fs::path installed = fs::weakly_canonical(executableDir() + "/../share/aerocosim/scenarios", ec);
+  std::vector<std::string> candidates = {currentDirectory()};
+  if (!ec) candidates.push_back(installed.string());
+#ifdef AEROCOSIM_SOURCE_DIR
+  candidates.push_back(AEROCOSIM_SOURCE_DIR "/scenarios");
+#endif
+  std::vector<std::string> dirs;
+  for (const auto& d : candidates) {
+    if (fs::is_directory(d, ec) && std::find(dirs.begin(), dirs.end(), d) == dirs.end()) dirs.push_back(d);
+  }
+  return dirs;
+}
+
+std::string findScenario(const std::string& arg) {
+  if (isFile(arg)) return arg;
+  const bool looks_like_a_name = arg.find('/') == std::string::npos;
+  if (looks_like_a_name) {
+    const std::string file = arg.size() > 5 && arg.substr(arg.size() - 5) == ".yaml" ? arg : arg + ".yaml";
+    for (const auto& d : scenarioDirectories())
+      if (isFile(d + "/" + file)) return d + "/" + file;
+  }
+  std::vector<std::string> names;
+  for (const auto& e : listScenarios()) names.push_back(e.name);
+  std::string where;
+  for (const auto& d : scenarioDirectories()) where += (where.empty() ? "" : ", ") + d;
+  const std::string stem = fs::path(arg).stem().string();
+  throw ScenarioError(arg + ": no such scenario file" +
+                      (looks_like_a_name ? ", nor a scenario of that name in " + where : std::string()) +
+                      didYouMean(stem, names) + "; `aerocosim scenarios` lists them");
+}
+
+std::vector<ScenarioEntry> listScenarios() {
+  std::map<std::string, ScenarioEntry> by_name;
+  const std::string cwd = currentDirectory();
+  for (const auto& d : scenarioDirectories()) {
+    std::error_code ec;
+    for (const auto& f : fs::directory_iterator(d, ec)) {
+      if (!f.is_regular_file(ec) || f.path().extension() != ".yaml") continue;
+      const std::string name = f.path().stem().string();
+      if (by_name.count(name)) continue;  // an earlier directory's wins, as in findScenario
+      const std::string path = f.path().string();
+      if (d == cwd && !readsAsScenario(path)) continue;
+      by_name[name] = ScenarioEntry{name, path, firstCommentLine(path)};
+    }
+  }
+  std::vector<ScenarioEntry> out;
+  for (auto& [name, e] : by_name) out.push_back(std::move(e));
+  return out;
+}
+
+std::string firstCommentLine(const std::string& path) {
+  std::ifstream in(path);
+  std::string line;
+  while (std::getline(in, line)) {
+    const auto start = line.find_first_not_of(" \t");
+    if (start == std::string::npos || line[start] != '#') continue;
+    const auto text = line.find_first_not_of("# \t", start);
+    return text == std::string::npos ? "" : line.substr(text);
+  }
+  return "";
+}
+
+}  // namespace aerocosim

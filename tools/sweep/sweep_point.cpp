@@ -1,0 +1,59 @@
+#include "tools/sweep/sweep_point.h"
+
+#include <nlohmann/json.hpp>
+#include <signal.h>
+#include <sys/prctl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <stdexcept>
+#include <vector>
+
+#include "tools/cli/cli_util.h"
+#include "tools/run/launcher.h"
+
+namespace aerocosim {
+
+pid_t startPoint(const SweepPlan& plan, std::size_t i) {
+  const PlannedPoint& p = plan.points[i];
+  const std::string dir = plan.pointDir(i);
+  std::vector<std::string> args = {executableDir() + "/aerocosim", "run", dir + "/scenario-in.yaml", "--out",
+                                   dir + "/run", "--no-progress"};
+  if (!plan.spec.multiprocess) args.push_back("--inprocess");
+  if (!p.lcm_url.empty()) args.insert(args.end(), {"--lcm-url", p.lcm_url});
+  if (plan.spec.multiprocess && plan.spec.netns) args.push_back("--netns");
+  const pid_t pid = fork();
+  if (pid == 0) {
+    prctl(PR_SET_PDEATHSIG, SIGTERM);  // a run never outlives the sweep that started it
+    const std::string log = dir + "/run.txt";
+    if (!std::freopen(log.c_str(), "w", stdout) || !std::freopen(log.c_str(), "a", stderr)) _exit(126);
+    std::vector<char*> a;
+    for (auto& s : args) a.push_back(s.data());
+    a.push_back(nullptr);
+    execv(a[0], a.data());
+    std::fprintf(stderr, "aerocosim sweep: cannot start %s: %s\n", a[0], std::strerror(errno));
+    _exit(127);
+  }
+  if (pid < 0) throw std::runtime_error(std::string("fork failed: ") + std::strerror(errno));
+  return pid;
+}
+
+int finishPoint(const SweepPlan& plan, std::size_t i, int wait_status, double wall_s) {
+  const std::string dir = plan.pointDir(i);
+  const int code = WIFEXITED(wait_status) ? WEXITSTATUS(wait_status) : 128 + WTERMSIG(wait_status);
+  nlohmann::json j = {{"exit_code", code}, {"wall_s", wall_s}};
+  if (WIFSIGNALED(wait_status)) j["signal"] = strsignal(WTERMSIG(wait_status));
+  char host[256] = "";
+  gethostname(host, sizeof(host) - 1);
+  j["host"] = host;
+  OutputFile out(dir + "/point.json");  // appears whole: collect never reads half a result
+  out.stream() << j.dump(2) << "\n";
+  out.commit();
+  if (!plan.spec.keep_logs) std::remove((dir + "/run/log.lcm").c_str());
+  return code;
+}
+
+}  // namespace aerocosim

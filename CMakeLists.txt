@@ -19,9 +19,12 @@ add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 option(AEROCOSIM_SANITIZE "build with -fsanitize=address,undefined (a separate build directory)" OFF)
 # With AEROCOSIM_SANITIZE: a Release build tree of the same sources whose pure-math and vehicle
 # libraries (models/, controller/ laws, vehicles/) are linked as they are instead of being built
-# again: they take no outside input and are the bulk of the compile time. Everything that does
-# (cosim/: bus, lockstep, scenario and YAML; plant/, sensors/, logger/, the controller host,
-# tools/: launcher and log readers) is built instrumented.
+# again: they are the bulk of the compile time. What reads the bus, logs and the command line
+# (cosim/: bus, lockstep, the scenario's run section and YAML reader; plant/, sensors/, logger/,
+# the controller host, the vehicles' commands, tools/: launcher and log readers) is built
+# instrumented. Two readers of outside input stay in the prebuilt libraries, uninstrumented: each
+# vehicle's scenario section (its field list, through cosim/yaml_fields.h) and the PVTOL's
+# flat-output plan (controller/pvtol_arm/flat_output_plan.cpp).
 set(AEROCOSIM_SANITIZE_REUSE "" CACHE PATH "Release build tree to take the math and vehicle libraries from")
 if(AEROCOSIM_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize=vptr -fno-sanitize-recover=undefined
@@ -70,8 +73,8 @@ if(AEROCOSIM_SANITIZE AND AEROCOSIM_SANITIZE_REUSE)
   add_subdirectory(cosim)
   aerocosim_prebuilt(aerocosim_control controller/libaerocosim_control.a aerocosim_models)
   aerocosim_prebuilt(aerocosim_vehicles vehicles/libaerocosim_vehicles.a aerocosim_cosim aerocosim_control aerocosim_models)
-  # The vehicles' folders still add what takes outside input (a planner's plan files), built
-  # instrumented; the packages themselves are the prebuilt library.
+  # The vehicles' folders still add their commands and the planner's files, built instrumented;
+  # the packages themselves are the prebuilt library.
   set(AEROCOSIM_PREBUILT_VEHICLES ON)
   add_subdirectory(vehicles)
   # The controller host (controller/CMakeLists.txt, without the laws it would build again).

@@ -5,15 +5,16 @@
 #include <cstdio>
 #include <string>
 
-#include "controller/pvtol_arm/dfl_law.h"
-#include "controller/omni_mav/dfl_controller.h"
-#include "models/omni_mav/model.h"
-#include "models/pvtol_arm/model.h"
-#include "integrators/ode_integrator.h"
 #include "aerocosim/plant_state_t.hpp"
 #include "aerocosim/tick_t.hpp"
+
+#include "controller/omni_mav/dfl_controller.h"
+#include "controller/pvtol_arm/dfl_law.h"
 #include "cosim/bus.h"
 #include "cosim/direct_transport.h"
+#include "integrators/ode_integrator.h"
+#include "models/omni_mav/model.h"
+#include "models/pvtol_arm/model.h"
 
 namespace {
 
@@ -36,11 +37,13 @@ int main() {
   for (pvtol_arm::Case c : {pvtol_arm::Case::RC, pvtol_arm::Case::EG}) {
     const pvtol_arm::Params p = nominalParams(c);
     double q[5] = {0.1, -1, 0.2, 0.3, 0.25}, qd[5] = {0.5, 0, 1, -2, 0.4}, u[3] = {15, 0.1, 0.4}, qdd[5];
-    const double ns = nanosecondsPerCall([&](int i) {
-      q[0] = 1e-9 * i;
-      pvtol_arm::forwardDynamics(p, q, qd, u, qdd);
-      g_sink = g_sink + qdd[2];
-    }, 2000000);
+    const double ns = nanosecondsPerCall(
+        [&](int i) {
+          q[0] = 1e-9 * i;
+          pvtol_arm::forwardDynamics(p, q, qd, u, qdd);
+          g_sink = g_sink + qdd[2];
+        },
+        2000000);
     std::printf("%-56s %9.1f ns\n", ("model forwardDynamics, case " + caseName(c)).c_str(), ns);
   }
   {
@@ -53,15 +56,18 @@ int main() {
         pvtol_arm::forwardDynamics(s->p, x, x + 4, s->u, xdot + 4);
       }
     } sys;
-    for (auto method : {IntegrationMethod::Erk8, IntegrationMethod::Erk4, IntegrationMethod::Rk6, IntegrationMethod::Cvode}) {
+    for (auto method :
+         {IntegrationMethod::Erk8, IntegrationMethod::Erk4, IntegrationMethod::Rk6, IntegrationMethod::Cvode}) {
       double x[8] = {0, -1, 0, 0, 0, 0, 0, 0};
       OdeIntegrator integ(8, &Sys::rhs, &sys, method, 1e-3, 1e-10, 1e-12);
       integ.reset(0.0, x);
       const int steps = 20000;
-      const double ns = nanosecondsPerCall([&](int k) {
-        integ.reset(k * 1e-3, x);  // the plant resets at every input change
-        integ.advanceTo((k + 1) * 1e-3, x);
-      }, steps);
+      const double ns = nanosecondsPerCall(
+          [&](int k) {
+            integ.reset(k * 1e-3, x);  // the plant resets at every input change
+            integ.advanceTo((k + 1) * 1e-3, x);
+          },
+          steps);
       std::printf("%-56s %9.2f us  (%ld rhs evaluations a step)\n",
                   (std::string("plant step 1 ms, ") + methodName(method) + ", reset each step").c_str(), ns / 1000.0,
                   integ.rhsEvaluations() / steps);
@@ -71,17 +77,20 @@ int main() {
   // same results to the bit (tests/controller/pvtol_arm/test_dfl_law.cpp).
   for (bool full_order : {false, true}) {
     for (pvtol_arm::Case c : {pvtol_arm::Case::RC, pvtol_arm::Case::EC, pvtol_arm::Case::RG, pvtol_arm::Case::EG}) {
-      const std::array<ChannelGains, 3> gains{ChannelGains{3.0, true}, ChannelGains{3.0, true}, ChannelGains{6.0, true}};
+      const std::array<ChannelGains, 3> gains{ChannelGains{3.0, true}, ChannelGains{3.0, true},
+                                              ChannelGains{6.0, true}};
       pvtol_arm::DflLaw law(c, nominalParams(c), gains);
       law.useFullOrderExpansion(full_order);
       pvtol_arm::FlatOutputReference ref;
       ref.d[0] = {0.0, -1.0, 0.0};
       const pvtol_arm::DflState x = law.hover(Eigen::Vector3d(0.0, -1.0, 0.1));
-      const double ns = nanosecondsPerCall([&](int i) {
-        const pvtol_arm::DflState mid = law.predict(x, Eigen::Vector3d::Zero(), 2e-3 + 1e-12 * i);
-        const auto r = law.compute(mid, ref, Eigen::Vector3d::Zero());
-        g_sink = g_sink + r.ubar[0];
-      }, 20000);
+      const double ns = nanosecondsPerCall(
+          [&](int i) {
+            const pvtol_arm::DflState mid = law.predict(x, Eigen::Vector3d::Zero(), 2e-3 + 1e-12 * i);
+            const auto r = law.compute(mid, ref, Eigen::Vector3d::Zero());
+            g_sink = g_sink + r.ubar[0];
+          },
+          20000);
       std::printf("%-56s %9.2f us\n",
                   (caseName(c) + " DFL law (predict + linearize + solve)" + (full_order ? ", full order" : "")).c_str(),
                   ns / 1000.0);
@@ -89,7 +98,7 @@ int main() {
   }
   // The omni MAV: both dynamics methods, and one evaluation of the DFL + backstepping law.
   for (omni_mav::Design d : {omni_mav::Design::PJD1, omni_mav::Design::PJD2}) {
-    const omni_mav::Params P = omni_mav::nominalOmniParams(d);
+    const omni_mav::Params P = omni_mav::nominalParams(d);
     omni_mav::State s;
     s.R = omni_mav::rotationFromRpy<double>(0.2, -0.3, 0.4);
     s.qt.setConstant(0.1);
@@ -98,23 +107,29 @@ int main() {
     omni_mav::Input u;
     u.f.setConstant(P.fbar());
     for (auto method : {omni_mav::DynamicsMethod::ArticulatedBody, omni_mav::DynamicsMethod::MassMatrix}) {
-      const double ns = nanosecondsPerCall([&](int i) {
-        s.qt[0] = 0.1 + 1e-9 * i;
-        g_sink = g_sink + omni_mav::accelerations(P, s, u, method).p_dd[0];
-      }, 200000);
+      const double ns = nanosecondsPerCall(
+          [&](int i) {
+            s.qt[0] = 0.1 + 1e-9 * i;
+            g_sink = g_sink + omni_mav::accelerations(P, s, u, method).p_dd[0];
+          },
+          200000);
       std::printf("%-56s %9.2f us\n",
                   ("omni " + omni_mav::designName(d) + " accelerations, " +
-                   (method == omni_mav::DynamicsMethod::ArticulatedBody ? "ABA (22)-(26)" : "mass matrix (3)")).c_str(),
+                   (method == omni_mav::DynamicsMethod::ArticulatedBody ? "ABA (22)-(26)" : "mass matrix (3)"))
+                      .c_str(),
                   ns / 1000.0);
     }
     const omni_mav::DflController law(P);
     omni_mav::Setpoint sp;
     sp.p << 0, 1, 0;
-    const double ns = nanosecondsPerCall([&](int i) {
-      s.qt[0] = 0.1 + 1e-9 * i;
-      g_sink = g_sink + law.compute(s, u.f, sp, omni_mav::Vector6d::Zero()).f_dot[0];
-    }, 5000);
-    std::printf("%-56s %9.2f us\n", ("omni " + omni_mav::designName(d) + " DFL + backstepping law").c_str(), ns / 1000.0);
+    const double ns = nanosecondsPerCall(
+        [&](int i) {
+          s.qt[0] = 0.1 + 1e-9 * i;
+          g_sink = g_sink + law.compute(s, u.f, sp, omni_mav::Vector6d::Zero()).f_dot[0];
+        },
+        5000);
+    std::printf("%-56s %9.2f us\n", ("omni " + omni_mav::designName(d) + " DFL + backstepping law").c_str(),
+                ns / 1000.0);
   }
   // The runtime: encode / decode of the two messages of every tick, and one message through
   // the in-process bus (Publisher -> DirectTransport -> Inbox: encode, copy, decode, seq check).
@@ -142,10 +157,13 @@ int main() {
     std::string buf;
     auto encodeDecode = [&](auto& msg, const char* name) {
       buf.resize(static_cast<std::size_t>(msg.getEncodedSize()));
-      const double enc = nanosecondsPerCall([&](int) { g_sink = g_sink + msg.encode(buf.data(), 0, static_cast<int>(buf.size())); }, 200000);
+      const double enc = nanosecondsPerCall(
+          [&](int) { g_sink = g_sink + msg.encode(buf.data(), 0, static_cast<int>(buf.size())); }, 200000);
       auto copy = msg;
-      const double dec = nanosecondsPerCall([&](int) { g_sink = g_sink + copy.decode(buf.data(), 0, static_cast<int>(buf.size())); }, 200000);
-      std::printf("%-56s %9.1f ns\n", (std::string(name) + " encode (" + std::to_string(buf.size()) + " B)").c_str(), enc);
+      const double dec = nanosecondsPerCall(
+          [&](int) { g_sink = g_sink + copy.decode(buf.data(), 0, static_cast<int>(buf.size())); }, 200000);
+      std::printf("%-56s %9.1f ns\n", (std::string(name) + " encode (" + std::to_string(buf.size()) + " B)").c_str(),
+                  enc);
       std::printf("%-56s %9.1f ns\n", (std::string(name) + " decode").c_str(), dec);
     };
     encodeDecode(m, "plant_state_t");
@@ -156,13 +174,17 @@ int main() {
     inbox.expectRun(1);
     inbox.on<plant_state_t>("PLANT_STATE", [](const plant_state_t& s) { g_sink = g_sink + s.q[0]; });
     const std::string channel = "PLANT_STATE";
-    const double ns = nanosecondsPerCall([&](int i) {
-      pub.publish(channel, m, i, i);
-      while (bus.handleTimeout(0) > 0) {
-      }
-    }, 200000);
+    const double ns = nanosecondsPerCall(
+        [&](int i) {
+          pub.publish(channel, m, i, i);
+          while (bus.handleTimeout(0) > 0) {
+          }
+        },
+        200000);
     std::printf("%-56s %9.1f ns\n", "plant_state_t through the in-process bus", ns);
   }
-  std::printf("\nwhole runs: aerocosim bench (docs/performance.md); bench/run_benchmarks.sh (in-process and multi-process real-time factors)\n");
+  std::printf(
+      "\nwhole runs: aerocosim bench (docs/performance.md); bench/run_benchmarks.sh (in-process and multi-process "
+      "real-time factors)\n");
   return 0;
 }

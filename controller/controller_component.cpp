@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "aerocosim/event_t.hpp"
+
 #include "cosim/channels.h"
 
 namespace aerocosim {

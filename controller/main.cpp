@@ -7,9 +7,11 @@
 
 int main(int argc, char** argv) {
   aerocosim::registerBuiltinVehicles();
-  return aerocosim::processMain(argc, argv, "aerocosim-controller", [](aerocosim::Transport& bus, const aerocosim::Scenario& s,
-                                                                        const aerocosim::ProcessOptions& o) {
-    aerocosim::ControllerComponent controller(bus, s, aerocosim::runModeOf(o));
-    aerocosim::runProcessLoop(bus, {"controller", [&] { controller.poll(); }, [&] { return controller.finished(); }}, o.realtime > 0);
-  });
+  return aerocosim::processMain(
+      argc, argv, "aerocosim-controller",
+      [](aerocosim::Transport& bus, const aerocosim::Scenario& s, const aerocosim::ProcessOptions& o) {
+        aerocosim::ControllerComponent controller(bus, s, aerocosim::runModeOf(o));
+        aerocosim::runProcessLoop(
+            bus, {"controller", [&] { controller.poll(); }, [&] { return controller.finished(); }}, o.realtime > 0);
+      });
 }

@@ -1,6 +1,7 @@
 #include "cosim/bus.h"
 
-#include "cosim/verbosity.h"
+#include <cstdio>
+#include <cstring>
 
 #include "aerocosim/actuator_cmd_t.hpp"
 #include "aerocosim/done_t.hpp"
@@ -13,10 +14,9 @@
 #include "aerocosim/resend_t.hpp"
 #include "aerocosim/run_meta_t.hpp"
 #include "aerocosim/tick_t.hpp"
-#include "cosim/channels.h"
 
-#include <cstdio>
-#include <cstring>
+#include "cosim/channels.h"
+#include "cosim/verbosity.h"
 
 namespace aerocosim {
 namespace {
@@ -69,9 +69,9 @@ KnownType known() {
 
 /// The runtime's own types, then the vehicles' (registered before any bus is used).
 std::vector<KnownType>& knownTypes() {
-  static std::vector<KnownType> types = {known<tick_t>(),   known<plant_state_t>(), known<run_meta_t>(),
+  static std::vector<KnownType> types = {known<tick_t>(),   known<plant_state_t>(),  known<run_meta_t>(),
                                          known<health_t>(), known<actuator_cmd_t>(), known<event_t>(),
-                                         known<done_t>(),   known<hello_t>(),       known<resend_t>()};
+                                         known<done_t>(),   known<hello_t>(),        known<resend_t>()};
   return types;
 }
 /// Vehicle channels -> their type.
@@ -137,11 +137,16 @@ bool plausibleCounts(int64_t hash, const uint8_t* p, std::size_t size) {
 
 const char* rejectName(Reject why) {
   switch (why) {
-    case Reject::TooShort: return "too short";
-    case Reject::WrongFingerprint: return "wrong fingerprint";
-    case Reject::WrongType: return "wrong type";
-    case Reject::Undecodable: return "undecodable";
-    case Reject::SeqOutOfReach: return "seq out of reach";
+    case Reject::TooShort:
+      return "too short";
+    case Reject::WrongFingerprint:
+      return "wrong fingerprint";
+    case Reject::WrongType:
+      return "wrong type";
+    case Reject::Undecodable:
+      return "undecodable";
+    case Reject::SeqOutOfReach:
+      return "seq out of reach";
   }
   return "?";
 }
@@ -272,9 +277,9 @@ bool Publisher::transmit(ChannelId channel, const void* data, std::size_t size, 
   }
   if (failed_sends_++ == 0)
     logWarning(
-                 "aerocosim: %s: the system refused to send on %s (%d tries); treated as a lost message and "
-                 "repaired by resends; further refusals are counted\n",
-                 name_.c_str(), bus_->channelName(channel).c_str(), kSendAttempts);
+        "aerocosim: %s: the system refused to send on %s (%d tries); treated as a lost message and "
+        "repaired by resends; further refusals are counted\n",
+        name_.c_str(), bus_->channelName(channel).c_str(), kSendAttempts);
   return false;
 }
 
@@ -292,7 +297,8 @@ void Publisher::publishEncoded(const std::string& name, const void* data, std::s
   char* bytes = buffer(o, size);
   std::memcpy(bytes, data, size);
   auto put = [&](std::size_t at, int64_t v) {
-    for (int i = 7; i >= 0; --i) bytes[at + 7 - static_cast<std::size_t>(i)] = static_cast<char>((static_cast<uint64_t>(v) >> (8 * i)) & 0xff);
+    for (int i = 7; i >= 0; --i)
+      bytes[at + 7 - static_cast<std::size_t>(i)] = static_cast<char>((static_cast<uint64_t>(v) >> (8 * i)) & 0xff);
   };
   put(8, sim_time_ns);
   put(16, tick);
@@ -450,13 +456,14 @@ void Inbox::reject(ChannelId channel, Reject why, std::size_t size) {
   bool& reported = reported_[static_cast<std::size_t>(why)];
   if (reported) return;
   reported = true;
-  const std::string length = size > static_cast<std::size_t>(INT32_MAX) ? std::string("a wrapped length: its channel "
-                                                                                    "name was not terminated")
-                                                                       : std::to_string(size) + " bytes";
+  const std::string length = size > static_cast<std::size_t>(INT32_MAX) ? std::string(
+                                                                              "a wrapped length: its channel "
+                                                                              "name was not terminated")
+                                                                        : std::to_string(size) + " bytes";
   logWarning(
-               "aerocosim: ignoring a malformed message on %s (%s, %s): not one of this run's messages; further "
-               "ones are counted\n",
-               name.c_str(), rejectName(why), length.c_str());
+      "aerocosim: ignoring a malformed message on %s (%s, %s): not one of this run's messages; further "
+      "ones are counted\n",
+      name.c_str(), rejectName(why), length.c_str());
 }
 
 bool Inbox::accept(ChannelId channel, Incoming& in, const lcm::ReceiveBuffer* rbuf, int& slot) {
@@ -511,7 +518,8 @@ void Inbox::requestOpenGaps() {
   if (!request_resend_) return;
   for (std::size_t c = 0; c < in_.size(); ++c)
     if (!in_[c].held.empty())
-      request_resend_(bus_->channelName(static_cast<ChannelId>(c)), in_[c].delivered + 1, in_[c].held.begin()->first - 1);
+      request_resend_(bus_->channelName(static_cast<ChannelId>(c)), in_[c].delivered + 1,
+                      in_[c].held.begin()->first - 1);
 }
 
 void Inbox::release(const std::vector<int64_t>& covered) {
@@ -557,7 +565,7 @@ void Inbox::handleChecked(ChannelId channel, const lcm::ReceiveBuffer* rbuf) {
   Incoming& in = incoming(channel);
   int slot = -1;
   if (!accept(channel, in, rbuf, slot)) return;  // before the run id and the seq mean anything
-  struct FreeUnlessKept {  // a decoded message not handed on (foreign, duplicate...) is freed
+  struct FreeUnlessKept {                        // a decoded message not handed on (foreign, duplicate...) is freed
     Incoming& in;
     int slot;
     ~FreeUnlessKept() {
@@ -569,9 +577,9 @@ void Inbox::handleChecked(ChannelId channel, const lcm::ReceiveBuffer* rbuf) {
   if (has_header && run_id_ >= 0 && h.run_id != run_id_) {  // another run on the same bus
     if (foreign_++ == 0)
       logWarning(
-                   "aerocosim: ignoring messages of another run (run id %lld) on this LCM URL; give concurrent "
-                   "runs their own --lcm-url\n",
-                   static_cast<long long>(h.run_id));
+          "aerocosim: ignoring messages of another run (run id %lld) on this LCM URL; give concurrent "
+          "runs their own --lcm-url\n",
+          static_cast<long long>(h.run_id));
     return;
   }
   const std::string& name = bus_->channelName(channel);
@@ -593,9 +601,9 @@ void Inbox::handleChecked(ChannelId channel, const lcm::ReceiveBuffer* rbuf) {
   if (h.seq > in.delivered + 1) {     // ahead of a gap: hold it, ask for the gap once
     const bool first_report = in.held.empty() || in.held.begin()->first > h.seq;
     if (in.held.count(h.seq)) return;  // held already
-    in.held.emplace(h.seq, std::make_pair(slot, slot >= 0 ? std::string()
-                                                          : std::string(static_cast<const char*>(rbuf->data),
-                                                                        rbuf->data_size)));
+    in.held.emplace(
+        h.seq, std::make_pair(slot, slot >= 0 ? std::string()
+                                              : std::string(static_cast<const char*>(rbuf->data), rbuf->data_size)));
     guard.slot = -1;  // kept
     if (first_report && request_resend_) {
       request_resend_(name, in.delivered + 1, in.held.begin()->first - 1);

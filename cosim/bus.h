@@ -13,17 +13,9 @@
 /// !lcm->in_handle` at the next handle()). A handler's exception is kept and rethrown outside
 /// the dispatch (handleTimeout() below, or the next Inbox / Publisher call made outside it).
 
-#include <lcm/lcm-cpp.hpp>
-
-#include "aerocosim/resend_t.hpp"
-#include "cosim/message_history.h"
-#include "cosim/name_keeping_decode.h"
-#include "cosim/direct_transport.h"
-#include "cosim/transport.h"
-
+#include <algorithm>
 #include <array>
 #include <cstdint>
-#include <algorithm>
 #include <exception>
 #include <functional>
 #include <map>
@@ -32,6 +24,15 @@
 #include <stdexcept>
 #include <string>
 #include <vector>
+
+#include <lcm/lcm-cpp.hpp>
+
+#include "aerocosim/resend_t.hpp"
+
+#include "cosim/direct_transport.h"
+#include "cosim/message_history.h"
+#include "cosim/name_keeping_decode.h"
+#include "cosim/transport.h"
 
 namespace aerocosim {
 
@@ -224,7 +225,7 @@ class Publisher {
   /// RESEND_* messages of our run id that were not a valid resend request (ignored).
   long rejectedResendRequests() const { return rejected_requests_; }
 
-  static constexpr int kSendAttempts = 3;  ///< tries per transmission before it counts as lost
+  static constexpr int kSendAttempts = 3;        ///< tries per transmission before it counts as lost
   static constexpr std::size_t kHistory = 4096;  ///< messages kept per channel for resends
 
  private:
@@ -265,8 +266,8 @@ class Publisher {
   int64_t run_id_;
   std::vector<Outgoing> out_;  ///< by channel id
   std::vector<ChannelId> by_name_;
-  DirectTransport* direct_;    ///< the bus, if it is one process's (else null)
-  std::string scratch_;        ///< encodes timing-dependent messages
+  DirectTransport* direct_;  ///< the bus, if it is one process's (else null)
+  std::string scratch_;      ///< encodes timing-dependent messages
   int resend_sub_ = -1;
   long resends_served_ = 0, resend_requests_ = 0, failed_sends_ = 0, refused_attempts_ = 0, rejected_requests_ = 0;
   int64_t drop_one_in_ = 0, first_transmissions_ = 0;

@@ -14,9 +14,7 @@ namespace {
 constexpr auto kHelloInterval = std::chrono::milliseconds(50);
 constexpr auto kShutdownGrace = std::chrono::seconds(2);
 
-double secondsSince(WallClock::time_point t) {
-  return std::chrono::duration<double>(WallClock::now() - t).count();
-}
+double secondsSince(WallClock::time_point t) { return std::chrono::duration<double>(WallClock::now() - t).count(); }
 
 }  // namespace
 
@@ -35,8 +33,8 @@ health_t busHealth(const std::string& participant, const Inbox& inbox, const Pub
 
 // ---------------------------------------------------------------- participant
 
-LockstepParticipant::LockstepParticipant(BusRef bus, std::string name, Schedule schedule,
-                                         const Scenario& scenario, Listen listen, RunMode mode)
+LockstepParticipant::LockstepParticipant(BusRef bus, std::string name, Schedule schedule, const Scenario& scenario,
+                                         Listen listen, RunMode mode)
     : name_(std::move(name)),
       schedule_(schedule),
       mode_(mode),
@@ -67,7 +65,8 @@ LockstepParticipant::LockstepParticipant(BusRef bus, std::string name, Schedule 
   // taken every message waiting, so a participant that fell behind acts on its newest tick only.
   if (!mode.realtime()) inbox_.afterEach([this] { tryAct(); });
   inbox_.expectRun(publisher_.runId());
-  inbox_.onGap([this](const std::string& ch, int64_t first, int64_t last) { publisher_.requestResend(ch, first, last); });
+  inbox_.onGap(
+      [this](const std::string& ch, int64_t first, int64_t last) { publisher_.requestResend(ch, first, last); });
   publisher_.dropOneIn(scenario.lockstep.drop_one_in);
   inbox_.loseOneIn(scenario.lockstep.receive_drop_one_in);
   last_progress_ = WallClock::now();
@@ -233,9 +232,13 @@ void LockstepParticipant::publishHealth(int64_t tick, int64_t sim_time_ns) {
 
 LockstepMaster::LockstepMaster(Inbox& inbox, Publisher& publisher, std::vector<std::string> participants,
                                double timeout_s)
-    : inbox_(inbox), publisher_(publisher), tick_channel_(inbox.bus().channelId(channels::kTick)), timeout_s_(timeout_s) {
+    : inbox_(inbox),
+      publisher_(publisher),
+      tick_channel_(inbox.bus().channelId(channels::kTick)),
+      timeout_s_(timeout_s) {
   inbox_.expectRun(publisher_.runId());
-  inbox_.onGap([this](const std::string& ch, int64_t first, int64_t last) { publisher_.requestResend(ch, first, last); });
+  inbox_.onGap(
+      [this](const std::string& ch, int64_t first, int64_t last) { publisher_.requestResend(ch, first, last); });
   peers_.reserve(participants.size());
   for (const auto& name : participants) {
     const std::string done = channels::forParticipant(channels::kDonePrefix, name);
@@ -244,7 +247,8 @@ LockstepMaster::LockstepMaster(Inbox& inbox, Publisher& publisher, std::vector<s
     inbox_.on<hello_t>(channels::forParticipant(channels::kHelloPrefix, name), [this, i](const hello_t& h) {
       Peer& p = peers_[i];
       if (h.participant != p.name || p.present) return;
-      if (h.period_ticks < 1) throw LockstepError(h.participant + ": hello with period " + std::to_string(h.period_ticks));
+      if (h.period_ticks < 1)
+        throw LockstepError(h.participant + ": hello with period " + std::to_string(h.period_ticks));
       p.present = true;
       p.schedule = Schedule{h.period_ticks, h.offset_ticks};
     });

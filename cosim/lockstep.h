@@ -23,6 +23,7 @@
 #include "aerocosim/health_t.hpp"
 #include "aerocosim/hello_t.hpp"
 #include "aerocosim/tick_t.hpp"
+
 #include "cosim/bus.h"
 #include "cosim/realtime.h"
 #include "cosim/scenario.h"
@@ -113,8 +114,8 @@ class LockstepParticipant {
   bool started_ = false, finished_ = false, has_pending_ = false, shutdown_ = false, ended_ = false;
   tick_t pending_;
   std::vector<ChannelId> pending_ids_;
-  std::vector<int64_t> covered_;            ///< by channel id: what the acted-on tick covers
-  done_t done_;                             ///< reused: its names change only with the channels
+  std::vector<int64_t> covered_;  ///< by channel id: what the acted-on tick covers
+  done_t done_;                   ///< reused: its names change only with the channels
   int64_t done_version_ = -1;
   std::vector<ChannelId> done_ids_;
   int64_t last_tick_seen_ = -1;
@@ -167,11 +168,11 @@ class LockstepMaster {
   Publisher& publisher_;
   std::vector<Peer> peers_;
   ChannelId tick_channel_;
-  std::vector<int64_t> barrier_;      ///< by channel id
-  std::vector<int8_t> in_barrier_;    ///< by channel id: 1 in the barrier, -1 never (HELLO_*), 0 not yet
-  std::vector<ChannelId> order_;      ///< the barrier's channels in name order (as tick_t lists them)
+  std::vector<int64_t> barrier_;    ///< by channel id
+  std::vector<int8_t> in_barrier_;  ///< by channel id: 1 in the barrier, -1 never (HELLO_*), 0 not yet
+  std::vector<ChannelId> order_;    ///< the barrier's channels in name order (as tick_t lists them)
   bool names_changed_ = true;
-  tick_t tick_;                       ///< reused: its names change only with the channels
+  tick_t tick_;  ///< reused: its names change only with the channels
   double timeout_s_;
   int64_t pending_tick_ = -1;
   bool pending_final_ = false;

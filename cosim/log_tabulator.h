@@ -23,13 +23,13 @@ class LogTabulator {
     std::string name, unit, description;
   };
   struct SensorChannel {
-    std::string channel;  ///< e.g. "SENSOR_POSITION"
-    double rate_hz;       ///< configured sampling rate
+    std::string channel;          ///< e.g. "SENSOR_POSITION"
+    double rate_hz;               ///< configured sampling rate
     std::vector<Column> columns;  ///< after the tools' t and tick columns
   };
   /// A panel of the report: columns of this table drawn against time, in one unit.
   struct Panel {
-    std::string key;    ///< what it shows, for the report's sections: "outputs", "errors", "rates", "spring", ...
+    std::string key;  ///< what it shows, for the report's sections: "outputs", "errors", "rates", "spring", ...
     std::string title;
     std::string unit;
     std::vector<std::string> columns;  ///< names of columns (the vehicle's or the tools' own)

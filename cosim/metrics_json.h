@@ -3,9 +3,9 @@
 /// Reading analyze's metrics (JSON) in tables: a number that may be missing, a run's name that
 /// fits a column.
 
-#include <nlohmann/json.hpp>
-
 #include <string>
+
+#include <nlohmann/json.hpp>
 
 namespace aerocosim {
 

@@ -44,8 +44,8 @@ int decodeName(std::string& s, const void* buf, int pos, int maxlen) {
 }
 
 /// The generated `string channel[n_channels]; int64_t last_seq[n_channels];` pair.
-int decodeNamesAndSeqs(int32_t n, std::vector<std::string>& names, std::vector<int64_t>& seqs, const void* buf,
-                       int pos, int maxlen) {
+int decodeNamesAndSeqs(int32_t n, std::vector<std::string>& names, std::vector<int64_t>& seqs, const void* buf, int pos,
+                       int maxlen) {
   const int start = pos;
   names.resize(n);
   for (int a = 0; a < n; ++a) {

@@ -1,13 +1,13 @@
 #include "cosim/process_loop.h"
 
-#include "cosim/bus.h"
-#include "cosim/progress.h"
-
 #include <poll.h>
 #include <sys/prctl.h>
 
 #include <algorithm>
 #include <csignal>
+
+#include "cosim/bus.h"
+#include "cosim/progress.h"
 
 namespace aerocosim {
 
@@ -71,8 +71,8 @@ bool runPacedProcessLoop(Transport& bus, const Driven& component, const std::fun
     const auto next = due();
     const auto wake = next - kSpinBefore;
     if (now < wake) {  // wait for a message, or until the spin begins
-      const auto wait = std::chrono::duration_cast<std::chrono::nanoseconds>(
-          std::min<WallClock::duration>(wake - now, kLongestWait));
+      const auto wait =
+          std::chrono::duration_cast<std::chrono::nanoseconds>(std::min<WallClock::duration>(wake - now, kLongestWait));
       const timespec ts{0, static_cast<long>(wait.count())};
       pollfd p{fd, POLLIN, 0};
       if (fd < 0) {  // nothing to wait on: look every 0.1 ms

@@ -3,13 +3,13 @@
 /// The loops that drive components: one component per process over udpm, or all of them
 /// in one process on the direct transport. The components are the same classes in both.
 
-#include "cosim/lockstep.h"
-#include "cosim/transport.h"
-
 #include <atomic>
 #include <functional>
 #include <string>
 #include <vector>
+
+#include "cosim/lockstep.h"
+#include "cosim/transport.h"
 
 namespace aerocosim {
 

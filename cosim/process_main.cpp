@@ -1,9 +1,9 @@
 #include "cosim/process_main.h"
 
-#include <CLI/CLI.hpp>
-
 #include <cstdlib>
 #include <iostream>
+
+#include <CLI/CLI.hpp>
 
 #include "cosim/process_loop.h"
 #include "cosim/progress.h"
@@ -27,9 +27,11 @@ int processMain(int argc, char** argv, const std::string& process_name, const Pr
                  "real time at this speed (sim s per wall s): the plant paces to the wall clock, the others run free "
                  "(docs/realtime.md; 0: lockstep)")
       ->check(finiteNonNegative());
-  app.add_option("--rt-priority", o.rt_priority, "real time: run under SCHED_FIFO at this priority, memory locked (root)")
+  app.add_option("--rt-priority", o.rt_priority,
+                 "real time: run under SCHED_FIFO at this priority, memory locked (root)")
       ->check(CLI::Range(0, 99));
-  app.add_option("--heartbeat-fd", o.heartbeat_fd, "the heartbeat file the launcher watches for progress (cosim/progress.h)");
+  app.add_option("--heartbeat-fd", o.heartbeat_fd,
+                 "the heartbeat file the launcher watches for progress (cosim/progress.h)");
   int verbose = 0;
   bool quiet = false;
   app.add_flag("-v,--verbose", verbose, "say more on stderr (twice: trace)");
@@ -45,7 +47,8 @@ int processMain(int argc, char** argv, const std::string& process_name, const Pr
   installStopSignalHandlers();
   if (o.rt_priority > 0) {
     const std::string why = useRealtimeScheduling(o.rt_priority);
-    if (!why.empty()) logWarning("%s: no real-time scheduling (%s); going on without", process_name.c_str(), why.c_str());
+    if (!why.empty())
+      logWarning("%s: no real-time scheduling (%s); going on without", process_name.c_str(), why.c_str());
   }
   logDebug("%s: scenario %s, LCM %s", process_name.c_str(), o.scenario_path.c_str(), o.lcm_url.c_str());
   try {
@@ -60,9 +63,10 @@ int processMain(int argc, char** argv, const std::string& process_name, const Pr
         const std::string& name;
         ~Report() {
           if (bus.malformedDatagrams() > 0)
-            logWarning("%s: ignored %lld datagrams that were no whole LCM message (cut short, no channel name, "
-                       "a fragment out of place)",
-                       name.c_str(), static_cast<long long>(bus.malformedDatagrams()));
+            logWarning(
+                "%s: ignored %lld datagrams that were no whole LCM message (cut short, no channel name, "
+                "a fragment out of place)",
+                name.c_str(), static_cast<long long>(bus.malformedDatagrams()));
           if (bus.refusedNewChannels() > 0)
             logWarning("%s: ignored %lld messages on channel names beyond the first %zu", name.c_str(),
                        static_cast<long long>(bus.refusedNewChannels()), UdpmTransport::kMaxChannels);

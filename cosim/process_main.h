@@ -3,13 +3,12 @@
 /// The shared body of the process executables (aerocosim-plant, -sensor, -controller,
 /// -logger): options, scenario, the bus, and errors reported with the process' name.
 
-#include <CLI/CLI.hpp>
-
 #include <cmath>
-
 #include <functional>
 #include <string>
 #include <vector>
+
+#include <CLI/CLI.hpp>
 
 #include "cosim/realtime.h"
 #include "cosim/scenario.h"

@@ -6,9 +6,9 @@
 
 #include <cerrno>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <new>
-#include <cstdlib>
 #include <stdexcept>
 #include <string>
 #include <thread>

@@ -1,13 +1,14 @@
 #include "cosim/protocol_floor.h"
 
-#include <lcm/lcm-cpp.hpp>
-
 #include <algorithm>
 #include <cstdlib>
 #include <set>
 #include <stdexcept>
 
+#include <lcm/lcm-cpp.hpp>
+
 #include "aerocosim/done_t.hpp"
+
 #include "cosim/channels.h"
 
 namespace aerocosim {

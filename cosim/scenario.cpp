@@ -1,11 +1,11 @@
 #include "cosim/scenario.h"
 
-#include <yaml-cpp/yaml.h>
-
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+
+#include <yaml-cpp/yaml.h>
 
 #include "cosim/vehicle_registry.h"
 
@@ -19,27 +19,32 @@ std::string joinWords(const std::vector<std::string>& v) {
 
 // ---- the vehicle-free fields, shared by FieldReader and FieldWriter ----
 
-template <typename V> void visitFields(V& v, Rates& r) {
+template <typename V>
+void visitFields(V& v, Rates& r) {
   v.field("plant_hz", r.plant_hz, Check::range(10.0, 100000.0));
   v.field("controller_hz", r.controller_hz, Check::positive());
 }
-template <typename V> void visitFields(V& v, IntegratorConfig& c) {
+template <typename V>
+void visitFields(V& v, IntegratorConfig& c) {
   v.field("method", c.method);
   v.field("rtol", c.rtol, Check::positive());
   v.field("atol", c.atol, Check::positive());
 }
-template <typename V> void visitFields(V& v, LockstepConfig& l) {
+template <typename V>
+void visitFields(V& v, LockstepConfig& l) {
   v.field("timeout_s", l.timeout_s, Check::positive());
   v.field("hang_after_s", l.hang_after_s, Check::range(0.2, 3600.0));
   v.field("logger_period_ticks", l.logger_period_ticks, Check::range(1, 100000));
   v.field("drop_one_in", l.drop_one_in, Check::range(0, 1000000000));
   v.field("receive_drop_one_in", l.receive_drop_one_in, Check::range(0, 1000000000));
 }
-template <typename V> void visitFields(V& v, PlantPolicy& p) {
+template <typename V>
+void visitFields(V& v, PlantPolicy& p) {
   v.field("on_bad_command", p.on_bad_command);
 }
 /// The run configuration, without the vehicle section (read separately, by its package).
-template <typename V> void visitRunFields(V& v, Scenario& s, bool with_run_id) {
+template <typename V>
+void visitRunFields(V& v, Scenario& s, bool with_run_id) {
   v.field("name", s.name);
   v.field("seed", s.seed);
   if (with_run_id) v.field("run_id", s.run_id, Check::nonNegative());
@@ -100,8 +105,9 @@ Scenario parseScenario(const std::string& yaml_text, const std::string& origin) 
     throw ScenarioError(origin + ": not valid YAML: " + e.what());
   }
   if (!root || root.IsNull())
-    throw ScenarioError(origin + ": the scenario is empty (no keys); start from one in scenarios/, e.g. "
-                                 "scenarios/rc_tracking.yaml");
+    throw ScenarioError(origin +
+                        ": the scenario is empty (no keys); start from one in scenarios/, e.g. "
+                        "scenarios/rc_tracking.yaml");
   Scenario s;
   FieldReader top(root, "", origin);
   visitRunFields(top, s, true);

@@ -10,9 +10,9 @@
 #include <stdexcept>
 #include <string>
 
+#include "cosim/integration_method.h"
 #include "cosim/vehicle.h"
 #include "cosim/yaml_fields.h"
-#include "integrators/integration_method.h"
 
 namespace aerocosim {
 
@@ -25,18 +25,18 @@ struct IntegratorConfig {
   /// fixed step: erk8 (Fehlberg 13-7-8), erk4 (Zonneveld 5-3-4 = classical RK4), rk6 (Butcher
   /// 7-stage); or cvode (BDF); integrators/ode_integrator.h
   IntegrationMethod method = IntegrationMethod::Erk8;
-  double rtol = 1e-10;          ///< cvode only
-  double atol = 1e-12;          ///< cvode only
+  double rtol = 1e-10;  ///< cvode only
+  double atol = 1e-12;  ///< cvode only
 };
 
 struct LockstepConfig {
-  double timeout_s = 20.0;         ///< wall time a participant may take before the run fails
+  double timeout_s = 20.0;  ///< wall time a participant may take before the run fails
   /// Wall time a process may go without progress (no heartbeat from its loop: a busy loop, a
   /// blocked call) before the launcher stops the run naming it; must be below timeout_s.
   double hang_after_s = 10.0;
-  int64_t logger_period_ticks = 10; ///< the logger confirms what it has written every N ticks
-  int64_t drop_one_in = 0;          ///< fault injection: every publisher drops 1 message in N (0 = off)
-  int64_t receive_drop_one_in = 0;  ///< fault injection: every receiver loses 1 datagram in N (0 = off)
+  int64_t logger_period_ticks = 10;  ///< the logger confirms what it has written every N ticks
+  int64_t drop_one_in = 0;           ///< fault injection: every publisher drops 1 message in N (0 = off)
+  int64_t receive_drop_one_in = 0;   ///< fault injection: every receiver loses 1 datagram in N (0 = off)
 };
 
 /// What the plant does with a command that is not finite or not of the model's input size:

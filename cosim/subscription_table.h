@@ -5,12 +5,12 @@
 /// pattern (a whole-name regular expression; "PREFIX.*" is matched without the regex), kept per
 /// channel id so a message is handed out by indexing, in subscription order, as liblcm does.
 
-#include <lcm/lcm-cpp.hpp>
-
 #include <cstddef>
 #include <regex>
 #include <string>
 #include <vector>
+
+#include <lcm/lcm-cpp.hpp>
 
 #include "cosim/transport.h"
 

@@ -9,8 +9,6 @@
 /// Channels are interned: a name is resolved to a ChannelId once, and the hot paths (publish,
 /// dispatch, sequence tracking) index arrays by id instead of searching maps of names.
 
-#include <lcm/lcm-cpp.hpp>
-
 #include <cstddef>
 #include <cstdint>
 #include <memory>
@@ -18,6 +16,8 @@
 #include <string_view>
 #include <unordered_map>
 #include <vector>
+
+#include <lcm/lcm-cpp.hpp>
 
 namespace aerocosim {
 

@@ -27,7 +27,7 @@ constexpr uint32_t kMagicLong = 0x4c433033;   // "LC03"
 constexpr std::size_t kShortMessageMax = 65499;
 constexpr std::size_t kFragmentPayload = 65487;
 constexpr std::size_t kShortHeader = 8, kLongHeader = 20;
-constexpr std::size_t kChannelMax = 63;               // LCM_MAX_CHANNEL_NAME_LENGTH
+constexpr std::size_t kChannelMax = 63;                  // LCM_MAX_CHANNEL_NAME_LENGTH
 constexpr uint32_t kLongMessageMax = 16u * 1024 * 1024;  // liblcm's bound on a reassembled message
 constexpr std::size_t kReassemblySlots = 16;
 
@@ -219,8 +219,8 @@ bool UdpmTransport::publish(ChannelId channel, const void* data, std::size_t siz
     std::memcpy(header + 16, counts, 4);
     const std::size_t room = f == 0 ? kFragmentPayload - name.size() - 1 : kFragmentPayload;
     const std::size_t n = std::min(room, size - offset);
-    iovec iov[3] = {{header, kLongHeader}, {const_cast<char*>(name.c_str()), f == 0 ? name.size() + 1 : 0},
-                    {bytes + offset, n}};
+    iovec iov[3] = {
+        {header, kLongHeader}, {const_cast<char*>(name.c_str()), f == 0 ? name.size() + 1 : 0}, {bytes + offset, n}};
     if (!send(iov, 3)) return false;
     offset += n;
   }
@@ -359,7 +359,8 @@ bool UdpmTransport::deliverFragment(const char* p, std::size_t n, const sockaddr
 bool UdpmTransport::deliver(int i) {
   const char* p = buffers_.data() + static_cast<std::size_t>(i) * kDatagramMax;
   const std::size_t n = msgs_[static_cast<std::size_t>(i)].msg_len;
-  if ((msgs_[static_cast<std::size_t>(i)].msg_hdr.msg_flags & MSG_TRUNC) || n < kShortHeader) return ++malformed_, false;
+  if ((msgs_[static_cast<std::size_t>(i)].msg_hdr.msg_flags & MSG_TRUNC) || n < kShortHeader)
+    return ++malformed_, false;
   const uint32_t magic = be32(p);
   if (magic == kMagicLong) return deliverFragment(p, n, froms_[static_cast<std::size_t>(i)], batch_utime_);
   if (magic != kMagicShort) return ++malformed_, false;

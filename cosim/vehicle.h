@@ -12,16 +12,17 @@
 /// In the spirit of Drake's System / Integrator split: the model computes derivatives, the
 /// host owns the solver, the bus and the clock.
 
-#include <nlohmann/json.hpp>
-
 #include <cstdint>
 #include <functional>
 #include <memory>
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "aerocosim/plant_state_t.hpp"
 #include "aerocosim/tick_t.hpp"
+
 #include "cosim/log_tabulator.h"
 #include "cosim/yaml_fields.h"
 

@@ -7,13 +7,13 @@
 /// The commands live apart from the package (vehicles/<type>/cli/, a library only the
 /// `aerocosim` tool links), so the processes never link what only a command needs (IPOPT).
 
-#include <nlohmann/json.hpp>
-
 #include <functional>
 #include <memory>
 #include <optional>
 #include <string>
 #include <vector>
+
+#include <nlohmann/json.hpp>
 
 namespace CLI {
 class App;

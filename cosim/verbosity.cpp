@@ -1,10 +1,10 @@
 #include "cosim/verbosity.h"
 
-#include <spdlog/sinks/stdout_sinks.h>
-#include <spdlog/spdlog.h>
-
 #include <cstdarg>
 #include <cstdio>
+
+#include <spdlog/sinks/stdout_sinks.h>
+#include <spdlog/spdlog.h>
 
 namespace aerocosim {
 
@@ -39,9 +39,10 @@ void logAt(spdlog::level::level_enum level, const char* format, va_list args) {
 void setVerbosity(int verbose, bool quiet) {
   g_verbose = verbose;
   g_quiet = quiet;
-  logger().set_level(quiet ? spdlog::level::warn
-                           : verbose >= 2 ? spdlog::level::trace
-                                          : verbose == 1 ? spdlog::level::debug : spdlog::level::info);
+  logger().set_level(quiet          ? spdlog::level::warn
+                     : verbose >= 2 ? spdlog::level::trace
+                     : verbose == 1 ? spdlog::level::debug
+                                    : spdlog::level::info);
 }
 
 std::vector<std::string> verbosityFlags() {

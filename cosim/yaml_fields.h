@@ -10,9 +10,6 @@
 /// FieldReader fills the struct from YAML (keeping defaults for absent keys, rejecting unknown
 /// keys); FieldWriter writes it back in the same order.
 
-#include <yaml-cpp/yaml.h>
-
-#include <Eigen/Core>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -20,6 +17,9 @@
 #include <stdexcept>
 #include <string>
 #include <vector>
+
+#include <Eigen/Core>
+#include <yaml-cpp/yaml.h>
 
 #include "cosim/number_text.h"
 
@@ -38,10 +38,28 @@ struct Check {
   bool lo_open = false;  ///< value must be > lo (not >=)
   std::vector<std::string> choices;
 
-  static Check positive() { Check c; c.lo = 0.0; c.lo_open = true; return c; }
-  static Check nonNegative() { Check c; c.lo = 0.0; return c; }
-  static Check range(double lo, double hi) { Check c; c.lo = lo; c.hi = hi; return c; }
-  static Check oneOf(std::vector<std::string> v) { Check c; c.choices = std::move(v); return c; }
+  static Check positive() {
+    Check c;
+    c.lo = 0.0;
+    c.lo_open = true;
+    return c;
+  }
+  static Check nonNegative() {
+    Check c;
+    c.lo = 0.0;
+    return c;
+  }
+  static Check range(double lo, double hi) {
+    Check c;
+    c.lo = lo;
+    c.hi = hi;
+    return c;
+  }
+  static Check oneOf(std::vector<std::string> v) {
+    Check c;
+    c.choices = std::move(v);
+    return c;
+  }
 };
 
 std::string joinWords(const std::vector<std::string>& v);
@@ -57,7 +75,8 @@ class FieldReader {
  public:
   FieldReader(YAML::Node node, std::string path, std::string origin)
       : node_(std::move(node)), path_(std::move(path)), origin_(std::move(origin)) {
-    if (node_ && !node_.IsNull() && !node_.IsMap()) fail(path_.empty() ? "top level" : path_, "must be a mapping of keys");
+    if (node_ && !node_.IsNull() && !node_.IsMap())
+      fail(path_.empty() ? "top level" : path_, "must be a mapping of keys");
   }
 
   template <typename T>
@@ -239,7 +258,9 @@ class FieldWriter {
   void write(bool x) { out_ << x; }
   void write(const std::string& x) { out_ << x; }
   template <typename T, typename = decltype(TextValue<T>::allowed())>
-  void write(const T& x) { out_ << TextValue<T>::print(x); }
+  void write(const T& x) {
+    out_ << TextValue<T>::print(x);
+  }
   template <int N>
   void write(const Eigen::Matrix<double, N, 1>& v) {
     out_ << YAML::Flow << YAML::BeginSeq;

@@ -65,10 +65,10 @@ const ExplicitTableau& fehlberg13_7_8() {
     A[12][8] = 33.0 / 164.0;
     A[12][9] = 12.0 / 41.0;
     A[12][11] = 1.0;
-    f.b = {0.0, 0.0, 0.0, 0.0, 0.0, 34.0 / 105.0, 9.0 / 35.0, 9.0 / 35.0, 9.0 / 280.0, 9.0 / 280.0, 0.0,
-           41.0 / 840.0, 41.0 / 840.0};
-    f.c = {0.0, 2.0 / 27.0, 1.0 / 9.0, 1.0 / 6.0, 5.0 / 12.0, 1.0 / 2.0, 5.0 / 6.0, 1.0 / 6.0, 2.0 / 3.0,
-           1.0 / 3.0, 1.0, 0.0, 1.0};
+    f.b = {0.0,        0.0,         0.0,         0.0, 0.0,          34.0 / 105.0, 9.0 / 35.0,
+           9.0 / 35.0, 9.0 / 280.0, 9.0 / 280.0, 0.0, 41.0 / 840.0, 41.0 / 840.0};
+    f.c = {0.0,       2.0 / 27.0, 1.0 / 9.0, 1.0 / 6.0, 5.0 / 12.0, 1.0 / 2.0, 5.0 / 6.0,
+           1.0 / 6.0, 2.0 / 3.0,  1.0 / 3.0, 1.0,       0.0,        1.0};
     return f;
   }();
   return t;
@@ -122,10 +122,14 @@ const ExplicitTableau& butcher7_6() {
 
 const ExplicitTableau* explicitTableauOf(IntegrationMethod method) {
   switch (method) {
-    case IntegrationMethod::Erk8: return &fehlberg13_7_8();
-    case IntegrationMethod::Erk4: return &zonneveld5_3_4();
-    case IntegrationMethod::Rk6: return &butcher7_6();
-    case IntegrationMethod::Cvode: return nullptr;
+    case IntegrationMethod::Erk8:
+      return &fehlberg13_7_8();
+    case IntegrationMethod::Erk4:
+      return &zonneveld5_3_4();
+    case IntegrationMethod::Rk6:
+      return &butcher7_6();
+    case IntegrationMethod::Cvode:
+      return nullptr;
   }
   return nullptr;
 }

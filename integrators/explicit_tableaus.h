@@ -13,7 +13,7 @@
 #include <array>
 #include <string>
 
-#include "integrators/integration_method.h"
+#include "cosim/integration_method.h"
 
 namespace aerocosim {
 

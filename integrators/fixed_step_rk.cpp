@@ -72,8 +72,8 @@ FixedStepRk::FixedStepRk(int n, Rhs rhs, void* user, const ExplicitTableau& tabl
   for (int j = 0; j < s; ++j)
     if (tableau.b[j] != 0.0) solution_terms_.push_back(j);
   for (int i = 1; i < s; ++i)
-    if (stage_terms_[i].empty()) throw std::invalid_argument(std::string("FixedStepRk: tableau ") + tableau.name +
-                                                             " has a stage with no weight");
+    if (stage_terms_[i].empty())
+      throw std::invalid_argument(std::string("FixedStepRk: tableau ") + tableau.name + " has a stage with no weight");
   if (solution_terms_.empty())
     throw std::invalid_argument(std::string("FixedStepRk: tableau ") + tableau.name + " has no solution weight");
   evaluated_.assign(s, 0);

@@ -58,12 +58,12 @@ class FixedStepRk {
   void* user_;
   const ExplicitTableau& tableau_;
   double h_;
-  Sum sum_;                        ///< the sum for this state size, if one is compiled for it
-  std::vector<double> hA_, hb_;    ///< h A (row-major), h b: ARKODE's stage coefficients
-  std::vector<char> dead_;         ///< stages with every weight zero
+  Sum sum_;                                    ///< the sum for this state size, if one is compiled for it
+  std::vector<double> hA_, hb_;                ///< h A (row-major), h b: ARKODE's stage coefficients
+  std::vector<char> dead_;                     ///< stages with every weight zero
   std::vector<std::vector<int>> stage_terms_;  ///< per stage, the stages of its nonzero weights
   std::vector<int> solution_terms_;            ///< the same for the solution
-  std::vector<char> evaluated_;    ///< in the current step
+  std::vector<char> evaluated_;                ///< in the current step
   std::vector<double> stages_, y_, x_;
   std::vector<double> on_demand_;  ///< the Y of dead stages evaluated on demand, one row each
   double t_ = 0.0;

@@ -1,19 +1,20 @@
 #include "integrators/ode_integrator.h"
 
+#include <cmath>
+#include <stdexcept>
+
 #include <cvode/cvode.h>
 #include <nvector/nvector_serial.h>
 #include <sundials/sundials_context.h>
 #include <sunlinsol/sunlinsol_dense.h>
 #include <sunmatrix/sunmatrix_dense.h>
 
-#include <cmath>
-#include <stdexcept>
-
 namespace aerocosim {
 namespace {
 
 void check(int flag, const char* what) {
-  if (flag < 0) throw std::runtime_error(std::string("SUNDIALS: ") + what + " failed with flag " + std::to_string(flag));
+  if (flag < 0)
+    throw std::runtime_error(std::string("SUNDIALS: ") + what + " failed with flag " + std::to_string(flag));
 }
 
 int sundialsRhs(realtype t, N_Vector y, N_Vector ydot, void* self) {
@@ -23,8 +24,8 @@ int sundialsRhs(realtype t, N_Vector y, N_Vector ydot, void* self) {
 
 }  // namespace
 
-OdeIntegrator::OdeIntegrator(int n, Rhs rhs, void* user, IntegrationMethod method, double fixed_step_s,
-                             double rtol, double atol)
+OdeIntegrator::OdeIntegrator(int n, Rhs rhs, void* user, IntegrationMethod method, double fixed_step_s, double rtol,
+                             double atol)
     : n_(n), rhs_(rhs), user_(user) {
   if (const ExplicitTableau* tableau = explicitTableauOf(method)) {
     rk_ = std::make_unique<FixedStepRk>(n, rhs, user, *tableau, fixed_step_s);

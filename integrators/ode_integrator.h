@@ -11,8 +11,8 @@
 #include <memory>
 #include <string>
 
+#include "cosim/integration_method.h"
 #include "integrators/fixed_step_rk.h"
-#include "integrators/integration_method.h"
 
 namespace aerocosim {
 
@@ -42,11 +42,11 @@ class OdeIntegrator {
   Rhs rhs_;
   void* user_;
   std::unique_ptr<FixedStepRk> rk_;  ///< the fixed-step methods
-  void* ctx_ = nullptr;   // SUNContext (cvode)
-  void* y_ = nullptr;     // N_Vector (cvode)
-  void* mem_ = nullptr;   // CVODE memory
-  void* A_ = nullptr;     // SUNMatrix (cvode)
-  void* LS_ = nullptr;    // SUNLinearSolver (cvode)
+  void* ctx_ = nullptr;              // SUNContext (cvode)
+  void* y_ = nullptr;                // N_Vector (cvode)
+  void* mem_ = nullptr;              // CVODE memory
+  void* A_ = nullptr;                // SUNMatrix (cvode)
+  void* LS_ = nullptr;               // SUNLinearSolver (cvode)
   long evaluations_ = 0;
 };
 

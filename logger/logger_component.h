@@ -7,11 +7,11 @@
 /// published before the final tick, whatever the transport's timing (deterministic logs).
 /// In real time (no barriers) every message is written as it arrives, until the plant's last word.
 
-#include <lcm/lcm-cpp.hpp>
-
 #include <memory>
 #include <string>
 #include <vector>
+
+#include <lcm/lcm-cpp.hpp>
 
 #include "cosim/lockstep.h"
 #include "cosim/scenario.h"

@@ -9,10 +9,12 @@
 
 int main(int argc, char** argv) {
   aerocosim::registerBuiltinVehicles();
-  return aerocosim::processMain(argc, argv, "aerocosim-logger", [](aerocosim::Transport& bus, const aerocosim::Scenario& s,
-                                                                    const aerocosim::ProcessOptions& o) {
-    if (o.log_path.empty()) throw std::runtime_error("--log is required");
-    aerocosim::LoggerComponent logger(bus, s, o.log_path, aerocosim::runModeOf(o));
-    aerocosim::runProcessLoop(bus, {"logger", [&] { logger.poll(); }, [&] { return logger.finished(); }}, o.realtime > 0);
-  });
+  return aerocosim::processMain(
+      argc, argv, "aerocosim-logger",
+      [](aerocosim::Transport& bus, const aerocosim::Scenario& s, const aerocosim::ProcessOptions& o) {
+        if (o.log_path.empty()) throw std::runtime_error("--log is required");
+        aerocosim::LoggerComponent logger(bus, s, o.log_path, aerocosim::runModeOf(o));
+        aerocosim::runProcessLoop(bus, {"logger", [&] { logger.poll(); }, [&] { return logger.finished(); }},
+                                  o.realtime > 0);
+      });
 }

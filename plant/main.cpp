@@ -24,8 +24,8 @@ int main(int argc, char** argv) {
       plant.poll();
       if (o.progress && WallClock::now() - last_print > std::chrono::milliseconds(250)) {
         const PlantReport r = plant.report();
-        std::fprintf(stderr, "\r  t = %7.3f / %.3f s   %6.1fx real time ", r.ticks_done * s.stepSeconds(),
-                     s.duration_s, r.real_time_factor);
+        std::fprintf(stderr, "\r  t = %7.3f / %.3f s   %6.1fx real time ", r.ticks_done * s.stepSeconds(), s.duration_s,
+                     r.real_time_factor);
         last_print = WallClock::now();
       }
     };

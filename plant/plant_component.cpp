@@ -1,10 +1,8 @@
 #include "plant/plant_component.h"
 
-#include "cosim/verbosity.h"
-
 #include <algorithm>
-#include <cstdio>
 #include <cmath>
+#include <cstdio>
 #include <thread>
 
 #include "aerocosim/actuator_cmd_t.hpp"
@@ -13,10 +11,12 @@
 #include "aerocosim/plant_state_t.hpp"
 #include "aerocosim/realtime_t.hpp"
 #include "aerocosim/run_meta_t.hpp"
+
 #include "cosim/channels.h"
 #include "cosim/progress.h"
 #include "cosim/provenance.h"
 #include "cosim/run_identity.h"
+#include "cosim/verbosity.h"
 
 namespace aerocosim {
 
@@ -44,13 +44,13 @@ PlantComponent::PlantComponent(BusRef bus, const Scenario& scenario, std::vector
     if (!valid) {
       const bool stop = scenario_.plant.on_bad_command == BadCommandPolicy::Stop;
       if (rejected_commands_++ == 0) {
-        const std::string what = c.nu == nu_ ? "a command input is not finite"
-                                             : "a command has " + std::to_string(c.nu) + " inputs, the plant " +
-                                                   std::to_string(nu_);
+        const std::string what =
+            c.nu == nu_ ? "a command input is not finite"
+                        : "a command has " + std::to_string(c.nu) + " inputs, the plant " + std::to_string(nu_);
         const std::string then = stop ? "the run stops at the next tick (plant.on_bad_command: stop)"
                                       : "the last valid command stays held (plant.on_bad_command: hold)";
-        logWarning("aerocosim-plant: %s at tick %lld; %s\n", what.c_str(),
-                     static_cast<long long>(c.header.tick), then.c_str());
+        logWarning("aerocosim-plant: %s at tick %lld; %s\n", what.c_str(), static_cast<long long>(c.header.tick),
+                   then.c_str());
         // A fault event in the log, once; the count is in HEALTH.
         publishEvent("command_rejected", what + "; " + then, static_cast<double>(c.header.tick));
         // Stop: the next tick becomes the final one, so every participant finishes it and the
@@ -79,9 +79,9 @@ PlantComponent::PlantComponent(BusRef bus, const Scenario& scenario, std::vector
   saturated_.assign(nu_, 0);
   model_->initialState(x_.data(), u_cmd_.data());
   u_applied_ = u_cmd_;
-  integrator_ = std::make_unique<OdeIntegrator>(nx_, &PlantComponent::rhs, this, scenario.integrator.method,
-                                                scenario.stepSeconds(), scenario.integrator.rtol,
-                                                scenario.integrator.atol);
+  integrator_ =
+      std::make_unique<OdeIntegrator>(nx_, &PlantComponent::rhs, this, scenario.integrator.method,
+                                      scenario.stepSeconds(), scenario.integrator.rtol, scenario.integrator.atol);
   integrator_->reset(0.0, x_.data());
   floor_ = RecordedOutputs::fromEnvironment("plant");
 }
@@ -93,9 +93,10 @@ void PlantComponent::rhs(double t, const double* x, double* xdot, void* self) {
 
 void PlantComponent::setRealtime(double speed) {
   if (speed <= 0.0) return;
-  const int64_t command_period = std::max<int64_t>(1, std::llround(scenario_.rates.plant_hz / scenario_.rates.controller_hz));
-  realtime_ = std::make_unique<RealtimeStats>(speed, scenario_.stepSeconds(), command_period,
-                                              scenario_.controller_delay_ticks);
+  const int64_t command_period =
+      std::max<int64_t>(1, std::llround(scenario_.rates.plant_hz / scenario_.rates.controller_hz));
+  realtime_ =
+      std::make_unique<RealtimeStats>(speed, scenario_.stepSeconds(), command_period, scenario_.controller_delay_ticks);
   realtime_channel_ = inbox_.bus().channelId(channels::kRealtime);
 }
 
@@ -216,8 +217,9 @@ void PlantComponent::realtimeTick() {
 void PlantComponent::runToBarrier() {
   for (;;) {
     if (pace_ > 0.0)  // real-time pacing: tick k is not published before t_k / pace of wall time
-      std::this_thread::sleep_until(wall_start_ + std::chrono::duration_cast<WallClock::duration>(
-                                                      std::chrono::duration<double>(tick_ * scenario_.stepSeconds() / pace_)));
+      std::this_thread::sleep_until(wall_start_ +
+                                    std::chrono::duration_cast<WallClock::duration>(
+                                        std::chrono::duration<double>(tick_ * scenario_.stepSeconds() / pace_)));
     publishState();
     const bool final = tick_ >= n_ticks_;
     if (final || tick_ % health_every_ == 0)

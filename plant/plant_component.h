@@ -4,12 +4,12 @@
 /// plant step at a time, applies the actuator limits as hard thresholds, publishes the truth
 /// every step, and is the lockstep time master.
 
-#include <lcm/lcm-cpp.hpp>
-
 #include <deque>
 #include <memory>
 #include <string>
 #include <vector>
+
+#include <lcm/lcm-cpp.hpp>
 
 #include "cosim/bus.h"
 #include "cosim/lockstep.h"

@@ -7,9 +7,11 @@
 
 int main(int argc, char** argv) {
   aerocosim::registerBuiltinVehicles();
-  return aerocosim::processMain(argc, argv, "aerocosim-sensor", [](aerocosim::Transport& bus, const aerocosim::Scenario& s,
-                                                                    const aerocosim::ProcessOptions& o) {
-    aerocosim::SensorComponent sensor(bus, s, aerocosim::runModeOf(o));
-    aerocosim::runProcessLoop(bus, {"sensor", [&] { sensor.poll(); }, [&] { return sensor.finished(); }}, o.realtime > 0);
-  });
+  return aerocosim::processMain(
+      argc, argv, "aerocosim-sensor",
+      [](aerocosim::Transport& bus, const aerocosim::Scenario& s, const aerocosim::ProcessOptions& o) {
+        aerocosim::SensorComponent sensor(bus, s, aerocosim::runModeOf(o));
+        aerocosim::runProcessLoop(bus, {"sensor", [&] { sensor.poll(); }, [&] { return sensor.finished(); }},
+                                  o.realtime > 0);
+      });
 }

@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "aerocosim/plant_state_t.hpp"
+
 #include "cosim/lockstep.h"
 #include "cosim/protocol_floor.h"
 #include "cosim/scenario.h"

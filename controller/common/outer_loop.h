@@ -9,7 +9,6 @@
 
 #include <array>
 
-
 namespace aerocosim {
 
 constexpr int kMaxRelativeDegree = 6;
@@ -17,13 +16,13 @@ constexpr int kMaxRelativeDegree = 6;
 /// Outer loop (98) of one flat output: every root of the error polynomial at -pole_radps
 /// (its degree is the channel's relative degree, +1 with the integral).
 struct ChannelGains {
-  double pole_radps = 5.0;   ///< all closed-loop poles placed at -pole_radps
-  bool integral = true;      ///< add the integral term of Sec. VIII-A (5 poles instead of 4)
+  double pole_radps = 5.0;  ///< all closed-loop poles placed at -pole_radps
+  bool integral = true;     ///< add the integral term of Sec. VIII-A (5 poles instead of 4)
 };
 
 struct ChannelLoop {
-  int order = 4;                                ///< relative degree r of the channel
-  std::array<double, kMaxRelativeDegree> K{};   ///< K_0..K_{r-1} on e, e', ...
+  int order = 4;                               ///< relative degree r of the channel
+  std::array<double, kMaxRelativeDegree> K{};  ///< K_0..K_{r-1} on e, e', ...
   double Ki = 0.0;
 };
 

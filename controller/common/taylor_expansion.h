@@ -58,8 +58,7 @@ void expandConfiguration(int n, const double* q0, const double* qd0, Accel&& acc
 /// The same with every pass at order K: the implementation before the fast paths, kept as the
 /// oracle of the tests (tests/controller/pvtol_arm/test_dfl_law.cpp).
 template <int K, int MaxN, typename Accel>
-void expandConfigurationAtFullOrder(int n, const double* q0, const double* qd0, Accel&& accel,
-                                    Jet<K> (&q)[MaxN]) {
+void expandConfigurationAtFullOrder(int n, const double* q0, const double* qd0, Accel&& accel, Jet<K> (&q)[MaxN]) {
   static_assert(K >= 2, "needs at least the acceleration");
   for (int i = 0; i < n; ++i) {
     q[i] = Jet<K>::variable(q0[i], qd0[i]);

@@ -1,9 +1,10 @@
 #include "controller/omni_mav/closed_loop.h"
 
-#include <Eigen/Dense>
-#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
+
+#include <Eigen/Dense>
+#include <Eigen/Eigenvalues>
 
 #include "models/omni_mav/equilibrium.h"
 #include "models/omni_mav/model.h"
@@ -19,8 +20,7 @@ using Input6 = Eigen::Matrix<double, kNoise, 1>;
 /// The closed loop about one equilibrium (see the header for the coordinates).
 class LoopLinearization {
  public:
-  LoopLinearization(const Params& P, const Equilibrium& e, const Eigen::Matrix3d& R,
-                const ControllerGains& g)
+  LoopLinearization(const Params& P, const Equilibrium& e, const Eigen::Matrix3d& R, const ControllerGains& g)
       : P_(P), law_(P, g), f_e_(e.f_e) {
     s0_.p = Eigen::Vector3d::Zero();
     s0_.R = R;
@@ -115,8 +115,8 @@ double noiseIntensity(double l, double k, bool held_per_step, double h) {
   return 2.0 * k * var;  // the white intensity with the same stationary variance var = q / 2k
 }
 
-ClosedLoop analyzeClosedLoop(const Params& P, const Eigen::Matrix3d& R, const ControllerGains& gains,
-                                 double noise_k, double noise_intensity) {
+ClosedLoop analyzeClosedLoop(const Params& P, const Eigen::Matrix3d& R, const ControllerGains& gains, double noise_k,
+                             double noise_intensity) {
   ClosedLoop out;
   const Equilibrium e = equilibrium(P, R);
   out.equilibrium_exists = e.exists;
@@ -143,9 +143,8 @@ ClosedLoop analyzeClosedLoop(const Params& P, const Eigen::Matrix3d& R, const Co
     m.integral = v.segment<6>(30).squaredNorm();
     out.modes.push_back(m);
   }
-  std::sort(out.modes.begin(), out.modes.end(), [](const ClosedLoopMode& a, const ClosedLoopMode& b) {
-    return a.eigenvalue.real() > b.eigenvalue.real();
-  });
+  std::sort(out.modes.begin(), out.modes.end(),
+            [](const ClosedLoopMode& a, const ClosedLoopMode& b) { return a.eigenvalue.real() > b.eigenvalue.real(); });
   if (out.max_real_part >= 0.0) return out;  // no stationary spread
 
   constexpr int M = kN + kNoise;

@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// The omni MAV's closed loop (plant + the DFL/backstepping law of omni_dfl_controller.h)
+/// The omni MAV's closed loop (plant + the DFL/backstepping law of controller/omni_mav/dfl_controller.h)
 /// linearized at a forced equilibrium: its modes, and the stationary spread of every state
 /// under the actuator noise (27). Pure math (Eigen, the omni model and law).
 ///
@@ -18,9 +18,10 @@
 /// a = exp(-k h), see noiseIntensity()). The stationary covariance P of (state, beta) solves
 /// A P + P A^T + Q = 0 (Bartels-Stewart on the complex Schur form).
 
-#include <Eigen/Core>
 #include <complex>
 #include <vector>
+
+#include <Eigen/Core>
 
 #include "controller/omni_mav/dfl_controller.h"
 #include "models/omni_mav/params.h"
@@ -38,7 +39,7 @@ struct ClosedLoopMode {
 struct ClosedLoop {
   bool equilibrium_exists = false;
   std::vector<ClosedLoopMode> modes;  ///< every eigenvalue, conjugate pairs once, slowest first
-  double max_real_part = 0.0;             ///< [1/s] < 0: locally exponentially stable
+  double max_real_part = 0.0;         ///< [1/s] < 0: locally exponentially stable
   // Stationary standard deviations under the noise.
   Eigen::Vector3d position_std_m = Eigen::Vector3d::Zero();
   Eigen::Vector3d attitude_std_rad = Eigen::Vector3d::Zero();  ///< world rotation-vector components
@@ -57,7 +58,7 @@ double noiseIntensity(double l, double k, bool held_per_step, double h);
 Eigen::MatrixXd stationaryCovariance(const Eigen::MatrixXd& A, const Eigen::MatrixXd& Q);
 
 /// Linearize at the equilibrium of P.design at base attitude R (position p_e) and analyse.
-ClosedLoop analyzeClosedLoop(const Params& P, const Eigen::Matrix3d& R, const ControllerGains& gains,
-                                 double noise_k, double noise_intensity);
+ClosedLoop analyzeClosedLoop(const Params& P, const Eigen::Matrix3d& R, const ControllerGains& gains, double noise_k,
+                             double noise_intensity);
 
 }  // namespace aerocosim::omni_mav

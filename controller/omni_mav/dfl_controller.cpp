@@ -1,11 +1,12 @@
 #include "controller/omni_mav/dfl_controller.h"
 
-#include <Eigen/Dense>
 #include <cmath>
+
+#include <Eigen/Dense>
 
 #include "models/math/jet.h"
 #include "models/math/jet_eigen.h"
-#include "controller/omni_mav/tangent.h"
+#include "models/math/tangent.h"
 
 namespace aerocosim::omni_mav {
 namespace {
@@ -44,8 +45,7 @@ bool allFinite(const State& s) {
 
 }  // namespace
 
-DflController::DflController(const Params& nominal, const ControllerGains& gains)
-    : model_(nominal), gains_(gains) {}
+DflController::DflController(const Params& nominal, const ControllerGains& gains) : model_(nominal), gains_(gains) {}
 
 Eigen::Vector3d DflController::origin(const Setpoint& sp) const {
   return gains_.origin == TwistOrigin::Setpoint ? sp.p : Eigen::Vector3d::Zero();
@@ -55,9 +55,8 @@ Vector6d DflController::spatialTwist(const State& s, const Eigen::Vector3d& o) {
   return stack<double>(s.w, Eigen::Vector3d(s.v - s.w.cross(s.p - o)));
 }
 
-Linearization DflController::linearize(const State& x, const Eigen::Vector4d& z,
-                                               const Eigen::Vector3d& o, const Vector6d& vdot_bias,
-                                               const Vector6d& qtdd_bias) const {
+Linearization DflController::linearize(const State& x, const Eigen::Vector4d& z, const Eigen::Vector3d& o,
+                                       const Vector6d& vdot_bias, const Vector6d& qtdd_bias) const {
   Linearization lin;
   Input u;
   u.f = z;
@@ -101,9 +100,9 @@ Matrix6d DflController::baseArticulatedInertia(const State& x, const Eigen::Vect
 }
 
 KinematicReference DflController::kinematicReference(const Eigen::Matrix3d& R, const Eigen::Vector3d& x,
-                                                             const Vector6d& zeta1, const Vector6d& zeta2,
-                                                             const Eigen::Matrix3d& sp_R, const Eigen::Vector3d& sp_x,
-                                                             const Vector6d& Kp) {
+                                                     const Vector6d& zeta1, const Vector6d& zeta2,
+                                                     const Eigen::Matrix3d& sp_R, const Eigen::Vector3d& sp_x,
+                                                     const Vector6d& Kp) {
   using Mat4 = Eigen::Matrix4d;
   auto hat = [](const Vector6d& V) {
     Mat4 H = Mat4::Zero();
@@ -150,18 +149,17 @@ KinematicReference DflController::kinematicReference(const Eigen::Matrix3d& R, c
 Vector6d DflController::integrand(const State& measured, const Setpoint& sp) const {
   const Eigen::Vector3d o = origin(sp);
   const Vector6d V = spatialTwist(measured, o);
-  const KinematicReference ref = kinematicReference(measured.R, Eigen::Vector3d(measured.p - o), V,
-                                                        Vector6d::Zero(), sp.R, Eigen::Vector3d(sp.p - o), gains_.Kp);
+  const KinematicReference ref = kinematicReference(measured.R, Eigen::Vector3d(measured.p - o), V, Vector6d::Zero(),
+                                                    sp.R, Eigen::Vector3d(sp.p - o), gains_.Kp);
   return ref.zeta1e - V;
 }
 
-DflController::Output DflController::compute(const State& measured, const Eigen::Vector4d& z,
-                                                     const Setpoint& sp, const Vector6d& integral_error,
-                                                     const Vector6d& vdot_bias,
-                                                     const Vector6d& qtdd_bias) const {
+DflController::Output DflController::compute(const State& measured, const Eigen::Vector4d& z, const Setpoint& sp,
+                                             const Vector6d& integral_error, const Vector6d& vdot_bias,
+                                             const Vector6d& qtdd_bias) const {
   Output out;
-  if (!allFinite(measured) || !z.allFinite() || !sp.p.allFinite() || !sp.R.allFinite() ||
-      !integral_error.allFinite() || !vdot_bias.allFinite() || !qtdd_bias.allFinite()) {
+  if (!allFinite(measured) || !z.allFinite() || !sp.p.allFinite() || !sp.R.allFinite() || !integral_error.allFinite() ||
+      !vdot_bias.allFinite() || !qtdd_bias.allFinite()) {
     out.input_valid = false;
     out.guard_active = true;  // hold: zdot = 0, u_v = 0
     return out;

@@ -21,11 +21,11 @@
 /// scenario never moves p_e). det D2 does not depend on o.
 ///
 /// Linearization. Vdot_1 = F_1 + M_b^-1 D_1 u depends on the state, on f and on q5 only
-/// (M_B5 S_5 = 0, omni_mav_eom.h); so along the extended motion, with f(s) = z + wbar s and
+/// (M_B5 S_5 = 0, models/omni_mav/eom.h); so along the extended motion, with f(s) = z + wbar s and
 /// q5(s) = q5 + u_v s, Vddot_1 = a(xbar) + B(xbar) w exactly. a and B are computed by
 /// forward-mode differentiation of the articulated-body algorithm of Sec. IV-C
 /// (models/omni_mav/aba.h), one pass on first-order duals with seven directions
-/// (omni_tangent.h): a is the derivative along (xdot, 0), column i of B the derivative along
+/// (models/math/tangent.h): a is the derivative along (xdot, 0), column i of B the derivative along
 /// the unit direction of w_i with the state frozen. Mapping
 /// to the paper's (67)-(68): a = F_2, B = M_b^-1 D_2, M_b = M_bb - M_bt M_tt^-1 M_bt^T (61)
 /// (= the base's articulated inertia M_1^A of (24)), so (17) w = D_2^-1 M_b (-F_2 + v)
@@ -134,27 +134,27 @@ class DflController {
   /// the joints' accelerations, added to the model's accelerations in the drift direction (the
   /// state along its observed motion).
   Linearization linearize(const State& x, const Eigen::Vector4d& z, const Eigen::Vector3d& o,
-                              const Vector6d& vdot_bias = Vector6d::Zero(),
-                              const Vector6d& qtdd_bias = Vector6d::Zero()) const;
+                          const Vector6d& vdot_bias = Vector6d::Zero(),
+                          const Vector6d& qtdd_bias = Vector6d::Zero()) const;
   /// M_b of (61) about o (Schur complement of the mass matrix of (3)).
   Matrix6d baseArticulatedInertia(const State& x, const Eigen::Vector3d& o) const;
 
   /// (92) and (104), computed exactly on second-order jets of C(t). C = (R, x) with x = p - o;
   /// zeta1, zeta2: the actual V_1, Vdot_1 about o; sp_R, sp_x: the set-point, x_e = p_e - o.
   static KinematicReference kinematicReference(const Eigen::Matrix3d& R, const Eigen::Vector3d& x,
-                                                   const Vector6d& zeta1, const Vector6d& zeta2,
-                                                   const Eigen::Matrix3d& sp_R, const Eigen::Vector3d& sp_x,
-                                                   const Vector6d& Kp);
+                                               const Vector6d& zeta1, const Vector6d& zeta2,
+                                               const Eigen::Matrix3d& sp_R, const Eigen::Vector3d& sp_x,
+                                               const Vector6d& Kp);
 
   struct Output {
     Eigen::Vector4d f_dot = Eigen::Vector4d::Zero();  ///< [N/s] wbar = zdot (16)
     Eigen::Vector2d u_v = Eigen::Vector2d::Zero();    ///< [rad/s] servo rates q5dot
     Vector6d v = Vector6d::Zero();                    ///< virtual input (108) [rad/s^3, m/s^3]
     Vector6d integrand = Vector6d::Zero();            ///< zeta_1e - zeta_1, to integrate
-    bool guard_active = false;   ///< near-singular D_2 (or invalid input): damped command
-    bool input_valid = true;     ///< false: a non-finite input; the command is zero
-    double det_D2 = 0.0;         ///< det D_2 (SI units, independent of o)
-    double rcond_D2 = 0.0;       ///< sigma_min / sigma_max of D_2 diag(1,1,1,1,1/fbar,1/fbar)
+    bool guard_active = false;                        ///< near-singular D_2 (or invalid input): damped command
+    bool input_valid = true;                          ///< false: a non-finite input; the command is zero
+    double det_D2 = 0.0;                              ///< det D_2 (SI units, independent of o)
+    double rcond_D2 = 0.0;                            ///< sigma_min / sigma_max of D_2 diag(1,1,1,1,1/fbar,1/fbar)
     Linearization lin;
     KinematicReference ref;
   };
@@ -169,9 +169,8 @@ class DflController {
   /// (a = d/dt Vdot_1 along the observed motion, not the nominal model's): where the nominal
   /// pendula are not in equilibrium (PJD2's spring at a tilted attitude) the nominal drift
   /// gives a jerk bias that (108) could only absorb in its integral, i.e. as a pose offset.
-  Output compute(const State& measured, const Eigen::Vector4d& z, const Setpoint& sp,
-                 const Vector6d& integral_error, const Vector6d& vdot_bias = Vector6d::Zero(),
-                 const Vector6d& qtdd_bias = Vector6d::Zero()) const;
+  Output compute(const State& measured, const Eigen::Vector4d& z, const Setpoint& sp, const Vector6d& integral_error,
+                 const Vector6d& vdot_bias = Vector6d::Zero(), const Vector6d& qtdd_bias = Vector6d::Zero()) const;
 
   /// zeta_1e - zeta_1 at the measured state (what the caller integrates for (108)).
   Vector6d integrand(const State& measured, const Setpoint& sp) const;

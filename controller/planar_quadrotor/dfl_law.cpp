@@ -1,8 +1,9 @@
 #include "controller/planar_quadrotor/dfl_law.h"
 
-#include <Eigen/LU>
 #include <cmath>
 #include <type_traits>
+
+#include <Eigen/LU>
 
 #include "controller/common/taylor_expansion.h"
 #include "models/planar_quadrotor/dynamics.h"

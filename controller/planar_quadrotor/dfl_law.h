@@ -14,8 +14,9 @@
 /// which the tests hold it to. ubar = G^-1 (v - h), v from the outer loop of
 /// controller/outer_loop.h (poles at -p, optional integral).
 
-#include <Eigen/Core>
 #include <array>
+
+#include <Eigen/Core>
 
 #include "controller/common/outer_loop.h"
 #include "controller/planar_quadrotor/reference.h"

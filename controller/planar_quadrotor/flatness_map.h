@@ -8,8 +8,9 @@
 /// derivatives come from the jets, exact. Feed-forward for the controller's initial state, and
 /// the tests' oracle of the law.
 
-#include <Eigen/Core>
 #include <array>
+
+#include <Eigen/Core>
 
 #include "controller/planar_quadrotor/dfl_law.h"
 #include "controller/planar_quadrotor/reference.h"

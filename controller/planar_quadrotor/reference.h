@@ -6,9 +6,10 @@
 /// order more keeps the rate of the torque continuous too. Evaluated on jets, so every
 /// derivative is exact.
 
-#include <Eigen/Core>
 #include <array>
 #include <vector>
+
+#include <Eigen/Core>
 
 #include "models/math/jet.h"
 
@@ -19,7 +20,7 @@ using ReferenceJet = Jet<kReferenceOrder>;
 
 /// A rest-to-rest move of one flat output.
 struct Move {
-  int output = 0;      ///< 0: x, 1: z
+  int output = 0;  ///< 0: x, 1: z
   double t0_s = 0.0;
   double t1_s = 1.0;
   double delta = 0.0;  ///< [m] change of the output over the move (z down)

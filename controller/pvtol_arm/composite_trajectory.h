@@ -7,10 +7,11 @@
 /// evaluated on jets, so every derivative is exact and analytic.
 
 #include <array>
+#include <string>
 #include <vector>
 
 #include <Eigen/Core>
-#include <string>
+
 #include "models/math/jet.h"
 
 namespace aerocosim::pvtol_arm {
@@ -20,7 +21,7 @@ struct TrajectoryMove {
   std::string output = "x_m";  ///< x_m, z_m or theta12
   double t0_s = 0.0;
   double t1_s = 1.0;
-  double delta = 0.0;          ///< [m or rad] change of the output over the move
+  double delta = 0.0;  ///< [m or rad] change of the output over the move
 };
 
 /// A sine on one flat output, faded in and out smoothly.
@@ -28,7 +29,7 @@ struct TrajectorySine {
   std::string output = "theta12";
   double t0_s = 0.0;
   double t1_s = 1.0;
-  double amplitude = 0.0;      ///< [m or rad]
+  double amplitude = 0.0;  ///< [m or rad]
   double frequency_hz = 1.0;
   double fade_s = 0.5;
 };

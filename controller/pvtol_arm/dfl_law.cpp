@@ -1,12 +1,13 @@
 #include "controller/pvtol_arm/dfl_law.h"
 
-#include <Eigen/LU>
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <iterator>
 #include <stdexcept>
 #include <type_traits>
+
+#include <Eigen/LU>
 
 #include "controller/common/taylor_expansion.h"
 #include "models/pvtol_arm/dynamics.h"

@@ -7,12 +7,13 @@
 /// code as the plant's, evaluated on jets), and ubar = Gbar^-1 (v - h) with the outer loop
 /// of outer_loop.h. No numerical differentiation anywhere (Remark 3).
 
-#include <Eigen/Core>
 #include <array>
 
+#include <Eigen/Core>
+
+#include "controller/common/outer_loop.h"
 #include "controller/pvtol_arm/composite_trajectory.h"
 #include "controller/pvtol_arm/dfl_structure.h"
-#include "controller/common/outer_loop.h"
 #include "models/pvtol_arm/params.h"
 
 namespace aerocosim::pvtol_arm {
@@ -79,8 +80,7 @@ class DflLaw {
   template <int K>
   DflLinearization linearizeImpl(const DflState& x) const;
   template <int K>
-  void predictImpl(const DflState& x, const Eigen::Vector3d& ubar, const double* times, int count,
-                   DflState* out) const;
+  void predictImpl(const DflState& x, const Eigen::Vector3d& ubar, const double* times, int count, DflState* out) const;
 
   DflStructure structure_;
   Params model_;

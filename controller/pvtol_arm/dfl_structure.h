@@ -17,11 +17,11 @@
 namespace aerocosim::pvtol_arm {
 
 struct DflStructure {
-  Case model_case = Case::RC;     ///< the model the law is derived for
-  std::array<int, 3> integrators{};         ///< per input u_t, u_r, tau
-  std::array<int, 3> relative_degree{};     ///< of y_1, y_2, y_3
-  bool compensator = false;                 ///< EG: u_r through the compensator (54)
-  bool com_output = false;                  ///< y = [p_c th12] (generic cases) instead of [p_m th12]
+  Case model_case = Case::RC;            ///< the model the law is derived for
+  std::array<int, 3> integrators{};      ///< per input u_t, u_r, tau
+  std::array<int, 3> relative_degree{};  ///< of y_1, y_2, y_3
+  bool compensator = false;              ///< EG: u_r through the compensator (54)
+  bool com_output = false;               ///< y = [p_c th12] (generic cases) instead of [p_m th12]
   int order() const { return *std::max_element(relative_degree.begin(), relative_degree.end()); }
 };
 

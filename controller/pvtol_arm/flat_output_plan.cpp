@@ -1,9 +1,10 @@
 #include "controller/pvtol_arm/flat_output_plan.h"
 
 #include <fstream>
-#include <nlohmann/json.hpp>
 #include <sstream>
 #include <stdexcept>
+
+#include <nlohmann/json.hpp>
 
 namespace aerocosim::pvtol_arm {
 

@@ -18,11 +18,11 @@ namespace aerocosim::pvtol_arm {
 struct FlatOutputPlan {
   std::string plant_case = "RC";  ///< the model planned for
   double ke = 0.0;                ///< [Nm/rad] its spring (EC)
-  FlatOutputSpline spline{0.0, 1.0, 1, {std::vector<double>(8, 0.0), std::vector<double>(8, 0.0),
-                                         std::vector<double>(8, 0.0)}};
-  double release_time_s = 0.0;    ///< t_L: the object leaves P_E here
-  double object_mass_kg = 0.0;    ///< carried until t_L
-  double z_ground_m = 0.0;        ///< [m, NED] where the planner's ballistic flight ends
+  FlatOutputSpline spline{
+      0.0, 1.0, 1, {std::vector<double>(8, 0.0), std::vector<double>(8, 0.0), std::vector<double>(8, 0.0)}};
+  double release_time_s = 0.0;  ///< t_L: the object leaves P_E here
+  double object_mass_kg = 0.0;  ///< carried until t_L
+  double z_ground_m = 0.0;      ///< [m, NED] where the planner's ballistic flight ends
   double planned_distance_past_ee_m = 0.0;
 };
 

@@ -14,8 +14,8 @@ namespace aerocosim::pvtol_arm {
 template <class J>
 struct FlatJets {
   J q[pvtol_arm::kMaxQ];  ///< canonical coordinates, p.nq() of them
-  J ut, ur, tau;      ///< physical inputs
-  J ur_minus_tau;     ///< the theta1 row's torque (the EG compensator needs it)
+  J ut, ur, tau;          ///< physical inputs
+  J ur_minus_tau;         ///< the theta1 row's torque (the EG compensator needs it)
 };
 
 /// y: jets of [p_m theta12] (com_output false) or [p_c theta12] (true). A jet of order N gives
@@ -56,7 +56,7 @@ FlatJets<J> flatJets(const Params& p, bool com_output, const std::array<J, 3>& y
   const int n = p.nq();
   // Generalized forces needed for the motion: M qdd - rhs(u = 0) = G u. With theta1m = theta12
   // the spring is slack, so the theta12 row reads off the spring torque it must provide.
-  auto forces = [&](J (&f)[pvtol_arm::kMaxQ]) {
+  auto forces = [&](J(&f)[pvtol_arm::kMaxQ]) {
     J qd[pvtol_arm::kMaxQ], qdd[pvtol_arm::kMaxQ];
     for (int i = 0; i < n; ++i) {
       qd[i] = q[i].timeDerivative();

@@ -14,8 +14,9 @@
 ///   (72), (92)); EG: theta_r from (54) and u_n = J_r theta_r'' + k_r (theta_r - theta1).
 /// Derivatives are exact (jets), so no formula for u_t', u_t''... is written by hand.
 
-#include <Eigen/Core>
 #include <array>
+
+#include <Eigen/Core>
 
 #include "controller/pvtol_arm/composite_trajectory.h"
 #include "controller/pvtol_arm/dfl_law.h"

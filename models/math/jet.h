@@ -24,7 +24,10 @@ struct Jet {
   Jet() = default;
   Jet(double v) { c[0] = S(v); }  // NOLINT: constants promote implicitly, as in arithmetic
   template <typename T = S, typename = std::enable_if_t<!std::is_same_v<T, double>>>
-  Jet(const S& v) { c[0] = v; }  // NOLINT: so do the coefficients' own scalars
+  // NOLINTNEXTLINE: so do the coefficients' own scalars
+  Jet(const S& v) {
+    c[0] = v;
+  }
   /// A jet with value v and first derivative d (time itself is Jet(t, 1)).
   static Jet variable(double v, double d) {
     Jet j(v);
@@ -56,21 +59,39 @@ struct Jet {
     return d;
   }
 
-  Jet& operator+=(const Jet& o) { for (int k = 0; k <= N; ++k) c[k] += o.c[k]; return *this; }
-  Jet& operator-=(const Jet& o) { for (int k = 0; k <= N; ++k) c[k] -= o.c[k]; return *this; }
-  Jet& operator*=(const Jet& o) { *this = *this * o; return *this; }
-  Jet& operator/=(const Jet& o) { *this = *this / o; return *this; }
+  Jet& operator+=(const Jet& o) {
+    for (int k = 0; k <= N; ++k) c[k] += o.c[k];
+    return *this;
+  }
+  Jet& operator-=(const Jet& o) {
+    for (int k = 0; k <= N; ++k) c[k] -= o.c[k];
+    return *this;
+  }
+  Jet& operator*=(const Jet& o) {
+    *this = *this * o;
+    return *this;
+  }
+  Jet& operator/=(const Jet& o) {
+    *this = *this / o;
+    return *this;
+  }
 
   friend Jet operator+(Jet a, const Jet& b) { return a += b; }
   friend Jet operator-(Jet a, const Jet& b) { return a -= b; }
-  friend Jet operator-(Jet a) { for (auto& v : a.c) v = -v; return a; }
+  friend Jet operator-(Jet a) {
+    for (auto& v : a.c) v = -v;
+    return a;
+  }
   friend Jet operator*(const Jet& a, const Jet& b) {
     Jet r;
     for (int k = 0; k <= N; ++k)
       for (int j = 0; j <= k; ++j) r.c[k] += a.c[j] * b.c[k - j];
     return r;
   }
-  friend Jet operator*(double s, Jet a) { for (auto& v : a.c) v *= s; return a; }
+  friend Jet operator*(double s, Jet a) {
+    for (auto& v : a.c) v *= s;
+    return a;
+  }
   friend Jet operator*(Jet a, double s) { return s * a; }
   friend Jet operator/(const Jet& a, const Jet& b) {
     Jet r;
@@ -81,7 +102,10 @@ struct Jet {
     }
     return r;
   }
-  friend Jet operator/(Jet a, double s) { for (auto& v : a.c) v /= s; return a; }
+  friend Jet operator/(Jet a, double s) {
+    for (auto& v : a.c) v /= s;
+    return a;
+  }
   friend bool operator<(const Jet& a, const Jet& b) { return a.c[0] < b.c[0]; }
   friend bool operator>(const Jet& a, const Jet& b) { return a.c[0] > b.c[0]; }
 };
@@ -105,8 +129,18 @@ void sincos(const Jet<N, S>& a, Jet<N, S>& s, Jet<N, S>& co) {
     co.c[k] = cc / k;
   }
 }
-template <int N, typename S> Jet<N, S> sin(const Jet<N, S>& a) { Jet<N, S> s, c; sincos(a, s, c); return s; }
-template <int N, typename S> Jet<N, S> cos(const Jet<N, S>& a) { Jet<N, S> s, c; sincos(a, s, c); return c; }
+template <int N, typename S>
+Jet<N, S> sin(const Jet<N, S>& a) {
+  Jet<N, S> s, c;
+  sincos(a, s, c);
+  return s;
+}
+template <int N, typename S>
+Jet<N, S> cos(const Jet<N, S>& a) {
+  Jet<N, S> s, c;
+  sincos(a, s, c);
+  return c;
+}
 template <int N, typename S>
 Jet<N, S> sqrt(const Jet<N, S>& a) {
   using std::sqrt;
@@ -131,12 +165,20 @@ Jet<N, S> atan2(const Jet<N, S>& y, const Jet<N, S>& x) {
   return phi;
 }
 
-inline void sincos(double a, double& s, double& c) { s = std::sin(a); c = std::cos(a); }
+inline void sincos(double a, double& s, double& c) {
+  s = std::sin(a);
+  c = std::cos(a);
+}
 inline double value(double x) { return x; }
-template <int N> double value(const Jet<N>& x) { return x.c[0]; }
+template <int N>
+double value(const Jet<N>& x) {
+  return x.c[0];
+}
 inline bool isExactlyZero(double x) { return x == 0.0; }
-template <int N, typename S> bool isExactlyZero(const Jet<N, S>& x) {
-  for (const S& v : x.c) if (!isExactlyZero(v)) return false;
+template <int N, typename S>
+bool isExactlyZero(const Jet<N, S>& x) {
+  for (const S& v : x.c)
+    if (!isExactlyZero(v)) return false;
   return true;
 }
 

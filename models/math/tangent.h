@@ -6,9 +6,10 @@
 /// information as K passes on first-order Taylor jets, models/math/jet.h, at a fraction of
 /// the cost). Provided: + - * /, sin, cos, sincos, sqrt, atan2, and Eigen's NumTraits.
 
-#include <Eigen/Core>
 #include <array>
 #include <cmath>
+
+#include <Eigen/Core>
 
 namespace aerocosim {
 
@@ -79,8 +80,18 @@ void sincos(const Tangent<K>& a, Tangent<K>& s, Tangent<K>& c) {
     c.d[k] = -sv * a.d[k];
   }
 }
-template <int K> Tangent<K> sin(const Tangent<K>& a) { Tangent<K> s, c; sincos(a, s, c); return s; }
-template <int K> Tangent<K> cos(const Tangent<K>& a) { Tangent<K> s, c; sincos(a, s, c); return c; }
+template <int K>
+Tangent<K> sin(const Tangent<K>& a) {
+  Tangent<K> s, c;
+  sincos(a, s, c);
+  return s;
+}
+template <int K>
+Tangent<K> cos(const Tangent<K>& a) {
+  Tangent<K> s, c;
+  sincos(a, s, c);
+  return c;
+}
 template <int K>
 Tangent<K> sqrt(const Tangent<K>& a) {
   Tangent<K> r(std::sqrt(a.v));
@@ -98,7 +109,8 @@ Tangent<K> atan2(const Tangent<K>& y, const Tangent<K>& x) {
 template <int K>
 bool isExactlyZero(const Tangent<K>& a) {
   if (a.v != 0.0) return false;
-  for (double x : a.d) if (x != 0.0) return false;
+  for (double x : a.d)
+    if (x != 0.0) return false;
   return true;
 }
 

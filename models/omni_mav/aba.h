@@ -17,7 +17,7 @@
 ///  - (24): W_1^A must also subtract W_app,B5 (propeller 5's thrust and drag, carried by B5
 ///    to the base), unless W_app,B1 is read as including it; and -ad^T(M_B1 + M_B5) V_1 is
 ///    right because B5 is a point mass at its joint (it moves with the base's velocity field).
-///  - Sdot_j1 = ad_{V_1} S_j1 and Sdot_j2 = ad_{V_1 + S_j1 qd_j1} S_j2 (see omni_mav_eom.h).
+///  - Sdot_j1 = ad_{V_1} S_j1 and Sdot_j2 = ad_{V_1 + S_j1 qd_j1} S_j2 (see models/omni_mav/eom.h).
 /// tau_ji = -b_f qd_ji (and PJD2's spring on q_j1), the paper's tau_f,ji.
 
 #include "models/omni_mav/kinematics.h"
@@ -66,8 +66,7 @@ AccelT<T> accelerationsAbaFromTerms(const Terms<T>& t, const StateT<T>& s) {
 }
 
 template <typename T>
-AccelT<T> accelerationsAba(const Params& P, const StateT<T>& s, const InputT<T>& u,
-                              const Vec3<T>& origin) {
+AccelT<T> accelerationsAba(const Params& P, const StateT<T>& s, const InputT<T>& u, const Vec3<T>& origin) {
   Terms<T> t;
   computeTerms<T>(P, s, u.f, t, origin);
   return accelerationsAbaFromTerms<T>(t, s);

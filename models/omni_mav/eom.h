@@ -26,8 +26,10 @@
 
 namespace aerocosim::omni_mav {
 
-template <typename T> using Mat12 = Eigen::Matrix<T, 12, 12>;
-template <typename T> using Vec12 = Eigen::Matrix<T, 12, 1>;
+template <typename T>
+using Mat12 = Eigen::Matrix<T, 12, 12>;
+template <typename T>
+using Vec12 = Eigen::Matrix<T, 12, 1>;
 
 /// The terms of (3) at one state, with rhs = W_app - h - gbar + taubar_f (12).
 template <typename T>
@@ -75,10 +77,9 @@ void computeEomTerms(const Terms<T>& t, EomTerms<T>& e) {
 }
 
 /// Accelerations by (3): xdot2 = M^-1 (W_app - h - gbar + taubar_f), then p_dd from Vdot_1.
-/// origin: the inertial origin o of the spatial quantities (see omni_mav_kinematics.h).
+/// origin: the inertial origin o of the spatial quantities (see models/omni_mav/kinematics.h).
 template <typename T>
-AccelT<T> accelerationsEom(const Params& P, const StateT<T>& s, const InputT<T>& u,
-                              const Vec3<T>& origin) {
+AccelT<T> accelerationsEom(const Params& P, const StateT<T>& s, const InputT<T>& u, const Vec3<T>& origin) {
   Terms<T> t;
   computeTerms<T>(P, s, u.f, t, origin);
   EomTerms<T> e;

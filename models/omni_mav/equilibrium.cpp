@@ -1,7 +1,8 @@
 #include "models/omni_mav/equilibrium.h"
 
-#include <Eigen/Dense>
 #include <cmath>
+
+#include <Eigen/Dense>
 
 #include "models/omni_mav/model.h"
 
@@ -27,8 +28,8 @@ Vec12<T> residualOf(const Params& P, const Eigen::Matrix3d& R, const Vec12<T>& x
 }
 
 /// Residual and its exact Jacobian (one first-order jet per unknown).
-void residualAndJacobian(const Params& P, const Eigen::Matrix3d& R, const Vec12d& x, double lambda,
-                         Vec12d& r, Mat12d& J) {
+void residualAndJacobian(const Params& P, const Eigen::Matrix3d& R, const Vec12d& x, double lambda, Vec12d& r,
+                         Mat12d& J) {
   using J1 = Jet<1>;
   for (int k = 0; k < 12; ++k) {
     Vec12<J1> xj;
@@ -85,7 +86,8 @@ bool follow(const Params& P, Path&& path, double s0, Vec12d& x, Vec12d xPrev, do
     const double next = std::min(1.0, s + step);
     Vec12d guess = x + (x - xPrev) * ((next - s) / (s - sPrev));
     double sign = 0.0;
-    const bool ok = newton(P, path(next), guess, sign, 15) && sign == detSign && (guess - x).cwiseAbs().maxCoeff() < 0.3;
+    const bool ok =
+        newton(P, path(next), guess, sign, 15) && sign == detSign && (guess - x).cwiseAbs().maxCoeff() < 0.3;
     if (!ok) {
       step *= 0.5;
       if (step < 1e-6) {
@@ -233,10 +235,10 @@ Equilibrium equilibrium(const Params& P, const Eigen::Matrix3d& R_given, Equilib
     Vec12d x1 = x;
     double sign1 = 0.0;
     constexpr double kS0 = 1e-4;
-    if (newton(P, posePath(kS0), x1, sign1) && sign1 == detSign &&
-        follow(P, posePath, kS0, x1, x, 0.0, detSign, sEnd))
+    if (newton(P, posePath(kS0), x1, sign1) && sign1 == detSign && follow(P, posePath, kS0, x1, x, 0.0, detSign, sEnd))
       return finish(x1, "pose");
-    why += std::string(why.empty() ? "" : "; ") + "followed at full drag from the identity it ends at " + std::to_string(sEnd) + " of the rotation";
+    why += std::string(why.empty() ? "" : "; ") + "followed at full drag from the identity it ends at " +
+           std::to_string(sEnd) + " of the rotation";
   }
   return notFound(why);
 }

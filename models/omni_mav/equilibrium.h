@@ -18,8 +18,9 @@
 /// Equilibria are not unique (tilted ones with internal force exist, for PJD2 too); this is
 /// the branch described above.
 
-#include <Eigen/Core>
 #include <string>
+
+#include <Eigen/Core>
 
 #include "models/omni_mav/params.h"
 
@@ -28,8 +29,8 @@ namespace aerocosim::omni_mav {
 struct Equilibrium {
   bool exists = false;
   Eigen::Matrix<double, 6, 1> q_te = Eigen::Matrix<double, 6, 1>::Zero();  ///< [rad] (q21 q22 q31 q32 q41 q42)
-  Eigen::Vector2d q_5e = Eigen::Vector2d::Zero();                         ///< [rad] (q51 q52)
-  Eigen::Vector4d f_e = Eigen::Vector4d::Zero();                          ///< [N] (f2 f3 f4 f5)
+  Eigen::Vector2d q_5e = Eigen::Vector2d::Zero();                          ///< [rad] (q51 q52)
+  Eigen::Vector4d f_e = Eigen::Vector4d::Zero();                           ///< [N] (f2 f3 f4 f5)
   double thrust_ratio = 0.0;           ///< sum f / (m_tot g) (1 = no internal force, Def. 1)
   double internal_force_excess = 0.0;  ///< thrust_ratio - 1 (fraction; 0.016 = 1.6 %)
   double max_acceleration = 0.0;       ///< check: max |acceleration| at the result, zero velocities
@@ -54,8 +55,7 @@ Equilibrium verticalConfiguration(const Params& P, const Eigen::Matrix3d& R);
 enum class EquilibriumSearch { Auto, DragOnly, PoseOnly };
 
 /// The equilibrium of P.design at base orientation R (see the file comment).
-Equilibrium equilibrium(const Params& P, const Eigen::Matrix3d& R,
-                            EquilibriumSearch search = EquilibriumSearch::Auto);
+Equilibrium equilibrium(const Params& P, const Eigen::Matrix3d& R, EquilibriumSearch search = EquilibriumSearch::Auto);
 
 /// The 12 static balance residuals (base wrench about its CoM, then the joint torques) at zero
 /// velocities for unknowns x = (q_t, q_5, f), drag ratios scaled by lambda.

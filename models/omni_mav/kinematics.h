@@ -17,30 +17,30 @@ namespace aerocosim::omni_mav {
 /// One pendulum link B_j (j = 2, 3, 4) and its universal joint J_1j.
 template <typename T>
 struct LinkTerms {
-  Vec3<T> centre;   ///< joint (= propeller) centre relative to o
-  Mat3<T> R;        ///< link orientation, world <- link (R_1 R_j)
-  Vec3<T> com;      ///< link CoM relative to o
-  Vec6<T> S1, S2;   ///< spatial screws of q_j1 (axis R e_x) and q_j2 (axis R Rx(q_j1) e_y)
-  Vec6<T> S1dot;    ///< dS1/dt = ad_{V1} S1 (S1 is fixed in the base)
-  Vec6<T> S2dot;    ///< dS2/dt = ad_{V1 + S1 qd_j1} S2 (S2 is fixed in the intermediate link)
-  Vec6<T> V;        ///< link twist V_j = V1 + S1 qd_j1 + S2 qd_j2
-  Mat6<T> M;        ///< spatial inertia M_Bj^0
-  Vec6<T> W_grav;   ///< gravity wrench M_Bj^0 G^0
-  Vec6<T> W_app;    ///< propeller j's thrust and drag
-  T qd1, qd2;       ///< joint rates qd_j1, qd_j2
-  T tau1, tau2;     ///< joint generalized forces: friction (and PJD2's spring on q_j1)
+  Vec3<T> centre;  ///< joint (= propeller) centre relative to o
+  Mat3<T> R;       ///< link orientation, world <- link (R_1 R_j)
+  Vec3<T> com;     ///< link CoM relative to o
+  Vec6<T> S1, S2;  ///< spatial screws of q_j1 (axis R e_x) and q_j2 (axis R Rx(q_j1) e_y)
+  Vec6<T> S1dot;   ///< dS1/dt = ad_{V1} S1 (S1 is fixed in the base)
+  Vec6<T> S2dot;   ///< dS2/dt = ad_{V1 + S1 qd_j1} S2 (S2 is fixed in the intermediate link)
+  Vec6<T> V;       ///< link twist V_j = V1 + S1 qd_j1 + S2 qd_j2
+  Mat6<T> M;       ///< spatial inertia M_Bj^0
+  Vec6<T> W_grav;  ///< gravity wrench M_Bj^0 G^0
+  Vec6<T> W_app;   ///< propeller j's thrust and drag
+  T qd1, qd2;      ///< joint rates qd_j1, qd_j2
+  T tau1, tau2;    ///< joint generalized forces: friction (and PJD2's spring on q_j1)
 };
 
 template <typename T>
 struct Terms {
-  Vec3<T> x_base;   ///< base CoM relative to o
-  Vec6<T> V1;       ///< base spatial twist (w, v - w × x_base)
-  Mat6<T> M1;       ///< base + B5 spatial inertia (B5 is a point mass at r5: M_B5 S_5 = 0)
-  Vec6<T> W1_grav;  ///< gravity on the base and on B5
-  Vec6<T> W1_app;   ///< propeller 5's thrust and drag (B5 passes it to the base)
+  Vec3<T> x_base;        ///< base CoM relative to o
+  Vec6<T> V1;            ///< base spatial twist (w, v - w × x_base)
+  Mat6<T> M1;            ///< base + B5 spatial inertia (B5 is a point mass at r5: M_B5 S_5 = 0)
+  Vec6<T> W1_grav;       ///< gravity on the base and on B5
+  Vec6<T> W1_app;        ///< propeller 5's thrust and drag (B5 passes it to the base)
   LinkTerms<T> link[3];  ///< B2, B3, B4
-  Vec3<T> centre5;  ///< r5 relative to o
-  Mat3<T> R5;       ///< B5 orientation, world <- link 5
+  Vec3<T> centre5;       ///< r5 relative to o
+  Mat3<T> R5;            ///< B5 orientation, world <- link 5
 };
 
 /// Propeller unit wrench per newton of thrust at centre c with orientation Rp and drag ratio k:
@@ -51,11 +51,11 @@ Vec6<T> propellerUnitWrench(const Vec3<T>& c, const Mat3<T>& Rp, double k) {
   return wrenchAt<T>(c, n, Vec3<T>(T(k) * n));
 }
 
-/// Fills t for the state s and thrusts f (u_v does not enter: see omni_mav_eom.h).
+/// Fills t for the state s and thrusts f (u_v does not enter: see models/omni_mav/eom.h).
 /// drag_scale multiplies every k_i (1 = the model; the equilibrium continuation uses 0..1).
 template <typename T>
-void computeTerms(const Params& P, const StateT<T>& s, const Vec4<T>& f, Terms<T>& t,
-                  const Vec3<T>& origin, double drag_scale = 1.0) {
+void computeTerms(const Params& P, const StateT<T>& s, const Vec4<T>& f, Terms<T>& t, const Vec3<T>& origin,
+                  double drag_scale = 1.0) {
   const Vec3<T> gvec(T(0.0), T(0.0), T(-P.g));
   t.x_base = s.p - origin;
   t.V1 = stack<T>(s.w, Vec3<T>(s.v - cross<T>(s.w, t.x_base)));
@@ -106,8 +106,7 @@ void computeTerms(const Params& P, const StateT<T>& s, const Vec4<T>& f, Terms<T
 /// vdot_o): p_dd = vdot_o + wdot × x_base + w × v.
 template <typename T>
 Vec3<T> baseAccelerationFromSpatial(const Terms<T>& t, const StateT<T>& s, const Vec6<T>& Vdot1) {
-  return Vec3<T>(Vdot1.template tail<3>() + cross<T>(Vec3<T>(Vdot1.template head<3>()), t.x_base) +
-                 cross<T>(s.w, s.v));
+  return Vec3<T>(Vdot1.template tail<3>() + cross<T>(Vec3<T>(Vdot1.template head<3>()), t.x_base) + cross<T>(s.w, s.v));
 }
 
 }  // namespace aerocosim::omni_mav

@@ -19,8 +19,7 @@ StateDot<double> stateDerivative(const Params& P, const State& s, const Input& u
   return d;
 }
 
-EomTerms<double> eomTerms(const Params& P, const State& s, const Eigen::Vector4d& f,
-                          const Eigen::Vector3d& origin) {
+EomTerms<double> eomTerms(const Params& P, const State& s, const Eigen::Vector4d& f, const Eigen::Vector3d& origin) {
   Terms<double> t;
   computeTerms<double>(P, s, f, t, origin);
   EomTerms<double> e;

@@ -2,7 +2,7 @@
 /// @file
 /// Double-precision entry points and diagnostics of the omni MAV model for the plant, probes,
 /// tests and analysis: accelerations by either method, the state derivative, the mass matrix,
-/// energy, system CoM and momentum. Conventions: omni_mav_params.h and omni_mav_state.h.
+/// energy, system CoM and momentum. Conventions: models/omni_mav/params.h and models/omni_mav/state.h.
 
 #include <array>
 
@@ -24,14 +24,13 @@ Accel accelerations(const Params& P, const State& s, const Input& u,
 /// Full state derivative: pdot = v, Rdot = [w] R, vdot = p_dd, wdot = w_d, qt' = qtd,
 /// qtd' = qt_dd, q5' = u_v.
 StateDot<double> stateDerivative(const Params& P, const State& s, const Input& u,
-                                     DynamicsMethod method = DynamicsMethod::ArticulatedBody);
+                                 DynamicsMethod method = DynamicsMethod::ArticulatedBody);
 
 /// Generalized mass matrix M of (3) (12 x 12, rows/cols: V_1 = (w, v_o) then qd_t), spatial
 /// quantities about the inertial origin `origin` (world axes): origin = 0 is the paper's F_w.
 Eigen::Matrix<double, 12, 12> massMatrix(const Params& P, const State& s, const Eigen::Vector3d& origin);
 /// All the terms of (3) at (s, f) about `origin`.
-EomTerms<double> eomTerms(const Params& P, const State& s, const Eigen::Vector4d& f,
-                          const Eigen::Vector3d& origin);
+EomTerms<double> eomTerms(const Params& P, const State& s, const Eigen::Vector4d& f, const Eigen::Vector3d& origin);
 
 /// [J] kinetic energy of all bodies (B5 as a point mass).
 double kineticEnergy(const Params& P, const State& s);

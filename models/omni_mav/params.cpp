@@ -25,15 +25,19 @@ bool parseDesign(const std::string& text, Design& out) {
 Eigen::Vector3d Params::jointCentre(int i) const {
   const double h = 0.5 * a;
   switch (i) {
-    case 2: return {-h, +h, 0.0};
-    case 3: return {+h, +h, 0.0};
-    case 4: return {+h, -h, 0.0};
-    case 5: return {-h, -h, 0.0};
+    case 2:
+      return {-h, +h, 0.0};
+    case 3:
+      return {+h, +h, 0.0};
+    case 4:
+      return {+h, -h, 0.0};
+    case 5:
+      return {-h, -h, 0.0};
   }
   return Eigen::Vector3d::Constant(std::nan(""));
 }
 
-Params nominalOmniParams(Design design) {
+Params nominalParams(Design design) {
   Params p;
   p.design = design;
   return p;

@@ -17,8 +17,9 @@
 ///    k2 = k4 = -|k|, k3 = k5 = +|k|.
 ///  - PJD2: tau_sj = -k_j fbar sin(q_j2) on q_j1, fbar = g (m_b/4 + m_p) = 7.3575 N.
 
-#include <Eigen/Core>
 #include <string>
+
+#include <Eigen/Core>
 
 namespace aerocosim::omni_mav {
 
@@ -47,9 +48,9 @@ struct Params {
   double I_bx = 8.3333e-3;
   double I_by = 8.3333e-3;
   double I_bz = 1.6667e-2;
-  double b_fx = 0.9;        ///< [N m s/rad] viscous friction about e_j1
-  double b_fy = 0.9;        ///< [N m s/rad] viscous friction about e_j2
-  double k = 0.01;          ///< [m] |k|, drag-to-thrust ratio of every propeller
+  double b_fx = 0.9;  ///< [N m s/rad] viscous friction about e_j1
+  double b_fy = 0.9;  ///< [N m s/rad] viscous friction about e_j2
+  double k = 0.01;    ///< [m] |k|, drag-to-thrust ratio of every propeller
 
   double m_tot() const { return m_b + 3.0 * m_p + m_a; }  ///< [kg]
   /// [N] fbar = g (m_b/4 + m_p), the PJD2 spring scale and each thrust of (49).
@@ -61,6 +62,6 @@ struct Params {
 };
 
 /// Table II parameters for a design.
-Params nominalOmniParams(Design design);
+Params nominalParams(Design design);
 
 }  // namespace aerocosim::omni_mav

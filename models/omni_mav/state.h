@@ -59,12 +59,12 @@ struct AccelT {
 template <typename T>
 struct StateDot {
   Vec3<T> p_d;
-  Mat3<T> R_d;   ///< [w] R
-  Vec3<T> v_d;   ///< = p_dd
+  Mat3<T> R_d;  ///< [w] R
+  Vec3<T> v_d;  ///< = p_dd
   Vec3<T> w_d;
-  Vec6<T> qt_d;  ///< = qtd
-  Vec6<T> qtd_d; ///< = qt_dd
-  Vec2<T> q5_d;  ///< = u_v
+  Vec6<T> qt_d;   ///< = qtd
+  Vec6<T> qtd_d;  ///< = qt_dd
+  Vec2<T> q5_d;   ///< = u_v
 };
 
 /// R of a unit quaternion (w, x, y, z) (normalized here, so any nonzero q is accepted).
@@ -74,9 +74,9 @@ Mat3<T> rotationFromQuaternion(const Vec4<T>& q_in) {
   const Vec4<T> q = q_in / sqrt(q_in.squaredNorm());
   const T w = q(0), x = q(1), y = q(2), z = q(3);
   Mat3<T> R;
-  R << T(1.0) - T(2.0) * (y * y + z * z), T(2.0) * (x * y - w * z), T(2.0) * (x * z + w * y),
-      T(2.0) * (x * y + w * z), T(1.0) - T(2.0) * (x * x + z * z), T(2.0) * (y * z - w * x),
-      T(2.0) * (x * z - w * y), T(2.0) * (y * z + w * x), T(1.0) - T(2.0) * (x * x + y * y);
+  R << T(1.0) - T(2.0) * (y * y + z * z), T(2.0) * (x * y - w * z), T(2.0) * (x * z + w * y), T(2.0) * (x * y + w * z),
+      T(1.0) - T(2.0) * (x * x + z * z), T(2.0) * (y * z - w * x), T(2.0) * (x * z - w * y), T(2.0) * (y * z + w * x),
+      T(1.0) - T(2.0) * (x * x + y * y);
   return R;
 }
 
@@ -105,14 +105,12 @@ inline Vec4<double> quaternionFromRotation(const Mat3<double>& R) {
 template <typename T>
 Vec4<T> quaternionRateWorld(const Vec4<T>& q, const Vec3<T>& w) {
   Vec4<T> d;
-  d << -(w(0) * q(1) + w(1) * q(2) + w(2) * q(3)),
-      w(0) * q(0) + w(1) * q(3) - w(2) * q(2),
-      w(1) * q(0) + w(2) * q(1) - w(0) * q(3),
-      w(2) * q(0) + w(0) * q(2) - w(1) * q(1);
+  d << -(w(0) * q(1) + w(1) * q(2) + w(2) * q(3)), w(0) * q(0) + w(1) * q(3) - w(2) * q(2),
+      w(1) * q(0) + w(2) * q(1) - w(0) * q(3), w(2) * q(0) + w(0) * q(2) - w(1) * q(1);
   return T(0.5) * d;
 }
 
-/// R = Rz(yaw) Ry(pitch) Rx(roll) [rad] (the issue's --rpy convention).
+/// R = Rz(yaw) Ry(pitch) Rx(roll) [rad] (the convention of the probes' --rpy).
 template <typename T>
 Mat3<T> rotationFromRpy(const T& roll, const T& pitch, const T& yaw) {
   return rotZ<T>(yaw) * rotY<T>(pitch) * rotX<T>(roll);

@@ -20,8 +20,8 @@ constexpr int kMaxQ = 5;
 /// R(theta) r and dR/dtheta r for the paper's R = [[c, s], [-s, c]].
 template <typename T>
 struct Rotated {
-  T x, z;     ///< R r
-  T dx, dz;   ///< R' r
+  T x, z;    ///< R r
+  T dx, dz;  ///< R' r
 };
 template <typename T>
 Rotated<T> rotate(const T& s, const T& c, const Eigen::Vector2d& r) {
@@ -57,9 +57,9 @@ void computeTerms(const Params& p, const Angles<T>& an, const T* q, const T* qd,
   const T& c1 = an.c1;
   const T& s12 = an.s12;
   const T& c12 = an.c12;
-  const Eigen::Vector2d r1 = -p.d1;            // P_C1 relative to P_M, in F1
-  const Rotated<T> a = rotate(s1, c1, r1);     // PVTOL CoM offset
-  const Rotated<T> b = rotate(s12, c12, p.d2); // link CoM offset
+  const Eigen::Vector2d r1 = -p.d1;             // P_C1 relative to P_M, in F1
+  const Rotated<T> a = rotate(s1, c1, r1);      // PVTOL CoM offset
+  const Rotated<T> b = rotate(s12, c12, p.d2);  // link CoM offset
   const double ms = p.ms();
   for (int i = 0; i < n; ++i)
     for (int j = 0; j < n; ++j) t.M[i][j] = T(0.0);

@@ -30,8 +30,7 @@ Eigen::Vector2d graspImpactForce(double m_o, const Eigen::Vector2d& v_e, const E
   return -m_o * (v_e - v_o) / T_i;
 }
 
-Eigen::VectorXd generalizedForceAtEndEffector(const Params& p, const Eigen::VectorXd& q,
-                                              const Eigen::Vector2d& F) {
+Eigen::VectorXd generalizedForceAtEndEffector(const Params& p, const Eigen::VectorXd& q, const Eigen::Vector2d& F) {
   return endEffectorJacobian(p, q).transpose() * F;
 }
 

@@ -29,8 +29,7 @@ Eigen::MatrixXd endEffectorJacobian(const Params& p, const Eigen::VectorXd& q);
 Eigen::Vector2d graspImpactForce(double m_o, const Eigen::Vector2d& v_e, const Eigen::Vector2d& v_o, double T_i);
 
 /// The generalized force of a world force F [N] at P_E: J_E^T F.
-Eigen::VectorXd generalizedForceAtEndEffector(const Params& p, const Eigen::VectorXd& q,
-                                              const Eigen::Vector2d& F);
+Eigen::VectorXd generalizedForceAtEndEffector(const Params& p, const Eigen::VectorXd& q, const Eigen::Vector2d& F);
 
 /// qdd of (1) with a world force F [N] at P_E: M qdd = G u - c - g + f_E + J_E^T F.
 /// Allocation-free (the plant's right-hand side during an impact).

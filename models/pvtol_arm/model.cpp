@@ -1,13 +1,13 @@
 #include "models/pvtol_arm/model.h"
 
-#include <Eigen/Dense>
 #include <cmath>
+
+#include <Eigen/Dense>
 
 namespace aerocosim::pvtol_arm {
 namespace {
 
-Eigen::VectorXd rhsOf(const Params& p, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
-                      const Eigen::Vector3d& u) {
+Eigen::VectorXd rhsOf(const Params& p, const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Eigen::Vector3d& u) {
   Terms<double> t;
   computeTerms(p, q.data(), qd.data(), u.data(), t);
   Eigen::VectorXd r(p.nq());

@@ -10,10 +10,14 @@ bool isCoinciding(Case c) { return c == Case::RC || c == Case::EC; }
 
 std::string caseName(Case c) {
   switch (c) {
-    case Case::RG: return "RG";
-    case Case::RC: return "RC";
-    case Case::EG: return "EG";
-    case Case::EC: return "EC";
+    case Case::RG:
+      return "RG";
+    case Case::RC:
+      return "RC";
+    case Case::EG:
+      return "EG";
+    case Case::EC:
+      return "EC";
   }
   return "?";
 }

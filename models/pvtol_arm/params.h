@@ -2,8 +2,9 @@
 /// @file
 /// Parameters of the PVTOL aerial manipulator (the PVTOL paper, Sec. III and Table III).
 
-#include <Eigen/Core>
 #include <string>
+
+#include <Eigen/Core>
 
 namespace aerocosim::pvtol_arm {
 
@@ -32,8 +33,8 @@ struct Params {
   Eigen::Vector2d d2{0.0, 0.2};
   Eigen::Vector2d de{0.0, 0.2};
   Eigen::Vector2d dG{0.01, 0.05};
-  double ke = 8.0;     ///< [Nm/rad] joint stiffness (elastic only; Table III range 3..30)
-  double g = 9.81;     ///< [m/s^2] gravity, +z (NED)
+  double ke = 8.0;  ///< [Nm/rad] joint stiffness (elastic only; Table III range 3..30)
+  double g = 9.81;  ///< [m/s^2] gravity, +z (NED)
 
   int nq() const { return joint == JointType::Rigid ? 4 : 5; }
   double ms() const { return m1 + mm + m2; }

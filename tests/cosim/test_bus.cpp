@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "aerocosim/event_t.hpp"
+
 #include "cosim/bus.h"
 
 namespace aerocosim {

@@ -2,16 +2,17 @@
 // and forged-seq messages on tracked channels are counted per reason and channel and never
 // delivered, held or sequence-tracked; the real messages still arrive once and in order.
 // Refused sends and failing handlers never throw through the bus.
-#include <gtest/gtest.h>
-
 #include <chrono>
 #include <random>
+
+#include <gtest/gtest.h>
 
 #include "aerocosim/actuator_cmd_t.hpp"
 #include "aerocosim/event_t.hpp"
 #include "aerocosim/plant_state_t.hpp"
 #include "aerocosim/resend_t.hpp"
 #include "aerocosim/tick_t.hpp"
+
 #include "cosim/bus.h"
 
 namespace aerocosim {
@@ -178,8 +179,8 @@ TEST(BusHostile, ResendRequestsSurviveGarbage) {
   send(lcm, "RESEND_SENSOR", "");
   send(lcm, "RESEND_SENSOR", std::string(7, '\x01'));
   send(lcm, "RESEND_SENSOR", forged(rng, static_cast<int64_t>(rng()), 70, 0));  // our run, wrong type
-  std::string bad = forged(rng, resend_t::getHash(), 60, 0);                  // right type, bad body
-  putBigEndian(bad, 40, 0x7ffffff0, 4);  // requester string "length"
+  std::string bad = forged(rng, resend_t::getHash(), 60, 0);                    // right type, bad body
+  putBigEndian(bad, 40, 0x7ffffff0, 4);                                         // requester string "length"
   send(lcm, "RESEND_SENSOR", bad);
   actuator_cmd_t cmd{};
   cmd.header.run_id = kRun;

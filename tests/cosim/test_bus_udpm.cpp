@@ -9,14 +9,15 @@
 // (or lcm.c: lcm_handle: Assertion `!lcm->in_handle', the flag the unwinding left set).
 // The old Inbox threw on a short datagram; these tests feed it garbage and failing handlers
 // over udpm and then do exactly that: handle on, and destroy the LCM with datagrams queued.
-#include <gtest/gtest.h>
-
 #include <chrono>
 #include <cstdlib>
 #include <string>
 #include <thread>
 
+#include <gtest/gtest.h>
+
 #include "aerocosim/event_t.hpp"
+
 #include "cosim/bus.h"
 #include "integration/raw_datagram.h"
 
@@ -53,8 +54,8 @@ TEST(BusUdpm, GarbageAndAFailingHandlerNeitherThrowThroughLcmNorAbortIt) {
     });
     event_t e{};
     for (int k = 0; k < 3; ++k) {
-      sender.publish("EVENT_PLANT", "tiny", 4);                                 // short, the old killer
-      sender.publish("EVENT_PLANT", std::string(64, '\x7f').data(), 64);         // wrong fingerprint
+      sender.publish("EVENT_PLANT", "tiny", 4);                                // short, the old killer
+      sender.publish("EVENT_PLANT", std::string(64, '\x7f').data(), 64);       // wrong fingerprint
       sendRaw(std::string("LC02", 4) + std::string(4, '\0') + "EVENT_PLANT");  // name runs off the end
       pub.publish("EVENT_PLANT", e, k, k);
     }

@@ -1,10 +1,10 @@
 // The direct transport delivers as memq does: one FIFO queue, each message to the subscribers
 // of its channel in subscription order (patterns included, also for channels named later),
 // matched when it is dispatched, not when it was published.
-#include <gtest/gtest.h>
-
 #include <string>
 #include <vector>
+
+#include <gtest/gtest.h>
 
 #include "cosim/direct_transport.h"
 

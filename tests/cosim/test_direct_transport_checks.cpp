@@ -1,13 +1,14 @@
 // On the direct transport a raw listener (the logger) skips the decode of its check only for
 // messages a Publisher encoded in this process: bytes handed to the transport itself are
 // checked in full, as on any other transport.
-#include <gtest/gtest.h>
-
 #include <cstring>
 #include <string>
 #include <vector>
 
+#include <gtest/gtest.h>
+
 #include "aerocosim/plant_state_t.hpp"
+
 #include "cosim/bus.h"
 #include "cosim/channels.h"
 

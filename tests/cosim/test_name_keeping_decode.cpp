@@ -1,11 +1,11 @@
 // The name-keeping decodes of tick_t and done_t against lcm-gen's own decode: the same return
 // value, the same exception, the same message, for reused messages (same names, other names,
 // fewer, none), every truncation and random corruptions of the bytes.
-#include <gtest/gtest.h>
-
 #include <random>
 #include <string>
 #include <vector>
+
+#include <gtest/gtest.h>
 
 #include "cosim/bus.h"
 #include "cosim/name_keeping_decode.h"
@@ -85,8 +85,9 @@ TEST(NameKeepingDecode, TickAsLcmDecodesIntoReusedMessages) {
     for (std::size_t s = 0; s < sent.size(); ++s) {
       const std::vector<char> bytes = encoded(sent[s]);
       for (std::size_t size = 0; size <= bytes.size(); ++size)
-        expectSameDecode(reused[r], bytes, size, "tick: reused " + std::to_string(r) + ", sent " + std::to_string(s) +
-                                                     ", " + std::to_string(size) + " bytes");
+        expectSameDecode(reused[r], bytes, size,
+                         "tick: reused " + std::to_string(r) + ", sent " + std::to_string(s) + ", " +
+                             std::to_string(size) + " bytes");
     }
 }
 
@@ -99,8 +100,9 @@ TEST(NameKeepingDecode, DoneAsLcmDecodesIntoReusedMessages) {
     for (std::size_t s = 0; s < sent.size(); ++s) {
       const std::vector<char> bytes = encoded(sent[s]);
       for (std::size_t size = 0; size <= bytes.size(); ++size)
-        expectSameDecode(reused[r], bytes, size, "done: reused " + std::to_string(r) + ", sent " + std::to_string(s) +
-                                                     ", " + std::to_string(size) + " bytes");
+        expectSameDecode(reused[r], bytes, size,
+                         "done: reused " + std::to_string(r) + ", sent " + std::to_string(s) + ", " +
+                             std::to_string(size) + " bytes");
     }
 }
 

@@ -1,12 +1,12 @@
 // Scenario loading: every shipped scenario is valid, bad input names the key and the fix
 // (in the run configuration and in the vehicle's own section alike), the resolved text is a
 // fixed point (what every process of a run reads), and the run id is per launch.
-#include <gtest/gtest.h>
-
 #include <dirent.h>
 
 #include <cstdio>
 #include <fstream>
+
+#include <gtest/gtest.h>
 
 #include "cosim/run_identity.h"
 #include "cosim/scenario.h"
@@ -74,7 +74,8 @@ TEST(Scenario, WrongTypeIsNamed) {
             std::string::npos);
   EXPECT_NE(errorOf(pvtol("  case: RX\n")).find("vehicle.case: 'RX' is not allowed; use one of: RC, RG, EC, EG"),
             std::string::npos);
-  EXPECT_NE(errorOf(pvtol("", "integrator:\n  method: euler\n")).find("use one of: erk8, erk4, rk6, cvode"), std::string::npos);
+  EXPECT_NE(errorOf(pvtol("", "integrator:\n  method: euler\n")).find("use one of: erk8, erk4, rk6, cvode"),
+            std::string::npos);
   EXPECT_NE(errorOf(pvtol("", "seed: -3\n")).find("seed: must be a non-negative integer"), std::string::npos);
 }
 
@@ -88,7 +89,8 @@ TEST(Scenario, CoincidingCaseRejectsAnOffset) {
 TEST(Scenario, InconsistentRatesAreRejected) {
   EXPECT_NE(errorOf(pvtol("", "rates:\n  controller_hz: 300\n")).find("rates.controller_hz: must divide"),
             std::string::npos);
-  EXPECT_NE(errorOf(pvtol("  sensor_rates:\n    attitude_hz: 2000\n")).find("vehicle.sensor_rates.attitude_hz: cannot exceed"),
+  EXPECT_NE(errorOf(pvtol("  sensor_rates:\n    attitude_hz: 2000\n"))
+                .find("vehicle.sensor_rates.attitude_hz: cannot exceed"),
             std::string::npos);
 }
 

@@ -4,20 +4,21 @@
 // is what the protocol floor runs (cosim/protocol_floor.h: the same messages, barriers, log
 // and decodes, but no vehicle math, whose allocations are the vehicle's business). Also: the
 // log writer writes the bytes lcm::LogFile writes.
-#include <gtest/gtest.h>
+#include <stdlib.h>
 
 #include <atomic>
 #include <cstdlib>
-#include <stdlib.h>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <new>
 
+#include <gtest/gtest.h>
+
 #include "controller/controller_component.h"
+#include "cosim/direct_transport.h"
 #include "cosim/process_loop.h"
 #include "cosim/scenario.h"
-#include "cosim/direct_transport.h"
 #include "logger/log_writer.h"
 #include "logger/logger_component.h"
 #include "plant/plant_component.h"

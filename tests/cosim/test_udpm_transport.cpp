@@ -2,8 +2,6 @@
 // multicast (run inside a private network namespace by bus_udpm_in_netns.sh): the same wire
 // both ways, short and fragmented; the kernel filter passes exactly what is subscribed; and
 // garbage is counted, never delivered.
-#include <gtest/gtest.h>
-
 #include <arpa/inet.h>
 #include <netinet/in.h>
 
@@ -15,10 +13,13 @@
 #include <thread>
 #include <vector>
 
+#include <gtest/gtest.h>
+
 #include "aerocosim/event_t.hpp"
+
 #include "cosim/bus.h"
-#include "integration/raw_datagram.h"
 #include "cosim/udpm_transport.h"
+#include "integration/raw_datagram.h"
 
 namespace aerocosim {
 namespace {
@@ -117,8 +118,8 @@ TEST(UdpmTransport, TheKernelPassesOnlyTheSubscribedChannels) {
   UdpmTransport sender(url());
   // Names that share a beginning with a subscribed one, or are one of them cut short, must
   // not pass; names the pattern covers must.
-  const std::vector<std::string> others = {"TIC", "TICKS", "TICK_", "SENSOR_ATTITUDEX", "SENSOR_ATTITUD", "AB",
-                                           "PLANT_STATE", "RESEND", "XRESEND_A", "B"};
+  const std::vector<std::string> others = {"TIC", "TICKS",       "TICK_",  "SENSOR_ATTITUDEX", "SENSOR_ATTITUD",
+                                           "AB",  "PLANT_STATE", "RESEND", "XRESEND_A",        "B"};
   const std::vector<std::string> wanted = {"TICK", "SENSOR_ATTITUDE", "A", "RESEND_", "RESEND_CONTROLLER"};
   for (int round = 0; round < 3; ++round) {
     for (const auto& n : others) sender.publish(sender.channelId(n), "abcd", 4);
@@ -178,12 +179,12 @@ TEST(UdpmTransport, ForgedFragmentsAreDroppedAndAWholeMessageStillComesThrough) 
   got.t = &dut;
   dut.subscribe(dut.channelId("BIG"), &Received::on, &got);
   const std::string body(100, 'b');
-  sendRaw(fragment(1, 200, 0xfffffff0u, 0, 2) + "BIG" + std::string(1, '\0') + body);  // offset wraps
+  sendRaw(fragment(1, 200, 0xfffffff0u, 0, 2) + "BIG" + std::string(1, '\0') + body);         // offset wraps
   sendRaw(fragment(2, 200, 0, 0, 2) + "BIG" + std::string(1, '\0') + std::string(300, 'x'));  // more than its size
-  sendRaw(fragment(3, 200, 0, 0, 0) + "BIG" + std::string(1, '\0') + body);  // no fragments
-  sendRaw(fragment(4, 200, 0, 3, 2) + body);                                  // number beyond the count
-  sendRaw(fragment(5, 200, 0, 0, 2) + "BIG_UNTERMINATED");                    // fragment 0 without its name's end
-  sendRaw(fragment(6, 200, 100, 1, 2) + body);                                // its first fragment never came
+  sendRaw(fragment(3, 200, 0, 0, 0) + "BIG" + std::string(1, '\0') + body);                   // no fragments
+  sendRaw(fragment(4, 200, 0, 3, 2) + body);                                                  // number beyond the count
+  sendRaw(fragment(5, 200, 0, 0, 2) + "BIG_UNTERMINATED");  // fragment 0 without its name's end
+  sendRaw(fragment(6, 200, 100, 1, 2) + body);              // its first fragment never came
   sendRaw(fragment(7, 0xffffffffu, 0, 0, 2) + "BIG" + std::string(1, '\0') + body);  // beyond 16 MB
   // Then a real two-fragment message of 70 kB from liblcm.
   lcm::LCM sender(url());

@@ -3,11 +3,12 @@
 /// until SIGINT / SIGTERM. Unlike lcm-logger, its subscription queue is unbounded (liblcm's
 /// default holds 30 messages and drops the rest while the handler lags, e.g. on a loaded host),
 /// so a test can tell a replay's losses from the listener's.
-#include <lcm/lcm-cpp.hpp>
 #include <signal.h>
 
 #include <atomic>
 #include <cstdio>
+
+#include <lcm/lcm-cpp.hpp>
 
 namespace {
 std::atomic<bool> g_stop{false};

@@ -13,8 +13,6 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
-#include <lcm/lcm-cpp.hpp>
-
 #include <atomic>
 #include <chrono>
 #include <csignal>
@@ -26,8 +24,11 @@
 #include <thread>
 #include <vector>
 
+#include <lcm/lcm-cpp.hpp>
+
 #include "aerocosim/actuator_cmd_t.hpp"
 #include "aerocosim/sensor_joint_t.hpp"
+
 #include "cosim/bus.h"
 #include "vehicles/builtin_vehicles.h"
 
@@ -36,11 +37,27 @@ namespace {
 std::atomic<bool> g_stop{false};
 void onStop(int) { g_stop = true; }
 
-const std::vector<std::string> kChannels = {
-    "TICK",           "PLANT_STATE",     "RUN_META",        "HEALTH",          "SENSOR_POSITION", "SENSOR_ATTITUDE",
-    "SENSOR_JOINT",   "ACTUATOR_CMD",    "REFERENCE",       "EVENT_PLANT",     "EVENT_CONTROLLER", "DONE_SENSOR",
-    "DONE_CONTROLLER", "DONE_LOGGER",    "HELLO_SENSOR",    "HELLO_CONTROLLER", "HELLO_LOGGER",    "RESEND_PLANT",
-    "RESEND_SENSOR",  "RESEND_CONTROLLER", "RESEND_LOGGER"};
+const std::vector<std::string> kChannels = {"TICK",
+                                            "PLANT_STATE",
+                                            "RUN_META",
+                                            "HEALTH",
+                                            "SENSOR_POSITION",
+                                            "SENSOR_ATTITUDE",
+                                            "SENSOR_JOINT",
+                                            "ACTUATOR_CMD",
+                                            "REFERENCE",
+                                            "EVENT_PLANT",
+                                            "EVENT_CONTROLLER",
+                                            "DONE_SENSOR",
+                                            "DONE_CONTROLLER",
+                                            "DONE_LOGGER",
+                                            "HELLO_SENSOR",
+                                            "HELLO_CONTROLLER",
+                                            "HELLO_LOGGER",
+                                            "RESEND_PLANT",
+                                            "RESEND_SENSOR",
+                                            "RESEND_CONTROLLER",
+                                            "RESEND_LOGGER"};
 
 void putBigEndian64(std::string& s, std::size_t at, int64_t v) {
   for (int i = 7; i >= 0; --i) {
@@ -56,7 +73,8 @@ struct RunIdListener {
     bool (*decodes)(const void*, std::size_t) = nullptr;
     aerocosim::RawHeader h;
     if (run_id < 0 && aerocosim::expectedTypeOf(channel, hash, decodes) &&
-        !aerocosim::checkMessage(rb->data, rb->data_size, hash, decodes) && aerocosim::peekHeader(rb->data, rb->data_size, h))
+        !aerocosim::checkMessage(rb->data, rb->data_size, hash, decodes) &&
+        aerocosim::peekHeader(rb->data, rb->data_size, h))
       run_id = h.run_id;
   }
 };
@@ -104,10 +122,10 @@ int main(int argc, char** argv) {
   auto withHeader = [&](int64_t fingerprint, std::size_t total) {
     std::string s = bytes(std::max<std::size_t>(total, aerocosim::kMinMessageBytes));
     putBigEndian64(s, 0, fingerprint);
-    putBigEndian64(s, 8, 0);                                       // sim time
-    putBigEndian64(s, 16, 0);                                      // tick
-    putBigEndian64(s, 24, static_cast<int64_t>(rng() >> 2));       // a huge seq
-    putBigEndian64(s, 32, listener.run_id);                        // the run's own id
+    putBigEndian64(s, 8, 0);                                  // sim time
+    putBigEndian64(s, 16, 0);                                 // tick
+    putBigEndian64(s, 24, static_cast<int64_t>(rng() >> 2));  // a huge seq
+    putBigEndian64(s, 32, listener.run_id);                   // the run's own id
     return s;
   };
 
@@ -121,9 +139,15 @@ int main(int argc, char** argv) {
     const int kind = static_cast<int>(rng() % 9);
     std::string m;
     switch (kind) {
-      case 0: m = bytes(rng() % aerocosim::kMinMessageBytes); break;      // short
-      case 1: m = bytes(aerocosim::kMinMessageBytes + rng() % 300); break;  // random
-      case 2: m = withHeader(static_cast<int64_t>(rng()), 40 + rng() % 100); break;  // wrong fingerprint
+      case 0:
+        m = bytes(rng() % aerocosim::kMinMessageBytes);
+        break;  // short
+      case 1:
+        m = bytes(aerocosim::kMinMessageBytes + rng() % 300);
+        break;  // random
+      case 2:
+        m = withHeader(static_cast<int64_t>(rng()), 40 + rng() % 100);
+        break;   // wrong fingerprint
       case 3: {  // a valid message of another type, with the run's id
         if (rng() % 2) {
           aerocosim::actuator_cmd_t a{};
@@ -150,7 +174,8 @@ int main(int argc, char** argv) {
         m = withHeader(hash, 41 + rng() % 60);
         break;
       }
-      default: break;  // raw kinds below
+      default:
+        break;  // raw kinds below
     }
     if (kind <= 4) {
       lcm.publish(channel, m.data(), static_cast<unsigned int>(m.size()));
@@ -165,7 +190,8 @@ int main(int argc, char** argv) {
       } else {  // a fragment of a "large message" that never completes: random but sane fields
         // liblcm 1.3.1 checks a fragment with 32-bit arithmetic (offset + size <= message size):
         // an offset near 2^32, or a size below its 20-byte header or its channel name, wraps
-        // and it memcpy()s ~4 GB in its receive thread (a crash no caller can prevent). Those are left out: offsets stay far below 2^31.
+        // and it memcpy()s ~4 GB in its receive thread (a crash no caller can prevent). Those are left out: offsets
+        // stay far below 2^31.
         const uint32_t msg_size = 1000 + static_cast<uint32_t>(rng() % 100000);
         const uint32_t offset = static_cast<uint32_t>(rng() % (2 * msg_size));
         const uint16_t frag_no = static_cast<uint16_t>(rng() % 3), frags = static_cast<uint16_t>(50 + rng() % 50);
@@ -187,9 +213,10 @@ int main(int argc, char** argv) {
   close(fd);
   long total = 0;
   for (long n : sent) total += n;
-  std::printf("garbage: sent %ld datagrams (short %ld, random %ld, wrong fingerprint %ld, other type %ld, "
-              "bad body %ld, raw %ld, unterminated channel %ld, short framed %ld, fragments %ld); run id %s\n",
-              total, sent[0], sent[1], sent[2], sent[3], sent[4], sent[5], sent[6], sent[7], sent[8],
-              listener.run_id >= 0 ? "learned" : "never heard");
+  std::printf(
+      "garbage: sent %ld datagrams (short %ld, random %ld, wrong fingerprint %ld, other type %ld, "
+      "bad body %ld, raw %ld, unterminated channel %ld, short framed %ld, fragments %ld); run id %s\n",
+      total, sent[0], sent[1], sent[2], sent[3], sent[4], sent[5], sent[6], sent[7], sent[8],
+      listener.run_id >= 0 ? "learned" : "never heard");
   return 0;
 }

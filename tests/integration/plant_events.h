@@ -2,10 +2,10 @@
 /// @file
 /// The plant's events in a run's log, for the integration tests of grasping and throwing.
 
-#include <lcm/lcm-cpp.hpp>
-
 #include <string>
 #include <vector>
+
+#include <lcm/lcm-cpp.hpp>
 
 #include "aerocosim/event_t.hpp"
 

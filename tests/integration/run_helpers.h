@@ -1,14 +1,15 @@
 #pragma once
 // Helpers for tests that drive the real `aerocosim` command line.
-#include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <cstdio>
 #include <fstream>
 #include <sstream>
 #include <string>
-#include <sys/wait.h>
-#include <unistd.h>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 namespace aerocosim::testing {
 
@@ -66,16 +67,18 @@ inline bool isRoot() { return geteuid() == 0; }
 
 /// `aerocosim run SCENARIO --out OUT FLAGS` (expected to succeed), then its summary.json.
 inline nlohmann::json runAndSummarize(const std::string& scenario, const std::string& out, const std::string& flags) {
-  const CommandResult r = runCommand(aerocosim() + " run '" + scenario + "' --out '" + out + "' --no-progress " + flags);
+  const CommandResult r =
+      runCommand(aerocosim() + " run '" + scenario + "' --out '" + out + "' --no-progress " + flags);
   EXPECT_EQ(r.exit_code, 0) << r.output;
   return readJson(out + "/summary.json");
 }
 
-/// `aerocosim run NAME --inprocess --set duration_s=SECONDS` into DIR/NAME (expected to succeed); returns the run directory.
+/// `aerocosim run NAME --inprocess --set duration_s=SECONDS` into DIR/NAME (expected to succeed); returns the run
+/// directory.
 inline std::string shortInProcessRun(const std::string& dir, const std::string& name, const std::string& seconds) {
   const std::string out = dir + "/" + name;
-  const CommandResult r = runCommand(aerocosim() + " run " + name + " --inprocess --no-progress --set duration_s=" +
-                                     seconds + " --out " + out);
+  const CommandResult r = runCommand(aerocosim() + " run " + name +
+                                     " --inprocess --no-progress --set duration_s=" + seconds + " --out " + out);
   EXPECT_EQ(r.exit_code, 0) << r.output;
   return out;
 }

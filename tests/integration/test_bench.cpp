@@ -8,7 +8,8 @@ namespace aerocosim::testing {
 namespace {
 
 TEST(Bench, JsonHoldsEveryFigureAndTheFloorsAreNotSlowerThanTheRuns) {
-  const CommandResult r = runCommand(aerocosim() + " bench --scenario rc_tracking --scenario omni_pjd2 --duration 0.5 --json");
+  const CommandResult r =
+      runCommand(aerocosim() + " bench --scenario rc_tracking --scenario omni_pjd2 --duration 0.5 --json");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const nlohmann::json j = nlohmann::json::parse(r.output.substr(r.output.find('{')));
   for (const char* scenario : {"rc_tracking", "omni_pjd2"}) {

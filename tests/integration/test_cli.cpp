@@ -1,11 +1,12 @@
 // The command line as a person uses it: --version and provenance, `info`, `--set`, scenarios by
 // name, usage errors, and no file left behind by a command that fails.
-#include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
 #include <regex>
+
+#include <gtest/gtest.h>
 
 #include "integration/run_helpers.h"
 
@@ -31,8 +32,8 @@ std::string git(const std::string& args) {
 /// A short run of a shipped scenario (by name), in one process.
 std::string shortRun(const std::string& dir, const std::string& name, const std::string& extra = "") {
   const std::string out = dir + "/" + name;
-  const CommandResult r =
-      runCommand(aerocosim() + " run " + name + " --inprocess --no-progress --set duration_s=1 --out " + out + " " + extra);
+  const CommandResult r = runCommand(aerocosim() + " run " + name +
+                                     " --inprocess --no-progress --set duration_s=1 --out " + out + " " + extra);
   EXPECT_EQ(r.exit_code, 0) << r.output;
   return out;
 }
@@ -111,15 +112,17 @@ TEST(Cli, InfoDescribesRunsOfBothVehiclesWithTheirProvenance) {
     // Provenance: the build that ran (as --version says), this host, the launch as typed.
     for (const auto& p : {j["provenance"], j["launcher_provenance"], readJson(run + "/summary.json")["provenance"]}) {
       EXPECT_NE(version.find("revision " + p["revision"].get<std::string>() + (p["dirty"].get<bool>() ? "-dirty" : "")),
-                std::string::npos) << p.dump() << " vs " << version;
+                std::string::npos)
+          << p.dump() << " vs " << version;
       EXPECT_EQ(p["version"], AEROCOSIM_VERSION);
       EXPECT_EQ(p["host"], hostName());
       EXPECT_FALSE(p["build_type"].get<std::string>().empty());
       EXPECT_TRUE(std::regex_match(p["build_date"].get<std::string>(), std::regex("\\d{4}-\\d\\d-\\d\\d"))) << p.dump();
       EXPECT_TRUE(std::regex_match(p["started_utc"].get<std::string>(),
-                                   std::regex("\\d{4}-\\d\\d-\\d\\dT\\d\\d:\\d\\d:\\d\\dZ"))) << p.dump();
-      EXPECT_EQ(p["command_line"], aerocosim() + " run " + name + " --inprocess --no-progress --set duration_s=1 --out " +
-                                       run + " --seed 5");
+                                   std::regex("\\d{4}-\\d\\d-\\d\\dT\\d\\d:\\d\\d:\\d\\dZ")))
+          << p.dump();
+      EXPECT_EQ(p["command_line"], aerocosim() + " run " + name +
+                                       " --inprocess --no-progress --set duration_s=1 --out " + run + " --seed 5");
     }
   }
 }
@@ -159,7 +162,8 @@ TEST(Cli, VerbosityReachesEveryProcess) {
   EXPECT_EQ(quiet.output.find("scenario /"), std::string::npos) << quiet.output;
   for (const char* process : {"plant", "sensor", "controller", "logger"})
     EXPECT_NE(verbose.output.find(std::string("aerocosim-") + process + ": scenario "), std::string::npos)
-        << process << "\n" << verbose.output;
+        << process << "\n"
+        << verbose.output;
   const CommandResult d = runCommand(aerocosim() + " diff " + dir + "/v " + dir + "/n");
   EXPECT_EQ(d.exit_code, 0) << d.output;
 }
@@ -233,9 +237,11 @@ TEST(Cli, SetOverridesKeysAndTheRunDirectoryShowsThem) {
   // A key the scenario does not have, or a value it does not allow: exit 2, named, nothing written.
   const CommandResult key = runCommand(aerocosim() + " run rg_tracking --out " + dir + "/b --set vehicle.parms.ke=3");
   EXPECT_EQ(key.exit_code, 2) << key.output;
-  EXPECT_NE(key.output.find("no key 'vehicle.parms' in the scenario (did you mean 'vehicle.params'?)"), std::string::npos)
+  EXPECT_NE(key.output.find("no key 'vehicle.parms' in the scenario (did you mean 'vehicle.params'?)"),
+            std::string::npos)
       << key.output;
-  const CommandResult value = runCommand(aerocosim() + " run rg_tracking --out " + dir + "/b --set vehicle.params.m1=-1");
+  const CommandResult value =
+      runCommand(aerocosim() + " run rg_tracking --out " + dir + "/b --set vehicle.params.m1=-1");
   EXPECT_EQ(value.exit_code, 2) << value.output;
   EXPECT_NE(value.output.find("vehicle.params.m1"), std::string::npos) << value.output;
   const CommandResult form = runCommand(aerocosim() + " run rg_tracking --out " + dir + "/b --set seed");
@@ -330,8 +336,9 @@ TEST(Cli, UsageErrorsExitTwoWithAHint) {
   for (const auto& c : cases) {
     // "VAR=value args": the variable in the command's environment.
     const bool env = c.args.rfind("AEROCOSIM_", 0) == 0;
-    const std::string cmd = env ? c.args.substr(0, c.args.find(' ')) + " " + aerocosim() + c.args.substr(c.args.find(' '))
-                                : aerocosim() + " " + c.args;
+    const std::string cmd =
+        env ? c.args.substr(0, c.args.find(' ')) + " " + aerocosim() + c.args.substr(c.args.find(' '))
+            : aerocosim() + " " + c.args;
     const CommandResult r = runCommand(cmd);
     EXPECT_EQ(r.exit_code, 2) << c.args << ": " << r.output;
     EXPECT_NE(r.output.find(c.hint), std::string::npos) << c.args << ": " << r.output;

@@ -1,12 +1,12 @@
 // `aerocosim export` for real: the same header for the rigid and the elastic PVTOL, units in
 // it, the reference held on every row, error columns, --channels, --every, --csv, the omni MAV.
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <string>
 #include <vector>
+
+#include <gtest/gtest.h>
 
 #include "integration/run_helpers.h"
 
@@ -19,8 +19,10 @@ std::vector<std::string> split(const std::string& line) {
   std::vector<std::string> out;
   std::string cell;
   for (char c : line) {
-    if (c == ',') out.push_back(cell), cell.clear();
-    else cell += c;
+    if (c == ',')
+      out.push_back(cell), cell.clear();
+    else
+      cell += c;
   }
   out.push_back(cell);
   return out;
@@ -88,8 +90,8 @@ TEST(Export, RigidAndElasticPvtolHaveOneHeaderWithUnitsAndHeldReferences) {
 TEST(Export, ChannelsEveryAndOneFilePerSensorChannel) {
   const std::string dir = freshDir("export-options");
   const std::string run = shortInProcessRun(dir, "ec_tracking", "1");
-  const CommandResult thin = runCommand(aerocosim() + " export " + run + " --channels '^(x_m|e_p)$' --every 10 --out " +
-                                        dir + "/thin.csv");
+  const CommandResult thin =
+      runCommand(aerocosim() + " export " + run + " --channels '^(x_m|e_p)$' --every 10 --out " + dir + "/thin.csv");
   ASSERT_EQ(thin.exit_code, 0) << thin.output;
   const Csv t = readCsv(dir + "/thin.csv");
   EXPECT_EQ(t.header, (std::vector<std::string>{"t[s]", "tick[-]", "x_m[m]", "e_p[m]"}));
@@ -111,14 +113,16 @@ TEST(Export, ChannelsEveryAndOneFilePerSensorChannel) {
   EXPECT_EQ(readCsv(dir + "/files/ticks.csv").rows.size(), 1001u);
 
   // Only the position sensor, by its channel name: one sensor file (and the events).
-  const CommandResult some = runCommand(aerocosim() + " export " + run + " --channels SENSOR_POSITION --csv " + dir + "/some");
+  const CommandResult some =
+      runCommand(aerocosim() + " export " + run + " --channels SENSOR_POSITION --csv " + dir + "/some");
   ASSERT_EQ(some.exit_code, 0) << some.output;
   EXPECT_TRUE(fs::exists(dir + "/some/SENSOR_POSITION.csv"));
   EXPECT_FALSE(fs::exists(dir + "/some/SENSOR_JOINT.csv"));
   EXPECT_FALSE(fs::exists(dir + "/some/ticks.csv"));
 
   // Bad options are usage errors that leave nothing behind.
-  const CommandResult none = runCommand(aerocosim() + " export " + run + " --channels '^nothing$' --out " + dir + "/n.csv");
+  const CommandResult none =
+      runCommand(aerocosim() + " export " + run + " --channels '^nothing$' --out " + dir + "/n.csv");
   EXPECT_EQ(none.exit_code, 2) << none.output;
   EXPECT_NE(none.output.find("matches no column"), std::string::npos) << none.output;
   EXPECT_NE(none.output.find("theta1m"), std::string::npos) << "it lists the columns: " << none.output;

@@ -3,10 +3,10 @@
 // events; the energy balance closes across the switch; a controller that knows the mass tracks
 // better than one that does not (Fig. 6); a grasp off the tick grid is refused.
 #include <gtest/gtest.h>
-
 #include <lcm/lcm-cpp.hpp>
 
 #include "aerocosim/event_t.hpp"
+
 #include "integration/plant_events.h"
 #include "integration/run_helpers.h"
 

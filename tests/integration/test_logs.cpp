@@ -1,8 +1,8 @@
 // Logs that end early (a killed run, a truncated copy) are read without crashing, and every
 // tool says they are incomplete instead of reporting a shorter run as if it were whole.
-#include <gtest/gtest.h>
-
 #include <filesystem>
+
+#include <gtest/gtest.h>
 
 #include "integration/run_helpers.h"
 
@@ -15,9 +15,10 @@ TEST(Logs, TruncatedLogIsReadAndSaidIncomplete) {
   runAndSummarize(sc, dir + "/whole", "--inprocess");
   std::filesystem::create_directories(dir + "/cut");
   const auto size = std::filesystem::file_size(dir + "/whole/log.lcm");
-  ASSERT_EQ(runCommand("head -c " + std::to_string(size / 2 + 13) + " " + dir + "/whole/log.lcm > " + dir + "/cut/log.lcm")
-                .exit_code,
-            0);
+  ASSERT_EQ(
+      runCommand("head -c " + std::to_string(size / 2 + 13) + " " + dir + "/whole/log.lcm > " + dir + "/cut/log.lcm")
+          .exit_code,
+      0);
   const CommandResult whole = runCommand(aerocosim() + " analyze " + dir + "/whole");
   EXPECT_EQ(whole.exit_code, 0) << whole.output;
   const CommandResult analyze = runCommand(aerocosim() + " analyze " + dir + "/cut");

@@ -14,8 +14,10 @@ TEST(ModelCli, AccelMatchesTheLibraryForEveryCase) {
     const char* args;
     pvtol_arm::Case c;
   };
-  for (const Probe& p : {Probe{"--case RC", pvtol_arm::Case::RC}, Probe{"--case RG --d1 0.03,-0.02", pvtol_arm::Case::RG},
-                         Probe{"--case EC --ke 12", pvtol_arm::Case::EC}, Probe{"--case EG --d1 0.01,0.05 --ke 5", pvtol_arm::Case::EG}}) {
+  for (const Probe& p :
+       {Probe{"--case RC", pvtol_arm::Case::RC}, Probe{"--case RG --d1 0.03,-0.02", pvtol_arm::Case::RG},
+        Probe{"--case EC --ke 12", pvtol_arm::Case::EC},
+        Probe{"--case EG --d1 0.01,0.05 --ke 5", pvtol_arm::Case::EG}}) {
     pvtol_arm::Params params = nominalParams(p.c);
     const bool elastic = isElastic(p.c);
     if (p.c == pvtol_arm::Case::RG) params.d1 = Eigen::Vector2d(0.03, -0.02);
@@ -24,8 +26,8 @@ TEST(ModelCli, AccelMatchesTheLibraryForEveryCase) {
     if (p.c == pvtol_arm::Case::EG) params.ke = 5;
     const std::string q = elastic ? "0.1,-1,0.2,0.3,0.25" : "0.1,-1,0.2,0.3";
     const std::string qd = elastic ? "0.5,0,1,-2,0.4" : "0.5,0,1,-2";
-    const CommandResult r =
-        runCommand(aerocosim() + " model pvtol_arm accel " + p.args + " --q " + q + " --qd " + qd + " --u 15,0.1,0.4 --json");
+    const CommandResult r = runCommand(aerocosim() + " model pvtol_arm accel " + p.args + " --q " + q + " --qd " + qd +
+                                       " --u 15,0.1,0.4 --json");
     ASSERT_EQ(r.exit_code, 0) << r.output;
     const auto j = nlohmann::json::parse(r.output);
     Eigen::VectorXd qv(params.nq()), qdv(params.nq());
@@ -51,16 +53,18 @@ TEST(ModelCli, EnergyAndBadArguments) {
   const CommandResult bad = runCommand(aerocosim() + " model pvtol_arm accel --case EC --q 0,0,0,0 --u 1,0,0");
   EXPECT_EQ(bad.exit_code, 2);
   EXPECT_NE(bad.output.find("--q needs 5"), std::string::npos) << bad.output;
-  const CommandResult offset = runCommand(aerocosim() + " model pvtol_arm accel --case RC --d1 0.1,0 --q 0,0,0,0 --u 1,0,0");
+  const CommandResult offset =
+      runCommand(aerocosim() + " model pvtol_arm accel --case RC --d1 0.1,0 --q 0,0,0,0 --u 1,0,0");
   EXPECT_EQ(offset.exit_code, 2);
   EXPECT_NE(offset.output.find("generic cases"), std::string::npos) << offset.output;
 }
 
 TEST(ModelCli, OmniAccelMatchesTheLibrary) {
-  const CommandResult r = runCommand(aerocosim() +
-                                     " model omni_mav accel --design PJD2 --p 1,-1,2 --quat 0.9,0.1,-0.3,0.2"
-                                     " --v 0.1,0.2,-0.3 --w 0.4,-0.2,0.1 --qt 0.1,-0.2,0.3,0.05,-0.1,0.2"
-                                     " --qtd 0.5,0,-0.5,0.2,0.1,-0.3 --q5 0.2,-0.1 --f 7,8,6.5,7.5 --uv 0.3,-0.2 --json");
+  const CommandResult r =
+      runCommand(aerocosim() +
+                 " model omni_mav accel --design PJD2 --p 1,-1,2 --quat 0.9,0.1,-0.3,0.2"
+                 " --v 0.1,0.2,-0.3 --w 0.4,-0.2,0.1 --qt 0.1,-0.2,0.3,0.05,-0.1,0.2"
+                 " --qtd 0.5,0,-0.5,0.2,0.1,-0.3 --q5 0.2,-0.1 --f 7,8,6.5,7.5 --uv 0.3,-0.2 --json");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const auto j = nlohmann::json::parse(r.output);
   omni_mav::State s;
@@ -74,7 +78,7 @@ TEST(ModelCli, OmniAccelMatchesTheLibrary) {
   omni_mav::Input u;
   u.f << 7, 8, 6.5, 7.5;
   u.uv << 0.3, -0.2;
-  const omni_mav::Accel a = omni_mav::accelerations(omni_mav::nominalOmniParams(omni_mav::Design::PJD2), s, u);
+  const omni_mav::Accel a = omni_mav::accelerations(omni_mav::nominalParams(omni_mav::Design::PJD2), s, u);
   for (int i = 0; i < 3; ++i) EXPECT_NEAR(j["p_dd"][i].get<double>(), a.p_dd[i], 1e-12);
   for (int i = 0; i < 3; ++i) EXPECT_NEAR(j["w_d"][i].get<double>(), a.w_d[i], 1e-12);
   for (int i = 0; i < 6; ++i) EXPECT_NEAR(j["qt_dd"][i].get<double>(), a.qt_dd[i], 1e-12);
@@ -85,8 +89,8 @@ TEST(ModelCli, OmniEquilibriumSaysWhereNoneExists) {
   ASSERT_EQ(pjd1.exit_code, 0) << pjd1.output;
   const auto j = nlohmann::json::parse(pjd1.output);
   ASSERT_TRUE(j["exists"].get<bool>());
-  const omni_mav::Equilibrium e = omni_mav::equilibrium(omni_mav::nominalOmniParams(omni_mav::Design::PJD1),
-                                                    omni_mav::rotationFromRpy<double>(0.0, M_PI / 3, 0.0));
+  const omni_mav::Equilibrium e = omni_mav::equilibrium(omni_mav::nominalParams(omni_mav::Design::PJD1),
+                                                        omni_mav::rotationFromRpy<double>(0.0, M_PI / 3, 0.0));
   EXPECT_NEAR(j["thrust_ratio"].get<double>(), e.thrust_ratio, 1e-12);
   EXPECT_GT(j["thrust_ratio"].get<double>(), 1.01);  // internal force (Prop. 1, statement 4)
   const CommandResult pjd2 = runCommand(aerocosim() + " model omni_mav equilibrium --design PJD2 --rpy 0,60,0 --json");
@@ -111,7 +115,8 @@ TEST(ModelCli, OmniClosedLoopGivesModesAndSpread) {
   const auto h = nlohmann::json::parse(held.output), w = nlohmann::json::parse(white.output);
   EXPECT_TRUE(h["stable"].get<bool>());
   EXPECT_NEAR(h["max_real_part"].get<double>(), -0.1, 1e-6);  // the kinematic loop, K_p
-  const double ratio = std::sqrt(w["noise"]["white_intensity"].get<double>() / h["noise"]["white_intensity"].get<double>());
+  const double ratio =
+      std::sqrt(w["noise"]["white_intensity"].get<double>() / h["noise"]["white_intensity"].get<double>());
   EXPECT_NEAR(ratio, 31.6, 0.2);
   for (int i = 0; i < 4; ++i)
     EXPECT_NEAR(w["stationary_std"]["thrust_commands_n"][i].get<double>() /

@@ -25,7 +25,7 @@ TEST(OmniRuns, ShortSecVRunIsAnalysedPerPhase) {
   EXPECT_EQ(s["lost_messages"].get<int>(), 0);
 }
 
-// Issue 11's targets on the whole Sec. V scenarios (130 s, +5 % parameters, actuator noise):
+// The targets on the whole Sec. V scenarios (130 s, +5 % parameters, actuator noise):
 // at the end of each phase position error < 1 cm and attitude error < 0.5 deg; over the last
 // 5 s of the 60 deg phase PJD2's thrusts within 0.1 % of m_tot g and its propellers vertical
 // within 0.1 deg (mean axes), PJD1's thrust excess what the equilibrium solver predicts at the

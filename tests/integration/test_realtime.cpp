@@ -32,8 +32,8 @@ void expectRealtimeFigures(const nlohmann::json& j, double speed) {
 
 TEST(Realtime, InProcessRunIsPacedAndStillTracks) {
   const std::string dir = freshDir("realtime-in");
-  const auto j = runAndSummarize(scenarioPath("rc_tracking.yaml"), dir + "/run",
-                                 "--inprocess --realtime --set duration_s=2");
+  const auto j =
+      runAndSummarize(scenarioPath("rc_tracking.yaml"), dir + "/run", "--inprocess --realtime --set duration_s=2");
   expectRealtimeFigures(j, 1.0);
   EXPECT_LT(j["tracking_error_m"].get<double>(), 0.05);
   EXPECT_EQ(j["mode"], "inprocess");
@@ -51,9 +51,9 @@ TEST(Realtime, MultiProcessRunCountsTheCommandsOfAStalledController) {
   // counts each tick a command was due (about 30) as a miss; the late ones are applied after.
   // (How well the vehicle rides it out depends on the timing: not judged here.)
   const std::string dir = freshDir("realtime-stall");
-  const CommandResult r =
-      runCommand("AEROCOSIM_TEST_STALL=controller@1000:0.06 " + aerocosim() + " run " + scenarioPath("rc_tracking.yaml") +
-                 " --netns --realtime --no-progress --set duration_s=3 --out " + dir + "/run");
+  const CommandResult r = runCommand("AEROCOSIM_TEST_STALL=controller@1000:0.06 " + aerocosim() + " run " +
+                                     scenarioPath("rc_tracking.yaml") +
+                                     " --netns --realtime --no-progress --set duration_s=3 --out " + dir + "/run");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const auto j = readJson(dir + "/run/summary.json");
   expectRealtimeFigures(j, 1.0);
@@ -64,9 +64,9 @@ TEST(Realtime, MultiProcessRunCountsTheCommandsOfAStalledController) {
 
 TEST(Realtime, AnExternalControllerThatDiesIsNamed) {
   const std::string dir = freshDir("realtime-dies");
-  const CommandResult r = runCommand(aerocosim() + " run " + scenarioPath("rc_tracking.yaml") +
-                                     " --netns --realtime --no-progress --set duration_s=2 --controller-cmd 'exit 3' --out " +
-                                     dir + "/run");
+  const CommandResult r = runCommand(
+      aerocosim() + " run " + scenarioPath("rc_tracking.yaml") +
+      " --netns --realtime --no-progress --set duration_s=2 --controller-cmd 'exit 3' --out " + dir + "/run");
   EXPECT_EQ(r.exit_code, 1) << r.output;
   EXPECT_NE(r.output.find("controller (--controller-cmd)"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("exited with code 3"), std::string::npos) << r.output;
@@ -75,9 +75,10 @@ TEST(Realtime, AnExternalControllerThatDiesIsNamed) {
 
 TEST(Realtime, BadOptionsAreRefusedBeforeAnythingIsWritten) {
   const std::string dir = freshDir("realtime-bad");
-  const std::string run = aerocosim() + " run " + scenarioPath("rc_tracking.yaml") + " --no-progress --out " + dir + "/run ";
+  const std::string run =
+      aerocosim() + " run " + scenarioPath("rc_tracking.yaml") + " --no-progress --out " + dir + "/run ";
   for (const char* flags : {"--speed 2", "--realtime --speed 0", "--realtime --speed -1", "--realtime --speed nan",
-                                  "--realtime --pace 1", "--inprocess --controller-cmd true", "--rt-priority 10"}) {
+                            "--realtime --pace 1", "--inprocess --controller-cmd true", "--rt-priority 10"}) {
     const CommandResult r = runCommand(run + std::string(flags));
     EXPECT_EQ(r.exit_code, 2) << flags << "\n" << r.output;
     EXPECT_FALSE(std::ifstream(dir + "/run/summary.json").good()) << flags;

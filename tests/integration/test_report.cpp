@@ -1,8 +1,6 @@
 // `aerocosim report` for real: RC vs EC into an HTML page, rendered by headless Chromium, every
 // image loaded (the page marks those that did not), a screenshot kept in the build's test-runs
 // directory; the omni MAV and a sweep's envelopes; bad input.
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -11,6 +9,8 @@
 #include <sstream>
 #include <string>
 #include <vector>
+
+#include <gtest/gtest.h>
 
 #include "integration/run_helpers.h"
 
@@ -27,7 +27,6 @@ std::string readText(const std::string& path) {
 }
 
 bool isPng(const std::string& path) { return readText(path).rfind("\x89PNG\r\n\x1a\n", 0) == 0; }
-
 
 /// Every <img src> of the page: each must be a PNG file beside it.
 std::set<std::string> imagesOf(const std::string& page) {
@@ -71,11 +70,11 @@ TEST(Report, RigidVersusElasticRendersInHeadlessChromiumWithEveryImage) {
   ASSERT_EQ(r.exit_code, 0) << r.output;
   expectEveryImageFile(dir + "/report");
   const std::string page = readText(dir + "/report/index.html");
-  for (const char* want : {"Flat outputs and references", "Tracking errors", "Inputs, limits and saturation",
-                           "Angular velocities (link vs motor)", "Spring deflection and energy", "Stroboscopic sketches",
-                           "Metrics", "Aliasing", "elastic joint", "ec_tracking (EC) / rc_tracking (RC) [-]",
-                           "rms_p_m [m]", "effort_u_t [N^2 s]", "rc_grasp (RC) / rc_tracking (RC) [-]", "Events",
-                           ">grasp<", ">impact_end<", ">model_switch<"})
+  for (const char* want :
+       {"Flat outputs and references", "Tracking errors", "Inputs, limits and saturation",
+        "Angular velocities (link vs motor)", "Spring deflection and energy", "Stroboscopic sketches", "Metrics",
+        "Aliasing", "elastic joint", "ec_tracking (EC) / rc_tracking (RC) [-]", "rms_p_m [m]", "effort_u_t [N^2 s]",
+        "rc_grasp (RC) / rc_tracking (RC) [-]", "Events", ">grasp<", ">impact_end<", ">model_switch<"})
     EXPECT_NE(page.find(want), std::string::npos) << want;
 
   // Headless Chromium loads the page from file://; the page's own script marks every image
@@ -86,14 +85,15 @@ TEST(Report, RigidVersusElasticRendersInHeadlessChromiumWithEveryImage) {
   ASSERT_EQ(dom.exit_code, 0) << dom.output;
   std::smatch m;
   ASSERT_TRUE(std::regex_search(dom.output, m, std::regex("data-images=\"(\\d+)\" data-broken-images=\"(\\d+)\"")))
-      << "the page's load script did not run in Chromium:\n" << dom.output.substr(0, 2000);
+      << "the page's load script did not run in Chromium:\n"
+      << dom.output.substr(0, 2000);
   EXPECT_EQ(std::stoul(m[1]), imagesOf(page).size()) << "every image of the page";
   EXPECT_EQ(m[2], "0") << "images that did not load in Chromium";
   // The screenshot is kept with the test's runs (test-runs/report-screenshot.png).
   const std::string shot = std::string(AEROCOSIM_TEST_OUT_DIR) + "/report-screenshot.png";
   fs::remove(shot);
-  const CommandResult png = runCommand(browser + flags + "--window-size=1280,2400 --screenshot=" + shot + " '" + url +
-                                       "' 2>/dev/null");
+  const CommandResult png =
+      runCommand(browser + flags + "--window-size=1280,2400 --screenshot=" + shot + " '" + url + "' 2>/dev/null");
   ASSERT_EQ(png.exit_code, 0) << png.output;
   EXPECT_TRUE(isPng(shot)) << shot;
   EXPECT_GT(fs::file_size(shot), 20000u) << "a page with figures, not a blank one";
@@ -102,15 +102,18 @@ TEST(Report, RigidVersusElasticRendersInHeadlessChromiumWithEveryImage) {
 TEST(Report, FlagsAnElasticModeAboveASensorsNyquistFrequency) {
   // The joint encoders at 5 Hz (Nyquist 2.5 Hz) under EC's elastic mode near hover (about 4 Hz).
   const std::string dir = freshDir("report-aliasing");
-  const CommandResult run = runCommand(aerocosim() + " run ec_tracking --inprocess --no-progress --set duration_s=0.5 "
-                                       "--set vehicle.sensor_rates.joint_hz=5 --out " + dir + "/ec");
+  const CommandResult run = runCommand(aerocosim() +
+                                       " run ec_tracking --inprocess --no-progress --set duration_s=0.5 "
+                                       "--set vehicle.sensor_rates.joint_hz=5 --out " +
+                                       dir + "/ec");
   ASSERT_EQ(run.exit_code, 0) << run.output;
   const CommandResult r = runCommand(aerocosim() + " report " + dir + "/ec --out " + dir + "/report");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const std::string page = readText(dir + "/report/index.html");
   std::smatch m;
-  ASSERT_TRUE(std::regex_search(page, m, std::regex("elastic joint</td><td>([0-9.]+)</td><td class=l>SENSOR_JOINT</td>"
-                                                    "<td>5</td><td>2.5</td><td>([0-9.]+)</td>.*?ALIASED")))
+  ASSERT_TRUE(std::regex_search(page, m,
+                                std::regex("elastic joint</td><td>([0-9.]+)</td><td class=l>SENSOR_JOINT</td>"
+                                           "<td>5</td><td>2.5</td><td>([0-9.]+)</td>.*?ALIASED")))
       << page.substr(page.find("Aliasing"), 3000);
   const double mode = std::stod(m[1]), seen = std::stod(m[2]);
   EXPECT_GT(mode, 3.0);
@@ -126,13 +129,16 @@ TEST(Report, OmniRunAndSweepEnvelopes) {
   ASSERT_EQ(r.exit_code, 0) << r.output;
   expectEveryImageFile(dir + "/omni");
   const std::string page = readText(dir + "/omni/index.html");
-  for (const char* want : {"base position and its set-point", "attitude error", "Propeller tilt and thrust",
-                           "input f2 as applied", "final_position_error [m]", "no elastic joint", "Stroboscopic sketches"})
+  for (const char* want :
+       {"base position and its set-point", "attitude error", "Propeller tilt and thrust", "input f2 as applied",
+        "final_position_error [m]", "no elastic joint", "Stroboscopic sketches"})
     EXPECT_NE(page.find(want), std::string::npos) << want;
 
   const CommandResult sweep =
-      runCommand(aerocosim() + " sweep ec_tracking --vary duration_s=1 --vary vehicle.params.ke=8,12,20 --keep-logs "
-                               "--no-progress --jobs 2 --out " + dir + "/sweep");
+      runCommand(aerocosim() +
+                 " sweep ec_tracking --vary duration_s=1 --vary vehicle.params.ke=8,12,20 --keep-logs "
+                 "--no-progress --jobs 2 --out " +
+                 dir + "/sweep");
   ASSERT_EQ(sweep.exit_code, 0) << sweep.output;
   const CommandResult s = runCommand(aerocosim() + " report " + dir + "/sweep --out " + dir + "/sweep-report");
   ASSERT_EQ(s.exit_code, 0) << s.output;
@@ -141,7 +147,8 @@ TEST(Report, OmniRunAndSweepEnvelopes) {
   EXPECT_NE(sp.find("Envelopes over the 3 points"), std::string::npos);
   // The elastic mode of each point: the stiffer the joint, the faster.
   std::vector<double> modes;
-  const std::regex row("<td class=l>point-00\\d</td><td class=l>elastic joint</td><td>([0-9.]+)</td><td class=l>controller");
+  const std::regex row(
+      "<td class=l>point-00\\d</td><td class=l>elastic joint</td><td>([0-9.]+)</td><td class=l>controller");
   for (auto it = std::sregex_iterator(sp.begin(), sp.end(), row); it != std::sregex_iterator(); ++it)
     modes.push_back(std::stod((*it)[1]));
   ASSERT_EQ(modes.size(), 3u) << sp.substr(sp.find("Aliasing"), 2000);
@@ -151,8 +158,8 @@ TEST(Report, OmniRunAndSweepEnvelopes) {
   EXPECT_NE(readText(dir + "/sweep-report/plots/plots.gp").find("filledcurves"), std::string::npos);
 
   // Bad input: mixed vehicles, not a run, an output directory in use; nothing written.
-  const CommandResult mixed = runCommand(aerocosim() + " report " + omni + " " + dir + "/sweep/point-000/run --out " +
-                                         dir + "/mixed");
+  const CommandResult mixed =
+      runCommand(aerocosim() + " report " + omni + " " + dir + "/sweep/point-000/run --out " + dir + "/mixed");
   EXPECT_EQ(mixed.exit_code, 2) << mixed.output;
   EXPECT_NE(mixed.output.find("one vehicle"), std::string::npos) << mixed.output;
   const CommandResult nothing = runCommand(aerocosim() + " report " + dir + " --out " + dir + "/x");

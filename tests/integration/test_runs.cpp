@@ -1,9 +1,9 @@
 // End-to-end runs through the real command line: tracking quality, determinism, the
 // multi-process lockstep over udpm in a private network namespace, failures.
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <thread>
+
+#include <gtest/gtest.h>
 
 #include "integration/run_helpers.h"
 
@@ -11,7 +11,6 @@ namespace aerocosim::testing {
 namespace {
 
 constexpr double kDeg = M_PI / 180.0;
-
 
 // Ideal conditions: the linearization is exact, only sampling remains. Every case with its
 // own controller on its own nominal plant.
@@ -47,14 +46,14 @@ TEST_P(NoisyRun, TracksStably) {
 INSTANTIATE_TEST_SUITE_P(AllCases, NoisyRun, ::testing::Values("rc", "rg", "ec", "ec30", "eg"));
 
 // Table III/IV conditions, 30 Hz / 500 Hz noisy sensors (Sec. VIII-B).
-TEST(Runs, NoisyRunStaysWithinTheIssueBounds) {
+TEST(Runs, NoisyRcRunTracksWithinTwoCentimetresAndTwoDegrees) {
   const std::string dir = freshDir("noisy");
   const auto s = runAndSummarize(scenarioPath("rc_tracking.yaml"), dir + "/run", "--inprocess");
   EXPECT_LT(s["rms_error"]["p_m"].get<double>(), 0.02);
   EXPECT_LT(s["rms_error"]["theta12"].get<double>(), 2.0 * kDeg);
   EXPECT_GT(s["effort"]["u_t"].get<double>(), 0.0);
-  for (const char* k : {"rms_error", "max_error", "effort", "saturation_s", "lost_messages", "real_time_factor",
-                        "duration_s"})
+  for (const char* k :
+       {"rms_error", "max_error", "effort", "saturation_s", "lost_messages", "real_time_factor", "duration_s"})
     EXPECT_TRUE(s.contains(k)) << k;
 }
 
@@ -65,7 +64,8 @@ TEST(Runs, EnergyBalanceCloses) {
     const std::string dir = freshDir(std::string("energy-") + name);
     const auto s = runAndSummarize(scenarioPath(name), dir + "/run", "--inprocess");
     EXPECT_LT(s["energy_balance_error"].get<double>(), 1e-8) << name;
-    const double work = s["work"]["u_t"].get<double>() + s["work"]["u_r"].get<double>() + s["work"]["tau"].get<double>();
+    const double work =
+        s["work"]["u_t"].get<double>() + s["work"]["u_r"].get<double>() + s["work"]["tau"].get<double>();
     EXPECT_NEAR(work, s["energy_change"].get<double>(), 1e-8) << name;
   }
 }
@@ -154,8 +154,8 @@ TEST(Runs, BadScenarioFailsNamingTheKeyAndWritesNothing) {
 TEST(Runs, ExistingRunDirectoryIsNeverOverwritten) {
   const std::string dir = freshDir("existing");
   runCommand("mkdir -p " + dir + "/run && echo keep > " + dir + "/run/notes.txt");
-  const CommandResult r = runCommand(aerocosim() + " run " + scenarioPath("rc_nominal.yaml") + " --out " + dir +
-                                     "/run --inprocess");
+  const CommandResult r =
+      runCommand(aerocosim() + " run " + scenarioPath("rc_nominal.yaml") + " --out " + dir + "/run --inprocess");
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("already holds files"), std::string::npos) << r.output;
   EXPECT_EQ(runCommand("cat " + dir + "/run/notes.txt").output, "keep\n");
@@ -170,7 +170,8 @@ TEST(Runs, ACrashedProcessStopsTheRunAndIsNamed) {
     // directory; the [a] keeps pkill from matching its own shell).
     for (int i = 0; i < 400; ++i) {
       std::this_thread::sleep_for(std::chrono::milliseconds(50));
-      if (runCommand("test $(stat -c %s " + dir + "/run/log.lcm 2>/dev/null || echo 0) -gt 200000").exit_code != 0) continue;
+      if (runCommand("test $(stat -c %s " + dir + "/run/log.lcm 2>/dev/null || echo 0) -gt 200000").exit_code != 0)
+        continue;
       if (runCommand("pkill -9 -f '[a]erocosim-sensor --scenario " + dir + "/run/'").exit_code == 0) return;
     }
   });

@@ -1,15 +1,15 @@
 // The sensor process, seen in a run's log: sample rates (undersampling) and Table IV noise.
-#include <gtest/gtest.h>
-
-#include <lcm/lcm-cpp.hpp>
-
 #include <cmath>
 #include <map>
+
+#include <gtest/gtest.h>
+#include <lcm/lcm-cpp.hpp>
 
 #include "aerocosim/plant_state_t.hpp"
 #include "aerocosim/sensor_attitude_t.hpp"
 #include "aerocosim/sensor_joint_t.hpp"
 #include "aerocosim/sensor_position_t.hpp"
+
 #include "integration/run_helpers.h"
 
 namespace aerocosim::testing {
@@ -29,8 +29,8 @@ struct Stats {
 
 TEST(Sensors, SampleAtTheirRatesWithTableIVNoise) {
   const std::string dir = freshDir("sensors");
-  const CommandResult r = runCommand(aerocosim() + " run " + scenarioPath("rc_tracking.yaml") + " --inprocess --no-progress --out " +
-                                     dir + "/run");
+  const CommandResult r = runCommand(aerocosim() + " run " + scenarioPath("rc_tracking.yaml") +
+                                     " --inprocess --no-progress --out " + dir + "/run");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   lcm::LogFile log(dir + "/run/log.lcm", "r");
   ASSERT_TRUE(log.good());

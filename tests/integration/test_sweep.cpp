@@ -1,9 +1,9 @@
 // `aerocosim sweep`: a grid of runs, tabulated; bad axes are rejected before anything runs.
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <fstream>
 #include <vector>
+
+#include <gtest/gtest.h>
 
 #include "integration/run_helpers.h"
 
@@ -19,9 +19,12 @@ std::vector<std::vector<std::string>> readCsvCells(const std::string& path) {
     std::vector<std::string> cells(1);
     bool quoted = false;
     for (char c : line) {
-      if (c == '"') quoted = !quoted;
-      else if (c == ',' && !quoted) cells.emplace_back();
-      else cells.back() += c;
+      if (c == '"')
+        quoted = !quoted;
+      else if (c == ',' && !quoted)
+        cells.emplace_back();
+      else
+        cells.back() += c;
     }
     rows.push_back(cells);
   }
@@ -39,8 +42,8 @@ TEST(Sweep, RunsTheGridAndTellsStableFromDiverged) {
   const std::string dir = freshDir("sweep");
   const std::string sc = scenarioWith(dir, "rc_on_rg_tracking.yaml", "duration_s: 10", "duration_s: 2");
   // The RC controller on the RG plant: fine at d1 = 0, far off (or diverged) at 0.3 m.
-  const CommandResult r = runCommand(aerocosim() + " sweep " + sc + " --vary 'vehicle.params.d1=[0, 0],[0.3, 0.3]' --out " +
-                                     dir + "/grid --jobs 2");
+  const CommandResult r = runCommand(aerocosim() + " sweep " + sc +
+                                     " --vary 'vehicle.params.d1=[0, 0],[0.3, 0.3]' --out " + dir + "/grid --jobs 2");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const auto j = readJson(dir + "/grid/sweep.json");
   ASSERT_EQ(j.size(), 2u);
@@ -120,8 +123,8 @@ TEST(Sweep, MonteCarloFromASweepFileAggregatesEachGridPointOverItsSeeds) {
   const CommandResult table = runCommand("grep -c '<th>rms_p_m\\[m\\]:std</th>' " + dir + "/report/index.html");
   EXPECT_EQ(table.output, "1\n") << "aggregate.csv as a table in the report";
   const CommandResult bands =
-      runCommand("grep -c 'alt=\"mc, grid point 1 (vehicle.params.d1=\\[0.04, 0.04\\]), 3 seeds, min-max band' " +
-                 dir + "/report/index.html");
+      runCommand("grep -c 'alt=\"mc, grid point 1 (vehicle.params.d1=\\[0.04, 0.04\\]), 3 seeds, min-max band' " + dir +
+                 "/report/index.html");
   EXPECT_NE(bands.output, "0\n") << "no band over grid point 1's seeds: " << bands.output;
 }
 
@@ -130,10 +133,11 @@ TEST(Sweep, AFailedRunIsListedKeptInTheTablesAndFailsTheSweep) {
   // Multi-process runs, each on an LCM URL of its own (as root each in a private network
   // namespace too; otherwise on the host's loopback, ttl=0); the controller blocks 1.5 s at tick
   // 100: the run that allows a hang of 0.5 s is stopped (failed), the one that allows 5 s completes.
-  const CommandResult r = runCommand("AEROCOSIM_TEST_STALL=controller@100:1.5 " + aerocosim() +
-                                     " sweep rc_tracking --set duration_s=0.5 --vary lockstep.hang_after_s=0.5,5 "
-                                     "--multiprocess " + std::string(isRoot() ? "--netns " : "") +
-                                     "--jobs 2 --no-progress --out " + dir + "/f");
+  const CommandResult r =
+      runCommand("AEROCOSIM_TEST_STALL=controller@100:1.5 " + aerocosim() +
+                 " sweep rc_tracking --set duration_s=0.5 --vary lockstep.hang_after_s=0.5,5 "
+                 "--multiprocess " +
+                 std::string(isRoot() ? "--netns " : "") + "--jobs 2 --no-progress --out " + dir + "/f");
   EXPECT_EQ(r.exit_code, 1) << r.output;
   EXPECT_NE(r.output.find("1 of 2 runs FAILED"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find(dir + "/f/point-000 (exit code 1)"), std::string::npos) << r.output;
@@ -153,8 +157,10 @@ TEST(Sweep, AFailedRunIsListedKeptInTheTablesAndFailsTheSweep) {
 
 TEST(Sweep, SlurmNoSubmitWritesAJobArrayWhoseTasksRunThePoints) {
   const std::string dir = freshDir("sweep-sbatch");
-  const CommandResult r = runCommand(aerocosim() + " sweep rc_tracking --set duration_s=0.3 --seeds 2 --slurm "
-                                     "--no-submit --sbatch=--time=5 --out " + dir + "/s");
+  const CommandResult r = runCommand(aerocosim() +
+                                     " sweep rc_tracking --set duration_s=0.3 --seeds 2 --slurm "
+                                     "--no-submit --sbatch=--time=5 --out " +
+                                     dir + "/s");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const std::string script = dir + "/s/slurm/sweep.sbatch";
   EXPECT_EQ(runCommand("grep -x '#SBATCH --array=0-1' " + script).exit_code, 0);

@@ -3,10 +3,10 @@
 // conditions, release at t_L on the tick, land near the planned distance, and the elastic arm
 // throws farther than the rigid one, in plan and in simulation.
 #include <gtest/gtest.h>
-
 #include <lcm/lcm-cpp.hpp>
 
 #include "aerocosim/event_t.hpp"
+
 #include "integration/plant_events.h"
 #include "integration/run_helpers.h"
 
@@ -43,8 +43,8 @@ TEST(Throw, BothDesignsLandNearTheirPlansAndTheElasticArmThrowsFarther) {
     ASSERT_TRUE(m["throw"]["landed"].get<bool>()) << m.dump();
     simulated[k] = m["throw_distance_m"].get<double>();
     planned[k] = m["throw"]["planned_distance_past_ee_m"].get<double>();
-    EXPECT_NEAR(simulated[k] / planned[k], 1.0, 0.1) << run;  // the 10 %
-    EXPECT_LT(m["energy_balance_error"].get<double>(), 1e-9) << run;  // the object's energy is internal work
+    EXPECT_NEAR(simulated[k] / planned[k], 1.0, 0.1) << run;             // the flight follows the plan within 10 %
+    EXPECT_LT(m["energy_balance_error"].get<double>(), 1e-9) << run;     // the object's energy is internal work
     EXPECT_EQ(m["headline"].back()["name"], "throw_distance_m") << run;  // so sweeps and reports tabulate it
     ++k;
   }
@@ -91,8 +91,8 @@ TEST(Throw, PlanThrowWritesTheSamePlanTwiceAndRefusesBadOptions) {
 // (and re-run) after the plan file is gone.
 TEST(Throw, ARunDirectoryCarriesItsPlan) {
   const std::string dir = freshDir("throw-carried");
-  ASSERT_EQ(runCommand("mkdir -p " + dir + "/s/plans && cp " + scenarioPath("rc_throw.yaml") + " " + dir + "/s/ && cp " +
-                       scenarioPath("plans/rc_throw.json") + " " + dir + "/s/plans/")
+  ASSERT_EQ(runCommand("mkdir -p " + dir + "/s/plans && cp " + scenarioPath("rc_throw.yaml") + " " + dir +
+                       "/s/ && cp " + scenarioPath("plans/rc_throw.json") + " " + dir + "/s/plans/")
                 .exit_code,
             0);
   const CommandResult r =
@@ -110,8 +110,8 @@ TEST(Throw, ARunDirectoryCarriesItsPlan) {
 TEST(Throw, CompareTableViGivesThePapersVerdictsFromTheRuns) {
   const std::string dir = freshDir("table-vi");
   std::string runs;
-  for (const char* s : {"rc_tracking", "ec_tracking", "rc_swing", "ec_swing", "rc_grasp", "ec_grasp_soft", "rc_throw",
-                        "ec_throw"}) {
+  for (const char* s :
+       {"rc_tracking", "ec_tracking", "rc_swing", "ec_swing", "rc_grasp", "ec_grasp_soft", "rc_throw", "ec_throw"}) {
     runAndSummarize(scenarioPath(std::string(s) + ".yaml"), dir + "/" + s, "--inprocess");
     runs += " " + dir + "/" + s;
   }
@@ -124,7 +124,8 @@ TEST(Throw, CompareTableViGivesThePapersVerdictsFromTheRuns) {
     ASSERT_TRUE(row["elastic"]["value"].is_number()) << row.dump();
     EXPECT_TRUE(row["agrees_with_paper"].get<bool>()) << row.dump();
   }
-  const CommandResult text = runCommand(aerocosim() + " compare --table table-vi " + dir + "/rc_tracking " + dir + "/rc_throw");
+  const CommandResult text =
+      runCommand(aerocosim() + " compare --table table-vi " + dir + "/rc_tracking " + dir + "/rc_throw");
   EXPECT_EQ(text.exit_code, 0) << text.output;
   EXPECT_NE(text.output.find("needs an elastic tracking run"), std::string::npos) << text.output;
 }

@@ -2,11 +2,11 @@
 /// @file
 /// A system integrated by OdeIntegrator from x0 over [0, T] with a fixed output step, the state
 /// kept at every step (x0 first): what the integrator tests compare between methods.
-#include <Eigen/Dense>
-
 #include <cmath>
 #include <string>
 #include <vector>
+
+#include <Eigen/Dense>
 
 #include "integrators/ode_integrator.h"
 

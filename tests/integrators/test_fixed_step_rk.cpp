@@ -2,23 +2,22 @@
 // ARKODE 5.4's ERKStep computes, bit for bit (its tables, its order of operations, its
 // restarts), on the PVTOL model with inputs and a model switch held piecewise as the plant
 // holds them; rk6 is sixth order, and its error against erk8 and tight CVODE is stated.
-#include <gtest/gtest.h>
-
-#include <arkode/arkode_butcher_erk.h>
-#include <arkode/arkode_erkstep.h>
-#include <nvector/nvector_serial.h>
-#include <sundials/sundials_context.h>
-
-#include <Eigen/Core>
 #include <cmath>
 #include <cstring>
 #include <functional>
 #include <vector>
 
-#include "models/pvtol_arm/grasp.h"
-#include "models/pvtol_arm/model.h"
+#include <Eigen/Core>
+#include <arkode/arkode_butcher_erk.h>
+#include <arkode/arkode_erkstep.h>
+#include <gtest/gtest.h>
+#include <nvector/nvector_serial.h>
+#include <sundials/sundials_context.h>
+
 #include "integrators/fixed_step_rk.h"
 #include "integrators/ode_integrator.h"
+#include "models/pvtol_arm/grasp.h"
+#include "models/pvtol_arm/model.h"
 #include "tests/integrators/integrate_on_a_grid.h"
 
 namespace aerocosim {
@@ -104,8 +103,8 @@ class ArkodeErk {
 bool bitwiseEqual(const double* a, const double* b, int n) { return std::memcmp(a, b, sizeof(double) * n) == 0; }
 
 TEST(ExplicitTableaus, AreArkodesToTheBit) {
-  const std::pair<const ExplicitTableau*, ARKODE_ERKTableID> pairs[] = {
-      {&fehlberg13_7_8(), ARKODE_FEHLBERG_13_7_8}, {&zonneveld5_3_4(), ARKODE_ZONNEVELD_5_3_4}};
+  const std::pair<const ExplicitTableau*, ARKODE_ERKTableID> pairs[] = {{&fehlberg13_7_8(), ARKODE_FEHLBERG_13_7_8},
+                                                                        {&zonneveld5_3_4(), ARKODE_ZONNEVELD_5_3_4}};
   for (const auto& [dut, id] : pairs) {
     ARKodeButcherTable ark = ARKodeButcherTable_LoadERK(id);
     ASSERT_EQ(dut->stages, ark->stages) << dut->name;
@@ -178,7 +177,8 @@ struct SignedZeros {
 };
 
 TEST(FixedStepRk, SignedZerosAreArkodes) {
-  for (const auto& [method, table] : {std::pair{IntegrationMethod::Erk8, ARKODE_FEHLBERG_13_7_8}, {IntegrationMethod::Erk4, ARKODE_ZONNEVELD_5_3_4}}) {
+  for (const auto& [method, table] : {std::pair{IntegrationMethod::Erk8, ARKODE_FEHLBERG_13_7_8},
+                                      {IntegrationMethod::Erk4, ARKODE_ZONNEVELD_5_3_4}}) {
     double ours[4] = {-0.0, -0.0, 1.0, 0.0}, theirs[4];
     std::memcpy(theirs, ours, sizeof ours);
     FixedStepRk dut(4, &SignedZeros::rhs, nullptr, *explicitTableauOf(method), 1e-3);

@@ -1,11 +1,10 @@
 // The SUNDIALS adapter on the model: energy is conserved with u = 0, the CoM falls at g,
 // and ERK8 at the plant step agrees with tight CVODE.
+#include <Eigen/Core>
 #include <gtest/gtest.h>
 
-#include <Eigen/Core>
-
-#include "models/pvtol_arm/model.h"
 #include "integrators/ode_integrator.h"
+#include "models/pvtol_arm/model.h"
 #include "tests/integrators/integrate_on_a_grid.h"
 
 namespace aerocosim {
@@ -26,10 +25,10 @@ Eigen::VectorXd initialState(const pvtol_arm::Params& p) {
   const int n = p.nq();
   Eigen::VectorXd x = Eigen::VectorXd::Zero(2 * n);
   x[1] = -1.0;
-  x[2] = 0.3;    // tilted PVTOL
-  x[3] = -0.8;   // link
+  x[2] = 0.3;   // tilted PVTOL
+  x[3] = -0.8;  // link
   x[n + 0] = 0.4;
-  x[n + 2] = 2.0;   // spinning
+  x[n + 2] = 2.0;  // spinning
   x[n + 3] = -3.0;
   if (n == 5) {
     x[4] = -0.5;  // deflected spring
@@ -51,7 +50,8 @@ TEST_P(FreeFlightTest, EnergyIsConservedWithoutInputs) {
   const auto traj = integrate(sys, IntegrationMethod::Erk8, 5.0, 1e-3);
   const double E0 = pvtol_arm::totalEnergy(sys.p, traj.front().head(n), traj.front().tail(n));
   double worst = 0.0;
-  for (const auto& x : traj) worst = std::max(worst, std::fabs(pvtol_arm::totalEnergy(sys.p, x.head(n), x.tail(n)) - E0));
+  for (const auto& x : traj)
+    worst = std::max(worst, std::fabs(pvtol_arm::totalEnergy(sys.p, x.head(n), x.tail(n)) - E0));
   EXPECT_LT(worst, 1e-8 * (1.0 + std::fabs(E0))) << "E0 = " << E0;
 }
 
@@ -93,7 +93,8 @@ TEST(Erk4, IsFourthOrderAndCloseToErk8WhereTheDynamicsAreSlow) {
 }
 
 INSTANTIATE_TEST_SUITE_P(AllCases, FreeFlightTest,
-                         ::testing::Values(pvtol_arm::Case::RG, pvtol_arm::Case::RC, pvtol_arm::Case::EG, pvtol_arm::Case::EC),
+                         ::testing::Values(pvtol_arm::Case::RG, pvtol_arm::Case::RC, pvtol_arm::Case::EG,
+                                           pvtol_arm::Case::EC),
                          [](const auto& info) { return caseName(info.param); });
 
 }  // namespace

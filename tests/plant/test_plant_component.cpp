@@ -1,13 +1,14 @@
 // The plant host never integrates a command it should not: not finite, or not of the model's
 // input size. It keeps the last valid one held, counts the rest, and the state stays finite.
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <limits>
+
+#include <gtest/gtest.h>
 
 #include "aerocosim/actuator_cmd_t.hpp"
 #include "aerocosim/event_t.hpp"
 #include "aerocosim/plant_state_t.hpp"
+
 #include "cosim/bus.h"
 #include "cosim/channels.h"
 #include "cosim/run_identity.h"
@@ -29,10 +30,10 @@ TEST(PlantComponent, InvalidCommandsNeverReachTheIntegrator) {
     c.u = u;
     controller.publish(channels::kActuatorCmd, c, tick, tick * s.stepNanoseconds());
   };
-  command(5, {15.0, 0.01, 0.2});                  // valid: applied from tick 6
-  command(10, {nan, 0.0, 0.0});                   // not finite
+  command(5, {15.0, 0.01, 0.2});  // valid: applied from tick 6
+  command(10, {nan, 0.0, 0.0});   // not finite
   command(12, {15.0, -std::numeric_limits<double>::infinity(), 0.0});
-  command(14, {15.0, 0.0});                       // wrong size
+  command(14, {15.0, 0.0});  // wrong size
   std::vector<plant_state_t> states;
   std::vector<event_t> events;
   Inbox watch(lcm);

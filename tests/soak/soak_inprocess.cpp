@@ -61,12 +61,14 @@ int main(int argc, char** argv) {
     if (i == 1) first = rss;
     if (i == runs / 2) middle = rss;
     if (i == runs) last = rss;
-    if (i == 1 || i == runs / 2 || i == runs) std::fprintf(stderr, "soak_inprocess: after run %d: RSS %ld kB\n", i, rss);
+    if (i == 1 || i == runs / 2 || i == runs)
+      std::fprintf(stderr, "soak_inprocess: after run %d: RSS %ld kB\n", i, rss);
   }
   const long growth = last - first;
-  std::fprintf(stderr,
-               "soak_inprocess: %d in-process runs; RSS after the first %ld kB, at the middle %ld kB, at the end %ld kB "
-               "(growth %ld kB, bound %ld kB): %s\n",
-               runs, first, middle, last, growth, max_growth_kb, growth <= max_growth_kb ? "flat" : "GROWS");
+  std::fprintf(
+      stderr,
+      "soak_inprocess: %d in-process runs; RSS after the first %ld kB, at the middle %ld kB, at the end %ld kB "
+      "(growth %ld kB, bound %ld kB): %s\n",
+      runs, first, middle, last, growth, max_growth_kb, growth <= max_growth_kb ? "flat" : "GROWS");
   return growth <= max_growth_kb ? 0 : 1;
 }

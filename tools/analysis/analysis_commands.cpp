@@ -23,10 +23,12 @@ void registerInfo(CLI::App& app, Commands& commands) {
     bool json = false;
   };
   auto o = std::make_shared<Options>();
-  auto* cmd = app.add_subcommand("info", "what a run directory holds: vehicle, scenario, seed, status, channels, provenance");
-  cmd->footer("Status: complete, failed or stopped (summary.json), truncated (the log ends early or mid-event).\n"
-              "Exit 0: complete; 1: any other status, or no aerocosim log (what can be read is printed);\n"
-              "2: DIR is no directory or holds no log.lcm.");
+  auto* cmd =
+      app.add_subcommand("info", "what a run directory holds: vehicle, scenario, seed, status, channels, provenance");
+  cmd->footer(
+      "Status: complete, failed or stopped (summary.json), truncated (the log ends early or mid-event).\n"
+      "Exit 0: complete; 1: any other status, or no aerocosim log (what can be read is printed);\n"
+      "2: DIR is no directory or holds no log.lcm.");
   cmd->add_option("dir", o->dir, "run directory")->required();
   cmd->add_flag("--json", o->json, "print JSON");
   commands.push_back({cmd, [o] { return infoCommand(o->dir, o->json); }});
@@ -41,7 +43,8 @@ void registerAnalyze(CLI::App& app, Commands& commands) {
   auto* cmd = app.add_subcommand("analyze", "metrics of a run directory");
   cmd->add_option("dir", o->dir, "run directory")->required();
   cmd->add_flag("--json", o->json, "print JSON");
-  commands.push_back({cmd, [o] {
+  commands.push_back({cmd,
+                      [o] {
                         const RunMetrics m = analyzeRun(o->dir);
                         if (o->json)
                           std::cout << toJson(m).dump(2) << "\n";
@@ -67,14 +70,16 @@ void registerExport(CLI::App& app, Commands& commands) {
       "export", "a run's time series as tidy CSV: one row per plant tick, name[unit] headers (docs/export.md)");
   cmd->add_option("dir", o->dir, "run directory")->required();
   auto* out_opt = cmd->add_option("--out", o->out, "CSV file to write (default: standard output)");
-  cmd->add_option("--csv", o->csv_dir, "directory to write ticks.csv, one <CHANNEL>.csv per sensor channel and events.csv into")
+  cmd->add_option("--csv", o->csv_dir,
+                  "directory to write ticks.csv, one <CHANNEL>.csv per sensor channel and events.csv into")
       ->excludes(out_opt);
   cmd->add_option("--channels", o->options.columns_regex,
                   "REGEX: keep the columns (and, with --csv, the sensor channels) whose name matches; "
                   "t and tick always, e.g. --channels '^(x_m|z_m|e_)'");
   cmd->add_option("--every", o->options.every, "keep every N-th plant tick (default 1)")->check(CLI::PositiveNumber);
-  cmd->footer("Exit 0: written; 1: the log is missing, unreadable or incomplete (what was read is written);\n"
-              "2: bad options, or an output file that exists (nothing is overwritten).");
+  cmd->footer(
+      "Exit 0: written; 1: the log is missing, unreadable or incomplete (what was read is written);\n"
+      "2: bad options, or an output file that exists (nothing is overwritten).");
   commands.push_back({cmd, [o] {
                         if (!o->csv_dir.empty()) {
                           const int files = exportRunCsvDirectory(o->dir, o->csv_dir, o->options);
@@ -119,7 +124,8 @@ void registerCompare(CLI::App& app, Commands& commands) {
   std::string table_help = "a table of the runs' vehicle instead of its side-by-side one:";
   for (const auto& type : vehicleTypes())
     if (const VehicleCommands* vehicle = findVehicleCommands(type))
-      for (const auto& t : vehicle->compareTables()) table_help += "\n  " + t.name + " (" + type + "): " + t.description;
+      for (const auto& t : vehicle->compareTables())
+        table_help += "\n  " + t.name + " (" + type + "): " + t.description;
   cmd->add_option("--table", o->table, table_help);
   commands.push_back({cmd, [o] { return compareCommand(o->dirs, o->json, o->table); }});
 }
@@ -132,7 +138,8 @@ void registerDiff(CLI::App& app, Commands& commands) {
   auto* cmd = app.add_subcommand("diff", "are two runs' messages identical, channel by channel (HEALTH aside)?");
   cmd->add_option("run_a", o->a, "run directory")->required();
   cmd->add_option("run_b", o->b, "run directory")->required();
-  commands.push_back({cmd, [o] {
+  commands.push_back({cmd,
+                      [o] {
                         const LogComparison c = compareLogs(logPathOf(o->a), logPathOf(o->b), {"HEALTH"});
                         if (c.identical) {
                           std::cout << "identical: " << c.messages_compared << " messages\n";

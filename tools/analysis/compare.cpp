@@ -1,15 +1,15 @@
 #include "tools/analysis/compare.h"
 
-#include <nlohmann/json.hpp>
-
 #include <algorithm>
 #include <cstdio>
 #include <iostream>
 
+#include <nlohmann/json.hpp>
+
 #include "cosim/metrics_json.h"
 #include "cosim/vehicle_commands.h"
-#include "tools/cli/cli_util.h"
 #include "tools/analysis/log_analysis.h"
+#include "tools/cli/cli_util.h"
 
 namespace aerocosim {
 namespace {

@@ -1,6 +1,6 @@
 #include "tools/analysis/log_analysis.h"
 
-#include <lcm/lcm-cpp.hpp>
+#include <sys/stat.h>
 
 #include <cmath>
 #include <iomanip>
@@ -8,13 +8,15 @@
 #include <memory>
 #include <sstream>
 #include <stdexcept>
-#include <sys/stat.h>
 #include <vector>
 
+#include <lcm/lcm-cpp.hpp>
+
 #include "aerocosim/health_t.hpp"
-#include "aerocosim/realtime_t.hpp"
 #include "aerocosim/plant_state_t.hpp"
+#include "aerocosim/realtime_t.hpp"
 #include "aerocosim/run_meta_t.hpp"
+
 #include "cosim/bus.h"
 #include "cosim/channels.h"
 #include "cosim/scenario.h"
@@ -102,9 +104,12 @@ RunMetrics analyzeRun(const std::string& run_dir) {
           wall = hm.wall_elapsed_s;
           plant_status = hm.status;
         }
-        nlohmann::json counts = {{"repaired_gaps", hm.repaired_gaps},     {"resend_requests", hm.resend_requests},
-                                 {"resends_served", hm.resends_served},   {"rejected_messages", hm.rejected_messages},
-                                 {"foreign_messages", hm.foreign_messages}, {"failed_sends", hm.failed_sends},
+        nlohmann::json counts = {{"repaired_gaps", hm.repaired_gaps},
+                                 {"resend_requests", hm.resend_requests},
+                                 {"resends_served", hm.resends_served},
+                                 {"rejected_messages", hm.rejected_messages},
+                                 {"foreign_messages", hm.foreign_messages},
+                                 {"failed_sends", hm.failed_sends},
                                  {"refused_send_attempts", hm.refused_send_attempts}};
         if (ch == channels::kHealth) counts["rejected_commands"] = hm.rejected_commands;
         bus[hm.participant] = counts;
@@ -112,7 +117,9 @@ RunMetrics analyzeRun(const std::string& run_dir) {
       continue;
     }
     const auto s = decodeOrThrow<plant_state_t>(ev, path);
-    if (s.nu != meta.nu) throw std::runtime_error(path + ": PLANT_STATE has " + std::to_string(s.nu) + " inputs, RUN_META names " + std::to_string(meta.nu));
+    if (s.nu != meta.nu)
+      throw std::runtime_error(path + ": PLANT_STATE has " + std::to_string(s.nu) + " inputs, RUN_META names " +
+                               std::to_string(meta.nu));
     vehicle->onPlantState(s);
     if (last_tick < 0) energy0 = s.energy;  // the first state
     double total_work = s.internal_work;
@@ -150,7 +157,7 @@ RunMetrics analyzeRun(const std::string& run_dir) {
   j["energy_change"] = energy_change;
   j["energy_balance_error"] = balance_error;
   j["lost_messages"] = lost;  // gaps left in the log (repaired ones are not lost)
-  j["bus"] = bus;  // what each participant's bus repaired, asked for, served and refused
+  j["bus"] = bus;             // what each participant's bus repaired, asked for, served and refused
   if (!plant_status.empty()) j["plant_status"] = plant_status;  // "finished", "failed: ..." (last HEALTH)
   j["real_time_factor"] = rtf;
   j["wall_s"] = wall;
@@ -188,14 +195,14 @@ std::string humanSummary(const RunMetrics& m) {
   o << "  effort int u^2 dt: " << perInput(j["effort"], "") << " (input units squared times s); work "
     << perInput(j["work"], " J") << "\n";
   o << "  energy change " << j["energy_change"].get<double>() << " J (balance error " << std::scientific
-    << std::setprecision(1) << j["energy_balance_error"].get<double>() << std::fixed << std::setprecision(2)
-    << " J)\n";
-  o << "  saturated: " << perInput(j["saturation_s"], " s") << "; lost messages: " << j["lost_messages"].get<int64_t>() << "\n";
+    << std::setprecision(1) << j["energy_balance_error"].get<double>() << std::fixed << std::setprecision(2) << " J)\n";
+  o << "  saturated: " << perInput(j["saturation_s"], " s") << "; lost messages: " << j["lost_messages"].get<int64_t>()
+    << "\n";
   for (const auto& [who, b] : j["bus"].items()) {
     o << "  bus, " << who << ": " << b.value("repaired_gaps", 0) << " gaps repaired, " << b.value("resend_requests", 0)
-      << " resend requests, " << b.value("resends_served", 0) << " resends served, "
-      << b.value("rejected_messages", 0) << " messages refused, " << b.value("foreign_messages", 0)
-      << " of another run, " << b.value("failed_sends", 0) << " refused sends";
+      << " resend requests, " << b.value("resends_served", 0) << " resends served, " << b.value("rejected_messages", 0)
+      << " messages refused, " << b.value("foreign_messages", 0) << " of another run, " << b.value("failed_sends", 0)
+      << " refused sends";
     if (b.contains("rejected_commands")) o << ", " << b.value("rejected_commands", 0) << " commands refused";
     o << "\n";
   }

@@ -5,10 +5,10 @@
 /// channel) is computed here from the generic messages; the vehicle's LogAnalyzer adds its
 /// own metrics (tracking errors, ...) to the same JSON.
 
-#include <nlohmann/json.hpp>
-
 #include <memory>
 #include <string>
+
+#include <nlohmann/json.hpp>
 
 namespace lcm {
 class LogFile;
@@ -17,7 +17,7 @@ class LogFile;
 namespace aerocosim {
 
 struct RunMetrics {
-  nlohmann::json json;  ///< every metric, keyed as in summary.json
+  nlohmann::json json;          ///< every metric, keyed as in summary.json
   std::string vehicle_summary;  ///< the vehicle's lines for a terminal
 };
 

@@ -1,13 +1,14 @@
 #include "tools/analysis/log_compare.h"
 
-#include <lcm/lcm-cpp.hpp>
-
 #include <algorithm>
 #include <map>
 #include <stdexcept>
 #include <vector>
 
+#include <lcm/lcm-cpp.hpp>
+
 #include "aerocosim/run_meta_t.hpp"
+
 #include "cosim/channels.h"
 
 namespace aerocosim {

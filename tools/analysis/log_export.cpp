@@ -61,7 +61,8 @@ void writeEvents(const std::vector<RunEvent>& events, std::ostream& out) {
 }
 
 std::unique_ptr<std::regex> compile(const ExportOptions& o) {
-  if (o.every < 1) throw std::invalid_argument("--every " + std::to_string(o.every) + ": give N >= 1 (every N-th tick)");
+  if (o.every < 1)
+    throw std::invalid_argument("--every " + std::to_string(o.every) + ": give N >= 1 (every N-th tick)");
   if (o.columns_regex.empty()) return nullptr;
   try {
     return std::make_unique<std::regex>(o.columns_regex, std::regex::ECMAScript);
@@ -77,8 +78,8 @@ long exportRunCsv(const std::string& run_dir, std::ostream& out, const ExportOpt
   const RunSeries r = loadRunSeries(run_dir);
   const std::vector<int> cols = selectColumns(r.ticks, re.get());
   if (re && cols.size() <= 2)
-    throw std::invalid_argument("--channels '" + options.columns_regex + "' matches no column; the columns are: " +
-                                columnList(r.ticks));
+    throw std::invalid_argument("--channels '" + options.columns_regex +
+                                "' matches no column; the columns are: " + columnList(r.ticks));
   const long rows = writeTable(r.ticks, cols, options.every, out);
   // Written in full; a log that ends before RUN_META's tick count is said to be incomplete.
   if (!r.complete()) throw IncompleteLog(r.incompleteness() + "; " + std::to_string(rows) + " rows were written");
@@ -103,15 +104,17 @@ int exportRunCsvDirectory(const std::string& run_dir, const std::string& out_dir
     if (whole || cols.size() > 2) files.push_back({s.channel.channel + ".csv", &s.table, cols, 1});
   }
   if (re && files.empty())
-    throw std::invalid_argument("--channels '" + options.columns_regex +
-                                "' matches no column and no sensor channel; the plant-tick columns are: " +
-                                columnList(r.ticks));
+    throw std::invalid_argument(
+        "--channels '" + options.columns_regex +
+        "' matches no column and no sensor channel; the plant-tick columns are: " + columnList(r.ticks));
   std::filesystem::create_directories(out_dir);  // throws filesystem_error naming the path
   for (const auto& f : files)
     if (std::filesystem::exists(out_dir + "/" + f.name))
-      throw std::invalid_argument(out_dir + "/" + f.name + " exists; choose another --csv directory (nothing was overwritten)");
+      throw std::invalid_argument(out_dir + "/" + f.name +
+                                  " exists; choose another --csv directory (nothing was overwritten)");
   if (std::filesystem::exists(out_dir + "/events.csv"))
-    throw std::invalid_argument(out_dir + "/events.csv exists; choose another --csv directory (nothing was overwritten)");
+    throw std::invalid_argument(out_dir +
+                                "/events.csv exists; choose another --csv directory (nothing was overwritten)");
   for (const auto& f : files) {
     OutputFile out(out_dir + "/" + f.name);
     writeTable(*f.table, f.cols, f.every, out.stream());

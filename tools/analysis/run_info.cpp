@@ -1,8 +1,5 @@
 #include "tools/analysis/run_info.h"
 
-#include <lcm/lcm-cpp.hpp>
-#include <yaml-cpp/yaml.h>
-
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -10,10 +7,13 @@
 #include <map>
 #include <sstream>
 
+#include <lcm/lcm-cpp.hpp>
+#include <yaml-cpp/yaml.h>
+
 #include "cosim/bus.h"
 #include "cosim/channels.h"
-#include "tools/lcm_type_list.h"
 #include "tools/analysis/log_analysis.h"
+#include "tools/lcm_type_list.h"
 
 namespace aerocosim {
 namespace {
@@ -39,8 +39,8 @@ struct ChannelStats {
 };
 
 Provenance provenanceOf(const run_meta_t& m) {
-  return Provenance{m.version, m.revision, m.revision_dirty != 0, m.build_type, m.build_date,
-                    m.host,    m.command_line, m.started_utc};
+  return Provenance{m.version,    m.revision, m.revision_dirty != 0, m.build_type,
+                    m.build_date, m.host,     m.command_line,        m.started_utc};
 }
 
 /// The vehicle section's key that holds the variant ("case" for the PVTOL, "design" for the
@@ -79,8 +79,8 @@ std::string humanBytes(int64_t n) {
 }  // namespace
 
 nlohmann::json toJson(const Provenance& p) {
-  return {{"version", p.version},         {"revision", p.revision},       {"dirty", p.dirty},
-          {"build_type", p.build_type},   {"build_date", p.build_date},   {"host", p.host},
+  return {{"version", p.version},           {"revision", p.revision},      {"dirty", p.dirty},
+          {"build_type", p.build_type},     {"build_date", p.build_date},  {"host", p.host},
           {"command_line", p.command_line}, {"started_utc", p.started_utc}};
 }
 
@@ -91,8 +91,9 @@ nlohmann::json runInfo(const std::string& run_dir) {
     throw NotARunDirectory(run_dir + ": no such directory (give the --out directory of `aerocosim run`)");
   const std::string path = logPathOf(run_dir);
   if (!fs::is_regular_file(path, ec))
-    throw NotARunDirectory(run_dir + ": holds no log.lcm (is it the --out directory of a run, or a sweep directory? "
-                                     "a sweep keeps logs only with --keep-logs)");
+    throw NotARunDirectory(run_dir +
+                           ": holds no log.lcm (is it the --out directory of a run, or a sweep directory? "
+                           "a sweep keeps logs only with --keep-logs)");
   const int64_t file_bytes = static_cast<int64_t>(fs::file_size(path, ec));
   lcm::LogFile log(path, "r");
   if (!log.good()) throw std::runtime_error(path + ": cannot open the log (permissions?)");
@@ -148,7 +149,8 @@ nlohmann::json runInfo(const std::string& run_dir) {
   j["run_id"] = meta.header.run_id;
   j["step_s"] = meta.step_s;
   j["ticks"] = {{"expected", meta.n_ticks}, {"last_logged", last_tick}};
-  j["duration_s"] = {{"expected", meta.n_ticks * meta.step_s}, {"logged", std::max<int64_t>(0, last_tick) * meta.step_s}};
+  j["duration_s"] = {{"expected", meta.n_ticks * meta.step_s},
+                     {"logged", std::max<int64_t>(0, last_tick) * meta.step_s}};
   j["provenance"] = toJson(provenanceOf(meta));
 
   nlohmann::json problems = nlohmann::json::array();
@@ -158,7 +160,8 @@ nlohmann::json runInfo(const std::string& run_dir) {
                                      : "the log ends at tick " + std::to_string(last_tick) + " of " +
                                            std::to_string(meta.n_ticks));
   if (event_bytes < file_bytes)
-    problems.push_back(std::to_string(file_bytes - event_bytes) + " bytes of the log are not whole events (cut or damaged)");
+    problems.push_back(std::to_string(file_bytes - event_bytes) +
+                       " bytes of the log are not whole events (cut or damaged)");
 
   // What the launcher said (summary.json), when it is there.
   std::string status;
@@ -204,12 +207,14 @@ std::string humanRunInfo(const nlohmann::json& j) {
   };
   const auto& sc = j["scenario"];
   row("run:", j["run_dir"].get<std::string>());
-  row("status:", j["status"].get<std::string>() + (j.contains("reason") ? " (" + j["reason"].get<std::string>() + ")" : ""));
+  row("status:",
+      j["status"].get<std::string>() + (j.contains("reason") ? " (" + j["reason"].get<std::string>() + ")" : ""));
   for (const auto& p : j["problems"]) row("", "! " + p.get<std::string>());
   row("vehicle:", j["vehicle"].get<std::string>());
   row(j["variant_key"].get<std::string>() + ":", j["case"].get<std::string>());
-  row("scenario:", sc["name"].get<std::string>() + (sc.contains("file") ? " (" + sc["file"].get<std::string>() + ")" : "") +
-                       ", hash " + std::to_string(sc["hash"].get<int64_t>()));
+  row("scenario:", sc["name"].get<std::string>() +
+                       (sc.contains("file") ? " (" + sc["file"].get<std::string>() + ")" : "") + ", hash " +
+                       std::to_string(sc["hash"].get<int64_t>()));
   row("seed:", std::to_string(j["seed"].get<int64_t>()));
   row("run id:", std::to_string(j["run_id"].get<int64_t>()));
   std::snprintf(line, sizeof(line), "%.3f s logged of %.3f s (tick %lld of %lld, step %g s)",
@@ -221,8 +226,8 @@ std::string humanRunInfo(const nlohmann::json& j) {
                   std::to_string(j["messages"].get<int64_t>()) + " messages");
   const auto& p = j["provenance"];
   row("build:", "aerocosim " + p["version"].get<std::string>() + ", revision " + p["revision"].get<std::string>() +
-                    (p["dirty"].get<bool>() ? " (dirty)" : "") + ", " + p["build_type"].get<std::string>() + ", built " +
-                    p["build_date"].get<std::string>());
+                    (p["dirty"].get<bool>() ? " (dirty)" : "") + ", " + p["build_type"].get<std::string>() +
+                    ", built " + p["build_date"].get<std::string>());
   row("host:", p["host"].get<std::string>() + ", started " + p["started_utc"].get<std::string>());
   row("command:", p["command_line"].get<std::string>());
   o << "channels:\n";

@@ -4,10 +4,10 @@
 /// analysing it: vehicle and variant, scenario, seed, run id, duration (expected and logged),
 /// status, channels with their types, message counts and rates, the log's size, provenance.
 
-#include <nlohmann/json.hpp>
-
 #include <stdexcept>
 #include <string>
+
+#include <nlohmann/json.hpp>
 
 #include "cosim/provenance.h"
 

@@ -1,14 +1,15 @@
 #include "tools/analysis/run_series.h"
 
-#include <lcm/lcm-cpp.hpp>
-
 #include <algorithm>
 #include <cmath>
 #include <deque>
 #include <limits>
 
+#include <lcm/lcm-cpp.hpp>
+
 #include "aerocosim/event_t.hpp"
 #include "aerocosim/plant_state_t.hpp"
+
 #include "cosim/bus.h"
 #include "cosim/channels.h"
 #include "tools/analysis/log_analysis.h"

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "aerocosim/run_meta_t.hpp"
+
 #include "cosim/log_tabulator.h"
 #include "cosim/scenario.h"
 
@@ -61,19 +62,19 @@ class IncompleteLog : public std::runtime_error {
 struct RunSeries {
   std::string run_dir;
   run_meta_t meta;
-  std::unique_ptr<Scenario> scenario;         ///< from RUN_META
-  std::unique_ptr<LogTabulator> tabulator;    ///< the vehicle's, over `scenario` (declared after it)
-  SeriesTable ticks;                          ///< one row per plant tick
-  std::size_t first_vehicle_column = 2;       ///< where the tabulator's columns start in `ticks` (after t, tick)
-  std::size_t vehicle_columns = 0;            ///< how many there are (the tools' own follow)
+  std::unique_ptr<Scenario> scenario;       ///< from RUN_META
+  std::unique_ptr<LogTabulator> tabulator;  ///< the vehicle's, over `scenario` (declared after it)
+  SeriesTable ticks;                        ///< one row per plant tick
+  std::size_t first_vehicle_column = 2;     ///< where the tabulator's columns start in `ticks` (after t, tick)
+  std::size_t vehicle_columns = 0;          ///< how many there are (the tools' own follow)
   /// The vehicle's part of row `r` of `ticks`, laid out as LogTabulator::fillRow wrote it.
   std::vector<double> vehicleRow(std::size_t r) const;
   struct Sensor {
     LogTabulator::SensorChannel channel;
-    SeriesTable table;                        ///< t, tick, then the channel's columns
+    SeriesTable table;  ///< t, tick, then the channel's columns
   };
   std::vector<Sensor> sensors;
-  std::vector<RunEvent> events;               ///< every EVENT_* message, in log order
+  std::vector<RunEvent> events;  ///< every EVENT_* message, in log order
   int64_t last_tick = -1;
   bool complete() const { return last_tick >= meta.n_ticks; }
   /// "DIR ends at tick K of N (...)" for an incomplete run.

@@ -4,8 +4,6 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include <nlohmann/json.hpp>
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -17,11 +15,14 @@
 #include <sstream>
 #include <stdexcept>
 
+#include <nlohmann/json.hpp>
+
 #include "aerocosim/actuator_cmd_t.hpp"
+
 #include "controller/controller_component.h"
 #include "cosim/channels.h"
-#include "cosim/run_identity.h"
 #include "cosim/direct_transport.h"
+#include "cosim/run_identity.h"
 #include "integrators/ode_integrator.h"
 #include "sensors/sensor_component.h"
 #include "tools/run/launcher.h"

@@ -5,16 +5,16 @@
 /// runs it once the command line is parsed. tools/cli/main.cpp only lists those functions, parses
 /// and runs the one given, with one mapping of what escapes a command to an exit code.
 
-#include <CLI/CLI.hpp>
-
 #include <functional>
 #include <string>
 #include <vector>
 
+#include <CLI/CLI.hpp>
+
 namespace aerocosim {
 
 struct Command {
-  CLI::App* app = nullptr;  ///< the subcommand (a leaf: what was typed last)
+  CLI::App* app = nullptr;   ///< the subcommand (a leaf: what was typed last)
   std::function<int()> run;  ///< returns the exit code
   /// The exit codes when run throws: std::invalid_argument (bad input), anything else (the
   /// input was good but the work failed; 2 where any failure means bad input, as for `diff`).

@@ -1,10 +1,10 @@
 /// @file
 /// aerocosim: the command line. Each command registers itself (tools/cli/command.h); this file
 /// lists them, parses, turns a refused command line into a hint, and runs the command given.
-#include <CLI/CLI.hpp>
-
 #include <algorithm>
 #include <iostream>
+
+#include <CLI/CLI.hpp>
 
 #include "cosim/provenance.h"
 #include "cosim/verbosity.h"
@@ -79,14 +79,15 @@ int main(int argc, char** argv) {
   app.add_flag("-v,--verbose", verbose, "say more on stderr, in every process of a run (twice: trace)");
   app.add_flag("-q", quiet, "only errors and warnings on stderr, in every process of a run");
   app.fallthrough();
-  app.set_version_flag("--version", "aerocosim " + versionLine(), "print the version, git revision and build, then exit");
+  app.set_version_flag("--version", "aerocosim " + versionLine(),
+                       "print the version, git revision and build, then exit");
 
   Commands commands;
   registerRunCommands(app, commands, argc, argv);
   registerAnalysisCommands(app, commands);
   registerReportCommand(app, commands);
   registerSweepCommands(app, commands);
-  registerVehicleCommands(app, commands);
+  registerVehicleHookCommands(app, commands);
   registerBenchCommand(app, commands);
   registerLiveCommands(app, commands);
 

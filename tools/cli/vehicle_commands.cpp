@@ -5,8 +5,8 @@
 
 namespace aerocosim {
 
-void registerVehicleCommands(CLI::App& app, Commands& commands) {
-  auto* plan = app.add_subcommand("plan", "optimal trajectories of a vehicle (e.g. the PVTOL's throw)");
+void registerVehicleHookCommands(CLI::App& app, Commands& commands) {
+  auto* plan = app.add_subcommand("plan", "optimal trajectories of a vehicle (each vehicle's planners)");
   plan->require_subcommand(1);
   auto* model = app.add_subcommand("model", "probe a vehicle's model: `aerocosim model TYPE --help` lists its probes");
   model->require_subcommand(1);

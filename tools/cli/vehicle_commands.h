@@ -7,6 +7,6 @@
 
 namespace aerocosim {
 
-void registerVehicleCommands(CLI::App& app, Commands& commands);
+void registerVehicleHookCommands(CLI::App& app, Commands& commands);
 
 }  // namespace aerocosim

@@ -21,7 +21,8 @@ int execJava(const std::vector<std::string>& classpath, const std::string& main_
   for (auto& s : all) argv.push_back(s.data());
   argv.push_back(nullptr);
   execvp("java", argv.data());
-  std::cerr << command << ": cannot start java: " << std::strerror(errno) << " (install default-jre-headless)" << std::endl;
+  std::cerr << command << ": cannot start java: " << std::strerror(errno) << " (install default-jre-headless)"
+            << std::endl;
   return 1;
 }
 

@@ -24,22 +24,27 @@ void registerSpy(CLI::App& app, Commands& commands) {
 
 void registerReplay(CLI::App& app, Commands& commands) {
   auto o = std::make_shared<ReplayOptions>();
-  auto* cmd = app.add_subcommand("replay", "publish a run's log back onto the bus, with its timing (for lcm-spy, "
-                                           "or to drive a component from logged data)");
+  auto* cmd = app.add_subcommand("replay",
+                                 "publish a run's log back onto the bus, with its timing (for lcm-spy, "
+                                 "or to drive a component from logged data)");
   cmd->add_option("dir", o->run_dir, "run directory (or a .lcm file)")->required();
-  cmd->add_option("--speed", o->speed, "times the run's simulated pace (the log's time stamps); 0: as fast "
-                                       "as possible")
+  cmd->add_option("--speed", o->speed,
+                  "times the run's simulated pace (the log's time stamps); 0: as fast "
+                  "as possible")
       ->check(finiteNonNegative())
       ->capture_default_str();
-  cmd->add_option("--channels", o->channels, "only channels whose whole name matches this regular expression, "
-                                             "e.g. 'PLANT_STATE|SENSOR_.*'");
-  cmd->add_option("--lcm-url", o->lcm_url, std::string("LCM URL to publish on (default ") + kDefaultLcmUrl +
-                                               ": this host only)");
-  cmd->add_flag("--allow-routed", o->allow_routed, "accept a udpm ttl above 1 (routers may forward the replay "
-                                                   "beyond this link)");
-  cmd->footer("Never off the host by default: memq:// is refused (no other process would hear it), udpm ttl=1\n"
-              "reaches this link's hosts (said once), ttl>1 needs --allow-routed, tcpq only to loopback.\n"
-              "Exit 0: replayed; 1: the log could not be read or no channel matched; 2: bad input; 130/143: stopped.");
+  cmd->add_option("--channels", o->channels,
+                  "only channels whose whole name matches this regular expression, "
+                  "e.g. 'PLANT_STATE|SENSOR_.*'");
+  cmd->add_option("--lcm-url", o->lcm_url,
+                  std::string("LCM URL to publish on (default ") + kDefaultLcmUrl + ": this host only)");
+  cmd->add_flag("--allow-routed", o->allow_routed,
+                "accept a udpm ttl above 1 (routers may forward the replay "
+                "beyond this link)");
+  cmd->footer(
+      "Never off the host by default: memq:// is refused (no other process would hear it), udpm ttl=1\n"
+      "reaches this link's hosts (said once), ttl>1 needs --allow-routed, tcpq only to loopback.\n"
+      "Exit 0: replayed; 1: the log could not be read or no channel matched; 2: bad input; 130/143: stopped.");
   commands.push_back({cmd, [o] { return replayCommand(*o); }});
 }
 
@@ -49,7 +54,8 @@ void registerLogplayerGui(CLI::App& app, Commands& commands) {
     bool paused = false, allow_routed = false;
   };
   auto o = std::make_shared<Options>();
-  auto* cmd = app.add_subcommand("logplayer-gui", "lcm-logplayer-gui on a run's log (Debian's wrapper dies on Java 17)");
+  auto* cmd =
+      app.add_subcommand("logplayer-gui", "lcm-logplayer-gui on a run's log (Debian's wrapper dies on Java 17)");
   cmd->add_option("dir", o->dir, "run directory (or a .lcm file)")->required();
   cmd->add_option("--lcm-url", o->url, std::string("LCM URL to play onto (default ") + kDefaultLcmUrl + ")");
   cmd->add_option("--channels", o->channels, "play only channels matching this regular expression");

@@ -41,15 +41,18 @@ bool isLoopbackHost(const std::string& host) {
 
 std::string replaySourceLog(const std::string& run_dir_or_log) {
   std::error_code ec;
-  const std::string path = std::filesystem::is_regular_file(run_dir_or_log, ec) ? run_dir_or_log : logPathOf(run_dir_or_log);
+  const std::string path =
+      std::filesystem::is_regular_file(run_dir_or_log, ec) ? run_dir_or_log : logPathOf(run_dir_or_log);
   return std::filesystem::is_regular_file(path, ec) ? path : "";
 }
 
 std::string replayUrlProblem(const std::string& url, bool allow_routed) {
   const auto sep = url.find("://");
-  if (sep == std::string::npos) return "'" + url + "' is no LCM URL (provider://network?options, e.g. " + kDefaultLcmUrl + ")";
+  if (sep == std::string::npos)
+    return "'" + url + "' is no LCM URL (provider://network?options, e.g. " + kDefaultLcmUrl + ")";
   const std::string provider = url.substr(0, sep);
-  const std::string network = url.substr(sep + 3, url.find('?') == std::string::npos ? std::string::npos : url.find('?') - sep - 3);
+  const std::string network =
+      url.substr(sep + 3, url.find('?') == std::string::npos ? std::string::npos : url.find('?') - sep - 3);
   if (provider == "memq") return "memq:// is one process's own bus: no other process would hear the replay; use udpm";
   if (provider == "file") return "";
   if (provider == "tcpq") {
@@ -57,14 +60,16 @@ std::string replayUrlProblem(const std::string& url, bool allow_routed) {
     if (host.empty() || isLoopbackHost(host)) return "";
     return "tcpq to " + host + " would send the log off this host; use a loopback address (127.0.0.1)";
   }
-  if (provider != "udpm") return "provider '" + provider + "' is not one replay knows to keep on this host (udpm, tcpq to loopback, file)";
+  if (provider != "udpm")
+    return "provider '" + provider + "' is not one replay knows to keep on this host (udpm, tcpq to loopback, file)";
   const std::string ttl_text = urlOption(url, "ttl");
   if (ttl_text.empty()) return "";  // liblcm's udpm default: ttl 0
   char* end = nullptr;
   const long ttl = std::strtol(ttl_text.c_str(), &end, 10);
   if (*end != '\0' || ttl < 0 || ttl > 255) return "ttl=" + ttl_text + " is no ttl (0..255)";
   if (ttl > 1 && !allow_routed)
-    return "ttl=" + ttl_text + " lets routers forward the replay beyond this link; use ttl=0 (this host) or ttl=1 "
+    return "ttl=" + ttl_text +
+           " lets routers forward the replay beyond this link; use ttl=0 (this host) or ttl=1 "
            "(this link), or pass --allow-routed if that is meant";
   return "";
 }
@@ -117,7 +122,8 @@ int replayCommand(const ReplayOptions& o) {
   try {
     (void)std::regex(o.channels.empty() ? std::string(".*") : o.channels);
   } catch (const std::regex_error& e) {
-    std::cerr << "aerocosim replay: --channels '" << o.channels << "' is no regular expression: " << e.what() << std::endl;
+    std::cerr << "aerocosim replay: --channels '" << o.channels << "' is no regular expression: " << e.what()
+              << std::endl;
     return 2;
   }
   const std::string path = replaySourceLog(o.run_dir);

@@ -6,19 +6,19 @@
 /// the host-local multicast (ttl=0), and a URL that could reach beyond this host's link is
 /// refused unless asked for.
 
-#include <lcm/lcm-cpp.hpp>
-
 #include <cstdint>
 #include <string>
+
+#include <lcm/lcm-cpp.hpp>
 
 namespace aerocosim {
 
 struct ReplayOptions {
-  std::string run_dir;       ///< a run directory (its log.lcm) or a .lcm file
-  double speed = 1.0;        ///< times the logged pace; 0: as fast as possible
-  std::string channels;      ///< regular expression a whole channel name must match; "" = all
-  std::string lcm_url;       ///< "" = cosim's host-local default (ttl=0)
-  bool allow_routed = false; ///< accept a udpm ttl above 1 (multicast that routers may forward)
+  std::string run_dir;        ///< a run directory (its log.lcm) or a .lcm file
+  double speed = 1.0;         ///< times the logged pace; 0: as fast as possible
+  std::string channels;       ///< regular expression a whole channel name must match; "" = all
+  std::string lcm_url;        ///< "" = cosim's host-local default (ttl=0)
+  bool allow_routed = false;  ///< accept a udpm ttl above 1 (multicast that routers may forward)
 };
 
 /// Why `url` may not carry a replay ("" when it may): memq:// (no other process would hear

@@ -1,7 +1,5 @@
 #include "tools/report/report.h"
 
-#include <nlohmann/json.hpp>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -13,11 +11,13 @@
 #include <set>
 #include <sstream>
 
-#include "tools/cli/cli_util.h"
+#include <nlohmann/json.hpp>
+
 #include "tools/analysis/log_analysis.h"
+#include "tools/analysis/run_series.h"
+#include "tools/cli/cli_util.h"
 #include "tools/report/report_plots.h"
 #include "tools/report/report_tables.h"
-#include "tools/analysis/run_series.h"
 
 namespace aerocosim {
 namespace {
@@ -41,8 +41,8 @@ struct ReportRun {
 
 struct ReportSweep {
   std::string dir;
-  std::vector<ReportRun> points;  ///< those whose log was kept
-  std::vector<std::vector<std::string>> csv;  ///< sweep.csv, cells
+  std::vector<ReportRun> points;                    ///< those whose log was kept
+  std::vector<std::vector<std::string>> csv;        ///< sweep.csv, cells
   std::vector<std::vector<std::string>> aggregate;  ///< aggregate.csv (per grid point over its seeds), if any
   /// A Monte-Carlo's points (by directory name): their grid point and its values ("ke=8"), from sweep.json.
   std::map<std::string, std::pair<int, std::string>> grid_point_of;
@@ -51,11 +51,16 @@ struct ReportSweep {
 std::string html(const std::string& s) {
   std::string o;
   for (char c : s) {
-    if (c == '<') o += "&lt;";
-    else if (c == '>') o += "&gt;";
-    else if (c == '&') o += "&amp;";
-    else if (c == '"') o += "&quot;";
-    else o += c;
+    if (c == '<')
+      o += "&lt;";
+    else if (c == '>')
+      o += "&gt;";
+    else if (c == '&')
+      o += "&amp;";
+    else if (c == '"')
+      o += "&quot;";
+    else
+      o += c;
   }
   return o;
 }
@@ -82,9 +87,12 @@ std::vector<std::vector<std::string>> readCsv(const std::string& path) {
     std::string cell;
     bool quoted = false;
     for (char c : line) {
-      if (c == '"') quoted = !quoted;
-      else if (c == ',' && !quoted) cells.push_back(cell), cell.clear();
-      else cell += c;
+      if (c == '"')
+        quoted = !quoted;
+      else if (c == ',' && !quoted)
+        cells.push_back(cell), cell.clear();
+      else
+        cell += c;
     }
     cells.push_back(cell);
     rows.push_back(cells);
@@ -164,8 +172,8 @@ std::vector<Curve> panelCurves(const std::vector<const ReportRun*>& runs, const 
       const bool one_run = runs.size() == 1, one_quantity = quantities.size() <= 1;
       const int color = one_run || !one_quantity ? quantityOf(c) + 1 : static_cast<int>(i) + 1;
       const int dash = isRef(c) ? 2 : (one_run || one_quantity ? 1 : run_dashes[i % 4]);
-      curves.push_back({runs[i]->data_file, columnOf(runs[i]->series, c), one_run ? c : runs[i]->label + ": " + c,
-                        color, dash});
+      curves.push_back(
+          {runs[i]->data_file, columnOf(runs[i]->series, c), one_run ? c : runs[i]->label + ": " + c, color, dash});
     }
   return curves;
 }
@@ -175,7 +183,8 @@ void inputFigures(const std::vector<const ReportRun*>& runs, GnuplotScript& gp, 
   const run_meta_t& meta = runs[0]->series.meta;
   for (const auto& named : meta.input_names) {
     const std::string name = withoutUnit(named);
-    const std::string unit = named.size() > name.size() ? named.substr(name.size() + 1, named.size() - name.size() - 2) : "-";
+    const std::string unit =
+        named.size() > name.size() ? named.substr(name.size() + 1, named.size() - name.size() - 2) : "-";
     std::vector<Curve> curves;
     double lo = std::numeric_limits<double>::infinity(), hi = -lo;
     std::string saturated;
@@ -200,8 +209,10 @@ void inputFigures(const std::vector<const ReportRun*>& runs, GnuplotScript& gp, 
     for (const auto& L : runs[0]->series.tabulator->inputLimits()) {
       if (L.input != name) continue;
       for (double v : {L.lo, L.hi}) {
-        if (v >= lo - 1.5 * span && v <= hi + 1.5 * span) lines.push_back(v);
-        else off_scale += (off_scale.empty() ? "" : ", ") + number(v, 4);
+        if (v >= lo - 1.5 * span && v <= hi + 1.5 * span)
+          lines.push_back(v);
+        else
+          off_scale += (off_scale.empty() ? "" : ", ") + number(v, 4);
       }
     }
     const std::string title = "input " + name + " as applied (dots: the limits cut the command)";
@@ -244,22 +255,23 @@ void sketchFigure(const ReportRun& run, const std::string& out_dir, int index, G
     const auto segs = s.tabulator->sketch(s.vehicleRow(r).data());
     if (segs.empty()) continue;
     const auto arm = std::find_if(segs.begin(), segs.end(), [](const auto& g) { return g.part == 1; });
-    if (arm != segs.end()) path << arm->x1 << "\t" << arm->y1 << "\n";
-    else path << segs[0].x0 << "\t" << segs[0].y0 << "\n";
+    if (arm != segs.end())
+      path << arm->x1 << "\t" << arm->y1 << "\n";
+    else
+      path << segs[0].x0 << "\t" << segs[0].y0 << "\n";
   }
   if (!any) return;
   const auto plane = s.tabulator->sketchPlane();
   const std::string title = "stroboscopic sketch, " + run.label + ": " + std::to_string(kSnapshots) +
                             " snapshots over " + number(t.back(), 3) + " s, coloured by time";
   figs.push_back({"sketch", gp.sketch(title, seg_file, path_file, plane.x_label, plane.y_label, plane.flip_y), title,
-                  "The vehicle at each snapshot as its package draws it (PVTOL: body, offset to the joint and link; "
-                  "omni MAV: arms to the propellers and their thrust axes), over the path of its end point (grey)."});
+                  "The vehicle at each snapshot as its package draws it, over the path of its end point (grey)."});
 }
 
 /// Min-max bands across a group of a sweep's points, with their mean, for the output and error
 /// panels; `what` says which points ("7 points", "grid point 2 (ke=8), 8 seeds").
-void bandFigures(const ReportSweep& sw, const std::vector<const ReportRun*>& points, const std::string& what,
-                 int index, const std::string& out_dir, GnuplotScript& gp, std::vector<Figure>& figs) {
+void bandFigures(const ReportSweep& sw, const std::vector<const ReportRun*>& points, const std::string& what, int index,
+                 const std::string& out_dir, GnuplotScript& gp, std::vector<Figure>& figs) {
   if (points.empty()) return;
   std::size_t rows = points[0]->series.ticks.rows();
   for (const auto* p : points) rows = std::min(rows, p->series.ticks.rows());
@@ -286,8 +298,10 @@ void bandFigures(const ReportSweep& sw, const std::vector<const ReportRun*>& poi
           if (std::isnan(v)) continue;
           lo = std::min(lo, v), hi = std::max(hi, v), sum += v, ++n;
         }
-        if (n == 0) out << "\tNaN\tNaN\tNaN";
-        else out << "\t" << lo << "\t" << hi << "\t" << sum / n;
+        if (n == 0)
+          out << "\tNaN\tNaN\tNaN";
+        else
+          out << "\t" << lo << "\t" << hi << "\t" << sum / n;
       }
       out << "\n";
     }
@@ -298,8 +312,7 @@ void bandFigures(const ReportSweep& sw, const std::vector<const ReportRun*>& poi
       bands.push_back({file, base, base + 1, cols[k] + " min-max", color});
       curves.push_back({file, base + 2, cols[k] + " mean", color});
     }
-    const std::string title =
-        baseName(sw.dir) + ", " + what + ", min-max band and mean: " + panel.title;
+    const std::string title = baseName(sw.dir) + ", " + what + ", min-max band and mean: " + panel.title;
     figs.push_back({"sweep" + std::to_string(index), gp.timePlot(title, "[" + panel.unit + "]", curves, bands), title});
   }
 }
@@ -333,13 +346,15 @@ void writeHtml(std::ostream& o, const std::string& title, const std::vector<Repo
        "table{border-collapse:collapse;margin:0.5em 0 1em;font-size:0.85em}"
        "th,td{border:1px solid #bbb;padding:2px 6px;text-align:right}th{background:#eee}"
        "td.l,th.l{text-align:left}.warn{color:#b00;font-weight:bold}.ok{color:#070}"
-       "img{display:block;margin:0.4em 0 0;max-width:100%}.cap{margin:0 0 1em;font-size:0.8em;color:#555}.broken{color:#b00}h2{border-bottom:1px solid #ccc}</style>\n"
+       "img{display:block;margin:0.4em 0 0;max-width:100%}.cap{margin:0 0 "
+       "1em;font-size:0.8em;color:#555}.broken{color:#b00}h2{border-bottom:1px solid #ccc}</style>\n"
     // After load, mark every image that did not decode (the report's test reads these marks).
     << "<script>window.addEventListener('load',function(){var n=0,im=document.images;"
        "for(var i=0;i<im.length;++i)if(!im[i].complete||im[i].naturalWidth===0){++n;"
        "im[i].insertAdjacentHTML('afterend','<p class=\"broken\">image missing: '+im[i].getAttribute('src')+'</p>');}"
        "document.body.setAttribute('data-images',im.length);document.body.setAttribute('data-broken-images',n);});"
-       "</script>\n</head><body>\n<h1>" << html(title) << "</h1>\n";
+       "</script>\n</head><body>\n<h1>"
+    << html(title) << "</h1>\n";
   // The runs.
   o << "<h2>Runs</h2>\n<table><tr><th class=l>run</th><th class=l>directory</th><th class=l>vehicle</th>"
        "<th class=l>case</th><th>seed [-]</th><th>duration [s]</th><th class=l>status</th><th class=l>revision</th>"
@@ -365,7 +380,8 @@ void writeHtml(std::ostream& o, const std::string& title, const std::vector<Repo
       units[name] = n.size() > name.size() ? n.substr(name.size() + 1, n.size() - name.size() - 2) : "-";
     }
     o << "<h2>Metrics</h2>\n<p>From <code>aerocosim analyze</code>; differences and ratios against the first run, "
-         "<b>" << html(runs[0].label) << "</b>. Each row's unit is in its name.</p>\n<table><tr><th class=l>metric [unit]</th>";
+         "<b>"
+      << html(runs[0].label) << "</b>. Each row's unit is in its name.</p>\n<table><tr><th class=l>metric [unit]</th>";
     for (const auto& r : runs) o << "<th>" << html(r.label) << " [unit]</th>";
     for (std::size_t i = 1; i < runs.size(); ++i)
       o << "<th>" << html(runs[i].label) << " &minus; " << html(runs[0].label) << " [unit]</th><th>"
@@ -404,8 +420,8 @@ void writeHtml(std::ostream& o, const std::string& title, const std::vector<Repo
     for (const auto& a : rows)
       o << "<tr><td class=l>" << html(r.label) << "</td><td class=l>" << html(a.mode) << "</td><td>"
         << number(a.mode_hz) << "</td><td class=l>" << html(a.sampler) << "</td><td>" << number(a.rate_hz)
-        << "</td><td>" << number(a.nyquist_hz) << "</td><td>" << number(a.alias_hz) << "</td><td>"
-        << number(a.delay_s) << "</td><td>" << number(a.phase_lag_deg, 3) << "</td><td class=l>"
+        << "</td><td>" << number(a.nyquist_hz) << "</td><td>" << number(a.alias_hz) << "</td><td>" << number(a.delay_s)
+        << "</td><td>" << number(a.phase_lag_deg, 3) << "</td><td class=l>"
         << (a.verdict == "resolved" ? "<span class=ok>" : "<span class=warn>") << html(a.verdict)
         << "</span></td></tr>\n";
   }
@@ -420,10 +436,11 @@ void writeHtml(std::ostream& o, const std::string& title, const std::vector<Repo
   }
   // The figures, by section.
   const std::vector<std::pair<std::string, std::string>> sections = {
-      {"outputs", "Flat outputs and references"}, {"errors", "Tracking errors"},
+      {"outputs", "Flat outputs and references"},  {"errors", "Tracking errors"},
       {"inputs", "Inputs, limits and saturation"}, {"rates", "Angular velocities (link vs motor)"},
-      {"spring", "Spring deflection and energy"}, {"energy", "Energy"}, {"tilt", "Propeller tilt and thrust"},
-      {"joints", "Joints"}, {"sketch", "Stroboscopic sketches"}};
+      {"spring", "Spring deflection and energy"},  {"energy", "Energy"},
+      {"tilt", "Propeller tilt and thrust"},       {"joints", "Joints"},
+      {"sketch", "Stroboscopic sketches"}};
   std::set<std::string> shown;
   auto section = [&](const std::string& key, const std::string& heading) {
     bool head = false;
@@ -500,8 +517,10 @@ int reportCommand(const ReportOptions& o) {
   // What each input is: a run (log.lcm) or a sweep (sweep.csv).
   std::vector<std::string> run_dirs, sweep_dirs;
   for (const auto& in : o.inputs) {
-    if (fs::exists(in + "/sweep.csv")) sweep_dirs.push_back(in);
-    else if (fs::exists(in + "/log.lcm")) run_dirs.push_back(in);
+    if (fs::exists(in + "/sweep.csv"))
+      sweep_dirs.push_back(in);
+    else if (fs::exists(in + "/log.lcm"))
+      run_dirs.push_back(in);
     else {
       std::cerr << "aerocosim report: " << in << " is neither a run directory (no log.lcm) nor a sweep directory "
                 << "(no sweep.csv)" << std::endl;
@@ -596,7 +615,8 @@ int reportCommand(const ReportOptions& o) {
       }
       inputFigures(shown, gp, figs, marks);
       energyFigure(shown, gp, figs, marks);
-      for (std::size_t i = 0; i < runs.size() && i < 4; ++i) sketchFigure(runs[i], o.out_dir, static_cast<int>(i), gp, figs);
+      for (std::size_t i = 0; i < runs.size() && i < 4; ++i)
+        sketchFigure(runs[i], o.out_dir, static_cast<int>(i), gp, figs);
     }
     for (std::size_t g = 0; g < sweeps.size(); ++g) sweepFigures(sweeps[g], static_cast<int>(g), o.out_dir, gp, figs);
     gp.render();
@@ -611,7 +631,8 @@ int reportCommand(const ReportOptions& o) {
   int code = 0;
   for (const auto* r : all)
     if (!r->series.complete()) {
-      std::cerr << "aerocosim report: " << r->series.incompleteness() << "; the report shows what was logged" << std::endl;
+      std::cerr << "aerocosim report: " << r->series.incompleteness() << "; the report shows what was logged"
+                << std::endl;
       code = 1;
     }
   return code;

@@ -11,11 +11,13 @@ void registerReportCommand(CLI::App& app, Commands& commands) {
   auto* cmd = app.add_subcommand(
       "report", "an HTML page comparing runs (and sweeps): figures by gnuplot, metrics side by side, aliasing");
   cmd->add_option("runs", o->inputs, "run directories and sweep directories (of one vehicle)")->required();
-  cmd->add_option("--out", o->out_dir, "directory to write index.html, plots/ and data/ into (new or empty)")->required();
+  cmd->add_option("--out", o->out_dir, "directory to write index.html, plots/ and data/ into (new or empty)")
+      ->required();
   cmd->add_option("--title", o->title, "the page's title (default: the runs' names)");
-  cmd->footer("Open DIR/index.html in a browser; nothing is fetched from the network (docs/report.md).\n"
-              "Exit 0: written; 1: a log is unreadable or incomplete (the report shows what was logged),\n"
-              "or gnuplot is missing or failed; 2: bad input (nothing written).");
+  cmd->footer(
+      "Open DIR/index.html in a browser; nothing is fetched from the network (docs/report.md).\n"
+      "Exit 0: written; 1: a log is unreadable or incomplete (the report shows what was logged),\n"
+      "or gnuplot is missing or failed; 2: bad input (nothing written).");
   commands.push_back({cmd, [o] { return reportCommand(*o); }});
 }
 

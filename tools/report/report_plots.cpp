@@ -68,7 +68,8 @@ std::string GnuplotScript::timePlot(const std::string& title, const std::string&
   const std::string png = nextPng();
   std::ostringstream o;
   o << "\nset output " << quoted(png) << "\nset title " << quoted(title) << "\nset xlabel 't [s]'\nset ylabel "
-    << quoted(y_label) << "\nset size noratio\nset yrange [*:*] noreverse\nset xrange [*:*]\nunset colorbox\n"
+    << quoted(y_label)
+    << "\nset size noratio\nset yrange [*:*] noreverse\nset xrange [*:*]\nunset colorbox\n"
     // The same plot area in every time figure (the key beside it varies in width), so they line up.
     << "set lmargin at screen 0.08\nset rmargin at screen 0.70\n";
   o << "unset arrow\nunset label\n";
@@ -83,8 +84,8 @@ std::string GnuplotScript::timePlot(const std::string& title, const std::string&
   std::vector<std::string> items;
   for (const auto& b : bands)
     items.push_back(quoted(b.file) + " using 1:" + std::to_string(b.lo_column) + ":" + std::to_string(b.hi_column) +
-                    " with filledcurves fs transparent solid 0.25 noborder lc " + std::to_string(b.color) +
-                    " title " + quoted(b.title));
+                    " with filledcurves fs transparent solid 0.25 noborder lc " + std::to_string(b.color) + " title " +
+                    quoted(b.title));
   for (const auto& c : curves) {
     const std::string y = "$" + std::to_string(c.y_column);
     const std::string expr = c.where_column > 0
@@ -105,13 +106,14 @@ std::string GnuplotScript::timePlot(const std::string& title, const std::string&
 }
 
 std::string GnuplotScript::sketch(const std::string& title, const std::string& segments_file,
-                                  const std::string& path_file, const std::string& x_label,
-                                  const std::string& y_label, bool flip_y) {
+                                  const std::string& path_file, const std::string& x_label, const std::string& y_label,
+                                  bool flip_y) {
   const std::string png = nextPng();
   std::ostringstream o;
   o << "\nset output " << quoted(png) << "\nset terminal pngcairo size 1000,440 font 'sans,9' noenhanced\n"
     << "set title " << quoted(title) << "\nset xlabel " << quoted(x_label) << "\nset ylabel " << quoted(y_label)
-    << "\nunset arrow\nunset label\nunset lmargin\nunset rmargin\nset size ratio -1\nset xrange [*:*]\nset yrange [*:*] "
+    << "\nunset arrow\nunset label\nunset lmargin\nunset rmargin\nset size ratio -1\nset xrange [*:*]\nset yrange "
+       "[*:*] "
     << (flip_y ? "reverse" : "noreverse") << "\nset colorbox\nset cblabel 't [s]'\nset palette rgb 33,13,10\n";
   o << "plot " << quoted(path_file) << " using 1:2 with lines lc rgb '#aaaaaa' dt 1 title 'end point path', \\\n     "
     << quoted(segments_file) << " using 1:2:3:4:5 with vectors nohead lw 1.8 lc palette title 'snapshots'\n";

@@ -14,8 +14,8 @@ struct Curve {
   std::string file;  ///< relative to the report directory
   int y_column;
   std::string title;
-  int color;         ///< gnuplot line colour index (1...)
-  int dash = 1;      ///< dash type (1 solid)
+  int color;            ///< gnuplot line colour index (1...)
+  int dash = 1;         ///< dash type (1 solid)
   bool points = false;  ///< small points instead of a line (saturation marks)
   /// Drawn only where this column (1-based, 0: always) is > 0.5 (where an input saturated).
   int where_column = 0;

@@ -103,8 +103,8 @@ std::vector<AliasingRow> aliasingCheck(const RunSeries& run) {
     const double lag = 360.0 * mode.frequency_hz * delay;
     std::string v = verdict(mode.frequency_hz, rate / 2);
     if (v == "resolved" && lag > 30.0) v = "delay lags it by more than 30 deg";
-    out.push_back({mode.name, mode.frequency_hz, "controller", rate, rate / 2, folded(mode.frequency_hz, rate), delay,
-                   lag, v});
+    out.push_back(
+        {mode.name, mode.frequency_hz, "controller", rate, rate / 2, folded(mode.frequency_hz, rate), delay, lag, v});
   }
   return out;
 }

@@ -4,11 +4,11 @@
 /// differences and ratios to the first run, and the aliasing check (each vibration mode of the
 /// vehicle against each sensor's Nyquist frequency, the controller's and its delay).
 
-#include <nlohmann/json.hpp>
-
 #include <map>
 #include <string>
 #include <vector>
+
+#include <nlohmann/json.hpp>
 
 #include "tools/analysis/run_series.h"
 
@@ -27,14 +27,14 @@ std::vector<MetricRow> sideBySide(const std::vector<nlohmann::json>& metrics,
                                   const std::map<std::string, std::string>& input_units);
 
 struct AliasingRow {
-  std::string mode;          ///< e.g. "elastic joint"
+  std::string mode;  ///< e.g. "elastic joint"
   double mode_hz;
-  std::string sampler;       ///< a sensor channel, or "controller"
+  std::string sampler;  ///< a sensor channel, or "controller"
   double rate_hz, nyquist_hz;
-  double alias_hz;           ///< where the mode appears in the samples (= mode_hz when resolved)
-  double delay_s;            ///< the controller's delay (NaN for a sensor)
-  double phase_lag_deg;      ///< of that delay at the mode (NaN for a sensor)
-  std::string verdict;       ///< "resolved", "near Nyquist", "ALIASED", "delay costs ... "
+  double alias_hz;       ///< where the mode appears in the samples (= mode_hz when resolved)
+  double delay_s;        ///< the controller's delay (NaN for a sensor)
+  double phase_lag_deg;  ///< of that delay at the mode (NaN for a sensor)
+  std::string verdict;   ///< "resolved", "near Nyquist", "ALIASED", "delay costs ... "
 };
 
 /// Every mode of the run's vehicle (LogTabulator::modes) against each sensor channel and the

@@ -1,6 +1,5 @@
 #include "tools/run/launcher.h"
 
-#include <lcm/lcm-cpp.hpp>
 #include <fcntl.h>
 #include <signal.h>
 #include <sys/prctl.h>
@@ -20,6 +19,8 @@
 #include <map>
 #include <thread>
 
+#include <lcm/lcm-cpp.hpp>
+
 #include "controller/controller_component.h"
 #include "cosim/process_loop.h"
 #include "cosim/process_main.h"
@@ -32,9 +33,9 @@
 #include "logger/logger_component.h"
 #include "plant/plant_component.h"
 #include "sensors/sensor_component.h"
-#include "tools/cli/cli_util.h"  // shortestNumber
 #include "tools/analysis/log_analysis.h"
 #include "tools/analysis/run_info.h"
+#include "tools/cli/cli_util.h"  // shortestNumber
 
 namespace aerocosim {
 namespace {
@@ -246,9 +247,9 @@ nlohmann::json processUsage(const struct rusage& ru) {
 
 /// Runs the component processes until they end; returns each one's processUsage by name.
 nlohmann::json runMultiProcess(const std::string& scenario_file, const std::string& dir, const std::string& url,
-                     bool progress, double pace, double hang_after_s, RunMode mode, const std::string& controller_cmd,
-                     int rt_priority,
-                     const std::vector<std::string>& components) {
+                               bool progress, double pace, double hang_after_s, RunMode mode,
+                               const std::string& controller_cmd, int rt_priority,
+                               const std::vector<std::string>& components) {
   const std::string bin = executableDir();
   const std::vector<std::string> common = {"--scenario", scenario_file, "--lcm-url", url};
   auto with = [&](std::vector<std::string> extra) {
@@ -310,7 +311,8 @@ nlohmann::json runMultiProcess(const std::string& scenario_file, const std::stri
     if (mode.realtime()) args.insert(args.end(), {"--realtime", shortestNumber(mode.realtime_speed)});
     // The plant's clock above the sensor and controller; the logger (disk) under the default scheduler.
     if (rt_priority > 0 && sp.name != "logger")
-      args.insert(args.end(), {"--rt-priority", std::to_string(sp.name == "plant" ? rt_priority : std::max(1, rt_priority - 1))});
+      args.insert(args.end(),
+                  {"--rt-priority", std::to_string(sp.name == "plant" ? rt_priority : std::max(1, rt_priority - 1))});
     args.insert(args.end(), {"--heartbeat-fd", std::to_string(c.heartbeat.fd)});
     const auto verbosity = verbosityFlags();  // every process says as much as aerocosim was told to
     args.insert(args.end(), verbosity.begin(), verbosity.end());
@@ -496,9 +498,10 @@ void checkComponents(const RunOptions& o) {
   if (!o.components.empty() && o.inprocess)
     throw RunError("--components splits a multi-process run over hosts; it does not go with --inprocess", 2);
   if (!o.components.empty() && o.components.size() < kComponents.size() && o.run_id == 0)
-    throw RunError("--components " + o.components.front() + ",...: every host of a split run needs the same --run-id N "
-                   "(any integer > 0, e.g. $(date +%s%N)), or the components would drop each other's messages as "
-                   "another run's",
+    throw RunError("--components " + o.components.front() +
+                       ",...: every host of a split run needs the same --run-id N "
+                       "(any integer > 0, e.g. $(date +%s%N)), or the components would drop each other's messages as "
+                       "another run's",
                    2);
   if (o.run_id != 0 && o.components.empty())
     throw RunError("--run-id is for a run split over hosts (--components); a whole run gets a fresh id", 2);
@@ -540,7 +543,7 @@ int writePartSummary(const RunOptions& o, const std::string& dir, const std::str
 int runCommand(const RunOptions& o) {
   installStopSignalHandlers();
   recordLaunchCommandLine(o.argv);  // RUN_META and summary.json say how the run was launched
-  std::string dir;  // set once the run directory exists
+  std::string dir;                  // set once the run directory exists
   const std::string mode = o.inprocess ? "inprocess" : "multiprocess";
   const std::string clock = o.realtime ? "realtime" : "lockstep";
   const RunMode run_mode{o.realtime ? o.speed : 0.0};
@@ -549,7 +552,8 @@ int runCommand(const RunOptions& o) {
     if (o.realtime && !(std::isfinite(o.speed) && o.speed > 0.0))
       throw RunError("--speed must be a finite number > 0 (sim seconds per wall second)", 2);
     if (!o.controller_cmd.empty() && o.inprocess)
-      throw RunError("--controller-cmd starts a process of its own: it needs a multi-process run (drop --inprocess)", 2);
+      throw RunError("--controller-cmd starts a process of its own: it needs a multi-process run (drop --inprocess)",
+                     2);
     checkComponents(o);
     if (!o.inprocess) checkTransport(o.lcm_url.empty() ? kDefaultLcmUrl : o.lcm_url);
     if (o.netns) return runInNetworkNamespace(o);

@@ -15,24 +15,24 @@ namespace aerocosim {
 
 struct RunOptions {
   std::string scenario_path;
-  std::string out_dir;             ///< default runs/<name>-seed<seed>
-  std::string lcm_url;             ///< default: host-local multicast (multi-process)
-  std::vector<Override> overrides; ///< --set KEY=VALUE and --seed, applied in order
+  std::string out_dir;              ///< default runs/<name>-seed<seed>
+  std::string lcm_url;              ///< default: host-local multicast (multi-process)
+  std::vector<Override> overrides;  ///< --set KEY=VALUE and --seed, applied in order
   bool inprocess = false;
-  bool netns = false;              ///< run inside a private network namespace (root)
-  bool progress = true;            ///< on a terminal only
-  double pace = 0.0;               ///< at most this many times real time (0: as fast as possible)
-  bool realtime = false;           ///< real time (docs/realtime.md): the plant paced, the others free
-  double speed = 1.0;              ///< real time: sim seconds per wall second
-  int rt_priority = 0;             ///< real time: SCHED_FIFO priority of every process of ours (0: none)
+  bool netns = false;     ///< run inside a private network namespace (root)
+  bool progress = true;   ///< on a terminal only
+  double pace = 0.0;      ///< at most this many times real time (0: as fast as possible)
+  bool realtime = false;  ///< real time (docs/realtime.md): the plant paced, the others free
+  double speed = 1.0;     ///< real time: sim seconds per wall second
+  int rt_priority = 0;    ///< real time: SCHED_FIFO priority of every process of ours (0: none)
   /// Multi-process: this shell command takes the controller's place (docs/messages.md); it is
   /// told the bus and the run by AEROCOSIM_* environment variables.
   std::string controller_cmd;
-  std::vector<std::string> argv;   ///< the original command line (for --netns re-exec)
+  std::vector<std::string> argv;  ///< the original command line (for --netns re-exec)
   /// Multi-host (docs/multi_host.md): only these of plant, sensor, controller, logger start
   /// here (empty: all); the rest run elsewhere on the same LCM URL, with the same run id.
   std::vector<std::string> components;
-  int64_t run_id = 0;              ///< --run-id: the id every host of a split run uses (0: a fresh one)
+  int64_t run_id = 0;  ///< --run-id: the id every host of a split run uses (0: a fresh one)
 };
 
 /// Returns the process exit code: 0 success, 1 a run failure, 2 bad input.

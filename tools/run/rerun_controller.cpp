@@ -1,7 +1,5 @@
 #include "tools/run/rerun_controller.h"
 
-#include <lcm/lcm-cpp.hpp>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -11,9 +9,12 @@
 #include <set>
 #include <sstream>
 
+#include <lcm/lcm-cpp.hpp>
+
 #include "aerocosim/actuator_cmd_t.hpp"
 #include "aerocosim/done_t.hpp"
 #include "aerocosim/run_meta_t.hpp"
+
 #include "controller/controller_component.h"
 #include "cosim/bus.h"
 #include "cosim/channels.h"
@@ -93,7 +94,8 @@ RerunComparison rerunController(const std::string& run_dir, const std::vector<Ov
     if (e.channel == channels::kRunMeta) have_meta = meta.decode(ev->data, 0, ev->datalen) >= 0;
     if (e.channel == done_channel) {
       done_t d;
-      if (d.decode(ev->data, 0, ev->datalen) < 0) throw std::invalid_argument(log_path + ": a " + done_channel + " that does not decode");
+      if (d.decode(ev->data, 0, ev->datalen) < 0)
+        throw std::invalid_argument(log_path + ": a " + done_channel + " that does not decode");
       controller_channels.insert(d.channel.begin(), d.channel.end());
     }
     events.push_back(std::move(e));
@@ -107,12 +109,14 @@ RerunComparison rerunController(const std::string& run_dir, const std::vector<Ov
     throw std::invalid_argument(e.what());
   }
   if (runIdOf(scenario) != meta.header.run_id)
-    throw std::invalid_argument(scenario_path + ": its run id " + std::to_string(runIdOf(scenario)) + " is not the log's (" +
-                                std::to_string(meta.header.run_id) + "): the scenario of another launch");
+    throw std::invalid_argument(scenario_path + ": its run id " + std::to_string(runIdOf(scenario)) +
+                                " is not the log's (" + std::to_string(meta.header.run_id) +
+                                "): the scenario of another launch");
 
   // Fed in tick order (a multi-process log can hold a sensor's message after the next TICK);
   // within a tick, as logged.
-  std::stable_sort(events.begin(), events.end(), [](const LoggedEvent& a, const LoggedEvent& b) { return a.tick < b.tick; });
+  std::stable_sort(events.begin(), events.end(),
+                   [](const LoggedEvent& a, const LoggedEvent& b) { return a.tick < b.tick; });
 
   lcm::LCM bus("memq://");
   if (!bus.good()) throw std::runtime_error("cannot open LCM memq://");
@@ -143,7 +147,8 @@ RerunComparison rerunController(const std::string& run_dir, const std::vector<Ov
     try {
       drain();
     } catch (const std::exception& ex) {
-      throw std::runtime_error(std::string("the rerun controller stopped at tick ") + std::to_string(e.tick) + ": " + ex.what());
+      throw std::runtime_error(std::string("the rerun controller stopped at tick ") + std::to_string(e.tick) + ": " +
+                               ex.what());
     }
   }
   // What the controller says in answer to the log's last tick is never in the log (the logger
@@ -171,8 +176,9 @@ RerunComparison rerunController(const std::string& run_dir, const std::vector<Ov
       c.other_outputs.push_back(cmp);
   }
   if (logged[channels::kActuatorCmd].empty())
-    throw std::invalid_argument(log_path + ": no " + channels::kActuatorCmd + " in the " + std::to_string(last_logged_tick + 1) +
-                                " ticks it holds: nothing to compare (a log cut before the controller's first command?)");
+    throw std::invalid_argument(
+        log_path + ": no " + channels::kActuatorCmd + " in the " + std::to_string(last_logged_tick + 1) +
+        " ticks it holds: nothing to compare (a log cut before the controller's first command?)");
   const auto& a = logged[channels::kActuatorCmd];
   const auto& b = rerun[channels::kActuatorCmd];
   c.max_abs_difference.assign(meta.input_names.size(), 0.0);

@@ -17,16 +17,16 @@ namespace aerocosim {
 /// One output channel of the controller, logged against rerun.
 struct ChannelComparison {
   std::string channel;
-  int64_t logged = 0, rerun = 0;   ///< messages
+  int64_t logged = 0, rerun = 0;      ///< messages
   int64_t first_differing_tick = -1;  ///< header tick of the first message that differs (or is missing); -1: none
   bool identical() const { return logged == rerun && first_differing_tick < 0; }
 };
 
 struct RerunComparison {
-  std::vector<std::string> input_names;  ///< run_meta_t.input_names, e.g. "u_t[N]"
-  int64_t compared_below_tick = -1;      ///< outputs stamped before this tick (the log's last) are compared
-  ChannelComparison commands;            ///< ACTUATOR_CMD
-  std::vector<double> max_abs_difference;  ///< per command entry, over the messages both have
+  std::vector<std::string> input_names;          ///< run_meta_t.input_names, e.g. "u_t[N]"
+  int64_t compared_below_tick = -1;              ///< outputs stamped before this tick (the log's last) are compared
+  ChannelComparison commands;                    ///< ACTUATOR_CMD
+  std::vector<double> max_abs_difference;        ///< per command entry, over the messages both have
   std::vector<ChannelComparison> other_outputs;  ///< REFERENCE, EVENT_CONTROLLER... (what else it published)
   bool identical() const;
 };

@@ -36,7 +36,8 @@ void registerRun(CLI::App& app, Commands& commands, int argc, char** argv) {
                 "all components in one process (direct in-process transport: memq's order, no syscalls)");
   cmd->add_flag("--netns", run.netns, "run in a private network namespace (root)");
   cmd->add_option("--lcm-url", run.lcm_url, "LCM URL of a multi-process run");
-  cmd->add_flag("--no-progress", [&run](int64_t) { run.progress = false; }, "no progress line");
+  cmd->add_flag(
+      "--no-progress", [&run](int64_t) { run.progress = false; }, "no progress line");
   cmd->add_option("--components", run.components,
                   "multi-host: start only these of plant,sensor,controller,logger here (docs/multi_host.md)")
       ->delimiter(',')
@@ -61,7 +62,8 @@ void registerRun(CLI::App& app, Commands& commands, int argc, char** argv) {
   cmd->add_option("--controller-cmd", run.controller_cmd,
                   "shell command run in the controller's place (multi-process; told the bus and run by AEROCOSIM_* "
                   "variables; docs/messages.md), e.g. examples/java");
-  commands.push_back({cmd, [o, seed_opt, argc, argv] {
+  commands.push_back({cmd,
+                      [o, seed_opt, argc, argv] {
                         RunOptions& run = o->run;
                         // What the command line says is checked before anything is started: bad input is exit 2.
                         run.scenario_path = findScenario(run.scenario_path);
@@ -99,17 +101,21 @@ void registerRerunController(CLI::App& app, Commands& commands) {
     std::vector<std::string> sets;
   };
   auto o = std::make_shared<Options>();
-  auto* cmd = app.add_subcommand("rerun-controller", "feed a run's logged measurements to its controller again and "
-                                                     "compare the commands with the logged ones");
+  auto* cmd = app.add_subcommand("rerun-controller",
+                                 "feed a run's logged measurements to its controller again and "
+                                 "compare the commands with the logged ones");
   cmd->add_option("dir", o->dir, "run directory (log.lcm and scenario.yaml)")->required();
-  cmd->add_option("--set", o->sets, "KEY=VALUE: change the run's scenario for the rerun (repeatable; e.g. a "
-                                    "gain, to see what it changes)")
+  cmd->add_option("--set", o->sets,
+                  "KEY=VALUE: change the run's scenario for the rerun (repeatable; e.g. a "
+                  "gain, to see what it changes)")
       ->allow_extra_args(false);
-  cmd->footer("The controller of this build, made from DIR/scenario.yaml, runs in lockstep on a private memq://\n"
-              "bus fed the log's ticks and measurements. Prints the max |difference| per command entry and\n"
-              "the first differing tick. Exit 0: byte-identical outputs; 1: they differ; 2: bad input or a\n"
-              "rerun that could not be completed.");
-  commands.push_back({cmd, [o] {
+  cmd->footer(
+      "The controller of this build, made from DIR/scenario.yaml, runs in lockstep on a private memq://\n"
+      "bus fed the log's ticks and measurements. Prints the max |difference| per command entry and\n"
+      "the first differing tick. Exit 0: byte-identical outputs; 1: they differ; 2: bad input or a\n"
+      "rerun that could not be completed.");
+  commands.push_back({cmd,
+                      [o] {
                         std::vector<Override> overrides;
                         for (const auto& t : o->sets) overrides.push_back(parseOverride(t, "--set"));
                         return rerunControllerCommand(o->dir, overrides);

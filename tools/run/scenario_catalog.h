@@ -11,7 +11,7 @@
 namespace aerocosim {
 
 struct ScenarioEntry {
-  std::string name;         ///< file name without .yaml
+  std::string name;  ///< file name without .yaml
   std::string path;
   std::string description;  ///< the file's first comment line
 };

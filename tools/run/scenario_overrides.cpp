@@ -1,9 +1,9 @@
 #include "tools/run/scenario_overrides.h"
 
-#include <yaml-cpp/yaml.h>
-
 #include <sstream>
 #include <stdexcept>
+
+#include <yaml-cpp/yaml.h>
 
 #include "tools/cli/cli_util.h"
 

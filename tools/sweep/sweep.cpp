@@ -85,8 +85,10 @@ bool runHere(const SweepPlan& plan, int jobs, bool progress) {
   bar.finish();
   const double wall = std::chrono::duration<double>(Clock::now() - t0).count();
   if (g_stop_requested) {
-    std::fprintf(stderr, "aerocosim sweep: stopped by a signal after %.2f s: %zu of %zu runs started, the running ones "
-                 "stopped; the tables follow\n", wall, next, plan.points.size());
+    std::fprintf(stderr,
+                 "aerocosim sweep: stopped by a signal after %.2f s: %zu of %zu runs started, the running ones "
+                 "stopped; the tables follow\n",
+                 wall, next, plan.points.size());
     return false;
   }
   std::printf("%zu runs in %.2f s wall, %d at a time (%s)\n", plan.points.size(), wall, std::max(1, jobs),

@@ -29,12 +29,12 @@ struct SweepAxis {
 struct SweepSpec {
   std::string scenario_path;
   std::vector<SweepAxis> axes;
-  std::vector<Override> fixed;        ///< set on every run (SWEEP.yaml `set:`)
-  std::vector<uint64_t> seeds;        ///< the Monte-Carlo axis; empty: the scenario's seed only
-  bool multiprocess = false;          ///< four processes per run, each run on its own LCM URL
-  bool netns = false;                 ///< multi-process runs each in a private network namespace (root)
+  std::vector<Override> fixed;  ///< set on every run (SWEEP.yaml `set:`)
+  std::vector<uint64_t> seeds;  ///< the Monte-Carlo axis; empty: the scenario's seed only
+  bool multiprocess = false;    ///< four processes per run, each run on its own LCM URL
+  bool netns = false;           ///< multi-process runs each in a private network namespace (root)
   bool keep_logs = false;
-  double unstable_error_m = 0.5;      ///< a run whose max position error exceeds this is unstable
+  double unstable_error_m = 0.5;  ///< a run whose max position error exceeds this is unstable
 };
 
 struct SweepOptions {
@@ -44,7 +44,7 @@ struct SweepOptions {
   bool progress = true;  ///< a progress bar on a terminal
   bool slurm = false;    ///< write a Slurm job array (and submit it unless no_submit)
   bool no_submit = false;
-  bool wait = false;     ///< --slurm: wait for the array to end, then collect
+  bool wait = false;                     ///< --slurm: wait for the array to end, then collect
   std::vector<std::string> sbatch_args;  ///< extra `#SBATCH` options (--partition=..., --time=...)
 };
 

@@ -1,7 +1,5 @@
 #include "tools/sweep/sweep_collect.h"
 
-#include <nlohmann/json.hpp>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -10,17 +8,19 @@
 #include <limits>
 #include <map>
 
+#include <nlohmann/json.hpp>
+
 #include "tools/cli/cli_util.h"
 
 namespace aerocosim {
 namespace {
 
 struct PointResult {
-  int exit_code = -1;        ///< -1: no result
+  int exit_code = -1;  ///< -1: no result
   double wall_s = 0;
-  std::string status;        ///< stable, unstable, diverged, failed
-  std::string error;         ///< why it is not stable/unstable
-  nlohmann::json summary;    ///< the run's summary.json (null when there is none)
+  std::string status;      ///< stable, unstable, diverged, failed
+  std::string error;       ///< why it is not stable/unstable
+  nlohmann::json summary;  ///< the run's summary.json (null when there is none)
 };
 
 nlohmann::json readJsonFile(const std::string& path) {
@@ -66,7 +66,8 @@ PointResult resultOf(const SweepPlan& plan, std::size_t i) {
   r.error = !reason.empty() ? reason : lastLineOf(dir + "/run.txt");
   if (r.error.empty()) r.error = "exit code " + std::to_string(r.exit_code) + ", no output (" + dir + "/run.txt)";
   const bool by_the_plant = r.summary.is_object() && r.summary.value("plant_status", "").rfind("failed", 0) == 0;
-  const bool ran_away = r.error.find("integrat") != std::string::npos || r.error.find("not finite") != std::string::npos;
+  const bool ran_away =
+      r.error.find("integrat") != std::string::npos || r.error.find("not finite") != std::string::npos;
   r.status = r.exit_code == 1 && (by_the_plant || ran_away) ? "diverged" : "failed";
   return r;
 }
@@ -156,8 +157,10 @@ int collectSweep(const SweepPlan& plan) {
       row["status"] = r.status;
       row["exit_code"] = r.exit_code;
       row["wall_s"] = r.wall_s;
-      if (completed(r)) row["summary"] = r.summary;
-      else row["error"] = r.error;
+      if (completed(r))
+        row["summary"] = r.summary;
+      else
+        row["error"] = r.error;
       all.push_back(row);
       char name[32];
       std::snprintf(name, sizeof(name), "%03zu", i);
@@ -240,8 +243,7 @@ int collectSweep(const SweepPlan& plan) {
             for (const auto& v : plan.points[i].values) std::printf(" %16s", v.c_str());
         }
         std::printf(" %3d/%-3d", ok, runs);
-        for (std::size_t c = 0; c < shown; ++c)
-          std::printf(" %11.4g +- %-9.3g", spreads[g][c].mean, spreads[g][c].std);
+        for (std::size_t c = 0; c < shown; ++c) std::printf(" %11.4g +- %-9.3g", spreads[g][c].mean, spreads[g][c].std);
         std::printf("\n");
       }
     }
@@ -255,7 +257,8 @@ int collectSweep(const SweepPlan& plan) {
           std::printf("  %s (exit code %d): %s\n", plan.pointDir(i).c_str(), results[i].exit_code,
                       results[i].error.c_str());
     }
-    if (diverged > 0) std::printf("%d of %zu runs diverged (the simulation ran away; see sweep.csv)\n", diverged, results.size());
+    if (diverged > 0)
+      std::printf("%d of %zu runs diverged (the simulation ran away; see sweep.csv)\n", diverged, results.size());
     std::printf("sweep.csv, aggregate.csv, sweep.json and the point directories are in %s\n", plan.dir.c_str());
     return failed > 0 ? 1 : 0;
   } catch (const std::exception& e) {  // a table could not be written

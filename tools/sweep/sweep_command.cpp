@@ -47,7 +47,8 @@ void resolveSweep(SweepCommandOptions& o) {
   if (!o.seeds.empty()) {
     const auto count = [&](const std::string& v) {  // a whole number >= 0, or a clear error
       if (v.empty() || v.size() > 18 || v.find_first_not_of("0123456789") != std::string::npos)
-        throw std::invalid_argument("--seeds " + o.seeds + ": '" + v + "' is not a whole number >= 0 (--seeds "
+        throw std::invalid_argument("--seeds " + o.seeds + ": '" + v +
+                                    "' is not a whole number >= 0 (--seeds "
                                     "takes N or S1,S2,...)");
       return std::stoull(v);
     };
@@ -79,7 +80,8 @@ void registerSweepCommands(CLI::App& app, Commands& commands) {
   auto o = std::make_shared<SweepCommandOptions>();
   SweepOptions& sweep = o->sweep;
   auto* cmd = app.add_subcommand(
-      "sweep", "Monte-Carlo over seeds and grids over scenario keys: runs in parallel (or a Slurm job array), tabulated");
+      "sweep",
+      "Monte-Carlo over seeds and grids over scenario keys: runs in parallel (or a Slurm job array), tabulated");
   cmd->footer(
       "  aerocosim sweep SWEEP.yaml [--out DIR] [options]           a sweep file (docs/sweep.md)\n"
       "  aerocosim sweep SCENARIO --vary KEY=V1,V2 [--seeds N] --out DIR [options]\n"
@@ -101,7 +103,8 @@ void registerSweepCommands(CLI::App& app, Commands& commands) {
   cmd->add_flag("--multiprocess", sweep.spec.multiprocess, "four processes per run, each run on its own LCM URL");
   cmd->add_flag("--netns", sweep.spec.netns, "with --multiprocess: each run in a private network namespace (root)");
   cmd->add_flag("--keep-logs", sweep.spec.keep_logs, "keep every run's log.lcm (for `aerocosim report` envelopes)");
-  cmd->add_flag("--no-progress", [&sweep](int64_t) { sweep.progress = false; }, "no progress bar");
+  cmd->add_flag(
+      "--no-progress", [&sweep](int64_t) { sweep.progress = false; }, "no progress bar");
   o->unstable_opt = cmd->add_option("--unstable-error", sweep.spec.unstable_error_m,
                                     "max position error [m] that marks a run unstable (default 0.5)");
   cmd->add_flag("--slurm", sweep.slurm, "write DIR/slurm/sweep.sbatch, a job array of one task a run, and submit it");
@@ -113,12 +116,15 @@ void registerSweepCommands(CLI::App& app, Commands& commands) {
 
   auto* collect_cmd = cmd->add_subcommand("collect", "the tables of a sweep directory from its runs' results");
   collect_cmd->add_option("dir", o->dir, "sweep directory")->required();
-  collect_cmd->footer("Writes sweep.csv, aggregate.csv and sweep.json as a local sweep does. Exit 0: every run ran;\n"
-                      "1: a run failed or has no result yet (listed); 2: DIR holds no plan.json.");
-  auto* run_point_cmd = cmd->add_subcommand("run-point", "run one point of a planned sweep (what each Slurm task does)");
+  collect_cmd->footer(
+      "Writes sweep.csv, aggregate.csv and sweep.json as a local sweep does. Exit 0: every run ran;\n"
+      "1: a run failed or has no result yet (listed); 2: DIR holds no plan.json.");
+  auto* run_point_cmd =
+      cmd->add_subcommand("run-point", "run one point of a planned sweep (what each Slurm task does)");
   run_point_cmd->add_option("dir", o->dir, "sweep directory")->required();
   run_point_cmd->add_option("index", o->index, "the point (0 to N-1; a Slurm task's SLURM_ARRAY_TASK_ID)")->required();
-  run_point_cmd->footer("Writes the point's run/, run.txt and point.json. Exit: the run's (2: no plan, no such point).");
+  run_point_cmd->footer(
+      "Writes the point's run/, run.txt and point.json. Exit: the run's (2: no plan, no such point).");
 
   // The leaves first: a parsed `sweep collect` is also a parsed `sweep`.
   commands.push_back({collect_cmd, [o] { return sweepCollectCommand(o->dir); }});

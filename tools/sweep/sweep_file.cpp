@@ -1,10 +1,10 @@
 #include "tools/sweep/sweep_file.h"
 
-#include <yaml-cpp/yaml.h>
-
 #include <algorithm>
 #include <filesystem>
 #include <set>
+
+#include <yaml-cpp/yaml.h>
 
 #include "cosim/scenario.h"
 #include "tools/cli/cli_util.h"
@@ -15,8 +15,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const std::vector<std::string> kKeys = {"scenario", "grid",      "set",   "seeds",           "base_seed", "jobs",
-                                        "multiprocess", "netns", "keep_logs", "unstable_error_m", "out"};
+const std::vector<std::string> kKeys = {"scenario", "grid",         "set",   "seeds",     "base_seed",
+                                        "jobs",     "multiprocess", "netns", "keep_logs", "unstable_error_m",
+                                        "out"};
 
 /// A value as the YAML text an override takes: a scalar as written, a sequence in flow style.
 std::string yamlText(const YAML::Node& n) {
@@ -26,7 +27,8 @@ std::string yamlText(const YAML::Node& n) {
   return e.c_str();
 }
 
-template <typename T> T scalar(const YAML::Node& n, const std::string& where, const std::string& what) {
+template <typename T>
+T scalar(const YAML::Node& n, const std::string& where, const std::string& what) {
   try {
     if (!n.IsScalar()) throw YAML::Exception(n.Mark(), "not a scalar");
     return n.as<T>();
@@ -65,7 +67,8 @@ SweepFile readSweepFile(const std::string& path) {
   }
   SweepFile f;
   // The scenario: beside the sweep file, else as `run` finds it (a path or a name).
-  const std::string scenario = scalar<std::string>(root["scenario"], path + ": scenario", "a file or a scenario's name");
+  const std::string scenario =
+      scalar<std::string>(root["scenario"], path + ": scenario", "a file or a scenario's name");
   const fs::path beside = fs::path(path).parent_path() / scenario;
   std::error_code ec;
   f.spec.scenario_path = fs::is_regular_file(beside, ec) ? beside.string() : findScenario(scenario);
@@ -93,8 +96,10 @@ SweepFile readSweepFile(const std::string& path) {
       const int n = scalar<int>(seeds, path + ": seeds", "a count (1 or more) or a list of seeds");
       if (n < 1) throw ScenarioError(path + ": seeds: must be 1 or more, got " + std::to_string(n));
       uint64_t base = 0;
-      if (root["base_seed"]) base = scalar<uint64_t>(root["base_seed"], path + ": base_seed", "an integer >= 0");
-      else base = loadScenarioFile(f.spec.scenario_path).seed;
+      if (root["base_seed"])
+        base = scalar<uint64_t>(root["base_seed"], path + ": base_seed", "an integer >= 0");
+      else
+        base = loadScenarioFile(f.spec.scenario_path).seed;
       f.spec.seeds = consecutiveSeeds(base, n);
     }
   } else if (root["base_seed"]) {
@@ -111,7 +116,8 @@ SweepFile readSweepFile(const std::string& path) {
   flag("netns", f.spec.netns);
   flag("keep_logs", f.spec.keep_logs);
   if (root["unstable_error_m"]) {
-    f.spec.unstable_error_m = scalar<double>(root["unstable_error_m"], path + ": unstable_error_m", "a distance [m] > 0");
+    f.spec.unstable_error_m =
+        scalar<double>(root["unstable_error_m"], path + ": unstable_error_m", "a distance [m] > 0");
     if (!(f.spec.unstable_error_m > 0)) throw ScenarioError(path + ": unstable_error_m: must be > 0");
   }
   if (root["out"]) f.out_dir = scalar<std::string>(root["out"], path + ": out", "a directory");

@@ -1,11 +1,11 @@
 #include "tools/sweep/sweep_plan.h"
 
-#include <nlohmann/json.hpp>
-
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
+
+#include <nlohmann/json.hpp>
 
 #include "cosim/run_identity.h"
 #include "cosim/scenario.h"
@@ -71,8 +71,9 @@ std::string pointLcmUrl(uint64_t base, std::size_t index) {
 
 SweepPlan planSweep(const SweepSpec& spec, const std::string& out_dir) {
   if (spec.axes.empty() && spec.seeds.empty())
-    throw std::invalid_argument("nothing to sweep: give at least one axis (--vary KEY=V1,V2,... or `grid:`) or "
-                                "seeds (--seeds N or `seeds:`)");
+    throw std::invalid_argument(
+        "nothing to sweep: give at least one axis (--vary KEY=V1,V2,... or `grid:`) or "
+        "seeds (--seeds N or `seeds:`)");
   if (fs::exists(out_dir))
     throw std::invalid_argument(out_dir + " already exists; choose another --out (nothing was overwritten)");
   SweepPlan plan;
@@ -80,8 +81,7 @@ SweepPlan planSweep(const SweepSpec& spec, const std::string& out_dir) {
   plan.spec = spec;
   plan.spec.scenario_path = fs::absolute(spec.scenario_path).lexically_normal().string();
   // The resolved scenario: every key is there to be set.
-  const std::string base_text =
-      applyOverrides(dumpScenario(loadScenarioFile(plan.spec.scenario_path)), spec.fixed);
+  const std::string base_text = applyOverrides(dumpScenario(loadScenarioFile(plan.spec.scenario_path)), spec.fixed);
   const auto grid = gridOf(spec.axes);
   plan.grid_points = grid.size();
   const std::size_t per_grid_point = spec.seeds.empty() ? 1 : spec.seeds.size();
@@ -132,7 +132,8 @@ SweepPlan planSweep(const SweepSpec& spec, const std::string& out_dir) {
 SweepPlan loadSweepPlan(const std::string& dir) {
   const std::string path = dir + "/plan.json";
   std::ifstream in(path);
-  if (!in) throw std::runtime_error(path + " not found: " + dir + " is not a sweep directory (`aerocosim sweep` writes one)");
+  if (!in)
+    throw std::runtime_error(path + " not found: " + dir + " is not a sweep directory (`aerocosim sweep` writes one)");
   try {
     const nlohmann::json j = nlohmann::json::parse(in);
     SweepPlan plan;

@@ -14,15 +14,15 @@
 namespace aerocosim {
 
 struct PlannedPoint {
-  std::string name;                  ///< its directory in the sweep directory: point-000, ...
-  std::size_t grid_point = 0;        ///< the grid point it is a seed of (index into the grid)
-  std::vector<std::string> values;   ///< one per axis
-  std::optional<uint64_t> seed;      ///< when the sweep is a Monte-Carlo over seeds
-  std::string lcm_url;               ///< multi-process runs: an LCM URL no other point uses
+  std::string name;                 ///< its directory in the sweep directory: point-000, ...
+  std::size_t grid_point = 0;       ///< the grid point it is a seed of (index into the grid)
+  std::vector<std::string> values;  ///< one per axis
+  std::optional<uint64_t> seed;     ///< when the sweep is a Monte-Carlo over seeds
+  std::string lcm_url;              ///< multi-process runs: an LCM URL no other point uses
 };
 
 struct SweepPlan {
-  std::string dir;                   ///< the sweep directory, absolute
+  std::string dir;  ///< the sweep directory, absolute
   SweepSpec spec;
   std::vector<PlannedPoint> points;  ///< grid point major, seed minor
   std::size_t grid_points = 0;

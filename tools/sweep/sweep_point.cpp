@@ -1,6 +1,5 @@
 #include "tools/sweep/sweep_point.h"
 
-#include <nlohmann/json.hpp>
 #include <signal.h>
 #include <sys/prctl.h>
 #include <sys/wait.h>
@@ -12,6 +11,8 @@
 #include <stdexcept>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "tools/cli/cli_util.h"
 #include "tools/run/launcher.h"
 
@@ -20,8 +21,8 @@ namespace aerocosim {
 pid_t startPoint(const SweepPlan& plan, std::size_t i) {
   const PlannedPoint& p = plan.points[i];
   const std::string dir = plan.pointDir(i);
-  std::vector<std::string> args = {executableDir() + "/aerocosim", "run", dir + "/scenario-in.yaml", "--out",
-                                   dir + "/run", "--no-progress"};
+  std::vector<std::string> args = {
+      executableDir() + "/aerocosim", "run", dir + "/scenario-in.yaml", "--out", dir + "/run", "--no-progress"};
   if (!plan.spec.multiprocess) args.push_back("--inprocess");
   if (!p.lcm_url.empty()) args.insert(args.end(), {"--lcm-url", p.lcm_url});
   if (plan.spec.multiprocess && plan.spec.netns) args.push_back("--netns");

@@ -35,7 +35,8 @@ void SweepProgress::draw() {
   std::string bar(filled, '#');
   bar.resize(kWidth, '.');
   std::string left = "";
-  if (done_ > 0 && done_ < total_) left = ", ~" + std::to_string(static_cast<long>(elapsed / done_ * (total_ - done_) + 0.5)) + " s left";
+  if (done_ > 0 && done_ < total_)
+    left = ", ~" + std::to_string(static_cast<long>(elapsed / done_ * (total_ - done_) + 0.5)) + " s left";
   std::fprintf(stderr, "\r  sweep [%s] %zu / %zu points done%s, %.0f s%s   ", bar.c_str(), done_, total_,
                failed_ > 0 ? (", " + std::to_string(failed_) + " failed").c_str() : "", elapsed, left.c_str());
   std::fflush(stderr);

@@ -8,8 +8,8 @@
 
 #include "cosim/provenance.h"  // shellQuoted
 #include "tools/cli/cli_util.h"
-#include "tools/run/launcher.h"
 #include "tools/report/report_plots.h"  // findOnPath
+#include "tools/run/launcher.h"
 
 namespace aerocosim {
 
@@ -38,10 +38,11 @@ std::string writeSlurmArray(const SweepPlan& plan, const std::vector<std::string
 
 std::string submitSlurmArray(const std::string& script, bool wait) {
   if (findOnPath("sbatch").empty())
-    throw std::runtime_error("sbatch not found: install Slurm's client (apt-get install slurm-client, or slurm-wlm "
-                             "for a one-node cluster), or use --no-submit and submit " + script + " where Slurm is");
-  const std::string cmd =
-      "sbatch --parsable " + std::string(wait ? "--wait " : "") + shellQuoted(script) + " 2>&1";
+    throw std::runtime_error(
+        "sbatch not found: install Slurm's client (apt-get install slurm-client, or slurm-wlm "
+        "for a one-node cluster), or use --no-submit and submit " +
+        script + " where Slurm is");
+  const std::string cmd = "sbatch --parsable " + std::string(wait ? "--wait " : "") + shellQuoted(script) + " 2>&1";
   FILE* p = popen(cmd.c_str(), "r");
   if (!p) throw std::runtime_error("cannot run sbatch");
   std::string output;
@@ -53,7 +54,8 @@ std::string submitSlurmArray(const std::string& script, bool wait) {
   const std::string first = output.substr(0, output.find_first_of(";\n"));
   const bool has_id = !first.empty() && first.find_first_not_of("0123456789") == std::string::npos;
   if (!has_id)
-    throw std::runtime_error("sbatch " + script + " refused the job array: " + output + "\n(the script stays: submit it "
+    throw std::runtime_error("sbatch " + script + " refused the job array: " + output +
+                             "\n(the script stays: submit it "
                              "with sbatch where Slurm is set up, then `aerocosim sweep collect` the sweep directory)");
   if (!wait && !(WIFEXITED(status) && WEXITSTATUS(status) == 0))
     throw std::runtime_error("sbatch " + script + " failed: " + output);

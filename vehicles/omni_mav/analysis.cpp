@@ -1,12 +1,14 @@
 #include "vehicles/omni_mav/analysis.h"
 
-#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <iomanip>
 #include <sstream>
 
+#include <Eigen/Geometry>
+
 #include "aerocosim/plant_state_t.hpp"
+
 #include "models/omni_mav/equilibrium.h"
 #include "models/omni_mav/model.h"
 
@@ -111,14 +113,15 @@ std::string Analyzer::humanSummary(const nlohmann::json& j) const {
     o << "  phase " << r["phase"].get<int>() << " (" << std::setprecision(1) << r["t0_s"].get<double>() << "-"
       << r["t_end_s"].get<double>() << " s): position error " << std::setprecision(2)
       << r["position_error_m"].get<double>() * 1000 << " mm, attitude error " << std::setprecision(3)
-      << r["attitude_error_rad"].get<double>() * 180 / M_PI << " deg; last " << kWindowS
-      << " s: thrust ratio " << std::setprecision(4) << r["thrust_ratio"].get<double>() << " (equilibrium ";
+      << r["attitude_error_rad"].get<double>() * 180 / M_PI << " deg; last " << kWindowS << " s: thrust ratio "
+      << std::setprecision(4) << r["thrust_ratio"].get<double>() << " (equilibrium ";
     if (r["equilibrium_thrust_ratio"].is_null())
       o << "none";
     else
       o << r["equilibrium_thrust_ratio"].get<double>();
     o << "), propeller tilt " << std::setprecision(3) << r["steady_propeller_tilt_rad"].get<double>() * 180 / M_PI
-      << " deg (mean axis), " << r["max_propeller_tilt_rad"].get<double>() * 180 / M_PI << " deg (mean of the largest)\n";
+      << " deg (mean axis), " << r["max_propeller_tilt_rad"].get<double>() * 180 / M_PI
+      << " deg (mean of the largest)\n";
   }
   return o.str();
 }

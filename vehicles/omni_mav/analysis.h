@@ -8,10 +8,11 @@
 /// actuator noise, which makes the axes wander about their mean) and the mean over the window of
 /// the instantaneous largest tilt (which includes that wander).
 
-#include <Eigen/Core>
 #include <array>
 #include <deque>
 #include <vector>
+
+#include <Eigen/Core>
 
 #include "cosim/vehicle.h"
 #include "vehicles/omni_mav/config.h"

@@ -1,11 +1,13 @@
 #include "vehicles/omni_mav/config.h"
 
-#include <Eigen/Geometry>
 #include <cmath>
+
+#include <Eigen/Geometry>
 
 namespace aerocosim::omni_mav {
 
-template <typename V> void visitFields(V& v, Params& p) {
+template <typename V>
+void visitFields(V& v, Params& p) {
   v.field("m_p", p.m_p, Check::positive());
   v.field("m_a", p.m_a, Check::positive());
   v.field("m_b", p.m_b, Check::positive());
@@ -22,22 +24,26 @@ template <typename V> void visitFields(V& v, Params& p) {
   v.field("b_fy", p.b_fy, Check::nonNegative());
   v.field("k", p.k, Check::range(0.0, 1.0));
 }
-template <typename V> void visitFields(V& v, Limits& l) {
+template <typename V>
+void visitFields(V& v, Limits& l) {
   v.field("thrust_min_n", l.thrust_min_n);
   v.field("thrust_max_n", l.thrust_max_n, Check::positive());
   v.field("servo_rate_max_radps", l.servo_rate_max_radps, Check::positive());
 }
-template <typename V> void visitFields(V& v, Deviations& d) {
+template <typename V>
+void visitFields(V& v, Deviations& d) {
   v.field("enabled", d.enabled);
   v.field("pct", d.pct, Check::range(-50.0, 50.0));
 }
-template <typename V> void visitFields(V& v, ActuatorNoise& n) {
+template <typename V>
+void visitFields(V& v, ActuatorNoise& n) {
   v.field("enabled", n.enabled);
   v.field("l", n.l, Check::nonNegative());
   v.field("k", n.k, Check::positive());
   v.field("mu", n.mu);
 }
-template <typename V> void visitFields(V& v, InitialState& s) {
+template <typename V>
+void visitFields(V& v, InitialState& s) {
   v.field("p", s.p);
   v.field("rpy_deg", s.rpy_deg, Check::range(-360.0, 360.0));
   v.field("q_t_rad", s.q_t_rad, Check::range(-1.5, 1.5));
@@ -45,12 +51,14 @@ template <typename V> void visitFields(V& v, InitialState& s) {
   v.field("q5_rad", s.q5_rad, Check::range(-1.5, 1.5));
   v.field("thrust_scale", s.thrust_scale, Check::range(0.0, 3.0));
 }
-template <typename V> void visitFields(V& v, SensorRates& r) {
+template <typename V>
+void visitFields(V& v, SensorRates& r) {
   v.field("position_hz", r.position_hz, Check::positive());
   v.field("attitude_hz", r.attitude_hz, Check::positive());
   v.field("joints_hz", r.joints_hz, Check::positive());
 }
-template <typename V> void visitFields(V& v, SensorNoise& n) {
+template <typename V>
+void visitFields(V& v, SensorNoise& n) {
   v.field("enabled", n.enabled);
   v.field("position_3sigma_m", n.position_m, Check::nonNegative());
   v.field("velocity_3sigma_mps", n.velocity_mps, Check::nonNegative());
@@ -59,7 +67,8 @@ template <typename V> void visitFields(V& v, SensorNoise& n) {
   v.field("joint_3sigma_rad", n.joint_rad, Check::nonNegative());
   v.field("joint_rate_3sigma_radps", n.joint_rate_radps, Check::nonNegative());
 }
-template <typename V> void visitFields(V& v, ControllerConfig& c) {
+template <typename V>
+void visitFields(V& v, ControllerConfig& c) {
   v.field("kp", c.kp, Check::positive());
   v.field("kd", c.kd, Check::positive());
   v.field("ka", c.ka, Check::positive());
@@ -68,12 +77,14 @@ template <typename V> void visitFields(V& v, ControllerConfig& c) {
   v.field("guard_f5_min_n", c.guard_f5_min_n, Check::nonNegative());
   v.field("guard_rcond_min", c.guard_rcond_min, Check::range(0.0, 1.0));
 }
-template <typename V> void visitFields(V& v, Phase& ph) {
+template <typename V>
+void visitFields(V& v, Phase& ph) {
   v.field("t0_s", ph.t0_s, Check::nonNegative());
   v.field("p", ph.p);
   v.field("rpy_deg", ph.rpy_deg, Check::range(-360.0, 360.0));
 }
-template <typename V> void visitFields(V& v, Config& c) {
+template <typename V>
+void visitFields(V& v, Config& c) {
   v.field("design", c.design);
   v.section("params", c.params);
   v.section("limits", c.limits);
@@ -97,8 +108,8 @@ Params trueParameters(const Config& c) {
   Params p = c.params;
   if (!c.deviations.enabled) return p;
   const double s = 1.0 + c.deviations.pct / 100.0;
-  for (double* x : {&p.m_p, &p.m_a, &p.m_b, &p.a, &p.c, &p.I_px, &p.I_py, &p.I_pz, &p.I_bx, &p.I_by, &p.I_bz,
-                    &p.b_fx, &p.b_fy, &p.k})
+  for (double* x : {&p.m_p, &p.m_a, &p.m_b, &p.a, &p.c, &p.I_px, &p.I_py, &p.I_pz, &p.I_bx, &p.I_by, &p.I_bz, &p.b_fx,
+                    &p.b_fy, &p.k})
     *x *= s;  // g is a constant of nature, not a parameter of the vehicle
   return p;
 }
@@ -117,7 +128,7 @@ void Config::write(FieldWriter& w) const {
 std::shared_ptr<const Config> Config::read(FieldReader& section, const Scenario& run) {
   auto c = std::make_shared<Config>();
   section.peek("design", c->design);  // the design decides the defaults, so read it first
-  c->params = omni_mav::nominalOmniParams(c->design);
+  c->params = omni_mav::nominalParams(c->design);
   visitFields(section, *c);
   c->params.design = c->design;
   if (c->phases.empty()) c->phases.push_back(Phase{0.0, c->initial.p, c->initial.rpy_deg});
@@ -125,7 +136,8 @@ std::shared_ptr<const Config> Config::read(FieldReader& section, const Scenario&
   for (std::size_t i = 1; i < c->phases.size(); ++i)
     if (c->phases[i].t0_s <= c->phases[i - 1].t0_s)
       section.failAt("phases[" + std::to_string(i) + "].t0_s", "must be after the previous phase's t0_s");
-  if (c->limits.thrust_min_n >= c->limits.thrust_max_n) section.failAt("limits.thrust_min_n", "must be below limits.thrust_max_n");
+  if (c->limits.thrust_min_n >= c->limits.thrust_max_n)
+    section.failAt("limits.thrust_min_n", "must be below limits.thrust_max_n");
   if (4.0 * c->limits.thrust_max_n <= c->params.m_tot() * c->params.g)
     section.failAt("limits.thrust_max_n", "four propellers cannot hold the vehicle's weight; raise it above " +
                                               std::to_string(c->params.m_tot() * c->params.g / 4.0));

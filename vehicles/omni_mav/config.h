@@ -5,9 +5,10 @@
 /// (Sec. V: every parameter +5 %), the actuator noise (27), the initial state, the sensors,
 /// the controller gains (Sec. V) and the set-point phases.
 
-#include <Eigen/Core>
 #include <string>
 #include <vector>
+
+#include <Eigen/Core>
 
 #include "cosim/scenario.h"
 #include "models/omni_mav/params.h"
@@ -32,7 +33,8 @@ struct Deviations {
 /// Fig. 3 shows: the closed loop linearized at the 60 deg attitude gives a stationary attitude
 /// std of 3.7 deg, thrust commands of +-7 N std and servo angles of 23 deg std (`aerocosim model
 /// closed-loop --design PJD2 --rpy 0,60,0 --noise white`), and the simulation agrees (negative
-/// thrusts, propellers wandering 12 deg). Fig. 3's convergence fits the per_step reading, where all of that is 1/31.6 as large.
+/// thrusts, propellers wandering 12 deg). Fig. 3's convergence fits the per_step reading, where all of that is 1/31.6
+/// as large.
 enum class NoiseReading { PerStep, White };
 
 struct ActuatorNoise {
@@ -58,15 +60,15 @@ struct InitialState {
 /// defaults are wide enough for that (a reversible-propeller reading of the paper). Set
 /// thrust_min_n: 0 for propellers that only push.
 struct Limits {
-  double thrust_min_n = -60.0;            ///< [N] each
-  double thrust_max_n = 60.0;             ///< [N] each
-  double servo_rate_max_radps = 500.0;    ///< [rad/s] |u_v| each
+  double thrust_min_n = -60.0;          ///< [N] each
+  double thrust_max_n = 60.0;           ///< [N] each
+  double servo_rate_max_radps = 500.0;  ///< [rad/s] |u_v| each
 };
 
 struct SensorRates {
-  double position_hz = 30.0;  ///< camera + IMU position / velocity
-  double attitude_hz = 500.0; ///< IMU attitude and gyro
-  double joints_hz = 500.0;   ///< encoders
+  double position_hz = 30.0;   ///< camera + IMU position / velocity
+  double attitude_hz = 500.0;  ///< IMU attitude and gyro
+  double joints_hz = 500.0;    ///< encoders
 };
 
 /// 3-sigma values of zero-mean Gaussian sensor noise (the PVTOL's Table IV values).
@@ -82,13 +84,13 @@ struct SensorNoise {
 
 /// Gains of Sec. V (each the diagonal of a 6x6 matrix).
 struct ControllerConfig {
-  double kp = 0.1;        ///< K_p of the kinematic controller (92)
-  double kd = 5.5576;     ///< Kbar_d of (20)
-  double ka = 14.9433;    ///< Kbar_a of (20)
-  double ki = 60.0;       ///< K_I of (108)
-  bool integral = true;   ///< use (108)
-  double guard_f5_min_n = 0.2;      ///< singularity guard: tilted propeller's thrust below this [N]
-  double guard_rcond_min = 1e-5;    ///< ... or D2's reciprocal condition number below this
+  double kp = 0.1;                ///< K_p of the kinematic controller (92)
+  double kd = 5.5576;             ///< Kbar_d of (20)
+  double ka = 14.9433;            ///< Kbar_a of (20)
+  double ki = 60.0;               ///< K_I of (108)
+  bool integral = true;           ///< use (108)
+  double guard_f5_min_n = 0.2;    ///< singularity guard: tilted propeller's thrust below this [N]
+  double guard_rcond_min = 1e-5;  ///< ... or D2's reciprocal condition number below this
 };
 
 /// One constant set-point of the base pose from t0_s on (until the next phase).
@@ -144,12 +146,17 @@ struct TextValue<omni_mav::Design> {
 template <>
 struct TextValue<omni_mav::NoiseReading> {
   static bool parse(const std::string& s, omni_mav::NoiseReading& out) {
-    if (s == "per_step") out = omni_mav::NoiseReading::PerStep;
-    else if (s == "white") out = omni_mav::NoiseReading::White;
-    else return false;
+    if (s == "per_step")
+      out = omni_mav::NoiseReading::PerStep;
+    else if (s == "white")
+      out = omni_mav::NoiseReading::White;
+    else
+      return false;
     return true;
   }
-  static std::string print(omni_mav::NoiseReading r) { return r == omni_mav::NoiseReading::PerStep ? "per_step" : "white"; }
+  static std::string print(omni_mav::NoiseReading r) {
+    return r == omni_mav::NoiseReading::PerStep ? "per_step" : "white";
+  }
   static const char* allowed() { return "per_step, white"; }
 };
 

@@ -1,10 +1,12 @@
 #include "vehicles/omni_mav/controller.h"
 
-#include <Eigen/Geometry>
 #include <cmath>
+
+#include <Eigen/Geometry>
 
 #include "aerocosim/actuator_cmd_t.hpp"
 #include "aerocosim/pose_setpoint_t.hpp"
+
 #include "cosim/bus.h"
 #include "cosim/channels.h"
 #include "vehicles/omni_mav/channels.h"
@@ -64,8 +66,8 @@ int64_t Controller::measuredState(double* x) const {
   x[4] = q.x();
   x[5] = q.y();
   x[6] = q.z();
-  const Eigen::Vector3d w =
-      q.toRotationMatrix() * Eigen::Vector3d(attitude_->omega_body[0], attitude_->omega_body[1], attitude_->omega_body[2]);
+  const Eigen::Vector3d w = q.toRotationMatrix() * Eigen::Vector3d(attitude_->omega_body[0], attitude_->omega_body[1],
+                                                                   attitude_->omega_body[2]);
   for (int i = 0; i < 3; ++i) x[10 + i] = w[i];
   for (int i = 0; i < 6; ++i) {
     x[13 + i] = joints_->q_t[i];
@@ -148,8 +150,8 @@ void Controller::act(const tick_t& tick, ControllerContext& ctx) {
       predict(xp, prev_sample_tick_, sample_tick, o);
     }
     const double dt = (sample_tick - prev_sample_tick_) * step_s_;
-    const omni_mav::Vector6d innovation = (DflController::spatialTwist(Plant::stateOf(x), o) -
-                                       DflController::spatialTwist(Plant::stateOf(xp), o)) / dt;
+    const omni_mav::Vector6d innovation =
+        (DflController::spatialTwist(Plant::stateOf(x), o) - DflController::spatialTwist(Plant::stateOf(xp), o)) / dt;
     omni_mav::Vector6d joint_innovation;
     for (int i = 0; i < 6; ++i) joint_innovation[i] = (x[19 + i] - xp[19 + i]) / dt;
     if (kObserver && innovation.allFinite() && joint_innovation.allFinite()) {

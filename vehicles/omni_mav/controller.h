@@ -20,6 +20,7 @@
 #include "aerocosim/omni_attitude_t.hpp"
 #include "aerocosim/omni_joints_t.hpp"
 #include "aerocosim/omni_position_t.hpp"
+
 #include "controller/omni_mav/dfl_controller.h"
 #include "cosim/vehicle.h"
 #include "vehicles/omni_mav/config.h"
@@ -47,10 +48,10 @@ class Controller : public ControllerCore {
   Command initial_command_;
   std::deque<std::pair<int64_t, Command>> sent_;  ///< (first tick it acts, command), oldest first
   DflController law_;
-  Eigen::Vector4d z_;                          ///< precompensator (16): the thrusts [N]
+  Eigen::Vector4d z_;                                         ///< precompensator (16): the thrusts [N]
   omni_mav::Vector6d integral_ = omni_mav::Vector6d::Zero();  ///< of (108)
   /// Disturbance observer: Vdot_1(true) - Vdot_1(nominal) about o, from the innovation of the
-  /// prediction between consecutive samples (see omni_controller.cpp).
+  /// prediction between consecutive samples (see vehicles/omni_mav/controller.cpp).
   omni_mav::Vector6d vdot_bias_ = omni_mav::Vector6d::Zero();
   /// The same for the passive joints' accelerations q_t'' [rad/s^2] (the nominal pendula's
   /// equilibrium is not the true one at a tilted attitude: PJD2's spring, the +5 % masses).

@@ -4,6 +4,7 @@
 #include "aerocosim/omni_joints_t.hpp"
 #include "aerocosim/omni_position_t.hpp"
 #include "aerocosim/pose_setpoint_t.hpp"
+
 #include "cosim/bus.h"
 #include "vehicles/omni_mav/channels.h"
 

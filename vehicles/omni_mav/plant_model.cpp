@@ -5,15 +5,14 @@
 #include <stdexcept>
 
 #include "cosim/run_identity.h"
-#include "models/omni_mav/kinematics.h"
 #include "models/omni_mav/aba.h"
+#include "models/omni_mav/kinematics.h"
 #include "vehicles/omni_mav/initial_state.h"
 
 namespace aerocosim::omni_mav {
 namespace {
 
-constexpr int kP = 0, kQuat = 3, kV = 7, kW = 10, kQt = 13, kQtd = 19, kQ5 = 25, kWork = 27, kInternal = 33,
-              kBeta = 34;
+constexpr int kP = 0, kQuat = 3, kV = 7, kW = 10, kQt = 13, kQtd = 19, kQ5 = 25, kWork = 27, kInternal = 33, kBeta = 34;
 
 }  // namespace
 
@@ -48,8 +47,8 @@ void Plant::powers(const omni_mav::State& s, const double* u, double* input_powe
   powers(s, t, u, input_power, internal_power);
 }
 
-void Plant::powers(const omni_mav::State& s, const Terms<double>& t, const double* u,
-                            double* input_power, double& internal_power) {
+void Plant::powers(const omni_mav::State& s, const Terms<double>& t, const double* u, double* input_power,
+                   double& internal_power) {
   internal_power = 0.0;
   for (int l = 0; l < 3; ++l) {
     const omni_mav::LinkTerms<double>& L = t.link[l];
@@ -85,8 +84,7 @@ void writeMechanicalDerivative(const double* x, const omni_mav::State& s, const 
 
 }  // namespace
 
-void Plant::mechanicalDerivative(const Params& P, const double* x, const double* u,
-                                          double* xdot) {
+void Plant::mechanicalDerivative(const Params& P, const double* x, const double* u, double* xdot) {
   const omni_mav::State s = stateOf(x);
   omni_mav::Input in;
   in.f << u[0], u[1], u[2], u[3];
@@ -118,20 +116,24 @@ bool Plant::afterStep(double t, double* x) {
   for (int i = 0; i < kWork; ++i)
     if (!std::isfinite(x[i]) || std::fabs(x[i]) > 1e4) {
       const auto q = configurationNames(), v = velocityNames();
-      const std::string what = i < kV ? q[i] : i < kQt ? v[i - kV] : i < kQtd ? q[i - kQt + 7] : i < kQ5 ? v[i - kQtd + 6] : q[i - kQ5 + 13];
+      const std::string what = i < kV     ? q[i]
+                               : i < kQt  ? v[i - kV]
+                               : i < kQtd ? q[i - kQt + 7]
+                               : i < kQ5  ? v[i - kQtd + 6]
+                                          : q[i - kQ5 + 13];
       throw std::runtime_error("plant: the state diverged at t = " + std::to_string(t) + " s (" + what + " = " +
                                std::to_string(x[i]) + ")");
     }
   Eigen::Map<Eigen::Vector4d> quat(x + kQuat);
   quat.normalize();  // back onto the unit sphere: the integrator drifts off it by ~1e-16 a step
   // Actuator noise (27), beta' = -k beta + mu, advanced exactly over one step for either reading
-  // of mu (omni_config.h): a sample held over the step adds (1 - a)/k mu; white noise of
+  // of mu (vehicles/omni_mav/config.h): a sample held over the step adds (1 - a)/k mu; white noise of
   // intensity l^2 adds a Gaussian of variance l^2 (1 - a^2) / 2k (an Ornstein-Uhlenbeck step).
   // Drawn even when disabled, so the stream stays aligned.
   const ActuatorNoise& n = config_.actuator_noise;
   const double a = std::exp(-n.k * step_s_);
-  const double sd = n.mu == NoiseReading::PerStep ? n.l * (1.0 - a) / n.k
-                                                      : n.l * std::sqrt((1.0 - a * a) / (2.0 * n.k));
+  const double sd =
+      n.mu == NoiseReading::PerStep ? n.l * (1.0 - a) / n.k : n.l * std::sqrt((1.0 - a * a) / (2.0 * n.k));
   for (int j = 0; j < 6; ++j) {
     const double draw = gauss_(rng_);
     x[kBeta + j] = n.enabled ? a * x[kBeta + j] + sd * draw : 0.0;
@@ -175,16 +177,16 @@ std::vector<std::string> Plant::inputNames() const {
   return {"f2[N]", "f3[N]", "f4[N]", "f5[N]", "u_v1[rad/s]", "u_v2[rad/s]"};
 }
 std::vector<std::string> Plant::configurationNames() const {
-  return {"x[m]", "y[m]", "z[m]", "quat_w", "quat_x", "quat_y", "quat_z", "q21[rad]", "q22[rad]",
-          "q31[rad]", "q32[rad]", "q41[rad]", "q42[rad]", "q51[rad]", "q52[rad]"};
+  return {"x[m]",     "y[m]",     "z[m]",     "quat_w",   "quat_x",   "quat_y",   "quat_z",  "q21[rad]",
+          "q22[rad]", "q31[rad]", "q32[rad]", "q41[rad]", "q42[rad]", "q51[rad]", "q52[rad]"};
 }
 std::vector<std::string> Plant::velocityNames() const {
-  return {"vx[m/s]", "vy[m/s]", "vz[m/s]", "wx[rad/s]", "wy[rad/s]", "wz[rad/s]",
+  return {"vx[m/s]",        "vy[m/s]",        "vz[m/s]",        "wx[rad/s]",      "wy[rad/s]",      "wz[rad/s]",
           "q21_dot[rad/s]", "q22_dot[rad/s]", "q31_dot[rad/s]", "q32_dot[rad/s]", "q41_dot[rad/s]", "q42_dot[rad/s]"};
 }
 std::vector<std::string> Plant::extraNames() const {
-  return {"tilt2[rad]", "tilt3[rad]", "tilt4[rad]", "tilt5[rad]", "thrust_ratio",
-          "beta_f2[N]", "beta_f3[N]", "beta_f4[N]", "beta_f5[N]", "beta_uv1[rad/s]", "beta_uv2[rad/s]"};
+  return {"tilt2[rad]", "tilt3[rad]", "tilt4[rad]", "tilt5[rad]",      "thrust_ratio",   "beta_f2[N]",
+          "beta_f3[N]", "beta_f4[N]", "beta_f5[N]", "beta_uv1[rad/s]", "beta_uv2[rad/s]"};
 }
 
 }  // namespace aerocosim::omni_mav

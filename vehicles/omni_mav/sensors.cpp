@@ -1,11 +1,13 @@
 #include "vehicles/omni_mav/sensors.h"
 
-#include <Eigen/Geometry>
 #include <algorithm>
+
+#include <Eigen/Geometry>
 
 #include "aerocosim/omni_attitude_t.hpp"
 #include "aerocosim/omni_joints_t.hpp"
 #include "aerocosim/omni_position_t.hpp"
+
 #include "cosim/bus.h"
 #include "cosim/run_identity.h"
 #include "vehicles/omni_mav/channels.h"
@@ -42,7 +44,8 @@ void Sensors::sample(const plant_state_t& truth, int64_t k, int64_t t_ns, Publis
     Eigen::Quaterniond measured = q;
     if (rv.norm() > 0) measured = q * Eigen::Quaterniond(Eigen::AngleAxisd(rv.norm(), rv.normalized()));
     if (measured.w() < 0) measured.coeffs() = -measured.coeffs();
-    const Eigen::Vector3d w_body = q.toRotationMatrix().transpose() * Eigen::Vector3d(truth.v[3], truth.v[4], truth.v[5]);
+    const Eigen::Vector3d w_body =
+        q.toRotationMatrix().transpose() * Eigen::Vector3d(truth.v[3], truth.v[4], truth.v[5]);
     omni_attitude_t m;
     m.quat[0] = measured.w();
     m.quat[1] = measured.x();

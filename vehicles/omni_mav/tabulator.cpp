@@ -1,14 +1,16 @@
 #include "vehicles/omni_mav/tabulator.h"
 
-#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <limits>
+
+#include <Eigen/Geometry>
 
 #include "aerocosim/omni_attitude_t.hpp"
 #include "aerocosim/omni_joints_t.hpp"
 #include "aerocosim/omni_position_t.hpp"
 #include "aerocosim/pose_setpoint_t.hpp"
+
 #include "models/omni_mav/model.h"
 #include "vehicles/omni_mav/channels.h"
 
@@ -19,10 +21,26 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 // The row's layout (columns() says the same, in this order).
 enum Col {
-  kX = 0, kQuatW = 3, kRoll = 7, kQt = 10, kQ5 = 16, kV = 18, kW = 21, kQtDot = 24,
-  kTilt = 30, kThrustRatio = 34, kBeta = 35,
-  kPhase = 41, kXRef = 42, kRollRef = 45, kDetD2 = 48, kGuard = 49,
-  kEx = 50, kEp = 53, kEAtt = 54, kColumns = 55
+  kX = 0,
+  kQuatW = 3,
+  kRoll = 7,
+  kQt = 10,
+  kQ5 = 16,
+  kV = 18,
+  kW = 21,
+  kQtDot = 24,
+  kTilt = 30,
+  kThrustRatio = 34,
+  kBeta = 35,
+  kPhase = 41,
+  kXRef = 42,
+  kRollRef = 45,
+  kDetD2 = 48,
+  kGuard = 49,
+  kEx = 50,
+  kEp = 53,
+  kEAtt = 54,
+  kColumns = 55
 };
 
 /// Sec. V's angles of R = Rx(roll) Ry(pitch) Rz(yaw): R(0,2) = sin(pitch),
@@ -58,9 +76,11 @@ std::vector<LogTabulator::Column> Tabulator::columns() const {
   for (const char* n : {"wx", "wy", "wz"}) c.push_back({n, "rad/s", "base angular velocity, world"});
   for (const char* n : {"q21_dot", "q22_dot", "q31_dot", "q32_dot", "q41_dot", "q42_dot"})
     c.push_back({n, "rad/s", "passive joint rate"});
-  for (const char* n : {"tilt2", "tilt3", "tilt4", "tilt5"}) c.push_back({n, "rad", "propeller axis from the vertical"});
+  for (const char* n : {"tilt2", "tilt3", "tilt4", "tilt5"})
+    c.push_back({n, "rad", "propeller axis from the vertical"});
   c.push_back({"thrust_ratio", "-", "sum f / (m_tot g): 1 = no internal force (Def. 1)"});
-  for (const char* n : {"beta_f2", "beta_f3", "beta_f4", "beta_f5"}) c.push_back({n, "N", "actuator noise (27) on a thrust"});
+  for (const char* n : {"beta_f2", "beta_f3", "beta_f4", "beta_f5"})
+    c.push_back({n, "N", "actuator noise (27) on a thrust"});
   for (const char* n : {"beta_uv1", "beta_uv2"}) c.push_back({n, "rad/s", "actuator noise (27) on a servo rate"});
   c.push_back({"phase", "-", "set-point phase of the scenario, from 0, held between the controller's samples"});
   for (const char* n : {"x_ref", "y_ref", "z_ref"}) c.push_back({n, "m", "set-point of the base CoM"});
@@ -157,7 +177,9 @@ bool Tabulator::sensorRow(const std::string& channel, const void* data, int size
 std::vector<LogTabulator::Panel> Tabulator::panels() const {
   return {
       {"outputs", "base position and its set-point", "m", {"x", "y", "z", "x_ref", "y_ref", "z_ref"}},
-      {"outputs", "base attitude and its set-point (R = Rx Ry Rz)", "rad",
+      {"outputs",
+       "base attitude and its set-point (R = Rx Ry Rz)",
+       "rad",
        {"roll", "pitch", "yaw", "roll_ref", "pitch_ref", "yaw_ref"}},
       {"errors", "position error (set-point minus truth)", "m", {"e_x", "e_y", "e_z", "e_p"}},
       {"errors", "attitude error", "rad", {"e_att"}},

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "aerocosim/reference_t.hpp"
+
 #include "vehicles/planar_quadrotor/channels.h"
 #include "vehicles/planar_quadrotor/config.h"
 
@@ -58,8 +59,8 @@ void Analyzer::finish(nlohmann::json& j) {
   j["max_error"]["p"] = max_p;
   j["reference_samples"] = samples;
   j["tracking_error_m"] = max_p;
-  j["thrust_n"] = {{"peak", peak_thrust_}, {"lowest", lowest_thrust_},
-                   {"peak_ratio_to_limit", peak_thrust_ / limits_.thrust_max_n}};
+  j["thrust_n"] = {
+      {"peak", peak_thrust_}, {"lowest", lowest_thrust_}, {"peak_ratio_to_limit", peak_thrust_ / limits_.thrust_max_n}};
   j["torque_nm"] = {{"peak", peak_torque_}, {"peak_ratio_to_limit", peak_torque_ / limits_.torque_max_nm}};
   j["peak_attitude_rad"] = peak_theta_;
   j["peak_attitude_rate_radps"] = peak_theta_dot_;

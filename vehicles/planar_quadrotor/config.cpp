@@ -9,52 +9,62 @@ namespace aerocosim::planar_quadrotor {
 
 // ---- the one list of the section's fields, shared by FieldReader and FieldWriter ----
 
-template <typename V> void visitFields(V& v, Params& p) {
+template <typename V>
+void visitFields(V& v, Params& p) {
   v.field("m", p.m, Check::positive());
   v.field("J", p.J, Check::positive());
   v.field("g", p.g, Check::positive());
 }
-template <typename V> void visitFields(V& v, Limits& l) {
+template <typename V>
+void visitFields(V& v, Limits& l) {
   v.field("thrust_min_n", l.thrust_min_n, Check::nonNegative());
   v.field("thrust_max_n", l.thrust_max_n, Check::positive());
   v.field("torque_max_nm", l.torque_max_nm, Check::positive());
 }
-template <typename V> void visitFields(V& v, Deviations& d) {
+template <typename V>
+void visitFields(V& v, Deviations& d) {
   v.field("enabled", d.enabled);
   v.field("mass_pct", d.mass_pct, Check::range(0.0, 50.0));
   v.field("inertia_pct", d.inertia_pct, Check::range(0.0, 50.0));
 }
-template <typename V> void visitFields(V& v, Noise& n) {
+template <typename V>
+void visitFields(V& v, Noise& n) {
   v.field("enabled", n.enabled);
   v.field("position_3sigma_m", n.position_m, Check::nonNegative());
   v.field("velocity_3sigma_mps", n.velocity_mps, Check::nonNegative());
   v.field("attitude_3sigma_rad", n.attitude_rad, Check::nonNegative());
   v.field("rate_3sigma_radps", n.rate_radps, Check::nonNegative());
 }
-template <typename V> void visitFields(V& v, SensorRates& r) {
+template <typename V>
+void visitFields(V& v, SensorRates& r) {
   v.field("position_hz", r.position_hz, Check::positive());
   v.field("attitude_hz", r.attitude_hz, Check::positive());
 }
-template <typename V> void visitFields(V& v, OutputLoop& l) {
+template <typename V>
+void visitFields(V& v, OutputLoop& l) {
   v.field("pole_radps", l.pole_radps, Check::positive());
   v.field("integral", l.integral);
 }
-template <typename V> void visitFields(V& v, ControllerConfig& c) {
+template <typename V>
+void visitFields(V& v, ControllerConfig& c) {
   v.section("x", c.x);
   v.section("z", c.z);
   v.field("thrust_guard_n", c.thrust_guard_n, Check::positive());
 }
-template <typename V> void visitFields(V& v, MoveConfig& m) {
+template <typename V>
+void visitFields(V& v, MoveConfig& m) {
   v.field("output", m.output, Check::oneOf({"x", "z"}));
   v.field("t0_s", m.t0_s, Check::nonNegative());
   v.field("t1_s", m.t1_s, Check::nonNegative());
   v.field("delta", m.delta);
 }
-template <typename V> void visitFields(V& v, TrajectoryConfig& t) {
+template <typename V>
+void visitFields(V& v, TrajectoryConfig& t) {
   v.field("start", t.start);
   v.list("moves", t.moves);
 }
-template <typename V> void visitFields(V& v, Config& c) {
+template <typename V>
+void visitFields(V& v, Config& c) {
   v.section("params", c.params);
   v.section("limits", c.limits);
   v.section("deviations", c.deviations);

@@ -5,10 +5,11 @@
 /// deviations and the sensors' noise (Table IV values), sensor rates, the flatness-based
 /// controller's gains and the reference's rest-to-rest moves.
 
-#include <Eigen/Core>
 #include <memory>
 #include <string>
 #include <vector>
+
+#include <Eigen/Core>
 
 #include "cosim/scenario.h"
 #include "cosim/vehicle.h"
@@ -57,7 +58,7 @@ struct MoveConfig {
   std::string output = "x";  ///< x or z
   double t0_s = 0.0;
   double t1_s = 1.0;
-  double delta = 0.0;        ///< [m] (z down: a negative delta climbs)
+  double delta = 0.0;  ///< [m] (z down: a negative delta climbs)
 };
 
 struct TrajectoryConfig {

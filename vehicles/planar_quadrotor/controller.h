@@ -13,13 +13,15 @@
 /// time with its velocity and the model's acceleration: held as it is, it lags by up to 33 ms,
 /// 17 mm at the 0.5 m/s of pq_tracking's moves.
 
-#include <Eigen/Core>
 #include <optional>
+
+#include <Eigen/Core>
 
 #include "aerocosim/actuator_cmd_t.hpp"
 #include "aerocosim/reference_t.hpp"
 #include "aerocosim/sensor_attitude_t.hpp"
 #include "aerocosim/sensor_position_t.hpp"
+
 #include "controller/planar_quadrotor/dfl_law.h"
 #include "controller/planar_quadrotor/reference.h"
 #include "cosim/vehicle.h"

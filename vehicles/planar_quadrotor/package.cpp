@@ -3,6 +3,7 @@
 #include "aerocosim/reference_t.hpp"
 #include "aerocosim/sensor_attitude_t.hpp"
 #include "aerocosim/sensor_position_t.hpp"
+
 #include "cosim/bus.h"
 #include "vehicles/planar_quadrotor/channels.h"
 

@@ -1,9 +1,10 @@
 #include "vehicles/planar_quadrotor/plant_model.h"
 
-#include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+
+#include <Eigen/Core>
 
 #include "models/planar_quadrotor/dynamics.h"
 #include "models/planar_quadrotor/model.h"

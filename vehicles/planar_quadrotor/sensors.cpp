@@ -4,6 +4,7 @@
 
 #include "aerocosim/sensor_attitude_t.hpp"
 #include "aerocosim/sensor_position_t.hpp"
+
 #include "cosim/bus.h"
 #include "cosim/run_identity.h"
 #include "vehicles/planar_quadrotor/channels.h"

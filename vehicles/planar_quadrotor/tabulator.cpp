@@ -6,6 +6,7 @@
 #include "aerocosim/reference_t.hpp"
 #include "aerocosim/sensor_attitude_t.hpp"
 #include "aerocosim/sensor_position_t.hpp"
+
 #include "vehicles/planar_quadrotor/channels.h"
 
 namespace aerocosim::planar_quadrotor {
@@ -15,9 +16,22 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 // The row's layout (columns() says the same, in this order).
 enum Col {
-  kX, kZ, kTheta, kXDot, kZDot, kThetaDot,
-  kXRef, kZRef, kThetaRef, kXRefDot, kZRefDot,
-  kEx, kEz, kEp, kETheta, kColumns
+  kX,
+  kZ,
+  kTheta,
+  kXDot,
+  kZDot,
+  kThetaDot,
+  kXRef,
+  kZRef,
+  kThetaRef,
+  kXRefDot,
+  kZRefDot,
+  kEx,
+  kEz,
+  kEp,
+  kETheta,
+  kColumns
 };
 
 /// Half the body's span drawn in the sketch [m] (Table III gives no size; the PVTOL sketch's).
@@ -52,12 +66,14 @@ std::vector<LogTabulator::Column> Tabulator::columns() const {
 std::vector<LogTabulator::SensorChannel> Tabulator::sensorChannels() const {
   const SensorRates& r = config_.sensor_rates;
   return {
-      {kPositionChannel, r.position_hz,
+      {kPositionChannel,
+       r.position_hz,
        {{"x", "m", "body CoM, x (camera + IMU)"},
         {"z", "m", "body CoM, z (down)"},
         {"x_dot", "m/s", "its velocity, x"},
         {"z_dot", "m/s", "its velocity, z"}}},
-      {kAttitudeChannel, r.attitude_hz,
+      {kAttitudeChannel,
+       r.attitude_hz,
        {{"theta", "rad", "attitude (IMU)"}, {"theta_dot", "rad/s", "angular velocity (gyro)"}}},
   };
 }

@@ -7,11 +7,12 @@
 
 #include "aerocosim/event_t.hpp"
 #include "aerocosim/plant_state_t.hpp"
-#include "cosim/channels.h"
-#include "vehicles/pvtol_arm/config.h"
 #include "aerocosim/reference_t.hpp"
-#include "vehicles/pvtol_arm/channels.h"
+
+#include "cosim/channels.h"
 #include "models/pvtol_arm/model.h"
+#include "vehicles/pvtol_arm/channels.h"
+#include "vehicles/pvtol_arm/config.h"
 #include "vehicles/pvtol_arm/true_parameters.h"
 
 namespace aerocosim::pvtol_arm {
@@ -103,8 +104,8 @@ void Analyzer::finish(nlohmann::json& j) {
                   {"landed", landed_},
                   {"planned_distance_past_ee_m", planned_throw_m_},
                   {"throw_distance_m", landed_ ? nlohmann::json(throw_m_) : nlohmann::json()},
-                  {"ratio_to_plan", landed_ && planned_throw_m_ > 0 ? nlohmann::json(throw_m_ / planned_throw_m_)
-                                                                    : nlohmann::json()}};
+                  {"ratio_to_plan",
+                   landed_ && planned_throw_m_ > 0 ? nlohmann::json(throw_m_ / planned_throw_m_) : nlohmann::json()}};
     j["throw_distance_m"] = landed_ ? nlohmann::json(throw_m_) : nlohmann::json();
   }
   auto head = [&](const std::string& name, const char* unit, double value) {
@@ -137,8 +138,10 @@ std::string Analyzer::humanSummary(const nlohmann::json& j) const {
       o << "  throw: the object landed " << t["throw_distance_m"].get<double>() << " m past the end effector (planned "
         << t["planned_distance_past_ee_m"].get<double>() << " m, ratio " << t["ratio_to_plan"].get<double>() << ")\n";
     else
-      o << "  throw: " << (t["released"].get<bool>() ? "released, but the run ended before the object landed"
-                                                      : "the run ended before the release") << "\n";
+      o << "  throw: "
+        << (t["released"].get<bool>() ? "released, but the run ended before the object landed"
+                                      : "the run ended before the release")
+        << "\n";
   }
   if (j["peak_spring_deflection"].get<double>() > 0)
     o << "  spring: peak deflection " << j["peak_spring_deflection"].get<double>() * 180 / M_PI

@@ -1,15 +1,16 @@
 #include "vehicles/pvtol_arm/config.h"
 
 #include <cctype>
-#include <filesystem>
 #include <cmath>
+#include <filesystem>
 
 #include "cosim/number_text.h"
 
 namespace aerocosim {
 
 // ChannelGains is the shared control math's (aerocosim::): its field list is found beside it.
-template <typename V> void visitFields(V& v, ChannelGains& g) {
+template <typename V>
+void visitFields(V& v, ChannelGains& g) {
   v.field("pole_radps", g.pole_radps, Check::positive());
   v.field("integral", g.integral);
 }
@@ -20,7 +21,8 @@ namespace aerocosim::pvtol_arm {
 
 // ---- the one list of the PVTOL section's fields, shared by FieldReader and FieldWriter ----
 
-template <typename V> void visitFields(V& v, Params& p) {
+template <typename V>
+void visitFields(V& v, Params& p) {
   v.field("m1", p.m1, Check::positive());
   v.field("mm", p.mm, Check::positive());
   v.field("m2", p.m2, Check::positive());
@@ -34,13 +36,15 @@ template <typename V> void visitFields(V& v, Params& p) {
   v.field("ke", p.ke, Check::positive());
   v.field("g", p.g, Check::positive());
 }
-template <typename V> void visitFields(V& v, ActuatorLimits& l) {
+template <typename V>
+void visitFields(V& v, ActuatorLimits& l) {
   v.field("thrust_min_n", l.ut_min, Check::nonNegative());
   v.field("thrust_max_n", l.ut_max, Check::positive());
   v.field("pvtol_torque_max_nm", l.ur_max, Check::positive());
   v.field("motor_torque_max_nm", l.tau_max, Check::positive());
 }
-template <typename V> void visitFields(V& v, Deviations& d) {
+template <typename V>
+void visitFields(V& v, Deviations& d) {
   v.field("enabled", d.enabled);
   v.field("mass_pct", d.mass_pct, Check::range(0.0, 50.0));
   v.field("inertia_pct", d.inertia_pct, Check::range(0.0, 50.0));
@@ -48,7 +52,8 @@ template <typename V> void visitFields(V& v, Deviations& d) {
   v.field("dG_m", d.dG_m, Check::range(0.0, 0.1));
   v.field("stiffness_pct", d.stiffness_pct, Check::range(0.0, 50.0));
 }
-template <typename V> void visitFields(V& v, Noise& n) {
+template <typename V>
+void visitFields(V& v, Noise& n) {
   v.field("enabled", n.enabled);
   v.field("position_3sigma_m", n.position_m, Check::nonNegative());
   v.field("velocity_3sigma_mps", n.velocity_mps, Check::nonNegative());
@@ -57,12 +62,14 @@ template <typename V> void visitFields(V& v, Noise& n) {
   v.field("joint_3sigma_rad", n.joint_rad, Check::nonNegative());
   v.field("joint_dot_3sigma_radps", n.joint_dot_radps, Check::nonNegative());
 }
-template <typename V> void visitFields(V& v, SensorRates& r) {
+template <typename V>
+void visitFields(V& v, SensorRates& r) {
   v.field("position_hz", r.position_hz, Check::positive());
   v.field("attitude_hz", r.attitude_hz, Check::positive());
   v.field("joint_hz", r.joint_hz, Check::positive());
 }
-template <typename V> void visitFields(V& v, ControllerConfig& c) {
+template <typename V>
+void visitFields(V& v, ControllerConfig& c) {
   v.field("type", c.type, Check::oneOf({"rc_dfl", "rg_dfl", "ec_dfl", "eg_dfl"}));
   v.section("x_m", c.x_m);
   v.section("z_m", c.z_m);
@@ -71,13 +78,15 @@ template <typename V> void visitFields(V& v, ControllerConfig& c) {
   v.field("compensator_Jr", c.compensator_Jr, Check::positive());
   v.field("compensator_kr", c.compensator_kr, Check::positive());
 }
-template <typename V> void visitFields(V& v, TrajectoryMove& m) {
+template <typename V>
+void visitFields(V& v, TrajectoryMove& m) {
   v.field("output", m.output, Check::oneOf({"x_m", "z_m", "theta12"}));
   v.field("t0_s", m.t0_s, Check::nonNegative());
   v.field("t1_s", m.t1_s, Check::nonNegative());
   v.field("delta", m.delta);
 }
-template <typename V> void visitFields(V& v, TrajectorySine& s) {
+template <typename V>
+void visitFields(V& v, TrajectorySine& s) {
   v.field("output", s.output, Check::oneOf({"x_m", "z_m", "theta12"}));
   v.field("t0_s", s.t0_s, Check::nonNegative());
   v.field("t1_s", s.t1_s, Check::nonNegative());
@@ -85,24 +94,28 @@ template <typename V> void visitFields(V& v, TrajectorySine& s) {
   v.field("frequency_hz", s.frequency_hz, Check::positive());
   v.field("fade_s", s.fade_s, Check::positive());
 }
-template <typename V> void visitFields(V& v, TrajectoryConfig& t) {
+template <typename V>
+void visitFields(V& v, TrajectoryConfig& t) {
   v.field("start", t.start);
   v.list("moves", t.moves);
   v.list("sines", t.sines);
 }
-template <typename V> void visitFields(V& v, Grasp& g) {
+template <typename V>
+void visitFields(V& v, Grasp& g) {
   v.field("enabled", g.enabled);
   v.field("t_g_s", g.t_g_s, Check::positive());
   v.field("object_mass_kg", g.object_mass_kg, Check::positive());
   v.field("impact_time_s", g.impact_time_s, Check::positive());
   v.field("controller_knows_mass", g.controller_knows_mass);
 }
-template <typename V> void visitFields(V& v, Throw& t) {
+template <typename V>
+void visitFields(V& v, Throw& t) {
   v.field("enabled", t.enabled);
   v.field("plan", t.plan);
   v.field("controller_knows_mass", t.controller_knows_mass);
 }
-template <typename V> void visitFields(V& v, Config& c) {
+template <typename V>
+void visitFields(V& v, Config& c) {
   v.field("case", c.plant_case);
   v.section("params", c.params);
   v.section("limits", c.limits);
@@ -155,9 +168,8 @@ void loadThrowPlan(Config& c, const FieldReader& r) {
 /// Checks that involve several fields.
 void validateTogether(const Config& c, const Scenario& run, const FieldReader& r) {
   if (isCoinciding(c.plant_case) && c.params.d1.norm() != 0.0)
-    r.failAt("params.d1", "must be [0, 0] for case " + caseName(c.plant_case) +
-                              " (joint at the PVTOL CoM); use case " + (isElastic(c.plant_case) ? "EG" : "RG") +
-                              " for an offset");
+    r.failAt("params.d1", "must be [0, 0] for case " + caseName(c.plant_case) + " (joint at the PVTOL CoM); use case " +
+                              (isElastic(c.plant_case) ? "EG" : "RG") + " for an offset");
   if (isElastic(c.controllerCase()) != isElastic(c.plant_case))
     r.failAt("controller.type", c.controller.type + " is for a" +
                                     (isElastic(c.controllerCase()) ? "n elastic" : " rigid") + " joint but case " +

@@ -4,13 +4,14 @@
 /// case, nominal parameters (Table III), actuator limits, Table IV deviations and noise,
 /// sensor rates, the DFL controller and the composite trajectory of the flat outputs.
 
-#include <Eigen/Core>
 #include <cstdint>
 #include <string>
 
+#include <Eigen/Core>
+
+#include "controller/common/outer_loop.h"
 #include "controller/pvtol_arm/composite_trajectory.h"
 #include "controller/pvtol_arm/flat_output_plan.h"
-#include "controller/common/outer_loop.h"
 #include "cosim/scenario.h"
 #include "models/pvtol_arm/params.h"
 
@@ -51,9 +52,9 @@ struct ControllerConfig {
   ChannelGains x_m{5.0, true};
   ChannelGains z_m{5.0, true};
   ChannelGains theta12{10.0, true};
-  double thrust_guard_n = 0.5;  ///< |u_t| used in the decoupling inverse is kept above this (u_t -> 0)
-  double compensator_Jr = 0.01; ///< [kg m^2] eg_dfl: inertia J_r of the dynamic compensator (54)
-  double compensator_kr = 2.0;  ///< [Nm/rad] eg_dfl: stiffness k_r of the dynamic compensator (54)
+  double thrust_guard_n = 0.5;   ///< |u_t| used in the decoupling inverse is kept above this (u_t -> 0)
+  double compensator_Jr = 0.01;  ///< [kg m^2] eg_dfl: inertia J_r of the dynamic compensator (54)
+  double compensator_kr = 2.0;   ///< [Nm/rad] eg_dfl: stiffness k_r of the dynamic compensator (54)
 };
 
 /// Aerial grasping (the PVTOL paper, Sec. VIII-C): at t_g the end effector takes a resting point
@@ -62,9 +63,9 @@ struct ControllerConfig {
 /// integrator step straddles a switch.
 struct Grasp {
   bool enabled = false;
-  double t_g_s = 2.67;            ///< [s] grasp instant (the arm at its largest swing, Sec. VIII-C)
-  double object_mass_kg = 0.5;    ///< [kg] m_o
-  double impact_time_s = 0.01;    ///< [s] T_i, over which the impact force acts
+  double t_g_s = 2.67;          ///< [s] grasp instant (the arm at its largest swing, Sec. VIII-C)
+  double object_mass_kg = 0.5;  ///< [kg] m_o
+  double impact_time_s = 0.01;  ///< [s] T_i, over which the impact force acts
   /// The controller's law switches to the grasped model for the commands acting from t_g on
   /// (the "known mass" runs of Sec. VIII-C); otherwise it keeps the empty-handed model.
   bool controller_knows_mass = true;
@@ -89,7 +90,7 @@ class Config : public VehicleConfig {
   static constexpr const char* kType = "pvtol_arm";
 
   Case plant_case = Case::RC;
-  Params params;           ///< nominal parameters (Table III); the controller knows only these
+  Params params;  ///< nominal parameters (Table III); the controller knows only these
   ActuatorLimits limits;
   Deviations deviations;
   Noise noise;

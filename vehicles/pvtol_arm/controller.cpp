@@ -4,10 +4,11 @@
 
 #include "aerocosim/actuator_cmd_t.hpp"
 #include "aerocosim/reference_t.hpp"
+
 #include "controller/pvtol_arm/flatness_map.h"
-#include "models/pvtol_arm/grasp.h"
 #include "cosim/bus.h"
 #include "cosim/channels.h"
+#include "models/pvtol_arm/grasp.h"
 #include "vehicles/pvtol_arm/channels.h"
 
 namespace aerocosim::pvtol_arm {

@@ -5,17 +5,19 @@
 /// the nominal parameters, integrates the dynamic extension (and the EG compensator), and
 /// publishes the command (ACTUATOR_CMD) and the reference (REFERENCE).
 
-#include <Eigen/Core>
 #include <optional>
+
+#include <Eigen/Core>
 
 #include "aerocosim/actuator_cmd_t.hpp"
 #include "aerocosim/sensor_attitude_t.hpp"
 #include "aerocosim/sensor_joint_t.hpp"
 #include "aerocosim/sensor_position_t.hpp"
-#include "vehicles/pvtol_arm/reference.h"
+
 #include "controller/pvtol_arm/dfl_law.h"
 #include "cosim/vehicle.h"
 #include "vehicles/pvtol_arm/config.h"
+#include "vehicles/pvtol_arm/reference.h"
 
 namespace aerocosim::pvtol_arm {
 

@@ -1,7 +1,8 @@
 #include "vehicles/pvtol_arm/elastic_mode.h"
 
-#include <Eigen/Eigenvalues>
 #include <cmath>
+
+#include <Eigen/Eigenvalues>
 
 #include "models/pvtol_arm/model.h"
 

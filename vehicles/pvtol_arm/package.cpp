@@ -4,6 +4,7 @@
 #include "aerocosim/sensor_attitude_t.hpp"
 #include "aerocosim/sensor_joint_t.hpp"
 #include "aerocosim/sensor_position_t.hpp"
+
 #include "cosim/bus.h"
 #include "vehicles/pvtol_arm/channels.h"
 

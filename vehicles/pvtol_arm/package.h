@@ -13,9 +13,7 @@
 
 namespace aerocosim::pvtol_arm {
 
-class Package
-    : public VehiclePackage<Config, Plant, Sensors, Controller, Analyzer,
-                            Tabulator> {
+class Package : public VehiclePackage<Config, Plant, Sensors, Controller, Analyzer, Tabulator> {
  public:
   std::string description() const override;
   void declareChannels() const override;

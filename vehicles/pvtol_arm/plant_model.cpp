@@ -1,10 +1,11 @@
 #include "vehicles/pvtol_arm/plant_model.h"
 
-#include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
+
+#include <Eigen/Core>
 
 #include "models/pvtol_arm/dynamics.h"
 #include "models/pvtol_arm/grasp.h"
@@ -14,7 +15,7 @@
 namespace aerocosim::pvtol_arm {
 
 std::vector<std::string> coordinateNames(int nq, const std::string& suffix, const char* linear_unit,
-                                              const char* angular_unit) {
+                                         const char* angular_unit) {
   static const char* names[5] = {"x_m", "z_m", "theta1", "theta12", "theta1m"};
   std::vector<std::string> v;
   for (int i = 0; i < nq; ++i) v.push_back(names[i] + suffix + "[" + (i < 2 ? linear_unit : angular_unit) + "]");
@@ -25,8 +26,8 @@ Plant::Plant(const Scenario& s)
     : config_(configOf(s)),
       truth_(trueParameters(s)),
       nq_(truth_.nq()),
-      grasped_(pvtol_arm::withGraspedObject(truth_, config_.throwing.enabled ? config_.throwing.loaded->object_mass_kg
-                                                                        : config_.grasp.object_mass_kg)),
+      grasped_(pvtol_arm::withGraspedObject(
+          truth_, config_.throwing.enabled ? config_.throwing.loaded->object_mass_kg : config_.grasp.object_mass_kg)),
       holding_(config_.throwing.enabled) {}
 
 void Plant::initialState(double* x, double* u) const {
@@ -54,7 +55,8 @@ void Plant::derivatives(double /*t*/, const double* x, const double* u, double* 
     // v_E = v_M + R'(theta12) (d2 + de) theta12' (as in pvtol_arm::points).
     double power = 0.0;
     if (impact_) {
-      const pvtol_arm::Rotated<double> e = pvtol_arm::rotate(std::sin(x[3]), std::cos(x[3]), Eigen::Vector2d(now().d2 + now().de));
+      const pvtol_arm::Rotated<double> e =
+          pvtol_arm::rotate(std::sin(x[3]), std::cos(x[3]), Eigen::Vector2d(now().d2 + now().de));
       power = impact_force_.dot(Eigen::Vector2d(x[n] + e.dx * x[n + 3], x[n + 1] + e.dz * x[n + 3]));
     }
     xdot[2 * n + 3] = power;
@@ -113,9 +115,10 @@ bool Plant::afterThrowStep(double t, double* x) {
   if (released_ && !landed_ && t >= landing_t_ - kOnTick) {
     landed_ = true;
     char detail[160];
-    std::snprintf(detail, sizeof(detail), "the thrown object reached z_g = %.3f m at t = %.4f s, x = %.4f m (%.4f m "
-                  "past the end effector at the release)", plan.z_ground_m, landing_t_, landing_x_,
-                  landing_x_ - release_x_e_);
+    std::snprintf(detail, sizeof(detail),
+                  "the thrown object reached z_g = %.3f m at t = %.4f s, x = %.4f m (%.4f m "
+                  "past the end effector at the release)",
+                  plan.z_ground_m, landing_t_, landing_x_, landing_x_ - release_x_e_);
     events_.push_back({"landing", detail, landing_x_ - release_x_e_});
   }
   return false;
@@ -179,9 +182,7 @@ void Plant::fillState(const double* x, const double* u_applied, plant_state_t& m
 
 std::vector<std::string> Plant::inputNames() const { return {"u_t[N]", "u_r[Nm]", "tau[Nm]"}; }
 std::vector<std::string> Plant::configurationNames() const { return coordinateNames(nq_, "", "m", "rad"); }
-std::vector<std::string> Plant::velocityNames() const {
-  return coordinateNames(nq_, "_dot", "m/s", "rad/s");
-}
+std::vector<std::string> Plant::velocityNames() const { return coordinateNames(nq_, "_dot", "m/s", "rad/s"); }
 std::vector<std::string> Plant::extraNames() const {
   // The spring acts with -k_e psi on the link and +k_e psi on the motor (0 for a rigid joint).
   return {"spring_deflection[rad]", "spring_torque[Nm]"};

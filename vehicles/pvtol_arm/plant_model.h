@@ -17,10 +17,11 @@
 /// to the ground z_g. Events: release, then landing at the first tick at or after it lands, with
 /// the distance past the end effector (the paper's d_f) as its value.
 
-#include "cosim/vehicle.h"
-#include <Eigen/Core>
 #include <vector>
 
+#include <Eigen/Core>
+
+#include "cosim/vehicle.h"
 #include "models/pvtol_arm/params.h"
 #include "vehicles/pvtol_arm/config.h"
 
@@ -59,17 +60,17 @@ class Plant : public PlantModel {
   int nq_;
   Params grasped_;  ///< truth_ with the object at P_E
   bool holding_ = false;
-  bool impact_ = false;                          ///< the impact force acts (t_g <= t < t_g + T_i)
+  bool impact_ = false;                                     ///< the impact force acts (t_g <= t < t_g + T_i)
   Eigen::Vector2d impact_force_ = Eigen::Vector2d::Zero();  ///< [N, world] at P_E
   std::vector<Event> events_;
   bool released_ = false, landed_ = false;
-  double landing_t_ = 0.0;       ///< [s] when the thrown object reaches z_g
-  double landing_x_ = 0.0;       ///< [m] where
-  double release_x_e_ = 0.0;     ///< [m] x of the end effector at the release
+  double landing_t_ = 0.0;    ///< [s] when the thrown object reaches z_g
+  double landing_x_ = 0.0;    ///< [m] where
+  double release_x_e_ = 0.0;  ///< [m] x of the end effector at the release
 };
 
 /// Canonical coordinate names with units: x_m[m], z_m[m], theta1[rad], theta12[rad], theta1m[rad].
 std::vector<std::string> coordinateNames(int nq, const std::string& suffix, const char* linear_unit,
-                                              const char* angular_unit);
+                                         const char* angular_unit);
 
 }  // namespace aerocosim::pvtol_arm

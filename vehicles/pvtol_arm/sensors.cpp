@@ -1,18 +1,20 @@
 #include "vehicles/pvtol_arm/sensors.h"
 
-#include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
+#include <Eigen/Core>
+
 #include "aerocosim/sensor_attitude_t.hpp"
 #include "aerocosim/sensor_joint_t.hpp"
 #include "aerocosim/sensor_position_t.hpp"
+
 #include "cosim/bus.h"
 #include "cosim/channels.h"
-#include "vehicles/pvtol_arm/channels.h"
 #include "cosim/run_identity.h"
 #include "models/pvtol_arm/model.h"
+#include "vehicles/pvtol_arm/channels.h"
 #include "vehicles/pvtol_arm/true_parameters.h"
 
 namespace aerocosim::pvtol_arm {

@@ -9,6 +9,7 @@
 #include "aerocosim/sensor_attitude_t.hpp"
 #include "aerocosim/sensor_joint_t.hpp"
 #include "aerocosim/sensor_position_t.hpp"
+
 #include "cosim/channels.h"
 #include "models/pvtol_arm/grasp.h"
 #include "models/pvtol_arm/model.h"
@@ -23,11 +24,35 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 // The row's layout (columns() says the same, in this order).
 enum Col {
-  kXm, kZm, kTheta1, kTheta12, kTheta1m,
-  kXmDot, kZmDot, kTheta1Dot, kTheta12Dot, kTheta1mDot,
-  kXc, kZc, kXe, kZe, kDeflection, kSpringTorque, kObjectHeld,
-  kRefPoint, kXRef, kZRef, kTheta12Ref, kXRefDot, kZRefDot, kTheta12RefDot,
-  kEx, kEz, kETheta12, kEp, kColumns
+  kXm,
+  kZm,
+  kTheta1,
+  kTheta12,
+  kTheta1m,
+  kXmDot,
+  kZmDot,
+  kTheta1Dot,
+  kTheta12Dot,
+  kTheta1mDot,
+  kXc,
+  kZc,
+  kXe,
+  kZe,
+  kDeflection,
+  kSpringTorque,
+  kObjectHeld,
+  kRefPoint,
+  kXRef,
+  kZRef,
+  kTheta12Ref,
+  kXRefDot,
+  kZRefDot,
+  kTheta12RefDot,
+  kEx,
+  kEz,
+  kETheta12,
+  kEp,
+  kColumns
 };
 
 /// Half the PVTOL body's span drawn in the sketch [m] (Table III gives no size; the paper's Fig. 9 scale).
@@ -78,14 +103,17 @@ std::vector<LogTabulator::Column> Tabulator::columns() const {
 std::vector<LogTabulator::SensorChannel> Tabulator::sensorChannels() const {
   const SensorRates& r = config_.sensor_rates;
   return {
-      {vehicle_channels::kSensorPosition, r.position_hz,
+      {vehicle_channels::kSensorPosition,
+       r.position_hz,
        {{"x_c1", "m", "PVTOL body origin P_C1, x (camera + IMU)"},
         {"z_c1", "m", "P_C1, z (down)"},
         {"x_c1_dot", "m/s", "its velocity, x"},
         {"z_c1_dot", "m/s", "its velocity, z"}}},
-      {vehicle_channels::kSensorAttitude, r.attitude_hz,
+      {vehicle_channels::kSensorAttitude,
+       r.attitude_hz,
        {{"theta1", "rad", "PVTOL attitude (IMU)"}, {"theta1_dot", "rad/s", "PVTOL angular velocity (gyro)"}}},
-      {vehicle_channels::kSensorJoint, r.joint_hz,
+      {vehicle_channels::kSensorJoint,
+       r.joint_hz,
        {{"theta2", "rad", "link angle relative to the PVTOL (encoder)"},
         {"theta2_dot", "rad/s", "its rate"},
         {"theta_m", "rad", "motor angle relative to the PVTOL; elastic joint only"},
@@ -212,7 +240,8 @@ std::vector<LogTabulator::Segment> Tabulator::sketch(const double* row) const {
   Params geometry = p;
   geometry.joint = n == 5 ? JointType::Elastic : JointType::Rigid;
   const pvtol_arm::Points pts = pvtol_arm::points(geometry, q, Eigen::VectorXd::Zero(n));
-  const pvtol_arm::Rotated<double> half = pvtol_arm::rotate(std::sin(q[2]), std::cos(q[2]), Eigen::Vector2d(kBodyHalfSpan, 0.0));
+  const pvtol_arm::Rotated<double> half =
+      pvtol_arm::rotate(std::sin(q[2]), std::cos(q[2]), Eigen::Vector2d(kBodyHalfSpan, 0.0));
   const Eigen::Vector2d c1 = pts.p_c1;
   return {{c1.x() - half.x, c1.y() - half.z, c1.x() + half.x, c1.y() + half.z, 0},
           {c1.x(), c1.y(), pts.p_m.x(), pts.p_m.y(), 0},

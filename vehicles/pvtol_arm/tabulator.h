@@ -6,8 +6,9 @@
 /// between the controller's samples, and the tracking errors (reference minus truth, of P_M or
 /// of the CoM as the law tracks). docs/export.md lists them.
 
-#include <Eigen/Core>
 #include <array>
+
+#include <Eigen/Core>
 
 #include "cosim/log_tabulator.h"
 #include "models/pvtol_arm/params.h"

@@ -1,10 +1,10 @@
 // The omni MAV's closed loop linearized at an equilibrium (controller/omni_mav/closed_loop.h):
 // the covariance solver against closed forms, and the modes against what the law is built to
 // give (the error system (107) with (108) and the kinematic loop (93)), at the Sec. V attitudes.
-#include <gtest/gtest.h>
+#include <random>
 
 #include <Eigen/Eigenvalues>
-#include <random>
+#include <gtest/gtest.h>
 
 #include "controller/omni_mav/closed_loop.h"
 
@@ -66,13 +66,15 @@ TEST(OmniClosedLoop, ModesAreTheErrorSystemsAndTheZeroDynamicsAreStable) {
       for (double ki : {15.0, 60.0}) {
         ControllerGains g;
         g.KI.setConstant(ki);
-        const Eigen::Matrix3d R = Eigen::AngleAxisd(pitch_deg * M_PI / 180, Eigen::Vector3d::UnitY()).toRotationMatrix();
-        const ClosedLoop c = analyzeClosedLoop(nominalOmniParams(d), R, g, 45.0, 1e-5);
+        const Eigen::Matrix3d R =
+            Eigen::AngleAxisd(pitch_deg * M_PI / 180, Eigen::Vector3d::UnitY()).toRotationMatrix();
+        const ClosedLoop c = analyzeClosedLoop(nominalParams(d), R, g, 45.0, 1e-5);
         const std::string what = designName(d) + " at " + std::to_string(pitch_deg) + " deg, K_I " + std::to_string(ki);
         ASSERT_TRUE(c.equilibrium_exists) << what;
         EXPECT_LT(c.max_real_part, -0.05) << what;
         EXPECT_EQ(c.modes.size() >= 18, true) << what;
-        for (const auto& p : errorSystemPoles(5.5576, 14.9433, ki)) EXPECT_TRUE(hasEigenvalue(c, p, 1e-4)) << what << " " << p;
+        for (const auto& p : errorSystemPoles(5.5576, 14.9433, ki))
+          EXPECT_TRUE(hasEigenvalue(c, p, 1e-4)) << what << " " << p;
         EXPECT_TRUE(hasEigenvalue(c, {-0.1, 0.0}, 1e-4)) << what;
         EXPECT_GT(c.thrust_std_n.minCoeff(), 0.0) << what;
       }

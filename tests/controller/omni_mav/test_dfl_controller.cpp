@@ -5,13 +5,13 @@
 // (104); nonsingular D_2 at equilibria; the singularity guard; the closed loop on the nominal
 // model (fixed-step RK4 here, the controller at 500 Hz with z and the integral integrated by
 // the caller, as the controller process will).
-#include <gtest/gtest.h>
-
-#include <Eigen/Dense>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <random>
+
+#include <Eigen/Dense>
+#include <gtest/gtest.h>
 
 #include "controller/omni_mav/dfl_controller.h"
 #include "models/omni_mav/test_helpers.h"
@@ -82,7 +82,7 @@ TEST(OmniDflController, SecondDerivativeOfTheTwistIsAffineInTheNewInputAsFiniteD
   std::uniform_real_distribution<double> U(-1.0, 1.0);
   const double h = 1e-6;
   for (Design d : kDesigns) {
-    const Params P = nominalOmniParams(d);
+    const Params P = nominalParams(d);
     for (TwistOrigin origin : {TwistOrigin::Setpoint, TwistOrigin::World}) {
       ControllerGains g;
       g.origin = origin;
@@ -103,10 +103,12 @@ TEST(OmniDflController, SecondDerivativeOfTheTwistIsAffineInTheNewInputAsFiniteD
         u.uv = w.tail<2>();
         const StateDot<double> sd = stateDerivative(P, s, u);
         const Vector6d fd = (modelVdot(P, addScaled(s, sd, h), z + h * w.head<4>(), o) -
-                             modelVdot(P, addScaled(s, sd, -h), z - h * w.head<4>(), o)) / (2 * h);
+                             modelVdot(P, addScaled(s, sd, -h), z - h * w.head<4>(), o)) /
+                            (2 * h);
         const Vector6d dut_Vddot = lin.a + lin.B * w;
-        EXPECT_LT((dut_Vddot - fd).cwiseAbs().maxCoeff(), 1e-6 * (1.0 + fd.norm()))
-            << designName(d) << "\n" << dut_Vddot.transpose() << "\n" << fd.transpose();
+        EXPECT_LT((dut_Vddot - fd).cwiseAbs().maxCoeff(), 1e-6 * (1.0 + fd.norm())) << designName(d) << "\n"
+                                                                                    << dut_Vddot.transpose() << "\n"
+                                                                                    << fd.transpose();
         EXPECT_LT((lin.Vdot - modelVdot(P, s, z, o)).norm(), 1e-9 * (1.0 + lin.Vdot.norm()));
 
         for (int i = 0; i < 6; ++i) {
@@ -134,7 +136,7 @@ TEST(OmniDflController, TheLinearizingInputMakesTheModelsSecondDerivativeEqualTh
   std::uniform_real_distribution<double> U(-1.0, 1.0);
   using J1 = Jet<1>;
   for (Design d : kDesigns) {
-    const Params P = nominalOmniParams(d);
+    const Params P = nominalParams(d);
     const DflController dut(P);
     for (int trial = 0; trial < 5; ++trial) {
       const State s = moderateState(rng);
@@ -175,7 +177,8 @@ TEST(OmniDflController, TheLinearizingInputMakesTheModelsSecondDerivativeEqualTh
         Vddot(3 + i) = lin_part(i).derivative(1);
       }
       EXPECT_LT((Vddot - v).cwiseAbs().maxCoeff(), 1e-9) << designName(d) << "\n"
-                                                          << Vddot.transpose() << "\n" << v.transpose();
+                                                         << Vddot.transpose() << "\n"
+                                                         << v.transpose();
     }
   }
 }
@@ -185,7 +188,7 @@ TEST(OmniDflController, TheLinearizingInputMakesTheModelsSecondDerivativeEqualTh
 TEST(OmniDflController, DecouplingMatrixEqualsThePrintedD2TimesTheInverseOfMb) {
   std::mt19937 rng(3);
   for (Design d : kDesigns) {
-    const Params P = nominalOmniParams(d);
+    const Params P = nominalParams(d);
     const DflController dut(P);
     for (int trial = 0; trial < 4; ++trial) {
       const State s = moderateState(rng);
@@ -229,7 +232,8 @@ TEST(OmniDflController, DecouplingMatrixEqualsThePrintedD2TimesTheInverseOfMb) {
 
       const Matrix6d dut_D2 = Mb * lin.B;
       EXPECT_LT((dut_D2 - D2).cwiseAbs().maxCoeff(), 1e-9 * D2.cwiseAbs().maxCoeff()) << designName(d) << "\n"
-                                                                                     << dut_D2 << "\n\n" << D2;
+                                                                                      << dut_D2 << "\n\n"
+                                                                                      << D2;
     }
   }
 }
@@ -277,15 +281,17 @@ TEST(OmniDflController, KinematicReferenceAndItsDerivativesMatchTheCorrectedForm
     Ce.topLeftCorner<3, 3>() = Re;
     Ce.topRightCorner<3, 1>() = xe;
     const Mat4 Ceinv = Ce.inverse();
-    const Mat4 Ec = Ceinv * C - Mat4::Identity();                       // (86)
-    const Mat4 Ecd = Ceinv * hat(z1) * C;                                // (88)
-    const Mat4 Ecdd = Ceinv * (hat(z2) + hat(z1) * hat(z1)) * C;         // (103)
+    const Mat4 Ec = Ceinv * C - Mat4::Identity();                 // (86)
+    const Mat4 Ecd = Ceinv * hat(z1) * C;                         // (88)
+    const Mat4 Ecdd = Ceinv * (hat(z2) + hat(z1) * hat(z1)) * C;  // (103)
     const Mat4 H1T = hat(z1).transpose(), H2T = hat(z2).transpose();
     const Vector6d d1 = -Kp.cwiseProduct(Phat(Ceinv.transpose() * (Ecd * C.transpose() + Ec * C.transpose() * H1T)));
-    const Vector6d d2 = -Kp.cwiseProduct(Phat(Ceinv.transpose() * (Ecdd * C.transpose() + 2.0 * Ecd * C.transpose() * H1T +
-                                                                   Ec * C.transpose() * (H1T * H1T + H2T))));
-    const Vector6d d2_printed = -Kp.cwiseProduct(Phat(
-        Ceinv.transpose() * (Ecd * C.transpose() + 2.0 * Ecd * C.transpose() * H1T + Ec * C.transpose() * (H1T * H1T + H2T))));
+    const Vector6d d2 =
+        -Kp.cwiseProduct(Phat(Ceinv.transpose() * (Ecdd * C.transpose() + 2.0 * Ecd * C.transpose() * H1T +
+                                                   Ec * C.transpose() * (H1T * H1T + H2T))));
+    const Vector6d d2_printed =
+        -Kp.cwiseProduct(Phat(Ceinv.transpose() * (Ecd * C.transpose() + 2.0 * Ecd * C.transpose() * H1T +
+                                                   Ec * C.transpose() * (H1T * H1T + H2T))));
     EXPECT_LT((dut.zeta1e_dot - d1).norm(), 1e-12);
     EXPECT_LT((dut.zeta1e_ddot - d2).norm(), 1e-12);
     printed_gap = std::max(printed_gap, (d2_printed - dut.zeta1e_ddot).norm());
@@ -300,7 +306,7 @@ TEST(OmniDflController, KinematicReferenceAndItsDerivativesMatchTheCorrectedForm
 TEST(OmniDflController, D2IsNonsingularAtEquilibriaAndTheLawHoldsThem) {
   const Eigen::Matrix3d poses[] = {Eigen::Matrix3d::Identity(), rotY<double>(60 * kDeg), secVInitialAttitude()};
   for (Design d : kDesigns) {
-    const Params P = nominalOmniParams(d);
+    const Params P = nominalParams(d);
     const DflController dut(P);
     for (int k = 0; k < 3; ++k) {
       if (d == Design::PJD1 && k > 0) break;  // PJD1's tilted equilibria need the solver (not on this branch)
@@ -327,7 +333,7 @@ TEST(OmniDflController, D2IsNonsingularAtEquilibriaAndTheLawHoldsThem) {
 // GIVEN propeller 5's thrust at or near zero (D_2's last columns vanish) or a non-finite
 // measurement WHEN the law runs THEN it flags the guard and returns a finite command.
 TEST(OmniDflController, GuardGivesAFiniteFlaggedCommandNearASingularD2) {
-  const Params P = nominalOmniParams(Design::PJD2);
+  const Params P = nominalParams(Design::PJD2);
   const DflController dut(P);
   State s = pjd2Equilibrium(rotY<double>(20 * kDeg), Eigen::Vector3d::Zero());
   s.v = Eigen::Vector3d(0.1, -0.2, 0.05);
@@ -352,8 +358,8 @@ TEST(OmniDflController, GuardGivesAFiniteFlaggedCommandNearASingularD2) {
   }
   ControllerGains hold;
   hold.guard_policy = GuardPolicy::Hold;
-  const auto held = DflController(P, hold).compute(s, Eigen::Vector4d(P.fbar(), P.fbar(), P.fbar(), 0.0), sp,
-                                                         Vector6d::Zero());
+  const auto held =
+      DflController(P, hold).compute(s, Eigen::Vector4d(P.fbar(), P.fbar(), P.fbar(), 0.0), sp, Vector6d::Zero());
   EXPECT_TRUE(held.guard_active);
   EXPECT_EQ(held.f_dot, Eigen::Vector4d::Zero());
   EXPECT_EQ(held.u_v, Eigen::Vector2d::Zero());
@@ -417,7 +423,7 @@ struct ClosedLoop {
 // joint equilibrium with sum f = m_tot g.
 TEST(OmniDflController, ClosedLoopOnTheNominalModelConvergesToTheSetpoint) {
   for (Design d : kDesigns) {
-    const Params P = nominalOmniParams(d);
+    const Params P = nominalParams(d);
     ControllerGains g;
     g.Kp.setConstant(1.0);
     g.KI.setZero();
@@ -451,7 +457,7 @@ TEST(OmniDflController, ClosedLoopOnTheNominalModelConvergesToTheSetpoint) {
 // whatever the (large) state excursion, up to the sample-and-hold of w: the deviation from
 // that ODE (integrated here) over 1.5 s is small and shrinks with the step (first order).
 TEST(OmniDflController, ClosedLoopErrorFollowsTheDesignedLinearErrorSystem) {
-  const Params P = nominalOmniParams(Design::PJD2);
+  const Params P = nominalParams(Design::PJD2);
   const ControllerGains g;
   State s0;
   s0.p = Eigen::Vector3d(1.0, -1.0, -1.0);
@@ -491,8 +497,8 @@ TEST(OmniDflController, ClosedLoopErrorFollowsTheDesignedLinearErrorSystem) {
   };
   double max_e1 = 0.0, max_e2 = 0.0;
   const double dev1 = deviation(1e-3, max_e1), dev2 = deviation(5e-4, max_e2);
-  std::printf("max |e1| = %.4g; max deviation from the linear error system: %.3g (1 ms), %.3g (0.5 ms)\n", max_e1,
-              dev1, dev2);
+  std::printf("max |e1| = %.4g; max deviation from the linear error system: %.3g (1 ms), %.3g (0.5 ms)\n", max_e1, dev1,
+              dev2);
   EXPECT_LT(dev1, 0.1 * max_e1);
   EXPECT_LT(dev2, 0.6 * dev1);
 }
@@ -509,7 +515,7 @@ TEST(OmniDflController, DISABLED_SecVScenarioOnTheNominalModel) {
   };
   for (const Case c : {Case{Design::PJD1, TwistOrigin::Setpoint}, Case{Design::PJD2, TwistOrigin::Setpoint},
                        Case{Design::PJD2, TwistOrigin::World}}) {
-    const Params P = nominalOmniParams(c.design);
+    const Params P = nominalParams(c.design);
     State s0;
     s0.p = Eigen::Vector3d(1.0, -1.0, -1.0);
     s0.R = secVInitialAttitude();
@@ -536,13 +542,14 @@ TEST(OmniDflController, DISABLED_SecVScenarioOnTheNominalModel) {
         if (inside && t_conv < 0) t_conv = loop.t;
         if (!inside) t_conv = -1.0;
       }
-      std::printf("%s o=%s phase %d: end %.0f s: position error %.3g m, attitude error %.3g deg; inside 1 cm / "
-                  "0.5 deg from t = %.1f s; sum f = %.4f N (m_tot g = %.4f); f in [%.1f, %.1f] N, max |u_v| %.1f "
-                  "rad/s; guard events %d (first at t = %.3f s, z5 = %.3g N, rcond = %.3g)\n",
-                  designName(c.design).c_str(), c.origin == TwistOrigin::World ? "0" : "p_e", ph + 1, loop.t,
-                  loop.positionError(sp), loop.attitudeErrorDeg(sp), t_conv, loop.z.sum(), P.m_tot() * P.g,
-                  loop.min_thrust, loop.max_thrust, loop.max_uv, loop.guard_events, loop.first_guard_t,
-                  loop.first_guard_z5, loop.first_guard_rcond);
+      std::printf(
+          "%s o=%s phase %d: end %.0f s: position error %.3g m, attitude error %.3g deg; inside 1 cm / "
+          "0.5 deg from t = %.1f s; sum f = %.4f N (m_tot g = %.4f); f in [%.1f, %.1f] N, max |u_v| %.1f "
+          "rad/s; guard events %d (first at t = %.3f s, z5 = %.3g N, rcond = %.3g)\n",
+          designName(c.design).c_str(), c.origin == TwistOrigin::World ? "0" : "p_e", ph + 1, loop.t,
+          loop.positionError(sp), loop.attitudeErrorDeg(sp), t_conv, loop.z.sum(), P.m_tot() * P.g, loop.min_thrust,
+          loop.max_thrust, loop.max_uv, loop.guard_events, loop.first_guard_t, loop.first_guard_z5,
+          loop.first_guard_rcond);
       // o = 0: phase 1 is not inside the bounds at 60 s (measured: 4.4 cm, 2.5 deg), the
       // coupling term 1/2 x × (x - x_e) of (92) slows it; reported, not asserted.
       if (c.origin == TwistOrigin::Setpoint || ph == 1) {
@@ -555,7 +562,7 @@ TEST(OmniDflController, DISABLED_SecVScenarioOnTheNominalModel) {
 
 // Cost of one compute call (printed; not a timed assertion).
 TEST(OmniDflController, DISABLED_CostOfOneCompute) {
-  const Params P = nominalOmniParams(Design::PJD2);
+  const Params P = nominalParams(Design::PJD2);
   const DflController dut(P);
   std::mt19937 rng(1);
   const State s = moderateState(rng);
@@ -563,7 +570,8 @@ TEST(OmniDflController, DISABLED_CostOfOneCompute) {
   const int n = 5000;
   double sink = 0.0;
   const auto t0 = std::chrono::steady_clock::now();
-  for (int i = 0; i < n; ++i) sink += dut.compute(s, Eigen::Vector4d::Constant(P.fbar()), sp, Vector6d::Zero()).f_dot(0);
+  for (int i = 0; i < n; ++i)
+    sink += dut.compute(s, Eigen::Vector4d::Constant(P.fbar()), sp, Vector6d::Zero()).f_dot(0);
   const auto t1 = std::chrono::steady_clock::now();
   std::printf("compute: %.1f us per call (%g)\n", std::chrono::duration<double, std::micro>(t1 - t0).count() / n, sink);
 }

@@ -5,11 +5,11 @@
 // are the reference's, y^(4) included under the map's new input); the law's prediction is the
 // simulated motion; and in closed loop on the model the tracking error obeys the designed linear
 // error dynamics.
-#include <gtest/gtest.h>
-
-#include <Eigen/Dense>
 #include <cmath>
 #include <random>
+
+#include <Eigen/Dense>
+#include <gtest/gtest.h>
 
 #include "controller/planar_quadrotor/dfl_law.h"
 #include "controller/planar_quadrotor/flatness_map.h"

@@ -2,14 +2,14 @@
 // dynamics: y^(r) = h + Gbar ubar (finite differences of the simulated motion), the
 // closed-form determinants (17), (43), (68), (88), and the state prediction; and the fast
 // fast paths against the implementation they replaced.
-#include <gtest/gtest.h>
-
-#include <Eigen/Dense>
 #include <cstring>
 #include <random>
 
-#include "controller/pvtol_arm/dfl_law.h"
+#include <Eigen/Dense>
+#include <gtest/gtest.h>
+
 #include "controller/common/taylor_expansion.h"
+#include "controller/pvtol_arm/dfl_law.h"
 #include "models/pvtol_arm/dynamics.h"
 #include "models/pvtol_arm/model.h"
 
@@ -208,7 +208,6 @@ TEST(DflLaw, PolePlacementGivesTheBinomialGains) {
   EXPECT_DOUBLE_EQ(rg.K[1], 6.0);
   EXPECT_DOUBLE_EQ(rg.Ki, 0.0);
 }
-
 
 // The fast paths against the implementation they replaced: the Taylor expansion
 // with each pass on jets cut at its own order, and Gbar's columns resuming the drift's

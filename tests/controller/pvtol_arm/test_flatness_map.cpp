@@ -3,8 +3,8 @@
 #include <gtest/gtest.h>
 
 #include "controller/pvtol_arm/flatness_map.h"
-#include "vehicles/pvtol_arm/config.h"
 #include "models/pvtol_arm/model.h"
+#include "vehicles/pvtol_arm/config.h"
 
 namespace aerocosim::pvtol_arm {
 namespace {

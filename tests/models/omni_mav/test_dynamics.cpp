@@ -1,8 +1,7 @@
 // Omni MAV (the omni MAV paper) dynamics: the equations of motion (3) against the articulated-body
 // algorithm (22)-(26), and physics invariants (energy, CoM free fall, momentum, hover).
-#include <gtest/gtest.h>
-
 #include <Eigen/Dense>
+#include <gtest/gtest.h>
 
 #include "models/omni_mav/model.h"
 #include "tests/models/omni_mav/test_helpers.h"
@@ -23,7 +22,7 @@ double maxDiff(const Accel& a, const Accel& b) {
 TEST(OmniMavDynamics, MassMatrixMethodAndArticulatedBodyAlgorithmAgree) {
   std::mt19937 rng(11);
   for (Design d : kDesigns) {
-    const Params P = nominalOmniParams(d);
+    const Params P = nominalParams(d);
     for (int trial = 0; trial < 200; ++trial) {
       const State s = randomState(rng);
       const Input u = randomInput(rng);
@@ -38,7 +37,7 @@ TEST(OmniMavDynamics, MassMatrixMethodAndArticulatedBodyAlgorithmAgree) {
 
 TEST(OmniMavDynamics, AccelerationsDoNotDependOnTheInertialOriginOfTheSpatialTerms) {
   std::mt19937 rng(12);
-  const Params P = nominalOmniParams(Design::PJD2);
+  const Params P = nominalParams(Design::PJD2);
   for (int trial = 0; trial < 50; ++trial) {
     const State s = randomState(rng);
     const Input u = randomInput(rng);
@@ -53,7 +52,7 @@ TEST(OmniMavDynamics, AccelerationsDoNotDependOnTheInertialOriginOfTheSpatialTer
 TEST(OmniMavDynamics, ServoRatesDoNotReactOnTheBase) {
   // B5 is a point mass at its joint centre: u_v moves only the direction of propeller 5 later.
   std::mt19937 rng(13);
-  const Params P = nominalOmniParams(Design::PJD1);
+  const Params P = nominalParams(Design::PJD1);
   const State s = randomState(rng);
   Input u = randomInput(rng);
   const Accel a0 = accelerations(P, s, u);
@@ -64,7 +63,7 @@ TEST(OmniMavDynamics, ServoRatesDoNotReactOnTheBase) {
 
 TEST(OmniMavDynamics, MassMatrixIsSymmetricPositiveDefinite) {
   std::mt19937 rng(14);
-  const Params P = nominalOmniParams(Design::PJD1);
+  const Params P = nominalParams(Design::PJD1);
   for (int trial = 0; trial < 100; ++trial) {
     const State s = randomState(rng);
     for (const Eigen::Vector3d& o : {Eigen::Vector3d(s.p), Eigen::Vector3d(Eigen::Vector3d::Zero())}) {
@@ -78,7 +77,7 @@ TEST(OmniMavDynamics, MassMatrixIsSymmetricPositiveDefinite) {
 
 TEST(OmniMavDynamics, KineticEnergyIsHalfTheMassMatrixQuadraticForm) {
   std::mt19937 rng(15);
-  const Params P = nominalOmniParams(Design::PJD1);
+  const Params P = nominalParams(Design::PJD1);
   for (int trial = 0; trial < 20; ++trial) {
     const State s = randomState(rng);
     const Eigen::Matrix<double, 12, 12> M = massMatrix(P, s, Eigen::Vector3d::Zero());
@@ -91,7 +90,7 @@ TEST(OmniMavDynamics, KineticEnergyIsHalfTheMassMatrixQuadraticForm) {
 TEST(OmniMavDynamics, EnergyIsConservedWithoutThrustAndFriction) {
   // PJD1 only: PJD2's spring torque acts on q_j1 but depends on q_j2, it has no potential (docs/errata.md, O10).
   std::mt19937 rng(16);
-  Params P = nominalOmniParams(Design::PJD1);
+  Params P = nominalParams(Design::PJD1);
   P.b_fx = P.b_fy = 0.0;
   State s = randomState(rng);
   const Input u;  // f = 0, u_v = 0
@@ -116,7 +115,7 @@ TEST(OmniMavDynamics, SystemCenterOfMassFallsFreelyWithoutThrust) {
   std::mt19937 rng(17);
   const double h = 2e-4;  // central differences: truncation O(h^2), rounding O(eps/h^2)
   for (Design d : kDesigns) {
-    const Params P = nominalOmniParams(d);  // friction and (PJD2) springs are internal
+    const Params P = nominalParams(d);  // friction and (PJD2) springs are internal
     for (int trial = 0; trial < 10; ++trial) {
       const State s = randomState(rng);
       Input u;
@@ -134,7 +133,7 @@ TEST(OmniMavDynamics, LinearMomentumRateEqualsThrustsPlusGravity) {
   std::mt19937 rng(18);
   const double h = 2e-4;
   for (Design d : kDesigns) {
-    const Params P = nominalOmniParams(d);
+    const Params P = nominalParams(d);
     for (int trial = 0; trial < 10; ++trial) {
       State s = randomState(rng);
       Input u = randomInput(rng);
@@ -144,7 +143,8 @@ TEST(OmniMavDynamics, LinearMomentumRateEqualsThrustsPlusGravity) {
       const Eigen::Vector3d F = externalForce(P, s, u.f);
       EXPECT_LT((dut - F).norm(), 2e-5) << designName(d) << " " << dut.transpose() << " vs " << F.transpose();
       // The momentum is the CoM's: m_tot times the CoM velocity.
-      const Eigen::Vector3d vc = (centerOfMass(P, rk4Step(P, s, u, h)) - centerOfMass(P, rk4Step(P, s, u, -h))) / (2.0 * h);
+      const Eigen::Vector3d vc =
+          (centerOfMass(P, rk4Step(P, s, u, h)) - centerOfMass(P, rk4Step(P, s, u, -h))) / (2.0 * h);
       EXPECT_LT((linearMomentum(P, s) - P.m_tot() * vc).norm(), 2e-5);
     }
   }
@@ -152,7 +152,7 @@ TEST(OmniMavDynamics, LinearMomentumRateEqualsThrustsPlusGravity) {
 
 TEST(OmniMavDynamics, HoversAtIdentityWithEqualThrusts) {
   for (Design d : kDesigns) {
-    const Params P = nominalOmniParams(d);
+    const Params P = nominalParams(d);
     State s;
     s.p = Eigen::Vector3d(1.0, -1.0, 2.0);
     Input u;
@@ -193,7 +193,7 @@ TEST(OmniMavDynamics, BothMethodsRunOnJetsAndGiveTheTimeDerivativeOfTheAccelerat
   std::mt19937 rng(19);
   const double h = 1e-6;
   for (Design d : testing::kDesigns) {
-    const Params P = nominalOmniParams(d);
+    const Params P = nominalParams(d);
     for (int trial = 0; trial < 5; ++trial) {
       const State s = randomState(rng);
       Input u = randomInput(rng);
@@ -229,7 +229,8 @@ TEST(OmniMavDynamics, BothMethodsRunOnJetsAndGiveTheTimeDerivativeOfTheAccelerat
       EXPECT_LT(val.cwiseAbs().maxCoeff(), 1e-10);
       EXPECT_LT((jet - jetEom).cwiseAbs().maxCoeff(), 1e-7 * (1.0 + jet.norm()));
       EXPECT_LT((jet - fd).cwiseAbs().maxCoeff(), 1e-6 * (1.0 + jet.norm())) << designName(d) << "\n"
-                                                                              << jet.transpose() << "\n" << fd.transpose();
+                                                                             << jet.transpose() << "\n"
+                                                                             << fd.transpose();
     }
   }
 }
@@ -254,14 +255,14 @@ Mat6d inertiaRate(const Mat6d& M, const Vec6d& V) { return -M * adMatrix(V) - ad
 
 /// Table I's bias h assembled literally, with each of its three doubtful readings switchable.
 struct TableIReading {
-  bool inertiaRateWithV1;   ///< Mdot_Bj = -M ad_{V1} - ad_{V1}^T M (as printed) instead of V_j
-  bool screwRateWithVj;     ///< Sdot_j = ad_{V_j} S_j for both columns (as printed)
-  bool extraJointTerm;      ///< h_j with the "+ Mdot_Bj S_j qd_j" term (as printed)
+  bool inertiaRateWithV1;  ///< Mdot_Bj = -M ad_{V1} - ad_{V1}^T M (as printed) instead of V_j
+  bool screwRateWithVj;    ///< Sdot_j = ad_{V_j} S_j for both columns (as printed)
+  bool extraJointTerm;     ///< h_j with the "+ Mdot_Bj S_j qd_j" term (as printed)
 };
 
 double worstAccelerationErrorOf(const TableIReading& r, unsigned seed) {
   std::mt19937 rng(seed);
-  const Params P = nominalOmniParams(Design::PJD1);
+  const Params P = nominalParams(Design::PJD1);
   double worst = 0.0;
   for (int trial = 0; trial < 20; ++trial) {
     const State s = randomState(rng);
@@ -275,8 +276,10 @@ double worstAccelerationErrorOf(const TableIReading& r, unsigned seed) {
       const LinkTerms<double>& L = t.link[l];
       Eigen::Matrix<double, 6, 2> S, Sd;
       S << L.S1, L.S2;
-      if (r.screwRateWithVj) Sd << adMatrix(L.V) * L.S1, adMatrix(L.V) * L.S2;
-      else Sd << L.S1dot, L.S2dot;
+      if (r.screwRateWithVj)
+        Sd << adMatrix(L.V) * L.S1, adMatrix(L.V) * L.S2;
+      else
+        Sd << L.S1dot, L.S2dot;
       const Mat6d Md = inertiaRate(L.M, r.inertiaRateWithV1 ? t.V1 : L.V);
       const Eigen::Vector2d qd(L.qd1, L.qd2);
       hb += Md * t.V1 + (L.M * Sd + Md * S) * qd;  // h_b of Table I (with Mdot_bb V_1)
@@ -287,13 +290,14 @@ double worstAccelerationErrorOf(const TableIReading& r, unsigned seed) {
     e.h.head<6>() = hb;
     const Eigen::Matrix<double, 12, 1> x = e.M.ldlt().solve(e.rhs());
     const Accel ref = accelerations(P, s, u, DynamicsMethod::ArticulatedBody);
-    worst = std::max({worst, (x.head<3>() - ref.w_d).cwiseAbs().maxCoeff(), (x.tail<6>() - ref.qt_dd).cwiseAbs().maxCoeff()});
+    worst = std::max(
+        {worst, (x.head<3>() - ref.w_d).cwiseAbs().maxCoeff(), (x.tail<6>() - ref.qt_dd).cwiseAbs().maxCoeff()});
   }
   return worst;
 }
 
 TEST(OmniMavDynamics, TableIBiasIsRightOnlyWithTheCorrectedReadings) {
-  // The reading used by the model (omni_mav_eom.h): Mdot_Bj with V_j, Sdot_j1 = ad_{V1} S_j1,
+  // The reading used by the model (models/omni_mav/eom.h): Mdot_Bj with V_j, Sdot_j1 = ad_{V1} S_j1,
   // Sdot_j2 = ad_{V1 + S_j1 qd_j1} S_j2, no extra joint term. Any printed reading breaks it.
   EXPECT_LT(worstAccelerationErrorOf({false, false, false}, 31), 1e-9);
   EXPECT_GT(worstAccelerationErrorOf({true, false, false}, 31), 1e-2);
@@ -324,9 +328,10 @@ TEST(OmniMavState, QuaternionHelpersMatchTheRotationAndItsRate) {
     // qdot for the WORLD angular velocity gives Rdot = [w] R.
     const Eigen::Vector3d w(N(rng), N(rng), N(rng));
     const double h = 1e-6;
-    const Eigen::Matrix3d Rdot = (rotationFromQuaternion<double>(Eigen::Vector4d(q + h * quaternionRateWorld<double>(q, w))) -
-                                  rotationFromQuaternion<double>(Eigen::Vector4d(q - h * quaternionRateWorld<double>(q, w)))) /
-                                 (2.0 * h);
+    const Eigen::Matrix3d Rdot =
+        (rotationFromQuaternion<double>(Eigen::Vector4d(q + h * quaternionRateWorld<double>(q, w))) -
+         rotationFromQuaternion<double>(Eigen::Vector4d(q - h * quaternionRateWorld<double>(q, w)))) /
+        (2.0 * h);
     EXPECT_LT((Rdot - skew<double>(w) * R).norm(), 1e-8);
     State s;
     s.R = R;
@@ -335,7 +340,8 @@ TEST(OmniMavState, QuaternionHelpersMatchTheRotationAndItsRate) {
     EXPECT_LT((s.angularVelocityBody() - R.transpose() * w).norm(), 1e-14);
   }
   // R = Rz(yaw) Ry(pitch) Rx(roll).
-  EXPECT_LT((rotationFromRpy<double>(0.1, 0.2, 0.3) - rotZ<double>(0.3) * rotY<double>(0.2) * rotX<double>(0.1)).norm(), 1e-15);
+  EXPECT_LT((rotationFromRpy<double>(0.1, 0.2, 0.3) - rotZ<double>(0.3) * rotY<double>(0.2) * rotX<double>(0.1)).norm(),
+            1e-15);
   EXPECT_NEAR(rotY<double>(0.5)(0, 2), std::sin(0.5), 1e-15);  // right-handed about y
 }
 

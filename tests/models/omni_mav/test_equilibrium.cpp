@@ -1,9 +1,9 @@
 // Omni MAV (the omni MAV paper) equilibria, Sec. III and VII-B: PJD2's vertical configuration (42) with
 // the thrusts (49), PJD1's with the residual drag (50)-(54). Every equilibrium is plugged back
 // into the dynamics here, independently of the solver's own check.
-#include <gtest/gtest.h>
-
 #include <cmath>
+
+#include <gtest/gtest.h>
 
 #include "models/omni_mav/equilibrium.h"
 #include "models/omni_mav/model.h"
@@ -46,7 +46,7 @@ Eigen::Matrix3d pitch(double deg) { return rotY<double>(deg * kDeg); }
 Eigen::Matrix3d secVPose() { return rotX<double>(-60 * kDeg) * rotY<double>(-30 * kDeg) * rotZ<double>(60 * kDeg); }
 
 TEST(OmniMavEquilibrium, Pjd2HasVerticalPropellersAndMinimalThrustAtEveryPose) {
-  const Params P = nominalOmniParams(Design::PJD2);
+  const Params P = nominalParams(Design::PJD2);
   EXPECT_NEAR(P.fbar(), 7.3575, 1e-12);
   std::mt19937 rng(21);
   for (int trial = 0; trial < 100; ++trial) {
@@ -92,7 +92,7 @@ TEST(OmniMavEquilibrium, Pjd1AtIdentityIsTheVerticalConfigurationWithoutInternal
   // With the base level, q_j2 = 0: the drag torque has no component on e_j1 (tau_dj = k f sin q_j2 = 0),
   // so PJD1's continued equilibrium is the vertical one, exactly at m_tot g. (The paper's ~2 %
   // excess is at the Sec. V attitude, +60 deg about y_w: see below.)
-  const Params P = nominalOmniParams(Design::PJD1);
+  const Params P = nominalParams(Design::PJD1);
   const Equilibrium dut = equilibrium(P, Eigen::Matrix3d::Identity());
   ASSERT_TRUE(dut.exists) << dut.reason;
   EXPECT_NEAR(dut.thrust_ratio, 1.0, 1e-12);
@@ -103,7 +103,7 @@ TEST(OmniMavEquilibrium, Pjd1AtIdentityIsTheVerticalConfigurationWithoutInternal
 TEST(OmniMavEquilibrium, Pjd1At60DegreesPitchNeedsAbout1Point6PercentMoreThrust) {
   // Sec. V's attitude set point R = Ry(60 deg): the paper reports about 2 % (Fig. 5), an
   // independent implementation 1.6 % (docs/errata.md, O8).
-  const Params P = nominalOmniParams(Design::PJD1);
+  const Params P = nominalParams(Design::PJD1);
   const Equilibrium dut = equilibrium(P, pitch(60.0));
   ASSERT_TRUE(dut.exists) << dut.reason;
   EXPECT_NEAR(dut.internal_force_excess, 0.016, 0.001);
@@ -116,7 +116,7 @@ TEST(OmniMavEquilibrium, Pjd1At60DegreesPitchNeedsAbout1Point6PercentMoreThrust)
 
 TEST(OmniMavEquilibrium, SecVInitialPoseHasAnEquilibriumForBothDesigns) {
   for (Design d : testing::kDesigns) {
-    const Params P = nominalOmniParams(d);
+    const Params P = nominalParams(d);
     const Equilibrium dut = equilibrium(P, secVPose());
     ASSERT_TRUE(dut.exists) << designName(d) << ": " << dut.reason;
     EXPECT_LT(residualAcceleration(P, secVPose(), dut), 1e-9);
@@ -131,7 +131,7 @@ TEST(OmniMavEquilibrium, SecVInitialPoseHasAnEquilibriumForBothDesigns) {
 }
 
 TEST(OmniMavEquilibrium, Pjd1ExistsAlongPitchOnlyBetweenAboutMinus57And64Degrees) {
-  const Params P = nominalOmniParams(Design::PJD1);
+  const Params P = nominalParams(Design::PJD1);
   for (double deg : {-56.0, -40.0, -10.0, 10.0, 30.0, 63.0}) {
     const Equilibrium dut = equilibrium(P, pitch(deg));
     ASSERT_TRUE(dut.exists) << deg << ": " << dut.reason;
@@ -148,8 +148,9 @@ TEST(OmniMavEquilibrium, Pjd1ExistsAlongPitchOnlyBetweenAboutMinus57And64Degrees
 }
 
 TEST(OmniMavEquilibrium, DragAndPosePathsFindTheSameBranch) {
-  const Params P = nominalOmniParams(Design::PJD1);
-  for (const Eigen::Matrix3d& R : {pitch(45.0), pitch(-10.0), secVPose(), Eigen::Matrix3d(rotX<double>(0.5) * rotY<double>(0.3))}) {
+  const Params P = nominalParams(Design::PJD1);
+  for (const Eigen::Matrix3d& R :
+       {pitch(45.0), pitch(-10.0), secVPose(), Eigen::Matrix3d(rotX<double>(0.5) * rotY<double>(0.3))}) {
     const Equilibrium drag = equilibrium(P, R, EquilibriumSearch::DragOnly);
     const Equilibrium dut = equilibrium(P, R, EquilibriumSearch::PoseOnly);
     ASSERT_TRUE(drag.exists && dut.exists) << drag.reason << " / " << dut.reason;
@@ -158,7 +159,7 @@ TEST(OmniMavEquilibrium, DragAndPosePathsFindTheSameBranch) {
 }
 
 TEST(OmniMavEquilibrium, AnyReportedEquilibriumBalancesAndYawDoesNotMatter) {
-  const Params P = nominalOmniParams(Design::PJD1);
+  const Params P = nominalParams(Design::PJD1);
   std::mt19937 rng(23);
   int found = 0;
   for (int trial = 0; trial < 20; ++trial) {

@@ -1,7 +1,8 @@
 #pragma once
 // Shared helpers of the omni MAV tests: random states and a plain RK4 on the model's state.
-#include <Eigen/Dense>
 #include <random>
+
+#include <Eigen/Dense>
 
 #include "models/omni_mav/model.h"
 

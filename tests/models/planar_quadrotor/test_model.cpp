@@ -2,10 +2,10 @@
 // conserved (gravity's work is exactly the potential it loses); with inputs the energy changes
 // by the work of thrust and torque; its accelerations are those of the project's PVTOL-arm model
 // with a massless arm (same frame, same thrust direction); the hover input holds it at rest.
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <functional>
+
+#include <gtest/gtest.h>
 
 #include "models/planar_quadrotor/dynamics.h"
 #include "models/planar_quadrotor/model.h"

@@ -2,10 +2,10 @@
 // the link with the object is the same rigid body as link plus point mass (kinetic and
 // potential energy, mass matrix), P_E stays put, and the impact force over T_i is a momentum
 // balance: the robot ends with the momentum it would have had plus gravity on the object.
-#include <gtest/gtest.h>
+#include <random>
 
 #include <Eigen/Dense>
-#include <random>
+#include <gtest/gtest.h>
 
 #include "models/pvtol_arm/grasp.h"
 #include "models/pvtol_arm/model.h"
@@ -51,8 +51,7 @@ TEST(PvtolGrasp, LinkWithObjectIsLinkPlusPointMass) {
       EXPECT_NEAR(kineticEnergy(g, s.q, s.qd), kineticEnergy(p, s.q, s.qd) + 0.5 * kMo * before.v_e.squaredNorm(),
                   1e-12)
           << caseName(c);
-      EXPECT_NEAR(potentialEnergy(g, s.q), potentialEnergy(p, s.q) - kMo * p.g * before.p_e.y(), 1e-12)
-          << caseName(c);
+      EXPECT_NEAR(potentialEnergy(g, s.q), potentialEnergy(p, s.q) - kMo * p.g * before.p_e.y(), 1e-12) << caseName(c);
       // Mass matrix: M + m_o J_E^T J_E, and the system CoM moves with the object.
       const Eigen::MatrixXd J = endEffectorJacobian(p, s.q);
       const Eigen::MatrixXd dM = decompose(g, s.q, s.qd).M - decompose(p, s.q, s.qd).M;

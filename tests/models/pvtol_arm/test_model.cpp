@@ -1,10 +1,10 @@
 // Physics checks of the PVTOL-arm model: mass matrix, free fall, the paper's CoM form.
-#include <gtest/gtest.h>
-
-#include <Eigen/Dense>
 #include <cmath>
 #include <cstring>
 #include <random>
+
+#include <Eigen/Dense>
+#include <gtest/gtest.h>
 
 #include "models/pvtol_arm/model.h"
 
@@ -91,8 +91,16 @@ Eigen::VectorXd comFormAccelerations(const Params& p, const Eigen::VectorXd& q, 
   const int n = p.nq();
   const double ms = p.ms(), m1 = p.m1, m2 = p.m2, mm = p.mm;
   const double th1 = q[2], th12 = q[3], th2 = th12 - th1;
-  auto R = [](double t) { Eigen::Matrix2d r; r << std::cos(t), std::sin(t), -std::sin(t), std::cos(t); return r; };
-  auto Rb = [](double t) { Eigen::Matrix2d r; r << -std::sin(t), std::cos(t), -std::cos(t), -std::sin(t); return r; };
+  auto R = [](double t) {
+    Eigen::Matrix2d r;
+    r << std::cos(t), std::sin(t), -std::sin(t), std::cos(t);
+    return r;
+  };
+  auto Rb = [](double t) {
+    Eigen::Matrix2d r;
+    r << -std::sin(t), std::cos(t), -std::cos(t), -std::sin(t);
+    return r;
+  };
   const double ma = m1 * (m2 + mm) / ms * p.d1.squaredNorm() + p.J1;
   const double mb = m2 * (m1 + mm) / ms * p.d2.squaredNorm() + p.J2 + p.Jm;
   const double mab = m1 * m2 / ms * p.d1.dot(R(th2) * p.d2);
@@ -175,7 +183,8 @@ TEST(PvtolArmModel, InputPowerIsTheWorkRateOfEachInput) {
     const Eigen::MatrixXd G = decompose(p, s.q, s.qd).G;
     double power[3];
     inputPower(p, s.q.data(), s.qd.data(), s.u.data(), power);
-    for (int j = 0; j < 3; ++j) EXPECT_NEAR(power[j], s.u[j] * G.col(j).dot(s.qd), 1e-12) << caseName(c) << " input " << j;
+    for (int j = 0; j < 3; ++j)
+      EXPECT_NEAR(power[j], s.u[j] * G.col(j).dot(s.qd), 1e-12) << caseName(c) << " input " << j;
   });
 }
 

@@ -1,12 +1,13 @@
 // The command line's small habits: "did you mean", shortest round-trip numbers, output files
 // that appear only when complete, scenario overrides by key path.
-#include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <random>
+
+#include <gtest/gtest.h>
 
 #include "cosim/scenario.h"
 #include "tools/cli/cli_util.h"

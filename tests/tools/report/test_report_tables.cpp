@@ -1,8 +1,8 @@
 // The report's side-by-side metrics: every run's figures in one row per metric, a blank (NaN)
 // where a run has none, the throw's distance among them.
-#include <gtest/gtest.h>
-
 #include <cmath>
+
+#include <gtest/gtest.h>
 
 #include "tools/report/report_tables.h"
 

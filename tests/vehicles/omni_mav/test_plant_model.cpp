@@ -1,9 +1,9 @@
 // The omni MAV as the plant host sees it: the flat state's derivative is the model's, the
 // energy rate equals the power of the inputs and of the internal forces (so a run's energy
 // balance closes), and the attitude stays a unit quaternion.
-#include <gtest/gtest.h>
-
 #include <random>
+
+#include <gtest/gtest.h>
 
 #include "cosim/scenario.h"
 #include "vehicles/omni_mav/plant_model.h"
@@ -47,8 +47,10 @@ TEST(OmniPlantModel, DerivativeIsTheModels) {
     for (int i = 0; i < 6; ++i) EXPECT_NEAR(xd[19 + i], ref.qtd_d[i], 1e-12);
     // qdot = 1/2 (0, w) q gives Rdot = [w] R.
     const Eigen::Matrix3d Rdot =
-        (omni_mav::rotationFromQuaternion<double>(Eigen::Map<Eigen::Vector4d>(x + 3) + 1e-6 * Eigen::Map<Eigen::Vector4d>(xd + 3)) -
-         omni_mav::rotationFromQuaternion<double>(Eigen::Map<Eigen::Vector4d>(x + 3) - 1e-6 * Eigen::Map<Eigen::Vector4d>(xd + 3))) /
+        (omni_mav::rotationFromQuaternion<double>(Eigen::Map<Eigen::Vector4d>(x + 3) +
+                                                  1e-6 * Eigen::Map<Eigen::Vector4d>(xd + 3)) -
+         omni_mav::rotationFromQuaternion<double>(Eigen::Map<Eigen::Vector4d>(x + 3) -
+                                                  1e-6 * Eigen::Map<Eigen::Vector4d>(xd + 3))) /
         2e-6;
     EXPECT_LT((Rdot - ref.R_d).norm(), 1e-7) << design;
   }
@@ -96,7 +98,7 @@ TEST(OmniPlantModel, AttitudeStaysAUnitQuaternion) {
   }
 }
 
-// The actuator noise (27) has the stationary spread of the reading chosen (omni_config.h):
+// The actuator noise (27) has the stationary spread of the reading chosen (vehicles/omni_mav/config.h):
 // per_step, a sample held over each 1 ms step, std l (1 - a) / (k sqrt(1 - a^2)), a = exp(-k h);
 // white, std l / sqrt(2k). Each of the six channels, over 200 s of steps.
 TEST(OmniPlantModel, ActuatorNoiseHasTheSpreadOfItsReading) {
@@ -109,15 +111,16 @@ TEST(OmniPlantModel, ActuatorNoiseHasTheSpreadOfItsReading) {
     double x[Plant::kStateSize], u[6];
     dut.initialState(x, u);
     const double h = s.stepSeconds(), a = std::exp(-45.0 * h);
-    const double expected = std::string(reading) == "white" ? 0.1 / std::sqrt(90.0)
-                                                            : 0.1 * (1.0 - a) / (45.0 * std::sqrt(1.0 - a * a));
+    const double expected =
+        std::string(reading) == "white" ? 0.1 / std::sqrt(90.0) : 0.1 * (1.0 - a) / (45.0 * std::sqrt(1.0 - a * a));
     double sum2[6] = {0, 0, 0, 0, 0, 0};
     const int n = 200000;
     for (int i = 0; i < n; ++i) {
       ASSERT_TRUE(dut.afterStep((i + 1) * h, x));
       for (int j = 0; j < 6; ++j) sum2[j] += x[Plant::kMechanicalSize + 7 + j] * x[Plant::kMechanicalSize + 7 + j];
     }
-    for (int j = 0; j < 6; ++j) EXPECT_NEAR(std::sqrt(sum2[j] / n), expected, 0.06 * expected) << reading << " channel " << j;
+    for (int j = 0; j < 6; ++j)
+      EXPECT_NEAR(std::sqrt(sum2[j] / n), expected, 0.06 * expected) << reading << " channel " << j;
   }
 }
 

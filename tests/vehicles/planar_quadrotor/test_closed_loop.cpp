@@ -2,17 +2,18 @@
 // launcher (plant, sensors, controller, logger over the direct transport), tracks its 1 m / 0.5 m
 // moves with small errors under deviated parameters and noisy 30 Hz / 500 Hz sensors, loses no
 // message, closes its energy balance, and does it again bit for bit.
-#include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
-#include <nlohmann/json.hpp>
 #include <string>
-#include <unistd.h>
 
-#include "tools/run/launcher.h"
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
 #include "tools/analysis/log_analysis.h"
 #include "tools/analysis/log_compare.h"
+#include "tools/run/launcher.h"
 
 namespace aerocosim::planar_quadrotor {
 namespace {

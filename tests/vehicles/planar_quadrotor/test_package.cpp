@@ -3,10 +3,10 @@
 // back the same; the plant's derivative is the model's with the input power integrated (so a
 // run's energy balance closes), it starts at rest in hover and saturates where its limits say;
 // the true parameters are drawn from the seed, within the deviations' bounds.
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <string>
+
+#include <gtest/gtest.h>
 
 #include "cosim/scenario.h"
 #include "models/planar_quadrotor/dynamics.h"
@@ -66,14 +66,16 @@ TEST(PlanarQuadrotorConfig, ChecksAcrossFieldsNameTheKeyToFix) {
             std::string::npos);
   // With the mass deviation, the heaviest plant it can draw (1.02 kg) must be held as well.
   EXPECT_EQ(errorOf("  limits: {thrust_max_n: 9.9}\n"), "");
-  EXPECT_NE(errorOf("  limits: {thrust_max_n: 9.9}\n  deviations: {enabled: true}\n").find("vehicle.limits.thrust_max_n"),
-            std::string::npos);
+  EXPECT_NE(
+      errorOf("  limits: {thrust_max_n: 9.9}\n  deviations: {enabled: true}\n").find("vehicle.limits.thrust_max_n"),
+      std::string::npos);
   EXPECT_NE(errorOf("  sensor_rates: {attitude_hz: 2000}\n").find("vehicle.sensor_rates.attitude_hz"),
             std::string::npos);
 }
 
 TEST(PlanarQuadrotorConfig, TheResolvedSectionReadsBackTheSame) {
-  const Scenario s = scenarioWith("  params: {m: 1.2}\n  trajectory:\n    moves:\n      - {output: z, t0_s: 1, t1_s: 3, delta: -0.5}\n");
+  const Scenario s = scenarioWith(
+      "  params: {m: 1.2}\n  trajectory:\n    moves:\n      - {output: z, t0_s: 1, t1_s: 3, delta: -0.5}\n");
   const std::string once = dumpScenario(s);
   const Scenario again = parseScenario(once, "resolved");
   EXPECT_EQ(dumpScenario(again), once);

@@ -1,7 +1,7 @@
 // Table IV deviations: drawn from the seed, within their bounds, off when disabled.
-#include <gtest/gtest.h>
-
 #include <cmath>
+
+#include <gtest/gtest.h>
 
 #include "vehicles/pvtol_arm/true_parameters.h"
 
@@ -21,7 +21,9 @@ TEST(TrueParameters, DrawnWithinTheTableIVBoundsFromTheSeed) {
     const Scenario s = withDeviations(seed);
     const Params& n = configOf(s).params;
     const Params t = trueParameters(s);
-    auto within = [](double truth, double nominal, double pct) { return std::fabs(truth / nominal - 1.0) <= pct / 100.0; };
+    auto within = [](double truth, double nominal, double pct) {
+      return std::fabs(truth / nominal - 1.0) <= pct / 100.0;
+    };
     EXPECT_TRUE(within(t.m1, n.m1, 2) && within(t.mm, n.mm, 2) && within(t.m2, n.m2, 2)) << seed;
     EXPECT_TRUE(within(t.J1, n.J1, 10) && within(t.J2, n.J2, 10) && within(t.Jm, n.Jm, 10)) << seed;
     EXPECT_TRUE(within(t.ke, n.ke, 5)) << seed;

@@ -1,10 +1,10 @@
 #include "vehicles/omni_mav/cli/commands.h"
 
-#include <CLI/CLI.hpp>
-
 #include <cmath>
 #include <cstdio>
 #include <memory>
+
+#include <CLI/CLI.hpp>
 
 #include "cosim/metrics_json.h"
 #include "vehicles/omni_mav/cli/model_probe.h"
@@ -41,9 +41,10 @@ void printPhaseTable(const std::vector<nlohmann::json>& runs) {
                   ph["max_propeller_tilt_rad"].get<double>() * 180 / M_PI, joints.c_str());
     }
   }
-  std::printf("(each phase at its end; over its last %.0f s: mean thrust excess, tilt of the mean propeller axes "
-              "from the vertical, mean of the largest instantaneous tilt (wander))\n",
-              5.0);
+  std::printf(
+      "(each phase at its end; over its last %.0f s: mean thrust excess, tilt of the mean propeller axes "
+      "from the vertical, mean of the largest instantaneous tilt (wander))\n",
+      5.0);
   // The whole run's time at each actuator limit.
   for (const nlohmann::json& run : runs) {
     std::printf("%-28s saturated [s]:", shortRunName(run.value("run", "")).c_str());
@@ -55,7 +56,7 @@ void printPhaseTable(const std::vector<nlohmann::json>& runs) {
 
 }  // namespace
 
-std::vector<VehicleCommand> Commands::addModelProbes(CLI::App& vehicle_model) const {
+std::vector<VehicleCommand> CommandHooks::addModelProbes(CLI::App& vehicle_model) const {
   std::vector<VehicleCommand> commands;
   {
     auto o = std::make_shared<ProbeOptions>();
@@ -99,8 +100,8 @@ std::vector<VehicleCommand> Commands::addModelProbes(CLI::App& vehicle_model) co
   return commands;
 }
 
-std::optional<int> Commands::printCompareTable(const std::string& table, const std::vector<nlohmann::json>& runs,
-                                               bool json) const {
+std::optional<int> CommandHooks::printCompareTable(const std::string& table, const std::vector<nlohmann::json>& runs,
+                                                   bool json) const {
   if (!table.empty() || json) return std::nullopt;
   printPhaseTable(runs);
   return 0;

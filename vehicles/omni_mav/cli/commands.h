@@ -7,7 +7,7 @@
 
 namespace aerocosim::omni_mav {
 
-class Commands : public VehicleCommands {
+class CommandHooks : public VehicleCommands {
  public:
   std::vector<VehicleCommand> addModelProbes(CLI::App& vehicle_model) const override;
   std::optional<int> printCompareTable(const std::string& table, const std::vector<nlohmann::json>& runs,

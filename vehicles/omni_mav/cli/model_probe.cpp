@@ -1,15 +1,13 @@
 #include "vehicles/omni_mav/cli/model_probe.h"
 
 #include <cstdio>
+#include <iostream>
+#include <stdexcept>
 #include <utility>
-
-#include "controller/omni_mav/closed_loop.h"
 
 #include <nlohmann/json.hpp>
 
-#include <iostream>
-#include <stdexcept>
-
+#include "controller/omni_mav/closed_loop.h"
 #include "models/omni_mav/equilibrium.h"
 #include "models/omni_mav/model.h"
 
@@ -46,8 +44,8 @@ void printClosedLoop(const nlohmann::json& j) {
   int shown = 0;
   for (const auto& m : j["modes"]) {
     if (shown++ == 12) break;
-    std::printf("  %9.4f %+9.4fi  %5.3f   %4.2f %4.2f %4.2f %4.2f %4.2f\n", m["re"].get<double>(), m["im"].get<double>(),
-                m["damping"].get<double>(), m["base"].get<double>(), m["pendula"].get<double>(),
+    std::printf("  %9.4f %+9.4fi  %5.3f   %4.2f %4.2f %4.2f %4.2f %4.2f\n", m["re"].get<double>(),
+                m["im"].get<double>(), m["damping"].get<double>(), m["base"].get<double>(), m["pendula"].get<double>(),
                 m["servos"].get<double>(), m["thrusts"].get<double>(), m["integral"].get<double>());
   }
   if (!j.contains("stationary_std")) return;
@@ -73,7 +71,7 @@ int modelProbe(const std::string& what, const ProbeOptions& o) {
     Design design;
     if (!parseDesign(o.design, design))
       throw std::invalid_argument("--design must be PJD1 or PJD2, not '" + o.design + "'");
-    const Params P = nominalOmniParams(design);
+    const Params P = nominalParams(design);
     nlohmann::json j;
     j["design"] = designName(design);
     if (what == "accel") {
@@ -100,8 +98,8 @@ int modelProbe(const std::string& what, const ProbeOptions& o) {
       const Eigen::Vector3d rpy = vectorOf<3>(o.rpy_deg, "rpy", "roll,pitch,yaw in degrees") * (M_PI / 180.0);
       if (o.noise != "per_step" && o.noise != "white")
         throw std::invalid_argument("--noise must be per_step or white, not '" + o.noise + "'");
-      for (const auto& [name, value] : {std::pair{"--kp", o.kp}, {"--kd", o.kd}, {"--ka", o.ka}, {"--noise-k", o.noise_k},
-                                        {"--step", o.step_s}})
+      for (const auto& [name, value] :
+           {std::pair{"--kp", o.kp}, {"--kd", o.kd}, {"--ka", o.ka}, {"--noise-k", o.noise_k}, {"--step", o.step_s}})
         if (!(value > 0.0) || !std::isfinite(value))
           throw std::invalid_argument(std::string(name) + " must be a positive number");
       if (!(o.ki >= 0.0) || !(o.noise_l >= 0.0)) throw std::invalid_argument("--ki and --noise-l must be >= 0");
@@ -111,27 +109,29 @@ int modelProbe(const std::string& what, const ProbeOptions& o) {
       g.Ka_bar.setConstant(o.ka);
       g.KI.setConstant(o.ki);
       const double q = noiseIntensity(o.noise_l, o.noise_k, o.noise == "per_step", o.step_s);
-      const ClosedLoop c =
-          analyzeClosedLoop(P, rotationFromRpy<double>(rpy[0], rpy[1], rpy[2]), g, o.noise_k, q);
+      const ClosedLoop c = analyzeClosedLoop(P, rotationFromRpy<double>(rpy[0], rpy[1], rpy[2]), g, o.noise_k, q);
       j["equilibrium_exists"] = c.equilibrium_exists;
       if (c.equilibrium_exists) {
         j["stable"] = c.max_real_part < 0.0;
         j["max_real_part"] = c.max_real_part;
         nlohmann::json modes = nlohmann::json::array();
         for (const ClosedLoopMode& m : c.modes)
-          modes.push_back({{"re", m.eigenvalue.real()}, {"im", m.eigenvalue.imag()}, {"damping", m.damping},
-                           {"base", m.base}, {"pendula", m.pendula}, {"servos", m.servos}, {"thrusts", m.thrusts},
+          modes.push_back({{"re", m.eigenvalue.real()},
+                           {"im", m.eigenvalue.imag()},
+                           {"damping", m.damping},
+                           {"base", m.base},
+                           {"pendula", m.pendula},
+                           {"servos", m.servos},
+                           {"thrusts", m.thrusts},
                            {"integral", m.integral}});
         j["modes"] = modes;
-        j["noise"] = {{"reading", o.noise}, {"l", o.noise_l}, {"k", o.noise_k}, {"step_s", o.step_s},
-                      {"white_intensity", q}};
+        j["noise"] = {
+            {"reading", o.noise}, {"l", o.noise_l}, {"k", o.noise_k}, {"step_s", o.step_s}, {"white_intensity", q}};
         if (c.max_real_part < 0.0)
-          j["stationary_std"] = {{"position_m", asVector(c.position_std_m)},
-                                 {"attitude_rad", asVector(c.attitude_std_rad)},
-                                 {"joints_rad", asVector(c.joint_std_rad)},
-                                 {"servos_rad", asVector(c.servo_std_rad)},
-                                 {"thrust_commands_n", asVector(c.thrust_std_n)},
-                                 {"propeller_axis_rad", asVector(c.tilt_std_rad)}};
+          j["stationary_std"] = {
+              {"position_m", asVector(c.position_std_m)},      {"attitude_rad", asVector(c.attitude_std_rad)},
+              {"joints_rad", asVector(c.joint_std_rad)},       {"servos_rad", asVector(c.servo_std_rad)},
+              {"thrust_commands_n", asVector(c.thrust_std_n)}, {"propeller_axis_rad", asVector(c.tilt_std_rad)}};
       }
       if (!o.json && c.equilibrium_exists) {
         printClosedLoop(j);

@@ -1,11 +1,11 @@
 #include "vehicles/pvtol_arm/cli/commands.h"
 
-#include <CLI/CLI.hpp>
-
 #include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <memory>
+
+#include <CLI/CLI.hpp>
 
 #include "vehicles/pvtol_arm/cli/compare_table.h"
 #include "vehicles/pvtol_arm/cli/model_probe.h"
@@ -14,13 +14,13 @@
 
 namespace aerocosim::pvtol_arm {
 
-std::vector<VehicleCommand> Commands::addModelProbes(CLI::App& vehicle_model) const {
+std::vector<VehicleCommand> CommandHooks::addModelProbes(CLI::App& vehicle_model) const {
   std::vector<VehicleCommand> commands;
   for (const char* what : {"accel", "energy"}) {
     const bool accel = std::string(what) == "accel";
     auto o = std::make_shared<ModelProbeOptions>();
-    auto* sub = vehicle_model.add_subcommand(what, accel ? "accelerations qdd of (1) at (q, qd, u)"
-                                                         : "kinetic, potential and total energy at (q, qd)");
+    auto* sub = vehicle_model.add_subcommand(
+        what, accel ? "accelerations qdd of (1) at (q, qd, u)" : "kinetic, potential and total energy at (q, qd)");
     sub->add_option("--case", o->case_name, "RC, RG, EC or EG")->capture_default_str();
     sub->add_option("--d1", o->d1, "x,z of P_M in F1 [m] (generic cases)")->delimiter(',');
     sub->add_option("--ke", o->ke, "joint stiffness [Nm/rad] (elastic cases)");
@@ -33,7 +33,7 @@ std::vector<VehicleCommand> Commands::addModelProbes(CLI::App& vehicle_model) co
   return commands;
 }
 
-std::vector<VehicleCommand> Commands::addPlanners(CLI::App& plan) const {
+std::vector<VehicleCommand> CommandHooks::addPlanners(CLI::App& plan) const {
   auto o = std::make_shared<PlanThrowOptions>();
   auto* sub = plan.add_subcommand(
       "throw", "the farthest throw (97)-(100) for RC or EC, with IPOPT; writes plan.json and the trajectory");
@@ -56,12 +56,12 @@ std::vector<VehicleCommand> Commands::addPlanners(CLI::App& plan) const {
   return {{sub, [o] { return planThrowCommand(*o); }}};
 }
 
-std::vector<CompareTableInfo> Commands::compareTables() const {
+std::vector<CompareTableInfo> CommandHooks::compareTables() const {
   return {{"table-vi", "the PVTOL paper's Table VI (which joint suits tracking, swing, grasp, throw) from the runs"}};
 }
 
-std::optional<int> Commands::printCompareTable(const std::string& table, const std::vector<nlohmann::json>& runs,
-                                               bool json) const {
+std::optional<int> CommandHooks::printCompareTable(const std::string& table, const std::vector<nlohmann::json>& runs,
+                                                   bool json) const {
   if (table == "table-vi") {
     const nlohmann::json t = tableVi(runs);
     if (json)

@@ -7,7 +7,7 @@
 
 namespace aerocosim::pvtol_arm {
 
-class Commands : public VehicleCommands {
+class CommandHooks : public VehicleCommands {
  public:
   std::vector<VehicleCommand> addModelProbes(CLI::App& vehicle_model) const override;
   std::vector<VehicleCommand> addPlanners(CLI::App& plan) const override;

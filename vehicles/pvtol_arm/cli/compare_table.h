@@ -3,9 +3,9 @@
 /// `aerocosim compare` of PVTOL runs: side by side, as the PVTOL paper's Table VI compares the
 /// rigid and the elastic designs: tracking error, control effort, peak link and motor rates.
 
-#include <nlohmann/json.hpp>
-
 #include <vector>
+
+#include <nlohmann/json.hpp>
 
 namespace aerocosim::pvtol_arm {
 

@@ -1,16 +1,17 @@
 #include "vehicles/pvtol_arm/cli/model_probe.h"
 
-#include <nlohmann/json.hpp>
-
 #include <iostream>
 #include <stdexcept>
+
+#include <nlohmann/json.hpp>
 
 #include "models/pvtol_arm/model.h"
 
 namespace aerocosim::pvtol_arm {
 namespace {
 
-Eigen::VectorXd vectorOf(const std::vector<double>& v, std::size_t n, const std::string& option, const std::string& what) {
+Eigen::VectorXd vectorOf(const std::vector<double>& v, std::size_t n, const std::string& option,
+                         const std::string& what) {
   if (v.size() != n)
     throw std::invalid_argument("--" + option + " needs " + std::to_string(n) + " comma-separated values (" + what +
                                 "), got " + std::to_string(v.size()));
@@ -22,7 +23,8 @@ Eigen::VectorXd vectorOf(const std::vector<double>& v, std::size_t n, const std:
 int modelProbe(const std::string& what, const ModelProbeOptions& o) {
   try {
     Case c;
-    if (!parseCase(o.case_name, c)) throw std::invalid_argument("--case must be RC, RG, EC or EG, not '" + o.case_name + "'");
+    if (!parseCase(o.case_name, c))
+      throw std::invalid_argument("--case must be RC, RG, EC or EG, not '" + o.case_name + "'");
     Params p = nominalParams(c);
     if (!o.d1.empty()) {
       if (isCoinciding(c)) throw std::invalid_argument("--d1 is for the generic cases RG and EG (RC/EC have d1 = 0)");

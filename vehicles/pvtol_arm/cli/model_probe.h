@@ -13,8 +13,8 @@ namespace aerocosim::pvtol_arm {
 
 struct ModelProbeOptions {
   std::string case_name = "RC";
-  std::vector<double> d1;   ///< x,z [m]; generic cases only
-  std::optional<double> ke; ///< [Nm/rad]; elastic cases only
+  std::vector<double> d1;    ///< x,z [m]; generic cases only
+  std::optional<double> ke;  ///< [Nm/rad]; elastic cases only
   std::vector<double> q, qd, u;
   bool json = false;
 };

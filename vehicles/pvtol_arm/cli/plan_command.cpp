@@ -6,15 +6,14 @@
 #include <optional>
 
 #include "cosim/number_text.h"
-#include "vehicles/pvtol_arm/planner/throw_plan_files.h"
 #include "cosim/output_file.h"
+#include "vehicles/pvtol_arm/planner/throw_plan_files.h"
 
 namespace aerocosim::pvtol_arm {
 
 int planThrowCommand(const PlanThrowOptions& o) {
   ThrowSpec spec;
-  if (!parseCase(o.plant_case, spec.plant_case) ||
-      (spec.plant_case != Case::RC && spec.plant_case != Case::EC)) {
+  if (!parseCase(o.plant_case, spec.plant_case) || (spec.plant_case != Case::RC && spec.plant_case != Case::EC)) {
     std::cerr << "aerocosim plan throw: --case " << o.plant_case
               << " is not a throwing case; use RC or EC (the coinciding cases of Sec. VII-A)" << std::endl;
     return 2;
@@ -85,8 +84,9 @@ int planThrowCommand(const PlanThrowOptions& o) {
               << (spec.plant_case == Case::EC ? " (k_e " + shortestNumber(spec.params.ke) + " Nm/rad)" : "")
               << (spec.hold_altitude ? ", altitude held" : "") << ": " << plan.status << " in " << plan.iterations
               << " iterations, " << plan.solve_time_s << " s\n"
-              << "  distance d = " << plan.release.distance_m << " m, past the end effector d_f = "
-              << plan.release.distance_past_ee_m << " m (flight " << plan.release.flight_time_s << " s)\n"
+              << "  distance d = " << plan.release.distance_m
+              << " m, past the end effector d_f = " << plan.release.distance_past_ee_m << " m (flight "
+              << plan.release.flight_time_s << " s)\n"
               << "  release at t_L = " << spec.release_s << " s: p_e = (" << plan.release.p_e.x() << ", "
               << plan.release.p_e.y() << ") m, v_e = (" << plan.release.v_e.x() << ", " << plan.release.v_e.y()
               << ") m/s\n"

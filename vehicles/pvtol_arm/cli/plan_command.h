@@ -17,7 +17,7 @@ struct PlanThrowOptions {
   double segment_s = 0.1;
   double grid_s = 0.01;
   int max_iterations = 3000;  ///< IPOPT's, per solve
-  std::string warm_start;  ///< a trajectory.json to start from (continuation), or ""
+  std::string warm_start;     ///< a trajectory.json to start from (continuation), or ""
   std::string out;
   bool quiet = false;
 };

@@ -10,10 +10,10 @@ namespace {
 
 struct TaskRule {
   const char* task;
-  const char* figure;     ///< what decides
+  const char* figure;  ///< what decides
   const char* unit;
   bool higher_is_better;
-  const char* paper;      ///< Table VI's "+" design
+  const char* paper;  ///< Table VI's "+" design
 };
 constexpr TaskRule kRules[] = {
     {"tracking", "rms position error", "m", false, "rigid"},
@@ -27,8 +27,9 @@ bool isElasticCase(const std::string& c) { return c == "EC" || c == "EG"; }
 /// The deciding figure of a run for its task; NaN when it has none (did not land, incomplete).
 double figureOf(const nlohmann::json& m, const std::string& task) {
   if (!m.value("complete", true)) return NAN;
-  if (task == "throw") return m.contains("throw_distance_m") && m["throw_distance_m"].is_number()
-                                  ? m["throw_distance_m"].get<double>() : NAN;
+  if (task == "throw")
+    return m.contains("throw_distance_m") && m["throw_distance_m"].is_number() ? m["throw_distance_m"].get<double>()
+                                                                               : NAN;
   if (task == "swing") return m.value("link_velocity_amplification", NAN);
   const std::string point = m.value("output_point", "p_m");
   return m.contains("rms_error") && m["rms_error"].contains(point) ? m["rms_error"][point].get<double>() : NAN;
@@ -39,8 +40,7 @@ double figureOf(const nlohmann::json& m, const std::string& task) {
 nlohmann::json tableVi(const std::vector<nlohmann::json>& runs) {
   nlohmann::json rows = nlohmann::json::array();
   for (const TaskRule& rule : kRules) {
-    nlohmann::json row = {{"task", rule.task}, {"figure", rule.figure}, {"unit", rule.unit},
-                          {"paper", rule.paper}};
+    nlohmann::json row = {{"task", rule.task}, {"figure", rule.figure}, {"unit", rule.unit}, {"paper", rule.paper}};
     bool have[2] = {false, false};
     for (const auto& m : runs) {
       if (m.value("vehicle", "") != "pvtol_arm" || m.value("task", "") != rule.task) continue;
@@ -54,7 +54,10 @@ nlohmann::json tableVi(const std::vector<nlohmann::json>& runs) {
     }
     if (!have[0] || !have[1]) {
       row["measured"] = nullptr;
-      row["note"] = std::string("needs a") + (have[0] ? "n elastic" : have[1] ? " rigid" : " rigid and an elastic") +
+      row["note"] = std::string("needs a") +
+                    (have[0]   ? "n elastic"
+                     : have[1] ? " rigid"
+                               : " rigid and an elastic") +
                     " " + rule.task + " run";
     } else {
       const auto& r = row["rigid"]["value"];
@@ -64,11 +67,13 @@ nlohmann::json tableVi(const std::vector<nlohmann::json>& runs) {
         row["measured"] = nullptr;
         row["note"] = "neither run has the figure (incomplete, or the object never landed)";
       } else {
-        if (r.is_null()) measured = "elastic";
-        else if (e.is_null()) measured = "rigid";
+        if (r.is_null())
+          measured = "elastic";
+        else if (e.is_null())
+          measured = "rigid";
         else {
-          const bool elastic_better = rule.higher_is_better ? e.get<double>() > r.get<double>()
-                                                            : e.get<double>() < r.get<double>();
+          const bool elastic_better =
+              rule.higher_is_better ? e.get<double>() > r.get<double>() : e.get<double>() < r.get<double>();
           measured = elastic_better ? "elastic" : "rigid";
         }
         row["measured"] = measured;
@@ -85,8 +90,8 @@ nlohmann::json tableVi(const std::vector<nlohmann::json>& runs) {
 std::string tableViText(const nlohmann::json& table) {
   std::ostringstream o;
   char line[400];
-  std::snprintf(line, sizeof(line), "%-9s %-38s %14s %14s %-8s %-8s %s\n", "task", "figure [unit]", "rigid",
-                "elastic", "better", "paper", "agrees");
+  std::snprintf(line, sizeof(line), "%-9s %-38s %14s %14s %-8s %-8s %s\n", "task", "figure [unit]", "rigid", "elastic",
+                "better", "paper", "agrees");
   o << "Table VI, measured (\"better\" is the design the figure favours; \"paper\" is Table VI's +)\n" << line;
   for (const auto& row : table) {
     auto value = [&](const char* design) -> std::string {
@@ -99,7 +104,8 @@ std::string tableViText(const nlohmann::json& table) {
     };
     const std::string figure = row["figure"].get<std::string>() + " [" + row["unit"].get<std::string>() + "]";
     const std::string measured = row["measured"].is_null() ? "-" : row["measured"].get<std::string>();
-    const std::string agrees = row.contains("agrees_with_paper") ? (row["agrees_with_paper"].get<bool>() ? "yes" : "NO") : "-";
+    const std::string agrees =
+        row.contains("agrees_with_paper") ? (row["agrees_with_paper"].get<bool>() ? "yes" : "NO") : "-";
     std::snprintf(line, sizeof(line), "%-9s %-38s %14s %14s %-8s %-8s %s", row["task"].get<std::string>().c_str(),
                   figure.c_str(), value("rigid").c_str(), value("elastic").c_str(), measured.c_str(),
                   row["paper"].get<std::string>().c_str(), agrees.c_str());

@@ -10,9 +10,10 @@
 ///   throwing  distance past the end effector, landed   (farther; paper: elastic)
 /// A run that did not complete loses its task.
 
-#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
+
+#include <nlohmann/json.hpp>
 
 namespace aerocosim::pvtol_arm {
 

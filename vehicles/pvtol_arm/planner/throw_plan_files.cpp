@@ -1,6 +1,7 @@
 #include "vehicles/pvtol_arm/planner/throw_plan_files.h"
 
 #include <cmath>
+
 #include <nlohmann/json.hpp>
 
 #include "cosim/number_text.h"

@@ -1,12 +1,12 @@
 #include "vehicles/pvtol_arm/planner/throw_planner.h"
 
-#include <IpIpoptApplication.hpp>
-#include <IpSolveStatistics.hpp>
-#include <IpTNLP.hpp>
-
 #include <chrono>
 #include <ostream>
 #include <sstream>
+
+#include <IpIpoptApplication.hpp>
+#include <IpSolveStatistics.hpp>
+#include <IpTNLP.hpp>
 
 namespace aerocosim::pvtol_arm {
 
@@ -103,29 +103,45 @@ class ThrowTnlp : public Ipopt::TNLP {
 
 std::string statusName(Ipopt::ApplicationReturnStatus s) {
   switch (s) {
-    case Ipopt::Solve_Succeeded: return "solve_succeeded";
-    case Ipopt::Solved_To_Acceptable_Level: return "solved_to_acceptable_level";
-    case Ipopt::Infeasible_Problem_Detected: return "infeasible_problem_detected";
-    case Ipopt::Search_Direction_Becomes_Too_Small: return "search_direction_becomes_too_small";
-    case Ipopt::Diverging_Iterates: return "diverging_iterates";
-    case Ipopt::User_Requested_Stop: return "user_requested_stop";
-    case Ipopt::Feasible_Point_Found: return "feasible_point_found";
-    case Ipopt::Maximum_Iterations_Exceeded: return "maximum_iterations_exceeded";
-    case Ipopt::Restoration_Failed: return "restoration_failed";
-    case Ipopt::Error_In_Step_Computation: return "error_in_step_computation";
-    case Ipopt::Maximum_CpuTime_Exceeded: return "maximum_cputime_exceeded";
-    case Ipopt::Not_Enough_Degrees_Of_Freedom: return "not_enough_degrees_of_freedom";
-    case Ipopt::Invalid_Problem_Definition: return "invalid_problem_definition";
-    case Ipopt::Invalid_Option: return "invalid_option";
-    case Ipopt::Invalid_Number_Detected: return "invalid_number_detected";
-    default: return "ipopt_error_" + std::to_string(static_cast<int>(s));
+    case Ipopt::Solve_Succeeded:
+      return "solve_succeeded";
+    case Ipopt::Solved_To_Acceptable_Level:
+      return "solved_to_acceptable_level";
+    case Ipopt::Infeasible_Problem_Detected:
+      return "infeasible_problem_detected";
+    case Ipopt::Search_Direction_Becomes_Too_Small:
+      return "search_direction_becomes_too_small";
+    case Ipopt::Diverging_Iterates:
+      return "diverging_iterates";
+    case Ipopt::User_Requested_Stop:
+      return "user_requested_stop";
+    case Ipopt::Feasible_Point_Found:
+      return "feasible_point_found";
+    case Ipopt::Maximum_Iterations_Exceeded:
+      return "maximum_iterations_exceeded";
+    case Ipopt::Restoration_Failed:
+      return "restoration_failed";
+    case Ipopt::Error_In_Step_Computation:
+      return "error_in_step_computation";
+    case Ipopt::Maximum_CpuTime_Exceeded:
+      return "maximum_cputime_exceeded";
+    case Ipopt::Not_Enough_Degrees_Of_Freedom:
+      return "not_enough_degrees_of_freedom";
+    case Ipopt::Invalid_Problem_Definition:
+      return "invalid_problem_definition";
+    case Ipopt::Invalid_Option:
+      return "invalid_option";
+    case Ipopt::Invalid_Number_Detected:
+      return "invalid_number_detected";
+    default:
+      return "ipopt_error_" + std::to_string(static_cast<int>(s));
   }
 }
 
 }  // namespace
 
 ThrowPlan planThrow(const ThrowSpec& spec, std::ostream* progress, const FlatOutputSpline* start_from) {
-  constexpr double kRefineAbove = 1e-7;  // below the 1e-6, above IPOPT's tolerances
+  constexpr double kRefineAbove = 1e-7;  // below the 1e-6 a plan must meet on the 10x grid, above IPOPT's tolerances
   constexpr int kMaxRounds = 8;
   const auto start = std::chrono::steady_clock::now();
   ThrowPlan plan;
@@ -150,7 +166,8 @@ ThrowPlan planThrow(const ThrowSpec& spec, std::ostream* progress, const FlatOut
     app->Options()->SetIntegerValue("mumps_pivot_order", 0);
     // No options file: a stray ./ipopt.opt must not change the plan (same input, same plan).
     std::istringstream no_options;
-    if (app->Initialize(no_options) != Ipopt::Solve_Succeeded) throw std::runtime_error("throw planner: IPOPT did not initialise");
+    if (app->Initialize(no_options) != Ipopt::Solve_Succeeded)
+      throw std::runtime_error("throw planner: IPOPT did not initialise");
     const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(nlp);
     plan.status = statusName(status);
     plan.succeeded = status == Ipopt::Solve_Succeeded || status == Ipopt::Solved_To_Acceptable_Level;
@@ -165,8 +182,8 @@ ThrowPlan planThrow(const ThrowSpec& spec, std::ostream* progress, const FlatOut
     plan.violation = problem.worstViolation(x, plan.check_spacing_s);
     if (progress)
       *progress << "plan throw: round " << round << ": " << plan.status << ", " << plan.iterations << " iterations, "
-                << problem.constraintCount() << " constraints, worst violation " << plan.violation_fine.amount
-                << " (" << quantityName(plan.violation_fine.quantity) << " at t = " << plan.violation_fine.t
+                << problem.constraintCount() << " constraints, worst violation " << plan.violation_fine.amount << " ("
+                << quantityName(plan.violation_fine.quantity) << " at t = " << plan.violation_fine.t
                 << " s, on a grid 100x finer)" << std::endl;
     plan.release = problem.release(x);
     if (!plan.succeeded || over.empty() || round + 1 >= kMaxRounds) break;

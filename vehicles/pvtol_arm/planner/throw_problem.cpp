@@ -12,8 +12,8 @@ namespace aerocosim::pvtol_arm {
 
 namespace {
 
-constexpr int kOrders = 5;                 // y, y', ..., y^(4): all a coinciding case needs
-constexpr int kDirections = 3 * kOrders;   // tangent direction of y_i^(r): i * kOrders + r
+constexpr int kOrders = 5;                // y, y', ..., y^(4): all a coinciding case needs
+constexpr int kDirections = 3 * kOrders;  // tangent direction of y_i^(r): i * kOrders + r
 using Grad = Tangent<kDirections>;
 using GradJet = Jet<kOrders - 1, Grad>;
 constexpr int kQuantities = 8;
@@ -85,14 +85,22 @@ ReleaseGrad releaseAt(const Params& p, const Derivatives& d, double z_ground) {
 
 const char* quantityName(ThrowQuantity q) {
   switch (q) {
-    case ThrowQuantity::XM: return "x_m";
-    case ThrowQuantity::ZM: return "z_m";
-    case ThrowQuantity::Theta1: return "theta1";
-    case ThrowQuantity::Theta12: return "theta12";
-    case ThrowQuantity::Psi: return "psi";
-    case ThrowQuantity::Ut: return "u_t";
-    case ThrowQuantity::Ur: return "u_r";
-    case ThrowQuantity::Tau: return "tau";
+    case ThrowQuantity::XM:
+      return "x_m";
+    case ThrowQuantity::ZM:
+      return "z_m";
+    case ThrowQuantity::Theta1:
+      return "theta1";
+    case ThrowQuantity::Theta12:
+      return "theta12";
+    case ThrowQuantity::Psi:
+      return "psi";
+    case ThrowQuantity::Ut:
+      return "u_t";
+    case ThrowQuantity::Ur:
+      return "u_r";
+    case ThrowQuantity::Tau:
+      return "tau";
   }
   return "?";
 }
@@ -120,8 +128,7 @@ ThrowProblem::ThrowProblem(const ThrowSpec& spec, const std::vector<ThrowGridPoi
   const int n_before = static_cast<int>(std::lround(spec.release_s / spec.grid_s));
   const int n_after = static_cast<int>(std::lround((spec.end_s - spec.release_s) / spec.grid_s));
   const double h_before = spec.release_s / n_before, h_after = (spec.end_s - spec.release_s) / n_after;
-  for (int k = 0; k <= n_before; ++k)
-    addPoint(k * h_before, true, (k == 0 || k == n_before ? 0.5 : 1.0) * h_before);
+  for (int k = 0; k <= n_before; ++k) addPoint(k * h_before, true, (k == 0 || k == n_before ? 0.5 : 1.0) * h_before);
   for (int k = 0; k <= n_after; ++k)
     addPoint(spec.release_s + k * h_after, false, (k == 0 || k == n_after ? 0.5 : 1.0) * h_after);
   for (const ThrowGridPoint& e : extra_points) addPoint(e.t, e.holding, 0.0);
@@ -178,7 +185,8 @@ void ThrowProblem::addPoint(double t, bool holding, double weight) {
 bool ThrowProblem::enforced(ThrowQuantity q, const Point& p) const {
   // (97) bounds the workspace (x_m, z_m) over [t0, t_L] only: after the release the robot may
   // leave it to brake. Its angles and inputs are bounded to the end of the plan.
-  if (q == ThrowQuantity::XM || q == ThrowQuantity::ZM) return p.holding && !(spec_.hold_altitude && q == ThrowQuantity::ZM);
+  if (q == ThrowQuantity::XM || q == ThrowQuantity::ZM)
+    return p.holding && !(spec_.hold_altitude && q == ThrowQuantity::ZM);
   return true;
 }
 
@@ -193,14 +201,30 @@ void ThrowProblem::bounds(ThrowQuantity q, double& lo, double& hi) const {
   const ThrowBounds& b = spec_.bounds;
   Eigen::Vector2d r;
   switch (q) {
-    case ThrowQuantity::XM: r = b.x_m; break;
-    case ThrowQuantity::ZM: r = b.z_m; break;
-    case ThrowQuantity::Theta1: r = b.theta1; break;
-    case ThrowQuantity::Theta12: r = b.theta12; break;
-    case ThrowQuantity::Psi: r = b.psi; break;
-    case ThrowQuantity::Ut: r = {b.u_min[0], b.u_max[0]}; break;
-    case ThrowQuantity::Ur: r = {b.u_min[1], b.u_max[1]}; break;
-    case ThrowQuantity::Tau: r = {b.u_min[2], b.u_max[2]}; break;
+    case ThrowQuantity::XM:
+      r = b.x_m;
+      break;
+    case ThrowQuantity::ZM:
+      r = b.z_m;
+      break;
+    case ThrowQuantity::Theta1:
+      r = b.theta1;
+      break;
+    case ThrowQuantity::Theta12:
+      r = b.theta12;
+      break;
+    case ThrowQuantity::Psi:
+      r = b.psi;
+      break;
+    case ThrowQuantity::Ut:
+      r = {b.u_min[0], b.u_max[0]};
+      break;
+    case ThrowQuantity::Ur:
+      r = {b.u_min[1], b.u_max[1]};
+      break;
+    case ThrowQuantity::Tau:
+      r = {b.u_min[2], b.u_max[2]};
+      break;
   }
   lo = r[0];
   hi = r[1];
@@ -209,7 +233,8 @@ void ThrowProblem::bounds(ThrowQuantity q, double& lo, double& hi) const {
 Eigen::VectorXd ThrowProblem::restGuess() const {
   Eigen::VectorXd x(variableCount());
   const std::array<double, 3> y0{0.0, spec_.z_star_m, 0.0};
-  for (int fi = 0; fi < static_cast<int>(free_.size()); ++fi) x.segment(fi * n_coef_, n_coef_).setConstant(y0[free_[fi]]);
+  for (int fi = 0; fi < static_cast<int>(free_.size()); ++fi)
+    x.segment(fi * n_coef_, n_coef_).setConstant(y0[free_[fi]]);
   return x;
 }
 
@@ -328,7 +353,8 @@ void ThrowProblem::evaluate(const Eigen::VectorXd& x, Evaluation& out) const {
   const Grad jd = rel.d * rel.d;
   out.objective -= jd.value();
   for (int fi = 0; fi < nf; ++fi)
-    for (int k = 0; k <= FlatOutputSpline::kDegree; ++k) out.gradient[fi * n_coef_ + b.segment + k] -= chain(jd, b, fi, k);
+    for (int k = 0; k <= FlatOutputSpline::kDegree; ++k)
+      out.gradient[fi * n_coef_ + b.segment + k] -= chain(jd, b, fi, k);
 }
 
 ReleaseState ThrowProblem::release(const Eigen::VectorXd& x) const {
@@ -364,8 +390,7 @@ ThrowSample ThrowProblem::sample(const FlatOutputSpline& s, double t, bool holdi
 }
 
 ThrowProblem::Violation ThrowProblem::worstViolation(const Eigen::VectorXd& x, double spacing,
-                                                     std::vector<ThrowGridPoint>* over,
-                                                     double threshold) const {
+                                                     std::vector<ThrowGridPoint>* over, double threshold) const {
   const FlatOutputSpline s = spline(x);
   const auto qs = quantities();
   Violation worst;

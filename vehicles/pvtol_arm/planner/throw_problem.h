@@ -19,10 +19,11 @@
 /// t_f = (-zdot_e + sqrt(zdot_e^2 + 2 g (z_g - z_e))) / g (the printed +zdot_e rewards
 /// throwing downward).
 
-#include <Eigen/Core>
 #include <array>
 #include <string>
 #include <vector>
+
+#include <Eigen/Core>
 
 #include "controller/pvtol_arm/flat_output_spline.h"
 #include "models/pvtol_arm/params.h"
@@ -31,26 +32,26 @@ namespace aerocosim::pvtol_arm {
 
 /// Table V, with erratum 10's reading of the garbled z_m row (-1.5 <= z_m <= -0.5).
 struct ThrowBounds {
-  Eigen::Vector2d x_m{-0.5, 0.5};       ///< [m]
-  Eigen::Vector2d z_m{-1.5, -0.5};      ///< [m] erratum 10
+  Eigen::Vector2d x_m{-0.5, 0.5};                                    ///< [m]
+  Eigen::Vector2d z_m{-1.5, -0.5};                                   ///< [m] erratum 10
   Eigen::Vector2d theta1{-0.7853981633974483, 0.7853981633974483};   ///< [rad] +-45 deg
   Eigen::Vector2d theta12{-0.7853981633974483, 0.7853981633974483};  ///< [rad] +-45 deg
   Eigen::Vector2d psi{-0.3490658503988659, 0.3490658503988659};      ///< [rad] +-20 deg, EC only
-  Eigen::Vector3d u_min{0.1, -1.75, -1.5};  ///< [N, Nm, Nm] u_t, u_r, tau
+  Eigen::Vector3d u_min{0.1, -1.75, -1.5};                           ///< [N, Nm, Nm] u_t, u_r, tau
   Eigen::Vector3d u_max{28.0, 1.75, 1.5};
 };
 
 struct ThrowSpec {
-  Case plant_case = Case::RC;  ///< RC or EC (the coinciding cases, Sec. VII-A)
-  Params params;                 ///< the nominal model (Table III; k_e for EC)
-  double object_mass_kg = 0.1;           ///< carried at P_E until the release
-  double release_s = 1.0;                ///< t_L
-  double end_s = 2.0;                    ///< the plan ends at rest here
-  double segment_s = 0.1;                ///< spline knot spacing
-  double grid_s = 0.01;                  ///< spacing of the points where the bounds are enforced
-  bool hold_altitude = false;            ///< z_m = z* throughout (what J_z aims at)
-  double z_star_m = -1.0;                ///< hovering height z_m* (NED: 1 m above the ground)
-  double z_ground_m = 0.0;               ///< z_g, the ground (NED, z down)
+  Case plant_case = Case::RC;   ///< RC or EC (the coinciding cases, Sec. VII-A)
+  Params params;                ///< the nominal model (Table III; k_e for EC)
+  double object_mass_kg = 0.1;  ///< carried at P_E until the release
+  double release_s = 1.0;       ///< t_L
+  double end_s = 2.0;           ///< the plan ends at rest here
+  double segment_s = 0.1;       ///< spline knot spacing
+  double grid_s = 0.01;         ///< spacing of the points where the bounds are enforced
+  bool hold_altitude = false;   ///< z_m = z* throughout (what J_z aims at)
+  double z_star_m = -1.0;       ///< hovering height z_m* (NED: 1 m above the ground)
+  double z_ground_m = 0.0;      ///< z_g, the ground (NED, z down)
   /// epsilon of the running term epsilon (u_r^2 + ((u_t - m g) / 10 N)^2) added to (99): the
   /// paper's cost leaves u_r and u_t free of any cost, so its optimum rides their bounds with
   /// bang-bang switching that a smooth spline and an interior-point solver only approach
@@ -104,7 +105,10 @@ class ThrowProblem {
   /// differs: knots, span, or a z_m that is not held when the problem holds it).
   Eigen::VectorXd variablesOf(const FlatOutputSpline& s) const;
   void constraintBounds(Eigen::VectorXd& lower, Eigen::VectorXd& upper) const;
-  void jacobianStructure(std::vector<int>& rows, std::vector<int>& cols) const { rows = jac_row_; cols = jac_col_; }
+  void jacobianStructure(std::vector<int>& rows, std::vector<int>& cols) const {
+    rows = jac_row_;
+    cols = jac_col_;
+  }
 
   /// Objective, its gradient, constraints and their Jacobian (values in the structure's order).
   struct Evaluation {
@@ -129,9 +133,9 @@ class ThrowProblem {
  private:
   struct Row {
     enum Kind { Rest, Bound, Forward } kind;  // Forward: xdot_e(t_L) >= 0, the last row
-    int output = 0, order = 0;   // Rest: y_output^(order)(t) = target
+    int output = 0, order = 0;                // Rest: y_output^(order)(t) = target
     double t = 0.0, target = 0.0;
-    int point = -1;              // Bound: index into points_
+    int point = -1;  // Bound: index into points_
     ThrowQuantity quantity = ThrowQuantity::XM;
   };
   struct Point {

@@ -1,10 +1,10 @@
 // The throw planner: the spline it optimises, the exact derivatives it hands IPOPT, the
 // flatness map it trusts (its states and inputs satisfy the dynamics), and small solves that
 // must meet every bound on a finer grid and repeat bit for bit.
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <random>
+
+#include <gtest/gtest.h>
 
 #include "controller/pvtol_arm/flat_output_plan.h"
 #include "controller/pvtol_arm/flatness_jets.h"
@@ -57,7 +57,8 @@ TEST(FlatOutputSpline, IsSmoothToTheSixthDerivativeAcrossKnots) {
     const FlatOutputReference left = s.at(knot - 1e-9), right = s.at(knot + 1e-9);
     for (int order = 0; order <= 6; ++order)
       for (int i = 0; i < 3; ++i) {
-        const double scale = 1.0 + std::abs(left.d[order][i]) + std::abs(left.d[std::min(order + 1, 6)][i]) * 1e-9 * 1e3;
+        const double scale =
+            1.0 + std::abs(left.d[order][i]) + std::abs(left.d[std::min(order + 1, 6)][i]) * 1e-9 * 1e3;
         EXPECT_NEAR(left.d[order][i], right.d[order][i], 1e-5 * scale) << "knot " << knot << " order " << order;
       }
   }
@@ -154,7 +155,8 @@ TEST(ThrowPlanner, SmallPlanMeetsEveryBoundOnAFinerGridAndRepeatsExactly) {
 // 100x finer than the planner's, and start and end at rest.
 TEST(ThrowPlanner, CommittedPlansMeetEveryBound) {
   for (const char* name : {"rc_throw", "ec_throw", "ec30_throw"}) {
-    const FlatOutputPlan plan = readFlatOutputPlan(std::string(AEROCOSIM_SOURCE_DIR "/scenarios/plans/") + name + ".json");
+    const FlatOutputPlan plan =
+        readFlatOutputPlan(std::string(AEROCOSIM_SOURCE_DIR "/scenarios/plans/") + name + ".json");
     ThrowSpec spec;
     ASSERT_TRUE(parseCase(plan.plant_case, spec.plant_case)) << name;
     spec.params = nominalParams(spec.plant_case);

@@ -11,10 +11,14 @@ enum class IntegrationMethod { Erk8, Erk4, Rk6, Cvode };
 
 inline const char* methodName(IntegrationMethod m) {
   switch (m) {
-    case IntegrationMethod::Erk8: return "erk8";
-    case IntegrationMethod::Erk4: return "erk4";
-    case IntegrationMethod::Rk6: return "rk6";
-    case IntegrationMethod::Cvode: return "cvode";
+    case IntegrationMethod::Erk8:
+      return "erk8";
+    case IntegrationMethod::Erk4:
+      return "erk4";
+    case IntegrationMethod::Rk6:
+      return "rk6";
+    case IntegrationMethod::Cvode:
+      return "cvode";
   }
   return "?";
 }

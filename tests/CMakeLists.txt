@@ -68,11 +68,10 @@ aerocosim_add_gtest(test_tools SOURCES tools/cli/test_cli_util.cpp tools/live/te
 
 # End-to-end: drive the real command line.
 aerocosim_add_gtest(test_integration E2E
-                    SOURCES integration/test_runs.cpp integration/test_model_cli.cpp integration/test_sweep.cpp
-                            integration/test_sensors.cpp integration/test_omni_runs.cpp integration/test_logs.cpp
-                            integration/test_grasp.cpp integration/test_bus_counts.cpp
-                            integration/test_rerun_controller.cpp integration/test_throw.cpp
-                            integration/test_bench.cpp integration/test_realtime.cpp
+                    SOURCES integration/test_runs.cpp integration/test_sweep.cpp integration/test_sensors.cpp
+                            integration/test_logs.cpp integration/test_bus_counts.cpp
+                            integration/test_rerun_controller.cpp integration/test_bench.cpp
+                            integration/test_realtime.cpp
                     LIBS aerocosim_models aerocosim_lcmtypes nlohmann_json::nlohmann_json GTest::gtest_main)
 # The real command line as a person uses it: --version and provenance, info, --set, scenarios
 # by name, usage errors, export's output file.

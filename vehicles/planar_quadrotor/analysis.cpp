@@ -26,7 +26,7 @@ void Analyzer::onPlantState(const plant_state_t& s) {
 }
 
 void Analyzer::onMessage(const std::string& channel, const void* data, int size) {
-  if (channel != kReferenceChannel) return;
+  if (channel != vehicle_channels::kReference) return;
   reference_t r;
   if (r.decode(data, 0, size) < 0) return;
   reference_[r.header.tick] = {r.y[0], r.y[1]};

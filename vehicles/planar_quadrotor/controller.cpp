@@ -35,8 +35,8 @@ Controller::Controller(const Scenario& s)
 }
 
 void Controller::subscribe(Inbox& inbox) {
-  inbox.on<sensor_position_t>(kPositionChannel, [this](const sensor_position_t& m) { position_ = m; });
-  inbox.on<sensor_attitude_t>(kAttitudeChannel, [this](const sensor_attitude_t& m) { attitude_ = m; });
+  inbox.on<sensor_position_t>(vehicle_channels::kPosition, [this](const sensor_position_t& m) { position_ = m; });
+  inbox.on<sensor_attitude_t>(vehicle_channels::kAttitude, [this](const sensor_attitude_t& m) { attitude_ = m; });
 }
 
 void Controller::measuredState(ExtendedState& x) const {
@@ -103,7 +103,7 @@ void Controller::act(const tick_t& tick, ControllerContext& ctx) {
     rows[j][1] = y[1].derivative(j);
     rows[j][2] = theta.derivative(j);
   }
-  ctx.out.publish(kReferenceChannel, rm, tick.header.tick, tick.header.sim_time_ns);
+  ctx.out.publish(vehicle_channels::kReference, rm, tick.header.tick, tick.header.sim_time_ns);
 
   ext_.ut = at_mid_and_next[1].ut;
   ext_.ut_dot = at_mid_and_next[1].ut_dot;

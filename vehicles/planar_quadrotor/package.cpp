@@ -14,9 +14,9 @@ std::string Package::description() const {
 }
 
 void Package::declareChannels() const {
-  registerChannel<sensor_position_t>(kPositionChannel);
-  registerChannel<sensor_attitude_t>(kAttitudeChannel);
-  registerChannel<reference_t>(kReferenceChannel);
+  registerChannel<sensor_position_t>(vehicle_channels::kPosition);
+  registerChannel<sensor_attitude_t>(vehicle_channels::kAttitude);
+  registerChannel<reference_t>(vehicle_channels::kReference);
 }
 
 }  // namespace aerocosim::planar_quadrotor

@@ -29,14 +29,14 @@ void Sensors::sample(const plant_state_t& truth, int64_t k, int64_t t_ns, Publis
     sensor_position_t m;
     for (int i = 0; i < 2; ++i) m.p[i] = truth.q[i] + noise_(nz.position_m);
     for (int i = 0; i < 2; ++i) m.v[i] = truth.v[i] + noise_(nz.velocity_mps);
-    out.publish(kPositionChannel, m, k, t_ns);
+    out.publish(vehicle_channels::kPosition, m, k, t_ns);
     position_clock_.taken(t);
   }
   if (attitude_clock_.due(t)) {
     sensor_attitude_t m;
     m.theta1 = truth.q[2] + noise_(nz.attitude_rad);
     m.theta1_dot = truth.v[2] + noise_(nz.rate_radps);
-    out.publish(kAttitudeChannel, m, k, t_ns);
+    out.publish(vehicle_channels::kAttitude, m, k, t_ns);
     attitude_clock_.taken(t);
   }
 }

@@ -66,20 +66,20 @@ std::vector<LogTabulator::Column> Tabulator::columns() const {
 std::vector<LogTabulator::SensorChannel> Tabulator::sensorChannels() const {
   const SensorRates& r = config_.sensor_rates;
   return {
-      {kPositionChannel,
+      {vehicle_channels::kPosition,
        r.position_hz,
        {{"x", "m", "body CoM, x (camera + IMU)"},
         {"z", "m", "body CoM, z (down)"},
         {"x_dot", "m/s", "its velocity, x"},
         {"z_dot", "m/s", "its velocity, z"}}},
-      {kAttitudeChannel,
+      {vehicle_channels::kAttitude,
        r.attitude_hz,
        {{"theta", "rad", "attitude (IMU)"}, {"theta_dot", "rad/s", "angular velocity (gyro)"}}},
   };
 }
 
 void Tabulator::onMessage(const std::string& channel, const void* data, int size) {
-  if (channel != kReferenceChannel) return;
+  if (channel != vehicle_channels::kReference) return;
   reference_t r;
   if (r.decode(data, 0, size) < 0) return;
   reference_ = {r.y[0], r.y[1], r.y[2], r.y_d1[0], r.y_d1[1]};
@@ -102,13 +102,13 @@ void Tabulator::fillRow(const plant_state_t& s, double* row) {
 }
 
 bool Tabulator::sensorRow(const std::string& channel, const void* data, int size, double* row) const {
-  if (channel == kPositionChannel) {
+  if (channel == vehicle_channels::kPosition) {
     sensor_position_t m;
     if (m.decode(data, 0, size) < 0) return false;
     row[0] = m.p[0], row[1] = m.p[1], row[2] = m.v[0], row[3] = m.v[1];
     return true;
   }
-  if (channel == kAttitudeChannel) {
+  if (channel == vehicle_channels::kAttitude) {
     sensor_attitude_t m;
     if (m.decode(data, 0, size) < 0) return false;
     row[0] = m.theta1, row[1] = m.theta1_dot;

@@ -32,6 +32,8 @@ add_library(aerocosim_cosim
   vehicle_registry.cpp
   vehicle_commands.cpp
   output_file.cpp
+  lcm_log_reader.cpp
+  run_log.cpp
   process_main.cpp
   provenance.cpp
   verbosity.cpp)

@@ -130,6 +130,32 @@ bool plausibleCounts(int64_t hash, const uint8_t* p, std::size_t size) {
     const int32_t n = readBigEndian32(p + body);
     return n >= 0 && body + 4 + 8 * static_cast<std::size_t>(n) <= size;
   }
+  if (hash == run_meta_t::getHash()) {
+    // scenario_yaml, scenario_hash, seed, revision, vehicle, case_name, step_s, n_ticks, then
+    // four counted arrays of strings: walk the strings (each a length and its bytes).
+    std::size_t at = body;
+    auto string = [&] {
+      if (size < at + 4) return false;
+      const int32_t len = readBigEndian32(p + at);
+      if (len < 1 || static_cast<std::size_t>(len) > size - at - 4) return false;
+      at += 4 + static_cast<std::size_t>(len);
+      return true;
+    };
+    auto skip = [&](std::size_t bytes) {
+      at += bytes;
+      return at <= size;
+    };
+    if (!string() || !skip(16) || !string() || !string() || !string() || !skip(16)) return false;
+    for (int array = 0; array < 4; ++array) {
+      if (size < at + 4) return false;
+      const int32_t n = readBigEndian32(p + at);
+      at += 4;
+      if (n < 0 || static_cast<std::size_t>(n) * 5 > size - at) return false;
+      for (int32_t i = 0; i < n; ++i)
+        if (!string()) return false;
+    }
+    return true;
+  }
   return true;
 }
 
@@ -536,7 +562,7 @@ void Inbox::release(const std::vector<int64_t>& covered) {
 }
 
 void Inbox::deliver(ChannelId channel, Incoming& in, int slot, const lcm::ReceiveBuffer* rbuf, int64_t seq) {
-  if (gated_ && in.typed && channel != ungated_ && seq >= 0) {
+  if (gated_ && in.typed && channel != ungated_ && channel != ungated_also_ && seq >= 0) {
     waiting_.push_back(Gated{channel, seq, slot});
   } else if (in.typed) {
     in.typed->deliver(slot);

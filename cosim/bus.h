@@ -326,6 +326,9 @@ class Inbox {
     gated_ = true;
     ungated_ = channel_(ungated_channel);
   }
+  /// One more channel that is never gated: one that must be heard before any barrier
+  /// (RUN_META, checked before tick 0 even when no tick ever comes).
+  void ungate(const std::string& channel) { ungated_also_ = channel_(channel); }
   /// Delivers the held messages with seq <= covered[channel id] (channels beyond the array,
   /// or -1: none).
   void release(const std::vector<int64_t>& covered);
@@ -438,7 +441,7 @@ class Inbox {
   int64_t run_id_ = -1, foreign_ = 0;
   int64_t lose_one_in_ = 0, received_ = 0;
   bool gated_ = false;
-  ChannelId ungated_ = -1;
+  ChannelId ungated_ = -1, ungated_also_ = -1;
   std::vector<Gated> waiting_;  ///< in arrival order (capacity kept)
   std::vector<Gated> later_;    ///< release()'s scratch
 };

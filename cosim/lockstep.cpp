@@ -46,7 +46,11 @@ LockstepParticipant::LockstepParticipant(BusRef bus, std::string name, Schedule 
       hello_channel_(bus->channelId(channels::forParticipant(channels::kHelloPrefix, name_))),
       health_channel_(bus->channelId(channels::forParticipant(channels::kHealthPrefix, name_))),
       n_ticks_(scenario.numTicks()),
-      health_every_(std::max<int64_t>(1, std::llround(scenario.rates.plant_hz))) {
+      health_every_(std::max<int64_t>(1, std::llround(scenario.rates.plant_hz))),
+      scenario_hash_(scenarioHash(scenario)),
+      scenario_label_(scenarioLabel(scenario)),
+      scenario_text_(dumpScenario(scenario, false)),
+      run_meta_channel_(bus->channelId(channels::kRunMeta)) {
   if (listen == Listen::Everything) {
     inbox_.onEvery([this, tick = tick_t{}](ChannelId id, const std::string&, const lcm::ReceiveBuffer* rbuf) mutable {
       onRawMessage(id, rbuf);
@@ -54,12 +58,19 @@ LockstepParticipant::LockstepParticipant(BusRef bus, std::string name, Schedule 
         if (decodeKeepingNames(tick, rbuf->data, static_cast<int>(rbuf->data_size)) < 0)
           throw LockstepError(name_ + ": cannot decode TICK");
         onTickMessage(tick);
+      } else if (id == run_meta_channel_) {
+        run_meta_t meta;
+        if (meta.decode(rbuf->data, 0, static_cast<int>(rbuf->data_size)) >= 0) checkPlantScenario(meta);
       }
     });
   } else {
     inbox_.on<tick_t>(channels::kTick, [this](const tick_t& t) { onTickMessage(t); });
+    inbox_.on<run_meta_t>(channels::kRunMeta, [this](const run_meta_t& m) { checkPlantScenario(m); });
     // Inputs reach onTick only as far as the barrier covers them; in real time, as they come.
-    if (!mode.realtime()) inbox_.gate(channels::kTick);
+    if (!mode.realtime()) {
+      inbox_.gate(channels::kTick);
+      inbox_.ungate(channels::kRunMeta);  // heard at once: a plant of another scenario sends no tick
+    }
   }
   // Lockstep: act as soon as the barrier is reached. Real time: in poll(), once the loop has
   // taken every message waiting, so a participant that fell behind acts on its newest tick only.
@@ -73,11 +84,25 @@ LockstepParticipant::LockstepParticipant(BusRef bus, std::string name, Schedule 
   sayHello();
 }
 
+void LockstepParticipant::checkPlantScenario(const run_meta_t& meta) const {
+  // Every host of a split run loads the scenario itself: with another file or other --set
+  // overrides under one --run-id, the halves would run two experiments as one (a controller
+  // whose commands the plant refuses, a tracking error against nothing).
+  if (meta.scenario_hash == scenario_hash_) return;
+  const std::string where = firstDifference(scenario_text_, meta.scenario_yaml);
+  throw LockstepError(name_ + " runs scenario " + scenario_label_ + " (hash " + std::to_string(scenario_hash_) +
+                      "), the plant another (hash " + std::to_string(meta.scenario_hash) + ")" +
+                      (where.empty() ? std::string() : ", first difference at " + where + " (at the plant)") +
+                      ": every host of a split run must load the same scenario with the same --set overrides");
+}
+
 void LockstepParticipant::sayHello() {
   hello_t h;
   h.participant = name_;
   h.period_ticks = schedule_.period;
   h.offset_ticks = schedule_.offset;
+  h.scenario_hash = scenario_hash_;
+  h.scenario = scenario_label_;
   publisher_.publish(hello_channel_, h, -1, 0);
   last_hello_ = WallClock::now();
 }
@@ -118,7 +143,11 @@ void LockstepParticipant::poll() {
       last_repair_ = now;
     }
   }
-  if (std::chrono::duration<double>(now - last_progress_).count() > timeout_s_) {
+  // Before the first tick the plant waits for the hellos and knows who is missing: the
+  // participants wait longer than it does, so a run whose controller never started is reported
+  // by the plant naming the controller, not by whichever participant timed out first.
+  const double limit = started_ ? timeout_s_ : timeout_s_ + kStartupMarginS;
+  if (std::chrono::duration<double>(now - last_progress_).count() > limit) {
     std::ostringstream msg;
     msg << name_ << ": ";
     if (has_pending_) {
@@ -127,7 +156,7 @@ void LockstepParticipant::poll() {
       msg << "tick " << pending_.header.tick << " waits " << timeout_s_ << " s for " << ch << " (have seq "
           << inbox_.lastSeq(ch) << "; " << (inbox_.pendingGaps().empty() ? "no gap" : inbox_.pendingGaps()) << ")";
     } else {
-      msg << "no tick from the plant for " << timeout_s_ << " s" << (started_ ? "" : " (it never started)");
+      msg << "no tick from the plant for " << limit << " s" << (started_ ? "" : " (it never started)");
     }
     throw LockstepError(msg.str());
   }
@@ -231,11 +260,12 @@ void LockstepParticipant::publishHealth(int64_t tick, int64_t sim_time_ns) {
 // ---------------------------------------------------------------- master
 
 LockstepMaster::LockstepMaster(Inbox& inbox, Publisher& publisher, std::vector<std::string> participants,
-                               double timeout_s)
+                               double timeout_s, ScenarioIdentity identity)
     : inbox_(inbox),
       publisher_(publisher),
       tick_channel_(inbox.bus().channelId(channels::kTick)),
-      timeout_s_(timeout_s) {
+      timeout_s_(timeout_s),
+      identity_(std::move(identity)) {
   inbox_.expectRun(publisher_.runId());
   inbox_.onGap(
       [this](const std::string& ch, int64_t first, int64_t last) { publisher_.requestResend(ch, first, last); });
@@ -249,6 +279,10 @@ LockstepMaster::LockstepMaster(Inbox& inbox, Publisher& publisher, std::vector<s
       if (h.participant != p.name || p.present) return;
       if (h.period_ticks < 1)
         throw LockstepError(h.participant + ": hello with period " + std::to_string(h.period_ticks));
+      if (h.scenario_hash != 0 && h.scenario_hash != identity_.hash && mismatch_.empty())
+        mismatch_ = h.participant + " runs scenario " + h.scenario + " (hash " + std::to_string(h.scenario_hash) +
+                    "), the plant " + identity_.label + " (hash " + std::to_string(identity_.hash) +
+                    "): every host of a split run must load the same scenario with the same --set overrides";
       p.present = true;
       p.schedule = Schedule{h.period_ticks, h.offset_ticks};
     });

@@ -22,6 +22,7 @@
 #include "aerocosim/done_t.hpp"
 #include "aerocosim/health_t.hpp"
 #include "aerocosim/hello_t.hpp"
+#include "aerocosim/run_meta_t.hpp"
 #include "aerocosim/tick_t.hpp"
 
 #include "cosim/bus.h"
@@ -94,6 +95,8 @@ class LockstepParticipant {
   void onTickMessage(const tick_t& tick);
   void tryAct();
   void sayHello();
+  /// RUN_META of this run: the plant's scenario must be this participant's (LockstepError if not).
+  void checkPlantScenario(const run_meta_t& meta) const;
   /// Index in the pending tick of the first barrier channel whose messages have not all
   /// arrived, or -1.
   int missingInput() const;
@@ -102,6 +105,9 @@ class LockstepParticipant {
   /// HEALTH_<NAME>: this participant's bus counts, once a second of sim time and on its last
   /// tick before the final one (so the final barrier covers it and the log holds it).
   void publishHealth(int64_t tick, int64_t sim_time_ns);
+
+  /// How much longer than lockstep.timeout_s a participant waits for the first tick [s].
+  static constexpr double kStartupMarginS = 3.0;
 
   std::string name_;
   Schedule schedule_;
@@ -120,18 +126,30 @@ class LockstepParticipant {
   std::vector<ChannelId> done_ids_;
   int64_t last_tick_seen_ = -1;
   WallClock::time_point last_progress_, last_hello_, last_repair_, finished_at_;
+  int64_t scenario_hash_;
+  std::string scenario_label_, scenario_text_;
+  ChannelId run_meta_channel_;
 };
 
 /// tick_t.final_tick values.
 constexpr int8_t kTickNormal = 0, kTickFinal = 1, kTickShutdown = 2;
 
+/// The experiment the plant runs, which every participant's hello must state (or leave 0).
+struct ScenarioIdentity {
+  int64_t hash = 0;
+  std::string label;
+};
+
 /// The master's side, used by the plant: hellos, barriers, and waiting for done_t.
 class LockstepMaster {
  public:
-  LockstepMaster(Inbox& inbox, Publisher& publisher, std::vector<std::string> participants, double timeout_s);
+  LockstepMaster(Inbox& inbox, Publisher& publisher, std::vector<std::string> participants, double timeout_s,
+                 ScenarioIdentity identity = {});
 
   /// True once every expected participant has said hello.
   bool allPresent() const;
+  /// Why a participant's hello does not fit the plant's scenario ("" while every one fits).
+  const std::string& scenarioMismatch() const { return mismatch_; }
   /// Whether tick k needs a barrier (someone is scheduled, or it is the last tick).
   bool isBarrier(int64_t tick, bool final) const;
   /// Publishes tick_t for k and starts waiting for the scheduled participants.
@@ -177,6 +195,8 @@ class LockstepMaster {
   int64_t pending_tick_ = -1;
   bool pending_final_ = false;
   WallClock::time_point since_, last_repair_;
+  ScenarioIdentity identity_;
+  std::string mismatch_;
 };
 
 }  // namespace aerocosim

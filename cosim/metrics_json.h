@@ -3,20 +3,24 @@
 /// Reading analyze's metrics (JSON) in tables: a number that may be missing, a run's name that
 /// fits a column.
 
+#include <limits>
 #include <string>
 
 #include <nlohmann/json.hpp>
 
 namespace aerocosim {
 
-/// metrics[a][b] (or metrics[a] without b) as a number; 0 where the run has no such metric
-/// (another vehicle's, or a task the run did not do).
-inline double metricOr0(const nlohmann::json& metrics, const char* a, const char* b = nullptr) {
+/// metrics[a][b] (or metrics[a] without b) as a number; NaN (printed "nan") where the run has
+/// no such metric (another vehicle's, a task the run did not do) or it failed (null): never a
+/// zero that reads as a perfect result.
+inline double metricOrNaN(const nlohmann::json& metrics, const char* a, const char* b = nullptr) {
+  constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
   const auto it = metrics.find(a);
-  if (it == metrics.end()) return 0.0;
-  if (!b) return it->is_number() ? it->get<double>() : 0.0;
+  if (it == metrics.end()) return kNaN;
+  if (!b) return it->is_number() ? it->get<double>() : kNaN;
+  if (!it->is_object()) return kNaN;
   const auto jt = it->find(b);
-  return jt != it->end() && jt->is_number() ? jt->get<double>() : 0.0;
+  return jt != it->end() && jt->is_number() ? jt->get<double>() : kNaN;
 }
 
 /// A run directory's name cut to 28 characters from the left ("..." + its end).

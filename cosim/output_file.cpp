@@ -7,6 +7,11 @@
 
 namespace aerocosim {
 
+void closeOrThrow(std::ofstream& out, const std::string& path) {
+  out.close();
+  if (!out) throw std::runtime_error("cannot write " + path + " (disk full?)");
+}
+
 OutputFile::OutputFile(std::string path)
     : path_(std::move(path)), temporary_(path_ + ".partial-" + std::to_string(getpid())) {
   out_.open(temporary_, std::ios::binary);

@@ -83,6 +83,7 @@ int processMain(int argc, char** argv, const std::string& process_name, const Pr
     }
   } catch (const std::exception& e) {
     logError(process_name + ": error: " + e.what());
+    noteFatalError(e.what());
     return 1;
   }
   if (g_stop_requested) {

@@ -4,6 +4,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdio>
 #include <cstdlib>
@@ -92,6 +93,13 @@ void setHeartbeatFd(int fd) {
 
 void noteProgress(int64_t tick) {
   if (g_beat) g_beat->tick.store(tick, std::memory_order_relaxed);
+}
+
+void noteFatalError(const std::string& what) {
+  if (!g_beat) return;
+  const std::size_t n = std::min(what.size(), sizeof(g_beat->error) - 1);
+  std::memcpy(g_beat->error, what.data(), n);
+  g_beat->error[n] = '\0';
 }
 
 void heartbeat() {

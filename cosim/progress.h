@@ -21,6 +21,8 @@ namespace aerocosim {
 struct Heartbeat {
   std::atomic<int64_t> rounds{0};  ///< process-loop rounds so far
   std::atomic<int64_t> tick{-1};   ///< the tick the component is working on
+  /// The error that ended the process, for the launcher to say (read after the process exited).
+  char error[512] = {};
 };
 static_assert(std::atomic<int64_t>::is_always_lock_free, "heartbeats need lock-free 64-bit atomics");
 
@@ -38,6 +40,8 @@ void closeHeartbeatFile(HeartbeatFile& f);
 void setHeartbeatFd(int fd);
 /// The tick this process is working on (the components call it as they act).
 void noteProgress(int64_t tick);
+/// The error that ends this process, for the launcher's report (cut to fit).
+void noteFatalError(const std::string& what);
 /// Called by the process loop each round.
 void heartbeat();
 

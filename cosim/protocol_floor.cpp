@@ -10,6 +10,7 @@
 #include "aerocosim/done_t.hpp"
 
 #include "cosim/channels.h"
+#include "cosim/run_log.h"
 
 namespace aerocosim {
 
@@ -28,19 +29,18 @@ RecordedOutputs::RecordedOutputs(const std::string& log_path, const std::string&
   const std::string done = channels::forParticipant(channels::kDonePrefix, participant);
   if (participant == "plant") mine.insert(channels::kPlantState);
   for (int pass = 0; pass < 2; ++pass) {  // 1: which channels are this participant's; 2: their messages
-    lcm::LogFile log(log_path, "r");
-    if (!log.good()) throw std::runtime_error("AEROCOSIM_PROTOCOL_FLOOR: cannot read the log " + log_path);
-    while (const lcm::LogEvent* e = log.readNextEvent()) {
+    RunLog log(log_path);
+    while (const RunLog::Event* e = log.next()) {
       if (pass == 0 && participant != "plant" && e->channel == done) {
         done_t d;
-        if (d.decode(e->data, 0, e->datalen) < 0) throw std::runtime_error(log_path + ": undecodable " + done);
+        if (!decodeChecked(e->data, e->datalen, d)) throw std::runtime_error(log_path + ": undecodable " + done);
         for (const auto& ch : d.channel)
           if (!isProtocol(ch)) mine.insert(ch);
       }
       if (pass == 1 && mine.count(e->channel)) {
         RawHeader h;
         if (!peekHeader(e->data, static_cast<std::size_t>(e->datalen), h)) continue;
-        messages_.push_back({h.tick, e->channel, std::string(static_cast<const char*>(e->data), e->datalen)});
+        messages_.push_back({h.tick, e->channel, std::string(reinterpret_cast<const char*>(e->data), e->datalen)});
       }
     }
   }

@@ -5,6 +5,9 @@
 #include <atomic>
 #include <chrono>
 #include <fstream>
+#include <sstream>
+
+#include "cosim/vehicle.h"
 
 namespace aerocosim {
 namespace {
@@ -29,6 +32,22 @@ uint64_t hash64(const std::string& text) {
 
 int64_t scenarioHash(const Scenario& scenario) {
   return static_cast<int64_t>(hash64(dumpScenario(scenario, false)) >> 1);
+}
+
+std::string scenarioLabel(const Scenario& scenario) {
+  return scenario.name + " (" + scenario.vehiclePackage().type() + ")";
+}
+
+std::string firstDifference(const std::string& here, const std::string& there) {
+  std::istringstream a(here), b(there);
+  std::string la, lb;
+  for (int line = 1;; ++line) {
+    const bool more_a = static_cast<bool>(std::getline(a, la)), more_b = static_cast<bool>(std::getline(b, lb));
+    if (!more_a && !more_b) return "";
+    if (!more_a) la = "(end)";
+    if (!more_b) lb = "(end)";
+    if (la != lb) return "line " + std::to_string(line) + ": '" + la + "' here, '" + lb + "' there";
+  }
 }
 
 int64_t runIdOf(const Scenario& scenario) { return scenario.run_id != 0 ? scenario.run_id : scenarioHash(scenario); }

@@ -18,6 +18,11 @@ int64_t scenarioHash(const Scenario& scenario);
 /// The run id messages carry: the launch's (scenario.run_id), or the scenario hash when the
 /// scenario was never launched (components built directly, in tests).
 int64_t runIdOf(const Scenario& scenario);
+/// "<name> (<vehicle type>)": the scenario as messages name it.
+std::string scenarioLabel(const Scenario& scenario);
+/// Where two resolved scenarios (dumpScenario texts) first differ, e.g. "line 12: 'seed: 1'
+/// here, 'seed: 2' there"; "" if they are equal.
+std::string firstDifference(const std::string& here, const std::string& there);
 /// A fresh positive run id for a launch: different for every call, in every process.
 int64_t newRunId();
 /// Seed of a named random stream ("plant.deviations", "sensor.noise", ...).

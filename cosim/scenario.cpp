@@ -1,8 +1,10 @@
 #include "cosim/scenario.h"
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 #include <yaml-cpp/yaml.h>
@@ -65,6 +67,16 @@ constexpr double kMaxDurationS = 86400.0;
 constexpr std::size_t kMaxScenarioBytes = 1 << 20;
 
 void validateRun(const Scenario& s, const FieldReader& r) {
+  for (unsigned char c : s.name)
+    if (c < 0x20 || c == 0x7f) {
+      char byte[8];
+      std::snprintf(byte, sizeof(byte), "0x%02x", c);
+      r.fail("name", std::string("holds the control character ") + byte +
+                         "; a name is printable text (it names run directories and reports)");
+    }
+  if (s.seed > static_cast<uint64_t>(std::numeric_limits<int64_t>::max()))
+    r.fail("seed", "value " + std::to_string(s.seed) +
+                       " is 2^63 or more; logs keep the seed as a signed 64-bit integer: give one below 2^63");
   if (s.duration_s > kMaxDurationS)
     r.fail("duration_s", "value " + std::to_string(s.duration_s) + " s is more than a day of simulated time (" +
                              std::to_string(kMaxDurationS) + " s); split the study into shorter runs");

@@ -32,6 +32,6 @@ int main(int argc, char** argv) {
     const Driven driven{"plant", poll, [&] { return plant.finished(); }};
     const bool completed = o.realtime > 0 ? runPacedProcessLoop(bus, driven, [&] { return plant.nextDue(); })
                                           : runProcessLoop(bus, driven);
-    if (completed && !plant.failure().empty()) throw std::runtime_error("the run was stopped: " + plant.failure());
+    if (completed && !plant.failure().empty()) throw std::runtime_error("the run failed: " + plant.failure());
   });
 }

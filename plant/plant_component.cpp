@@ -32,36 +32,34 @@ PlantComponent::PlantComponent(BusRef bus, const Scenario& scenario, std::vector
       pub_(bus, "plant", runIdOf(scenario)),
       state_channel_(bus->channelId(channels::kPlantState)),
       health_channel_(bus->channelId(channels::kHealth)),
-      master_(inbox_, pub_, std::move(participants), scenario.lockstep.timeout_s) {
+      master_(inbox_, pub_, std::move(participants), scenario.lockstep.timeout_s,
+              {scenarioHash(scenario), scenarioLabel(scenario)}) {
   command_line_ = launchCommandLine({});  // the launch `aerocosim run` recorded, if any
   pub_.dropOneIn(scenario.lockstep.drop_one_in);
   inbox_.loseOneIn(scenario.lockstep.receive_drop_one_in);
   inbox_.on<actuator_cmd_t>(channels::kActuatorCmd, [this](const actuator_cmd_t& c) {
-    // A command is never integrated unless it is the model's size and finite: otherwise the
-    // last valid one stays held, and the rejection is counted.
-    bool valid = c.nu == nu_;
-    for (int j = 0; valid && j < nu_; ++j) valid = std::isfinite(c.u[j]);
-    if (!valid) {
+    // A command is never integrated unless it is the model's size, finite and stamped within
+    // the window a controller can act in: otherwise the last valid one stays held, and the
+    // refusal is counted.
+    const std::string bad = whyRefused(c);
+    if (!bad.empty()) {
       const bool stop = scenario_.plant.on_bad_command == BadCommandPolicy::Stop;
       if (rejected_commands_++ == 0) {
-        const std::string what =
-            c.nu == nu_ ? "a command input is not finite"
-                        : "a command has " + std::to_string(c.nu) + " inputs, the plant " + std::to_string(nu_);
         const std::string then = stop ? "the run stops at the next tick (plant.on_bad_command: stop)"
                                       : "the last valid command stays held (plant.on_bad_command: hold)";
-        logWarning("aerocosim-plant: %s at tick %lld; %s\n", what.c_str(), static_cast<long long>(c.header.tick),
-                   then.c_str());
+        logWarning("aerocosim-plant: %s at tick %lld; %s\n", bad.c_str(), static_cast<long long>(tick_), then.c_str());
         // A fault event in the log, once; the count is in HEALTH.
-        publishEvent("command_rejected", what + "; " + then, static_cast<double>(c.header.tick));
+        publishEvent("command_rejected", bad + "; " + then, static_cast<double>(c.header.tick));
         // Stop: the next tick becomes the final one, so every participant finishes it and the
         // log holds everything up to it (the event included); the run then reports failure.
         if (stop) {
-          failure_ = what + " at tick " + std::to_string(c.header.tick) + " (plant.on_bad_command: stop)";
+          failure_ = bad + " at tick " + std::to_string(tick_) + " (plant.on_bad_command: stop)";
           n_ticks_ = std::min(n_ticks_, tick_ + 1);
         }
       }
       return;
     }
+    ++accepted_commands_;
     if (commands_count_ == commands_.size()) {  // full: grow, keeping the order (start-up only)
       std::vector<Command> bigger(std::max<std::size_t>(8, 2 * commands_.size()));
       for (std::size_t i = 0; i < commands_count_; ++i)
@@ -86,6 +84,39 @@ PlantComponent::PlantComponent(BusRef bus, const Scenario& scenario, std::vector
   floor_ = RecordedOutputs::fromEnvironment("plant");
 }
 
+std::string PlantComponent::whyRefused(const actuator_cmd_t& c) const {
+  if (c.nu != nu_) return "a command has " + std::to_string(c.nu) + " inputs, the plant " + std::to_string(nu_);
+  for (int j = 0; j < nu_; ++j)
+    if (!std::isfinite(c.u[j])) return "a command input is not finite";
+  // A controller acts on what the plant published up to its current tick: a command stamped
+  // further ahead than one controller period cannot be one of this run's (it would wait for
+  // ever), and one stamped more than kMaxCommandLatenessS behind comes from another time (it
+  // would be applied at once, as if it were new).
+  const int64_t ahead = c.header.tick - tick_;
+  if (ahead > commandPeriodTicks())
+    return "a command stamped for tick " + std::to_string(c.header.tick) + ", " + std::to_string(ahead) +
+           " ticks ahead of the plant (at most one controller period, " + std::to_string(commandPeriodTicks()) +
+           " ticks, is possible)";
+  const auto max_late = static_cast<int64_t>(std::llround(kMaxCommandLatenessS * scenario_.rates.plant_hz));
+  if (-ahead > max_late)
+    return "a command stamped for tick " + std::to_string(c.header.tick) + ", " + std::to_string(-ahead) +
+           " ticks behind the plant (at most " + std::to_string(max_late) + " ticks, " +
+           std::to_string(kMaxCommandLatenessS) + " s, are accepted)";
+  return "";
+}
+
+int64_t PlantComponent::commandPeriodTicks() const {
+  return std::max<int64_t>(1, std::llround(scenario_.rates.plant_hz / scenario_.rates.controller_hz));
+}
+
+void PlantComponent::checkAtFinalTick() {
+  // A run that never integrated a controller's command did not test the controller: it fails.
+  if (accepted_commands_ == 0 && failure_.empty())
+    failure_ = "the plant received no valid command in " + std::to_string(tick_) + " ticks (" +
+               (rejected_commands_ > 0 ? std::to_string(rejected_commands_) + " refused" : "none arrived") +
+               "): no controller acted";
+}
+
 void PlantComponent::rhs(double t, const double* x, double* xdot, void* self) {
   auto* me = static_cast<PlantComponent*>(self);
   me->model_->derivatives(t, x, me->u_applied_.data(), xdot);
@@ -93,8 +124,7 @@ void PlantComponent::rhs(double t, const double* x, double* xdot, void* self) {
 
 void PlantComponent::setRealtime(double speed) {
   if (speed <= 0.0) return;
-  const int64_t command_period =
-      std::max<int64_t>(1, std::llround(scenario_.rates.plant_hz / scenario_.rates.controller_hz));
+  const int64_t command_period = commandPeriodTicks();
   realtime_ =
       std::make_unique<RealtimeStats>(speed, scenario_.stepSeconds(), command_period, scenario_.controller_delay_ticks);
   realtime_channel_ = inbox_.bus().channelId(channels::kRealtime);
@@ -109,6 +139,11 @@ WallClock::time_point PlantComponent::nextDue() const {
 void PlantComponent::poll() {
   switch (phase_) {
     case Phase::WaitHellos:
+      if (!master_.scenarioMismatch().empty()) {
+        // The other side hears the plant's scenario in RUN_META and stops too, naming the difference.
+        publishRunMeta();
+        throw LockstepError(master_.scenarioMismatch());
+      }
       if (master_.allPresent()) {
         start();
       } else {
@@ -158,6 +193,16 @@ void PlantComponent::poll() {
 }
 
 void PlantComponent::start() {
+  publishRunMeta();
+  wall_start_ = WallClock::now();
+  if (realtime_) {
+    phase_ = Phase::Running;
+    return;
+  }
+  runToBarrier();
+}
+
+void PlantComponent::publishRunMeta() {
   run_meta_t meta;
   meta.scenario_yaml = dumpScenario(scenario_, false);
   meta.scenario_hash = scenarioHash(scenario_);
@@ -184,18 +229,13 @@ void PlantComponent::start() {
   meta.command_line = p.command_line;
   meta.started_utc = p.started_utc;
   pub_.publish(channels::kRunMeta, meta, 0, 0);
-  wall_start_ = WallClock::now();
-  if (realtime_) {
-    phase_ = Phase::Running;
-    return;
-  }
-  runToBarrier();
 }
 
 void PlantComponent::realtimeTick() {
   realtime_->tickStarted(tick_);
   publishState();
   const bool final = tick_ >= n_ticks_;
+  if (final) checkAtFinalTick();
   if (final || tick_ % health_every_ == 0) {
     publishHealth(!final ? "running" : failure_.empty() ? "finished" : "failed: " + failure_);
     realtime_->fill(realtime_msg_);
@@ -222,6 +262,7 @@ void PlantComponent::runToBarrier() {
                                         std::chrono::duration<double>(tick_ * scenario_.stepSeconds() / pace_)));
     publishState();
     const bool final = tick_ >= n_ticks_;
+    if (final) checkAtFinalTick();
     if (final || tick_ % health_every_ == 0)
       publishHealth(!final ? "running" : failure_.empty() ? "finished" : "failed: " + failure_);
     if (master_.isBarrier(tick_, final)) {

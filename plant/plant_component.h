@@ -11,6 +11,8 @@
 
 #include <lcm/lcm-cpp.hpp>
 
+#include "aerocosim/actuator_cmd_t.hpp"
+
 #include "cosim/bus.h"
 #include "cosim/lockstep.h"
 #include "cosim/protocol_floor.h"
@@ -66,8 +68,19 @@ class PlantComponent {
     int64_t apply_tick;
     std::vector<double> u;
   };
+  /// How far behind the plant's tick a command may be stamped and still be applied [s]:
+  /// real-time runs deliver late commands (counted as deadline misses), nothing is that late.
+  static constexpr double kMaxCommandLatenessS = 0.5;
   static void rhs(double t, const double* x, double* xdot, void* self);
+  /// Why a command is refused ("" if it is applied): its size, a non-finite input, a tick
+  /// stamp outside [tick - kMaxCommandLatenessS, tick + one controller period].
+  std::string whyRefused(const actuator_cmd_t& c) const;
+  int64_t commandPeriodTicks() const;
+  /// At the final tick: a run in which no command was applied fails.
+  void checkAtFinalTick();
   void start();
+  /// RUN_META: the resolved scenario, the model's names, the build and the launch.
+  void publishRunMeta();
   void runToBarrier();
   void step();
   void publishEvent(const std::string& kind, const std::string& detail, double value);
@@ -88,8 +101,8 @@ class PlantComponent {
   std::vector<double> x_;  ///< the model's state
   std::vector<double> u_cmd_, u_applied_;
   std::vector<int8_t> saturated_;
-  int64_t rejected_commands_ = 0;
-  std::string failure_;  ///< commands of the wrong size or not finite (held the last valid one)
+  int64_t rejected_commands_ = 0, accepted_commands_ = 0;
+  std::string failure_;  ///< refused commands with on_bad_command: stop, or no command at all
   plant_state_t state_msg_;
   /// Commands not yet applied, oldest first: a ring whose vectors keep their capacity (no
   /// allocation per command).

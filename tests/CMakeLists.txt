@@ -47,6 +47,7 @@ endforeach()
 # cosim/: scenarios, the bus, the in-process transport, the runtime off the hot path (no
 # allocation per tick in steady state).
 aerocosim_add_gtest(test_cosim SOURCES cosim/test_scenario.cpp cosim/test_bus.cpp cosim/test_name_keeping_decode.cpp
+                                      cosim/test_run_log.cpp
                     LIBS aerocosim_test_main)
 aerocosim_add_gtest(test_cosim_inprocess
                     SOURCES cosim/test_steady_state_allocations.cpp cosim/test_direct_transport.cpp
@@ -79,6 +80,10 @@ aerocosim_add_gtest(test_cli E2E SOURCES integration/test_cli.cpp
                     LIBS nlohmann_json::nlohmann_json GTest::gtest_main
                     DEFINITIONS AEROCOSIM_VERSION="${PROJECT_VERSION}" AEROCOSIM_BUILD_DIR="${PROJECT_BINARY_DIR}"
                                 AEROCOSIM_CMAKE_COMMAND="${CMAKE_COMMAND}")
+# What a hostile user types: logs of two runs or written twice, a controller without references,
+# a full disk, two launches into one --out, non-finite model inputs, edited throw plans.
+aerocosim_add_gtest(test_hostile_inputs E2E SOURCES integration/test_hostile_inputs.cpp
+                    LIBS aerocosim_cosim nlohmann_json::nlohmann_json GTest::gtest_main)
 # Results a person reads: the tidy export (same columns for every case, units, held references,
 # --channels, --every, --csv) and the HTML report rendered in headless Chromium (a screenshot is
 # kept as test-runs/report-screenshot.png).
@@ -93,6 +98,11 @@ set_tests_properties(Replay.LcmLogplayerReplaysARunLog PROPERTIES TIMEOUT 120)
 add_test(NAME Types.JarHoldsEveryMessageType
          COMMAND ${CMAKE_COMMAND} -DJAR=${PROJECT_BINARY_DIR}/share/aerocosim/aerocosim_types.jar
                  -DLCM_DIR=${PROJECT_SOURCE_DIR}/lcmtypes -P ${CMAKE_CURRENT_SOURCE_DIR}/check_types_jar.cmake)
+
+# Halves of a split run with one --run-id but two scenarios: both stop before tick 0, naming the difference.
+add_test(NAME Runs.SplitRunHalvesMustLoadTheSameScenario
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/split_run_scenarios_must_agree.sh ${PROJECT_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR})
+set_tests_properties(Runs.SplitRunHalvesMustLoadTheSameScenario PROPERTIES TIMEOUT 120)
 
 add_test(NAME Runs.ConcurrentRunsOnOneBusKeepApart
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/concurrent_runs_share_a_bus.sh ${PROJECT_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR})

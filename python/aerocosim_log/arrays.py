@@ -23,19 +23,20 @@ def _columns(message, prefix=""):
             yield prefix + field, value
 
 
-def arrays(run_dir_or_log_path, channel, strict=False):
+def arrays(run_dir_or_log_path, channel, strict=False, run_id=None):
     """The messages on `channel` (a channel name, not a pattern) as a dict of numpy arrays.
 
     Keys: "t_s" (header.sim_time_ns / 1e9), "tick", "seq", "run_id", "timestamp_us" (the
     log's), then every other field by its name: numbers as 1-D arrays (one entry a message),
     arrays of a fixed length over the channel (q, v, u...) as 2-D arrays (one row a message),
     strings and arrays whose length changes as lists. Raises ValueError when the channel has no
-    message or its messages are of no aerocosim type.
+    message or its messages are of no aerocosim type. A log holding several runs gives the run
+    `run_id` (None: the first RUN_META's), as read_log() says.
     """
     if np is None:
         raise ImportError("aerocosim_log.arrays needs numpy (Debian: apt-get install python3-numpy); "
                           "read_log() works without it")
-    rows = [m for m in reader.read_log(run_dir_or_log_path, channels=re.escape(channel), strict=strict)]
+    rows = list(reader.read_log(run_dir_or_log_path, channels=re.escape(channel), strict=strict, run_id=run_id))
     if not rows:
         raise ValueError("%s: no message on channel %s" % (reader.log_path(run_dir_or_log_path), channel))
     if isinstance(rows[0].message, bytes):

@@ -8,8 +8,9 @@ and the message bytes (https://lcm-proj.github.io/lcm/content/log-file-format.ht
 """
 
 import collections
-import os
+import contextlib
 import mmap
+import os
 import struct
 import warnings
 
@@ -19,8 +20,8 @@ _HEADER = struct.Struct(">IqqII")
 # liblcm refuses longer channel names (LCM_MAX_CHANNEL_NAME_LENGTH); a larger length is garbage.
 MAX_CHANNEL_LENGTH = 63
 
-#: One event of a log: where it starts in the file, its number, its timestamp [us since the
-#: epoch, the logger's wall clock], its channel and its message bytes.
+#: One event of a log: where it starts in the file, its number, its timestamp [us; the aerocosim
+#: logger writes the message's sim time there], its channel and its message bytes.
 Event = collections.namedtuple("Event", "offset eventnum timestamp_us channel data")
 
 
@@ -36,12 +37,25 @@ class GarbageSkippedWarning(UserWarning):
     """Bytes that are no event were skipped up to the next sync word."""
 
 
-def _truncated(path, offset, size, strict):
+def _truncated(path, offset, size, strict, quiet=False):
     what = "%s: the log ends inside the event at byte offset %d (file size %d); that last partial event is left out" % (
         path, offset, size)
     if strict:
         raise LogFormatError(what)
-    warnings.warn(what, TruncatedLogWarning, stacklevel=3)
+    if not quiet:
+        warnings.warn(what, TruncatedLogWarning, stacklevel=3)
+
+
+@contextlib.contextmanager
+def mapped(path):
+    """The bytes of the file at `path`, mapped (b"" for an empty file, which mmap refuses)."""
+    with open(path, "rb") as f:
+        if os.fstat(f.fileno()).st_size == 0:
+            yield b""
+            return
+        # Mapped, not read: a long run's log can be hundreds of MB.
+        with mmap.mmap(f.fileno(), 0, access=mmap.ACCESS_READ) as blob:
+            yield blob
 
 
 def read_events(path, strict=False):
@@ -52,21 +66,34 @@ def read_events(path, strict=False):
     a GarbageSkippedWarning naming the offsets, as liblcm's own reader resynchronizes. With
     strict=True both raise LogFormatError instead.
     """
-    with open(path, "rb") as f:
-        size = os.fstat(f.fileno()).st_size
-        if size == 0:
-            return
-        # Mapped, not read: a long run's log can be hundreds of MB.
-        with mmap.mmap(f.fileno(), 0, access=mmap.ACCESS_READ) as blob:
-            yield from _events(path, blob, size, strict)
+    with mapped(path) as blob:
+        for offset, eventnum, timestamp_us, channel, data_start, end in spans(path, blob, strict):
+            yield Event(offset, eventnum, timestamp_us, channel_name(path, blob, offset, channel, data_start),
+                        blob[data_start:end])
 
 
-def _events(path, blob, size, strict):
+def channel_name(path, blob, offset, channel_start, data_start):
+    """The channel of the event at `offset` as a str (LogFormatError if it is not UTF-8)."""
+    try:
+        return blob[channel_start:data_start].decode("utf-8")
+    except UnicodeDecodeError:
+        raise LogFormatError("%s: the channel name of the event at byte offset %d is not UTF-8" % (path, offset))
+
+
+def spans(path, blob, strict, quiet=False):
+    """Where the events of the mapped log `blob` are, without copying their bytes: yields
+    (offset, eventnum, timestamp_us, channel_start, data_start, end) per event, the channel in
+    blob[channel_start:data_start], the message in blob[data_start:end].
+
+    Damage is handled as read_events() says; quiet=True leaves out the warnings (strict=True
+    still raises), for a first pass over a log that is read again after it.
+    """
+    size = len(blob)
     offset = 0
     while offset < size:
         if size - offset < _HEADER.size:
             if blob[offset:offset + 4] == _SYNC_BYTES or size - offset < len(_SYNC_BYTES):
-                _truncated(path, offset, size, strict)
+                _truncated(path, offset, size, strict, quiet)
                 return
             # A short tail without a sync word is garbage, handled below.
         if blob[offset:offset + 4] != _SYNC_BYTES:
@@ -77,7 +104,8 @@ def _events(path, blob, size, strict):
                 ", up to the end of the file" if found < 0 else ", skipped up to the next sync word at %d" % found)
             if strict:
                 raise LogFormatError(what)
-            warnings.warn(what, GarbageSkippedWarning, stacklevel=2)
+            if not quiet:
+                warnings.warn(what, GarbageSkippedWarning, stacklevel=3)
             if found < 0:
                 return
             offset = found
@@ -90,19 +118,17 @@ def _events(path, blob, size, strict):
                 path, offset, channel_len, MAX_CHANNEL_LENGTH)
             if strict:
                 raise LogFormatError(what)
-            warnings.warn(what, GarbageSkippedWarning, stacklevel=2)
+            if not quiet:
+                warnings.warn(what, GarbageSkippedWarning, stacklevel=3)
             found = blob.find(_SYNC_BYTES, offset + 1)
             if found < 0:
                 return
             offset = found
             continue
-        end = body + channel_len + data_len
+        data_start = body + channel_len
+        end = data_start + data_len
         if end > size:
-            _truncated(path, offset, size, strict)
+            _truncated(path, offset, size, strict, quiet)
             return
-        try:
-            channel = blob[body:body + channel_len].decode("utf-8")
-        except UnicodeDecodeError:
-            raise LogFormatError("%s: the channel name of the event at byte offset %d is not UTF-8" % (path, offset))
-        yield Event(offset, eventnum, timestamp_us, channel, blob[body + channel_len:end])
+        yield offset, eventnum, timestamp_us, body, data_start, end
         offset = end

@@ -1,5 +1,6 @@
-// The plant host never integrates a command it should not: not finite, or not of the model's
-// input size. It keeps the last valid one held, counts the rest, and the state stays finite.
+// The plant host never integrates a command it should not: not finite, not of the model's input
+// size, or stamped outside the window a controller can act in. It keeps the last valid one held,
+// counts the rest, and the state stays finite; a run in which no command was valid fails.
 #include <cmath>
 #include <limits>
 
@@ -30,10 +31,11 @@ TEST(PlantComponent, InvalidCommandsNeverReachTheIntegrator) {
     c.u = u;
     controller.publish(channels::kActuatorCmd, c, tick, tick * s.stepNanoseconds());
   };
-  command(5, {15.0, 0.01, 0.2});  // valid: applied from tick 6
-  command(10, {nan, 0.0, 0.0});   // not finite
-  command(12, {15.0, -std::numeric_limits<double>::infinity(), 0.0});
-  command(14, {15.0, 0.0});  // wrong size
+  // Alone (no barriers), the plant reads them all at tick 0, before its first step.
+  command(0, {15.0, 0.01, 0.2});  // valid: applied from tick 1
+  command(1, {nan, 0.0, 0.0});    // not finite
+  command(2, {15.0, -std::numeric_limits<double>::infinity(), 0.0});
+  command(0, {15.0, 0.0});  // wrong size
   std::vector<plant_state_t> states;
   std::vector<event_t> events;
   Inbox watch(lcm);
@@ -49,7 +51,8 @@ TEST(PlantComponent, InvalidCommandsNeverReachTheIntegrator) {
   EXPECT_EQ(dut.rejectedCommands(), 3);
   ASSERT_EQ(events.size(), 1u) << "one fault event, the count is in HEALTH";
   EXPECT_EQ(events[0].kind, "command_rejected");
-  EXPECT_EQ(events[0].value, 10.0);
+  EXPECT_EQ(events[0].value, 1.0);
+  EXPECT_TRUE(dut.failure().empty()) << dut.failure();
   ASSERT_FALSE(states.empty());
   const plant_state_t& last = states.back();
   EXPECT_DOUBLE_EQ(last.u_cmd[0], 15.0);  // the valid command stayed held
@@ -106,6 +109,43 @@ TEST(PlantComponent, BadCommandWithStopPolicyEndsTheRunAtTheNextTick) {
   EXPECT_LT(states.back().header.tick, s.numTicks()) << "the run must end early";
   EXPECT_EQ(states.back().header.tick, 1);
   for (double q : states.back().q) EXPECT_TRUE(std::isfinite(q));
+}
+
+// A command stamped far ahead of the plant (it would never be applied) or far behind it (it
+// would be applied at once, as if new) is refused and counted like any bad command; a run in
+// which no command was ever valid fails, saying so.
+TEST(PlantComponent, CommandsStampedOutsideTheirWindowAreRefusedAndARunWithoutAValidOneFails) {
+  const Scenario s = parseScenario("duration_s: 0.05\nvehicle:\n  type: pvtol_arm\n  case: RC\n", "test");
+  lcm::LCM lcm("memq://");
+  ASSERT_TRUE(lcm.good());
+  PlantComponent dut(lcm, s, {});
+  Publisher controller(lcm, "controller", runIdOf(s));
+  auto command = [&](int64_t tick) {
+    actuator_cmd_t c;
+    c.nu = 3;
+    c.u = {15.0, 0.01, 0.2};
+    controller.publish(channels::kActuatorCmd, c, tick, 0);
+  };
+  std::vector<event_t> events;
+  Inbox watch(lcm);
+  watch.on<event_t>("EVENT_PLANT", [&](const event_t& e) { events.push_back(e); });
+  command(1000000000);                 // far future
+  command(-1000000000);                // far past
+  command(3);                          // more than one controller period (2 ticks) ahead
+  while (handleTimeout(lcm, 0) > 0) {  // all heard at tick 0: alone, the plant runs to its end in one poll
+  }
+  for (int i = 0; i < 10000 && !dut.finished(); ++i) {
+    handleTimeout(lcm, 0);
+    dut.poll();
+  }
+  while (handleTimeout(lcm, 0) > 0) {
+  }
+  ASSERT_TRUE(dut.finished());
+  EXPECT_EQ(dut.rejectedCommands(), 3);
+  ASSERT_EQ(events.size(), 1u);
+  EXPECT_NE(events[0].detail.find("ticks ahead of the plant"), std::string::npos) << events[0].detail;
+  EXPECT_NE(dut.failure().find("no valid command"), std::string::npos) << dut.failure();
+  EXPECT_NE(dut.failure().find("3 refused"), std::string::npos) << dut.failure();
 }
 
 // The default, hold, is unchanged: the same bad command leaves the run to its end.

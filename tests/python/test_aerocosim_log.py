@@ -9,6 +9,7 @@ import json
 import math
 import os
 import shutil
+import struct
 import subprocess
 import sys
 import tempfile
@@ -170,6 +171,213 @@ class ReaderOnARealRun(unittest.TestCase):
                              check=True, capture_output=True, text=True).stdout
         self.assertIn("EC", out)
         self.assertIn("PLANT_STATE", out)
+
+
+def write_log(path, events):
+    """Writes `events` (Event or (channel, data, timestamp_us)) as an LCM log, numbered from 0."""
+    with open(path, "wb") as f:
+        for n, e in enumerate(events):
+            channel = e.channel.encode("utf-8")
+            f.write(struct.pack(">IqqII", 0xEDA1DA01, n, e.timestamp_us, len(channel), len(e.data)) + channel + e.data)
+
+
+def rows(messages):
+    """Decoded messages as comparable tuples (the generated types have no __eq__)."""
+    return [(m.channel, m.timestamp_us, m.message.encode()) for m in messages]
+
+
+def caught_warnings(fn):
+    """fn()'s result and the warnings it gave."""
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        result = fn()
+    return result, caught
+
+
+class ReaderOnALogOfSeveralRuns(unittest.TestCase):
+    """Two real runs a and b, and logs that hold both (a+b, interleaved), a twice over (every
+    event duplicated), two launches sharing a run id: the reader takes one run, exactly."""
+
+    @classmethod
+    def setUpClass(cls):
+        cls.work = tempfile.mkdtemp(prefix="aerocosim-pylog-runs-")
+        cls.dirs = {}
+        for name, seed in (("a", 1), ("b", 2)):
+            cls.dirs[name] = os.path.join(cls.work, name)
+            aerocosim("run", "rc_tracking", "--inprocess", "--no-progress", "--seed", str(seed), "--set", "duration_s=0.3",
+                      "--out", cls.dirs[name])
+        cls.events_a = list(al.read_events(al.log_path(cls.dirs["a"]), strict=True))
+        cls.events_b = list(al.read_events(al.log_path(cls.dirs["b"]), strict=True))
+        cls.id_a, = al.run_ids(cls.dirs["a"])
+        cls.id_b, = al.run_ids(cls.dirs["b"])
+        cls.concatenated = os.path.join(cls.work, "a+b.lcm")
+        with open(cls.concatenated, "wb") as f:
+            for name in ("a", "b"):
+                with open(al.log_path(cls.dirs[name]), "rb") as part:
+                    f.write(part.read())
+        cls.interleaved = os.path.join(cls.work, "a_b_interleaved.lcm")
+        interleaved = []
+        for i in range(max(len(cls.events_a), len(cls.events_b))):
+            interleaved += cls.events_a[i:i + 1] + cls.events_b[i:i + 1]
+        write_log(cls.interleaved, interleaved)
+        cls.doubled = os.path.join(cls.work, "a_doubled.lcm")
+        write_log(cls.doubled, [e for e in cls.events_a for _ in (0, 1)])
+
+    @classmethod
+    def tearDownClass(cls):
+        shutil.rmtree(cls.work, ignore_errors=True)
+
+    def log_of(self, name, events):
+        path = os.path.join(self.work, name)
+        write_log(path, events)
+        return path
+
+    def channel_counts(self, events):
+        counts = {}
+        for e in events:
+            counts[e.channel] = counts.get(e.channel, 0) + 1
+        return counts
+
+    def test_run_ids(self):
+        self.assertNotEqual(self.id_a, self.id_b)
+        self.assertEqual(self.events_a[0].channel, "RUN_META")
+        self.assertEqual(al.run_ids(self.concatenated), [self.id_a, self.id_b])
+        self.assertEqual(al.run_ids(self.interleaved), [self.id_a, self.id_b])
+        self.assertEqual(al.run_ids(self.doubled), [self.id_a])
+        self.assertEqual(al.run_ids(self.log_of("b+a.lcm", self.events_b + self.events_a)), [self.id_b, self.id_a])
+        self.assertEqual(al.run_ids(self.log_of("no_meta.lcm", self.events_a[1:])), [])
+
+    def test_each_run_of_a_log_of_two_equals_its_own_log(self):
+        alone = {"a": rows(al.read_log(self.dirs["a"])), "b": rows(al.read_log(self.dirs["b"]))}
+        for path in (self.concatenated, self.interleaved):
+            for name, run_id, other, n_other in (("a", None, self.id_b, len(self.events_b)),
+                                                 ("b", self.id_b, self.id_a, len(self.events_a))):
+                got, caught = caught_warnings(lambda: rows(al.read_log(path, run_id=run_id)))
+                self.assertEqual(got, alone[name], (path, name))
+                self.assertEqual([w.category for w in caught], [al.OtherRunsSkippedWarning], (path, name))
+                taken = self.id_a if run_id is None else run_id
+                self.assertEqual(str(caught[0].message), "%s holds runs [%d, %d]: took run %d; skipped %d events of run %d" % (
+                    path, self.id_a, self.id_b, taken, n_other, other))
+
+    def test_plant_states_of_run_a_equal_the_single_log(self):
+        single = [m.message for m in al.read_log(self.dirs["a"], channels="PLANT_STATE")]
+        for path in (self.concatenated, self.interleaved, self.doubled):
+            with warnings.catch_warnings():
+                warnings.simplefilter("ignore", al.OtherRunsSkippedWarning)
+                states = [m.message for m in al.read_log(path, channels="PLANT_STATE")]
+            ticks = [s.header.tick for s in states]
+            self.assertEqual(len(states), len(single), path)
+            self.assertEqual(ticks, [s.header.tick for s in single], path)
+            self.assertEqual(len(set(ticks)), len(ticks), path)
+            self.assertEqual({s.header.run_id for s in states}, {self.id_a}, path)
+            self.assertEqual([s.encode() for s in states], [s.encode() for s in single], path)
+
+    def test_run_selection_counts_what_it_left_out(self):
+        selection = al.RunSelection(self.interleaved, run_id=self.id_b, channels="PLANT_STATE|TICK")
+        self.assertEqual((selection.run_id, selection.run_ids), (self.id_b, [self.id_a, self.id_b]))
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore", al.OtherRunsSkippedWarning)
+            got = list(selection)
+        counts_a, counts_b = self.channel_counts(self.events_a), self.channel_counts(self.events_b)
+        self.assertEqual(len(got), counts_b["PLANT_STATE"] + counts_b["TICK"])
+        self.assertEqual(selection.skipped.other_runs, {self.id_a: counts_a["PLANT_STATE"] + counts_a["TICK"]})
+        self.assertEqual((selection.skipped.duplicates, selection.skipped.unreadable), ({}, 0))
+
+    def test_every_event_twice_yields_each_once_and_names_the_duplicates(self):
+        selection = al.RunSelection(self.doubled)
+        got, caught = caught_warnings(lambda: rows(selection))
+        self.assertEqual(got, rows(al.read_log(self.dirs["a"])))
+        counts = self.channel_counts(self.events_a)
+        self.assertEqual(selection.skipped.duplicates, counts)
+        self.assertEqual((selection.skipped.other_runs, selection.skipped.unreadable), ({}, 0))
+        self.assertEqual([w.category for w in caught], [al.OtherRunsSkippedWarning])
+        text = str(caught[0].message)
+        self.assertIn("holds runs [%d]: took run %d; skipped %d duplicates (" % (self.id_a, self.id_a,
+                                                                                  len(self.events_a)), text)
+        self.assertIn("PLANT_STATE: %d" % counts["PLANT_STATE"], text)
+        states, caught = caught_warnings(lambda: [m.message for m in al.read_log(self.doubled, channels="PLANT_STATE")])
+        self.assertEqual([s.header.tick for s in states], list(range(len(states))))
+        self.assertIn("(PLANT_STATE: %d)" % counts["PLANT_STATE"], str(caught[0].message))
+        with self.assertRaisesRegex(al.LogFormatError, "byte offset %d on RUN_META has seq 0.*a duplicate" %
+                                    (28 + 8 + len(self.events_a[0].data))):
+            list(al.read_log(self.doubled, strict=True))
+
+    def test_strict_takes_one_run_of_several(self):
+        got, caught = caught_warnings(lambda: rows(al.read_log(self.concatenated, strict=True, run_id=self.id_b)))
+        self.assertEqual(got, rows(al.read_log(self.dirs["b"])))
+        self.assertEqual([w.category for w in caught], [al.OtherRunsSkippedWarning])
+
+    def test_events_too_short_for_a_header(self):
+        short = al.Event(0, 0, self.events_a[5].timestamp_us, "PLANT_STATE", self.events_a[5].data[:30])
+        path = self.log_of("short.lcm", self.events_a[:5] + [short] + self.events_a[5:])
+        selection = al.RunSelection(path)
+        got, caught = caught_warnings(lambda: rows(selection))
+        self.assertEqual(got, rows(al.read_log(self.dirs["a"])))
+        self.assertEqual(selection.skipped.unreadable, 1)
+        self.assertTrue(str(caught[0].message).endswith("skipped 1 unreadable"), caught[0].message)
+        with self.assertRaisesRegex(al.LogFormatError, "on PLANT_STATE has 30 bytes, too few"):
+            list(al.read_log(path, strict=True))
+
+    def test_events_before_the_first_run_meta_are_the_run_s(self):
+        path = self.log_of("meta_late.lcm", self.events_a[1:10] + self.events_b[1:4] + self.events_a[:1] + self.events_a[10:])
+        got, caught = caught_warnings(lambda: rows(al.read_log(path)))
+        self.assertEqual(sorted(got), sorted(rows(al.read_log(self.dirs["a"]))))
+        self.assertEqual(got[:9], rows(al.read_log(self.dirs["a"]))[1:10])
+        self.assertIn("skipped 3 events of run %d" % self.id_b, str(caught[0].message))
+
+    def test_run_meta_and_arrays_of_each_run(self):
+        self.assertEqual(al.run_meta(self.concatenated).seed, 1)
+        self.assertEqual(al.run_meta(self.concatenated, run_id=self.id_b).seed, 2)
+        self.assertEqual(al.run_meta(self.interleaved, run_id=self.id_b).header.run_id, self.id_b)
+        if np is None:
+            return
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore", al.OtherRunsSkippedWarning)
+            state = al.arrays(self.interleaved, "PLANT_STATE", run_id=self.id_b)
+        alone = al.arrays(self.dirs["b"], "PLANT_STATE")
+        np.testing.assert_array_equal(state["tick"], alone["tick"])
+        np.testing.assert_array_equal(state["q"], alone["q"])
+        self.assertTrue(np.all(state["run_id"] == self.id_b))
+
+    def test_a_run_id_the_log_does_not_hold(self):
+        unknown = self.id_a ^ self.id_b or 1
+        ids = r"\[%d, %d\]" % (self.id_a, self.id_b)
+        with self.assertRaisesRegex(al.LogFormatError, r"no run %d in this log; it holds runs %s" % (unknown, ids)):
+            list(al.read_log(self.concatenated, run_id=unknown))
+        with self.assertRaisesRegex(al.LogFormatError, ids):
+            al.run_meta(self.concatenated, run_id=unknown)
+        with self.assertRaisesRegex(al.LogFormatError, ids):
+            al.RunSelection(self.interleaved, run_id=unknown)
+
+    def test_a_log_without_run_meta(self):
+        path = self.log_of("no_meta.lcm", self.events_a[1:])
+        for read in (lambda: list(al.read_log(path)), lambda: al.run_meta(path)):
+            with self.assertRaisesRegex(al.LogFormatError, "no RUN_META message"):
+                read()
+
+    def test_two_launches_sharing_a_run_id(self):
+        meta = self.events_a[0]
+        data = bytearray(meta.data)
+        data[200] = ord("#") if data[200] != ord("#") else ord("%")
+        altered = al.Event(0, 0, meta.timestamp_us, meta.channel, bytes(data))
+        relaunched = al.run_meta(self.log_of("altered.lcm", [altered]))
+        self.assertEqual(relaunched.header.run_id, self.id_a)
+        self.assertNotEqual(relaunched.scenario_yaml, al.run_meta(self.dirs["a"]).scenario_yaml)
+        path = self.log_of("two_launches.lcm", self.events_a + [altered] + self.events_a[1:])
+        self.assertEqual(al.run_ids(path), [self.id_a])
+        clash = "two launches share run id %d in this log; cannot tell them apart" % self.id_a
+        reads = [lambda: list(al.read_log(path)), lambda: al.run_meta(path)]
+        if np is not None:
+            reads.append(lambda: al.arrays(path, "TICK"))
+        for read in reads:
+            with self.assertRaisesRegex(al.LogFormatError, clash):
+                read()
+        # Two launches of other ids beside it do not matter when the run taken is another one.
+        path = self.log_of("two_launches_and_b.lcm", self.events_b + self.events_a + [altered])
+        got, _ = caught_warnings(lambda: rows(al.read_log(path)))
+        self.assertEqual(got, rows(al.read_log(self.dirs["b"])))
+        with self.assertRaisesRegex(al.LogFormatError, clash):
+            list(al.read_log(path, run_id=self.id_a))
 
 
 if __name__ == "__main__":

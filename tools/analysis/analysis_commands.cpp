@@ -4,6 +4,7 @@
 
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include "cosim/output_file.h"
 #include "cosim/vehicle_commands.h"
@@ -17,10 +18,17 @@
 namespace aerocosim {
 namespace {
 
+/// --run-id: which run of a log that holds several (concatenated logs, a capture of two launches).
+void addRunIdOption(CLI::App& cmd, std::optional<int64_t>& run_id) {
+  cmd.add_option("--run-id", run_id,
+                 "the run to read, of a log that holds several (`aerocosim info` lists them); default: the first");
+}
+
 void registerInfo(CLI::App& app, Commands& commands) {
   struct Options {
     std::string dir;
     bool json = false;
+    std::optional<int64_t> run_id;
   };
   auto o = std::make_shared<Options>();
   auto* cmd =
@@ -31,25 +39,33 @@ void registerInfo(CLI::App& app, Commands& commands) {
       "2: DIR is no directory or holds no log.lcm.");
   cmd->add_option("dir", o->dir, "run directory")->required();
   cmd->add_flag("--json", o->json, "print JSON");
-  commands.push_back({cmd, [o] { return infoCommand(o->dir, o->json); }});
+  addRunIdOption(*cmd, o->run_id);
+  commands.push_back({cmd, [o] { return infoCommand(o->dir, o->json, o->run_id); }});
 }
 
 void registerAnalyze(CLI::App& app, Commands& commands) {
   struct Options {
     std::string dir;
     bool json = false;
+    std::optional<int64_t> run_id;
   };
   auto o = std::make_shared<Options>();
   auto* cmd = app.add_subcommand("analyze", "metrics of a run directory");
   cmd->add_option("dir", o->dir, "run directory")->required();
   cmd->add_flag("--json", o->json, "print JSON");
+  addRunIdOption(*cmd, o->run_id);
   commands.push_back({cmd,
                       [o] {
-                        const RunMetrics m = analyzeRun(o->dir);
+                        const RunMetrics m = analyzeRun(o->dir, o->run_id);
+                        if (!m.log_note.empty()) std::cerr << "aerocosim analyze: " << m.log_note << std::endl;
                         if (o->json)
                           std::cout << toJson(m).dump(2) << "\n";
                         else
                           std::cout << humanSummary(m);
+                        if (const std::string failed = failedMetricsText(toJson(m)); !failed.empty()) {
+                          std::cerr << "aerocosim analyze: " << o->dir << ": " << failed << std::endl;
+                          return 1;
+                        }
                         if (!toJson(m).value("complete", true)) {
                           std::cerr << "aerocosim analyze: " << o->dir << " holds an incomplete run (its metrics "
                                     << "cover only the ticks logged)" << std::endl;
@@ -69,7 +85,7 @@ void registerExport(CLI::App& app, Commands& commands) {
   auto* cmd = app.add_subcommand(
       "export", "a run's time series as tidy CSV: one row per plant tick, name[unit] headers (docs/export.md)");
   cmd->add_option("dir", o->dir, "run directory")->required();
-  auto* out_opt = cmd->add_option("--out", o->out, "CSV file to write (default: standard output)");
+  auto* out_opt = cmd->add_option("--out", o->out, "CSV file to write (default, or -: standard output)");
   cmd->add_option("--csv", o->csv_dir,
                   "directory to write ticks.csv, one <CHANNEL>.csv per sensor channel and events.csv into")
       ->excludes(out_opt);
@@ -77,6 +93,7 @@ void registerExport(CLI::App& app, Commands& commands) {
                   "REGEX: keep the columns (and, with --csv, the sensor channels) whose name matches; "
                   "t and tick always, e.g. --channels '^(x_m|z_m|e_)'");
   cmd->add_option("--every", o->options.every, "keep every N-th plant tick (default 1)")->check(CLI::PositiveNumber);
+  addRunIdOption(*cmd, o->options.run_id);
   cmd->footer(
       "Exit 0: written; 1: the log is missing, unreadable or incomplete (what was read is written);\n"
       "2: bad options, or an output file that exists (nothing is overwritten).");
@@ -86,7 +103,7 @@ void registerExport(CLI::App& app, Commands& commands) {
                           std::cerr << "aerocosim export: " << files << " files in " << o->csv_dir << std::endl;
                           return 0;
                         }
-                        if (o->out.empty()) {
+                        if (o->out.empty() || o->out == "-") {  // "-": standard output, as for most tools
                           exportRunCsv(o->dir, std::cout, o->options);
                           return 0;
                         }

@@ -10,8 +10,6 @@
 #include <stdexcept>
 #include <vector>
 
-#include <lcm/lcm-cpp.hpp>
-
 #include "aerocosim/health_t.hpp"
 #include "aerocosim/plant_state_t.hpp"
 #include "aerocosim/realtime_t.hpp"
@@ -25,10 +23,11 @@ namespace aerocosim {
 namespace {
 
 template <typename Msg>
-Msg decodeOrThrow(const lcm::LogEvent* ev, const std::string& path) {
+Msg decodeOrThrow(const RunLog::Event* ev, const std::string& path) {
   Msg m;
-  if (m.decode(ev->data, 0, ev->datalen) < 0)
-    throw std::runtime_error(path + ": cannot decode event " + std::to_string(ev->eventnum) + " on " + ev->channel);
+  if (!decodeChecked(ev->data, ev->datalen, m))
+    throw std::runtime_error(path + ": cannot decode event " + std::to_string(ev->eventnum) + " on " + ev->channel +
+                             " (at byte " + std::to_string(ev->offset) + ": damaged, or of another aerocosim version)");
   return m;
 }
 
@@ -38,20 +37,32 @@ std::string withoutUnit(const std::string& name) { return name.substr(0, name.fi
 
 std::string logPathOf(const std::string& run_dir) { return run_dir + "/log.lcm"; }
 
-std::unique_ptr<lcm::LogFile> openRunLog(const std::string& run_dir) {
+std::unique_ptr<RunLog> openRunLog(const std::string& run_dir, std::optional<int64_t> run_id) {
   const std::string path = logPathOf(run_dir);
   struct stat st;
   if (::stat(path.c_str(), &st) != 0)
     throw std::runtime_error(path + ": no log here (is " + run_dir + " the --out directory of a run?)");
-  auto log = std::make_unique<lcm::LogFile>(path, "r");
-  if (!log->good()) throw std::runtime_error(path + ": cannot open the log");
-  return log;
+  return std::make_unique<RunLog>(path, run_id);
 }
 
-RunMetrics analyzeRun(const std::string& run_dir) {
+nlohmann::json selectionJson(const RunLog& log) {
+  const RunLog::Skipped& s = log.skipped();
+  nlohmann::json other = nlohmann::json::object();
+  for (const auto& [id, n] : s.other_runs) other[std::to_string(id)] = n;
+  return {{"run_id", log.runId() ? nlohmann::json(*log.runId()) : nlohmann::json()},
+          {"runs_in_log", log.runIds()},
+          {"skipped",
+           {{"other_runs", other},
+            {"duplicates", s.duplicates},
+            {"unreadable", s.unreadable},
+            {"damaged_bytes", s.damaged_bytes},
+            {"truncated", s.truncated}}}};
+}
+
+RunMetrics analyzeRun(const std::string& run_dir, std::optional<int64_t> run_id) {
   const std::string path = logPathOf(run_dir);
-  const auto opened = openRunLog(run_dir);
-  lcm::LogFile& log = *opened;
+  const auto opened = openRunLog(run_dir, run_id);
+  RunLog& log = *opened;
 
   nlohmann::json j;
   std::map<std::string, int64_t> messages_per_channel, last_seq;
@@ -65,7 +76,7 @@ RunMetrics analyzeRun(const std::string& run_dir) {
   nlohmann::json bus = nlohmann::json::object();  // participant -> its latest bus counts
   std::string plant_status;
   nlohmann::json realtime;  // null: a lockstep run
-  while (const lcm::LogEvent* ev = log.readNextEvent()) {
+  while (const RunLog::Event* ev = log.next()) {
     const std::string& ch = ev->channel;
     messages_per_channel[ch]++;
     RawHeader h;
@@ -163,11 +174,22 @@ RunMetrics analyzeRun(const std::string& run_dir) {
   j["wall_s"] = wall;
   if (!realtime.is_null()) j["realtime"] = realtime;
   j["messages_per_channel"] = messages_per_channel;
+  j["log"] = selectionJson(log);
   RunMetrics m;
+  m.log_note = log.skippedSummary();
   vehicle->finish(j);
   m.vehicle_summary = vehicle->humanSummary(j);
   m.json = std::move(j);
   return m;
+}
+
+std::string failedMetricsText(const nlohmann::json& j) {
+  std::string text;
+  if (j.contains("failed_metrics"))
+    for (const auto& f : j["failed_metrics"])
+      text += (text.empty() ? "" : "; ") + ("metric " + f["name"].get<std::string>() + " failed: ") +
+              f["why"].get<std::string>();
+  return text;
 }
 
 std::string humanSummary(const RunMetrics& m) {
@@ -182,6 +204,9 @@ std::string humanSummary(const RunMetrics& m) {
     o << "  INCOMPLETE: the log ends at tick " << j["last_tick"].get<int64_t>() << " of "
       << j["expected_ticks"].get<int64_t>() << " (a stopped or failed run, or a truncated file)\n";
   o << m.vehicle_summary;
+  if (j.contains("failed_metrics"))
+    for (const auto& f : j["failed_metrics"])
+      o << "  FAILED metric " << f["name"].get<std::string>() << ": " << f["why"].get<std::string>() << "\n";
   o.precision(2);
   // "name value unit, name value unit" over one metric's entries (one per input).
   auto perInput = [](const nlohmann::json& entries, const char* unit) {

@@ -5,11 +5,10 @@
 #include <stdexcept>
 #include <vector>
 
-#include <lcm/lcm-cpp.hpp>
-
 #include "aerocosim/run_meta_t.hpp"
 
 #include "cosim/channels.h"
+#include "cosim/run_log.h"
 
 namespace aerocosim {
 namespace {
@@ -40,13 +39,12 @@ std::string withoutProvenance(std::string bytes) {
 }
 
 Payloads readPayloads(const std::string& path, const std::set<std::string>& ignore) {
-  lcm::LogFile log(path, "r");
-  if (!log.good()) throw std::runtime_error(path + ": cannot open the log");
+  RunLog log(path);  // the first run of the log, each message once
   Payloads p;
-  while (const lcm::LogEvent* ev = log.readNextEvent()) {
+  while (const RunLog::Event* ev = log.next()) {
     if (ignore.count(ev->channel) || channels::isTimingDependent(ev->channel) || channels::isWallClock(ev->channel))
       continue;
-    std::string bytes(static_cast<const char*>(ev->data), static_cast<std::size_t>(ev->datalen));
+    std::string bytes(reinterpret_cast<const char*>(ev->data), static_cast<std::size_t>(ev->datalen));
     // The run id differs between launches by design: compare payloads without it.
     if (bytes.size() >= kRunIdOffset + 8) std::fill(bytes.begin() + kRunIdOffset, bytes.begin() + kRunIdOffset + 8, 0);
     if (ev->channel == channels::kRunMeta) bytes = withoutProvenance(std::move(bytes));

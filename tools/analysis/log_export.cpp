@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <iostream>
 #include <memory>
 #include <regex>
 #include <stdexcept>
@@ -75,7 +76,8 @@ std::unique_ptr<std::regex> compile(const ExportOptions& o) {
 
 long exportRunCsv(const std::string& run_dir, std::ostream& out, const ExportOptions& options) {
   const auto re = compile(options);
-  const RunSeries r = loadRunSeries(run_dir);
+  const RunSeries r = loadRunSeries(run_dir, options.run_id);
+  if (!r.log_note.empty()) std::cerr << "aerocosim export: " << r.log_note << std::endl;
   const std::vector<int> cols = selectColumns(r.ticks, re.get());
   if (re && cols.size() <= 2)
     throw std::invalid_argument("--channels '" + options.columns_regex +
@@ -88,7 +90,8 @@ long exportRunCsv(const std::string& run_dir, std::ostream& out, const ExportOpt
 
 int exportRunCsvDirectory(const std::string& run_dir, const std::string& out_dir, const ExportOptions& options) {
   const auto re = compile(options);
-  const RunSeries r = loadRunSeries(run_dir);
+  const RunSeries r = loadRunSeries(run_dir, options.run_id);
+  if (!r.log_note.empty()) std::cerr << "aerocosim export: " << r.log_note << std::endl;
   struct File {
     std::string name;
     const SeriesTable* table;

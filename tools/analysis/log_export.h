@@ -5,6 +5,8 @@
 /// header `name[unit]`, the references held between their samples, error columns; with a
 /// directory, also one file per sensor channel and the events.
 
+#include <cstdint>
+#include <optional>
 #include <ostream>
 #include <string>
 
@@ -13,8 +15,9 @@
 namespace aerocosim {
 
 struct ExportOptions {
-  std::string columns_regex;  ///< keep the columns whose name matches (t and tick always); "" keeps all
-  int every = 1;              ///< keep every N-th plant tick (ticks 0, N, 2N, ...)
+  std::string columns_regex;      ///< keep the columns whose name matches (t and tick always); "" keeps all
+  int every = 1;                  ///< keep every N-th plant tick (ticks 0, N, 2N, ...)
+  std::optional<int64_t> run_id;  ///< the run of a log that holds several (default: the first)
 };
 
 /// The plant-tick table of DIR/log.lcm as CSV on `out`; returns the number of rows. Throws

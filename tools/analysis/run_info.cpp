@@ -7,11 +7,11 @@
 #include <map>
 #include <sstream>
 
-#include <lcm/lcm-cpp.hpp>
 #include <yaml-cpp/yaml.h>
 
 #include "cosim/bus.h"
 #include "cosim/channels.h"
+#include "cosim/run_log.h"
 #include "tools/analysis/log_analysis.h"
 #include "tools/lcm_type_list.h"
 
@@ -84,7 +84,7 @@ nlohmann::json toJson(const Provenance& p) {
           {"command_line", p.command_line}, {"started_utc", p.started_utc}};
 }
 
-nlohmann::json runInfo(const std::string& run_dir) {
+nlohmann::json runInfo(const std::string& run_dir, std::optional<int64_t> run_id) {
   namespace fs = std::filesystem;
   std::error_code ec;
   if (!fs::is_directory(run_dir, ec))
@@ -94,19 +94,16 @@ nlohmann::json runInfo(const std::string& run_dir) {
     throw NotARunDirectory(run_dir +
                            ": holds no log.lcm (is it the --out directory of a run, or a sweep directory? "
                            "a sweep keeps logs only with --keep-logs)");
-  const int64_t file_bytes = static_cast<int64_t>(fs::file_size(path, ec));
-  lcm::LogFile log(path, "r");
-  if (!log.good()) throw std::runtime_error(path + ": cannot open the log (permissions?)");
+  RunLog log(path, run_id);
+  const int64_t file_bytes = log.fileBytes();
 
   std::map<std::string, ChannelStats> channels;
   run_meta_t meta;
   bool have_meta = false;
   std::string meta_problem;
-  int64_t last_tick = -1, event_bytes = 0, events = 0;
-  while (const lcm::LogEvent* ev = log.readNextEvent()) {
+  int64_t last_tick = -1, events = 0, ticks_out_of_range = 0;
+  while (const RunLog::Event* ev = log.next()) {
     ++events;
-    // An event on disk: sync word, event number, time stamp, channel and data lengths, channel, data.
-    event_bytes += 4 + 8 + 8 + 4 + 4 + static_cast<int64_t>(ev->channel.size()) + ev->datalen;
     ChannelStats& c = channels[ev->channel];
     if (c.messages++ == 0) c.type = typeName(ev->data, static_cast<std::size_t>(ev->datalen));
     c.bytes += ev->datalen;
@@ -115,14 +112,16 @@ nlohmann::json runInfo(const std::string& run_dir) {
       if (!c.timed) c.first_ns = h.sim_time_ns;
       c.last_ns = h.sim_time_ns;
       c.timed = true;
-      if (ev->channel == channels::kPlantState) last_tick = std::max(last_tick, h.tick);
+      // A tick the run cannot have reached is damage, not progress (a fuzzed or foreign header).
+      if (ev->channel == channels::kPlantState) {
+        if (h.tick < 0 || (have_meta && h.tick > meta.n_ticks))
+          ++ticks_out_of_range;
+        else
+          last_tick = std::max(last_tick, h.tick);
+      }
     }
     if (ev->channel == channels::kRunMeta && !have_meta) {
-      try {
-        have_meta = meta.decode(ev->data, 0, ev->datalen) == ev->datalen;
-      } catch (const std::exception&) {  // an absurd array count in damaged bytes
-        have_meta = false;
-      }
+      have_meta = decodeChecked(ev->data, ev->datalen, meta);
       if (!have_meta)
         meta_problem = "its RUN_META does not decode as this build's run_meta_t (" + c.type +
                        "; a log of another aerocosim version?)";
@@ -147,6 +146,7 @@ nlohmann::json runInfo(const std::string& run_dir) {
   j["scenario"] = {{"name", scenarioName(meta.scenario_yaml)}, {"hash", meta.scenario_hash}};
   j["seed"] = meta.seed;
   j["run_id"] = meta.header.run_id;
+  j["runs_in_log"] = log.runIds();
   j["step_s"] = meta.step_s;
   j["ticks"] = {{"expected", meta.n_ticks}, {"last_logged", last_tick}};
   j["duration_s"] = {{"expected", meta.n_ticks * meta.step_s},
@@ -159,9 +159,14 @@ nlohmann::json runInfo(const std::string& run_dir) {
     problems.push_back(last_tick < 0 ? "the log holds no PLANT_STATE"
                                      : "the log ends at tick " + std::to_string(last_tick) + " of " +
                                            std::to_string(meta.n_ticks));
-  if (event_bytes < file_bytes)
-    problems.push_back(std::to_string(file_bytes - event_bytes) +
-                       " bytes of the log are not whole events (cut or damaged)");
+  const RunLog::Skipped& skipped = log.skipped();
+  if (skipped.damaged_bytes > 0)
+    problems.push_back(std::to_string(skipped.damaged_bytes) + " bytes of the log are not whole events (damaged)");
+  if (skipped.truncated) problems.push_back("the log ends inside an event (a cut file)");
+  if (ticks_out_of_range > 0)
+    problems.push_back(std::to_string(ticks_out_of_range) + " PLANT_STATE messages stamped with a tick outside 0.." +
+                       std::to_string(meta.n_ticks) + " (damaged)");
+  if (const std::string s = log.skippedSummary(); !s.empty()) problems.push_back(s);
 
   // What the launcher said (summary.json), when it is there.
   std::string status;
@@ -182,7 +187,7 @@ nlohmann::json runInfo(const std::string& run_dir) {
   } else {
     problems.push_back("no summary.json (the launcher did not finish, or only the log was copied)");
   }
-  const bool damaged = log_ends_early || event_bytes < file_bytes;
+  const bool damaged = log_ends_early || skipped.damaged_bytes > 0 || skipped.truncated || ticks_out_of_range > 0;
   if (status != "failed" && status != "stopped") status = damaged ? "truncated" : "complete";
   j["status"] = status;
   j["problems"] = problems;
@@ -244,9 +249,9 @@ std::string humanRunInfo(const nlohmann::json& j) {
   return o.str();
 }
 
-int infoCommand(const std::string& run_dir, bool json) {
+int infoCommand(const std::string& run_dir, bool json, std::optional<int64_t> run_id) {
   try {
-    const nlohmann::json j = runInfo(run_dir);
+    const nlohmann::json j = runInfo(run_dir, run_id);
     if (json)
       std::cout << j.dump(2) << "\n";
     else

@@ -4,6 +4,8 @@
 /// analysing it: vehicle and variant, scenario, seed, run id, duration (expected and logged),
 /// status, channels with their types, message counts and rates, the log's size, provenance.
 
+#include <cstdint>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -26,14 +28,15 @@ class NotARunDirectory : public std::runtime_error {
 /// "status" is complete, failed, stopped (from summary.json) or truncated (the log ends before
 /// RUN_META's last tick, or in the middle of an event); "problems" lists what is wrong. Throws
 /// NotARunDirectory, or std::runtime_error naming the file when nothing of it can be read as
-/// an aerocosim log (no RUN_META).
-nlohmann::json runInfo(const std::string& run_dir);
+/// an aerocosim log (no RUN_META). A log holding several runs is read for one (`run_id`, by
+/// default the first): "runs_in_log" lists them all and "problems" what was skipped.
+nlohmann::json runInfo(const std::string& run_dir, std::optional<int64_t> run_id = std::nullopt);
 
 /// The info as lines for a terminal.
 std::string humanRunInfo(const nlohmann::json& info);
 
 /// The command: 0 complete, 1 not complete or unreadable (what could be read is printed),
 /// 2 not a run directory.
-int infoCommand(const std::string& run_dir, bool json);
+int infoCommand(const std::string& run_dir, bool json, std::optional<int64_t> run_id = std::nullopt);
 
 }  // namespace aerocosim

@@ -5,8 +5,6 @@
 #include <deque>
 #include <limits>
 
-#include <lcm/lcm-cpp.hpp>
-
 #include "aerocosim/event_t.hpp"
 #include "aerocosim/plant_state_t.hpp"
 
@@ -102,10 +100,10 @@ std::vector<double> RunSeries::vehicleRow(std::size_t r) const {
   return row;
 }
 
-RunSeries loadRunSeries(const std::string& run_dir) {
+RunSeries loadRunSeries(const std::string& run_dir, std::optional<int64_t> run_id) {
   const std::string path = logPathOf(run_dir);
-  const auto opened = openRunLog(run_dir);
-  lcm::LogFile& log = *opened;
+  const auto opened = openRunLog(run_dir, run_id);
+  RunLog& log = *opened;
   RunSeries r;
   r.run_dir = run_dir;
   bool have_meta = false;
@@ -126,11 +124,12 @@ RunSeries loadRunSeries(const std::string& run_dir) {
       pending.pop_front();
     }
   };
-  while (const lcm::LogEvent* ev = log.readNextEvent()) {
+  while (const RunLog::Event* ev = log.next()) {
     const std::string& ch = ev->channel;
     if (ch == channels::kRunMeta) {
       if (have_meta) continue;  // one per run
-      if (r.meta.decode(ev->data, 0, ev->datalen) < 0) throw std::runtime_error(path + ": bad RUN_META event");
+      if (!decodeChecked(ev->data, ev->datalen, r.meta))
+        throw std::runtime_error(path + ": RUN_META at byte " + std::to_string(ev->offset) + " does not decode");
       r.scenario = std::make_unique<Scenario>(parseScenario(r.meta.scenario_yaml, path + " (RUN_META scenario)"));
       r.tabulator = r.scenario->vehiclePackage().makeTabulator(*r.scenario);
       r.ticks.addColumn("t", "s", "simulation time of the plant tick");
@@ -155,7 +154,7 @@ RunSeries loadRunSeries(const std::string& run_dir) {
     const bool stamped = peekHeader(ev->data, ev->datalen, h);
     if (ch == channels::kPlantState) {
       plant_state_t s;
-      if (s.decode(ev->data, 0, ev->datalen) < 0)
+      if (!decodeChecked(ev->data, ev->datalen, s))
         throw std::runtime_error(path + ": cannot decode event " + std::to_string(ev->eventnum) + " on PLANT_STATE");
       if (s.nu != r.meta.nu)
         throw std::runtime_error(path + ": PLANT_STATE has " + std::to_string(s.nu) + " inputs, RUN_META names " +
@@ -169,7 +168,7 @@ RunSeries loadRunSeries(const std::string& run_dir) {
     r.tabulator->onMessage(ch, ev->data, ev->datalen);
     if (channels::startsWith(ch, channels::kEventPrefix)) {
       event_t e;
-      if (e.decode(ev->data, 0, ev->datalen) >= 0)
+      if (decodeChecked(ev->data, ev->datalen, e))
         r.events.push_back({e.header.sim_time_ns / 1e9, e.header.tick, ch, e.source, e.kind, e.detail, e.value});
       continue;
     }
@@ -186,6 +185,7 @@ RunSeries loadRunSeries(const std::string& run_dir) {
   if (!have_meta) throw std::runtime_error(path + ": no RUN_META message (not an aerocosim log, or truncated)");
   flushBefore(std::numeric_limits<int64_t>::max());
   if (r.ticks.rows() == 0) throw std::runtime_error(path + ": no PLANT_STATE messages");
+  r.log_note = log.skippedSummary();
   return r;
 }
 

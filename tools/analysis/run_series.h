@@ -7,6 +7,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -76,6 +77,7 @@ struct RunSeries {
   std::vector<Sensor> sensors;
   std::vector<RunEvent> events;  ///< every EVENT_* message, in log order
   int64_t last_tick = -1;
+  std::string log_note;  ///< what the log reader skipped (other runs, duplicates), "" if nothing
   bool complete() const { return last_tick >= meta.n_ticks; }
   /// "DIR ends at tick K of N (...)" for an incomplete run.
   std::string incompleteness() const;
@@ -83,7 +85,8 @@ struct RunSeries {
 
 /// Reads DIR/log.lcm. Throws std::runtime_error naming the file when it is missing, holds no
 /// RUN_META or PLANT_STATE, or a PLANT_STATE or sensor message cannot be decoded. An incomplete
-/// log is returned as read (check complete()).
-RunSeries loadRunSeries(const std::string& run_dir);
+/// log is returned as read (check complete()). A log holding several runs is read for one
+/// (`run_id`, by default the first); `log_note` says what was skipped.
+RunSeries loadRunSeries(const std::string& run_dir, std::optional<int64_t> run_id = std::nullopt);
 
 }  // namespace aerocosim

@@ -43,4 +43,41 @@ std::string didYouMean(const std::string& word, const std::vector<std::string>& 
   return m.empty() ? "" : " (did you mean '" + m + "'?)";
 }
 
+std::size_t invalidUtf8At(const std::string& text) {
+  const auto* p = reinterpret_cast<const unsigned char*>(text.data());
+  const std::size_t n = text.size();
+  for (std::size_t i = 0; i < n;) {
+    const unsigned char c = p[i];
+    std::size_t len = c < 0x80 ? 1 : (c >> 5) == 0x6 ? 2 : (c >> 4) == 0xe ? 3 : (c >> 3) == 0x1e ? 4 : 0;
+    if (len == 0 || i + len > n) return i;
+    for (std::size_t k = 1; k < len; ++k)
+      if ((p[i + k] & 0xc0) != 0x80) return i;
+    const uint32_t cp =
+        len == 1   ? c
+        : len == 2 ? ((c & 0x1fu) << 6) | (p[i + 1] & 0x3fu)
+        : len == 3 ? ((c & 0x0fu) << 12) | ((p[i + 1] & 0x3fu) << 6) | (p[i + 2] & 0x3fu)
+                   : ((c & 0x07u) << 18) | ((p[i + 1] & 0x3fu) << 12) | ((p[i + 2] & 0x3fu) << 6) | (p[i + 3] & 0x3fu);
+    // Overlong forms, UTF-16 surrogates and code points past U+10FFFF are not UTF-8 either.
+    const uint32_t least[5] = {0, 0, 0x80, 0x800, 0x10000};
+    if (cp < least[len] || (cp >= 0xd800 && cp <= 0xdfff) || cp > 0x10ffff) return i;
+    i += len;
+  }
+  return std::string::npos;
+}
+
+void requireUtf8Arguments(const std::vector<std::string>& argv) {
+  for (std::size_t i = 1; i < argv.size(); ++i) {
+    const std::size_t at = invalidUtf8At(argv[i]);
+    if (at == std::string::npos) continue;
+    char byte[8];
+    std::snprintf(byte, sizeof(byte), "0x%02x", static_cast<unsigned char>(argv[i][at]));
+    std::string shown;
+    for (unsigned char c : argv[i]) shown += c < 0x80 && c >= 0x20 ? std::string(1, static_cast<char>(c)) : "?";
+    throw std::invalid_argument("argument " + std::to_string(i) + " ('" + shown + "') is not valid UTF-8 (byte " +
+                                byte + " at " + std::to_string(at) +
+                                "): run directories, scenarios and the launch go into JSON files, which hold "
+                                "UTF-8 text only");
+  }
+}
+
 }  // namespace aerocosim

@@ -17,4 +17,10 @@ std::string closestMatch(const std::string& word, const std::vector<std::string>
 /// " (did you mean 'x'?)" for closestMatch, or "".
 std::string didYouMean(const std::string& word, const std::vector<std::string>& candidates);
 
+/// Where `text` stops being valid UTF-8 (a byte offset), or npos if it is valid throughout.
+std::size_t invalidUtf8At(const std::string& text);
+/// Throws std::invalid_argument if an argument of the command line is not valid UTF-8: the run
+/// directory, the scenario and the launch as typed go into JSON files, which hold UTF-8 only.
+void requireUtf8Arguments(const std::vector<std::string>& argv);
+
 }  // namespace aerocosim

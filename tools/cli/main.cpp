@@ -2,6 +2,9 @@
 /// aerocosim: the command line. Each command registers itself (tools/cli/command.h); this file
 /// lists them, parses, turns a refused command line into a hint, and runs the command given.
 #include <algorithm>
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
 #include <iostream>
 
 #include <CLI/CLI.hpp>
@@ -66,6 +69,20 @@ int usageError(const CLI::App& app, const CLI::ParseError& e, int argc, char** a
   return 2;
 }
 
+/// A command's output that never reached its file (`> full/m.json` on a full disk) is a failure:
+/// the last buffer is flushed and the stream closed here, and an error exits 1 naming it.
+int withStandardOutputClosed(int code) {
+  std::cout.flush();
+  const bool failed = !std::cout || std::fflush(stdout) != 0 || std::ferror(stdout) != 0;
+  const int err = errno;
+  if (std::fclose(stdout) != 0 || failed) {
+    std::cerr << "aerocosim: cannot write standard output: " << std::strerror(failed ? err : errno)
+              << " (the output is incomplete)" << std::endl;
+    return code == 0 ? 1 : code;
+  }
+  return code;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -104,7 +121,11 @@ int main(int argc, char** argv) {
   }
   setVerbosity(verbose, quiet);
   // The command typed last: parsed, with no parsed subcommand of its own (`sweep collect`, not `sweep`).
+  int code = 0;
   for (const auto& c : commands)
-    if (c.app->parsed() && c.app->get_subcommands().empty()) return runCommandGuarded(c);
-  return 0;
+    if (c.app->parsed() && c.app->get_subcommands().empty()) {
+      code = runCommandGuarded(c);
+      break;
+    }
+  return withStandardOutputClosed(code);
 }

@@ -10,6 +10,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "cosim/lcm_log_reader.h"
 #include "cosim/process_loop.h"
 #include "cosim/process_main.h"  // kDefaultLcmUrl
 #include "tools/analysis/log_analysis.h"
@@ -77,14 +78,13 @@ std::string replayUrlProblem(const std::string& url, bool allow_routed) {
 ReplayCounts replayLog(const std::string& log_path, lcm::LCM& lcm, double speed, const std::string& channels) {
   if (!(speed >= 0.0) || !std::isfinite(speed)) throw std::invalid_argument("speed must be a finite number >= 0");
   const std::regex wanted(channels.empty() ? std::string(".*") : channels);  // throws std::regex_error
-  lcm::LogFile log(log_path, "r");
-  if (!log.good()) throw std::runtime_error(log_path + ": cannot open the log");
+  LcmLogReader log(log_path);  // every event as it is on file (a replay repeats what was heard)
   ReplayCounts counts;
   using Clock = std::chrono::steady_clock;
   Clock::time_point start;
   int64_t first_us = 0;
   int64_t last_us = 0;
-  while (const lcm::LogEvent* ev = log.readNextEvent()) {
+  while (const LcmLogReader::Event* ev = log.next()) {
     if (g_stop_requested) {
       counts.stopped = true;
       break;

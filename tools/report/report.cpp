@@ -13,6 +13,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cosim/output_file.h"
 #include "tools/analysis/log_analysis.h"
 #include "tools/analysis/run_series.h"
 #include "tools/cli/cli_util.h"
@@ -116,7 +117,7 @@ void writeData(const SeriesTable& t, const std::string& path) {
     }
     out << "\n";
   }
-  if (!out) throw std::runtime_error(path + ": cannot write");
+  closeOrThrow(out, path);
 }
 
 int columnOf(const RunSeries& r, const std::string& name) { return r.ticks.find(name) + 1; }  // 1-based, 0: none
@@ -260,6 +261,8 @@ void sketchFigure(const ReportRun& run, const std::string& out_dir, int index, G
     else
       path << segs[0].x0 << "\t" << segs[0].y0 << "\n";
   }
+  closeOrThrow(seg, out_dir + "/" + seg_file);
+  closeOrThrow(path, out_dir + "/" + path_file);
   if (!any) return;
   const auto plane = s.tabulator->sketchPlane();
   const std::string title = "stroboscopic sketch, " + run.label + ": " + std::to_string(kSnapshots) +
@@ -305,6 +308,7 @@ void bandFigures(const ReportSweep& sw, const std::vector<const ReportRun*>& poi
       }
       out << "\n";
     }
+    closeOrThrow(out, out_dir + "/" + file);
     std::vector<Band> bands;
     std::vector<Curve> curves;
     for (std::size_t k = 0; k < cols.size(); ++k) {

@@ -10,6 +10,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "cosim/output_file.h"
 #include "tools/cli/cli_util.h"
 
 namespace aerocosim {
@@ -130,7 +131,7 @@ void GnuplotScript::render() const {
   {
     std::ofstream script(dir_ + "/plots/plots.gp");
     script << text_;
-    if (!script) throw std::runtime_error(dir_ + "/plots/plots.gp: cannot write");
+    closeOrThrow(script, dir_ + "/plots/plots.gp");
   }
   const std::string log = dir_ + "/plots/gnuplot.log";
   const pid_t pid = fork();

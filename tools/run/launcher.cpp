@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -22,6 +23,7 @@
 #include <lcm/lcm-cpp.hpp>
 
 #include "controller/controller_component.h"
+#include "cosim/output_file.h"
 #include "cosim/process_loop.h"
 #include "cosim/process_main.h"
 #include "cosim/progress.h"
@@ -59,10 +61,53 @@ void makeDirectories(const std::string& dir) {
   if (ec) throw RunError("cannot create directory " + dir + ": " + ec.message(), 2);
 }
 
+/// The run directory, claimed by this launch alone: a lock file made with O_EXCL before
+/// anything is written, so of two launches into one new --out at the same moment one gets it
+/// and the other stops without touching it. Removed when the launch ends.
+class RunDirectoryClaim {
+ public:
+  static constexpr const char* kName = ".aerocosim-launch";
+  explicit RunDirectoryClaim(const std::string& dir) : path_(dir + "/" + kName) {
+    makeDirectories(dir);
+    const int fd = ::open(path_.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
+    if (fd < 0) {
+      if (errno == EEXIST)
+        throw RunError(dir + " is being written by another launch (" + path_ +
+                           " exists); choose another --out directory (nothing was overwritten)",
+                       2);
+      throw RunError("cannot claim " + dir + ": " + std::strerror(errno), 2);
+    }
+    const std::string pid = std::to_string(getpid()) + "\n";
+    [[maybe_unused]] const ssize_t written = ::write(fd, pid.data(), pid.size());  // the file is the claim
+    ::close(fd);
+    // Files that came before the claim (another launch that has finished) are not ours to overwrite.
+    std::error_code ec;
+    for (const auto& e : std::filesystem::directory_iterator(dir, ec))
+      if (e.path().filename() != kName) {
+        std::remove(path_.c_str());
+        path_.clear();
+        throw RunError(dir + " already holds files; choose another --out directory (nothing was overwritten)", 2);
+      }
+  }
+  ~RunDirectoryClaim() {
+    if (!path_.empty()) std::remove(path_.c_str());
+  }
+  RunDirectoryClaim(const RunDirectoryClaim&) = delete;
+  RunDirectoryClaim& operator=(const RunDirectoryClaim&) = delete;
+
+ private:
+  std::string path_;
+};
+
 void writeFile(const std::string& path, const std::string& text) {
-  std::ofstream out(path);
-  out << text;
-  if (!out) throw RunError("cannot write " + path, 1);
+  // Whole or not at all: a full disk leaves no empty summary.json behind.
+  try {
+    OutputFile out(path);
+    out.stream() << text;
+    out.commit();
+  } catch (const std::runtime_error& e) {
+    throw RunError(e.what(), 1);
+  }
 }
 
 /// In a child just forked: it gets SIGTERM when the launcher dies, even by SIGKILL, so no
@@ -144,7 +189,7 @@ void runInProcess(const Scenario& s, const std::string& dir, bool progress, doub
       mode.realtime() ? runPacedInProcessLoop(bus, all, [&] { return plant.nextDue(); }) : runInProcessLoop(bus, all);
   if (progress) std::fprintf(stderr, "\n");
   if (!completed) throw RunError("run stopped by a signal", stoppedBySignalCode());
-  if (!plant.failure().empty()) throw RunError("the run was stopped: " + plant.failure(), 1);
+  if (!plant.failure().empty()) throw RunError("the run failed: " + plant.failure(), 1);
 }
 
 // ------------------------------------------------------------------ one process each
@@ -180,6 +225,9 @@ bool isStopped(pid_t pid) {
 pid_t spawn(const std::string& exe, const std::vector<std::string>& args, int beat_fd) {
   const pid_t pid = fork();
   if (pid == 0) {
+    // A process group of its own, so stopping it reaches what it started (an external
+    // controller's shell and its JVM, or anything it forked), not only the child itself.
+    ::setpgid(0, 0);
     dieWithTheLauncher();
     ::fcntl(beat_fd, F_SETFD, 0);
     std::vector<char*> a;
@@ -191,14 +239,35 @@ pid_t spawn(const std::string& exe, const std::vector<std::string>& args, int be
     _exit(127);
   }
   if (pid < 0) throw RunError(std::string("fork failed: ") + std::strerror(errno), 1);
+  ::setpgid(pid, pid);  // also here: whichever of the two runs first makes the group
   return pid;
+}
+
+/// Stops what is left of each child's process group once the child itself has ended (the
+/// grandchildren of an external command): SIGTERM, up to a second, then SIGKILL.
+void endProcessGroups(const std::vector<Child>& children) {
+  auto alive = [&] {
+    for (const auto& c : children)
+      if (c.pid > 0 && ::kill(-c.pid, 0) == 0) return true;
+    return false;
+  };
+  if (!alive()) return;
+  for (const auto& c : children)
+    if (c.pid > 0) {
+      ::kill(-c.pid, SIGTERM);
+      ::kill(-c.pid, SIGCONT);
+    }
+  const auto deadline = WallClock::now() + std::chrono::seconds(1);
+  while (alive() && WallClock::now() < deadline) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  for (const auto& c : children)
+    if (c.pid > 0) ::kill(-c.pid, SIGKILL);
 }
 
 void stopAll(std::vector<Child>& children) {
   for (auto& c : children)
     if (c.running) {
-      kill(c.pid, SIGTERM);
-      kill(c.pid, SIGCONT);  // a stopped process takes its SIGTERM only once it runs again
+      kill(-c.pid, SIGTERM);
+      kill(-c.pid, SIGCONT);  // a stopped process takes its SIGTERM only once it runs again
     }
   const auto deadline = WallClock::now() + std::chrono::seconds(3);
   for (auto& c : children) {
@@ -208,7 +277,7 @@ void stopAll(std::vector<Child>& children) {
       if (r == c.pid || r < 0) {
         c.running = false;
       } else if (WallClock::now() > deadline) {
-        kill(c.pid, SIGKILL);
+        kill(-c.pid, SIGKILL);
         waitpid(c.pid, &status, 0);
         c.running = false;
       } else {
@@ -216,6 +285,7 @@ void stopAll(std::vector<Child>& children) {
       }
     }
   }
+  endProcessGroups(children);
 }
 
 /// An external controller (--controller-cmd) learns the run from its environment: what it
@@ -383,14 +453,17 @@ nlohmann::json runMultiProcess(const std::string& scenario_file, const std::stri
       --left;
       usage[c.name] = processUsage(ru);
       if (!(WIFEXITED(status) && WEXITSTATUS(status) == 0)) {
+        // Its own last word: the plant names a participant that never said hello, for one.
+        const std::string said = c.heartbeat.beat ? std::string(c.heartbeat.beat->error) : std::string();
         stopAll(children);
         throw RunError("the " + c.name + " process (pid " + std::to_string(pid) + ") " + describeExit(status) +
-                           "; the run was stopped and the others shut down",
+                           (said.empty() ? "" : " (" + said + ")") + "; the run was stopped and the others shut down",
                        1);
       }
     }
   }
   if (progress) std::fprintf(stderr, "\n");
+  endProcessGroups(children);
   return usage;
 }
 
@@ -416,8 +489,28 @@ int runOnHostLoopbackInstead(const RunOptions& o, const std::string& why) {
   return runAndWait(relaunchArgs(o, {"--lcm-url", url}));
 }
 
+/// Namespaces "aerocosim-<pid>" of launchers that died without removing theirs (SIGKILL): the
+/// pid is gone, or is no aerocosim any more. Removed before a new one is made.
+void removeStaleNamespaces() {
+  std::error_code ec;
+  for (const auto& e : std::filesystem::directory_iterator("/run/netns", ec)) {
+    const std::string name = e.path().filename().string();
+    const std::string prefix = "aerocosim-";
+    if (name.rfind(prefix, 0) != 0 || name.size() == prefix.size() ||
+        name.find_first_not_of("0123456789", prefix.size()) != std::string::npos)
+      continue;
+    const std::string pid = name.substr(prefix.size());
+    std::error_code exe_ec;
+    const auto exe = std::filesystem::read_symlink("/proc/" + pid + "/exe", exe_ec);
+    if (!exe_ec && exe.filename().string().rfind("aerocosim", 0) == 0) continue;  // its launcher still runs
+    logInfo("aerocosim: removing the network namespace %s of a launcher that is gone", name.c_str());
+    runAndWait({"ip", "netns", "del", name});
+  }
+}
+
 int runInNetworkNamespace(const RunOptions& o) {
   if (geteuid() != 0) return runOnHostLoopbackInstead(o, "--netns needs root");
+  removeStaleNamespaces();
   const std::string ns = "aerocosim-" + std::to_string(getpid());
   if (runAndWait({"ip", "netns", "add", ns}) != 0) return runOnHostLoopbackInstead(o, "ip netns add failed");
   struct Cleanup {
@@ -475,7 +568,11 @@ void writeFailureSummary(const std::string& dir, const std::string& reason, int 
   j["mode"] = mode;
   j["clock"] = clock;
   j["provenance"] = launchProvenance();
-  std::ofstream(dir + "/summary.json") << j.dump(2) << "\n";
+  try {
+    writeFile(dir + "/summary.json", j.dump(2) + "\n");
+  } catch (const RunError& e) {  // the run failed already: say this too, and keep its own exit code
+    std::cerr << "aerocosim run: " << e.what() << std::endl;
+  }
 }
 
 const std::vector<std::string> kComponents = {"plant", "sensor", "controller", "logger"};
@@ -548,9 +645,14 @@ int runCommand(const RunOptions& o) {
   const std::string clock = o.realtime ? "realtime" : "lockstep";
   const RunMode run_mode{o.realtime ? o.speed : 0.0};
   try {
+    try {
+      requireUtf8Arguments(o.argv);
+    } catch (const std::invalid_argument& e) {
+      throw RunError(std::string(e.what()) + " (nothing was written)", 2);
+    }
     Scenario s = loadScenarioWithOverrides(o.scenario_path, o.overrides);
-    if (o.realtime && !(std::isfinite(o.speed) && o.speed > 0.0))
-      throw RunError("--speed must be a finite number > 0 (sim seconds per wall second)", 2);
+    if (o.realtime && !(std::isfinite(o.speed) && o.speed >= 1e-3 && o.speed <= 1e3))
+      throw RunError("--speed " + shortestNumber(o.speed) + ": give 0.001 to 1000 (sim seconds per wall second)", 2);
     if (!o.controller_cmd.empty() && o.inprocess)
       throw RunError("--controller-cmd starts a process of its own: it needs a multi-process run (drop --inprocess)",
                      2);
@@ -560,7 +662,7 @@ int runCommand(const RunOptions& o) {
     const std::string out = o.out_dir.empty() ? "runs/" + s.name + "-seed" + std::to_string(s.seed) : o.out_dir;
     if (isDirectoryWithFiles(out))
       throw RunError(out + " already holds files; choose another --out directory (nothing was overwritten)", 2);
-    makeDirectories(out);
+    const RunDirectoryClaim claim(out);
     dir = out;
     // Every launch is told apart from every other on the bus (twin launches, a replayed log
     // of the same scenario): the run id is fresh; the scenario hash says which experiment.
@@ -600,8 +702,20 @@ int runCommand(const RunOptions& o) {
     if (!o.controller_cmd.empty()) j["controller_cmd"] = o.controller_cmd;
     j["scenario"] = o.scenario_path;
     j["provenance"] = launchProvenance();
+    // A metric that could not be measured (a controller that published no reference) fails the
+    // run: its numbers are not results.
+    const std::string failed = failedMetricsText(j);
+    if (!failed.empty()) {
+      j["status"] = "failed";
+      j["reason"] = failed;
+      j["exit_code"] = 1;
+    }
     writeFile(dir + "/summary.json", j.dump(2) + "\n");
     std::cout << humanSummary(m) << "  log, scenario and summary.json in " << dir << "\n";
+    if (!failed.empty()) {
+      std::cerr << "aerocosim run: " << failed << std::endl;
+      return 1;
+    }
     return 0;
   } catch (const ScenarioError& e) {
     std::cerr << "aerocosim run: " << e.what() << std::endl;

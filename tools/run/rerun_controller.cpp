@@ -77,8 +77,13 @@ RerunComparison rerunController(const std::string& run_dir, const std::vector<Ov
   if (!std::filesystem::is_regular_file(scenario_path, ec))
     throw std::invalid_argument(scenario_path + ": missing (the resolved scenario `aerocosim run` writes)");
   const std::string log_path = logPathOf(run_dir);
-  lcm::LogFile log(log_path, "r");
-  if (!log.good()) throw std::invalid_argument(log_path + ": cannot open the log");
+  std::unique_ptr<RunLog> opened;
+  try {
+    opened = std::make_unique<RunLog>(log_path);  // the log's first run, each message once
+  } catch (const std::runtime_error& e) {
+    throw std::invalid_argument(e.what());
+  }
+  RunLog& log = *opened;
 
   // The log: what the controller heard (everything but its own messages), and what it said.
   const std::string done_channel = channels::forParticipant(channels::kDonePrefix, kController);
@@ -88,13 +93,13 @@ RerunComparison rerunController(const std::string& run_dir, const std::vector<Ov
   run_meta_t meta;
   bool have_meta = false;
   int64_t tick = -1;
-  while (const lcm::LogEvent* ev = log.readNextEvent()) {
-    LoggedEvent e{ev->channel, std::string(static_cast<const char*>(ev->data), ev->datalen), 0};
+  while (const RunLog::Event* ev = log.next()) {
+    LoggedEvent e{ev->channel, std::string(reinterpret_cast<const char*>(ev->data), ev->datalen), 0};
     e.tick = tick = tickOf(e.bytes, tick);
-    if (e.channel == channels::kRunMeta) have_meta = meta.decode(ev->data, 0, ev->datalen) >= 0;
+    if (e.channel == channels::kRunMeta) have_meta = decodeChecked(ev->data, ev->datalen, meta);
     if (e.channel == done_channel) {
       done_t d;
-      if (d.decode(ev->data, 0, ev->datalen) < 0)
+      if (!decodeChecked(ev->data, ev->datalen, d))
         throw std::invalid_argument(log_path + ": a " + done_channel + " that does not decode");
       controller_channels.insert(d.channel.begin(), d.channel.end());
     }
@@ -142,7 +147,8 @@ RerunComparison rerunController(const std::string& run_dir, const std::vector<Ov
     controller.poll();
   };
   for (const auto& e : events) {
-    if (controller_channels.count(e.channel)) continue;
+    // RUN_META names the logged scenario; a rerun may change it on purpose (--set).
+    if (controller_channels.count(e.channel) || e.channel == channels::kRunMeta) continue;
     bus.publish(e.channel, e.bytes.data(), static_cast<unsigned>(e.bytes.size()));
     try {
       drain();

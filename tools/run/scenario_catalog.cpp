@@ -53,6 +53,9 @@ std::vector<std::string> scenarioDirectories() {
 
 std::string findScenario(const std::string& arg) {
   if (isFile(arg)) return arg;
+  std::error_code ec;
+  if (fs::exists(arg, ec) && !fs::is_directory(arg, ec))
+    throw ScenarioError(arg + ": not a regular file (a FIFO, a device?); a scenario is a YAML file");
   const bool looks_like_a_name = arg.find('/') == std::string::npos;
   if (looks_like_a_name) {
     const std::string file = arg.size() > 5 && arg.substr(arg.size() - 5) == ".yaml" ? arg : arg + ".yaml";

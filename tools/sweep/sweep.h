@@ -8,6 +8,7 @@
 /// can run them on other machines: plan (sweep_plan.h), run a point (sweep_point.h), collect
 /// (sweep_collect.h).
 
+#include <cstddef>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -23,6 +24,10 @@ struct SweepAxis {
   std::string key;
   std::vector<std::string> values;
 };
+
+/// The most points a sweep may have (grid points times seeds): a sweep of more is refused before
+/// anything is allocated or written (a sweep file with `seeds: 1000000000` would need gigabytes).
+constexpr std::size_t kMaxSweepPoints = 100000;
 
 /// What a sweep is: from the command line (`--vary`), from a SWEEP.yaml (sweep_file.h), or both
 /// (the command line wins).

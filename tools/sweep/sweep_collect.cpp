@@ -58,7 +58,9 @@ PointResult resultOf(const SweepPlan& plan, std::size_t i) {
   r.wall_s = point.value("wall_s", 0.0);
   r.summary = readJsonFile(dir + "/run/summary.json");
   if (r.exit_code == 0 && r.summary.is_object() && r.summary.value("status", "") == "complete") {
-    const double e = r.summary.value("tracking_error_m", std::numeric_limits<double>::quiet_NaN());
+    const auto it = r.summary.find("tracking_error_m");  // null: a failed metric, never a stable run
+    const double e =
+        it != r.summary.end() && it->is_number() ? it->get<double>() : std::numeric_limits<double>::quiet_NaN();
     r.status = std::isfinite(e) && e <= plan.spec.unstable_error_m ? "stable" : "unstable";
     return r;
   }
@@ -93,7 +95,9 @@ std::vector<std::pair<std::string, std::string>> metricColumns(const std::vector
 bool completed(const PointResult& r) { return r.status == "stable" || r.status == "unstable"; }
 
 double metric(const PointResult& r, const std::string& pointer) {
-  return r.summary.value(nlohmann::json::json_pointer(pointer), std::numeric_limits<double>::quiet_NaN());
+  const nlohmann::json::json_pointer p(pointer);
+  return r.summary.contains(p) && r.summary.at(p).is_number() ? r.summary.at(p).get<double>()
+                                                              : std::numeric_limits<double>::quiet_NaN();
 }
 
 struct Spread {

@@ -58,7 +58,8 @@ void resolveSweep(SweepCommandOptions& o) {
       for (const auto& v : parseSweepAxis("seed=" + o.seeds).values) sweep.spec.seeds.push_back(count(v));
     } else {
       const auto n = count(o.seeds);
-      if (n < 1 || n > 100000) throw std::invalid_argument("--seeds " + o.seeds + ": give 1 to 100000");
+      if (n < 1 || n > kMaxSweepPoints)
+        throw std::invalid_argument("--seeds " + o.seeds + ": give 1 to " + std::to_string(kMaxSweepPoints));
       sweep.spec.seeds = consecutiveSeeds(
           o.base_seed_opt->count() ? o.base_seed
                                    : loadScenarioWithOverrides(sweep.spec.scenario_path, sweep.spec.fixed).seed,

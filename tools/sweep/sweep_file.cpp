@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <fstream>
 #include <set>
 
 #include <yaml-cpp/yaml.h>
@@ -46,7 +47,13 @@ bool isSweepFile(const std::string& path) {
     const YAML::Node root = YAML::LoadFile(path);
     return root.IsMap() && root["scenario"];
   } catch (const YAML::Exception&) {
-    return false;  // not YAML: the scenario loader says what is wrong with it
+    // Not YAML: a sweep file by its top-level `scenario:` key (readSweepFile then names the
+    // syntax error), else a scenario (the scenario loader says what is wrong with it).
+    std::ifstream in(path);
+    std::string line;
+    while (std::getline(in, line))
+      if (line.rfind("scenario:", 0) == 0) return true;
+    return false;
   }
 }
 
@@ -95,6 +102,9 @@ SweepFile readSweepFile(const std::string& path) {
     } else {
       const int n = scalar<int>(seeds, path + ": seeds", "a count (1 or more) or a list of seeds");
       if (n < 1) throw ScenarioError(path + ": seeds: must be 1 or more, got " + std::to_string(n));
+      if (static_cast<std::size_t>(n) > kMaxSweepPoints)
+        throw ScenarioError(path + ": seeds: " + std::to_string(n) + " is over the limit of " +
+                            std::to_string(kMaxSweepPoints) + " points a sweep may have");
       uint64_t base = 0;
       if (root["base_seed"])
         base = scalar<uint64_t>(root["base_seed"], path + ": base_seed", "an integer >= 0");

@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cosim/output_file.h"
 #include "cosim/run_identity.h"
 #include "cosim/scenario.h"
 #include "tools/cli/cli_util.h"
@@ -82,6 +83,19 @@ SweepPlan planSweep(const SweepSpec& spec, const std::string& out_dir) {
   plan.spec.scenario_path = fs::absolute(spec.scenario_path).lexically_normal().string();
   // The resolved scenario: every key is there to be set.
   const std::string base_text = applyOverrides(dumpScenario(loadScenarioFile(plan.spec.scenario_path)), spec.fixed);
+  // The size first: a grid of 10^10 points is refused, not allocated.
+  double points = spec.seeds.empty() ? 1.0 : static_cast<double>(spec.seeds.size());
+  std::string sizes;
+  for (const auto& axis : spec.axes) {
+    points *= static_cast<double>(axis.values.size());
+    sizes += (sizes.empty() ? "" : " x ") + std::to_string(axis.values.size());
+  }
+  if (points > static_cast<double>(kMaxSweepPoints))
+    throw std::invalid_argument("the sweep has " + shortestNumber(points) + " points (" +
+                                (sizes.empty() ? std::string() : sizes + " grid values") +
+                                (spec.seeds.empty() ? "" : ", " + std::to_string(spec.seeds.size()) + " seeds") +
+                                "), over the limit of " + std::to_string(kMaxSweepPoints) +
+                                "; split it into smaller sweeps");
   const auto grid = gridOf(spec.axes);
   plan.grid_points = grid.size();
   const std::size_t per_grid_point = spec.seeds.empty() ? 1 : spec.seeds.size();
@@ -111,7 +125,9 @@ SweepPlan planSweep(const SweepSpec& spec, const std::string& out_dir) {
     }
   for (std::size_t i = 0; i < plan.points.size(); ++i) {
     fs::create_directories(plan.pointDir(i));  // throws filesystem_error naming the path
-    std::ofstream(plan.pointDir(i) + "/scenario-in.yaml") << texts[i];
+    std::ofstream in(plan.pointDir(i) + "/scenario-in.yaml");
+    in << texts[i];
+    closeOrThrow(in, plan.pointDir(i) + "/scenario-in.yaml");
   }
   nlohmann::json j;
   j["spec"] = toJson(plan.spec);

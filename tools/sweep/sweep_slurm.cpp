@@ -15,19 +15,24 @@ namespace aerocosim {
 
 std::string writeSlurmArray(const SweepPlan& plan, const std::vector<std::string>& sbatch_args) {
   const std::string dir = plan.dir + "/slurm";
+  // #SBATCH lines take a path in double quotes (spaces are fine); a quote or a line break in it
+  // would end the directive.
+  if (dir.find_first_of("\"\n\r") != std::string::npos)
+    throw std::invalid_argument(plan.dir +
+                                ": a sweep directory for --slurm must not hold a double quote or a line break");
   std::filesystem::create_directories(dir);
   const std::string path = dir + "/sweep.sbatch";
   OutputFile out(path);
   std::ostream& s = out.stream();
   s << "#!/bin/bash\n"
     << "# The sweep in " << plan.dir << " as a Slurm job array: task i runs point i.\n"
-    << "# Submit: sbatch " << path << "\n"
-    << "# When every task has ended: aerocosim sweep collect " << plan.dir << "\n"
+    << "# Submit: sbatch " << shellQuoted(path) << "\n"
+    << "# When every task has ended: aerocosim sweep collect " << shellQuoted(plan.dir) << "\n"
     << "#SBATCH --job-name=aerocosim-sweep\n"
     << "#SBATCH --array=0-" << plan.points.size() - 1 << "\n"
     << "#SBATCH --ntasks=1\n"
     << "#SBATCH --cpus-per-task=1\n"
-    << "#SBATCH --output=" << dir << "/task-%a.out\n";
+    << "#SBATCH --output=\"" << dir << "/task-%a.out\"\n";
   for (const auto& a : sbatch_args) s << "#SBATCH " << a << "\n";
   s << "exec " << shellQuoted(executableDir() + "/aerocosim") << " sweep run-point " << shellQuoted(plan.dir)
     << " \"$SLURM_ARRAY_TASK_ID\"\n";

@@ -6,16 +6,20 @@
 
 #include "aerocosim/reference_t.hpp"
 
+#include "cosim/reference_coverage.h"
 #include "vehicles/planar_quadrotor/channels.h"
 #include "vehicles/planar_quadrotor/config.h"
 
 namespace aerocosim::planar_quadrotor {
 
-Analyzer::Analyzer(const Scenario& s) : limits_(configOf(s).limits) {}
+Analyzer::Analyzer(const Scenario& s)
+    : limits_(configOf(s).limits),
+      controller_period_ticks_(std::max<int64_t>(1, std::llround(s.rates.plant_hz / s.rates.controller_hz))) {}
 
 void Analyzer::onPlantState(const plant_state_t& s) {
   if (s.nq != 3 || s.nv != 3 || s.nu != 2) return;  // not this vehicle's state
   truth_[s.header.tick] = {s.q[0], s.q[1]};
+  last_tick_ = std::max(last_tick_, s.header.tick);
   const double ut = s.u_applied[0], ur = s.u_applied[1];
   peak_thrust_ = any_state_ ? std::max(peak_thrust_, ut) : ut;
   lowest_thrust_ = any_state_ ? std::min(lowest_thrust_, ut) : ut;
@@ -36,9 +40,11 @@ void Analyzer::finish(nlohmann::json& j) {
   std::array<double, 2> sq{}, max_error{};
   double sq_p = 0.0, max_p = 0.0;
   int64_t samples = 0;
+  std::vector<int64_t> compared;  // the ticks with both a reference and a state
   for (const auto& [tick, yd] : reference_) {
     const auto it = truth_.find(tick);
     if (it == truth_.end()) continue;
+    compared.push_back(tick);
     double e2 = 0.0;
     for (int i = 0; i < 2; ++i) {
       const double e = yd[i] - it->second[i];
@@ -71,6 +77,17 @@ void Analyzer::finish(nlohmann::json& j) {
   head("max_p", "m", max_p);
   head("peak_theta", "rad", peak_theta_);
   head("peak_u_t", "N", peak_thrust_);
+  std::sort(compared.begin(), compared.end());
+  const std::string stale =
+      referenceCoverageProblem(compared, last_tick_, controller_period_ticks_, vehicle_channels::kReference);
+  if (!stale.empty()) {  // errors against references that are not there are no errors
+    for (const char* kind : {"rms_error", "max_error"})
+      for (auto& v : j[kind]) v = nullptr;
+    j["tracking_error_m"] = nullptr;
+    for (auto& h : j["headline"])
+      if (h["name"] == "rms_p" || h["name"] == "max_p") h["value"] = nullptr;
+    addFailedMetric(j, "tracking", stale);
+  }
 }
 
 std::string Analyzer::humanSummary(const nlohmann::json& j) const {
@@ -78,9 +95,12 @@ std::string Analyzer::humanSummary(const nlohmann::json& j) const {
   std::ostringstream o;
   o.setf(std::ios::fixed);
   o.precision(2);
-  o << "  tracking RMS / max: x " << mm("rms_error", "x") << " / " << mm("max_error", "x") << " mm, z "
-    << mm("rms_error", "z") << " / " << mm("max_error", "z") << " mm, p " << mm("rms_error", "p") << " / "
-    << mm("max_error", "p") << " mm\n";
+  if (j["tracking_error_m"].is_null())
+    o << "  tracking: not measured (a failed metric, below)\n";
+  else
+    o << "  tracking RMS / max: x " << mm("rms_error", "x") << " / " << mm("max_error", "x") << " mm, z "
+      << mm("rms_error", "z") << " / " << mm("max_error", "z") << " mm, p " << mm("rms_error", "p") << " / "
+      << mm("max_error", "p") << " mm\n";
   o << "  thrust " << j["thrust_n"]["lowest"].get<double>() << " .. " << j["thrust_n"]["peak"].get<double>()
     << " N, peak torque " << j["torque_nm"]["peak"].get<double>() << " Nm, peak attitude "
     << j["peak_attitude_rad"].get<double>() * 180.0 / M_PI << " deg\n";

@@ -1,5 +1,6 @@
 #include "vehicles/pvtol_arm/analysis.h"
 
+#include <algorithm>
 #include <cmath>
 #include <iomanip>
 #include <sstream>
@@ -10,6 +11,7 @@
 #include "aerocosim/reference_t.hpp"
 
 #include "cosim/channels.h"
+#include "cosim/reference_coverage.h"
 #include "models/pvtol_arm/model.h"
 #include "vehicles/pvtol_arm/channels.h"
 #include "vehicles/pvtol_arm/config.h"
@@ -32,10 +34,12 @@ Analyzer::Analyzer(const Scenario& s) : truth_(trueParameters(s)) {
   for (const auto& sn : c.trajectory.sines) arm_only = arm_only && sn.output == "theta12";
   task_ = th.enabled ? "throw" : c.grasp.enabled ? "grasp" : arm_only ? "swing" : "tracking";
   if (throwing_) planned_throw_m_ = th.loaded->planned_distance_past_ee_m;
+  controller_period_ticks_ = std::max<int64_t>(1, std::llround(s.rates.plant_hz / s.rates.controller_hz));
 }
 
 void Analyzer::onPlantState(const plant_state_t& s) {
   truth_q_[s.header.tick] = s.q;
+  last_tick_ = std::max(last_tick_, s.header.tick);
   peak_pvtol_rate_ = std::max(peak_pvtol_rate_, std::fabs(s.v[2]));
   peak_link_rate_ = std::max(peak_link_rate_, std::fabs(s.v[3]));
   peak_motor_rate_ = std::max(peak_motor_rate_, std::fabs(s.v[s.nv == 5 ? 4 : 3]));
@@ -64,9 +68,11 @@ void Analyzer::finish(nlohmann::json& j) {
   std::array<double, 3> sq{}, max_error{};
   double sq_p = 0.0, max_p = 0.0;
   int64_t samples = 0;
+  std::vector<int64_t> compared;  // the ticks with both a reference and a state
   for (const auto& [tick, yd] : reference_) {
     const auto it = truth_q_.find(tick);
     if (it == truth_q_.end()) continue;
+    compared.push_back(tick);
     const Eigen::Map<const Eigen::VectorXd> q(it->second.data(), static_cast<Eigen::Index>(it->second.size()));
     Eigen::Vector2d position = q.head<2>();
     if (center_of_mass_) position = pvtol_arm::points(truth_, q, Eigen::VectorXd::Zero(q.size())).p_c;
@@ -116,6 +122,17 @@ void Analyzer::finish(nlohmann::json& j) {
   head("rms_theta12", "rad", j["rms_error"]["theta12"]);
   head("max_theta12", "rad", max_error[2]);
   if (landed_) head("throw_distance_m", "m", throw_m_);  // last: a run that lands has one more column
+  std::sort(compared.begin(), compared.end());
+  const std::string stale =
+      referenceCoverageProblem(compared, last_tick_, controller_period_ticks_, vehicle_channels::kReference);
+  if (!stale.empty()) {  // errors against references that are not there are no errors
+    for (const char* kind : {"rms_error", "max_error"})
+      for (auto& v : j[kind]) v = nullptr;
+    j["tracking_error_m"] = nullptr;
+    for (auto& h : j["headline"])
+      if (h["name"] != "throw_distance_m") h["value"] = nullptr;
+    addFailedMetric(j, "tracking", stale);
+  }
 }
 
 std::string Analyzer::humanSummary(const nlohmann::json& j) const {
@@ -126,10 +143,13 @@ std::string Analyzer::humanSummary(const nlohmann::json& j) const {
   std::ostringstream o;
   o.setf(std::ios::fixed);
   o.precision(2);
-  o << "  tracking RMS / max: " << n[0] << " " << mm("rms_error", n[0]) << " / " << mm("max_error", n[0]) << " mm, "
-    << n[1] << " " << mm("rms_error", n[1]) << " / " << mm("max_error", n[1]) << " mm, " << n[3] << " "
-    << mm("rms_error", n[3]) << " / " << mm("max_error", n[3]) << " mm, theta12 " << deg("rms_error") << " / "
-    << deg("max_error") << " deg\n";
+  if (j["tracking_error_m"].is_null())
+    o << "  tracking: not measured (a failed metric, below)\n";
+  else
+    o << "  tracking RMS / max: " << n[0] << " " << mm("rms_error", n[0]) << " / " << mm("max_error", n[0]) << " mm, "
+      << n[1] << " " << mm("rms_error", n[1]) << " / " << mm("max_error", n[1]) << " mm, " << n[3] << " "
+      << mm("rms_error", n[3]) << " / " << mm("max_error", n[3]) << " mm, theta12 " << deg("rms_error") << " / "
+      << deg("max_error") << " deg\n";
   o << "  peak rates: link " << j["peak_rate"]["link"].get<double>() << ", motor "
     << j["peak_rate"]["motor"].get<double>() << ", PVTOL " << j["peak_rate"]["pvtol"].get<double>() << " rad/s\n";
   if (j.contains("throw")) {

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "controller/omni_mav/closed_loop.h"
+#include "cosim/option_numbers.h"
 #include "models/omni_mav/equilibrium.h"
 #include "models/omni_mav/model.h"
 
@@ -18,10 +19,7 @@ template <int N>
 Eigen::Matrix<double, N, 1> vectorOf(const std::vector<double>& v, const std::string& option, const std::string& what,
                                      bool optional_zero = true) {
   if (v.empty() && optional_zero) return Eigen::Matrix<double, N, 1>::Zero();
-  if (v.size() != static_cast<std::size_t>(N))
-    throw std::invalid_argument("--" + option + " needs " + std::to_string(N) + " comma-separated values (" + what +
-                                "), got " + std::to_string(v.size()));
-  return Eigen::Map<const Eigen::Matrix<double, N, 1>>(v.data());
+  return finiteVectorOption(v, N, option, what);
 }
 
 std::vector<double> asVector(const Eigen::VectorXd& x) { return std::vector<double>(x.data(), x.data() + x.size()); }
@@ -79,8 +77,11 @@ int modelProbe(const std::string& what, const ProbeOptions& o) {
       s.p = vectorOf<3>(o.p, "p", "x,y,z in m, world");
       if (!o.quat.empty()) {
         const Eigen::Vector4d q = vectorOf<4>(o.quat, "quat", "w,x,y,z");
-        if (q.norm() < 1e-12) throw std::invalid_argument("--quat must not be zero");
-        s.R = rotationFromQuaternion<double>(q);
+        // Scaled by its largest entry before the norm is taken: 1e200,1e200,0,0 is the 90 deg roll
+        // that 1,1,0,0 is (its squared norm would overflow to infinity, the rotation to identity).
+        const double largest = q.cwiseAbs().maxCoeff();
+        if (largest == 0.0) throw std::invalid_argument("--quat must not be zero");
+        s.R = rotationFromQuaternion<double>(q / largest);
       }
       s.v = vectorOf<3>(o.v, "v", "m/s, world");
       s.w = vectorOf<3>(o.w, "w", "rad/s, world");
@@ -102,7 +103,8 @@ int modelProbe(const std::string& what, const ProbeOptions& o) {
            {std::pair{"--kp", o.kp}, {"--kd", o.kd}, {"--ka", o.ka}, {"--noise-k", o.noise_k}, {"--step", o.step_s}})
         if (!(value > 0.0) || !std::isfinite(value))
           throw std::invalid_argument(std::string(name) + " must be a positive number");
-      if (!(o.ki >= 0.0) || !(o.noise_l >= 0.0)) throw std::invalid_argument("--ki and --noise-l must be >= 0");
+      if (!(o.ki >= 0.0) || !(o.noise_l >= 0.0) || !std::isfinite(o.ki) || !std::isfinite(o.noise_l))
+        throw std::invalid_argument("--ki and --noise-l must be finite numbers >= 0");
       ControllerGains g;
       g.Kp.setConstant(o.kp);
       g.Kd_bar.setConstant(o.kd);

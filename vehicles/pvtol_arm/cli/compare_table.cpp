@@ -16,11 +16,11 @@ void printSideBySide(const std::vector<nlohmann::json>& runs) {
     const std::string name = shortRunName(m.value("run", ""));
     const std::string point = m.value("output_point", "p_m");
     std::printf("%-28s %-4s %11.2f %11.3f %10.1f %10.3f %10.3f %10.3f %10.3f %9.2f %9.2f %9.2f\n", name.c_str(),
-                m["case"].get<std::string>().c_str(), metricOr0(m, "rms_error", point.c_str()) * 1000,
-                metricOr0(m, "rms_error", "theta12") * 180 / M_PI, metricOr0(m, "effort", "u_t"),
-                metricOr0(m, "effort", "u_r"), metricOr0(m, "effort", "tau"), metricOr0(m, "peak_rate", "link"),
-                metricOr0(m, "peak_rate", "motor"), metricOr0(m, "link_velocity_amplification"),
-                metricOr0(m, "saturation_s", "u_r"), metricOr0(m, "saturation_s", "tau"));
+                m["case"].get<std::string>().c_str(), metricOrNaN(m, "rms_error", point.c_str()) * 1000,
+                metricOrNaN(m, "rms_error", "theta12") * 180 / M_PI, metricOrNaN(m, "effort", "u_t"),
+                metricOrNaN(m, "effort", "u_r"), metricOrNaN(m, "effort", "tau"), metricOrNaN(m, "peak_rate", "link"),
+                metricOrNaN(m, "peak_rate", "motor"), metricOrNaN(m, "link_velocity_amplification"),
+                metricOrNaN(m, "saturation_s", "u_r"), metricOrNaN(m, "saturation_s", "tau"));
   }
   std::printf("(effort: int u^2 dt in N^2 s and N^2 m^2 s; peak rates in rad/s)\n");
 }

@@ -5,21 +5,10 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cosim/option_numbers.h"
 #include "models/pvtol_arm/model.h"
 
 namespace aerocosim::pvtol_arm {
-namespace {
-
-Eigen::VectorXd vectorOf(const std::vector<double>& v, std::size_t n, const std::string& option,
-                         const std::string& what) {
-  if (v.size() != n)
-    throw std::invalid_argument("--" + option + " needs " + std::to_string(n) + " comma-separated values (" + what +
-                                "), got " + std::to_string(v.size()));
-  return Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(n));
-}
-
-}  // namespace
-
 int modelProbe(const std::string& what, const ModelProbeOptions& o) {
   try {
     Case c;
@@ -28,22 +17,23 @@ int modelProbe(const std::string& what, const ModelProbeOptions& o) {
     Params p = nominalParams(c);
     if (!o.d1.empty()) {
       if (isCoinciding(c)) throw std::invalid_argument("--d1 is for the generic cases RG and EG (RC/EC have d1 = 0)");
-      p.d1 = vectorOf(o.d1, 2, "d1", "x,z in m");
+      p.d1 = finiteVectorOption(o.d1, 2, "d1", "x,z in m");
     }
     if (o.ke) {
       if (!isElastic(c)) throw std::invalid_argument("--ke is for the elastic cases EC and EG");
-      if (*o.ke <= 0) throw std::invalid_argument("--ke must be > 0");
+      if (finiteOption(*o.ke, "ke") <= 0) throw std::invalid_argument("--ke must be > 0");
       p.ke = *o.ke;
     }
     const std::size_t n = static_cast<std::size_t>(p.nq());
     const std::string coords = n == 4 ? "x_m,z_m,theta1,theta12" : "x_m,z_m,theta1,theta12,theta1m";
     if (o.q.empty()) throw std::invalid_argument("--q is required (" + coords + ")");
-    const Eigen::VectorXd q = vectorOf(o.q, n, "q", coords);
-    const Eigen::VectorXd qd = o.qd.empty() ? Eigen::VectorXd::Zero(n) : vectorOf(o.qd, n, "qd", coords + " rates");
+    const Eigen::VectorXd q = finiteVectorOption(o.q, n, "q", coords);
+    const Eigen::VectorXd qd =
+        o.qd.empty() ? Eigen::VectorXd::Zero(n) : finiteVectorOption(o.qd, n, "qd", coords + " rates");
     nlohmann::json j;
     if (what == "accel") {
       if (o.u.empty()) throw std::invalid_argument("--u is required (u_t,u_r,tau)");
-      const Eigen::Vector3d u = vectorOf(o.u, 3, "u", "u_t,u_r,tau");
+      const Eigen::Vector3d u = finiteVectorOption(o.u, 3, "u", "u_t,u_r,tau");
       const Eigen::VectorXd qdd = accelerations(p, q, qd, u);
       j["qdd"] = std::vector<double>(qdd.data(), qdd.data() + qdd.size());
     } else {

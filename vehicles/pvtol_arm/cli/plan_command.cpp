@@ -30,6 +30,27 @@ int planThrowCommand(const PlanThrowOptions& o) {
     std::cerr << "aerocosim plan throw: --object-mass " << o.object_mass_kg << " must be >= 0 kg" << std::endl;
     return 2;
   }
+  // A problem's size grows with end / segment (variables) and end / grid (constraints): refused
+  // beyond what a plan of this vehicle needs, before anything is allocated.
+  constexpr double kMaxEndS = 60.0, kMaxSegments = 1000.0, kMaxGridPoints = 20000.0;
+  const std::pair<bool, std::string> limits[] = {
+      {o.end_s > kMaxEndS,
+       "--end " + shortestNumber(o.end_s) + " s is over the limit of " + shortestNumber(kMaxEndS) + " s"},
+      {o.end_s / o.segment_s > kMaxSegments, "--segment " + shortestNumber(o.segment_s) + " s makes " +
+                                                 shortestNumber(std::ceil(o.end_s / o.segment_s)) +
+                                                 " spline segments, over the limit of " + shortestNumber(kMaxSegments)},
+      {o.end_s / o.grid_s > kMaxGridPoints,
+       "--grid " + shortestNumber(o.grid_s) + " s makes " + shortestNumber(std::ceil(o.end_s / o.grid_s)) +
+           " constraint points, over the limit of " + shortestNumber(kMaxGridPoints)},
+      // The co-simulation releases on a plant tick (1 ms at the 1 kHz of every shipped scenario).
+      {std::fabs(o.release_s * 1000.0 - std::round(o.release_s * 1000.0)) > 1e-6,
+       "--tL " + shortestNumber(o.release_s) + " s is not on a 1 ms plant tick; `run` would refuse the plan"},
+  };
+  for (const auto& [over, why] : limits)
+    if (over) {
+      std::cerr << "aerocosim plan throw: " << why << " (nothing was solved)" << std::endl;
+      return 2;
+    }
   if (!(o.end_s > o.release_s + 0.2)) {
     std::cerr << "aerocosim plan throw: --end " << o.end_s << " s leaves no time after the release at --tL "
               << o.release_s << " s to come to rest; give --end at least --tL + 0.2 s (default 2)" << std::endl;

@@ -1,0 +1,66 @@
+#pragma once
+/// @file
+/// An LCM log file read by its format, trusting no length it holds.
+///
+/// An event on disk is a 28-byte big-endian header, the channel name and the message bytes:
+/// uint32 sync word 0xEDA1DA01, int64 event number, int64 time stamp [us], int32 channel length,
+/// int32 data length, channel (no terminator), data. liblcm's own reader allocates whatever data
+/// length it reads and, when that fails, reads into a null pointer (a corrupt length of
+/// 0x7fffffff kills the reader). This one maps the file and checks every length against the
+/// bytes that are left before it hands an event on.
+
+#include <cstdint>
+#include <string>
+
+namespace aerocosim {
+
+class LcmLogReader {
+ public:
+  /// One event; `data` points into the mapped file and stays valid while the reader lives.
+  struct Event {
+    int64_t eventnum = 0;
+    int64_t timestamp = 0;  ///< [us] as the logger stamped it
+    std::string channel;
+    const uint8_t* data = nullptr;
+    int32_t datalen = 0;
+    int64_t offset = 0;  ///< where the event starts in the file [bytes]
+  };
+  /// liblcm refuses longer channel names (LCM_MAX_CHANNEL_NAME_LENGTH): a longer one is damage.
+  static constexpr int32_t kMaxChannelLength = 63;
+  static constexpr std::size_t kEventHeaderBytes = 4 + 8 + 8 + 4 + 4;
+
+  /// Throws std::runtime_error naming the path if it cannot be opened or mapped.
+  explicit LcmLogReader(const std::string& path);
+  ~LcmLogReader();
+  LcmLogReader(const LcmLogReader&) = delete;
+  LcmLogReader& operator=(const LcmLogReader&) = delete;
+
+  /// The next event, nullptr at the end of the file. Bytes where no event starts (no sync word,
+  /// or a channel length over the limit) are skipped up to the next sync word; an event whose
+  /// lengths run past the end of the file is damage when another event follows (skipped) and
+  /// otherwise the end of a truncated file: both are counted.
+  const Event* next();
+  /// Back to the first event (the counts start again).
+  void rewind();
+
+  const std::string& path() const { return path_; }
+  int64_t fileBytes() const { return static_cast<int64_t>(size_); }
+  /// Bytes skipped so far because no event started there.
+  int64_t skippedBytes() const { return skipped_bytes_; }
+  /// True once the reader met an event cut short by the end of the file.
+  bool truncated() const { return truncated_; }
+
+ private:
+  bool syncAt(std::size_t at) const;
+  /// The first offset from `from` on where a sync word starts, the file size if none.
+  std::size_t nextSync(std::size_t from) const;
+
+  std::string path_;
+  const uint8_t* base_ = nullptr;
+  std::size_t size_ = 0, at_ = 0;
+  int64_t skipped_bytes_ = 0;
+  bool truncated_ = false;
+  Event event_;
+};
+
+}  // namespace aerocosim

@@ -1,0 +1,50 @@
+#pragma once
+/// @file
+/// Whether the references a controller published cover a run well enough to measure tracking
+/// against them. A controller that publishes none, or stops, leaves a tracking error that is
+/// no error at all: such a metric fails (named in "failed_metrics"), it is never a zero.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace aerocosim {
+
+/// References further apart than this many controller periods (or this far from the first or
+/// the last logged tick) leave the tracking unmeasured.
+constexpr int64_t kMaxReferenceGapPeriods = 10;
+
+/// "" when the references at `ticks` (the plant ticks they were compared at, sorted) reach from
+/// tick 0 to `last_tick` without a gap of more than kMaxReferenceGapPeriods controller periods;
+/// else why not.
+inline std::string referenceCoverageProblem(const std::vector<int64_t>& ticks, int64_t last_tick,
+                                            int64_t controller_period_ticks, const std::string& channel) {
+  if (ticks.empty()) return "no " + channel + " message in the log (the controller published no reference)";
+  const int64_t limit = kMaxReferenceGapPeriods * controller_period_ticks;
+  int64_t previous = 0, widest = 0, widest_from = 0;
+  for (const int64_t tick : ticks) {
+    if (tick - previous > widest) {
+      widest = tick - previous;
+      widest_from = previous;
+    }
+    previous = tick;
+  }
+  if (last_tick - previous > widest) {
+    widest = last_tick - previous;
+    widest_from = previous;
+  }
+  if (widest <= limit) return "";
+  return "no " + channel + " from tick " + std::to_string(widest_from) + " to " + std::to_string(widest_from + widest) +
+         " (" + std::to_string(widest) + " ticks; at most " + std::to_string(limit) + ", " +
+         std::to_string(kMaxReferenceGapPeriods) +
+         " controller periods, may pass without one): the references are stale";
+}
+
+/// Records a failed metric in a run's metrics: {"name", "why"} in "failed_metrics".
+inline void addFailedMetric(nlohmann::json& metrics, const std::string& name, const std::string& why) {
+  metrics["failed_metrics"].push_back({{"name", name}, {"why", why}});
+}
+
+}  // namespace aerocosim

@@ -49,6 +49,8 @@ class LcmLogReader {
   int64_t skippedBytes() const { return skipped_bytes_; }
   /// True once the reader met an event cut short by the end of the file.
   bool truncated() const { return truncated_; }
+  /// The bytes of that cut event (0 while the log is not known to be cut).
+  int64_t truncatedBytes() const { return truncated_ ? static_cast<int64_t>(size_ - at_) : 0; }
 
  private:
   bool syncAt(std::size_t at) const;

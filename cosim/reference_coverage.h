@@ -4,6 +4,7 @@
 /// against them. A controller that publishes none, or stops, leaves a tracking error that is
 /// no error at all: such a metric fails (named in "failed_metrics"), it is never a zero.
 
+#include <algorithm>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -12,17 +13,21 @@
 
 namespace aerocosim {
 
-/// References further apart than this many controller periods (or this far from the first or
-/// the last logged tick) leave the tracking unmeasured.
+/// References further apart than this many controller periods and this share of the run (or as
+/// far from the first or the last logged tick) leave the tracking unmeasured: a controller that
+/// stalls for a few dozen ticks of a real-time run has still been measured, one that stopped
+/// publishing has not.
 constexpr int64_t kMaxReferenceGapPeriods = 10;
+constexpr double kMaxReferenceGapShare = 0.05;
 
 /// "" when the references at `ticks` (the plant ticks they were compared at, sorted) reach from
-/// tick 0 to `last_tick` without a gap of more than kMaxReferenceGapPeriods controller periods;
-/// else why not.
+/// tick 0 to `last_tick` without a gap wider than both kMaxReferenceGapPeriods controller periods
+/// and kMaxReferenceGapShare of the run; else why not.
 inline std::string referenceCoverageProblem(const std::vector<int64_t>& ticks, int64_t last_tick,
                                             int64_t controller_period_ticks, const std::string& channel) {
   if (ticks.empty()) return "no " + channel + " message in the log (the controller published no reference)";
-  const int64_t limit = kMaxReferenceGapPeriods * controller_period_ticks;
+  const int64_t limit = std::max<int64_t>(kMaxReferenceGapPeriods * controller_period_ticks,
+                                          static_cast<int64_t>(kMaxReferenceGapShare * static_cast<double>(last_tick)));
   int64_t previous = 0, widest = 0, widest_from = 0;
   for (const int64_t tick : ticks) {
     if (tick - previous > widest) {
@@ -37,9 +42,8 @@ inline std::string referenceCoverageProblem(const std::vector<int64_t>& ticks, i
   }
   if (widest <= limit) return "";
   return "no " + channel + " from tick " + std::to_string(widest_from) + " to " + std::to_string(widest_from + widest) +
-         " (" + std::to_string(widest) + " ticks; at most " + std::to_string(limit) + ", " +
-         std::to_string(kMaxReferenceGapPeriods) +
-         " controller periods, may pass without one): the references are stale";
+         " (" + std::to_string(widest) + " ticks; at most " + std::to_string(limit) +
+         ", the larger of 10 controller periods and 5 % of the run, may pass without one): the references are stale";
 }
 
 /// Records a failed metric in a run's metrics: {"name", "why"} in "failed_metrics".

@@ -93,6 +93,7 @@ void RunLog::rewind() {
 const RunLog::Skipped& RunLog::skipped() const {
   skipped_.damaged_bytes = file_.skippedBytes();
   skipped_.truncated = file_.truncated();
+  skipped_.truncated_bytes = file_.truncatedBytes();
   return skipped_;
 }
 

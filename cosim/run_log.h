@@ -44,6 +44,7 @@ class RunLog {
     int64_t unreadable = 0;                     ///< events too short for an aerocosim header
     int64_t damaged_bytes = 0;                  ///< bytes where no event started (the file reader's)
     bool truncated = false;                     ///< the file ends inside an event
+    int64_t truncated_bytes = 0;                ///< the bytes of that last, cut event
     int64_t total() const;
   };
 

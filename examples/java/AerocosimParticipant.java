@@ -96,6 +96,11 @@ public final class AerocosimParticipant implements LCMSubscriber {
       h.participant = name;
       h.period_ticks = periodTicks;
       h.offset_ticks = 0;
+      // The experiment we were given, which the plant checks against its own (0: say nothing).
+      final String hash = System.getenv("AEROCOSIM_SCENARIO_HASH");
+      final String label = System.getenv("AEROCOSIM_SCENARIO_LABEL");
+      h.scenario_hash = hash == null ? 0 : Long.parseLong(hash);
+      h.scenario = label == null ? "" : label;
       LCMDataOutputStream out = new LCMDataOutputStream();
       h.encode(out);
       byte[] b = out.toByteArray();

@@ -128,7 +128,19 @@ def spans(path, blob, strict, quiet=False):
         data_start = body + channel_len
         end = data_start + data_len
         if end > size:
-            _truncated(path, offset, size, strict, quiet)
-            return
+            # Lengths past the end: a damaged length when another event follows (skipped up to
+            # it, as the C++ reader does), else a cut file.
+            found = blob.find(_SYNC_BYTES, offset + 1)
+            if found < 0:
+                _truncated(path, offset, size, strict, quiet)
+                return
+            what = "%s: the event at byte offset %d claims %d bytes, past the end of the file: damaged" % (
+                path, offset, channel_len + data_len)
+            if strict:
+                raise LogFormatError(what)
+            if not quiet:
+                warnings.warn(what, GarbageSkippedWarning, stacklevel=3)
+            offset = found
+            continue
         yield offset, eventnum, timestamp_us, body, data_start, end
         offset = end

@@ -46,5 +46,24 @@ for tool in analyze export diff; do
   [ "$code" -le 2 ] || fail "$tool of a corrupted log: exit $code (a crash?)"
   [ "$tool" = analyze ] || [ "$code" -ne 0 ] || fail "$tool of a corrupted log says all is well"
 done
+# Two runs in one log, and one run's log twice over: every reader takes one run, each message once.
+mkdir "$work/mixed" "$work/twice"
+cat "$work/mp/log.lcm" "$work/in/log.lcm" > "$work/mixed/log.lcm"
+cat "$work/in/log.lcm" "$work/in/log.lcm" > "$work/twice/log.lcm"
+run analyze-mixed 0 "$bin/aerocosim" analyze "$work/mixed"
+run info-mixed 0 "$bin/aerocosim" info "$work/mixed"
+run export-twice 0 "$bin/aerocosim" export "$work/twice" --out "$work/twice.csv"
+run diff-twice 0 "$bin/aerocosim" diff "$work/in" "$work/twice"
+# An event length of 0x7fffffff (the data length of the second event): skipped, never allocated.
+first=$((28 + $(head -c 24 "$work/in/log.lcm" | tail -c 4 | od -An -tu1 | awk '{print $4}') + \
+        $(head -c 28 "$work/in/log.lcm" | tail -c 4 | od -An -tu1 | awk '{print $1 * 16777216 + $2 * 65536 + $3 * 256 + $4}')))
+mkdir "$work/huge"
+cp "$work/in/log.lcm" "$work/huge/log.lcm"
+printf '\x7f\xff\xff\xff' | dd of="$work/huge/log.lcm" bs=1 seek=$((first + 24)) conv=notrunc status=none
+for tool in analyze info; do
+  "$bin/aerocosim" "$tool" "$work/huge" > "$work/huge-$tool.txt" 2>&1
+  code=$?
+  [ "$code" -le 2 ] || fail "$tool of a log with an event length of 0x7fffffff: exit $code (a crash?)"
+done
 if grep -l -E "Sanitizer|runtime error:" "$work"/*.txt; then fail "sanitizer report (see above)"; fi
-echo "sanitized: multi-process run, analysis, diff, and log readers on cut and corrupted logs: no reports"
+echo "sanitized: multi-process run, analysis, diff, and log readers on cut, corrupted, mixed and doubled logs: no reports"

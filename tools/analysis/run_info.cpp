@@ -162,7 +162,9 @@ nlohmann::json runInfo(const std::string& run_dir, std::optional<int64_t> run_id
   const RunLog::Skipped& skipped = log.skipped();
   if (skipped.damaged_bytes > 0)
     problems.push_back(std::to_string(skipped.damaged_bytes) + " bytes of the log are not whole events (damaged)");
-  if (skipped.truncated) problems.push_back("the log ends inside an event (a cut file)");
+  if (skipped.truncated)
+    problems.push_back(std::to_string(skipped.truncated_bytes) +
+                       " bytes at the end of the log are not whole events (the file was cut inside an event)");
   if (ticks_out_of_range > 0)
     problems.push_back(std::to_string(ticks_out_of_range) + " PLANT_STATE messages stamped with a tick outside 0.." +
                        std::to_string(meta.n_ticks) + " (damaged)");

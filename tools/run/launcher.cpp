@@ -300,6 +300,8 @@ void exportRunEnvironment(const Scenario& s, const std::string& scenario_file, c
       {"AEROCOSIM_CONTROLLER_HZ", shortestNumber(s.rates.controller_hz)},
       {"AEROCOSIM_DELAY_TICKS", std::to_string(s.controller_delay_ticks)},
       {"AEROCOSIM_N_TICKS", std::to_string(s.numTicks())},
+      {"AEROCOSIM_SCENARIO_HASH", std::to_string(scenarioHash(s))},
+      {"AEROCOSIM_SCENARIO_LABEL", scenarioLabel(s)},
   };
   for (const auto& [key, value] : env) ::setenv(key.c_str(), value.c_str(), 1);
 }

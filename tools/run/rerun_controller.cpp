@@ -147,9 +147,19 @@ RerunComparison rerunController(const std::string& run_dir, const std::vector<Ov
     controller.poll();
   };
   for (const auto& e : events) {
-    // RUN_META names the logged scenario; a rerun may change it on purpose (--set).
-    if (controller_channels.count(e.channel) || e.channel == channels::kRunMeta) continue;
-    bus.publish(e.channel, e.bytes.data(), static_cast<unsigned>(e.bytes.size()));
+    if (controller_channels.count(e.channel)) continue;
+    if (e.channel == channels::kRunMeta) {
+      // RUN_META names the logged scenario; a rerun may change it on purpose (--set): the
+      // controller is told the one it runs, so its check that the plant's is its own holds.
+      run_meta_t m = meta;
+      m.scenario_yaml = dumpScenario(scenario, false);
+      m.scenario_hash = scenarioHash(scenario);
+      std::string bytes(static_cast<std::size_t>(m.getEncodedSize()), '\0');
+      m.encode(bytes.data(), 0, static_cast<int>(bytes.size()));
+      bus.publish(e.channel, bytes.data(), static_cast<unsigned>(bytes.size()));
+    } else {
+      bus.publish(e.channel, e.bytes.data(), static_cast<unsigned>(e.bytes.size()));
+    }
     try {
       drain();
     } catch (const std::exception& ex) {

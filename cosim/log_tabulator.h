@@ -29,7 +29,9 @@ class LogTabulator {
   };
   /// A panel of the report: columns of this table drawn against time, in one unit.
   struct Panel {
-    std::string key;  ///< what it shows, for the report's sections: "outputs", "errors", "rates", "spring", ...
+    /// The report's section: "outputs", "errors" or "rates" (the tools' own sections), or the
+    /// heading of a section of the vehicle's own ("Spring deflection and energy").
+    std::string key;
     std::string title;
     std::string unit;
     std::vector<std::string> columns;  ///< names of columns (the vehicle's or the tools' own)

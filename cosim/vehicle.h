@@ -109,7 +109,9 @@ class ControllerCore {
 /// The vehicle part of `aerocosim analyze`: sees every logged message in log order and adds
 /// its metrics (tracking errors, ...) to the run's JSON summary. Among them, for tables over
 /// many runs (sweep): "headline", an array of {"name", "unit", "value"} in display order, and
-/// "tracking_error_m", the one number that tells a stable run from an unstable one.
+/// "tracking_error_m", the one number that tells a stable run from an unstable one; for reports
+/// that set runs side by side, "details" (optional, the same form): the vehicle's further figures.
+/// A metric that cannot be computed is null and named in "failed_metrics" (reference_coverage.h).
 class LogAnalyzer {
  public:
   virtual ~LogAnalyzer() = default;

@@ -438,13 +438,14 @@ void writeHtml(std::ostream& o, const std::string& title, const std::vector<Repo
   } else {
     o << "<p>No run's vehicle has a vibration mode to check (no elastic joint).</p>\n";
   }
-  // The figures, by section.
-  const std::vector<std::pair<std::string, std::string>> sections = {
-      {"outputs", "Flat outputs and references"},  {"errors", "Tracking errors"},
-      {"inputs", "Inputs, limits and saturation"}, {"rates", "Angular velocities (link vs motor)"},
-      {"spring", "Spring deflection and energy"},  {"energy", "Energy"},
-      {"tilt", "Propeller tilt and thrust"},       {"joints", "Joints"},
-      {"sketch", "Stroboscopic sketches"}};
+  // The figures, by section: the generic ones the tools name, and between them each vehicle's
+  // own (a panel key that is none of these is the section's heading), in order of appearance.
+  const std::vector<std::pair<std::string, std::string>> before = {{"outputs", "Flat outputs and references"},
+                                                                   {"errors", "Tracking errors"},
+                                                                   {"inputs", "Inputs, limits and saturation"},
+                                                                   {"rates", "Angular velocities"}};
+  const std::vector<std::pair<std::string, std::string>> after = {{"energy", "Energy"},
+                                                                  {"sketch", "Stroboscopic sketches"}};
   std::set<std::string> shown;
   auto section = [&](const std::string& key, const std::string& heading) {
     bool head = false;
@@ -457,9 +458,14 @@ void writeHtml(std::ostream& o, const std::string& title, const std::vector<Repo
     }
     shown.insert(key);
   };
-  for (const auto& [key, heading] : sections) section(key, heading);
+  for (const auto& [key, heading] : before) section(key, heading);
+  for (const auto& [key, heading] : after) shown.insert(key);
   for (const auto& f : figs)
     if (!shown.count(f.section) && f.section.rfind("sweep", 0) != 0) section(f.section, f.section);
+  for (const auto& [key, heading] : after) {
+    shown.erase(key);
+    section(key, heading);
+  }
   // Events.
   o << "<h2>Events</h2>\n";
   std::size_t events = 0;

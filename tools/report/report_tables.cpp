@@ -15,6 +15,25 @@ double numberAt(const nlohmann::json& j, const nlohmann::json::json_pointer& p) 
   return v.is_number() ? v.get<double>() : kNaN;
 }
 
+/// Whether a run's "headline" or "details" has an entry called `name`.
+bool hasNamed(const nlohmann::json& m, const std::string& name) {
+  for (const char* list : {"headline", "details"})
+    if (m.contains(list))
+      for (const auto& e : m[list])
+        if (e["name"] == name) return true;
+  return false;
+}
+
+/// The value of the entry called `name` in a run's "headline" or "details"; NaN if it has none
+/// or it failed (null).
+double namedNumber(const nlohmann::json& m, const std::string& name) {
+  for (const char* list : {"headline", "details"})
+    if (m.contains(list))
+      for (const auto& e : m[list])
+        if (e["name"] == name) return e["value"].is_number() ? e["value"].get<double>() : kNaN;
+  return kNaN;
+}
+
 /// The unit of a tracking figure by what it is of: angles in rad, the rest positions in m.
 std::string unitOfOutput(const std::string& output) { return output.rfind("theta", 0) == 0 ? "rad" : "m"; }
 
@@ -33,32 +52,32 @@ std::vector<MetricRow> sideBySide(const std::vector<nlohmann::json>& metrics,
   std::map<std::string, ptr> where;
   std::set<std::string> seen;
   auto add = [&](const std::string& name, const std::string& unit, const ptr& p) {
+    if (!p.empty()) where.emplace(name, p);  // also for a row the vehicle named: where else it is
     if (!seen.insert(name).second) return;
     rows.emplace_back(name, unit);
-    where.emplace(name, p);
   };
+  // The vehicle's rows: a run's "headline", then its "details" (each {"name", "unit", "value"}),
+  // found by name in every run (a run that lands its throw has one more headline entry).
+  std::set<std::string> by_name;
+  auto named = [&](const char* list) {
+    for (const auto& m : metrics)
+      if (m.contains(list))
+        for (const auto& e : m[list]) {
+          const std::string name = e["name"].get<std::string>();
+          if (!seen.count(name)) by_name.insert(name);
+          add(name, e["unit"].get<std::string>(), ptr());
+        }
+  };
+  named("headline");
   for (const auto& m : metrics) {
-    if (m.contains("headline"))
-      for (std::size_t i = 0; i < m["headline"].size(); ++i)
-        add(m["headline"][i]["name"].get<std::string>(), m["headline"][i]["unit"].get<std::string>(),
-            ptr("/headline/" + std::to_string(i) + "/value"));
     for (const char* kind : {"rms_error", "max_error"}) {
       if (!m.contains(kind)) continue;
       const std::string prefix = std::string(kind).substr(0, 3) + "_";
       for (const auto& [k, v] : m[kind].items())
-        if (!seen.count(prefix + k)) add(prefix + k, unitOfOutput(k), ptr(std::string("/") + kind + "/" + k));
-    }
-    if (m.contains("peak_rate"))
-      for (const auto& [k, v] : m["peak_rate"].items()) add("peak_rate_" + k, "rad/s", ptr("/peak_rate/" + k));
-    if (m.contains("link_velocity_amplification"))
-      add("link_velocity_amplification", "-", ptr("/link_velocity_amplification"));
-    if (m.contains("peak_spring_deflection")) add("peak_spring_deflection", "rad", ptr("/peak_spring_deflection"));
-    if (m.contains("peak_elastic_energy")) add("peak_elastic_energy", "J", ptr("/peak_elastic_energy"));
-    if (m.contains("throw")) {
-      add("throw_distance_m", "m", ptr("/throw_distance_m"));
-      add("planned_throw_distance_m", "m", ptr("/throw/planned_distance_past_ee_m"));
+        add(prefix + k, unitOfOutput(k), ptr(std::string("/") + kind + "/" + k));
     }
   }
+  named("details");
   for (const auto& m : metrics) {
     if (!m.contains("effort")) continue;
     for (const auto& [k, v] : m["effort"].items()) {
@@ -77,7 +96,11 @@ std::vector<MetricRow> sideBySide(const std::vector<nlohmann::json>& metrics,
   std::vector<MetricRow> out;
   for (const auto& [name, unit] : rows) {
     MetricRow r{name, unit, {}};
-    for (const auto& m : metrics) r.values.push_back(numberAt(m, where.at(name)));
+    for (const auto& m : metrics) {
+      const auto w = where.find(name);
+      const bool named = by_name.count(name) && hasNamed(m, name);
+      r.values.push_back(named ? namedNumber(m, name) : w != where.end() ? numberAt(m, w->second) : kNaN);
+    }
     out.push_back(r);
   }
   return out;

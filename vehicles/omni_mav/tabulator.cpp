@@ -183,9 +183,9 @@ std::vector<LogTabulator::Panel> Tabulator::panels() const {
        {"roll", "pitch", "yaw", "roll_ref", "pitch_ref", "yaw_ref"}},
       {"errors", "position error (set-point minus truth)", "m", {"e_x", "e_y", "e_z", "e_p"}},
       {"errors", "attitude error", "rad", {"e_att"}},
-      {"tilt", "propeller tilt from the vertical", "rad", {"tilt2", "tilt3", "tilt4", "tilt5"}},
-      {"tilt", "thrust ratio sum f / (m_tot g)", "-", {"thrust_ratio"}},
-      {"joints", "servo joint angles", "rad", {"q51", "q52"}},
+      {"Propeller tilt and thrust", "propeller tilt from the vertical", "rad", {"tilt2", "tilt3", "tilt4", "tilt5"}},
+      {"Propeller tilt and thrust", "thrust ratio sum f / (m_tot g)", "-", {"thrust_ratio"}},
+      {"Joints", "servo joint angles", "rad", {"q51", "q52"}},
   };
 }
 

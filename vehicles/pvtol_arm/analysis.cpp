@@ -122,6 +122,19 @@ void Analyzer::finish(nlohmann::json& j) {
   head("rms_theta12", "rad", j["rms_error"]["theta12"]);
   head("max_theta12", "rad", max_error[2]);
   if (landed_) head("throw_distance_m", "m", throw_m_);  // last: a run that lands has one more column
+  // For reports beside the headline (not sweep columns): what tells the rigid and elastic joints apart.
+  auto detail = [&](const std::string& name, const char* unit, const nlohmann::json& value) {
+    j["details"].push_back({{"name", name}, {"unit", unit}, {"value", value}});
+  };
+  for (const char* body : {"link", "motor", "pvtol"})
+    detail(std::string("peak_rate_") + body, "rad/s", j["peak_rate"][body]);
+  detail("link_velocity_amplification", "-", j["link_velocity_amplification"]);
+  detail("peak_spring_deflection", "rad", peak_deflection_);
+  detail("peak_elastic_energy", "J", peak_elastic_energy_);
+  if (throwing_) {
+    if (!landed_) detail("throw_distance_m", "m", nullptr);
+    detail("planned_throw_distance_m", "m", planned_throw_m_);
+  }
   std::sort(compared.begin(), compared.end());
   const std::string stale =
       referenceCoverageProblem(compared, last_tick_, controller_period_ticks_, vehicle_channels::kReference);

@@ -204,11 +204,14 @@ std::vector<LogTabulator::Panel> Tabulator::panels() const {
       {"outputs", "link angle and its reference", "rad", {"theta12", "theta12_ref"}},
       {"errors", "position errors (reference minus truth)", "m", {"e_x", "e_z", "e_p"}},
       {"errors", "link angle error", "rad", {"e_theta12"}},
-      {"rates", "PVTOL, link and motor angular velocities", "rad/s", {"theta1_dot", "theta12_dot", "theta1m_dot"}},
+      {"Angular velocities (link vs motor)",
+       "PVTOL, link and motor angular velocities",
+       "rad/s",
+       {"theta1_dot", "theta12_dot", "theta1m_dot"}},
   };
   if (isElastic(config_.plant_case)) {
-    p.push_back({"spring", "spring deflection theta12 - theta1m", "rad", {"spring_deflection"}});
-    p.push_back({"spring", "energy stored in the spring", "J", {"elastic_energy"}});
+    p.push_back({"Spring deflection and energy", "spring deflection theta12 - theta1m", "rad", {"spring_deflection"}});
+    p.push_back({"Spring deflection and energy", "energy stored in the spring", "J", {"elastic_energy"}});
   }
   return p;
 }

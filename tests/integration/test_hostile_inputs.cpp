@@ -316,6 +316,73 @@ TEST(Hostile, AControllerThatNeverStartsIsTheOneNamed) {
   EXPECT_EQ(reason.find("logger process"), std::string::npos) << reason;
 }
 
+TEST(Hostile, SizesThatWouldExhaustMemoryAreRefusedBeforeAnythingIsAllocated) {
+  const std::string dir = freshDir("sizes");
+  writeText(dir + "/seeds.yaml", "scenario: rc_tracking\nseeds: 1000000000\n");
+  std::string grid = "scenario: rc_tracking\ngrid:\n";
+  for (int axis = 0; axis < 10; ++axis)
+    grid += "  vehicle.params.d1[" + std::to_string(axis % 2) + "]: [0,1,2,3,4,5,6,7,8,9]\n";
+  writeText(dir + "/grid.yaml", grid);
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {aerocosim() + " sweep " + dir + "/seeds.yaml --out " + dir + "/s1", "over the limit of 100000"},
+      {aerocosim() +
+           " sweep rc_tracking --vary duration_s=1,2,3,4,5,6,7,8,9,10 "
+           "--vary rates.controller_hz=100,125,200,250,500,1000,50,40,20,10 "
+           "--vary controller_delay_ticks=0,1,2,3,4,5,6,7,8,9 --vary integrator.rtol=1e-3,1e-4,1e-5,1e-6,1e-7,"
+           "1e-8,1e-9,1e-10,1e-11,1e-12 --seeds 20 --out " +
+           dir + "/s2",
+       "over the limit of 100000"},
+      {aerocosim() + " sweep " + dir + "/grid.yaml --out " + dir + "/s3", "over the limit of 100000"},
+      {aerocosim() + " plan throw --case RC --grid 1e-9 --out " + dir + "/p1", "constraint points, over the limit"},
+      {aerocosim() + " plan throw --case RC --segment 1e-6 --out " + dir + "/p2", "spline segments, over the limit"},
+      {aerocosim() + " plan throw --case RC --end 100000 --out " + dir + "/p3", "over the limit of 60 s"},
+      {aerocosim() + " plan throw --case RC --tL 1.0005 --out " + dir + "/p4", "not on a 1 ms plant tick"},
+  };
+  for (const auto& [cmd, says] : cases) {
+    const CommandResult r = runCommand("ulimit -v 4000000; " + cmd);  // 4 GB: a refusal needs none of it
+    EXPECT_EQ(r.exit_code, 2) << cmd << "\n" << r.output;
+    EXPECT_NE(r.output.find(says), std::string::npos) << cmd << "\n" << r.output;
+  }
+  for (const char* out : {"s1", "s2", "s3", "p1", "p2", "p3", "p4"}) EXPECT_FALSE(fs::exists(dir + "/" + out)) << out;
+}
+
+TEST(Hostile, SmallerMistakesAreRefusedNamingTheInput) {
+  const std::string dir = freshDir("smaller");
+  ASSERT_EQ(runCommand("mkfifo " + dir + "/fifo.yaml").exit_code, 0);
+  writeText(dir + "/broken-sweep.yaml", "scenario: rc_tracking\ngrid: {duration_s: [1, 2\n");
+  const std::string run = aerocosim() + " run rc_tracking --inprocess --no-progress ";
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {aerocosim() + " run " + dir + "/fifo.yaml --inprocess --out " + dir + "/r1", "not a regular file"},
+      {aerocosim() + " run /dev/zero --inprocess --out " + dir + "/r2", "not a regular file"},
+      {aerocosim() + " sweep " + dir + "/broken-sweep.yaml --out " + dir + "/r3", "not valid YAML"},
+      {run + "--set 'name=\"a\\0b\"' --out " + dir + "/r4", "control character 0x00"},
+      {run + "--seed 9223372036854775808 --out " + dir + "/r5", "2^63 or more"},
+      {run + "--realtime --speed 1e-300 --out " + dir + "/r6", "give 0.001 to 1000"},
+  };
+  for (const auto& [cmd, says] : cases) {
+    const CommandResult r = runCommand(cmd);
+    EXPECT_EQ(r.exit_code, 2) << cmd << "\n" << r.output;
+    EXPECT_NE(r.output.find(says), std::string::npos) << cmd << "\n" << r.output;
+  }
+  for (const char* out : {"r1", "r2", "r3", "r4", "r5", "r6"}) EXPECT_FALSE(fs::exists(dir + "/" + out)) << out;
+  // export --out - is standard output, as for most tools (no file named "-").
+  const std::string one = shortInProcessRun(dir, "rc_tracking", "0.05");
+  const CommandResult e = runCommand("cd " + dir + " && " + aerocosim() + " export " + one + " --out - | head -1");
+  EXPECT_EQ(e.output.rfind("t[s],tick[-]", 0), 0u) << e.output;
+  EXPECT_FALSE(fs::exists(dir + "/-"));
+}
+
+TEST(Hostile, ASweepOfARelativePlanPathRunsWhatItChecked) {
+  // Relative to the scenario's folder, as with `run --set`, from whatever directory it is typed in.
+  const std::string dir = freshDir("sweep-relative");
+  const CommandResult r = runCommand("cd /tmp && " + aerocosim() +
+                                     " sweep rc_throw --vary vehicle.throw.plan=plans/rc_throw.json "
+                                     "--set duration_s=1.05 --no-progress --out " +
+                                     dir + "/sweep");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("stable"), std::string::npos) << r.output;
+}
+
 TEST(Hostile, ANamespaceLeftByAKilledLauncherIsRemovedByTheNext) {
   if (!isRoot() || runCommand("ip netns list").exit_code != 0) GTEST_SKIP() << "needs root and ip netns";
   const pid_t gone = fork();

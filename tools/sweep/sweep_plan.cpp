@@ -118,9 +118,15 @@ SweepPlan planSweep(const SweepSpec& spec, const std::string& out_dir) {
         sets.push_back(Override{"seed", std::to_string(*p.seed)});
       }
       if (spec.multiprocess) p.lcm_url = pointLcmUrl(url_base, i);
-      texts.push_back(applyOverrides(base_text, sets));
-      parseScenario(texts.back(), spec.scenario_path + ", sweep point " + std::to_string(i) + " (" +
-                                      (sets.empty() ? std::string("no override") : describe(sets)) + ")");
+      // Checked as the scenario file itself would be (a relative path in a --vary value, e.g. a
+      // throw plan, is relative to its folder, as with `run --set`), and written resolved: the
+      // point's run reads what was checked, wherever its directory is.
+      try {
+        texts.push_back(dumpScenario(parseScenario(applyOverrides(base_text, sets), plan.spec.scenario_path), false));
+      } catch (const ScenarioError& e) {
+        throw ScenarioError(std::string(e.what()) + " (sweep point " + std::to_string(i) + ": " +
+                            (sets.empty() ? std::string("no override") : describe(sets)) + ")");
+      }
       plan.points.push_back(p);
     }
   for (std::size_t i = 0; i < plan.points.size(); ++i) {

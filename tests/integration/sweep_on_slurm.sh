@@ -83,17 +83,20 @@ echo "one-node Slurm up on $host (port $port)"
 
 sweep=(sweep rc_on_rg_tracking --set duration_s=1 --vary "vehicle.params.d1[0]=0,0.04" --seeds 2 --no-progress)
 "$bin/aerocosim" "${sweep[@]}" --jobs 2 --out "$work/local" > "$work/local.txt" || { cat "$work/local.txt"; exit 1; }
-"$bin/aerocosim" "${sweep[@]}" --slurm --wait --out "$work/slurm" > "$work/slurm.txt" ||
+# A sweep directory with a space in its path: the job script quotes every path.
+sweep_dir="$work/with space/slurm"
+mkdir -p "$work/with space"
+"$bin/aerocosim" "${sweep[@]}" --slurm --wait --out "$sweep_dir" > "$work/slurm.txt" ||
   { cat "$work/slurm.txt"; logs; exit 1; }
 cat "$work/slurm.txt"
-grep -q "^#SBATCH --array=0-3$" "$work/slurm/slurm/sweep.sbatch"
+grep -q "^#SBATCH --array=0-3$" "$sweep_dir/slurm/sweep.sbatch"
 for i in 0 1 2 3; do
-  [ -s "$work/slurm/slurm/task-$i.out" ] || { echo "task $i left no output: it did not run through Slurm"; exit 1; }
+  [ -s "$sweep_dir/slurm/task-$i.out" ] || { echo "task $i left no output: it did not run through Slurm"; exit 1; }
 done
 # The tables again from the results alone, as after a submission without --wait.
-rm "$work/slurm/sweep.csv" "$work/slurm/aggregate.csv"
-"$bin/aerocosim" sweep collect "$work/slurm" > /dev/null
-diff "$work/local/sweep.csv" "$work/slurm/sweep.csv"
-diff "$work/local/aggregate.csv" "$work/slurm/aggregate.csv"
-[ "$(grep -c ',stable,' "$work/slurm/sweep.csv")" -eq 4 ] || { cat "$work/slurm/sweep.csv"; exit 1; }
+rm "$sweep_dir/sweep.csv" "$sweep_dir/aggregate.csv"
+"$bin/aerocosim" sweep collect "$sweep_dir" > /dev/null
+diff "$work/local/sweep.csv" "$sweep_dir/sweep.csv"
+diff "$work/local/aggregate.csv" "$sweep_dir/aggregate.csv"
+[ "$(grep -c ',stable,' "$sweep_dir/sweep.csv")" -eq 4 ] || { cat "$sweep_dir/sweep.csv"; exit 1; }
 echo "Slurm sweep: 4 tasks, the same sweep.csv and aggregate.csv as the local sweep"

@@ -100,11 +100,12 @@ TEST(Report, RigidVersusElasticRendersInHeadlessChromiumWithEveryImage) {
 }
 
 TEST(Report, FlagsAnElasticModeAboveASensorsNyquistFrequency) {
-  // The joint encoders at 5 Hz (Nyquist 2.5 Hz) under EC's elastic mode near hover (about 4 Hz).
+  // The joint encoders at 5 Hz (Nyquist 2.5 Hz) under EC's elastic mode near hover (about 4 Hz):
+  // the aliased mode tips the vehicle over within the half second (a lost vehicle, expected here).
   const std::string dir = freshDir("report-aliasing");
   const CommandResult run = runCommand(aerocosim() +
                                        " run ec_tracking --inprocess --no-progress --set duration_s=0.5 "
-                                       "--set vehicle.sensor_rates.joint_hz=5 --out " +
+                                       "--set vehicle.sensor_rates.joint_hz=5 --expect-lost --out " +
                                        dir + "/ec");
   ASSERT_EQ(run.exit_code, 0) << run.output;
   const CommandResult r = runCommand(aerocosim() + " report " + dir + "/ec --out " + dir + "/report");

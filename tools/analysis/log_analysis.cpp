@@ -59,7 +59,7 @@ nlohmann::json selectionJson(const RunLog& log) {
             {"truncated", s.truncated}}}};
 }
 
-RunMetrics analyzeRun(const std::string& run_dir, std::optional<int64_t> run_id) {
+RunMetrics analyzeRun(const std::string& run_dir, std::optional<int64_t> run_id, const VerdictLimits& limits) {
   const std::string path = logPathOf(run_dir);
   const auto opened = openRunLog(run_dir, run_id);
   RunLog& log = *opened;
@@ -175,6 +175,7 @@ RunMetrics analyzeRun(const std::string& run_dir, std::optional<int64_t> run_id)
   if (!realtime.is_null()) j["realtime"] = realtime;
   j["messages_per_channel"] = messages_per_channel;
   j["log"] = selectionJson(log);
+  j["verdict_limits"] = toJson(limits);
   RunMetrics m;
   m.log_note = log.skippedSummary();
   vehicle->finish(j);
@@ -204,6 +205,7 @@ std::string humanSummary(const RunMetrics& m) {
     o << "  INCOMPLETE: the log ends at tick " << j["last_tick"].get<int64_t>() << " of "
       << j["expected_ticks"].get<int64_t>() << " (a stopped or failed run, or a truncated file)\n";
   o << m.vehicle_summary;
+  if (const std::string lost = verdictText(j); !lost.empty()) o << "  LOST: " << lost << "\n";
   if (j.contains("failed_metrics"))
     for (const auto& f : j["failed_metrics"])
       o << "  FAILED metric " << f["name"].get<std::string>() << ": " << f["why"].get<std::string>() << "\n";

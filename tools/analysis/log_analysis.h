@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cosim/run_log.h"
+#include "cosim/verdict.h"
 
 namespace aerocosim {
 
@@ -25,7 +26,9 @@ struct RunMetrics {
 /// Reads DIR/log.lcm for one run (`run_id`, by default the first the log holds; "log" in the
 /// result says which and what was skipped); throws std::runtime_error naming the file if it is
 /// missing or unreadable, AmbiguousLog if the run cannot be told apart.
-RunMetrics analyzeRun(const std::string& run_dir, std::optional<int64_t> run_id = std::nullopt);
+/// `limits`: when the vehicle counts as lost ("verdict", cosim/verdict.h).
+RunMetrics analyzeRun(const std::string& run_dir, std::optional<int64_t> run_id = std::nullopt,
+                      const VerdictLimits& limits = {});
 /// The metrics as JSON (summary.json, `analyze --json`).
 inline const nlohmann::json& toJson(const RunMetrics& m) { return m.json; }
 /// A few lines for a terminal.

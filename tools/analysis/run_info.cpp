@@ -12,6 +12,7 @@
 #include "cosim/bus.h"
 #include "cosim/channels.h"
 #include "cosim/run_log.h"
+#include "cosim/verdict.h"
 #include "tools/analysis/log_analysis.h"
 #include "tools/lcm_type_list.h"
 
@@ -182,6 +183,7 @@ nlohmann::json runInfo(const std::string& run_dir, std::optional<int64_t> run_id
       if (text("reason")) j["reason"] = s["reason"];
       if (text("scenario")) j["scenario"]["file"] = s["scenario"];
       if (text("mode")) j["mode"] = s["mode"];
+      if (s.contains("verdict") && s["verdict"].is_object()) j["verdict"] = s["verdict"];
       if (s.contains("provenance")) j["launcher_provenance"] = s["provenance"];
     } catch (const std::exception& e) {
       problems.push_back(summary_path + " is not readable JSON (" + std::string(e.what()) + ")");
@@ -190,7 +192,7 @@ nlohmann::json runInfo(const std::string& run_dir, std::optional<int64_t> run_id
     problems.push_back("no summary.json (the launcher did not finish, or only the log was copied)");
   }
   const bool damaged = log_ends_early || skipped.damaged_bytes > 0 || skipped.truncated || ticks_out_of_range > 0;
-  if (status != "failed" && status != "stopped") status = damaged ? "truncated" : "complete";
+  if (status != "failed" && status != "stopped" && status != "lost") status = damaged ? "truncated" : "complete";
   j["status"] = status;
   j["problems"] = problems;
 
@@ -217,6 +219,10 @@ std::string humanRunInfo(const nlohmann::json& j) {
   row("status:",
       j["status"].get<std::string>() + (j.contains("reason") ? " (" + j["reason"].get<std::string>() + ")" : ""));
   for (const auto& p : j["problems"]) row("", "! " + p.get<std::string>());
+  if (j.contains("verdict")) {
+    const std::string lost = verdictText(j);
+    row("verdict:", lost.empty() ? j["verdict"].value("status", "?") : "lost (" + lost + ")");
+  }
   row("vehicle:", j["vehicle"].get<std::string>());
   row(j["variant_key"].get<std::string>() + ":", j["case"].get<std::string>());
   row("scenario:", sc["name"].get<std::string>() +

@@ -692,7 +692,9 @@ int runCommand(const RunOptions& o) {
                                   o.controller_cmd, o.rt_priority, o.components);
     const double wall = std::chrono::duration<double>(WallClock::now() - t0).count();
     if (!hasLogger(o)) return writePartSummary(o, dir, url, wall);
-    const RunMetrics m = analyzeRun(dir);
+    VerdictLimits limits;
+    limits.position_error_m = o.lost_error_m;
+    const RunMetrics m = analyzeRun(dir, std::nullopt, limits);
     nlohmann::json j = toJson(m);
     j["status"] = "complete";
     j["mode"] = mode;
@@ -707,16 +709,20 @@ int runCommand(const RunOptions& o) {
     // A metric that could not be measured (a controller that published no reference) fails the
     // run: its numbers are not results.
     const std::string failed = failedMetricsText(j);
-    if (!failed.empty()) {
-      j["status"] = "failed";
-      j["reason"] = failed;
-      j["exit_code"] = 1;
+    // A lost vehicle (cosim/verdict.h) did not do the experiment: not complete, exit 3, unless
+    // the launch said that is what it is for (--expect-lost).
+    const std::string lost = o.expect_lost ? std::string() : verdictText(j);
+    if (!failed.empty() || !lost.empty()) {
+      j["status"] = failed.empty() ? "lost" : "failed";
+      j["reason"] = failed.empty() ? lost : failed;
+      j["exit_code"] = failed.empty() ? 3 : 1;
     }
+    if (o.expect_lost) j["expect_lost"] = true;
     writeFile(dir + "/summary.json", j.dump(2) + "\n");
     std::cout << humanSummary(m) << "  log, scenario and summary.json in " << dir << "\n";
-    if (!failed.empty()) {
-      std::cerr << "aerocosim run: " << failed << std::endl;
-      return 1;
+    if (j.contains("exit_code")) {
+      std::cerr << "aerocosim run: " << j["reason"].get<std::string>() << std::endl;
+      return j["exit_code"].get<int>();
     }
     return 0;
   } catch (const ScenarioError& e) {

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "cosim/verdict.h"
 #include "tools/run/scenario_overrides.h"
 
 namespace aerocosim {
@@ -33,9 +34,13 @@ struct RunOptions {
   /// here (empty: all); the rest run elsewhere on the same LCM URL, with the same run id.
   std::vector<std::string> components;
   int64_t run_id = 0;  ///< --run-id: the id every host of a split run uses (0: a fresh one)
+  /// --unstable-error: the position error past which the vehicle counts as lost [m].
+  double lost_error_m = VerdictLimits{}.position_error_m;
+  bool expect_lost = false;  ///< --expect-lost: a lost vehicle is the run's expected outcome (exit 0)
 };
 
-/// Returns the process exit code: 0 success, 1 a run failure, 2 bad input.
+/// Returns the process exit code: 0 success, 1 a run failure, 2 bad input, 3 the vehicle was
+/// lost (summary.json "verdict"; 0 with --expect-lost).
 int runCommand(const RunOptions& options);
 
 /// Directory holding this executable (the process executables live beside it).

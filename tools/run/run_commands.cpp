@@ -59,6 +59,11 @@ void registerRun(CLI::App& app, Commands& commands, int argc, char** argv) {
                   "locked (root; lower jitter on a loaded machine)")
       ->check(CLI::Range(1, 99))
       ->needs(realtime_opt);
+  cmd->add_option("--unstable-error", run.lost_error_m,
+                  "[m] the position error past which the vehicle counts as lost (exit 3; default 0.5, as sweep's)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_flag("--expect-lost", run.expect_lost,
+                "a lost vehicle is the expected outcome: exit 0 (the verdict is still in summary.json)");
   cmd->add_option("--controller-cmd", run.controller_cmd,
                   "shell command run in the controller's place (multi-process; told the bus and run by AEROCOSIM_* "
                   "variables; docs/messages.md), e.g. examples/java");

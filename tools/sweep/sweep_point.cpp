@@ -22,7 +22,13 @@ pid_t startPoint(const SweepPlan& plan, std::size_t i) {
   const PlannedPoint& p = plan.points[i];
   const std::string dir = plan.pointDir(i);
   std::vector<std::string> args = {
-      executableDir() + "/aerocosim", "run", dir + "/scenario-in.yaml", "--out", dir + "/run", "--no-progress"};
+      executableDir() + "/aerocosim",
+      "run",
+      dir + "/scenario-in.yaml",
+      "--out",
+      dir + "/run",
+      "--no-progress",
+      "--expect-lost"};  // a lost vehicle is a result of a sweep (an unstable point), not its failure
   if (!plan.spec.multiprocess) args.push_back("--inprocess");
   if (!p.lcm_url.empty()) args.insert(args.end(), {"--lcm-url", p.lcm_url});
   if (plan.spec.multiprocess && plan.spec.netns) args.push_back("--netns");

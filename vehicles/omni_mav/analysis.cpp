@@ -9,6 +9,7 @@
 
 #include "aerocosim/plant_state_t.hpp"
 
+#include "cosim/verdict.h"
 #include "models/omni_mav/equilibrium.h"
 #include "models/omni_mav/model.h"
 
@@ -43,7 +44,16 @@ void Analyzer::onPlantState(const plant_state_t& m) {
   const auto props = omni_mav::propellers(config_.params, st);
   for (int i = 0; i < 4; ++i) s.axes[i] = props[i].axis;
   s.thrust_ratio = m.extra[4];
-  PhaseResult& ph = phases_[config_.phaseAt(s.t)];
+  const std::size_t phase = config_.phaseAt(s.t);
+  PhaseResult& ph = phases_[phase];
+  const Phase& sp = config_.phases[phase];
+  const Eigen::Matrix3d R_sp = rotationXyzDeg(sp.rpy_deg);
+  if (!ph.seen) {
+    ph.p0 = s.p;
+    ph.R0 = s.R;
+  }
+  excess_.push_back({s.t, (sp.p - s.p).norm() - (sp.p - ph.p0).norm(),
+                     attitudeError(R_sp, s.R) - attitudeError(R_sp, ph.R0), static_cast<int>(phase)});
   ph.seen = true;
   ph.last = s;
   ph.window.push_back(s);
@@ -51,6 +61,18 @@ void Analyzer::onPlantState(const plant_state_t& m) {
 }
 
 void Analyzer::finish(nlohmann::json& j) {
+  // A set-point step makes a large error right after it by design: what is judged is how far
+  // the error goes past the step (Excess).
+  const VerdictLimits limits = verdictLimitsOf(j);
+  std::optional<LostVehicle> lost;
+  for (const Excess& e : excess_) {
+    const std::string in = " past the step of phase " + std::to_string(e.phase);
+    if (e.position_m > limits.position_error_m)
+      lost = LostVehicle{e.t, "position error" + in + " [m]", e.position_m, limits.position_error_m};
+    else if (e.attitude_rad > limits.attitude_rad)
+      lost = LostVehicle{e.t, "attitude error" + in + " [rad]", e.attitude_rad, limits.attitude_rad};
+    if (lost) break;
+  }
   nlohmann::json phases = nlohmann::json::array();
   nlohmann::json last;
   for (std::size_t i = 0; i < phases_.size(); ++i) {
@@ -87,6 +109,7 @@ void Analyzer::finish(nlohmann::json& j) {
     phases.push_back(r);
     last = r;
   }
+  writeVerdict(j, lost);
   j["phases"] = phases;
   if (!last.is_null()) {
     j["final_position_error_m"] = last["position_error_m"];

@@ -38,12 +38,22 @@ class Analyzer : public LogAnalyzer {
   };
   struct PhaseResult {
     bool seen = false;
+    Eigen::Vector3d p0;  ///< where the phase started
+    Eigen::Matrix3d R0;
     Sample last;
     std::deque<Sample> window;
+  };
+  /// How far past the phase's own step a sample is: the position error beyond the distance from
+  /// the phase's start to its set-point [m], the attitude error beyond that rotation [rad]. A
+  /// vehicle that converges stays at or below 0; one that diverges grows past the limits.
+  struct Excess {
+    double t, position_m, attitude_rad;
+    int phase;
   };
 
   const Config& config_;
   std::vector<PhaseResult> phases_;
+  std::vector<Excess> excess_;
 };
 
 }  // namespace aerocosim::omni_mav

@@ -7,6 +7,7 @@
 #include "aerocosim/reference_t.hpp"
 
 #include "cosim/reference_coverage.h"
+#include "cosim/verdict.h"
 #include "vehicles/planar_quadrotor/channels.h"
 #include "vehicles/planar_quadrotor/config.h"
 
@@ -14,11 +15,12 @@ namespace aerocosim::planar_quadrotor {
 
 Analyzer::Analyzer(const Scenario& s)
     : limits_(configOf(s).limits),
-      controller_period_ticks_(std::max<int64_t>(1, std::llround(s.rates.plant_hz / s.rates.controller_hz))) {}
+      controller_period_ticks_(std::max<int64_t>(1, std::llround(s.rates.plant_hz / s.rates.controller_hz))),
+      step_s_(s.stepSeconds()) {}
 
 void Analyzer::onPlantState(const plant_state_t& s) {
   if (s.nq != 3 || s.nv != 3 || s.nu != 2) return;  // not this vehicle's state
-  truth_[s.header.tick] = {s.q[0], s.q[1]};
+  truth_[s.header.tick] = {s.q[0], s.q[1], s.q[2]};
   last_tick_ = std::max(last_tick_, s.header.tick);
   const double ut = s.u_applied[0], ur = s.u_applied[1];
   peak_thrust_ = any_state_ ? std::max(peak_thrust_, ut) : ut;
@@ -37,10 +39,12 @@ void Analyzer::onMessage(const std::string& channel, const void* data, int size)
 }
 
 void Analyzer::finish(nlohmann::json& j) {
+  const VerdictLimits limits = verdictLimitsOf(j);
   std::array<double, 2> sq{}, max_error{};
   double sq_p = 0.0, max_p = 0.0;
   int64_t samples = 0;
-  std::vector<int64_t> compared;  // the ticks with both a reference and a state
+  std::optional<LostVehicle> lost;  // the earliest crossing of a limit
+  std::vector<int64_t> compared;    // the ticks with both a reference and a state
   for (const auto& [tick, yd] : reference_) {
     const auto it = truth_.find(tick);
     if (it == truth_.end()) continue;
@@ -54,8 +58,14 @@ void Analyzer::finish(nlohmann::json& j) {
     }
     sq_p += e2;
     max_p = std::max(max_p, std::sqrt(e2));
+    if (std::sqrt(e2) > limits.position_error_m)
+      lost = earlier(lost, LostVehicle{tick * step_s_, "position error [m]", std::sqrt(e2), limits.position_error_m});
     samples++;
   }
+  for (const auto& [tick, x] : truth_)
+    if (std::fabs(x[2]) > limits.attitude_rad)
+      lost = earlier(lost, LostVehicle{tick * step_s_, "attitude |theta| [rad]", std::fabs(x[2]), limits.attitude_rad});
+  writeVerdict(j, lost);
   auto rms = [&](double sum) { return samples > 0 ? std::sqrt(sum / samples) : 0.0; };
   j["rms_error"]["x"] = rms(sq[0]);
   j["rms_error"]["z"] = rms(sq[1]);

@@ -12,6 +12,7 @@
 
 #include "cosim/channels.h"
 #include "cosim/reference_coverage.h"
+#include "cosim/verdict.h"
 #include "models/pvtol_arm/model.h"
 #include "vehicles/pvtol_arm/channels.h"
 #include "vehicles/pvtol_arm/config.h"
@@ -35,6 +36,7 @@ Analyzer::Analyzer(const Scenario& s) : truth_(trueParameters(s)) {
   task_ = th.enabled ? "throw" : c.grasp.enabled ? "grasp" : arm_only ? "swing" : "tracking";
   if (throwing_) planned_throw_m_ = th.loaded->planned_distance_past_ee_m;
   controller_period_ticks_ = std::max<int64_t>(1, std::llround(s.rates.plant_hz / s.rates.controller_hz));
+  step_s_ = s.stepSeconds();
 }
 
 void Analyzer::onPlantState(const plant_state_t& s) {
@@ -65,9 +67,12 @@ void Analyzer::onMessage(const std::string& channel, const void* data, int size)
 }
 
 void Analyzer::finish(nlohmann::json& j) {
+  const VerdictLimits limits = verdictLimitsOf(j);
   std::array<double, 3> sq{}, max_error{};
   double sq_p = 0.0, max_p = 0.0;
   int64_t samples = 0;
+  int64_t lost_tick = INT64_MAX;  // the first tick the position error passed its limit
+  double lost_error = 0.0;
   std::vector<int64_t> compared;  // the ticks with both a reference and a state
   for (const auto& [tick, yd] : reference_) {
     const auto it = truth_q_.find(tick);
@@ -86,8 +91,25 @@ void Analyzer::finish(nlohmann::json& j) {
     }
     sq_p += e2_p;
     max_p = std::max(max_p, std::sqrt(e2_p));
+    if (std::sqrt(e2_p) > limits.position_error_m && tick < lost_tick) {
+      lost_tick = tick;
+      lost_error = std::sqrt(e2_p);
+    }
     samples++;
   }
+  std::optional<LostVehicle> lost;
+  if (lost_tick != INT64_MAX)
+    lost = LostVehicle{lost_tick * step_s_, "position error [m]", lost_error, limits.position_error_m};
+  int64_t tilt_tick = INT64_MAX;  // the first tick the body tilted past its limit (theta1)
+  double tilt = 0.0;
+  for (const auto& [tick, q] : truth_q_)
+    if (std::fabs(q[2]) > limits.attitude_rad && tick < tilt_tick) {
+      tilt_tick = tick;
+      tilt = std::fabs(q[2]);
+    }
+  if (tilt_tick != INT64_MAX)
+    lost = earlier(lost, LostVehicle{tilt_tick * step_s_, "PVTOL attitude |theta1| [rad]", tilt, limits.attitude_rad});
+  writeVerdict(j, lost);
   const char* const* names = center_of_mass_ ? kComOutputs : kJointOutputs;
   j["output_point"] = center_of_mass_ ? "p_c" : "p_m";
   for (int i = 0; i < 3; ++i) {

@@ -28,6 +28,7 @@ class Analyzer : public LogAnalyzer {
   std::unordered_map<int64_t, std::array<double, 3>> reference_;
   bool center_of_mass_ = false;
   int64_t controller_period_ticks_ = 1, last_tick_ = 0;
+  double step_s_ = 0.001;
   double peak_link_rate_ = 0, peak_motor_rate_ = 0, peak_pvtol_rate_ = 0;
   double peak_deflection_ = 0, peak_elastic_energy_ = 0;
   std::string task_;  ///< tracking, swing, grasp or throw (Table VI's columns)

@@ -60,3 +60,39 @@ TEST(Grasp, GraspOffTheTickGridIsRefused) {
 
 }  // namespace
 }  // namespace aerocosim::testing
+
+namespace aerocosim::testing {
+namespace {
+
+// The elastic arm grasping an object its controller does not know of loses the vehicle: that run
+// is not complete. `run` says when and by what (the PVTOL tilted past 90 deg), exits 3 and
+// writes status "lost"; info and analyze show it; with --expect-lost it is the run's result.
+TEST(Grasp, ALostVehicleIsNotACompleteRun) {
+  const std::string dir = freshDir("grasp-lost");
+  const std::string lose =
+      "run ec_grasp_soft --inprocess --no-progress --set vehicle.grasp.controller_knows_mass=false";
+  const CommandResult r = runCommand(aerocosim() + " " + lose + " --out " + dir + "/lost");
+  EXPECT_EQ(r.exit_code, 3) << r.output;
+  EXPECT_NE(r.output.find("the vehicle was lost at t = "), std::string::npos) << r.output;
+  const auto s = readJson(dir + "/lost/summary.json");
+  EXPECT_EQ(s["status"], "lost");
+  EXPECT_EQ(s["verdict"]["status"], "lost");
+  EXPECT_GT(s["verdict"]["time_s"].get<double>(), 2.67) << "after the grasp";
+  EXPECT_GT(s["verdict"]["value"].get<double>(), s["verdict"]["limit"].get<double>());
+  const CommandResult info = runCommand(aerocosim() + " info " + dir + "/lost");
+  EXPECT_EQ(info.exit_code, 1) << info.output;
+  EXPECT_NE(info.output.find("verdict:       lost"), std::string::npos) << info.output;
+  const CommandResult analyze = runCommand(aerocosim() + " analyze " + dir + "/lost");
+  EXPECT_NE(analyze.output.find("LOST: the vehicle was lost"), std::string::npos) << analyze.output;
+  // Expected: exit 0, the verdict kept.
+  const CommandResult expected = runCommand(aerocosim() + " " + lose + " --expect-lost --out " + dir + "/expected");
+  EXPECT_EQ(expected.exit_code, 0) << expected.output;
+  EXPECT_EQ(readJson(dir + "/expected/summary.json")["verdict"]["status"], "lost");
+  // The same grasp with the mass known keeps the vehicle.
+  const auto known = runAndSummarize(scenarioPath("ec_grasp_soft.yaml"), dir + "/known", "--inprocess");
+  EXPECT_EQ(known["verdict"]["status"], "tracked");
+  EXPECT_EQ(known["status"], "complete");
+}
+
+}  // namespace
+}  // namespace aerocosim::testing

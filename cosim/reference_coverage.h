@@ -51,4 +51,22 @@ inline void addFailedMetric(nlohmann::json& metrics, const std::string& name, co
   metrics["failed_metrics"].push_back({{"name", name}, {"why", why}});
 }
 
+/// A vehicle analyzer's last step: when its references do not cover the run (`compared`: the
+/// ticks a reference was compared at, in any order), its tracking figures are no figures: the
+/// "rms_error" and "max_error" entries, "tracking_error_m" and the headline entries
+/// `is_tracking` names become null, and the metric "tracking" fails, saying why.
+template <typename IsTracking>
+void failTrackingUnlessCovered(nlohmann::json& metrics, std::vector<int64_t> compared, int64_t last_tick,
+                               int64_t controller_period_ticks, const std::string& channel, IsTracking is_tracking) {
+  std::sort(compared.begin(), compared.end());
+  const std::string why = referenceCoverageProblem(compared, last_tick, controller_period_ticks, channel);
+  if (why.empty()) return;
+  for (const char* kind : {"rms_error", "max_error"})
+    for (auto& v : metrics[kind]) v = nullptr;
+  metrics["tracking_error_m"] = nullptr;
+  for (auto& h : metrics["headline"])
+    if (is_tracking(h["name"].template get<std::string>())) h["value"] = nullptr;
+  addFailedMetric(metrics, "tracking", why);
+}
+
 }  // namespace aerocosim

@@ -1,6 +1,8 @@
 // The log readers take one run: two runs concatenated or interleaved, a log written twice, two
 // launches that share a run id, a --run-id the log does not hold; and they trust no length in
 // the file (a corrupt event length of 0x7fffffff, a cut file, random bytes in between).
+#include <unistd.h>
+
 #include <cstdio>
 #include <fstream>
 #include <random>
@@ -79,7 +81,11 @@ std::string logBytes(const std::vector<Logged>& events) {
 class RunLogTest : public ::testing::Test {
  protected:
   std::string write(const std::string& bytes) {
-    const std::string path = ::testing::TempDir() + "/run_log_" + std::to_string(files_++) + ".lcm";
+    // Its own name: ctest runs the tests of this file in parallel processes, and a file one of
+    // them truncates while another has it mapped would end that one with SIGBUS.
+    const std::string path = ::testing::TempDir() + "/run_log_" +
+                             ::testing::UnitTest::GetInstance()->current_test_info()->name() + "_" +
+                             std::to_string(::getpid()) + "_" + std::to_string(files_++) + ".lcm";
     std::ofstream(path, std::ios::binary) << bytes;
     paths_.push_back(path);
     return path;

@@ -16,6 +16,17 @@
 #include "plant/plant_component.h"
 
 namespace aerocosim {
+
+/// Polls a plant that runs alone until it has finished, then takes what it sent last.
+inline void runToTheEnd(lcm::LCM& lcm, PlantComponent& dut) {
+  for (int i = 0; i < 10000 && !dut.finished(); ++i) {
+    handleTimeout(lcm, 0);
+    dut.poll();
+  }
+  while (handleTimeout(lcm, 0) > 0) {
+  }
+}
+
 namespace {
 
 TEST(PlantComponent, InvalidCommandsNeverReachTheIntegrator) {
@@ -41,12 +52,7 @@ TEST(PlantComponent, InvalidCommandsNeverReachTheIntegrator) {
   Inbox watch(lcm);
   watch.on<plant_state_t>(channels::kPlantState, [&](const plant_state_t& m) { states.push_back(m); });
   watch.on<event_t>("EVENT_PLANT", [&](const event_t& e) { events.push_back(e); });
-  for (int i = 0; i < 10000 && !dut.finished(); ++i) {
-    handleTimeout(lcm, 0);
-    dut.poll();
-  }
-  while (handleTimeout(lcm, 0) > 0) {
-  }
+  runToTheEnd(lcm, dut);
   ASSERT_TRUE(dut.finished());
   EXPECT_EQ(dut.rejectedCommands(), 3);
   ASSERT_EQ(events.size(), 1u) << "one fault event, the count is in HEALTH";
@@ -94,12 +100,7 @@ TEST(PlantComponent, BadCommandWithStopPolicyEndsTheRunAtTheNextTick) {
   command(0, {15.0, std::numeric_limits<double>::quiet_NaN(), 0.0});
   while (handleTimeout(lcm, 0) > 0) {
   }
-  for (int i = 0; i < 10000 && !dut.finished(); ++i) {
-    handleTimeout(lcm, 0);
-    dut.poll();
-  }
-  while (handleTimeout(lcm, 0) > 0) {
-  }
+  runToTheEnd(lcm, dut);
   ASSERT_TRUE(dut.finished());
   EXPECT_NE(dut.failure().find("not finite"), std::string::npos) << dut.failure();
   EXPECT_NE(dut.failure().find("plant.on_bad_command: stop"), std::string::npos) << dut.failure();
@@ -134,12 +135,7 @@ TEST(PlantComponent, CommandsStampedOutsideTheirWindowAreRefusedAndARunWithoutAV
   command(3);                          // more than one controller period (2 ticks) ahead
   while (handleTimeout(lcm, 0) > 0) {  // all heard at tick 0: alone, the plant runs to its end in one poll
   }
-  for (int i = 0; i < 10000 && !dut.finished(); ++i) {
-    handleTimeout(lcm, 0);
-    dut.poll();
-  }
-  while (handleTimeout(lcm, 0) > 0) {
-  }
+  runToTheEnd(lcm, dut);
   ASSERT_TRUE(dut.finished());
   EXPECT_EQ(dut.rejectedCommands(), 3);
   ASSERT_EQ(events.size(), 1u);

@@ -87,17 +87,8 @@ void Analyzer::finish(nlohmann::json& j) {
   head("max_p", "m", max_p);
   head("peak_theta", "rad", peak_theta_);
   head("peak_u_t", "N", peak_thrust_);
-  std::sort(compared.begin(), compared.end());
-  const std::string stale =
-      referenceCoverageProblem(compared, last_tick_, controller_period_ticks_, vehicle_channels::kReference);
-  if (!stale.empty()) {  // errors against references that are not there are no errors
-    for (const char* kind : {"rms_error", "max_error"})
-      for (auto& v : j[kind]) v = nullptr;
-    j["tracking_error_m"] = nullptr;
-    for (auto& h : j["headline"])
-      if (h["name"] == "rms_p" || h["name"] == "max_p") h["value"] = nullptr;
-    addFailedMetric(j, "tracking", stale);
-  }
+  failTrackingUnlessCovered(j, std::move(compared), last_tick_, controller_period_ticks_, vehicle_channels::kReference,
+                            [](const std::string& name) { return name == "rms_p" || name == "max_p"; });
 }
 
 std::string Analyzer::humanSummary(const nlohmann::json& j) const {

@@ -157,17 +157,8 @@ void Analyzer::finish(nlohmann::json& j) {
     if (!landed_) detail("throw_distance_m", "m", nullptr);
     detail("planned_throw_distance_m", "m", planned_throw_m_);
   }
-  std::sort(compared.begin(), compared.end());
-  const std::string stale =
-      referenceCoverageProblem(compared, last_tick_, controller_period_ticks_, vehicle_channels::kReference);
-  if (!stale.empty()) {  // errors against references that are not there are no errors
-    for (const char* kind : {"rms_error", "max_error"})
-      for (auto& v : j[kind]) v = nullptr;
-    j["tracking_error_m"] = nullptr;
-    for (auto& h : j["headline"])
-      if (h["name"] != "throw_distance_m") h["value"] = nullptr;
-    addFailedMetric(j, "tracking", stale);
-  }
+  failTrackingUnlessCovered(j, std::move(compared), last_tick_, controller_period_ticks_, vehicle_channels::kReference,
+                            [](const std::string& name) { return name != "throw_distance_m"; });
 }
 
 std::string Analyzer::humanSummary(const nlohmann::json& j) const {

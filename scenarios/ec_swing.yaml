@@ -5,7 +5,7 @@
 # for k_e = 8 Nm/rad. The spring stores and returns the energy, so the link outruns its motor.
 # Compare with scenarios/rc_swing.yaml: the same reference and motor-torque limit, rigid joint.
 # The largest swing each arm makes within the actuator limits of Table III:
-#   aerocosim sweep scenarios/ec_swing.yaml --vary "trajectory.sines[0].amplitude=0.01,0.02,0.03,0.04" --out runs/swing
+#   aerocosim sweep scenarios/ec_swing.yaml --vary "vehicle.trajectory.sines[0].amplitude=0.01,0.02,0.03,0.04" --out runs/swing
 # (a point is within the limits when its summary shows no saturation).
 name: ec_swing
 seed: 7

@@ -1,7 +1,9 @@
 # Aerial grasping (the PVTOL paper, Sec. VIII-C, Figs. 6-7), Case RC: a 0.5 kg object taken at t_g = 2.67 s.
 #
-# The composite trajectory and non-ideal conditions of the tracking runs (Table IV); at t_g the
-# arm is at its largest swing, moving fast in +x, and the end effector takes a resting object:
+# The composite trajectory and non-ideal conditions of the tracking runs (Table IV). At t_g the
+# arm's reference swings through theta12 = 0 at its fastest (-0.75 rad/s) while the joint moves
+# at 0.91 m/s in +x (the paper says the arm is at its maximum orientation at t_g: here it is
+# not), and the end effector takes a resting object:
 # the plant switches to the link carrying it and applies the impact force for 10 ms (events
 # grasp, impact_end). The controller knows the mass from t_g on; the unknown-mass run is
 #   aerocosim run rc_grasp --set vehicle.grasp.controller_knows_mass=false

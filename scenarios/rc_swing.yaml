@@ -4,9 +4,11 @@
 # 0.03 rad at 3.0 Hz, below the joint's natural frequency sqrt(k_e (1/J_link + 1/J_m)) / 2 pi = 3.6 Hz
 # for k_e = 8 Nm/rad. The spring stores and returns the energy, so the link outruns its motor.
 # This is the rigid-joint run of the same swing (compare with scenarios/ec_swing.yaml): the
-# motor must accelerate its own large inertia with the link, and its torque saturates.
+# motor must accelerate its own large inertia with the link. What saturates is the PVTOL's
+# torque u_r, which holds the body against the arm's reaction (1.93 s of the run at seed 7);
+# the motor torque tau stays within its limit.
 # The largest swing each arm makes within the actuator limits of Table III:
-#   aerocosim sweep scenarios/rc_swing.yaml --vary "trajectory.sines[0].amplitude=0.01,0.02,0.03,0.04" --out runs/swing
+#   aerocosim sweep scenarios/rc_swing.yaml --vary "vehicle.trajectory.sines[0].amplitude=0.01,0.02,0.03,0.04" --out runs/swing
 # (a point is within the limits when its summary shows no saturation).
 name: rc_swing
 seed: 7

@@ -2,6 +2,8 @@
 // a reproducible plan; the rc_throw / ec_throw scenarios fly their committed plans under Table IV
 // conditions, release at t_L on the tick, land near the planned distance, and the elastic arm
 // throws farther than the rigid one, in plan and in simulation.
+#include <map>
+
 #include <gtest/gtest.h>
 #include <lcm/lcm-cpp.hpp>
 
@@ -105,29 +107,62 @@ TEST(Throw, ARunDirectoryCarriesItsPlan) {
   EXPECT_GT(m["throw_distance_m"].get<double>(), 1.0);
 }
 
-// Table VI from the tools: the tracking, swing, grasp and throw runs of both designs give the
-// paper's four verdicts, each with the figure behind it; a missing design is said, not guessed.
-TEST(Throw, CompareTableViGivesThePapersVerdictsFromTheRuns) {
+// Table VI from the tools, on the paper's criteria: tracking and grasping by error and by effort,
+// the swing by the link rate reached with no input saturated (a sweep of the swing's amplitude),
+// the throw by its distance. Each row's verdict is the comparison of its two figures, so every row
+// can come out either way; a missing design is said, not guessed.
+TEST(Throw, CompareTableViJudgesEachCriterionFromTheRuns) {
   const std::string dir = freshDir("table-vi");
   std::string runs;
-  for (const char* s :
-       {"rc_tracking", "ec_tracking", "rc_swing", "ec_swing", "rc_grasp", "ec_grasp_soft", "rc_throw", "ec_throw"}) {
-    runAndSummarize(scenarioPath(std::string(s) + ".yaml"), dir + "/" + s, "--inprocess");
-    runs += " " + dir + "/" + s;
-  }
+  auto run = [&](const std::string& scenario, const std::string& name, const std::string& options) {
+    runAndSummarize(scenarioPath(scenario + ".yaml"), dir + "/" + name, "--inprocess " + options);
+    runs += " " + dir + "/" + name;
+  };
+  for (const char* s : {"rc_tracking", "ec_tracking", "rc_grasp", "ec_grasp_soft", "rc_throw", "ec_throw"})
+    run(s, s, "");
+  for (const char* amplitude : {"0.01", "0.03"})
+    for (const char* s : {"rc_swing", "ec_swing"})
+      run(s, std::string(s) + "-" + amplitude, std::string("--set vehicle.trajectory.sines[0].amplitude=") + amplitude);
   const CommandResult r = runCommand(aerocosim() + " compare --table table-vi --json" + runs);
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const auto table = nlohmann::json::parse(r.output.substr(r.output.find('[')));
-  ASSERT_EQ(table.size(), 4u);
+  ASSERT_EQ(table.size(), 8u);
+  std::map<std::string, int> rows_per_task;
   for (const auto& row : table) {
+    ++rows_per_task[row["task"].get<std::string>()];
     ASSERT_TRUE(row["rigid"]["value"].is_number()) << row.dump();
     ASSERT_TRUE(row["elastic"]["value"].is_number()) << row.dump();
-    EXPECT_TRUE(row["agrees_with_paper"].get<bool>()) << row.dump();
+    const double rigid = row["rigid"]["value"], elastic = row["elastic"]["value"];
+    const bool elastic_better = row["higher_is_better"].get<bool>() ? elastic > rigid : elastic < rigid;
+    EXPECT_EQ(row["measured"], elastic_better ? "elastic" : "rigid") << row.dump();
+    EXPECT_EQ(row["agrees_with_paper"].get<bool>(), row["measured"] == row["paper"]) << row.dump();
   }
+  EXPECT_EQ(rows_per_task, (std::map<std::string, int>{{"tracking", 3}, {"grasp", 3}, {"swing", 1}, {"throw", 1}}));
+  // The swing: the rigid arm saturates u_r at 0.03 rad, so its figure is the 0.01 rad swing's; the
+  // elastic arm swings 0.03 rad within the limits and reaches a faster link.
+  const auto& swing = table[6];
+  EXPECT_EQ(swing["rigid"]["runs"], 2);
+  EXPECT_EQ(swing["rigid"]["runs_within_limits"], 1) << swing.dump();
+  EXPECT_NE(swing["rigid"]["run"].get<std::string>().find("rc_swing-0.01"), std::string::npos) << swing.dump();
+  EXPECT_NE(swing["elastic"]["run"].get<std::string>().find("ec_swing-0.03"), std::string::npos) << swing.dump();
+  EXPECT_EQ(swing["measured"], "elastic");
+  const auto rigid_0_03 = analyzeJson(dir + "/rc_swing-0.03");
+  EXPECT_GT(rigid_0_03["saturation_s"]["u_r"].get<double>(), 0.0);
+  EXPECT_GT(rigid_0_03["peak_rate"]["link"].get<double>(), swing["rigid"]["value"].get<double>())
+      << "the saturated swing is faster, and must not count";
+
   const CommandResult text =
       runCommand(aerocosim() + " compare --table table-vi " + dir + "/rc_tracking " + dir + "/rc_throw");
   EXPECT_EQ(text.exit_code, 0) << text.output;
   EXPECT_NE(text.output.find("needs an elastic tracking run"), std::string::npos) << text.output;
+  // Only saturated swings: the design has runs but no figure, and the other one wins the row.
+  const CommandResult saturated =
+      runCommand(aerocosim() + " compare --table table-vi --json " + dir + "/rc_swing-0.03 " + dir + "/ec_swing-0.01");
+  ASSERT_EQ(saturated.exit_code, 0) << saturated.output;
+  const auto t2 = nlohmann::json::parse(saturated.output.substr(saturated.output.find('[')));
+  EXPECT_TRUE(t2[6]["rigid"]["value"].is_null()) << t2[6].dump();
+  EXPECT_EQ(t2[6]["measured"], "elastic");
+  EXPECT_NE(t2[6]["note"].get<std::string>().find("no run within the actuator limits"), std::string::npos);
 }
 
 }  // namespace

@@ -74,6 +74,7 @@ void visitFields(V& v, ControllerConfig& c) {
   v.field("ka", c.ka, Check::positive());
   v.field("ki", c.ki, Check::nonNegative());
   v.field("integral", c.integral);
+  v.field("disturbance_observer", c.disturbance_observer);
   v.field("guard_f5_min_n", c.guard_f5_min_n, Check::nonNegative());
   v.field("guard_rcond_min", c.guard_rcond_min, Check::range(0.0, 1.0));
 }

@@ -84,11 +84,14 @@ struct SensorNoise {
 
 /// Gains of Sec. V (each the diagonal of a 6x6 matrix).
 struct ControllerConfig {
-  double kp = 0.1;                ///< K_p of the kinematic controller (92)
-  double kd = 5.5576;             ///< Kbar_d of (20)
-  double ka = 14.9433;            ///< Kbar_a of (20)
-  double ki = 60.0;               ///< K_I of (108)
-  bool integral = true;           ///< use (108)
+  double kp = 0.1;       ///< K_p of the kinematic controller (92)
+  double kd = 5.5576;    ///< Kbar_d of (20)
+  double ka = 14.9433;   ///< Kbar_a of (20)
+  double ki = 60.0;      ///< K_I of (108)
+  bool integral = true;  ///< use (108)
+  /// Estimate the model mismatch of zeta_2 and of the joints' accelerations and add it to the law
+  /// (docs/omni_controller.md). Not in the paper: false runs its controller as printed.
+  bool disturbance_observer = true;
   double guard_f5_min_n = 0.2;    ///< singularity guard: tilted propeller's thrust below this [N]
   double guard_rcond_min = 1e-5;  ///< ... or D2's reciprocal condition number below this
 };

@@ -20,7 +20,6 @@ namespace {
 /// -1.85 +- 2.16j with K_I = 15), so it does not fight (108), and slow enough to average the
 /// 30 Hz velocity noise differenced over 2 ms (1 s: PJD2's phase-1 attitude 2.5 deg; 3 s: 1.8 deg).
 constexpr double kBiasTau = 3.0;
-constexpr bool kObserver = true;
 
 ControllerGains gainsOf(const ControllerConfig& c) {
   ControllerGains g;
@@ -154,7 +153,7 @@ void Controller::act(const tick_t& tick, ControllerContext& ctx) {
         (DflController::spatialTwist(Plant::stateOf(x), o) - DflController::spatialTwist(Plant::stateOf(xp), o)) / dt;
     omni_mav::Vector6d joint_innovation;
     for (int i = 0; i < 6; ++i) joint_innovation[i] = (x[19 + i] - xp[19 + i]) / dt;
-    if (kObserver && innovation.allFinite() && joint_innovation.allFinite()) {
+    if (config_.controller.disturbance_observer && innovation.allFinite() && joint_innovation.allFinite()) {
       vdot_bias_ += (dt / kBiasTau) * innovation;
       qtdd_bias_ += (dt / kBiasTau) * joint_innovation;
     }
@@ -175,9 +174,7 @@ void Controller::act(const tick_t& tick, ControllerContext& ctx) {
     last_prediction_.from = -1;  // not on the way
     predict(x, sample_tick, apply_tick, o);
   }
-  const DflController::Output out =
-      law_.compute(Plant::stateOf(x), z_, sp, integral_, kObserver ? vdot_bias_ : omni_mav::Vector6d::Zero(),
-                   kObserver ? qtdd_bias_ : omni_mav::Vector6d::Zero());
+  const DflController::Output out = law_.compute(Plant::stateOf(x), z_, sp, integral_, vdot_bias_, qtdd_bias_);
   if (out.guard_active != guard_active_)
     ctx.event(out.guard_active ? "singularity_guard" : "singularity_guard_off",
               out.guard_active ? "D2 near singular (tilted propeller's thrust or conditioning): damped command"

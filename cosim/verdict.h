@@ -6,6 +6,7 @@
 /// whose vehicle was lost did not complete its experiment, whatever its log says.
 
 #include <cmath>
+#include <cstdio>
 #include <optional>
 #include <string>
 

@@ -566,6 +566,12 @@ void writeFailureSummary(const std::string& dir, const std::string& reason, int 
   j["reason"] = plant_status.rfind("failed: ", 0) == 0 && reason.find(plant_status.substr(8)) == std::string::npos
                     ? reason + " (plant: " + plant_status + ")"
                     : reason;
+  // A state that runs away is mostly the end of a vehicle lost long before: say when that was.
+  const std::string lost = verdictText(j);
+  if (!lost.empty()) {
+    j["reason"] = j["reason"].get<std::string>() + "; " + lost;
+    std::cerr << "aerocosim run: " << lost << std::endl;
+  }
   j["exit_code"] = code;
   j["mode"] = mode;
   j["clock"] = clock;

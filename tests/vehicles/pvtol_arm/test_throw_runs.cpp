@@ -2,6 +2,7 @@
 // a reproducible plan; the rc_throw / ec_throw scenarios fly their committed plans under Table IV
 // conditions, release at t_L on the tick, land near the planned distance, and the elastic arm
 // throws farther than the rigid one, in plan and in simulation.
+#include <filesystem>
 #include <map>
 
 #include <gtest/gtest.h>
@@ -72,6 +73,23 @@ TEST(Throw, PlanThrowWritesTheSamePlanTwiceAndRefusesBadOptions) {
   EXPECT_EQ(plan["status"], "solve_succeeded");
   EXPECT_LT(plan["max_violation"].get<double>(), 1e-6);
   EXPECT_GT(plan["distance_past_ee_m"].get<double>(), 0.5);
+  // The paper's problem: it ends at t_L, so there is no trajectory to fly, only its table; a
+  // point object (mass 0) is allowed, and --end does not matter.
+  const CommandResult papers =
+      runCommand(aerocosim() + " plan throw --horizon release --object-mass 0 --end 1.1" + small + dir + "/papers");
+  ASSERT_EQ(papers.exit_code, 0) << papers.output;
+  EXPECT_NE(papers.output.find("ends at the release"), std::string::npos) << papers.output;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/papers/trajectory.json"));
+  const auto papers_plan = readJson(dir + "/papers/plan.json");
+  EXPECT_EQ(papers_plan["problem"]["horizon"], "release");
+  EXPECT_EQ(papers_plan["problem"]["object_mass_kg"], 0.0);
+  EXPECT_EQ(plan["problem"]["horizon"], "rest");
+  const std::string table = fileText(dir + "/papers/trajectory.csv");
+  EXPECT_EQ(table.substr(table.rfind('\n', table.size() - 2) + 1, 4), "1,0,") << "the last row is t_L, released";
+  const CommandResult bad_horizon =
+      runCommand(aerocosim() + " plan throw --case RC --horizon somewhere --out " + dir + "/h");
+  EXPECT_EQ(bad_horizon.exit_code, 2) << bad_horizon.output;
+  EXPECT_NE(bad_horizon.output.find("horizon"), std::string::npos) << bad_horizon.output;
   const CommandResult bad_case = runCommand(aerocosim() + " plan throw --case RG --out " + dir + "/c");
   EXPECT_EQ(bad_case.exit_code, 2) << bad_case.output;
   EXPECT_NE(bad_case.output.find("RC or EC"), std::string::npos) << bad_case.output;

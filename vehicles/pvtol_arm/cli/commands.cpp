@@ -41,7 +41,13 @@ std::vector<VehicleCommand> CommandHooks::addPlanners(CLI::App& plan) const {
   sub->add_option("--ke", o->ke, "[Nm/rad] EC's spring stiffness (Table III: 3..30)")->capture_default_str();
   sub->add_option("--tL", o->release_s, "[s] release time t_L")->capture_default_str();
   sub->add_option("--end", o->end_s, "[s] the plan comes to rest here, after the release")->capture_default_str();
-  sub->add_option("--object-mass", o->object_mass_kg, "[kg] the object carried until t_L")->capture_default_str();
+  sub->add_option("--horizon", o->horizon,
+                  "rest: the plan goes on to rest at --end (flyable); release: the paper's problem, [0, t_L] only, "
+                  "cost integrated to t_L, nothing constrained after it (no trajectory.json: it ends moving)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"rest", "release"}));
+  sub->add_option("--object-mass", o->object_mass_kg, "[kg] the object carried until t_L (0: the paper's point object)")
+      ->capture_default_str();
   sub->add_flag("--hold-altitude", o->hold_altitude, "keep z_m at z_m* = -1 m throughout");
   sub->add_option("--segment", o->segment_s, "[s] spline knot spacing")->capture_default_str();
   sub->add_option("--grid", o->grid_s, "[s] spacing of the points where bounds are enforced")->capture_default_str();

@@ -51,7 +51,13 @@ int planThrowCommand(const PlanThrowOptions& o) {
       std::cerr << "aerocosim plan throw: " << why << " (nothing was solved)" << std::endl;
       return 2;
     }
-  if (!(o.end_s > o.release_s + 0.2)) {
+  const bool to_release = o.horizon == "release";
+  if (!to_release && o.horizon != "rest") {
+    std::cerr << "aerocosim plan throw: --horizon " << o.horizon << " is not a horizon; use rest or release"
+              << std::endl;
+    return 2;
+  }
+  if (!to_release && !(o.end_s > o.release_s + 0.2)) {
     std::cerr << "aerocosim plan throw: --end " << o.end_s << " s leaves no time after the release at --tL "
               << o.release_s << " s to come to rest; give --end at least --tL + 0.2 s (default 2)" << std::endl;
     return 2;
@@ -59,7 +65,8 @@ int planThrowCommand(const PlanThrowOptions& o) {
   spec.params = nominalParams(spec.plant_case);
   if (spec.plant_case == Case::EC) spec.params.ke = o.ke;
   spec.release_s = o.release_s;
-  spec.end_s = o.end_s;
+  spec.horizon = to_release ? ThrowHorizon::ToRelease : ThrowHorizon::ToRest;
+  spec.end_s = to_release ? o.release_s : o.end_s;
   spec.object_mass_kg = o.object_mass_kg;
   spec.hold_altitude = o.hold_altitude;
   spec.segment_s = o.segment_s;
@@ -68,8 +75,8 @@ int planThrowCommand(const PlanThrowOptions& o) {
   try {
     ThrowProblem check(spec);  // refuses an end that is no whole number of segments, with the reason
   } catch (const std::exception& e) {
-    std::cerr << "aerocosim plan throw: " << e.what() << " (--end " << o.end_s << ", --segment " << o.segment_s << ")"
-              << std::endl;
+    std::cerr << "aerocosim plan throw: " << e.what() << " (" << (to_release ? "--tL " : "--end ") << spec.end_s
+              << ", --segment " << o.segment_s << ")" << std::endl;
     return 2;
   }
   try {
@@ -94,17 +101,22 @@ int planThrowCommand(const PlanThrowOptions& o) {
                 << (dir / "plan.json").string() << " has the figures, no trajectory was written" << std::endl;
       return 1;
     }
-    OutputFile trajectory((dir / "trajectory.json").string());
-    trajectory.stream() << flatOutputPlanJson(throwFlatOutputPlan(spec, plan));
+    // A plan that ends at the release leaves the robot moving at the bounds: only its table is
+    // written, not a trajectory to fly.
+    std::optional<OutputFile> trajectory;
+    if (!to_release) {
+      trajectory.emplace((dir / "trajectory.json").string());
+      trajectory->stream() << flatOutputPlanJson(throwFlatOutputPlan(spec, plan));
+    }
     OutputFile table((dir / "trajectory.csv").string());
     writeThrowTrajectoryCsv(spec, plan, 0.001, table.stream());
-    trajectory.commit();
+    if (trajectory) trajectory->commit();
     table.commit();
     summary.commit();
     std::cout << "plan throw " << caseName(spec.plant_case)
               << (spec.plant_case == Case::EC ? " (k_e " + shortestNumber(spec.params.ke) + " Nm/rad)" : "")
-              << (spec.hold_altitude ? ", altitude held" : "") << ": " << plan.status << " in " << plan.iterations
-              << " iterations, " << plan.solve_time_s << " s\n"
+              << (spec.hold_altitude ? ", altitude held" : "") << (to_release ? ", ends at the release" : "") << ": "
+              << plan.status << " in " << plan.iterations << " iterations, " << plan.solve_time_s << " s\n"
               << "  distance d = " << plan.release.distance_m
               << " m, past the end effector d_f = " << plan.release.distance_past_ee_m << " m (flight "
               << plan.release.flight_time_s << " s)\n"
@@ -112,8 +124,9 @@ int planThrowCommand(const PlanThrowOptions& o) {
               << plan.release.p_e.y() << ") m, v_e = (" << plan.release.v_e.x() << ", " << plan.release.v_e.y()
               << ") m/s\n"
               << "  worst bound violation on a " << plan.check_spacing_s * 1e3 << " ms grid: " << plan.violation.amount
-              << " (" << quantityName(plan.violation.quantity) << " at " << plan.violation.t << " s)\n"
-              << "  wrote " << o.out << "/{plan.json,trajectory.json,trajectory.csv}" << std::endl;
+              << " (" << quantityName(plan.violation.quantity) << " at " << plan.violation.t << " s)\n";
+    std::cout << "  wrote " << o.out << "/{plan.json," << (trajectory ? "trajectory.json," : "") << "trajectory.csv}"
+              << (trajectory ? "" : " (no trajectory.json: the plan ends moving at t_L)") << std::endl;
     return 0;
   } catch (const std::exception& e) {
     std::cerr << "aerocosim plan throw: " << e.what() << std::endl;

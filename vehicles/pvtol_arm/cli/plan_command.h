@@ -11,7 +11,8 @@ struct PlanThrowOptions {
   std::string plant_case = "RC";  ///< RC or EC
   double ke = 8.0;                ///< [Nm/rad] EC's spring
   double release_s = 1.0;         ///< t_L
-  double end_s = 2.0;             ///< the plan's end (at rest)
+  double end_s = 2.0;             ///< the plan's end (at rest); not used with horizon "release"
+  std::string horizon = "rest";   ///< rest (ours: to rest at end_s) or release (the paper's: ends at t_L)
   double object_mass_kg = 0.1;
   bool hold_altitude = false;
   double segment_s = 0.1;

@@ -46,6 +46,7 @@ std::string throwPlanJson(const ThrowSpec& spec, const ThrowPlan& plan) {
   nlohmann::ordered_json problem;
   problem["case"] = caseName(spec.plant_case);
   if (spec.plant_case == Case::EC) problem["ke_nm_per_rad"] = spec.params.ke;
+  problem["horizon"] = spec.horizon == ThrowHorizon::ToRelease ? "release" : "rest";
   problem["hold_altitude"] = spec.hold_altitude;
   problem["object_mass_kg"] = spec.object_mass_kg;
   problem["release_time_s"] = spec.release_s;

@@ -108,8 +108,12 @@ const char* quantityName(ThrowQuantity q) {
 ThrowProblem::ThrowProblem(const ThrowSpec& spec, const std::vector<ThrowGridPoint>& extra_points) : spec_(spec) {
   if (spec.plant_case != Case::RC && spec.plant_case != Case::EC)
     throw std::invalid_argument("throw planner: case must be RC or EC (the coinciding cases of Sec. VII-A)");
-  if (!(spec.release_s > 0.0) || !(spec.end_s > spec.release_s))
+  if (spec.horizon == ThrowHorizon::ToRelease) {
+    if (!(spec.release_s > 0.0) || spec.end_s != spec.release_s)
+      throw std::invalid_argument("throw planner: a plan to the release ends at t_L (end = t_L > 0)");
+  } else if (!(spec.release_s > 0.0) || !(spec.end_s > spec.release_s)) {
     throw std::invalid_argument("throw planner: need 0 < t_L < end");
+  }
   if (!(spec.object_mass_kg >= 0.0)) throw std::invalid_argument("throw planner: object mass must be >= 0");
   empty_params_ = spec.params;
   holding_params_ = pvtol_arm::withGraspedObject(spec.params, spec.object_mass_kg);
@@ -126,17 +130,23 @@ ThrowProblem::ThrowProblem(const ThrowSpec& spec, const std::vector<ThrowGridPoi
 
   // The grid, both sides of the release; trapezoid weights of the running cost on each side.
   const int n_before = static_cast<int>(std::lround(spec.release_s / spec.grid_s));
-  const int n_after = static_cast<int>(std::lround((spec.end_s - spec.release_s) / spec.grid_s));
-  const double h_before = spec.release_s / n_before, h_after = (spec.end_s - spec.release_s) / n_after;
+  const double h_before = spec.release_s / n_before;
   for (int k = 0; k <= n_before; ++k) addPoint(k * h_before, true, (k == 0 || k == n_before ? 0.5 : 1.0) * h_before);
-  for (int k = 0; k <= n_after; ++k)
-    addPoint(spec.release_s + k * h_after, false, (k == 0 || k == n_after ? 0.5 : 1.0) * h_after);
+  if (!toRelease()) {  // the paper's problem has no "after"
+    const int n_after = static_cast<int>(std::lround((spec.end_s - spec.release_s) / spec.grid_s));
+    const double h_after = (spec.end_s - spec.release_s) / n_after;
+    for (int k = 0; k <= n_after; ++k)
+      addPoint(spec.release_s + k * h_after, false, (k == 0 || k == n_after ? 0.5 : 1.0) * h_after);
+  }
   for (const ThrowGridPoint& e : extra_points) addPoint(e.t, e.holding, 0.0);
 
-  // Rows: rest at both ends (y0 at t = 0, derivatives 1..4 zero at both ends), then the bounds.
+  // Rows: rest at both ends (y0 at t = 0, derivatives 1..4 zero at both ends; a plan to the
+  // release has its start only), then the bounds.
   const std::array<double, 3> y0{0.0, spec.z_star_m, 0.0};
+  std::vector<double> rest_times{0.0};
+  if (!toRelease()) rest_times.push_back(spec.end_s);
   for (int i : free_)
-    for (double t : {0.0, spec.end_s})
+    for (double t : rest_times)
       for (int r = (t == 0.0 ? 0 : 1); r < kOrders; ++r) {
         Row row{Row::Rest};
         row.output = i;
@@ -412,6 +422,7 @@ ThrowProblem::Violation ThrowProblem::worstViolation(const Eigen::VectorXd& x, d
   };
   const int n_before = static_cast<int>(std::ceil(spec_.release_s / spacing - 1e-9));
   for (int k = 0; k <= n_before; ++k) check(spec_.release_s * k / n_before, true);
+  if (toRelease()) return worst;
   const int n_after = static_cast<int>(std::ceil((spec_.end_s - spec_.release_s) / spacing - 1e-9));
   for (int k = 0; k <= n_after; ++k) check(spec_.release_s + (spec_.end_s - spec_.release_s) * k / n_after, false);
   return worst;

@@ -14,6 +14,10 @@
 /// bounds on x_m and z_m hold up to t_L, as in the paper; the angles and inputs stay bounded
 /// to the end, so the braking after the throw is flyable too.
 ///
+/// The paper's own problem ends at the release (ThrowHorizon::ToRelease): the plan spans [0, t_L],
+/// the cost is integrated to t_L, nothing is constrained after it, and the robot may arrive at t_L
+/// in any state (its optimum releases at the bounds, still accelerating), so it is not flown.
+///
 /// Cost (99): J = -d^2 + int_0^t_end ((z_m - z*)^2 + tau^2) dt, trapezoidal on the grid, with
 /// d = x_e + xdot_e t_f (100) at t_L and, in the paper's NED frame, erratum 9's flight time
 /// t_f = (-zdot_e + sqrt(zdot_e^2 + 2 g (z_g - z_e))) / g (the printed +zdot_e rewards
@@ -41,17 +45,24 @@ struct ThrowBounds {
   Eigen::Vector3d u_max{28.0, 1.75, 1.5};
 };
 
+/// Where the plan ends.
+enum class ThrowHorizon {
+  ToRest,     ///< at rest at end_s, after the release (a plan the co-simulation can fly)
+  ToRelease,  ///< at the release t_L = end_s: (97)-(100) as the paper poses them
+};
+
 struct ThrowSpec {
   Case plant_case = Case::RC;   ///< RC or EC (the coinciding cases, Sec. VII-A)
   Params params;                ///< the nominal model (Table III; k_e for EC)
   double object_mass_kg = 0.1;  ///< carried at P_E until the release
   double release_s = 1.0;       ///< t_L
-  double end_s = 2.0;           ///< the plan ends at rest here
-  double segment_s = 0.1;       ///< spline knot spacing
-  double grid_s = 0.01;         ///< spacing of the points where the bounds are enforced
-  bool hold_altitude = false;   ///< z_m = z* throughout (what J_z aims at)
-  double z_star_m = -1.0;       ///< hovering height z_m* (NED: 1 m above the ground)
-  double z_ground_m = 0.0;      ///< z_g, the ground (NED, z down)
+  double end_s = 2.0;           ///< the plan ends here (at rest, or = release_s for ToRelease)
+  ThrowHorizon horizon = ThrowHorizon::ToRest;
+  double segment_s = 0.1;      ///< spline knot spacing
+  double grid_s = 0.01;        ///< spacing of the points where the bounds are enforced
+  bool hold_altitude = false;  ///< z_m = z* throughout (what J_z aims at)
+  double z_star_m = -1.0;      ///< hovering height z_m* (NED: 1 m above the ground)
+  double z_ground_m = 0.0;     ///< z_g, the ground (NED, z down)
   /// epsilon of the running term epsilon (u_r^2 + ((u_t - m g) / 10 N)^2) added to (99): the
   /// paper's cost leaves u_r and u_t free of any cost, so its optimum rides their bounds with
   /// bang-bang switching that a smooth spline and an interior-point solver only approach
@@ -146,6 +157,7 @@ class ThrowProblem {
   };
   void addPoint(double t, bool holding, double weight);
   bool enforced(ThrowQuantity q, const Point& p) const;
+  bool toRelease() const { return spec_.horizon == ThrowHorizon::ToRelease; }
   std::array<std::vector<double>, 3> coefficients(const Eigen::VectorXd& x) const;
   std::vector<ThrowQuantity> quantities() const;
   void bounds(ThrowQuantity q, double& lo, double& hi) const;

@@ -64,6 +64,13 @@ TEST(FlatOutputSpline, IsSmoothToTheSixthDerivativeAcrossKnots) {
   }
 }
 
+/// The paper's problem (97)-(100): the same, ending at the release.
+ThrowSpec toRelease(ThrowSpec spec) {
+  spec.horizon = ThrowHorizon::ToRelease;
+  spec.end_s = spec.release_s;
+  return spec;
+}
+
 ThrowSpec smallSpec(Case c, bool hold) {
   ThrowSpec spec;
   spec.plant_case = c;
@@ -76,36 +83,39 @@ ThrowSpec smallSpec(Case c, bool hold) {
 
 // Every derivative IPOPT is given agrees with central differences of the same evaluation.
 TEST(ThrowProblem, GradientAndJacobianAreExact) {
-  for (Case c : {Case::RC, Case::EC}) {
-    const ThrowProblem problem(smallSpec(c, false));
-    Eigen::VectorXd x = problem.restGuess();
-    std::mt19937 rng(3);
-    std::uniform_real_distribution<double> u(-0.05, 0.05);
-    for (int k = 0; k < x.size(); ++k) x[k] += u(rng);
-    ThrowProblem::Evaluation e0;
-    problem.evaluate(x, e0);
-    std::vector<int> rows, cols;
-    problem.jacobianStructure(rows, cols);
-    Eigen::MatrixXd J = Eigen::MatrixXd::Zero(problem.constraintCount(), problem.variableCount());
-    for (size_t k = 0; k < rows.size(); ++k) J(rows[k], cols[k]) += e0.jacobian[k];
-    double worst_g = 0.0, worst_f = 0.0;
-    for (int k = 0; k < x.size(); ++k) {
-      const double h = 1e-6;
-      Eigen::VectorXd xp = x, xm = x;
-      xp[k] += h;
-      xm[k] -= h;
-      ThrowProblem::Evaluation ep, em;
-      problem.evaluate(xp, ep);
-      problem.evaluate(xm, em);
-      const double df = (ep.objective - em.objective) / (2 * h);
-      worst_f = std::max(worst_f, std::abs(df - e0.gradient[k]) / (1.0 + std::abs(df)));
-      const Eigen::VectorXd dg = (ep.g - em.g) / (2 * h);
-      for (int r = 0; r < problem.constraintCount(); ++r)
-        worst_g = std::max(worst_g, std::abs(dg[r] - J(r, k)) / (1.0 + std::abs(dg[r])));
+  for (Case c : {Case::RC, Case::EC})
+    for (ThrowHorizon horizon : {ThrowHorizon::ToRest, ThrowHorizon::ToRelease}) {
+      ThrowSpec spec = smallSpec(c, false);
+      if (horizon == ThrowHorizon::ToRelease) spec = toRelease(spec);
+      const ThrowProblem problem(spec);
+      Eigen::VectorXd x = problem.restGuess();
+      std::mt19937 rng(3);
+      std::uniform_real_distribution<double> u(-0.05, 0.05);
+      for (int k = 0; k < x.size(); ++k) x[k] += u(rng);
+      ThrowProblem::Evaluation e0;
+      problem.evaluate(x, e0);
+      std::vector<int> rows, cols;
+      problem.jacobianStructure(rows, cols);
+      Eigen::MatrixXd J = Eigen::MatrixXd::Zero(problem.constraintCount(), problem.variableCount());
+      for (size_t k = 0; k < rows.size(); ++k) J(rows[k], cols[k]) += e0.jacobian[k];
+      double worst_g = 0.0, worst_f = 0.0;
+      for (int k = 0; k < x.size(); ++k) {
+        const double h = 1e-6;
+        Eigen::VectorXd xp = x, xm = x;
+        xp[k] += h;
+        xm[k] -= h;
+        ThrowProblem::Evaluation ep, em;
+        problem.evaluate(xp, ep);
+        problem.evaluate(xm, em);
+        const double df = (ep.objective - em.objective) / (2 * h);
+        worst_f = std::max(worst_f, std::abs(df - e0.gradient[k]) / (1.0 + std::abs(df)));
+        const Eigen::VectorXd dg = (ep.g - em.g) / (2 * h);
+        for (int r = 0; r < problem.constraintCount(); ++r)
+          worst_g = std::max(worst_g, std::abs(dg[r] - J(r, k)) / (1.0 + std::abs(dg[r])));
+      }
+      EXPECT_LT(worst_f, 1e-5) << caseName(c);
+      EXPECT_LT(worst_g, 1e-5) << caseName(c);
     }
-    EXPECT_LT(worst_f, 1e-5) << caseName(c);
-    EXPECT_LT(worst_g, 1e-5) << caseName(c);
-  }
 }
 
 // The planned states and inputs satisfy the dynamics (1): M(q) qdd = G u - c - g, with qdd
@@ -149,6 +159,29 @@ TEST(ThrowPlanner, SmallPlanMeetsEveryBoundOnAFinerGridAndRepeatsExactly) {
   const FlatOutputPlan back = parseFlatOutputPlan(flatOutputPlanJson(throwFlatOutputPlan(spec, a)), "plan");
   EXPECT_EQ(back.spline.coefficients(), problem.spline(a.x).coefficients());
   EXPECT_THROW(parseFlatOutputPlan("{\"format\": \"other\"}", "x.json"), std::runtime_error);
+}
+
+// The paper's problem ends at t_L: rest rows at the start only, no point after the release, and
+// its optimum costs no more than ours (a plan to rest, cut at t_L, is one of its candidates and
+// pays the running cost after t_L on top). What it buys is the state it ends in: at the bounds.
+TEST(ThrowPlanner, ThePapersProblemEndsAtTheReleaseAndCostsNoMoreThanOurs) {
+  for (Case c : {Case::RC}) {  // the small EC plan to rest takes IPOPT's 3000 iterations: a minute
+    const ThrowSpec ours = smallSpec(c, true), papers = toRelease(ours);
+    const ThrowProblem p_ours(ours), p_papers(papers);
+    EXPECT_LT(p_papers.variableCount(), p_ours.variableCount());
+    EXPECT_LT(p_papers.constraintCount(), p_ours.constraintCount());
+    const ThrowPlan a = planThrow(ours), b = planThrow(papers);
+    ASSERT_TRUE(a.succeeded && b.succeeded) << a.status << " " << b.status;
+    EXPECT_LT(b.violation.amount, 1e-6);
+    EXPECT_LE(b.objective, a.objective + 1e-6) << caseName(c);
+    EXPECT_GT(b.release.distance_past_ee_m, 0.5) << caseName(c);
+    EXPECT_EQ(p_papers.spline(b.x).t1(), papers.release_s);
+    const ThrowSample end = p_papers.sample(p_papers.spline(b.x), papers.release_s, true);
+    EXPECT_GT(std::abs(end.y[1][0]), 1.0) << "the paper's optimum is still moving fast at t_L";
+  }
+  ThrowSpec bad = toRelease(smallSpec(Case::RC, false));
+  bad.end_s = 2.0;
+  EXPECT_THROW(ThrowProblem{bad}, std::invalid_argument);
 }
 
 // The plans the rc_throw / ec_throw / ec30_throw scenarios fly meet every bound of Table V on grids 10x and

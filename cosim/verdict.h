@@ -12,6 +12,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cosim/state_runaway.h"
+
 namespace aerocosim {
 
 /// The limits the verdict is judged by, written into the metrics as "verdict_limits" by the
@@ -59,6 +61,20 @@ inline void writeVerdict(nlohmann::json& metrics, const std::optional<LostVehicl
                         {"quantity", lost->quantity},
                         {"value", lost->value},
                         {"limit", lost->limit}};
+}
+
+/// A plant that stopped the run for a runaway state (its last status, e.g. "failed: plant: the
+/// state diverged at t = ..."): the vehicle is lost by then, if the vehicle's watch (a limit it
+/// may never reach: an attitude error that starts near 90 deg, a blow-up within a few ticks) did
+/// not see it earlier.
+inline void judgeRunaway(nlohmann::json& metrics, const std::string& plant_status) {
+  const std::optional<StateRunaway> r = parseStateRunaway(plant_status);
+  if (!r) return;
+  const nlohmann::json v = metrics.value("verdict", nlohmann::json::object());
+  if (v.value("status", "") == "lost" && v.value("time_s", r->time_s) <= r->time_s) return;
+  writeVerdict(metrics,
+               LostVehicle{r->time_s, "plant state " + r->component + " (ran away)",
+                           std::isfinite(r->value) ? std::fabs(r->value) : kStateRunawayLimit, kStateRunawayLimit});
 }
 
 /// "lost at t = 1.234 s: position error 0.61 over 0.5", "" for a tracked run.

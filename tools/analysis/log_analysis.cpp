@@ -179,6 +179,7 @@ RunMetrics analyzeRun(const std::string& run_dir, std::optional<int64_t> run_id,
   RunMetrics m;
   m.log_note = log.skippedSummary();
   vehicle->finish(j);
+  judgeRunaway(j, plant_status);  // a multi-process plant's last HEALTH says why it stopped
   m.vehicle_summary = vehicle->humanSummary(j);
   m.json = std::move(j);
   return m;

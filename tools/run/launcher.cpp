@@ -566,7 +566,9 @@ void writeFailureSummary(const std::string& dir, const std::string& reason, int 
   j["reason"] = plant_status.rfind("failed: ", 0) == 0 && reason.find(plant_status.substr(8)) == std::string::npos
                     ? reason + " (plant: " + plant_status + ")"
                     : reason;
-  // A state that runs away is mostly the end of a vehicle lost long before: say when that was.
+  // A state that runs away is the end of the vehicle, if its watch did not see it lost before
+  // (the log does not hold the plant's error): say when that was.
+  if (j.value("log_analysed", false)) judgeRunaway(j, reason);
   const std::string lost = verdictText(j);
   if (!lost.empty()) {
     j["reason"] = j["reason"].get<std::string>() + "; " + lost;

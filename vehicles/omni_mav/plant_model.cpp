@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "cosim/run_identity.h"
+#include "cosim/state_runaway.h"
 #include "models/omni_mav/aba.h"
 #include "models/omni_mav/kinematics.h"
 #include "vehicles/omni_mav/initial_state.h"
@@ -114,15 +115,14 @@ void Plant::applyLimits(const double* u_cmd, double* u_applied, int8_t* saturate
 
 bool Plant::afterStep(double t, double* x) {
   for (int i = 0; i < kWork; ++i)
-    if (!std::isfinite(x[i]) || std::fabs(x[i]) > 1e4) {
+    if (runsAway(x[i])) {
       const auto q = configurationNames(), v = velocityNames();
       const std::string what = i < kV     ? q[i]
                                : i < kQt  ? v[i - kV]
                                : i < kQtd ? q[i - kQt + 7]
                                : i < kQ5  ? v[i - kQtd + 6]
                                           : q[i - kQ5 + 13];
-      throw std::runtime_error("plant: the state diverged at t = " + std::to_string(t) + " s (" + what + " = " +
-                               std::to_string(x[i]) + ")");
+      throw stateRunawayError({t, what, x[i]});
     }
   Eigen::Map<Eigen::Vector4d> quat(x + kQuat);
   quat.normalize();  // back onto the unit sphere: the integrator drifts off it by ~1e-16 a step

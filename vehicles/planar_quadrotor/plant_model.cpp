@@ -6,6 +6,7 @@
 
 #include <Eigen/Core>
 
+#include "cosim/state_runaway.h"
 #include "models/planar_quadrotor/dynamics.h"
 #include "models/planar_quadrotor/model.h"
 #include "vehicles/planar_quadrotor/true_parameters.h"
@@ -42,10 +43,9 @@ void Plant::applyLimits(const double* u_cmd, double* u_applied, int8_t* saturate
 
 bool Plant::afterStep(double t, double* x) {
   for (int i = 0; i < 2 * kNq; ++i)
-    if (!std::isfinite(x[i]) || std::fabs(x[i]) > 1e4) {
+    if (runsAway(x[i])) {
       const std::string what = i < kNq ? configurationNames()[i] : velocityNames()[i - kNq];
-      throw std::runtime_error("plant: the state diverged at t = " + std::to_string(t) + " s (" + what + " = " +
-                               std::to_string(x[i]) + ")");
+      throw stateRunawayError({t, what, x[i]});
     }
   return false;  // nothing to project: the attitude is an angle
 }

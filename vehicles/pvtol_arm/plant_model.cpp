@@ -7,6 +7,7 @@
 
 #include <Eigen/Core>
 
+#include "cosim/state_runaway.h"
 #include "models/pvtol_arm/dynamics.h"
 #include "models/pvtol_arm/grasp.h"
 #include "models/pvtol_arm/model.h"
@@ -74,10 +75,9 @@ void Plant::applyLimits(const double* u_cmd, double* u_applied, int8_t* saturate
 
 bool Plant::afterStep(double t, double* x) {
   for (int i = 0; i < 2 * nq_; ++i)
-    if (!std::isfinite(x[i]) || std::fabs(x[i]) > 1e4) {
+    if (runsAway(x[i])) {
       const std::string what = i < nq_ ? configurationNames()[i] : velocityNames()[i - nq_];
-      throw std::runtime_error("plant: the state diverged at t = " + std::to_string(t) + " s (" + what + " = " +
-                               std::to_string(x[i]) + ")");
+      throw stateRunawayError({t, what, x[i]});
     }
   if (config_.grasp.enabled) return afterGraspStep(t, x);
   if (config_.throwing.enabled) return afterThrowStep(t, x);

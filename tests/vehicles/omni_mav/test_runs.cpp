@@ -53,6 +53,33 @@ void expectSecVTargets(const std::string& design) {
 TEST(OmniRuns, SecVScenarioPjd1MeetsItsTargets) { expectSecVTargets("pjd1"); }
 TEST(OmniRuns, SecVScenarioPjd2MeetsItsTargets) { expectSecVTargets("pjd2"); }
 
+// The paper's own controller (K_I = 60, no disturbance observer) loses the +5 % vehicle: the
+// verdict says when, and exit 3. With the thrust limits lifted the state runs away before the
+// error passes its limit (the attitude error starts near 90 deg); the plant's runaway is the
+// loss then, not a "tracked" vehicle in a failed run.
+TEST(OmniRuns, ThePapersControllerLosesTheVehicleAndTheVerdictSaysWhen) {
+  const std::string dir = freshDir("omni-paper");
+  const CommandResult paper = runCommand(aerocosim() + " run omni_pjd2_paper --inprocess --no-progress --set " +
+                                         "duration_s=10 --out " + dir + "/paper");
+  EXPECT_EQ(paper.exit_code, 3) << paper.output;
+  const auto lost = readJson(dir + "/paper/summary.json");
+  EXPECT_EQ(lost["status"], "lost");
+  EXPECT_EQ(lost["verdict"]["status"], "lost");
+  EXPECT_GT(lost["verdict"]["time_s"].get<double>(), 3.0);
+  EXPECT_LT(lost["verdict"]["time_s"].get<double>(), 7.0);
+
+  const CommandResult wide =
+      runCommand(aerocosim() + " run omni_pjd2 --inprocess --no-progress --set vehicle.controller.ki=60 --set " +
+                 "vehicle.limits.thrust_max_n=1000 --set vehicle.limits.thrust_min_n=-1000 --set " +
+                 "vehicle.limits.servo_rate_max_radps=100000 --set duration_s=12 --out " + dir + "/wide");
+  EXPECT_EQ(wide.exit_code, 1) << wide.output;
+  const auto ran_away = readJson(dir + "/wide/summary.json");
+  EXPECT_EQ(ran_away["status"], "failed");
+  ASSERT_EQ(ran_away["verdict"]["status"], "lost") << ran_away.dump();
+  EXPECT_NE(ran_away["verdict"]["quantity"].get<std::string>().find("ran away"), std::string::npos);
+  EXPECT_NE(ran_away["reason"].get<std::string>().find("the vehicle was lost at t = "), std::string::npos);
+}
+
 // Fig. 4: from q_t = -30 deg with the base held at the identity, the pendula come back to the
 // vertical (the zero dynamics are stable).
 TEST(OmniRuns, ZeroDynamicsConverge) {

@@ -65,6 +65,7 @@ aerocosim_add_gtest(test_plant SOURCES plant/test_plant_component.cpp LIBS aeroc
 
 # tools/: the command line's habits (did you mean, shortest numbers, output files, --set key paths).
 aerocosim_add_gtest(test_tools SOURCES tools/cli/test_cli_util.cpp tools/live/test_replay_url.cpp tools/report/test_report_tables.cpp
+                            tools/reproduce/test_row_verdict.cpp tools/reproduce/test_paper_file.cpp
                     LIBS aerocosim_tools aerocosim_test_main)
 
 # End-to-end: drive the real command line.
@@ -88,6 +89,10 @@ aerocosim_add_gtest(test_hostile_inputs E2E SOURCES integration/test_hostile_inp
 # --channels, --every, --csv) and the HTML report rendered in headless Chromium (a screenshot is
 # kept as test-runs/report-screenshot.png).
 aerocosim_add_gtest(test_results E2E SOURCES integration/test_export.cpp integration/test_report.cpp
+                    LIBS nlohmann_json::nlohmann_json GTest::gtest_main)
+# `aerocosim reproduce pvtol|omni --quick`: every figure and table of the paper has a row, each
+# verdict computed from the runs, each contradiction with its cause.
+aerocosim_add_gtest(test_reproduce E2E SOURCES integration/test_reproduce.cpp
                     LIBS nlohmann_json::nlohmann_json GTest::gtest_main)
 
 add_test(NAME Replay.LcmLogplayerReplaysARunLog

@@ -18,6 +18,7 @@
 #include "tools/cli/vehicle_commands.h"
 #include "tools/live/live_commands.h"
 #include "tools/report/report_command.h"
+#include "tools/reproduce/reproduce_command.h"
 #include "tools/run/run_commands.h"
 #include "tools/sweep/sweep_command.h"
 #include "vehicles/builtin_vehicle_commands.h"
@@ -103,6 +104,7 @@ int main(int argc, char** argv) {
   registerRunCommands(app, commands, argc, argv);
   registerAnalysisCommands(app, commands);
   registerReportCommand(app, commands);
+  registerReproduceCommand(app, commands);
   registerSweepCommands(app, commands);
   registerVehicleHookCommands(app, commands);
   registerBenchCommand(app, commands);

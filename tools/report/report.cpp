@@ -17,6 +17,7 @@
 #include "tools/analysis/log_analysis.h"
 #include "tools/analysis/run_series.h"
 #include "tools/cli/cli_util.h"
+#include "tools/report/html_text.h"
 #include "tools/report/report_plots.h"
 #include "tools/report/report_tables.h"
 
@@ -49,22 +50,7 @@ struct ReportSweep {
   std::map<std::string, std::pair<int, std::string>> grid_point_of;
 };
 
-std::string html(const std::string& s) {
-  std::string o;
-  for (char c : s) {
-    if (c == '<')
-      o += "&lt;";
-    else if (c == '>')
-      o += "&gt;";
-    else if (c == '&')
-      o += "&amp;";
-    else if (c == '"')
-      o += "&quot;";
-    else
-      o += c;
-  }
-  return o;
-}
+std::string html(const std::string& s) { return htmlText(s); }
 
 std::string number(double v, int digits = 4) {
   if (std::isnan(v)) return "&ndash;";

@@ -1,0 +1,56 @@
+#pragma once
+/// @file
+/// A paper file (scenarios/papers/*.yaml): what a paper reports, figure by figure and table by
+/// table, and the experiments whose runs answer it; the input of `aerocosim reproduce`
+/// (docs/reproduce.md). The paper's values are data here, each row naming its figure or table;
+/// the verdicts are computed from the runs (row_verdict.h).
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace aerocosim {
+
+/// One experiment: a scenario run (with overrides, over seeds), or a committed plan's figures.
+struct PaperExperiment {
+  std::string name;
+  std::string scenario;                          ///< a scenario name or file; empty for a plan
+  std::string plan;                              ///< a plan.json (relative to the paper file); empty for a run
+  std::map<std::string, std::string> set;        ///< --set KEY=VALUE
+  std::vector<int64_t> seeds;                    ///< empty: the scenario's
+  std::map<std::string, std::string> quick_set;  ///< --quick: added to set
+  std::vector<int64_t> quick_seeds;              ///< --quick: replaces seeds, if given
+  bool expect_lost = false;                      ///< a lost vehicle is a result here (--expect-lost)
+};
+
+/// One row of the page: a figure or table of the paper, a claim, and the check that judges it
+/// (or a fixed "not applicable" with why, for sketches and parameter tables).
+struct PaperRow {
+  std::string item;                ///< "Fig. 7", "Table VI"
+  std::string claim;               ///< the paper's statement, in its words where it has them
+  nlohmann::json check;            ///< kind and its fields (row_verdict.h); null for a fixed verdict
+  std::string fixed_verdict, why;  ///< "not applicable" and the reason
+  std::string cause;               ///< where the difference is explained, when the runs contradict the claim
+};
+
+struct PaperFile {
+  std::string path;
+  std::string title, authors, identifier;
+  std::vector<std::string> items;  ///< every figure and table of the paper
+  std::vector<PaperExperiment> experiments;
+  std::vector<PaperRow> rows;
+
+  const PaperExperiment* experiment(const std::string& name) const;
+};
+
+/// Reads and checks a paper file: every key known, every experiment a scenario or a plan, every
+/// row's item among `items` and its runs among the experiments, every item with a row. Throws
+/// std::invalid_argument naming the file, the key and the fix.
+PaperFile readPaperFile(const std::string& path);
+
+/// `pvtol`, `omni` (scenarios/papers/NAME.yaml where the scenarios are) or a file.
+std::string findPaperFile(const std::string& name_or_path);
+
+}  // namespace aerocosim

@@ -46,6 +46,7 @@ rows:
   - item: Fig. 5
     claim: "PJD1's total thrust at the 60 deg attitude is about 2 % over the minimum (Sec. V)"
     check: {kind: value, run: pjd1, metric: /phases/1/thrust_ratio, paper: 1.02, tolerance: 0.002, absolute: true, unit: "sum f / m_tot g"}
+    cause: "the model's own equilibrium there needs 1.58 % (aerocosim model omni_mav equilibrium --design PJD1 --rpy 0,60,0), the +5 % plant 1.56 %: the paper's 'about 2 %' rounds it up"
   - item: Fig. 5
     claim: "PJD2's total thrust is the minimum: no internal force at the equilibrium (Proposition 1)"
     check: {kind: value, run: pjd2, metric: /phases/1/thrust_ratio, paper: 1.0, tolerance: 0.001, absolute: true, unit: "sum f / m_tot g"}

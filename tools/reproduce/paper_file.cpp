@@ -166,6 +166,7 @@ PaperFile readPaperFile(const std::string& path) {
     x.scenario = r.text(e, where, "scenario", false);
     x.plan = r.text(e, where, "plan", false);
     if (x.scenario.empty() == x.plan.empty()) r.fail(where, "needs one of scenario (a run) and plan (a plan.json)");
+    x.plan_as_written = x.plan;
     if (!x.plan.empty()) x.plan = (fs::path(path).parent_path() / x.plan).lexically_normal().string();
     if (e.contains("set")) x.set = r.sets(e["set"], where + ".set");
     if (e.contains("seeds")) x.seeds = r.seeds(e["seeds"], where + ".seeds");

@@ -16,10 +16,11 @@ namespace aerocosim {
 /// One experiment: a scenario run (with overrides, over seeds), or a committed plan's figures.
 struct PaperExperiment {
   std::string name;
-  std::string scenario;                          ///< a scenario name or file; empty for a plan
-  std::string plan;                              ///< a plan.json (relative to the paper file); empty for a run
-  std::map<std::string, std::string> set;        ///< --set KEY=VALUE
-  std::vector<int64_t> seeds;                    ///< empty: the scenario's
+  std::string scenario;                    ///< a scenario name or file; empty for a plan
+  std::string plan;                        ///< a plan.json (resolved from the paper file's folder); empty for a run
+  std::string plan_as_written;             ///< the same, as the paper file gives it
+  std::map<std::string, std::string> set;  ///< --set KEY=VALUE
+  std::vector<int64_t> seeds;              ///< empty: the scenario's
   std::map<std::string, std::string> quick_set;  ///< --quick: added to set
   std::vector<int64_t> quick_seeds;              ///< --quick: replaces seeds, if given
   bool expect_lost = false;                      ///< a lost vehicle is a result here (--expect-lost)

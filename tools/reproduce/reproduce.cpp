@@ -177,7 +177,9 @@ std::string page(const PaperFile& f, const nlohmann::json& doc) {
     const std::string verdict = row["verdict"].get<std::string>();
     o << "<tr><td>" << htmlText(row["item"].get<std::string>()) << "</td><td>" << htmlText(row.value("claim", ""))
       << "</td><td>" << htmlText(valueText(row.value("paper", nlohmann::json()))) << "</td><td>";
-    if (row.contains("ours") && row["ours"].contains("value"))
+    if (row.contains("ours") && row["ours"].value("verdict", "") == "lost")
+      o << "lost";
+    else if (row.contains("ours") && row["ours"].contains("value"))
       o << htmlText(valueText(row["ours"]["value"]));
     else if (row.contains("ours") && row["ours"].contains("a"))
       o << htmlText(valueText(row["ours"]["a"].value("value", nlohmann::json()))) << " / "
@@ -234,9 +236,12 @@ int reproduceCommand(const ReproduceOptions& o) {
     const bool result = j.exit_code == 0 || j.exit_code == 3 ||
                         (j.exit_code == 1 && m.is_object() && m.contains("verdict") && j.expect_lost);
     if (!result) failed = true;
+    std::vector<std::string> command = j.args;  // as a person types it, in DIR
+    command[0] = "aerocosim";
+    command[6] = dirs_of[j.experiment].back();  // --out's value
     runs.push_back({{"experiment", j.experiment},
                     {"dir", dirs_of[j.experiment].back()},
-                    {"command", j.args},
+                    {"command", command},
                     {"exit_code", j.exit_code},
                     {"wall_s", j.wall_s},
                     {"result", result}});
@@ -257,7 +262,7 @@ int reproduceCommand(const ReproduceOptions& o) {
       }
     for (const PaperExperiment& e : f.experiments)
       for (const std::string& n : experimentsOf(row))
-        if (e.name == n && !e.plan.empty()) j["plan"] = e.plan;
+        if (e.name == n && !e.plan.empty()) j["plan"] = e.plan_as_written;
     j["run_dirs"] = run_dirs;
     ++verdicts[j["verdict"].get<std::string>()];
     rows.push_back(j);
@@ -278,8 +283,15 @@ int reproduceCommand(const ReproduceOptions& o) {
       if (r.inputs.empty()) continue;
       r.out_dir = o.out_dir + "/figures/" + slug(item);
       r.title = f.title.substr(0, 40) + "...: " + item;
+      // A run the plant stopped (the paper's controller losing its vehicle) leaves an incomplete
+      // log: the report shows it and exits 1, which is the result, not a failure.
+      bool incomplete = false;
+      for (const std::string& d : r.inputs) {
+        const nlohmann::json m = readJsonOrNull(d + "/summary.json");
+        incomplete |= m.is_object() && !m.value("complete", true);
+      }
       const int code = reportCommand(r);
-      if (code != 0) {
+      if (code != 0 && !(code == 1 && incomplete)) {
         std::cerr << "aerocosim reproduce: the report of " << item << " exited " << code << std::endl;
         failed = true;
       }
@@ -291,7 +303,7 @@ int reproduceCommand(const ReproduceOptions& o) {
 
   nlohmann::json doc = {
       {"paper", {{"title", f.title}, {"authors", f.authors}, {"identifier", f.identifier}, {"items", f.items}}},
-      {"paper_file", f.path},
+      {"paper_file", fs::path(f.path).filename().string()},
       {"quick", o.quick},
       {"run_time_s", std::chrono::duration<double>(Clock::now() - t0).count()},
       {"verdicts", verdicts},

@@ -1,7 +1,13 @@
 #include "tools/cli/cli_util.h"
 
+#include <signal.h>
+#include <sys/prctl.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <stdexcept>
 
 namespace aerocosim {
@@ -78,6 +84,22 @@ void requireUtf8Arguments(const std::vector<std::string>& argv) {
                                 "): run directories, scenarios and the launch go into JSON files, which hold "
                                 "UTF-8 text only");
   }
+}
+
+pid_t startLogged(const std::vector<std::string>& args, const std::string& log_path, const std::string& who) {
+  const pid_t pid = fork();
+  if (pid == 0) {
+    prctl(PR_SET_PDEATHSIG, SIGTERM);  // a child never outlives the command that started it
+    if (!std::freopen(log_path.c_str(), "w", stdout) || !std::freopen(log_path.c_str(), "a", stderr)) _exit(126);
+    std::vector<char*> a;
+    for (const auto& s : args) a.push_back(const_cast<char*>(s.c_str()));
+    a.push_back(nullptr);
+    execv(a[0], a.data());
+    std::fprintf(stderr, "%s: cannot start %s: %s\n", who.c_str(), a[0], std::strerror(errno));
+    _exit(127);
+  }
+  if (pid < 0) throw std::runtime_error(std::string("fork failed: ") + std::strerror(errno));
+  return pid;
 }
 
 }  // namespace aerocosim

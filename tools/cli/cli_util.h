@@ -3,6 +3,8 @@
 /// Small habits of the command line shared by its tools: a "did you mean" hint and output
 /// files that appear only when complete (cosim/output_file.h; numbers: cosim/number_text.h).
 
+#include <sys/types.h>
+
 #include <string>
 #include <vector>
 
@@ -22,5 +24,10 @@ std::size_t invalidUtf8At(const std::string& text);
 /// Throws std::invalid_argument if an argument of the command line is not valid UTF-8: the run
 /// directory, the scenario and the launch as typed go into JSON files, which hold UTF-8 only.
 void requireUtf8Arguments(const std::vector<std::string>& argv);
+
+/// Starts args[0] with args, its standard output and error into log_path (truncated), ending
+/// when this process ends (PR_SET_PDEATHSIG). Returns the child's pid; throws if fork fails.
+/// `who` names the command in the child's message when the program cannot be started (exit 127).
+pid_t startLogged(const std::vector<std::string>& args, const std::string& log_path, const std::string& who);
 
 }  // namespace aerocosim

@@ -1,11 +1,10 @@
 #include "tools/reproduce/reproduce.h"
 
-#include <signal.h>
-#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <chrono>
 #include <cstdio>
 #include <cstring>
@@ -18,6 +17,7 @@
 #include <stdexcept>
 
 #include "cosim/output_file.h"
+#include "tools/cli/cli_util.h"
 #include "tools/report/html_text.h"
 #include "tools/report/report.h"
 #include "tools/reproduce/paper_file.h"
@@ -66,22 +66,7 @@ std::vector<RunJob> jobsOf(const PaperFile& f, const std::string& out, bool quic
   return jobs;
 }
 
-pid_t start(const RunJob& j) {
-  const pid_t pid = fork();
-  if (pid == 0) {
-    prctl(PR_SET_PDEATHSIG, SIGTERM);  // a run never outlives the command that started it
-    const std::string log = j.dir + ".txt";
-    if (!std::freopen(log.c_str(), "w", stdout) || !std::freopen(log.c_str(), "a", stderr)) _exit(126);
-    std::vector<char*> a;
-    for (const auto& s : j.args) a.push_back(const_cast<char*>(s.c_str()));
-    a.push_back(nullptr);
-    execv(a[0], a.data());
-    std::fprintf(stderr, "aerocosim reproduce: cannot start %s: %s\n", a[0], std::strerror(errno));
-    _exit(127);
-  }
-  if (pid < 0) throw std::runtime_error(std::string("fork failed: ") + std::strerror(errno));
-  return pid;
-}
+pid_t start(const RunJob& j) { return startLogged(j.args, j.dir + ".txt", "aerocosim reproduce"); }
 
 /// Runs every job, `jobs` at a time; each one's exit code and wall time.
 void runAll(std::vector<RunJob>& all, int jobs, bool progress) {

@@ -1,7 +1,6 @@
 #include "tools/sweep/sweep_point.h"
 
 #include <signal.h>
-#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -32,20 +31,7 @@ pid_t startPoint(const SweepPlan& plan, std::size_t i) {
   if (!plan.spec.multiprocess) args.push_back("--inprocess");
   if (!p.lcm_url.empty()) args.insert(args.end(), {"--lcm-url", p.lcm_url});
   if (plan.spec.multiprocess && plan.spec.netns) args.push_back("--netns");
-  const pid_t pid = fork();
-  if (pid == 0) {
-    prctl(PR_SET_PDEATHSIG, SIGTERM);  // a run never outlives the sweep that started it
-    const std::string log = dir + "/run.txt";
-    if (!std::freopen(log.c_str(), "w", stdout) || !std::freopen(log.c_str(), "a", stderr)) _exit(126);
-    std::vector<char*> a;
-    for (auto& s : args) a.push_back(s.data());
-    a.push_back(nullptr);
-    execv(a[0], a.data());
-    std::fprintf(stderr, "aerocosim sweep: cannot start %s: %s\n", a[0], std::strerror(errno));
-    _exit(127);
-  }
-  if (pid < 0) throw std::runtime_error(std::string("fork failed: ") + std::strerror(errno));
-  return pid;
+  return startLogged(args, dir + "/run.txt", "aerocosim sweep");  // a run never outlives its sweep
 }
 
 int finishPoint(const SweepPlan& plan, std::size_t i, int wait_status, double wall_s) {

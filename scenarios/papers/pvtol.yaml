@@ -101,6 +101,7 @@ rows:
   - item: Table VI
     claim: "trajectory tracking: ... (by the effort of u_r)"
     check: {kind: order, a: rc_tracking, b: ec_tracking, metric: /effort/u_r, better: lower, paper_better: a, tie: 0.02, unit: "N^2 m^2 s"}
+    cause: "a tie: the two designs need the same PVTOL torque u_r within 2 %; what differs is the motor's tau (Fig. 5's effort row)"
   - item: Table VI
     claim: "aerial grasping: the rigid joint is more suitable (by the tracking error)"
     check: {kind: order, a: rc_grasp, b: ec_grasp_stiff, metric: /rms_error/p_m, better: lower, paper_better: a, unit: m}

@@ -8,9 +8,7 @@
 
 namespace aerocosim {
 
-Schedule ControllerComponent::scheduleFor(const Scenario& s) {
-  return Schedule{std::llround(s.rates.plant_hz / s.rates.controller_hz), 0};
-}
+Schedule ControllerComponent::scheduleFor(const Scenario& s) { return Schedule{s.controllerPeriodTicks(), 0}; }
 
 ControllerComponent::ControllerComponent(BusRef bus, const Scenario& scenario, RunMode mode)
     : LockstepParticipant(bus, "controller", scheduleFor(scenario), scenario, Listen::Subscribed, mode),

@@ -101,6 +101,10 @@ std::string knownTypes() {
 }  // namespace
 
 int64_t Scenario::stepNanoseconds() const { return static_cast<int64_t>(std::llround(1e9 / rates.plant_hz)); }
+int64_t Scenario::controllerPeriodTicks() const {
+  return std::max<int64_t>(1, std::llround(rates.plant_hz / rates.controller_hz));
+}
+
 int64_t Scenario::numTicks() const { return static_cast<int64_t>(std::llround(duration_s * rates.plant_hz)); }
 
 const Vehicle& Scenario::vehiclePackage() const {

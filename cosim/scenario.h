@@ -86,6 +86,8 @@ struct Scenario {
   std::shared_ptr<const VehicleConfig> vehicle;  ///< never null after parsing
 
   double stepSeconds() const { return 1.0 / rates.plant_hz; }
+  /// Plant ticks between two controller actions (a whole number >= 1: the scenario checks it).
+  int64_t controllerPeriodTicks() const;
   int64_t stepNanoseconds() const;
   int64_t numTicks() const;
   /// The vehicle package of this scenario (from the registry).

@@ -28,6 +28,8 @@ PlantComponent::PlantComponent(BusRef bus, const Scenario& scenario, std::vector
       n_ticks_(scenario.numTicks()),
       step_ns_(scenario.stepNanoseconds()),
       health_every_(std::max<int64_t>(1, std::llround(scenario.rates.plant_hz))),
+      command_period_ticks_(scenario.controllerPeriodTicks()),
+      max_late_ticks_(std::llround(kMaxCommandLatenessS * scenario.rates.plant_hz)),
       inbox_(bus),
       pub_(bus, "plant", runIdOf(scenario)),
       state_channel_(bus->channelId(channels::kPlantState)),
@@ -93,20 +95,15 @@ std::string PlantComponent::whyRefused(const actuator_cmd_t& c) const {
   // ever), and one stamped more than kMaxCommandLatenessS behind comes from another time (it
   // would be applied at once, as if it were new).
   const int64_t ahead = c.header.tick - tick_;
-  if (ahead > commandPeriodTicks())
+  if (ahead > command_period_ticks_)
     return "a command stamped for tick " + std::to_string(c.header.tick) + ", " + std::to_string(ahead) +
-           " ticks ahead of the plant (at most one controller period, " + std::to_string(commandPeriodTicks()) +
+           " ticks ahead of the plant (at most one controller period, " + std::to_string(command_period_ticks_) +
            " ticks, is possible)";
-  const auto max_late = static_cast<int64_t>(std::llround(kMaxCommandLatenessS * scenario_.rates.plant_hz));
-  if (-ahead > max_late)
+  if (-ahead > max_late_ticks_)
     return "a command stamped for tick " + std::to_string(c.header.tick) + ", " + std::to_string(-ahead) +
-           " ticks behind the plant (at most " + std::to_string(max_late) + " ticks, " +
+           " ticks behind the plant (at most " + std::to_string(max_late_ticks_) + " ticks, " +
            std::to_string(kMaxCommandLatenessS) + " s, are accepted)";
   return "";
-}
-
-int64_t PlantComponent::commandPeriodTicks() const {
-  return std::max<int64_t>(1, std::llround(scenario_.rates.plant_hz / scenario_.rates.controller_hz));
 }
 
 void PlantComponent::checkAtFinalTick() {
@@ -124,9 +121,8 @@ void PlantComponent::rhs(double t, const double* x, double* xdot, void* self) {
 
 void PlantComponent::setRealtime(double speed) {
   if (speed <= 0.0) return;
-  const int64_t command_period = commandPeriodTicks();
-  realtime_ =
-      std::make_unique<RealtimeStats>(speed, scenario_.stepSeconds(), command_period, scenario_.controller_delay_ticks);
+  realtime_ = std::make_unique<RealtimeStats>(speed, scenario_.stepSeconds(), command_period_ticks_,
+                                              scenario_.controller_delay_ticks);
   realtime_channel_ = inbox_.bus().channelId(channels::kRealtime);
 }
 

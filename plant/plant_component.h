@@ -75,7 +75,6 @@ class PlantComponent {
   /// Why a command is refused ("" if it is applied): its size, a non-finite input, a tick
   /// stamp outside [tick - kMaxCommandLatenessS, tick + one controller period].
   std::string whyRefused(const actuator_cmd_t& c) const;
-  int64_t commandPeriodTicks() const;
   /// At the final tick: a run in which no command was applied fails.
   void checkAtFinalTick();
   void start();
@@ -93,6 +92,8 @@ class PlantComponent {
   std::unique_ptr<PlantModel> model_;
   int nx_, nu_;
   int64_t n_ticks_, step_ns_, health_every_;
+  int64_t command_period_ticks_;  ///< a command may be stamped this far ahead of the plant
+  int64_t max_late_ticks_;        ///< ... and this far behind (kMaxCommandLatenessS)
   Inbox inbox_;
   Publisher pub_;
   ChannelId state_channel_, health_channel_;

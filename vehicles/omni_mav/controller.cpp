@@ -36,9 +36,9 @@ ControllerGains gainsOf(const ControllerConfig& c) {
 
 Controller::Controller(const Scenario& s)
     : config_(configOf(s)),
-      period_s_(std::llround(s.rates.plant_hz / s.rates.controller_hz) * s.stepSeconds()),
+      period_s_(s.controllerPeriodTicks() * s.stepSeconds()),
       step_s_(s.stepSeconds()),
-      period_ticks_(std::llround(s.rates.plant_hz / s.rates.controller_hz)),
+      period_ticks_(s.controllerPeriodTicks()),
       delay_ticks_(s.controller_delay_ticks),
       law_(config_.params, gainsOf(config_.controller)) {
   // The precompensator starts at the thrusts the plant holds before the first command (as the

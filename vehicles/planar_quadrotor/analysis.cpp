@@ -14,9 +14,7 @@
 namespace aerocosim::planar_quadrotor {
 
 Analyzer::Analyzer(const Scenario& s)
-    : limits_(configOf(s).limits),
-      controller_period_ticks_(std::max<int64_t>(1, std::llround(s.rates.plant_hz / s.rates.controller_hz))),
-      step_s_(s.stepSeconds()) {}
+    : limits_(configOf(s).limits), controller_period_ticks_(s.controllerPeriodTicks()), step_s_(s.stepSeconds()) {}
 
 void Analyzer::onPlantState(const plant_state_t& s) {
   if (s.nq != 3 || s.nv != 3 || s.nu != 2) return;  // not this vehicle's state

@@ -24,7 +24,7 @@ ChannelGains gainsOf(const OutputLoop& l) { return ChannelGains{l.pole_radps, l.
 Controller::Controller(const Scenario& s)
     : config_(configOf(s)),
       delay_s_(s.controller_delay_ticks * s.stepSeconds()),
-      period_s_(std::llround(s.rates.plant_hz / s.rates.controller_hz) * s.stepSeconds()),
+      period_s_(s.controllerPeriodTicks() * s.stepSeconds()),
       reference_(referenceOf(config_)),
       law_(config_.params, gainsOf(config_.controller.x), gainsOf(config_.controller.z)) {
   // The extension and the last new input start where the flatness map of the reference puts

@@ -35,7 +35,7 @@ Analyzer::Analyzer(const Scenario& s) : truth_(trueParameters(s)) {
   for (const auto& sn : c.trajectory.sines) arm_only = arm_only && sn.output == "theta12";
   task_ = th.enabled ? "throw" : c.grasp.enabled ? "grasp" : arm_only ? "swing" : "tracking";
   if (throwing_) planned_throw_m_ = th.loaded->planned_distance_past_ee_m;
-  controller_period_ticks_ = std::max<int64_t>(1, std::llround(s.rates.plant_hz / s.rates.controller_hz));
+  controller_period_ticks_ = s.controllerPeriodTicks();
   step_s_ = s.stepSeconds();
 }
 

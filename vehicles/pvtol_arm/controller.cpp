@@ -27,7 +27,7 @@ Controller::Controller(const Scenario& s)
     : config_(configOf(s)),
       step_s_(s.stepSeconds()),
       delay_s_(s.controller_delay_ticks * s.stepSeconds()),
-      period_s_(std::llround(s.rates.plant_hz / s.rates.controller_hz) * s.stepSeconds()),
+      period_s_(s.controllerPeriodTicks() * s.stepSeconds()),
       trajectory_(config_),
       law_(lawOf(config_, config_.params)) {
   const Throw& th = config_.throwing;

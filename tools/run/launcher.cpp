@@ -50,11 +50,6 @@ class RunError : public std::runtime_error {
   int code;
 };
 
-bool isDirectoryWithFiles(const std::string& dir) {
-  std::error_code ec;
-  return std::filesystem::is_directory(dir, ec) && !std::filesystem::is_empty(dir, ec);
-}
-
 void makeDirectories(const std::string& dir) {
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
@@ -670,9 +665,7 @@ int runCommand(const RunOptions& o) {
     if (!o.inprocess) checkTransport(o.lcm_url.empty() ? kDefaultLcmUrl : o.lcm_url);
     if (o.netns) return runInNetworkNamespace(o);
     const std::string out = o.out_dir.empty() ? "runs/" + s.name + "-seed" + std::to_string(s.seed) : o.out_dir;
-    if (isDirectoryWithFiles(out))
-      throw RunError(out + " already holds files; choose another --out directory (nothing was overwritten)", 2);
-    const RunDirectoryClaim claim(out);
+    const RunDirectoryClaim claim(out);  // refuses a directory that holds files, or that another launch writes
     dir = out;
     // Every launch is told apart from every other on the bus (twin launches, a replayed log
     // of the same scenario): the run id is fresh; the scenario hash says which experiment.

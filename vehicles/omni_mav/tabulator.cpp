@@ -186,6 +186,20 @@ std::vector<LogTabulator::Panel> Tabulator::panels() const {
       {"Propeller tilt and thrust", "propeller tilt from the vertical", "rad", {"tilt2", "tilt3", "tilt4", "tilt5"}},
       {"Propeller tilt and thrust", "thrust ratio sum f / (m_tot g)", "-", {"thrust_ratio"}},
       {"Joints", "servo joint angles", "rad", {"q51", "q52"}},
+      // The omni MAV paper's Figs. 3, 4 and 6: the twist (its set-point is zero), the pendula
+      // (whose convergence is the zero dynamics) and the actuator noise states of (27).
+      {"Twist (the paper's Fig. 3)", "base velocity (set-point 0)", "m/s", {"vx", "vy", "vz"}},
+      {"Twist (the paper's Fig. 3)", "base angular velocity (set-point 0)", "rad/s", {"wx", "wy", "wz"}},
+      {"Pendula (the paper's Fig. 4)", "pendulum joint angles q_t", "rad", {"q21", "q22", "q31", "q32", "q41", "q42"}},
+      {"Pendula (the paper's Fig. 4)",
+       "their rates",
+       "rad/s",
+       {"q21_dot", "q22_dot", "q31_dot", "q32_dot", "q41_dot", "q42_dot"}},
+      {"Actuator noise (the paper's Fig. 6)",
+       "noise states beta of (27) on the thrusts",
+       "N",
+       {"beta_f2", "beta_f3", "beta_f4", "beta_f5"}},
+      {"Actuator noise (the paper's Fig. 6)", "... on the servo rates", "rad/s", {"beta_uv1", "beta_uv2"}},
   };
 }
 

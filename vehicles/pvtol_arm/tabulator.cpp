@@ -208,6 +208,9 @@ std::vector<LogTabulator::Panel> Tabulator::panels() const {
        "PVTOL, link and motor angular velocities",
        "rad/s",
        {"theta1_dot", "theta12_dot", "theta1m_dot"}},
+      // The PVTOL paper's Fig. 9 draws the joint's velocities and the end effector's path.
+      {"Velocities and end effector (the paper's Fig. 9)", "joint P_M velocity", "m/s", {"x_m_dot", "z_m_dot"}},
+      {"Velocities and end effector (the paper's Fig. 9)", "end effector P_E (z down)", "m", {"x_e", "z_e"}},
   };
   if (isElastic(config_.plant_case)) {
     p.push_back({"Spring deflection and energy", "spring deflection theta12 - theta1m", "rad", {"spring_deflection"}});

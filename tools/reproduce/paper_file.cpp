@@ -1,5 +1,6 @@
 #include "tools/reproduce/paper_file.h"
 
+#include <cctype>
 #include <filesystem>
 #include <set>
 #include <stdexcept>
@@ -180,6 +181,9 @@ PaperFile readPaperFile(const std::string& path) {
       x.expect_lost = e["expect_lost"].get<bool>();
     }
     if (f.experiment(x.name)) r.fail(where + ".name", "'" + x.name + "' is given twice");
+    for (char ch : x.name)  // it names the run's directory
+      if (!std::isalnum(static_cast<unsigned char>(ch)) && ch != '_' && ch != '-' && ch != '.')
+        r.fail(where + ".name", "'" + x.name + "': use letters, digits, '_', '-' and '.' (it names a directory)");
     if (!x.plan.empty() && !fs::is_regular_file(x.plan)) r.fail(where + ".plan", "no file " + x.plan);
     f.experiments.push_back(x);
   }

@@ -68,6 +68,7 @@ TEST(PaperFile, EachMistakeNamesItsKey) {
       {replaced(kGood, "scenario: rc_tracking", "plan: nowhere.json"), "experiments[0].plan"},
       {replaced(kGood, "seeds: [1, 2]", "seeds: [1.5]"), "experiments[0].seeds"},
       {replaced(kGood, "title: T", "titel: T"), "paper.titel"},
+      {replaced(kGood, "name: r,", "name: ../r,"), "experiments[0].name"},
   };
   for (const auto& [text, key] : cases) {
     const std::string e = errorOf(text);

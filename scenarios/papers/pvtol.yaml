@@ -29,6 +29,10 @@ experiments:
   # The paper's own throw problem (97)-(100), solved by `aerocosim plan throw --horizon release`.
   - {name: rc_release_plan, plan: ../plans/papers_problem/rc_point_held.plan.json}
   - {name: ec8_release_plan, plan: ../plans/papers_problem/ec8_point_held.plan.json}
+  - {name: rc_release_plan_100g, plan: ../plans/papers_problem/rc_100g_held.plan.json}
+  # The same without --hold-altitude: J_z of (99) alone keeps z_m near z_m*.
+  - {name: rc_release_plan_free, plan: ../plans/papers_problem/rc_point_free.plan.json}
+  - {name: ec8_release_plan_free, plan: ../plans/papers_problem/ec8_point_free.plan.json}
 
 rows:
   - {item: Fig. 1, verdict: not applicable, why: "a sketch of the robot"}
@@ -84,6 +88,17 @@ rows:
     claim: "... about 209 cm, Case EC (its problem, k_e = 8)"
     check: {kind: value, run: ec8_release_plan, metric: /distance_past_ee_m, paper: 2.09, tolerance: 0.1, unit: m}
   - item: Fig. 9
+    claim: "... 188 cm, Case RC (its problem, carrying a 0.1 kg object to t_L)"
+    check: {kind: value, run: rc_release_plan_100g, metric: /distance_past_ee_m, paper: 1.88, tolerance: 0.1, unit: m}
+  - item: Fig. 9
+    claim: "... 188 cm 'while keeping the PVTOL at the desired altitude', Case RC: its problem as printed, J_z penalising the altitude"
+    check: {kind: value, run: rc_release_plan_free, metric: /distance_past_ee_m, paper: 1.88, tolerance: 0.1, unit: m}
+    cause: "J_z cannot hold the altitude against J_d = d^2: the optimum climbs to the workspace bound z_m = -1.5 m and throws upwards (vz_e = -2.7 m/s); docs/throw.md"
+  - item: Fig. 9
+    claim: "... 209 cm, Case EC: its problem as printed"
+    check: {kind: value, run: ec8_release_plan_free, metric: /distance_past_ee_m, paper: 2.09, tolerance: 0.1, unit: m}
+    cause: "J_z cannot hold the altitude against J_d = d^2: the optimum climbs to the workspace bound and throws upwards (vz_e = -3.0 m/s); docs/throw.md"
+  - item: Fig. 9
     claim: "... 188 cm, Case RC, flown: our problem (to rest after the release, a 0.1 kg object), Table IV conditions"
     check: {kind: value, run: rc_throw, metric: /throw_distance_m, paper: 1.88, tolerance: 0.1, unit: m}
     cause: "our plan must come to rest after the release within the bounds; the paper's optimum releases at the bounds, still accelerating: docs/throw.md"
@@ -101,7 +116,7 @@ rows:
   - item: Table VI
     claim: "trajectory tracking: ... (by the effort of u_r)"
     check: {kind: order, a: rc_tracking, b: ec_tracking, metric: /effort/u_r, better: lower, paper_better: a, tie: 0.02, unit: "N^2 m^2 s"}
-    cause: "a tie: the two designs need the same PVTOL torque u_r within 2 %; what differs is the motor's tau (Fig. 5's effort row)"
+    cause: "a tie: the two designs' u_r effort differs by 1.7 %, well within the spread over the seeds (2.6 to 3.7)"
   - item: Table VI
     claim: "aerial grasping: the rigid joint is more suitable (by the tracking error)"
     check: {kind: order, a: rc_grasp, b: ec_grasp_stiff, metric: /rms_error/p_m, better: lower, paper_better: a, unit: m}

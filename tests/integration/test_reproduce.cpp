@@ -121,7 +121,7 @@ TEST(Reproduce, PvtolQuickGivesEveryFigureARowJudgedFromTheRuns) {
       ++plans;
       EXPECT_TRUE(row["ours"]["value"].is_number()) << row.dump();
     }
-  EXPECT_EQ(plans, 2);
+  EXPECT_EQ(plans, 5);
 }
 
 }  // namespace

@@ -34,7 +34,9 @@ class LogTabulator {
     std::string key;
     std::string title;
     std::string unit;
-    std::vector<std::string> columns;  ///< names of columns (the vehicle's or the tools' own)
+    /// Names of columns (the vehicle's or the tools' own), or "CHANNEL/column": a sensor
+    /// channel's samples, drawn as points beside the truth.
+    std::vector<std::string> columns;
   };
   /// An input's hard limits, drawn with it.
   struct Limit {

@@ -70,12 +70,30 @@ TEST(Report, RigidVersusElasticRendersInHeadlessChromiumWithEveryImage) {
   ASSERT_EQ(r.exit_code, 0) << r.output;
   expectEveryImageFile(dir + "/report");
   const std::string page = readText(dir + "/report/index.html");
-  for (const char* want :
-       {"Flat outputs and references", "Tracking errors", "Inputs, limits and saturation",
-        "Angular velocities (link vs motor)", "Spring deflection and energy", "Stroboscopic sketches", "Metrics",
-        "Aliasing", "elastic joint", "ec_tracking (EC) / rc_tracking (RC) [-]", "rms_p_m [m]", "effort_u_t [N^2 s]",
-        "rc_grasp (RC) / rc_tracking (RC) [-]", "Events", ">grasp<", ">impact_end<", ">model_switch<"})
+  for (const char* want : {"Flat outputs and references",
+                           "Tracking errors",
+                           "Inputs, limits and saturation",
+                           "Angular velocities (link vs motor)",
+                           "Spring deflection and energy",
+                           "Stroboscopic sketches",
+                           "Metrics",
+                           "Aliasing",
+                           "elastic joint",
+                           "ec_tracking (EC) / rc_tracking (RC) [-]",
+                           "rms_p_m [m]",
+                           "effort_u_t [N^2 s]",
+                           "rc_grasp (RC) / rc_tracking (RC) [-]",
+                           "Events",
+                           ">grasp<",
+                           ">impact_end<",
+                           ">model_switch<",
+                           "Velocities and end effector (the paper's Fig. 9)",
+                           "Measured and true (the paper's Fig. 6)",
+                           "PVTOL attitude: true, and as the IMU measures it"})
     EXPECT_NE(page.find(want), std::string::npos) << want;
+  // The measurements are the sensor's own samples, drawn from their own data file.
+  EXPECT_TRUE(fs::exists(dir + "/report/data/run0_SENSOR_ATTITUDE.tsv"));
+  EXPECT_NE(readText(dir + "/report/plots/plots.gp").find("run0_SENSOR_ATTITUDE.tsv"), std::string::npos);
 
   // Headless Chromium loads the page from file://; the page's own script marks every image
   // that did not decode (naturalWidth 0) and counts them on <body>.
@@ -132,7 +150,8 @@ TEST(Report, OmniRunAndSweepEnvelopes) {
   const std::string page = readText(dir + "/omni/index.html");
   for (const char* want :
        {"base position and its set-point", "attitude error", "Propeller tilt and thrust", "input f2 as applied",
-        "final_position_error [m]", "no elastic joint", "Stroboscopic sketches"})
+        "final_position_error [m]", "no elastic joint", "Stroboscopic sketches", "Twist (the paper's Fig. 3)",
+        "Pendula (the paper's Fig. 4)", "Actuator noise (the paper's Fig. 6)"})
     EXPECT_NE(page.find(want), std::string::npos) << want;
 
   const CommandResult sweep =

@@ -38,7 +38,8 @@ struct ReportRun {
   std::string dir, label;
   RunSeries series;
   nlohmann::json metrics;
-  std::string data_file;  ///< relative to the report directory
+  std::string data_file;                            ///< relative to the report directory
+  std::map<std::string, std::string> sensor_files;  ///< each sensor channel's samples, relative to the report directory
 };
 
 struct ReportSweep {
@@ -137,6 +138,15 @@ struct Figure {
 /// dashed: of <q> if the panel has it, else of the panel's k-th other column for its k-th
 /// reference (x_m with x_ref). One run: one colour per quantity. Several runs and one quantity:
 /// one colour per run; several quantities: one colour per quantity and one dash per run.
+/// A panel column "CHANNEL/column" is a sensor's samples (points), e.g. "SENSOR_ATTITUDE/theta1".
+bool sensorColumn(const std::string& c, std::string& channel, std::string& column) {
+  const std::size_t slash = c.find('/');
+  if (slash == std::string::npos) return false;
+  channel = c.substr(0, slash);
+  column = c.substr(slash + 1);
+  return true;
+}
+
 std::vector<Curve> panelCurves(const std::vector<const ReportRun*>& runs, const std::vector<std::string>& columns) {
   const std::string suffix = "_ref";
   auto isRef = [&](const std::string& c) {
@@ -155,6 +165,16 @@ std::vector<Curve> panelCurves(const std::vector<const ReportRun*>& runs, const 
   std::vector<Curve> curves;
   for (std::size_t i = 0; i < runs.size(); ++i)
     for (const auto& c : columns) {
+      std::string channel, column;
+      if (sensorColumn(c, channel, column)) {
+        for (const auto& sensor : runs[i]->series.sensors)
+          if (sensor.channel.channel == channel && sensor.table.hasData(column) && runs[i]->sensor_files.count(channel))
+            curves.push_back(
+                {runs[i]->sensor_files.at(channel), sensor.table.find(column) + 1,
+                 (runs.size() == 1 ? "" : runs[i]->label + ": ") + "measured " + column + " (" + channel + ")",
+                 static_cast<int>(runs.size() == 1 ? quantities.size() + 1 : i + 1), 1, true});
+        continue;
+      }
       if (!runs[i]->series.ticks.hasData(c)) continue;
       const bool one_run = runs.size() == 1, one_quantity = quantities.size() <= 1;
       const int color = one_run || !one_quantity ? quantityOf(c) + 1 : static_cast<int>(i) + 1;
@@ -597,6 +617,11 @@ int reportCommand(const ReportOptions& o) {
     for (std::size_t i = 0; i < runs.size(); ++i) {
       runs[i].data_file = "data/run" + std::to_string(i) + ".tsv";
       writeData(runs[i].series.ticks, o.out_dir + "/" + runs[i].data_file);
+      for (const auto& sensor : runs[i].series.sensors) {
+        const std::string file = "data/run" + std::to_string(i) + "_" + sensor.channel.channel + ".tsv";
+        writeData(sensor.table, o.out_dir + "/" + file);
+        runs[i].sensor_files[sensor.channel.channel] = file;
+      }
     }
     GnuplotScript gp(o.out_dir);
     std::vector<Figure> figs;

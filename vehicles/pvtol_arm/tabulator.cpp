@@ -211,6 +211,15 @@ std::vector<LogTabulator::Panel> Tabulator::panels() const {
       // The PVTOL paper's Fig. 9 draws the joint's velocities and the end effector's path.
       {"Velocities and end effector (the paper's Fig. 9)", "joint P_M velocity", "m/s", {"x_m_dot", "z_m_dot"}},
       {"Velocities and end effector (the paper's Fig. 9)", "end effector P_E (z down)", "m", {"x_e", "z_e"}},
+      // The PVTOL paper's Fig. 6 draws the noisy measurements beside the truth.
+      {"Measured and true (the paper's Fig. 6)",
+       "PVTOL attitude: true, and as the IMU measures it",
+       "rad",
+       {std::string(vehicle_channels::kSensorAttitude) + "/theta1", "theta1"}},  // the line drawn over the points
+      {"Measured and true (the paper's Fig. 6)",
+       "PVTOL angular velocity: true, and as the gyro measures it",
+       "rad/s",
+       {std::string(vehicle_channels::kSensorAttitude) + "/theta1_dot", "theta1_dot"}},
   };
   if (isElastic(config_.plant_case)) {
     p.push_back({"Spring deflection and energy", "spring deflection theta12 - theta1m", "rad", {"spring_deflection"}});

@@ -1,9 +1,11 @@
 # Aerial grasping (the PVTOL paper, Sec. VIII-C, Fig. 7), Case EC with the soft spring k_e = 8 Nm/rad:
 # the rc_grasp run (a 0.5 kg object taken at t_g = 2.67 s, Table IV conditions) with the elastic
 # joint; the controller knows the mass from t_g on. ec_grasp_soft and ec_grasp_stiff differ only in
-# k_e. The theta12 channel's poles are at 4 rad/s, not the tracking runs' 10: at 10 rad/s the EC
-# law answers the impact with motor torques beyond +-5 Nm, whose reaction on the PVTOL exceeds
-# u_r's +-3 Nm, and the PVTOL flips over within 0.3 s. With the mass unknown
+# k_e. The theta12 channel's poles are at 4 rad/s, not the tracking runs' 10: from 5 rad/s on, the
+# soft spring's law asks for motor torques far beyond +-5 Nm after the grasp (and the PVTOL's u_r
+# beyond +-3 Nm) and loses the vehicle 0.2 s later, while the stiff spring keeps it. 4 rad/s is the
+# fastest pole at which both springs keep it, and there the stiff spring tracks worse than the soft
+# one (why, by runs: docs/reproduction.md). With the mass unknown
 #   aerocosim run ec_grasp_soft --set vehicle.grasp.controller_knows_mass=false
 # the run diverges for both springs (the law's link inertia about the joint is 6x too small).
 name: ec_grasp_soft
@@ -29,7 +31,7 @@ vehicle:
     type: ec_dfl
     x_m: {pole_radps: 5.0, integral: true}
     z_m: {pole_radps: 5.0, integral: true}
-    theta12: {pole_radps: 4.0, integral: true}   # 10 rad/s diverges after the grasp (see above)
+    theta12: {pole_radps: 4.0, integral: true}   # the soft spring is lost after the grasp from 5 rad/s on (see above)
   trajectory:
     start: [0.0, -1.0, 0.0]
     moves:

@@ -117,6 +117,19 @@ void checkFields(const Reader& r, const nlohmann::json& c, const std::string& wh
 
 }  // namespace
 
+std::vector<std::string> PaperRow::experiments() const {
+  std::vector<std::string> out;
+  for (const char* key : {"run", "runs", "a", "b"}) {
+    if (!check.contains(key)) continue;
+    const auto& v = check[key];
+    if (v.is_array())
+      for (const auto& n : v) out.push_back(n.get<std::string>());
+    else
+      out.push_back(v.get<std::string>());
+  }
+  return out;
+}
+
 const PaperExperiment* PaperFile::experiment(const std::string& name) const {
   for (const auto& e : experiments)
     if (e.name == name) return &e;

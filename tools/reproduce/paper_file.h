@@ -34,6 +34,9 @@ struct PaperRow {
   nlohmann::json check;            ///< kind and its fields (row_verdict.h); null for a fixed verdict
   std::string fixed_verdict, why;  ///< "not applicable" and the reason
   std::string cause;               ///< where the difference is explained, when the runs contradict the claim
+
+  /// The experiments the check names (run, runs, a, b), in that order.
+  std::vector<std::string> experiments() const;
 };
 
 struct PaperFile {

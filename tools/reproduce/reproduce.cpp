@@ -9,13 +9,13 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <map>
 #include <set>
 #include <sstream>
 #include <stdexcept>
 
+#include "cosim/metrics_json.h"
 #include "cosim/output_file.h"
 #include "tools/cli/cli_util.h"
 #include "tools/report/html_text.h"
@@ -93,36 +93,12 @@ void runAll(std::vector<RunJob>& all, int jobs, bool progress) {
   }
 }
 
-nlohmann::json readJsonOrNull(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) return nullptr;
-  try {
-    return nlohmann::json::parse(in);
-  } catch (const std::exception&) {
-    return nullptr;
-  }
-}
-
 std::string slug(const std::string& item) {
   std::string s;
   for (char c : item)
     if (std::isalnum(static_cast<unsigned char>(c)))
       s += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   return s;
-}
-
-/// The experiments a row's check names.
-std::vector<std::string> experimentsOf(const PaperRow& row) {
-  std::vector<std::string> out;
-  for (const char* key : {"run", "runs", "a", "b"}) {
-    if (!row.check.contains(key)) continue;
-    const auto& v = row.check[key];
-    if (v.is_array())
-      for (const auto& n : v) out.push_back(n.get<std::string>());
-    else
-      out.push_back(v.get<std::string>());
-  }
-  return out;
 }
 
 std::string verdictClass(const std::string& v) {
@@ -211,10 +187,13 @@ int reproduceCommand(const ReproduceOptions& o) {
   ExperimentMetrics metrics;
   nlohmann::json runs = nlohmann::json::array();
   std::map<std::string, std::vector<std::string>> dirs_of;
+  std::set<std::string> incomplete;  // runs whose log ends before their duration (the plant stopped them)
   bool failed = false;
   for (const RunJob& j : jobs) {
-    metrics[j.experiment].push_back(readJsonOrNull(j.dir + "/summary.json"));
+    metrics[j.experiment].push_back(jsonFileOrNull(j.dir + "/summary.json"));
     dirs_of[j.experiment].push_back(fs::path(j.dir).lexically_relative(o.out_dir).string());
+    if (metrics[j.experiment].back().is_object() && !metrics[j.experiment].back().value("complete", true))
+      incomplete.insert(dirs_of[j.experiment].back());
     // A lost vehicle is a result where the experiment expects it (exit 0 then); a run the plant
     // stopped (exit 1 with a verdict) is a result too; anything else is a failure to report.
     const nlohmann::json& m = metrics[j.experiment].back();
@@ -232,7 +211,7 @@ int reproduceCommand(const ReproduceOptions& o) {
                     {"result", result}});
   }
   for (const PaperExperiment& e : f.experiments)
-    if (!e.plan.empty()) metrics[e.name].push_back(readJsonOrNull(e.plan));
+    if (!e.plan.empty()) metrics[e.name].push_back(jsonFileOrNull(e.plan));
 
   nlohmann::json rows = nlohmann::json::array();
   std::map<std::string, int> verdicts;
@@ -240,14 +219,13 @@ int reproduceCommand(const ReproduceOptions& o) {
   for (const PaperRow& row : f.rows) {
     nlohmann::json j = judgeRow(row, metrics);
     nlohmann::json run_dirs = nlohmann::json::array();
-    for (const std::string& e : experimentsOf(row))
+    for (const std::string& e : row.experiments()) {
       for (const std::string& d : dirs_of[e]) {
         run_dirs.push_back(d);
         item_dirs[row.item].insert(d);
       }
-    for (const PaperExperiment& e : f.experiments)
-      for (const std::string& n : experimentsOf(row))
-        if (e.name == n && !e.plan.empty()) j["plan"] = e.plan_as_written;
+      if (const PaperExperiment* x = f.experiment(e); x && !x->plan.empty()) j["plan"] = x->plan_as_written;
+    }
     j["run_dirs"] = run_dirs;
     ++verdicts[j["verdict"].get<std::string>()];
     rows.push_back(j);
@@ -263,20 +241,19 @@ int reproduceCommand(const ReproduceOptions& o) {
   if (o.figures)
     for (const auto& [item, dirs] : item_dirs) {
       ReportOptions r;
+      // A run the plant stopped (the paper's controller losing its vehicle) leaves an incomplete
+      // log: the report shows it and exits 1, which is the result, not a failure.
+      bool any_incomplete = false;
       for (const std::string& d : dirs)
-        if (fs::exists(o.out_dir + "/" + d + "/log.lcm")) r.inputs.push_back(o.out_dir + "/" + d);
+        if (fs::exists(o.out_dir + "/" + d + "/log.lcm")) {
+          r.inputs.push_back(o.out_dir + "/" + d);
+          any_incomplete |= incomplete.count(d) > 0;
+        }
       if (r.inputs.empty()) continue;
       r.out_dir = o.out_dir + "/figures/" + slug(item);
       r.title = f.title.substr(0, 40) + "...: " + item;
-      // A run the plant stopped (the paper's controller losing its vehicle) leaves an incomplete
-      // log: the report shows it and exits 1, which is the result, not a failure.
-      bool incomplete = false;
-      for (const std::string& d : r.inputs) {
-        const nlohmann::json m = readJsonOrNull(d + "/summary.json");
-        incomplete |= m.is_object() && !m.value("complete", true);
-      }
       const int code = reportCommand(r);
-      if (code != 0 && !(code == 1 && incomplete)) {
+      if (code != 0 && !(code == 1 && any_incomplete)) {
         std::cerr << "aerocosim reproduce: the report of " << item << " exited " << code << std::endl;
         failed = true;
       }

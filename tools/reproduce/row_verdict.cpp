@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <sstream>
 
+#include "cosim/metrics_json.h"
+
 namespace aerocosim {
 
 namespace {
@@ -35,13 +37,6 @@ std::vector<const nlohmann::json*> runsOf(const nlohmann::json& which, const Exp
   return out;
 }
 
-bool withinLimits(const nlohmann::json& m) {
-  if (!m.contains("saturation_s")) return false;
-  for (const auto& [input, s] : m["saturation_s"].items())
-    if (!s.is_number() || s.get<double>() > 0.0) return false;
-  return true;
-}
-
 /// One side's figure: the mean of the runs' numbers (or their common text), with the spread.
 struct Figure {
   bool measured = false;
@@ -62,7 +57,7 @@ Figure figureOf(const std::vector<const nlohmann::json*>& runs, const std::strin
       f.missing = "a run left no metrics (it failed before its log could be read)";
       return f;
     }
-    if (best_within_limits && !withinLimits(*m)) continue;
+    if (best_within_limits && !noInputSaturated(*m)) continue;
     const nlohmann::json v = metricAt(*m, pointer);
     if (v.is_number())
       values.push_back(v.get<double>());

@@ -10,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cosim/metrics_json.h"
 #include "tools/cli/cli_util.h"
 
 namespace aerocosim {
@@ -22,16 +23,6 @@ struct PointResult {
   std::string error;       ///< why it is not stable/unstable
   nlohmann::json summary;  ///< the run's summary.json (null when there is none)
 };
-
-nlohmann::json readJsonFile(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) return nullptr;
-  try {
-    return nlohmann::json::parse(in);
-  } catch (const nlohmann::json::exception&) {
-    return nullptr;
-  }
-}
 
 std::string lastLineOf(const std::string& path) {
   std::ifstream in(path);
@@ -48,7 +39,7 @@ std::string lastLineOf(const std::string& path) {
 PointResult resultOf(const SweepPlan& plan, std::size_t i) {
   const std::string dir = plan.pointDir(i);
   PointResult r;
-  const nlohmann::json point = readJsonFile(dir + "/point.json");
+  const nlohmann::json point = jsonFileOrNull(dir + "/point.json");
   if (point.is_null()) {
     r.status = "failed";
     r.error = "no result (" + dir + "/point.json): the run has not ended, never started, or its task was lost";
@@ -56,7 +47,7 @@ PointResult resultOf(const SweepPlan& plan, std::size_t i) {
   }
   r.exit_code = point.value("exit_code", -1);
   r.wall_s = point.value("wall_s", 0.0);
-  r.summary = readJsonFile(dir + "/run/summary.json");
+  r.summary = jsonFileOrNull(dir + "/run/summary.json");
   if (r.exit_code == 0 && r.summary.is_object() && r.summary.value("status", "") == "complete") {
     const auto it = r.summary.find("tracking_error_m");  // null: a failed metric, never a stable run
     const double e =

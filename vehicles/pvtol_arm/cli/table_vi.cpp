@@ -4,6 +4,8 @@
 #include <cstdio>
 #include <sstream>
 
+#include "cosim/metrics_json.h"
+
 namespace aerocosim::pvtol_arm {
 
 namespace {
@@ -49,13 +51,6 @@ double figureOf(const nlohmann::json& m, const Criterion& c) {
   return m.contains(at) && m[at].is_number() ? m[at].get<double>() : NAN;
 }
 
-bool saturatedAnInput(const nlohmann::json& m) {
-  if (!m.contains("saturation_s")) return true;  // cannot tell: not within the limits
-  for (const auto& [input, seconds] : m["saturation_s"].items())
-    if (!seconds.is_number() || seconds.get<double>() > 0.0) return true;
-  return false;
-}
-
 /// The entry of one design: the run whose figure counts, or null when the design has no run.
 nlohmann::json designEntry(const std::vector<nlohmann::json>& runs, const Criterion& c, bool elastic) {
   nlohmann::json entry;
@@ -69,7 +64,7 @@ nlohmann::json designEntry(const std::vector<nlohmann::json>& runs, const Criter
     if (c.pick == Pick::kFirstRun) {
       if (candidates > 1) continue;
     } else {
-      if (saturatedAnInput(m) || !std::isfinite(f)) continue;
+      if (!noInputSaturated(m) || !std::isfinite(f)) continue;
       ++within_limits;
       const auto& best = entry.is_null() ? nlohmann::json() : entry["value"];
       if (!best.is_null() && (c.higher_is_better ? f <= best.get<double>() : f >= best.get<double>())) continue;

@@ -52,7 +52,7 @@ class LogTabulator {
   /// One line of the stroboscopic sketch, in the sketch's plane [m].
   struct Segment {
     double x0, y0, x1, y1;
-    int part;  ///< 0 body, 1 arm or link, 2 end effector / propeller axis
+    int part;  ///< 0 body, 1 arm or link, 2 end effector / propeller axis, 3 a free body (a thrown object)
   };
 
   virtual ~LogTabulator() = default;

@@ -66,6 +66,7 @@ aerocosim_add_gtest(test_plant SOURCES plant/test_plant_component.cpp LIBS aeroc
 # tools/: the command line's habits (did you mean, shortest numbers, output files, --set key paths).
 aerocosim_add_gtest(test_tools SOURCES tools/cli/test_cli_util.cpp tools/live/test_replay_url.cpp tools/report/test_report_tables.cpp
                             tools/reproduce/test_row_verdict.cpp tools/reproduce/test_paper_file.cpp
+                            tools/reproduce/test_design_curve.cpp
                     LIBS aerocosim_tools aerocosim_test_main)
 
 # End-to-end: drive the real command line.

@@ -23,7 +23,7 @@ add_library(aerocosim_tools
   analysis/analysis_commands.cpp analysis/log_analysis.cpp analysis/log_compare.cpp analysis/log_export.cpp
   analysis/run_info.cpp analysis/run_series.cpp analysis/compare.cpp
   report/report_command.cpp report/report.cpp report/report_plots.cpp report/report_tables.cpp
-  reproduce/paper_file.cpp reproduce/row_verdict.cpp reproduce/reproduce.cpp reproduce/reproduce_command.cpp
+  reproduce/paper_file.cpp reproduce/design_curve.cpp reproduce/row_verdict.cpp reproduce/reproduce.cpp reproduce/reproduce_command.cpp
   sweep/sweep_command.cpp sweep/sweep.cpp sweep/sweep_collect.cpp sweep/sweep_file.cpp sweep/sweep_plan.cpp
   sweep/sweep_point.cpp sweep/sweep_progress.cpp sweep/sweep_slurm.cpp
   bench/bench_command.cpp bench/bench.cpp

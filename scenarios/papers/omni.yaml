@@ -18,6 +18,8 @@ experiments:
   - {name: pjd1, scenario: omni_pjd1}
   - {name: pjd2, scenario: omni_pjd2}
   - {name: zero_dynamics, scenario: omni_zero_dynamics, quick: {set: {duration_s: 10}}}
+  # PJD2's equilibrium at 60 deg, beside PJD1's design curves.
+  - {name: pjd2_equilibrium_60, probe: [model, omni_mav, equilibrium, --design, PJD2, --rpy, "0,60,0", --json]}
 
 rows:
   - {item: Fig. 1, verdict: not applicable, why: "a sketch of the concept"}
@@ -54,3 +56,32 @@ rows:
     claim: "the input noise states beta of (27), l = 0.1, k = 45"
     verdict: not applicable
     why: "an input of the runs (vehicle.actuator_noise), not a result"
+
+# Beyond the paper: its conclusion says PJD1's internal force can be made small by the design of
+# the links. PJD1's equilibrium (aerocosim model omni_mav equilibrium, statics: the inertias do
+# not enter) against the pendulum's length c and its mass m_p, the rest of Table II kept.
+curves:
+  - name: pjd1_thrust_excess_vs_c
+    title: "PJD1: thrust excess at its equilibrium against the pendulum length c"
+    note: "Each propeller's drag torque k f tilts its pendulum until gravity's torque m_p g c sin(q) balances it; the tilted thrusts cancel in part (internal force). Table II has c = 0.25 m. Below some c the equilibrium branch folds: no equilibrium at that attitude (the reason is given)."
+    x: {label: "c, joint centre to pendulum CoM", unit: m, values: [0.1, 0.15, 0.2, 0.25, 0.3, 0.4, 0.5, 0.75, 1.0]}
+    y: {label: "thrust excess, sum f / (m_tot g) - 1", unit: "%", log: true}
+    series:
+      - {name: pitch60, title: "base pitched 60 deg", probe: [model, omni_mav, equilibrium, --design, PJD1, --rpy, "0,60,0", --param, "c={x}", --json],
+         metric: /internal_force_excess, scale: 100, ok: /exists, why_not: [/reason]}
+      - {name: pitch45, title: "45 deg", probe: [model, omni_mav, equilibrium, --design, PJD1, --rpy, "0,45,0", --param, "c={x}", --json],
+         metric: /internal_force_excess, scale: 100, ok: /exists, why_not: [/reason]}
+      - {name: pitch30, title: "30 deg", probe: [model, omni_mav, equilibrium, --design, PJD1, --rpy, "0,30,0", --param, "c={x}", --json],
+         metric: /internal_force_excess, scale: 100, ok: /exists, why_not: [/reason]}
+    lines:
+      - {title: "PJD2 at 60 deg (Proposition 1)", experiment: pjd2_equilibrium_60, metric: /internal_force_excess, scale: 100}
+  - name: pjd1_internal_force_vs_mp
+    title: "PJD1: internal force at its equilibrium against the pendulum mass m_p"
+    note: "A heavier pendulum tilts less under the same drag torque but adds to the weight the thrusts carry: the internal force in newtons, sum f - m_tot g. Table II has m_p = 0.5 kg."
+    x: {label: "m_p, each pendulum link", unit: kg, values: [0.25, 0.35, 0.5, 0.75, 1.0, 1.5, 2.0]}
+    y: {label: "internal force, sum f - m_tot g", unit: N}
+    series:
+      - {name: pitch60, title: "base pitched 60 deg", probe: [model, omni_mav, equilibrium, --design, PJD1, --rpy, "0,60,0", --param, "m_p={x}", --json],
+         metric: /internal_force_n, ok: /exists, why_not: [/reason]}
+      - {name: pitch45, title: "45 deg", probe: [model, omni_mav, equilibrium, --design, PJD1, --rpy, "0,45,0", --param, "m_p={x}", --json],
+         metric: /internal_force_n, ok: /exists, why_not: [/reason]}

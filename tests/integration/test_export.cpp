@@ -151,5 +151,37 @@ TEST(Export, OmniHasItsOwnColumnsAndSetPointErrors) {
   EXPECT_EQ(o.rows[last][o.column("phase[-]")], "0");
 }
 
+TEST(Export, TheThrownObjectFliesFromTheReleaseToWhereTheRunSaysItLands) {
+  const std::string dir = freshDir("export-throw");
+  const std::string run = shortInProcessRun(dir, "ec_throw", "3");
+  const CommandResult r =
+      runCommand(aerocosim() + " export " + run + " --channels '^(x_e|z_e|x_o|z_o)$' --out " + dir + "/t.csv");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const Csv t = readCsv(dir + "/t.csv");
+  ASSERT_EQ(t.rows.size(), 3001u);
+  const std::size_t release = 1000;  // t_L = 1 s at 1 kHz
+  for (std::size_t i : {std::size_t{0}, std::size_t{500}, release}) {
+    EXPECT_EQ(t.at(i, "x_o[m]"), t.at(i, "x_e[m]")) << "held at row " << i;
+    EXPECT_EQ(t.at(i, "z_o[m]"), t.at(i, "z_e[m]")) << "held at row " << i;
+  }
+  // In flight: a parabola in NED, the second difference g dt^2, whatever the arm does.
+  const double g = 9.81, dt = 0.001;
+  for (std::size_t i = release + 2; i < release + 200; i += 37) {
+    EXPECT_NEAR(t.at(i + 1, "z_o[m]") - 2 * t.at(i, "z_o[m]") + t.at(i - 1, "z_o[m]"), g * dt * dt, 1e-12) << i;
+    EXPECT_NEAR(t.at(i + 1, "x_o[m]") - 2 * t.at(i, "x_o[m]") + t.at(i - 1, "x_o[m]"), 0.0, 1e-12) << i;
+  }
+  // It lies on the ground where the plant's landing event puts it.
+  const std::size_t last = t.rows.size() - 1;
+  EXPECT_NEAR(t.at(last, "z_o[m]"), 0.0, 1e-12);  // z_g of the plan
+  const nlohmann::json summary = readJson(run + "/summary.json");
+  EXPECT_NEAR(t.at(last, "x_o[m]") - t.at(release, "x_e[m]"), summary["throw_distance_m"].get<double>(), 1e-9);
+
+  // Without a throw the columns are empty.
+  const std::string tracking = shortInProcessRun(dir, "rc_tracking", "0.1");
+  ASSERT_EQ(runCommand(aerocosim() + " export " + tracking + " --out " + dir + "/r.csv").exit_code, 0);
+  const Csv rc = readCsv(dir + "/r.csv");
+  EXPECT_EQ(rc.rows[50][rc.column("x_o[m]")], "");
+}
+
 }  // namespace
 }  // namespace aerocosim::testing

@@ -141,6 +141,28 @@ TEST(Report, FlagsAnElasticModeAboveASensorsNyquistFrequency) {
   EXPECT_NE(page.find("SENSOR_POSITION</td><td>30</td><td>15</td>"), std::string::npos);
 }
 
+TEST(Report, AThrowDrawsTheObjectsFlightAsThePapersFig9Does) {
+  const std::string dir = freshDir("report-throw");
+  const CommandResult run = runCommand(aerocosim() + " run ec_throw --inprocess --no-progress --out " + dir + "/ec");
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  const CommandResult r = runCommand(aerocosim() + " report " + dir + "/ec --out " + dir + "/report");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const std::string page = readText(dir + "/report/index.html");
+  EXPECT_NE(page.find("the thrown object: held, then its ballistic flight"), std::string::npos);
+  EXPECT_NE(page.find("the thrown object (crosses) and its flight (dashed)"), std::string::npos);
+  EXPECT_NE(readText(dir + "/report/plots/plots.gp").find("'data/object0.tsv' using 1:2"), std::string::npos);
+  // The sketch's object path: from the release to the ground (z_g = 0), forwards.
+  std::ifstream in(dir + "/report/data/object0.tsv");
+  std::string line;
+  std::getline(in, line);
+  double x = 0, z = 0, first_x = 0;
+  int points = 0;
+  while (in >> x >> z) first_x = points++ == 0 ? x : first_x;
+  EXPECT_GT(points, 10);
+  EXPECT_NEAR(z, 0.0, 1e-9);
+  EXPECT_GT(x - first_x, 1.0);
+}
+
 TEST(Report, OmniRunAndSweepEnvelopes) {
   const std::string dir = freshDir("report-omni-sweep");
   const std::string omni = shortInProcessRun(dir, "omni_pjd2", "1");

@@ -237,7 +237,8 @@ void energyFigure(const std::vector<const ReportRun*>& runs, GnuplotScript& gp, 
 }
 
 /// The stroboscopic sketch of one run (like the PVTOL paper's Fig. 9): the vehicle drawn at
-/// kSnapshots instants, over the path of its end point.
+/// kSnapshots instants, over the path of its end point, and a free body's (a thrown object's)
+/// path where the package draws one.
 void sketchFigure(const ReportRun& run, const std::string& out_dir, int index, GnuplotScript& gp,
                   std::vector<Figure>& figs) {
   const RunSeries& s = run.series;
@@ -246,10 +247,12 @@ void sketchFigure(const ReportRun& run, const std::string& out_dir, int index, G
   const auto& t = s.ticks.column("t").values;
   const std::string seg_file = "data/sketch" + std::to_string(index) + ".tsv";
   const std::string path_file = "data/path" + std::to_string(index) + ".tsv";
-  std::ofstream seg(out_dir + "/" + seg_file), path(out_dir + "/" + path_file);
+  const std::string object_file = "data/object" + std::to_string(index) + ".tsv";
+  std::ofstream seg(out_dir + "/" + seg_file), path(out_dir + "/" + path_file), object(out_dir + "/" + object_file);
   seg << "# x0 y0 dx dy t[s]\n";
   path << "# x y\n";
-  bool any = false;
+  object << "# x y\n";
+  bool any = false, any_object = false;
   for (int k = 0; k < kSnapshots; ++k) {
     const std::size_t r = (rows - 1) * k / (kSnapshots - 1);
     for (const auto& g : s.tabulator->sketch(s.vehicleRow(r).data())) {
@@ -261,20 +264,32 @@ void sketchFigure(const ReportRun& run, const std::string& out_dir, int index, G
     const std::size_t r = (rows - 1) * k / (kPathPoints - 1);
     const auto segs = s.tabulator->sketch(s.vehicleRow(r).data());
     if (segs.empty()) continue;
-    const auto arm = std::find_if(segs.begin(), segs.end(), [](const auto& g) { return g.part == 1; });
-    if (arm != segs.end())
+    const auto part = [&](int p) {
+      return std::find_if(segs.begin(), segs.end(), [p](const auto& g) { return g.part == p; });
+    };
+    if (const auto arm = part(1); arm != segs.end())
       path << arm->x1 << "\t" << arm->y1 << "\n";
     else
       path << segs[0].x0 << "\t" << segs[0].y0 << "\n";
+    if (const auto free = part(3); free != segs.end()) {
+      object << 0.5 * (free->x0 + free->x1) << "\t" << 0.5 * (free->y0 + free->y1) << "\n";
+      any_object = true;
+    }
   }
   closeOrThrow(seg, out_dir + "/" + seg_file);
   closeOrThrow(path, out_dir + "/" + path_file);
+  closeOrThrow(object, out_dir + "/" + object_file);
   if (!any) return;
   const auto plane = s.tabulator->sketchPlane();
   const std::string title = "stroboscopic sketch, " + run.label + ": " + std::to_string(kSnapshots) +
                             " snapshots over " + number(t.back(), 3) + " s, coloured by time";
-  figs.push_back({"sketch", gp.sketch(title, seg_file, path_file, plane.x_label, plane.y_label, plane.flip_y), title,
-                  "The vehicle at each snapshot as its package draws it, over the path of its end point (grey)."});
+  figs.push_back(
+      {"sketch",
+       gp.sketch(title, seg_file, path_file, plane.x_label, plane.y_label, plane.flip_y, any_object ? object_file : ""),
+       title,
+       std::string("The vehicle at each snapshot as its package draws it, over the path of its end point "
+                   "(grey)") +
+           (any_object ? "; the thrown object (crosses) and its flight (dashed)." : ".")});
 }
 
 /// Min-max bands across a group of a sweep's points, with their mean, for the output and error
@@ -523,7 +538,7 @@ void writeHtml(std::ostream& o, const std::string& title, const std::vector<Repo
 }
 
 ReportRun loadRun(const std::string& dir, const std::string& label) {
-  ReportRun r{dir, label, loadRunSeries(dir), analyzeRun(dir).json, ""};
+  ReportRun r{dir, label, loadRunSeries(dir), analyzeRun(dir).json, "", {}};
   return r;
 }
 
@@ -583,7 +598,8 @@ int reportCommand(const ReportOptions& o) {
         if (fs::exists(e.path() / "run" / "log.lcm")) points.push_back(e.path().string() + "/run");
       std::sort(points.begin(), points.end());
       for (const auto& p : points) {
-        ReportRun r{p, baseName(fs::path(p).parent_path().string()), loadRunSeries(p), nlohmann::json::object(), ""};
+        ReportRun r{p, baseName(fs::path(p).parent_path().string()), loadRunSeries(p), nlohmann::json::object(), "",
+                    {}};
         sw.points.push_back(std::move(r));
       }
       sweeps.push_back(std::move(sw));

@@ -106,9 +106,34 @@ std::string GnuplotScript::timePlot(const std::string& title, const std::string&
   return png;
 }
 
+std::string GnuplotScript::xyPlot(const std::string& title, const std::string& x_label, const std::string& y_label,
+                                  bool log_x, bool log_y, const std::vector<XySeries>& series,
+                                  const std::vector<LevelLine>& levels) {
+  const std::string png = nextPng();
+  std::ostringstream o;
+  o << "\nset output " << quoted(png) << "\nset terminal pngcairo size 1000,420 font 'sans,9' noenhanced"
+    << "\nset title " << quoted(title) << "\nset xlabel " << quoted(x_label) << "\nset ylabel " << quoted(y_label)
+    << "\nset size noratio\nset yrange [*:*] noreverse\nset xrange [*:*]\nunset colorbox\nunset arrow\nunset label\n"
+    << "set lmargin at screen 0.08\nset rmargin at screen 0.70\n"
+    << (log_x ? "set logscale x\n" : "") << (log_y ? "set logscale y\n" : "");
+  std::vector<std::string> items;
+  for (const auto& s : series)
+    items.push_back(quoted(s.file) + " using 1:" + std::to_string(s.y_column) + " with linespoints pt 7 ps 0.8 lc " +
+                    std::to_string(s.color) + " title " + quoted(s.title));
+  for (const auto& l : levels)
+    if (!log_y || l.value > 0.0)
+      items.push_back(shortestNumber(l.value) + " with lines dt 2 lw 1.6 lc " + std::to_string(l.color) + " title " +
+                      quoted(l.title));
+  o << "plot ";
+  for (std::size_t i = 0; i < items.size(); ++i) o << (i ? ", \\\n     " : "") << items[i];
+  o << "\nunset logscale\nset terminal pngcairo size 1000,330 font 'sans,9' noenhanced\n";
+  text_ += o.str();
+  return png;
+}
+
 std::string GnuplotScript::sketch(const std::string& title, const std::string& segments_file,
                                   const std::string& path_file, const std::string& x_label, const std::string& y_label,
-                                  bool flip_y) {
+                                  bool flip_y, const std::string& object_path_file) {
   const std::string png = nextPng();
   std::ostringstream o;
   o << "\nset output " << quoted(png) << "\nset terminal pngcairo size 1000,440 font 'sans,9' noenhanced\n"
@@ -116,8 +141,10 @@ std::string GnuplotScript::sketch(const std::string& title, const std::string& s
     << "\nunset arrow\nunset label\nunset lmargin\nunset rmargin\nset size ratio -1\nset xrange [*:*]\nset yrange "
        "[*:*] "
     << (flip_y ? "reverse" : "noreverse") << "\nset colorbox\nset cblabel 't [s]'\nset palette rgb 33,13,10\n";
-  o << "plot " << quoted(path_file) << " using 1:2 with lines lc rgb '#aaaaaa' dt 1 title 'end point path', \\\n     "
-    << quoted(segments_file) << " using 1:2:3:4:5 with vectors nohead lw 1.8 lc palette title 'snapshots'\n";
+  o << "plot " << quoted(path_file) << " using 1:2 with lines lc rgb '#aaaaaa' dt 1 title 'end point path', \\\n     ";
+  if (!object_path_file.empty())
+    o << quoted(object_path_file) << " using 1:2 with lines lc rgb '#555555' dt 2 title 'thrown object', \\\n     ";
+  o << quoted(segments_file) << " using 1:2:3:4:5 with vectors nohead lw 1.8 lc palette title 'snapshots'\n";
   o << "set terminal pngcairo size 1000,330 font 'sans,9' noenhanced\nset size noratio\nunset colorbox\n";
   text_ += o.str();
   return png;

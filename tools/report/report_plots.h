@@ -29,6 +29,21 @@ struct Band {
   int color;
 };
 
+/// One series of an x-y plot (points joined by lines): column `y` against column 1.
+struct XySeries {
+  std::string file;
+  int y_column;
+  std::string title;
+  int color;
+};
+
+/// A constant drawn across an x-y plot, with its title in the key.
+struct LevelLine {
+  double value;
+  std::string title;
+  int color;
+};
+
 struct VerticalMark {
   double t;
   std::string label;
@@ -42,10 +57,16 @@ class GnuplotScript {
   std::string timePlot(const std::string& title, const std::string& y_label, const std::vector<Curve>& curves,
                        const std::vector<Band>& bands = {}, const std::vector<double>& horizontal_lines = {},
                        const std::vector<VerticalMark>& marks = {});
+  /// A quantity against a parameter (a design curve): each series as points joined by lines
+  /// (a missing value, NaN, breaks the line), the levels dashed (on a log y axis only those > 0).
+  std::string xyPlot(const std::string& title, const std::string& x_label, const std::string& y_label, bool log_x,
+                     bool log_y, const std::vector<XySeries>& series, const std::vector<LevelLine>& levels = {});
   /// A stroboscopic sketch: segments (x0 y0 dx dy t, from `segments_file`) coloured by time,
-  /// over the path of a point (x y, from `path_file`); equal axes; y down when flip_y.
+  /// over the path of a point (x y, from `path_file`) and, if given, a free body's path
+  /// (`object_path_file`, dashed); equal axes; y down when flip_y.
   std::string sketch(const std::string& title, const std::string& segments_file, const std::string& path_file,
-                     const std::string& x_label, const std::string& y_label, bool flip_y);
+                     const std::string& x_label, const std::string& y_label, bool flip_y,
+                     const std::string& object_path_file = "");
   /// Runs gnuplot on the script; throws std::runtime_error with gnuplot's message if it fails
   /// or is not installed.
   void render() const;

@@ -1,5 +1,6 @@
 #include "tools/reproduce/paper_file.h"
 
+#include <algorithm>
 #include <cctype>
 #include <filesystem>
 #include <set>
@@ -7,6 +8,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "cosim/number_text.h"
 #include "tools/run/scenario_catalog.h"
 
 namespace aerocosim {
@@ -115,7 +117,166 @@ void checkFields(const Reader& r, const nlohmann::json& c, const std::string& wh
     r.fail(where + ".paper_better", "must be a or b: the side the paper says is better");
 }
 
+/// It names a directory.
+void checkName(const Reader& r, const std::string& name, const std::string& where) {
+  if (name.empty()) r.fail(where, "must not be empty");
+  for (char ch : name)
+    if (!std::isalnum(static_cast<unsigned char>(ch)) && ch != '_' && ch != '-' && ch != '.')
+      r.fail(where, "'" + name + "': use letters, digits, '_', '-' and '.' (it names a directory)");
+}
+
+/// An experiment's own keys (scenario | plan | probe, set, seeds, quick, expect_lost) and
+/// `extra` ones (its name; a curve series' keys), read by the caller.
+PaperExperiment readExperiment(const Reader& r, const nlohmann::json& e, const std::string& where,
+                               const std::string& path, std::set<std::string> extra) {
+  std::set<std::string> known = {"scenario", "plan", "probe", "set", "seeds", "quick", "expect_lost"};
+  known.insert(extra.begin(), extra.end());
+  r.onlyKeys(e, where, known);
+  PaperExperiment x;
+  if (extra.count("name")) x.name = r.text(e, where, "name", true);
+  x.scenario = r.text(e, where, "scenario", false);
+  x.plan = r.text(e, where, "plan", false);
+  if (e.contains("probe")) {
+    if (!e["probe"].is_array() || e["probe"].empty())
+      r.fail(where + ".probe", "must be the arguments of an aerocosim command that prints JSON, e.g. [model, ...]");
+    for (const auto& a : e["probe"]) x.probe.push_back(a.is_string() ? a.get<std::string>() : a.dump());
+  }
+  if (int{!x.scenario.empty()} + int{!x.plan.empty()} + int{!x.probe.empty()} != 1)
+    r.fail(where, "needs one of scenario (a run), plan (a plan.json) and probe (a command printing JSON)");
+  x.plan_as_written = x.plan;
+  if (!x.plan.empty()) x.plan = (fs::path(path).parent_path() / x.plan).lexically_normal().string();
+  if (e.contains("set")) x.set = r.sets(e["set"], where + ".set");
+  if (e.contains("seeds")) x.seeds = r.seeds(e["seeds"], where + ".seeds");
+  if (e.contains("quick")) {
+    r.onlyKeys(e["quick"], where + ".quick", {"set", "seeds"});
+    if (e["quick"].contains("set")) x.quick_set = r.sets(e["quick"]["set"], where + ".quick.set");
+    if (e["quick"].contains("seeds")) x.quick_seeds = r.seeds(e["quick"]["seeds"], where + ".quick.seeds");
+  }
+  if (e.contains("expect_lost")) {
+    if (!e["expect_lost"].is_boolean()) r.fail(where + ".expect_lost", "must be true or false");
+    x.expect_lost = e["expect_lost"].get<bool>();
+  }
+  if (x.scenario.empty() && (!x.set.empty() || !x.seeds.empty() || e.contains("quick") || x.expect_lost))
+    r.fail(where, "set, seeds, quick and expect_lost are for a scenario run, not a plan or a probe");
+  return x;
+}
+
+std::vector<double> numbers(const Reader& r, const nlohmann::json& j, const std::string& where) {
+  std::vector<double> out;
+  if (!j.is_array() || j.empty()) r.fail(where, "must be a list of numbers, e.g. [8, 10, 30]");
+  for (const auto& v : j) {
+    if (!v.is_number()) r.fail(where, v.dump() + " is not a number");
+    out.push_back(v.get<double>());
+  }
+  return out;
+}
+
+double scaleOf(const Reader& r, const nlohmann::json& j, const std::string& where) {
+  if (!j.contains("scale")) return 1.0;
+  if (!j["scale"].is_number() || j["scale"].get<double>() == 0.0)
+    r.fail(where + ".scale", "must be a non-zero number (the value drawn is the metric times it)");
+  return j["scale"].get<double>();
+}
+
+std::string pointer(const Reader& r, const nlohmann::json& j, const std::string& where, const char* key,
+                    bool required) {
+  const std::string p = r.text(j, where, key, required);
+  if (!p.empty() && p.front() != '/') r.fail(where + "." + key, "must be a JSON pointer, e.g. /distance_past_ee_m");
+  return p;
+}
+
+DesignCurve readCurve(const Reader& r, const PaperFile& f, const nlohmann::json& c, const std::string& where,
+                      const std::string& path) {
+  r.onlyKeys(c, where, {"name", "title", "note", "x", "y", "series", "lines"});
+  DesignCurve d;
+  d.name = r.text(c, where, "name", true);
+  checkName(r, d.name, where + ".name");
+  d.title = r.text(c, where, "title", true);
+  d.note = r.text(c, where, "note", false);
+  if (!c.contains("x") || !c.contains("y")) r.fail(where, "needs x {label, unit, values} and y {label, unit}");
+  r.onlyKeys(c["x"], where + ".x", {"label", "unit", "values", "log"});
+  r.onlyKeys(c["y"], where + ".y", {"label", "unit", "log"});
+  d.x_label = r.text(c["x"], where + ".x", "label", true);
+  d.x_unit = r.text(c["x"], where + ".x", "unit", false);
+  d.y_label = r.text(c["y"], where + ".y", "label", true);
+  d.y_unit = r.text(c["y"], where + ".y", "unit", false);
+  if (!c["x"].contains("values")) r.fail(where + ".x.values", "missing: the x values of the curve");
+  d.x = numbers(r, c["x"]["values"], where + ".x.values");
+  for (const auto& [axis, log] : {std::pair{"x", &d.log_x}, {"y", &d.log_y}})
+    if (c[axis].contains("log")) {
+      if (!c[axis]["log"].is_boolean()) r.fail(where + "." + axis + ".log", "must be true or false (a log scale)");
+      *log = c[axis]["log"].get<bool>();
+    }
+  if (!c.contains("series") || !c["series"].is_array() || c["series"].empty())
+    r.fail(where + ".series", "must be a list of {name, title, scenario | plan | probe, metric, ...}");
+  for (std::size_t k = 0; k < c["series"].size(); ++k) {
+    const auto& s = c["series"][k];
+    const std::string w = where + ".series[" + std::to_string(k) + "]";
+    CurveSeries cs;
+    cs.point = readExperiment(r, s, w, path, {"name", "title", "x", "metric", "scale", "ok", "why_not", "where"});
+    cs.name = cs.point.name;
+    checkName(r, cs.name, w + ".name");
+    for (const auto& other : d.series)
+      if (other.name == cs.name) r.fail(w + ".name", "'" + cs.name + "' is given twice");
+    cs.title = r.text(s, w, "title", true);
+    cs.x = s.contains("x") ? numbers(r, s["x"], w + ".x") : d.x;
+    cs.metric = pointer(r, s, w, "metric", true);
+    cs.scale = scaleOf(r, s, w);
+    cs.ok = pointer(r, s, w, "ok", false);
+    if (s.contains("why_not")) {
+      if (!s["why_not"].is_array()) r.fail(w + ".why_not", "must be a list of JSON pointers");
+      for (const auto& p : s["why_not"]) {
+        if (!p.is_string() || p.get<std::string>().rfind('/', 0) != 0)
+          r.fail(w + ".why_not", p.dump() + " is not a JSON pointer");
+        cs.why_not.push_back(p.get<std::string>());
+      }
+    }
+    cs.where = r.text(s, w, "where", false);
+    if (!cs.where.empty()) {
+      const auto it =
+          std::find_if(d.series.begin(), d.series.end(), [&](const CurveSeries& o) { return o.name == cs.where; });
+      if (it == d.series.end() || it->point.plan.empty())
+        r.fail(w + ".where", "'" + cs.where + "' is not an earlier plan series of this curve");
+    }
+    for (double x : cs.x) {
+      const PaperExperiment p = curvePoint(d, cs, x);
+      if (!p.plan.empty() && !fs::is_regular_file(p.plan)) r.fail(w + ".plan", "no file " + p.plan);
+    }
+    d.series.push_back(cs);
+  }
+  if (c.contains("lines")) {
+    if (!c["lines"].is_array()) r.fail(where + ".lines", "must be a list of {title, experiment, metric}");
+    for (std::size_t k = 0; k < c["lines"].size(); ++k) {
+      const auto& l = c["lines"][k];
+      const std::string w = where + ".lines[" + std::to_string(k) + "]";
+      r.onlyKeys(l, w, {"title", "experiment", "metric", "scale"});
+      CurveLine line{r.text(l, w, "title", true), r.text(l, w, "experiment", true), pointer(r, l, w, "metric", true),
+                     scaleOf(r, l, w)};
+      if (!f.experiment(line.experiment)) r.fail(w + ".experiment", "'" + line.experiment + "' is not an experiment");
+      d.lines.push_back(line);
+    }
+  }
+  return d;
+}
+
+std::string substituted(std::string text, const std::string& x) {
+  for (auto at = text.find("{x}"); at != std::string::npos; at = text.find("{x}", at + x.size()))
+    text.replace(at, 3, x);
+  return text;
+}
+
 }  // namespace
+
+PaperExperiment curvePoint(const DesignCurve& c, const CurveSeries& s, double x) {
+  const std::string xs = shortestNumber(x);
+  PaperExperiment p = s.point;
+  p.name = c.name + "." + s.name + "." + xs;
+  p.plan = substituted(p.plan, xs);
+  p.plan_as_written = substituted(p.plan_as_written, xs);
+  for (auto& [k, v] : p.set) v = substituted(v, xs);
+  for (auto& a : p.probe) a = substituted(a, xs);
+  return p;
+}
 
 std::vector<std::string> PaperRow::experiments() const {
   std::vector<std::string> out;
@@ -156,7 +317,7 @@ PaperFile readPaperFile(const std::string& path) {
   } catch (const YAML::Exception& e) {
     throw std::invalid_argument(path + ": not YAML: " + e.what());
   }
-  r.onlyKeys(doc, "(top)", {"paper", "experiments", "rows"});
+  r.onlyKeys(doc, "(top)", {"paper", "experiments", "rows", "curves"});
   PaperFile f;
   f.path = path;
   if (!doc.contains("paper")) r.fail("paper", "missing: title, authors, identifier and items of the paper");
@@ -172,31 +333,10 @@ PaperFile readPaperFile(const std::string& path) {
   if (!doc.contains("experiments") || !doc["experiments"].is_array())
     r.fail("experiments", "must be a list of {name, scenario | plan, ...}");
   for (std::size_t k = 0; k < doc["experiments"].size(); ++k) {
-    const auto& e = doc["experiments"][k];
     const std::string where = "experiments[" + std::to_string(k) + "]";
-    r.onlyKeys(e, where, {"name", "scenario", "plan", "set", "seeds", "quick", "expect_lost"});
-    PaperExperiment x;
-    x.name = r.text(e, where, "name", true);
-    x.scenario = r.text(e, where, "scenario", false);
-    x.plan = r.text(e, where, "plan", false);
-    if (x.scenario.empty() == x.plan.empty()) r.fail(where, "needs one of scenario (a run) and plan (a plan.json)");
-    x.plan_as_written = x.plan;
-    if (!x.plan.empty()) x.plan = (fs::path(path).parent_path() / x.plan).lexically_normal().string();
-    if (e.contains("set")) x.set = r.sets(e["set"], where + ".set");
-    if (e.contains("seeds")) x.seeds = r.seeds(e["seeds"], where + ".seeds");
-    if (e.contains("quick")) {
-      r.onlyKeys(e["quick"], where + ".quick", {"set", "seeds"});
-      if (e["quick"].contains("set")) x.quick_set = r.sets(e["quick"]["set"], where + ".quick.set");
-      if (e["quick"].contains("seeds")) x.quick_seeds = r.seeds(e["quick"]["seeds"], where + ".quick.seeds");
-    }
-    if (e.contains("expect_lost")) {
-      if (!e["expect_lost"].is_boolean()) r.fail(where + ".expect_lost", "must be true or false");
-      x.expect_lost = e["expect_lost"].get<bool>();
-    }
+    PaperExperiment x = readExperiment(r, doc["experiments"][k], where, path, {"name"});
     if (f.experiment(x.name)) r.fail(where + ".name", "'" + x.name + "' is given twice");
-    for (char ch : x.name)  // it names the run's directory
-      if (!std::isalnum(static_cast<unsigned char>(ch)) && ch != '_' && ch != '-' && ch != '.')
-        r.fail(where + ".name", "'" + x.name + "': use letters, digits, '_', '-' and '.' (it names a directory)");
+    checkName(r, x.name, where + ".name");
     if (!x.plan.empty() && !fs::is_regular_file(x.plan)) r.fail(where + ".plan", "no file " + x.plan);
     f.experiments.push_back(x);
   }
@@ -238,6 +378,16 @@ PaperFile readPaperFile(const std::string& path) {
   }
   for (const auto& i : f.items)
     if (!covered.count(i)) r.fail("rows", "no row for " + i + " (every figure and table of the paper has one)");
+  if (doc.contains("curves")) {
+    if (!doc["curves"].is_array()) r.fail("curves", "must be a list of {name, title, x, y, series}");
+    for (std::size_t k = 0; k < doc["curves"].size(); ++k) {
+      const std::string where = "curves[" + std::to_string(k) + "]";
+      f.curves.push_back(readCurve(r, f, doc["curves"][k], where, path));
+      for (std::size_t i = 0; i + 1 < f.curves.size(); ++i)
+        if (f.curves[i].name == f.curves.back().name)
+          r.fail(where + ".name", "'" + f.curves[i].name + "' is given twice");
+    }
+  }
   return f;
 }
 

@@ -20,6 +20,7 @@
 #include "tools/cli/cli_util.h"
 #include "tools/report/html_text.h"
 #include "tools/report/report.h"
+#include "tools/reproduce/design_curve.h"
 #include "tools/reproduce/paper_file.h"
 #include "tools/reproduce/row_verdict.h"
 #include "tools/run/launcher.h"
@@ -39,11 +40,23 @@ struct RunJob {
   int exit_code = -1;
   double wall_s = 0.0;
   bool expect_lost = false;
+  bool probe = false;  ///< a command printing JSON (to dir + ".json"), not a run
+
+  std::string outputFile() const { return probe ? dir + ".json" : dir + ".txt"; }
 };
 
 std::vector<RunJob> jobsOf(const PaperFile& f, const std::string& out, bool quick) {
   std::vector<RunJob> jobs;
   for (const PaperExperiment& e : f.experiments) {
+    if (!e.probe.empty()) {
+      RunJob j;
+      j.experiment = e.name;
+      j.probe = true;
+      j.dir = out + "/runs/" + e.name;
+      j.args = {executableDir() + "/aerocosim"};
+      j.args.insert(j.args.end(), e.probe.begin(), e.probe.end());
+      jobs.push_back(j);
+    }
     if (e.scenario.empty()) continue;  // a plan: read, not run
     std::map<std::string, std::string> set = e.set;
     if (quick)
@@ -66,7 +79,7 @@ std::vector<RunJob> jobsOf(const PaperFile& f, const std::string& out, bool quic
   return jobs;
 }
 
-pid_t start(const RunJob& j) { return startLogged(j.args, j.dir + ".txt", "aerocosim reproduce"); }
+pid_t start(const RunJob& j) { return startLogged(j.args, j.outputFile(), "aerocosim reproduce"); }
 
 /// Runs every job, `jobs` at a time; each one's exit code and wall time.
 void runAll(std::vector<RunJob>& all, int jobs, bool progress) {
@@ -160,7 +173,7 @@ std::string page(const PaperFile& f, const nlohmann::json& doc) {
     if (row.contains("figure")) o << "<a href=\"" << htmlText(row["figure"].get<std::string>()) << "\">report</a>";
     o << "</td></tr>\n";
   }
-  o << "</table>\n</body></html>\n";
+  o << "</table>\n" << curvesSection(doc["curves"]) << "</body></html>\n";
   return o.str();
 }
 
@@ -170,6 +183,7 @@ int reproduceCommand(const ReproduceOptions& o) {
   PaperFile f;
   try {
     f = readPaperFile(findPaperFile(o.paper));
+    for (PaperExperiment& e : curveExperiments(f)) f.experiments.push_back(std::move(e));
   } catch (const std::invalid_argument& e) {
     std::cerr << "aerocosim reproduce: " << e.what() << std::endl;
     return 2;
@@ -190,19 +204,20 @@ int reproduceCommand(const ReproduceOptions& o) {
   std::set<std::string> incomplete;  // runs whose log ends before their duration (the plant stopped them)
   bool failed = false;
   for (const RunJob& j : jobs) {
-    metrics[j.experiment].push_back(jsonFileOrNull(j.dir + "/summary.json"));
-    dirs_of[j.experiment].push_back(fs::path(j.dir).lexically_relative(o.out_dir).string());
+    metrics[j.experiment].push_back(jsonFileOrNull(j.probe ? j.outputFile() : j.dir + "/summary.json"));
+    dirs_of[j.experiment].push_back(fs::path(j.probe ? j.outputFile() : j.dir).lexically_relative(o.out_dir).string());
     if (metrics[j.experiment].back().is_object() && !metrics[j.experiment].back().value("complete", true))
       incomplete.insert(dirs_of[j.experiment].back());
     // A lost vehicle is a result where the experiment expects it (exit 0 then); a run the plant
     // stopped (exit 1 with a verdict) is a result too; anything else is a failure to report.
     const nlohmann::json& m = metrics[j.experiment].back();
-    const bool result = j.exit_code == 0 || j.exit_code == 3 ||
-                        (j.exit_code == 1 && m.is_object() && m.contains("verdict") && j.expect_lost);
+    const bool result = j.probe ? j.exit_code == 0 && m.is_object()
+                                : j.exit_code == 0 || j.exit_code == 3 ||
+                                      (j.exit_code == 1 && m.is_object() && m.contains("verdict") && j.expect_lost);
     if (!result) failed = true;
     std::vector<std::string> command = j.args;  // as a person types it, in DIR
     command[0] = "aerocosim";
-    command[6] = dirs_of[j.experiment].back();  // --out's value
+    if (!j.probe) command[6] = dirs_of[j.experiment].back();  // --out's value
     runs.push_back({{"experiment", j.experiment},
                     {"dir", dirs_of[j.experiment].back()},
                     {"command", command},
@@ -263,6 +278,14 @@ int reproduceCommand(const ReproduceOptions& o) {
     if (reported.count(row["item"].get<std::string>()))
       row["figure"] = "figures/" + slug(row["item"].get<std::string>()) + "/index.html";
 
+  nlohmann::json curves = evaluateCurves(f, metrics, dirs_of);
+  if (o.figures) try {
+      drawCurves(curves, o.out_dir);
+    } catch (const std::runtime_error& e) {
+      std::cerr << "aerocosim reproduce: the design curves: " << e.what() << std::endl;
+      failed = true;
+    }
+
   nlohmann::json doc = {
       {"paper", {{"title", f.title}, {"authors", f.authors}, {"identifier", f.identifier}, {"items", f.items}}},
       {"paper_file", fs::path(f.path).filename().string()},
@@ -270,6 +293,7 @@ int reproduceCommand(const ReproduceOptions& o) {
       {"run_time_s", std::chrono::duration<double>(Clock::now() - t0).count()},
       {"verdicts", verdicts},
       {"rows", rows},
+      {"curves", curves},
       {"runs", runs}};
   OutputFile json(o.out_dir + "/reproduce.json");
   json.stream() << doc.dump(2) << "\n";
@@ -282,6 +306,15 @@ int reproduceCommand(const ReproduceOptions& o) {
               fs::path(f.path).stem().c_str(), rows.size(), f.items.size(), jobs.size(),
               doc["run_time_s"].get<double>(), o.out_dir.c_str());
   for (const auto& [v, n] : verdicts) std::printf("  %-28s %d\n", v.c_str(), n);
+  for (const auto& c : curves) {
+    std::size_t points = 0, counted = 0;
+    for (const auto& s : c["series"])
+      for (const auto& p : s["points"]) {
+        ++points;
+        counted += p["counts"].get<bool>() ? 1 : 0;
+      }
+    std::printf("  curve %s: %zu of %zu points\n", c["name"].get<std::string>().c_str(), counted, points);
+  }
   for (const auto& row : rows)
     if (row["verdict"] == "contradicted")
       std::printf("  contradicted: %s: %s\n    cause: %s\n", row["item"].get<std::string>().c_str(),

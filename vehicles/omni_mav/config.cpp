@@ -1,8 +1,10 @@
 #include "vehicles/omni_mav/config.h"
 
 #include <cmath>
+#include <stdexcept>
 
 #include <Eigen/Geometry>
+#include <yaml-cpp/yaml.h>
 
 namespace aerocosim::omni_mav {
 
@@ -113,6 +115,26 @@ Params trueParameters(const Config& c) {
                     &p.b_fy, &p.k})
     *x *= s;  // g is a constant of nature, not a parameter of the vehicle
   return p;
+}
+
+void overrideParams(Params& p, const std::vector<std::string>& name_is_value) {
+  YAML::Node node(YAML::NodeType::Map);
+  for (const std::string& text : name_is_value) {
+    const auto eq = text.find('=');
+    if (eq == std::string::npos || eq == 0)
+      throw std::invalid_argument("--param " + text + ": give NAME=VALUE, e.g. --param c=0.3");
+    node[text.substr(0, eq)] = text.substr(eq + 1);
+  }
+  try {
+    FieldReader r(node, "", "--param");
+    visitFields(r, p);
+    r.finish();
+  } catch (const ScenarioError& e) {
+    // The node is built here, not read from a file: its "(line 0)" would point nowhere.
+    std::string what = e.what();
+    if (const auto at = what.find(" (line 0)"); at != std::string::npos) what.erase(at, 9);
+    throw std::invalid_argument(what);
+  }
 }
 
 int Config::phaseAt(double t) const {

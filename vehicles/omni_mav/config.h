@@ -135,6 +135,11 @@ inline const Config& configOf(const Scenario& s) { return s.vehicleAs<Config>();
 /// The true plant's parameters (deviations applied).
 Params trueParameters(const Config& c);
 
+/// Sets parameters from NAME=VALUE texts (the keys of a scenario's vehicle.params, with their
+/// checks): the model probes' --param, for design studies. Throws std::invalid_argument naming
+/// the text and the fix.
+void overrideParams(Params& p, const std::vector<std::string>& name_is_value);
+
 }  // namespace aerocosim::omni_mav
 
 namespace aerocosim {

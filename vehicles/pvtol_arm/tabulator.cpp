@@ -1,5 +1,6 @@
 #include "vehicles/pvtol_arm/tabulator.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -52,6 +53,8 @@ enum Col {
   kEz,
   kETheta12,
   kEp,
+  kXo,
+  kZo,
   kColumns
 };
 
@@ -96,6 +99,8 @@ std::vector<LogTabulator::Column> Tabulator::columns() const {
       {"e_z", "m", "z_ref minus the true z of ref_point"},
       {"e_theta12", "rad", "theta12_ref - theta12"},
       {"e_p", "m", "position error norm sqrt(e_x^2 + e_z^2)"},
+      {"x_o", "m", "the thrown object, x: at the end effector until the release, then its ballistic flight"},
+      {"z_o", "m", "the thrown object, z (down), to the ground z_g where it stays; empty without a throw"},
   };
   return c;
 }
@@ -133,8 +138,33 @@ void Tabulator::onMessage(const std::string& channel, const void* data, int size
     have_reference_ = true;
   } else if (channels::startsWith(channel, channels::kEventPrefix)) {
     event_t e;
-    if (e.decode(data, 0, size) >= 0 && e.kind == "grasp" && grasp_tick_ < 0) grasp_tick_ = e.header.tick;
+    if (e.decode(data, 0, size) < 0) return;
+    if (e.kind == "grasp" && grasp_tick_ < 0) grasp_tick_ = e.header.tick;
+    if (e.kind == "release" && release_tick_ < 0 && config_.throwing.enabled) {
+      release_tick_ = e.header.tick;
+      // The plant releases after the step that ends on this tick, from the state logged on it:
+      // the row of that tick, if it came before the event.
+      if (last_tick_ == release_tick_) release_ = last_end_effector_;
+    }
   }
+}
+
+void Tabulator::fillObject(int64_t tick, const Points& pts, double* row) {
+  last_tick_ = tick;
+  last_end_effector_ = {pts.p_e, pts.v_e};
+  if (release_tick_ >= 0 && tick == release_tick_ && !release_) release_ = last_end_effector_;
+  if (release_tick_ < 0 || tick <= release_tick_ || !release_) {
+    row[kXo] = pts.p_e.x();
+    row[kZo] = pts.p_e.y();
+    return;
+  }
+  // The plant's flight (NED, z down, no drag): z_e + vz s + g s^2 / 2 until z reaches z_g.
+  const Eigen::Vector2d p0 = release_->first, v0 = release_->second;
+  const double g = truth_.g, z_ground = config_.throwing.loaded->z_ground_m;
+  const double landing_s = (-v0.y() + std::sqrt(v0.y() * v0.y() + 2.0 * g * (z_ground - p0.y()))) / g;
+  const double s = std::min(static_cast<double>(tick - release_tick_) * step_s_, landing_s);
+  row[kXo] = p0.x() + v0.x() * s;
+  row[kZo] = p0.y() + v0.y() * s + 0.5 * g * s * s;
 }
 
 void Tabulator::fillRow(const plant_state_t& s, double* row) {
@@ -158,6 +188,7 @@ void Tabulator::fillRow(const plant_state_t& s, double* row) {
     row[kSpringTorque] = s.extra[1];
   }
   row[kObjectHeld] = held ? 1.0 : 0.0;
+  if (config_.throwing.enabled && config_.throwing.loaded) fillObject(s.header.tick, pts, row);
   if (!have_reference_) return;
   row[kRefPoint] = reference_com_ ? 1.0 : 0.0;
   for (int i = 0; i < 3; ++i) {
@@ -221,6 +252,11 @@ std::vector<LogTabulator::Panel> Tabulator::panels() const {
        "rad/s",
        {std::string(vehicle_channels::kSensorAttitude) + "/theta1_dot", "theta1_dot"}},
   };
+  if (config_.throwing.enabled)
+    p.push_back({"Velocities and end effector (the paper's Fig. 9)",
+                 "the thrown object: held, then its ballistic flight to the ground (z down)",
+                 "m",
+                 {"x_o", "z_o"}});
   if (isElastic(config_.plant_case)) {
     p.push_back({"Spring deflection and energy", "spring deflection theta12 - theta1m", "rad", {"spring_deflection"}});
     p.push_back({"Spring deflection and energy", "energy stored in the spring", "J", {"elastic_energy"}});
@@ -258,9 +294,16 @@ std::vector<LogTabulator::Segment> Tabulator::sketch(const double* row) const {
   const pvtol_arm::Rotated<double> half =
       pvtol_arm::rotate(std::sin(q[2]), std::cos(q[2]), Eigen::Vector2d(kBodyHalfSpan, 0.0));
   const Eigen::Vector2d c1 = pts.p_c1;
-  return {{c1.x() - half.x, c1.y() - half.z, c1.x() + half.x, c1.y() + half.z, 0},
-          {c1.x(), c1.y(), pts.p_m.x(), pts.p_m.y(), 0},
-          {pts.p_m.x(), pts.p_m.y(), pts.p_e.x(), pts.p_e.y(), 1}};
+  std::vector<Segment> out = {{c1.x() - half.x, c1.y() - half.z, c1.x() + half.x, c1.y() + half.z, 0},
+                              {c1.x(), c1.y(), pts.p_m.x(), pts.p_m.y(), 0},
+                              {pts.p_m.x(), pts.p_m.y(), pts.p_e.x(), pts.p_e.y(), 1}};
+  // The thrown object in its flight, a small cross (the paper's Fig. 9 draws its path).
+  const double xo = row[kXo], zo = row[kZo], r = 0.03;
+  if (!std::isnan(xo) && std::hypot(xo - pts.p_e.x(), zo - pts.p_e.y()) > 1e-9) {
+    out.push_back({xo - r, zo - r, xo + r, zo + r, 3});
+    out.push_back({xo - r, zo + r, xo + r, zo - r, 3});
+  }
+  return out;
 }
 
 }  // namespace aerocosim::pvtol_arm

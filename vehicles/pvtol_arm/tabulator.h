@@ -7,10 +7,13 @@
 /// of the CoM as the law tracks). docs/export.md lists them.
 
 #include <array>
+#include <optional>
+#include <utility>
 
 #include <Eigen/Core>
 
 #include "cosim/log_tabulator.h"
+#include "models/pvtol_arm/model.h"
 #include "models/pvtol_arm/params.h"
 #include "vehicles/pvtol_arm/config.h"
 
@@ -31,6 +34,9 @@ class Tabulator : public LogTabulator {
   std::vector<Segment> sketch(const double* row) const override;
 
  private:
+  /// x_o, z_o of a throw: the end effector until the release, then the object's flight.
+  void fillObject(int64_t tick, const Points& pts, double* row);
+
   const Config& config_;
   Params truth_, grasped_;
   int64_t grasp_tick_ = -1;  ///< from the plant's grasp event: the link carries the object from here on
@@ -38,6 +44,10 @@ class Tabulator : public LogTabulator {
   bool reference_com_ = false;
   std::array<double, 6> reference_{};  ///< y and y' of the latest REFERENCE (zero-order hold)
   double step_s_;
+  int64_t release_tick_ = -1;  ///< from the plant's release event
+  int64_t last_tick_ = -1;
+  std::pair<Eigen::Vector2d, Eigen::Vector2d> last_end_effector_;       ///< P_E and its velocity at last_tick_
+  std::optional<std::pair<Eigen::Vector2d, Eigen::Vector2d>> release_;  ///< ... at the release
 };
 
 }  // namespace aerocosim::pvtol_arm

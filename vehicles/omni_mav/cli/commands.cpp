@@ -12,7 +12,12 @@
 namespace aerocosim::omni_mav {
 namespace {
 
+void addParams(CLI::App& sub, ProbeOptions& o) {
+  sub.add_option("--param", o.params, "NAME=VALUE: a parameter of Table II changed (a vehicle.params key, e.g. c=0.3)");
+}
+
 void addDesignAndAttitude(CLI::App& sub, ProbeOptions& o) {
+  addParams(sub, o);
   sub.add_option("--design", o.design, "PJD1 or PJD2")->required();
   sub.add_option("--rpy", o.rpy_deg, "roll,pitch,yaw [deg], R = Rz(yaw) Ry(pitch) Rx(roll)")
       ->delimiter(',')
@@ -62,6 +67,7 @@ std::vector<VehicleCommand> CommandHooks::addModelProbes(CLI::App& vehicle_model
     auto o = std::make_shared<ProbeOptions>();
     auto* sub = vehicle_model.add_subcommand("accel", "accelerations p_dd, w_d, qt_dd at a state and input");
     sub->add_option("--design", o->design, "PJD1 or PJD2")->capture_default_str();
+    addParams(*sub, *o);
     sub->add_option("--p", o->p, "base CoM x,y,z [m], world (z up)")->delimiter(',');
     sub->add_option("--quat", o->quat, "attitude w,x,y,z, base -> world")->delimiter(',');
     sub->add_option("--v", o->v, "base CoM velocity [m/s], world")->delimiter(',');

@@ -11,6 +11,7 @@
 #include "cosim/option_numbers.h"
 #include "models/omni_mav/equilibrium.h"
 #include "models/omni_mav/model.h"
+#include "vehicles/omni_mav/config.h"
 
 namespace aerocosim::omni_mav {
 namespace {
@@ -69,9 +70,11 @@ int modelProbe(const std::string& what, const ProbeOptions& o) {
     Design design;
     if (!parseDesign(o.design, design))
       throw std::invalid_argument("--design must be PJD1 or PJD2, not '" + o.design + "'");
-    const Params P = nominalParams(design);
+    Params P = nominalParams(design);
+    overrideParams(P, o.params);
     nlohmann::json j;
     j["design"] = designName(design);
+    if (!o.params.empty()) j["params"] = o.params;
     if (what == "accel") {
       State s;
       s.p = vectorOf<3>(o.p, "p", "x,y,z in m, world");
@@ -149,6 +152,8 @@ int modelProbe(const std::string& what, const ProbeOptions& o) {
         j["f_e"] = asVector(e.f_e);
         j["thrust_ratio"] = e.thrust_ratio;
         j["internal_force_excess"] = e.internal_force_excess;
+        // Def. 1: the thrust spent beyond what holds the weight, i.e. on forces that cancel.
+        j["internal_force_n"] = e.internal_force_excess * P.m_tot() * P.g;
         j["max_acceleration"] = e.max_acceleration;
       } else {
         j["reason"] = e.reason;

@@ -17,6 +17,7 @@ struct ProbeOptions {
   double kp = 0.1, kd = 5.5576, ka = 14.9433, ki = 15.0;
   std::string noise = "per_step";  ///< per_step or white (vehicles/omni_mav/config.h)
   double noise_l = 0.1, noise_k = 45.0, step_s = 0.001;
+  std::vector<std::string> params;  ///< --param NAME=VALUE: Table II changed (vehicle.params keys)
   bool json = false;
 };
 

@@ -89,11 +89,15 @@ TEST(Report, RigidVersusElasticRendersInHeadlessChromiumWithEveryImage) {
                            ">model_switch<",
                            "Velocities and end effector (the paper's Fig. 9)",
                            "Measured and true (the paper's Fig. 6)",
-                           "PVTOL attitude: true, and as the IMU measures it"})
+                           "PVTOL attitude: true, and as the IMU measures it",
+                           "PVTOL body origin z (down): true, and as the camera measures it",
+                           "link angle relative to the PVTOL: true, and as the encoder measures it"})
     EXPECT_NE(page.find(want), std::string::npos) << want;
   // The measurements are the sensor's own samples, drawn from their own data file.
   EXPECT_TRUE(fs::exists(dir + "/report/data/run0_SENSOR_ATTITUDE.tsv"));
-  EXPECT_NE(readText(dir + "/report/plots/plots.gp").find("run0_SENSOR_ATTITUDE.tsv"), std::string::npos);
+  for (const char* channel : {"SENSOR_ATTITUDE", "SENSOR_POSITION", "SENSOR_JOINT"})
+    EXPECT_NE(readText(dir + "/report/plots/plots.gp").find(std::string("run0_") + channel + ".tsv"), std::string::npos)
+        << channel;
 
   // Headless Chromium loads the page from file://; the page's own script marks every image
   // that did not decode (naturalWidth 0) and counts them on <body>.

@@ -55,6 +55,9 @@ enum Col {
   kEp,
   kXo,
   kZo,
+  kXc1,
+  kZc1,
+  kTheta2,
   kColumns
 };
 
@@ -101,6 +104,9 @@ std::vector<LogTabulator::Column> Tabulator::columns() const {
       {"e_p", "m", "position error norm sqrt(e_x^2 + e_z^2)"},
       {"x_o", "m", "the thrown object, x: at the end effector until the release, then its ballistic flight"},
       {"z_o", "m", "the thrown object, z (down), to the ground z_g where it stays; empty without a throw"},
+      {"x_c1", "m", "PVTOL body origin P_C1, x: what the camera measures"},
+      {"z_c1", "m", "P_C1, z (down)"},
+      {"theta2", "rad", "link angle relative to the PVTOL, theta12 - theta1: what the encoder measures"},
   };
   return c;
 }
@@ -183,6 +189,9 @@ void Tabulator::fillRow(const plant_state_t& s, double* row) {
   row[kZc] = pts.p_c.y();
   row[kXe] = pts.p_e.x();
   row[kZe] = pts.p_e.y();
+  row[kXc1] = pts.p_c1.x();
+  row[kZc1] = pts.p_c1.y();
+  row[kTheta2] = s.q[3] - s.q[2];
   if (n == 5 && s.n_extra >= 2) {
     row[kDeflection] = s.extra[0];
     row[kSpringTorque] = s.extra[1];
@@ -251,6 +260,18 @@ std::vector<LogTabulator::Panel> Tabulator::panels() const {
        "PVTOL angular velocity: true, and as the gyro measures it",
        "rad/s",
        {std::string(vehicle_channels::kSensorAttitude) + "/theta1_dot", "theta1_dot"}},
+      {"Measured and true (the paper's Fig. 6)",
+       "PVTOL body origin x: true, and as the camera measures it",
+       "m",
+       {std::string(vehicle_channels::kSensorPosition) + "/x_c1", "x_c1"}},
+      {"Measured and true (the paper's Fig. 6)",
+       "PVTOL body origin z (down): true, and as the camera measures it",
+       "m",
+       {std::string(vehicle_channels::kSensorPosition) + "/z_c1", "z_c1"}},
+      {"Measured and true (the paper's Fig. 6)",
+       "link angle relative to the PVTOL: true, and as the encoder measures it",
+       "rad",
+       {std::string(vehicle_channels::kSensorJoint) + "/theta2", "theta2"}},
   };
   if (config_.throwing.enabled)
     p.push_back({"Velocities and end effector (the paper's Fig. 9)",

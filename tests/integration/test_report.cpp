@@ -167,6 +167,35 @@ TEST(Report, AThrowDrawsTheObjectsFlightAsThePapersFig9Does) {
   EXPECT_GT(x - first_x, 1.0);
 }
 
+TEST(Report, RunsOfOneScenarioWithOtherSeedsGetEnvelopesWithTheirInputs) {
+  const std::string dir = freshDir("report-seeds");
+  std::string runs;
+  for (const char* seed : {"1", "2"}) {
+    const std::string out = dir + "/rc" + seed;
+    ASSERT_EQ(runCommand(aerocosim() + " run rc_tracking --inprocess --no-progress --set duration_s=0.5 --seed " +
+                         seed + " --out " + out)
+                  .exit_code,
+              0);
+    runs += " " + out;
+  }
+  // Another setting of the same scenario is another group (alone here: no envelope).
+  ASSERT_EQ(runCommand(aerocosim() + " run rc_tracking --inprocess --no-progress --set duration_s=0.5 --seed 1 " +
+                       "--set vehicle.noise.enabled=false --out " + dir + "/quiet")
+                .exit_code,
+            0);
+  const CommandResult r = runCommand(aerocosim() + " report" + runs + " " + dir + "/quiet --out " + dir + "/report");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const std::string page = readText(dir + "/report/index.html");
+  EXPECT_NE(page.find("<h2>Envelopes over seeds: rc_tracking</h2>"), std::string::npos);
+  EXPECT_NE(page.find("2 runs of one scenario that differ only in their seed (rc1 (RC), rc2 (RC))"), std::string::npos);
+  for (const char* input : {"input u_t", "input u_r", "input tau"})
+    EXPECT_NE(page.find(std::string("rc_tracking, 2 seeds, min-max band and mean: ") + input), std::string::npos)
+        << input;
+  EXPECT_EQ(page.find("Envelopes over seeds", page.find("Envelopes over seeds") + 1), std::string::npos)
+      << "one group only";
+  expectEveryImageFile(dir + "/report");
+}
+
 TEST(Report, OmniRunAndSweepEnvelopes) {
   const std::string dir = freshDir("report-omni-sweep");
   const std::string omni = shortInProcessRun(dir, "omni_pjd2", "1");

@@ -292,21 +292,35 @@ void sketchFigure(const ReportRun& run, const std::string& out_dir, int index, G
            (any_object ? "; the thrown object (crosses) and its flight (dashed)." : ".")});
 }
 
-/// Min-max bands across a group of a sweep's points, with their mean, for the output and error
-/// panels; `what` says which points ("7 points", "grid point 2 (ke=8), 8 seeds").
-void bandFigures(const ReportSweep& sw, const std::vector<const ReportRun*>& points, const std::string& what, int index,
-                 const std::string& out_dir, GnuplotScript& gp, std::vector<Figure>& figs) {
+/// Min-max bands across a group of runs (a sweep's points, or runs of one scenario with other
+/// seeds), with their mean, for the output and error panels and, with `inputs`, each input
+/// with its limits (the PVTOL paper's Fig. 5); `name` and `what` say which runs ("7 points",
+/// "grid point 2 (ke=8), 8 seeds"); the figures go to section `key`.
+void bandFigures(const std::string& name, const std::vector<const ReportRun*>& points, const std::string& what,
+                 const std::string& key, bool inputs, const std::string& out_dir, GnuplotScript& gp,
+                 std::vector<Figure>& figs) {
   if (points.empty()) return;
   std::size_t rows = points[0]->series.ticks.rows();
   for (const auto* p : points) rows = std::min(rows, p->series.ticks.rows());
   const std::size_t stride = std::max<std::size_t>(1, rows / kPlotRows);
-  for (const auto& panel : points[0]->series.tabulator->panels()) {
-    if (panel.key != "outputs" && panel.key != "errors") continue;
+  std::vector<LogTabulator::Panel> panels = points[0]->series.tabulator->panels();
+  std::map<std::string, std::vector<double>> limits;
+  if (inputs)
+    for (const auto& L : points[0]->series.tabulator->inputLimits()) {
+      panels.push_back({"inputs", "input " + L.input, "", {L.input}});
+      limits[L.input] = {L.lo, L.hi};
+    }
+  for (const auto& named : points[0]->series.meta.input_names)  // the inputs' units, "u_t[N]"
+    for (auto& panel : panels)
+      if (panel.key == "inputs" && named.rfind(panel.columns[0] + "[", 0) == 0)
+        panel.unit = named.substr(panel.columns[0].size() + 1, named.size() - panel.columns[0].size() - 2);
+  for (const auto& panel : panels) {
+    if (panel.key != "outputs" && panel.key != "errors" && panel.key != "inputs") continue;
     std::vector<std::string> cols;
     for (const auto& c : panel.columns)
       if (points[0]->series.ticks.hasData(c)) cols.push_back(c);
     if (cols.empty()) continue;
-    const std::string file = "data/sweep" + std::to_string(index) + "_" + std::to_string(figs.size()) + ".tsv";
+    const std::string file = "data/" + key + "_" + std::to_string(figs.size()) + ".tsv";
     std::ofstream out(out_dir + "/" + file);
     out << "# t[s]";
     for (const auto& c : cols) out << " " << c << ":min " << c << ":max " << c << ":mean";
@@ -337,8 +351,12 @@ void bandFigures(const ReportSweep& sw, const std::vector<const ReportRun*>& poi
       bands.push_back({file, base, base + 1, cols[k] + " min-max", color});
       curves.push_back({file, base + 2, cols[k] + " mean", color});
     }
-    const std::string title = baseName(sw.dir) + ", " + what + ", min-max band and mean: " + panel.title;
-    figs.push_back({"sweep" + std::to_string(index), gp.timePlot(title, "[" + panel.unit + "]", curves, bands), title});
+    const std::string title = name + ", " + what + ", min-max band and mean: " + panel.title;
+    const auto lim = limits.find(panel.columns[0]);
+    figs.push_back({key,
+                    gp.timePlot(title, "[" + panel.unit + "]", curves, bands,
+                                panel.key == "inputs" && lim != limits.end() ? lim->second : std::vector<double>{}),
+                    title});
   }
 }
 
@@ -353,19 +371,48 @@ void sweepFigures(const ReportSweep& sw, int index, const std::string& out_dir, 
     const auto g = sw.grid_point_of.find(p.label);
     if (g != sw.grid_point_of.end()) by_grid_point[g->second.first].push_back(&p);
   }
-  bandFigures(sw, all, std::to_string(all.size()) + " points", index, out_dir, gp, figs);
+  const std::string key = "sweep" + std::to_string(index);
+  bandFigures(baseName(sw.dir), all, std::to_string(all.size()) + " points", key, false, out_dir, gp, figs);
   constexpr std::size_t kMostGridPoints = 6;  // beyond that, the table says it better than figures
   if (by_grid_point.size() < 2 || by_grid_point.size() > kMostGridPoints) return;
   for (const auto& [g, points] : by_grid_point)
     if (points.size() > 1)
-      bandFigures(sw, points,
+      bandFigures(baseName(sw.dir), points,
                   "grid point " + std::to_string(g) + " (" + sw.grid_point_of.at(points[0]->label).second + "), " +
                       std::to_string(points.size()) + " seeds",
-                  index, out_dir, gp, figs);
+                  key, false, out_dir, gp, figs);
+}
+
+/// Runs of one scenario that differ only in their seed: the same resolved scenario (RUN_META's)
+/// but for its `seed` line.
+struct SeedGroup {
+  std::string scenario;  ///< its name
+  std::vector<const ReportRun*> runs;
+};
+
+std::vector<SeedGroup> seedGroups(const std::vector<ReportRun>& runs) {
+  std::vector<std::pair<std::string, SeedGroup>> groups;  // by the scenario's text, in order
+  for (const auto& r : runs) {
+    std::istringstream in(r.series.meta.scenario_yaml);
+    std::string line, text, name;
+    while (std::getline(in, line)) {
+      if (line.rfind("name:", 0) == 0) name = line.substr(line.find_first_not_of(' ', 5));
+      if (line.rfind("seed:", 0) != 0) text += line + "\n";
+    }
+    if (text.empty()) continue;
+    auto g = std::find_if(groups.begin(), groups.end(), [&](const auto& x) { return x.first == text; });
+    if (g == groups.end()) g = groups.insert(groups.end(), {text, SeedGroup{name, {}}});
+    g->second.runs.push_back(&r);
+  }
+  std::vector<SeedGroup> out;
+  for (auto& [text, g] : groups)
+    if (g.runs.size() > 1) out.push_back(std::move(g));
+  return out;
 }
 
 void writeHtml(std::ostream& o, const std::string& title, const std::vector<ReportRun>& runs,
-               const std::vector<ReportSweep>& sweeps, const std::vector<Figure>& figs) {
+               const std::vector<ReportSweep>& sweeps, const std::vector<SeedGroup>& seed_groups,
+               const std::vector<Figure>& figs) {
   o << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>" << html(title) << "</title>\n"
     << "<style>body{font-family:sans-serif;margin:1.5em;max-width:1200px;color:#222}"
        "table{border-collapse:collapse;margin:0.5em 0 1em;font-size:0.85em}"
@@ -472,7 +519,7 @@ void writeHtml(std::ostream& o, const std::string& title, const std::vector<Repo
     bool head = false;
     for (const auto& f : figs) {
       if (f.section != key) continue;
-      if (!head) o << "<h2>" << html(heading) << "</h2>\n";
+      if (!head && !heading.empty()) o << "<h2>" << html(heading) << "</h2>\n";
       head = true;
       o << "<img src=\"" << html(f.png) << "\" alt=\"" << html(f.caption) << "\">\n";
       if (!f.note.empty()) o << "<p class=cap>" << html(f.note) << "</p>\n";
@@ -482,7 +529,8 @@ void writeHtml(std::ostream& o, const std::string& title, const std::vector<Repo
   for (const auto& [key, heading] : before) section(key, heading);
   for (const auto& [key, heading] : after) shown.insert(key);
   for (const auto& f : figs)
-    if (!shown.count(f.section) && f.section.rfind("sweep", 0) != 0) section(f.section, f.section);
+    if (!shown.count(f.section) && f.section.rfind("sweep", 0) != 0 && f.section.rfind("seeds", 0) != 0)
+      section(f.section, f.section);
   for (const auto& [key, heading] : after) {
     shown.erase(key);
     section(key, heading);
@@ -503,6 +551,16 @@ void writeHtml(std::ostream& o, const std::string& title, const std::vector<Repo
           << html(e.source) << "</td><td class=l>" << html(e.kind) << "</td><td class=l>" << html(e.detail)
           << "</td><td>" << number(e.value) << "</td></tr>\n";
     o << "</table>\n";
+  }
+  // Envelopes over the seeds of one scenario.
+  for (std::size_t g = 0; g < seed_groups.size(); ++g) {
+    std::string labels;
+    for (const ReportRun* r : seed_groups[g].runs) labels += (labels.empty() ? "" : ", ") + r->label;
+    o << "<h2>Envelopes over seeds: " << html(seed_groups[g].scenario) << "</h2>\n<p>" << seed_groups[g].runs.size()
+      << " runs of one scenario that differ only in their seed (" << html(labels)
+      << "): the band spans their minimum to maximum at each instant, the line is their mean; the inputs with "
+         "their limits (dashed).</p>\n";
+    section("seeds" + std::to_string(g), "");
   }
   // Sweeps.
   for (std::size_t g = 0; g < sweeps.size(); ++g) {
@@ -655,10 +713,14 @@ int reportCommand(const ReportOptions& o) {
       for (std::size_t i = 0; i < runs.size() && i < 4; ++i)
         sketchFigure(runs[i], o.out_dir, static_cast<int>(i), gp, figs);
     }
+    const std::vector<SeedGroup> seed_groups = seedGroups(runs);
+    for (std::size_t g = 0; g < seed_groups.size(); ++g)
+      bandFigures(seed_groups[g].scenario, seed_groups[g].runs, std::to_string(seed_groups[g].runs.size()) + " seeds",
+                  "seeds" + std::to_string(g), true, o.out_dir, gp, figs);
     for (std::size_t g = 0; g < sweeps.size(); ++g) sweepFigures(sweeps[g], static_cast<int>(g), o.out_dir, gp, figs);
     gp.render();
     OutputFile page(o.out_dir + "/index.html");
-    writeHtml(page.stream(), title, runs, sweeps, figs);
+    writeHtml(page.stream(), title, runs, sweeps, seed_groups, figs);
     page.commit();
     std::cout << "aerocosim report: " << o.out_dir << "/index.html (" << figs.size() << " figures)" << std::endl;
   } catch (const std::exception& e) {

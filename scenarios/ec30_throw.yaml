@@ -1,5 +1,5 @@
 # Aerial throwing (the PVTOL paper, Sec. VIII-D, Fig. 9), Case EC with the stiff spring: the optimal throw of
-#   aerocosim plan throw --case EC --ke 30 --hold-altitude --out DIR   (DIR/trajectory.json is plans/ec30_throw.json)
+#   aerocosim plan throw --case EC --ke 30 --hold-altitude --out DIR   (DIR/trajectory.json is plans/ke_curve/ec_ke30.json)
 # flown under Table IV conditions. The end effector holds the plan's object (0.1 kg) from the
 # start and lets it go at t_L = 1 s; the plant flies it on to the ground z_g = 0 (NED: 1 m below
 # the hovering height) and the landing is an event; `aerocosim analyze` gives throw_distance_m
@@ -30,5 +30,5 @@ vehicle:
     theta12: {pole_radps: 10.0, integral: true}
   throw:
     enabled: true
-    plan: plans/ec30_throw.json
+    plan: plans/ke_curve/ec_ke30.json
     controller_knows_mass: true

@@ -32,6 +32,7 @@ experiments:
   - {name: rc_release_plan_100g, plan: ../plans/papers_problem/rc_100g_held.plan.json}
   # The rigid arm's plan (our problem), the line beside the design curve.
   - {name: rc_throw_plan, plan: ../plans/rc_throw.json}
+  - {name: rc_throw_seeds, scenario: rc_throw, seeds: [5, 6, 7, 8], quick: {seeds: [7]}}
   # The same without --hold-altitude: J_z of (99) alone keeps z_m near z_m*.
   - {name: rc_release_plan_free, plan: ../plans/papers_problem/rc_point_free.plan.json}
   - {name: ec8_release_plan_free, plan: ../plans/papers_problem/ec8_point_free.plan.json}
@@ -137,14 +138,14 @@ curves:
   - name: throw_vs_ke
     title: "Throw distance d_f against the spring stiffness k_e (EC), with the rigid arm (RC)"
     note: "Where IPOPT does not solve a k_e the cell names how it stopped and the quantity over its bound at its last iterate (the bound that binds); that k_e is not flown."
-    x: {label: "k_e", unit: Nm/rad, values: [3, 5, 8, 10, 12, 15, 20, 30, 50, 100], log: true}
+    x: {label: "k_e", unit: Nm/rad, values: [3, 5, 6, 8, 10, 12, 15, 20, 30, 50, 100], log: true}
     y: {label: "d_f, past the end effector at the release", unit: m}
     series:
       - {name: planned, title: "EC, planned", plan: "../plans/ke_curve/ec_ke{x}.plan.json", metric: /distance_past_ee_m,
          ok: /succeeded, why_not: [/status, /max_violation_quantity, /max_violation]}
-      - {name: flown, title: "EC, flown (Table IV conditions, 4 seeds)", scenario: ec_throw, where: planned,
-         set: {vehicle.params.ke: "{x}", vehicle.throw.plan: "plans/ke_curve/ec_ke{x}.json"},
+      - {name: flown, title: "EC, flown (4 seeds)", scenario: ec_throw, where: planned,
+         set: {vehicle.params.ke: "{x}", vehicle.throw.plan: "{paper_dir}/../plans/ke_curve/ec_ke{x}.json"},
          seeds: [5, 6, 7, 8], quick: {seeds: [7]}, metric: /throw_distance_m}
     lines:
       - {title: "RC, planned", experiment: rc_throw_plan, metric: /planned_distance_past_ee_m}
-      - {title: "RC, flown", experiment: rc_throw, metric: /throw_distance_m}
+      - {title: "RC, flown (4 seeds)", experiment: rc_throw_seeds, metric: /throw_distance_m}

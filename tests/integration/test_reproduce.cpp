@@ -58,7 +58,9 @@ void expectAPage(const std::string& paper, const std::string& dir) {
         sum += at(readJson(dir + "/" + d.get<std::string>() + "/summary.json"), row["check"]["metric"]).get<double>();
       EXPECT_NEAR(row["ours"]["value"].get<double>(), sum / row["run_dirs"].size(), 1e-12) << row.dump();
     }
-    if (fs::exists(dir + "/figures")) EXPECT_TRUE(row.contains("figure")) << row.dump();
+    if (fs::exists(dir + "/figures")) {
+      EXPECT_TRUE(row.contains("figure")) << row.dump();
+    }
   }
   for (const auto& item : doc["paper"]["items"]) EXPECT_TRUE(with_row.count(item.get<std::string>())) << item;
   EXPECT_GE(judged, 7) << paper;
@@ -80,6 +82,24 @@ TEST(Reproduce, OmniQuickGivesEveryFigureARowJudgedFromTheRuns) {
       EXPECT_NE(row["note"].get<std::string>().find("lost at t = "), std::string::npos) << row.dump();
     }
   EXPECT_EQ(lost, 2);
+  // Beyond the paper: PJD1's thrust excess falls as its pendulum gets longer, at every pitch;
+  // where the equilibrium branch folds, the page gives the model's reason.
+  ASSERT_EQ(doc["curves"].size(), 2u);
+  const auto& by_c = doc["curves"][0];
+  EXPECT_EQ(by_c["name"], "pjd1_thrust_excess_vs_c");
+  EXPECT_TRUE(fs::exists(dir + "/page/" + by_c["figure"].get<std::string>()));
+  for (const auto& series : by_c["series"]) {
+    double previous = 1e9;
+    for (const auto& p : series["points"]) {
+      if (!p["counts"].get<bool>()) {
+        EXPECT_NE(p["why_not"].get<std::string>().find("reason: "), std::string::npos) << p.dump();
+        continue;
+      }
+      EXPECT_LT(p["value"].get<double>(), previous) << series["name"] << " at c = " << p["x"];
+      previous = p["value"].get<double>();
+    }
+  }
+  EXPECT_DOUBLE_EQ(by_c["lines"][0]["value"].get<double>(), 0.0) << "PJD2: no internal force (Proposition 1)";
 
   // The same paper file with the paper's number changed: the verdict follows the runs, and a
   // contradiction without a cause is said.
@@ -122,6 +142,37 @@ TEST(Reproduce, PvtolQuickGivesEveryFigureARowJudgedFromTheRuns) {
       EXPECT_TRUE(row["ours"]["value"].is_number()) << row.dump();
     }
   EXPECT_EQ(plans, 5);
+  // Beyond the paper: the throw against k_e, planned from the committed plans and flown where
+  // one was solved; where none was, the page names the bound IPOPT's last iterate is over.
+  ASSERT_EQ(doc["curves"].size(), 1u);
+  const auto& curve = doc["curves"][0];
+  EXPECT_TRUE(fs::exists(dir + "/page/" + curve["figure"].get<std::string>()));
+  const auto& planned = curve["series"][0]["points"];
+  const auto& flown = curve["series"][1]["points"];
+  ASSERT_EQ(planned.size(), flown.size());
+  int solved = 0;
+  for (std::size_t i = 0; i < planned.size(); ++i) {
+    if (!planned[i]["counts"].get<bool>()) {
+      EXPECT_NE(planned[i]["why_not"].get<std::string>().find("max_violation_quantity: "), std::string::npos);
+      EXPECT_FALSE(flown[i].contains("dirs")) << "no plan, nothing flown: " << flown[i].dump();
+      continue;
+    }
+    ++solved;
+    if (flown[i]["counts"].get<bool>()) {  // each flight lands beyond its plan (the 30 Hz sampling)
+      const double ratio = flown[i]["value"].get<double>() / planned[i]["value"].get<double>();
+      EXPECT_GT(ratio, 1.0) << flown[i].dump();
+      EXPECT_LT(ratio, 1.15) << flown[i].dump();
+    }
+  }
+  EXPECT_GE(solved, 5);
+  double rigid = 0;
+  for (const auto& l : curve["lines"])
+    if (l["title"] == "RC, planned") rigid = l["value"].get<double>();
+  EXPECT_GT(rigid, 1.6);
+  for (const auto& p : planned)
+    if (p["counts"].get<bool>()) {
+      EXPECT_GT(p["value"].get<double>(), rigid) << "the elastic arm throws farther";
+    }
 }
 
 }  // namespace

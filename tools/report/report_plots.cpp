@@ -107,26 +107,30 @@ std::string GnuplotScript::timePlot(const std::string& title, const std::string&
 }
 
 std::string GnuplotScript::xyPlot(const std::string& title, const std::string& x_label, const std::string& y_label,
-                                  bool log_x, bool log_y, const std::vector<XySeries>& series,
-                                  const std::vector<LevelLine>& levels) {
+                                  bool log_x, bool log_y, double x_min, double x_max,
+                                  const std::vector<XySeries>& series, const std::vector<LevelLine>& levels) {
   const std::string png = nextPng();
   std::ostringstream o;
   o << "\nset output " << quoted(png) << "\nset terminal pngcairo size 1000,420 font 'sans,9' noenhanced"
     << "\nset title " << quoted(title) << "\nset xlabel " << quoted(x_label) << "\nset ylabel " << quoted(y_label)
-    << "\nset size noratio\nset yrange [*:*] noreverse\nset xrange [*:*]\nunset colorbox\nunset arrow\nunset label\n"
+    << "\nset size noratio\nset yrange [*:*] noreverse\nset xrange [" << shortestNumber(x_min) << ":"
+    << shortestNumber(x_max)
+    << "]\nset offsets 0, 0, graph 0.06, graph 0.06\nunset colorbox\nunset arrow\nunset label\n"
     << "set lmargin at screen 0.08\nset rmargin at screen 0.70\n"
     << (log_x ? "set logscale x\n" : "") << (log_y ? "set logscale y\n" : "");
   std::vector<std::string> items;
   for (const auto& s : series)
-    items.push_back(quoted(s.file) + " using 1:" + std::to_string(s.y_column) + " with linespoints pt 7 ps 0.8 lc " +
+    items.push_back(quoted(s.file) + " using 1:($" + std::to_string(s.y_column) + ") with linespoints pt 7 ps 0.8 lc " +
                     std::to_string(s.color) + " title " + quoted(s.title));
   for (const auto& l : levels)
     if (!log_y || l.value > 0.0)
       items.push_back(shortestNumber(l.value) + " with lines dt 2 lw 1.6 lc " + std::to_string(l.color) + " title " +
                       quoted(l.title));
-  o << "plot ";
+  // NaN read as a number (not as 'missing') is an undefined point, which breaks the line.
+  o << "unset datafile missing\nplot ";
   for (std::size_t i = 0; i < items.size(); ++i) o << (i ? ", \\\n     " : "") << items[i];
-  o << "\nunset logscale\nset terminal pngcairo size 1000,330 font 'sans,9' noenhanced\n";
+  o << "\nset datafile missing 'NaN'\nunset logscale\nset offsets 0, 0, 0, 0\nset terminal pngcairo size 1000,330 font "
+       "'sans,9' noenhanced\n";
   text_ += o.str();
   return png;
 }

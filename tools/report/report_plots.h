@@ -59,8 +59,10 @@ class GnuplotScript {
                        const std::vector<VerticalMark>& marks = {});
   /// A quantity against a parameter (a design curve): each series as points joined by lines
   /// (a missing value, NaN, breaks the line), the levels dashed (on a log y axis only those > 0).
+  /// The x axis spans [x_min, x_max] (where the curve is asked for, drawn points or not).
   std::string xyPlot(const std::string& title, const std::string& x_label, const std::string& y_label, bool log_x,
-                     bool log_y, const std::vector<XySeries>& series, const std::vector<LevelLine>& levels = {});
+                     bool log_y, double x_min, double x_max, const std::vector<XySeries>& series,
+                     const std::vector<LevelLine>& levels = {});
   /// A stroboscopic sketch: segments (x0 y0 dx dy t, from `segments_file`) coloured by time,
   /// over the path of a point (x y, from `path_file`) and, if given, a free body's path
   /// (`object_path_file`, dashed); equal axes; y down when flip_y.

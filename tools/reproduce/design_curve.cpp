@@ -17,9 +17,15 @@ namespace {
 
 namespace fs = std::filesystem;
 
+std::string fourDigits(double v) {
+  char b[32];
+  std::snprintf(b, sizeof(b), "%.4g", v);
+  return b;
+}
+
 std::string text(const nlohmann::json& v) {
   if (v.is_string()) return v.get<std::string>();
-  if (v.is_number()) return shortestNumber(v.get<double>());
+  if (v.is_number()) return fourDigits(v.get<double>());
   return v.dump();
 }
 
@@ -31,8 +37,9 @@ bool counts(const CurveSeries& s, const nlohmann::json& m, std::string& why_not)
     return false;
   }
   if (metricAt(m, "/verdict/status") == "lost") {
-    const nlohmann::json at = metricAt(m, "/verdict/t_s");
-    why_not = "vehicle lost" + (at.is_number() ? " at " + text(at) + " s" : std::string());
+    const nlohmann::json at = metricAt(m, "/verdict/time_s"), what = metricAt(m, "/verdict/quantity");
+    why_not = "vehicle lost" + (what.is_string() ? " (" + what.get<std::string>() + ")" : std::string()) +
+              (at.is_number() ? " at " + fourDigits(at.get<double>()) + " s" : std::string());
     return false;
   }
   const bool ok = s.ok.empty() || metricAt(m, s.ok) == true;
@@ -44,12 +51,6 @@ bool counts(const CurveSeries& s, const nlohmann::json& m, std::string& why_not)
   }
   why_not = !parts.empty() ? parts : ok ? "no " + s.metric : s.ok + " is not true";
   return false;
-}
-
-std::string fourDigits(double v) {
-  char b[32];
-  std::snprintf(b, sizeof(b), "%.4g", v);
-  return b;
 }
 
 std::string axisLabel(const std::string& label, const std::string& unit) {
@@ -96,15 +97,24 @@ nlohmann::json evaluateCurves(const PaperFile& f, const ExperimentMetrics& metri
         }
         double sum = 0.0;
         int n = 0;
-        std::string why_not;
+        std::string why_not, first_why_not;
         for (const nlohmann::json& r : m->second)
           if (counts(s, r, why_not)) {
             sum += metricAt(r, s.metric).get<double>() * s.scale;
             ++n;
+          } else if (first_why_not.empty()) {
+            first_why_not = why_not;
           }
-        point["counts"] = n > 0 && n == static_cast<int>(m->second.size());
+        const int all = static_cast<int>(m->second.size());
+        point["counts"] = n > 0 && n == all;
+        // The mean of the results that count, also where others do not (shown beside why not).
         point["value"] = n > 0 ? nlohmann::json(sum / n) : nlohmann::json();
-        if (!point["counts"].get<bool>()) point["why_not"] = why_not;
+        point["results"] = all;
+        point["counted"] = n;
+        if (n < all)
+          point["why_not"] = all > 1
+                                 ? std::to_string(all - n) + " of " + std::to_string(all) + " seeds: " + first_why_not
+                                 : first_why_not;
         if (const auto d = dirs_of.find(name); d != dirs_of.end()) point["dirs"] = d->second;
         points.push_back(point);
       }
@@ -148,7 +158,7 @@ void drawCurves(nlohmann::json& curves, const std::string& out_dir) {
     for (std::size_t i = 0; i < n; ++i)
       for (const auto& p : c["series"][i]["points"]) {
         auto& row = rows.try_emplace(p["x"].get<double>(), n, std::nan("")).first->second;
-        if (p["value"].is_number()) row[i] = p["value"].get<double>();
+        if (p["counts"].get<bool>()) row[i] = p["value"].get<double>();
       }
     const std::string tsv = c["name"].get<std::string>() + ".tsv";
     OutputFile data(dir + "/" + tsv);
@@ -173,7 +183,7 @@ void drawCurves(nlohmann::json& curves, const std::string& out_dir) {
     const std::string png = plots.xyPlot(
         c["title"].get<std::string>(), axisLabel(c["x"]["label"].get<std::string>(), c["x"]["unit"].get<std::string>()),
         axisLabel(c["y"]["label"].get<std::string>(), c["y"]["unit"].get<std::string>()), c["x"]["log"].get<bool>(),
-        c["y"]["log"].get<bool>(), series, levels);
+        c["y"]["log"].get<bool>(), rows.begin()->first, rows.rbegin()->first, series, levels);
     c["figure"] = "curves/" + png;
   }
   plots.render();
@@ -208,7 +218,10 @@ std::string curvesSection(const nlohmann::json& curves) {
         } else if ((*p)["counts"].get<bool>()) {
           o << "<td>" << fourDigits((*p)["value"].get<double>()) << "</td>";
         } else {
-          o << "<td class=\"no\">" << htmlText((*p).value("why_not", "")) << "</td>";
+          o << "<td class=\"no\">" << htmlText((*p).value("why_not", ""));
+          if ((*p)["value"].is_number())
+            o << "; the other " << (*p)["counted"].get<int>() << ": " << fourDigits((*p)["value"].get<double>());
+          o << "</td>";
         }
       }
       o << "</tr>\n";

@@ -146,6 +146,13 @@ PaperExperiment readExperiment(const Reader& r, const nlohmann::json& e, const s
   x.plan_as_written = x.plan;
   if (!x.plan.empty()) x.plan = (fs::path(path).parent_path() / x.plan).lexically_normal().string();
   if (e.contains("set")) x.set = r.sets(e["set"], where + ".set");
+  // A path in a set value is relative to where the command runs: {paper_dir} names the paper
+  // file's folder instead, so the file works from anywhere.
+  // Relative to the working directory (the runs start there), so a page's commands name no
+  // machine's absolute paths.
+  const std::string paper_dir = fs::proximate(fs::absolute(fs::path(path).parent_path())).string();
+  for (auto& [k, v] : x.set)
+    if (v.rfind("{paper_dir}", 0) == 0) v = (fs::path(paper_dir) / v.substr(12)).lexically_normal().string();
   if (e.contains("seeds")) x.seeds = r.seeds(e["seeds"], where + ".seeds");
   if (e.contains("quick")) {
     r.onlyKeys(e["quick"], where + ".quick", {"set", "seeds"});

@@ -142,7 +142,7 @@ std::string page(const PaperFile& f, const nlohmann::json& doc) {
   o << "<h1>Reproducing: " << htmlText(f.title) << "</h1>\n<p>" << htmlText(f.authors) << ", " << htmlText(f.identifier)
     << ". Paper file <code>" << htmlText(doc["paper_file"].get<std::string>()) << "</code>; "
     << (doc["quick"].get<bool>() ? "<b>quick</b> (short runs, fewer seeds)" : "full") << " run, " << doc["runs"].size()
-    << " runs in " << valueText(doc["run_time_s"]) << " s.</p>\n<p>";
+    << " runs and probes in " << valueText(doc["run_time_s"]) << " s.</p>\n<p>";
   for (const auto& [verdict, n] : doc["verdicts"].items())
     o << "<span class=\"count " << verdictClass(verdict) << "\">" << htmlText(verdict) << ": " << n << "</span>";
   o << "</p>\n<table><tr><th>item</th><th>the paper says</th><th>paper</th><th>ours</th><th>verdict</th>"
@@ -219,6 +219,7 @@ int reproduceCommand(const ReproduceOptions& o) {
     command[0] = "aerocosim";
     if (!j.probe) command[6] = dirs_of[j.experiment].back();  // --out's value
     runs.push_back({{"experiment", j.experiment},
+                    {"probe", j.probe},
                     {"dir", dirs_of[j.experiment].back()},
                     {"command", command},
                     {"exit_code", j.exit_code},
@@ -302,9 +303,10 @@ int reproduceCommand(const ReproduceOptions& o) {
   html.stream() << page(f, doc);
   html.commit();
 
-  std::printf("reproduce %s: %zu rows (%zu figures and tables), %zu runs in %.1f s -> %s/index.html\n",
-              fs::path(f.path).stem().c_str(), rows.size(), f.items.size(), jobs.size(),
-              doc["run_time_s"].get<double>(), o.out_dir.c_str());
+  const auto probes = std::count_if(jobs.begin(), jobs.end(), [](const RunJob& j) { return j.probe; });
+  std::printf("reproduce %s: %zu rows (%zu figures and tables), %zu runs and %zu probes in %.1f s -> %s/index.html\n",
+              fs::path(f.path).stem().c_str(), rows.size(), f.items.size(), jobs.size() - probes,
+              static_cast<std::size_t>(probes), doc["run_time_s"].get<double>(), o.out_dir.c_str());
   for (const auto& [v, n] : verdicts) std::printf("  %-28s %d\n", v.c_str(), n);
   for (const auto& c : curves) {
     std::size_t points = 0, counted = 0;

@@ -40,7 +40,7 @@ curves:
       - {name: planned, title: planned, plan: "plans/ke{x}.plan.json", metric: /distance_past_ee_m,
          ok: /succeeded, why_not: [/status, /max_violation_quantity]}
       - {name: flown, title: flown, scenario: ec_throw, seeds: [1, 2], where: planned,
-         set: {vehicle.params.ke: "{x}", vehicle.throw.plan: "plans/ke{x}.json"}, metric: /throw_distance_m}
+         set: {vehicle.params.ke: "{x}", vehicle.throw.plan: "{paper_dir}/plans/ke{x}.json"}, metric: /throw_distance_m}
     lines:
       - {title: rigid arm, experiment: rigid, metric: /distance_past_ee_m}
 )";
@@ -68,7 +68,10 @@ TEST(DesignCurve, EachPointIsTheTemplateAtItsX) {
   const PaperExperiment p = curvePoint(c, c.series[1], 10);
   EXPECT_EQ(p.name, "d_vs_ke.flown.10");
   EXPECT_EQ(p.set.at("vehicle.params.ke"), "10");
-  EXPECT_EQ(p.set.at("vehicle.throw.plan"), "plans/ke10.json");
+  // {paper_dir}: the paper file's folder, relative to where the command runs.
+  const fs::path plan = p.set.at("vehicle.throw.plan");
+  EXPECT_TRUE(plan.is_relative()) << plan;
+  EXPECT_EQ(fs::absolute(plan).lexically_normal(), (fs::path(t.dir) / "plans/ke10.json").lexically_normal());
   EXPECT_EQ(p.seeds, (std::vector<int64_t>{1, 2}));
   EXPECT_EQ(curvePoint(c, c.series[0], 8).plan, (fs::path(t.dir) / "plans/ke8.plan.json").lexically_normal().string());
 
@@ -86,7 +89,8 @@ TEST(DesignCurve, APointCountsOnlyWhereItsResultDoesAndSaysWhyNot) {
     m[std::string("d_vs_ke.planned.") + x].push_back(
         nlohmann::json::parse(std::ifstream(t.dir + "/plans/ke" + x + ".plan.json")));
   m["d_vs_ke.flown.8"] = {{{"throw_distance_m", 1.9}}, {{"throw_distance_m", 2.1}}};
-  m["d_vs_ke.flown.30"] = {{{"throw_distance_m", 1.8}}, {{"verdict", {{"status", "lost"}, {"t_s", 2.5}}}}};
+  m["d_vs_ke.flown.30"] = {{{"throw_distance_m", 1.8}},
+                           {{"verdict", {{"status", "lost"}, {"time_s", 2.5}, {"quantity", "attitude"}}}}};
   m["rigid"] = {{{"distance_past_ee_m", 1.70}}};
   const nlohmann::json curves = evaluateCurves(t.f, m, {});
   ASSERT_EQ(curves.size(), 1u);
@@ -101,10 +105,12 @@ TEST(DesignCurve, APointCountsOnlyWhereItsResultDoesAndSaysWhyNot) {
   EXPECT_FALSE(flown[1]["counts"].get<bool>());
   EXPECT_NE(flown[1]["why_not"].get<std::string>().find("not run"), std::string::npos);
   EXPECT_FALSE(flown[2]["counts"].get<bool>()) << "one of its seeds lost the vehicle";
-  EXPECT_EQ(flown[2]["why_not"], "vehicle lost at 2.5 s");
+  EXPECT_EQ(flown[2]["why_not"], "1 of 2 seeds: vehicle lost (attitude) at 2.5 s");
+  EXPECT_DOUBLE_EQ(flown[2]["value"].get<double>(), 1.8) << "the seed that kept it, shown beside";
   EXPECT_DOUBLE_EQ(curves[0]["lines"][0]["value"].get<double>(), 1.70);
   const std::string html = curvesSection(curves);
   EXPECT_NE(html.find("restoration_failed"), std::string::npos);
+  EXPECT_NE(html.find("at 2.5 s; the other 1: 1.8</td>"), std::string::npos) << html;
   EXPECT_NE(html.find("rigid arm: 1.7 m"), std::string::npos) << html;
 }
 

@@ -2,6 +2,7 @@
 // flatness map it trusts (its states and inputs satisfy the dynamics), and small solves that
 // must meet every bound on a finer grid and repeat bit for bit.
 #include <cmath>
+#include <filesystem>
 #include <random>
 
 #include <gtest/gtest.h>
@@ -184,12 +185,19 @@ TEST(ThrowPlanner, ThePapersProblemEndsAtTheReleaseAndCostsNoMoreThanOurs) {
   EXPECT_THROW(ThrowProblem{bad}, std::invalid_argument);
 }
 
-// The plans the rc_throw / ec_throw / ec30_throw scenarios fly meet every bound of Table V on grids 10x and
-// 100x finer than the planner's, and start and end at rest.
+// Every committed plan that is flown (the rc_throw / ec_throw / ec30_throw scenarios, the design
+// curve's k_e; not the plan.json records) meets every bound of Table V on grids 10x and 100x
+// finer than the planner's, and starts and ends at rest.
 TEST(ThrowPlanner, CommittedPlansMeetEveryBound) {
-  for (const char* name : {"rc_throw", "ec_throw", "ec30_throw"}) {
-    const FlatOutputPlan plan =
-        readFlatOutputPlan(std::string(AEROCOSIM_SOURCE_DIR "/scenarios/plans/") + name + ".json");
+  std::vector<std::string> names;
+  for (const auto& e : std::filesystem::recursive_directory_iterator(AEROCOSIM_SOURCE_DIR "/scenarios/plans")) {
+    const std::string path = e.path().string();
+    if (e.is_regular_file() && e.path().extension() == ".json" && path.find(".plan.json") == std::string::npos)
+      names.push_back(path);
+  }
+  EXPECT_GE(names.size(), 8u) << "rc_throw and the design curve's k_e";
+  for (const std::string& name : names) {
+    const FlatOutputPlan plan = readFlatOutputPlan(name);
     ThrowSpec spec;
     ASSERT_TRUE(parseCase(plan.plant_case, spec.plant_case)) << name;
     spec.params = nominalParams(spec.plant_case);

@@ -4,8 +4,12 @@ import re
 
 from . import reader
 
+from . import message_types
+
 try:
     import numpy as np
+
+    from . import layouts
 except ImportError:  # the reader works without numpy; only arrays() needs it
     np = None
 
@@ -36,9 +40,23 @@ def arrays(run_dir_or_log_path, channel, strict=False, run_id=None):
     if np is None:
         raise ImportError("aerocosim_log.arrays needs numpy (Debian: apt-get install python3-numpy); "
                           "read_log() works without it")
-    rows = list(reader.read_log(run_dir_or_log_path, channels=re.escape(channel), strict=strict, run_id=run_id))
-    if not rows:
+    selection = reader.RunSelection(run_dir_or_log_path, run_id=run_id, channels=re.escape(channel),
+                                    strict=strict, decode=False)
+    selection._stacklevel = 3
+    raw = list(selection)
+    if not raw:
         raise ValueError("%s: no message on channel %s" % (reader.log_path(run_dir_or_log_path), channel))
+    fast = _fixed_layout_arrays(raw)
+    if fast is not None:
+        return fast
+    # One object per message: a type with strings, or messages whose layouts differ.
+    rows = []
+    for m in raw:
+        try:
+            message = message_types.decode(m.message)
+        except ValueError as e:
+            raise reader.log_file.LogFormatError("%s: a message on %s: %s" % (selection.path, channel, e)) from e
+        rows.append(reader.Message(m.channel, m.timestamp_us, message if message is not None else m.message))
     if isinstance(rows[0].message, bytes):
         raise ValueError("%s: channel %s holds messages of no aerocosim type" % (
             reader.log_path(run_dir_or_log_path), channel))
@@ -54,6 +72,42 @@ def arrays(run_dir_or_log_path, channel, strict=False, run_id=None):
     out["timestamp_us"] = np.asarray([m.timestamp_us for m in rows], dtype=np.int64)
     for name, column in values.items():
         out[name] = _as_array(column)
+    return out
+
+
+def _fixed_layout_arrays(raw):
+    """arrays()'s result from one numpy.frombuffer over the messages' bytes, when they are all of
+    one aerocosim type with one fixed layout (layouts.py); None otherwise (the caller decodes
+    them one by one). The keys, dtypes and values are those of the one-by-one decoding."""
+    first_bytes = raw[0].message
+    cls = message_types.message_type(first_bytes)
+    if cls is None:
+        return None
+    try:
+        first = message_types.decode(first_bytes)
+    except ValueError:
+        return None  # the one-by-one path names the damage
+    layout = layouts.fixed_layout(cls.__name__, first)
+    if layout is None:
+        return None
+    dtype, columns, dimension_fields = layout
+    fingerprint = bytes(first_bytes[:8])
+    if any(len(m.message) != dtype.itemsize or m.message[:8] != fingerprint for m in raw):
+        return None
+    records = np.frombuffer(b"".join(m.message for m in raw), dtype=dtype)
+    if any((records[name] != count).any() for name, count in dimension_fields):
+        return None  # an array's length changes along the channel
+    out = {}
+    if "header.sim_time_ns" in records.dtype.names:
+        out["t_s"] = records["header.sim_time_ns"].astype(np.int64) / 1e9
+        for f in _HEADER_FIELDS:
+            out[f] = records["header." + f].astype(np.int64)
+    out["timestamp_us"] = np.fromiter((m.timestamp_us for m in raw), dtype=np.int64, count=len(raw))
+    for name, field, python_dtype, count in columns:
+        if name.startswith("header.") and name[len("header."):] in _HEADER_FIELDS + ("sim_time_ns",):
+            continue
+        # An empty array decodes to empty tuples, which numpy makes float64 (n, 0).
+        out[name] = np.zeros((len(raw), 0)) if count == 0 else records[field].astype(python_dtype)
     return out
 
 

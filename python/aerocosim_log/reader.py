@@ -123,10 +123,11 @@ class RunSelection:
     raises LogFormatError instead (events of other runs do not: taking one run is the point).
     """
 
-    def __init__(self, run_dir_or_log_path, run_id=None, channels=None, strict=False):
+    def __init__(self, run_dir_or_log_path, run_id=None, channels=None, strict=False, decode=True):
         self.path = log_path(run_dir_or_log_path)
         self.channels = channels
         self.strict = strict
+        self.decode = decode  # False: each message as its raw bytes (arrays() decodes them at once)
         self.skipped = Skipped()
         self.run_ids, first, clash = _scan_runs(self.path, strict)
         if not self.run_ids:
@@ -185,6 +186,9 @@ class RunSelection:
                     continue
                 last_seq[channel] = seq
                 data = blob[data_start:end]
+                if not self.decode:
+                    yield Message(channel, timestamp_us, data)
+                    continue
                 try:
                     message = message_types.decode(data)
                 except ValueError as e:

@@ -111,6 +111,39 @@ class ReaderOnARealRun(unittest.TestCase):
         self.assertTrue(np.all(np.isfinite(cmd["u"])))
 
     @unittest.skipIf(np is None, "no numpy (Debian python3-numpy)")
+    def test_arrays_in_one_numpy_call_equal_one_message_at_a_time(self):
+        # arrays() reads a channel of one fixed layout with numpy.frombuffer (layouts.py); the
+        # same channel decoded message by message (read_log) gives the same keys, dtypes, values.
+        from aerocosim_log import layouts
+        one_call = 0
+        for channel in self.info["channels"]:
+            name = channel["name"]
+            messages = [m.message for m in al.read_log(self.run_dir, channels=name)]
+            if isinstance(messages[0], bytes):
+                continue
+            fixed = layouts.fixed_layout(type(messages[0]).__name__, messages[0]) is not None
+            one_call += fixed
+            got = al.arrays(self.run_dir, name)
+            self.assertEqual(got["t_s"].tolist(), [m.header.sim_time_ns / 1e9 for m in messages], name)
+            for field in messages[0].__slots__:
+                if field == "header":
+                    continue
+                want = [getattr(m, field) for m in messages]
+                if isinstance(got[field], list):
+                    self.assertFalse(fixed, "%s.%s: a list from a fixed layout" % (name, field))
+                    self.assertEqual(got[field], want, name + "." + field)
+                    continue
+                self.assertEqual(got[field].shape[0], len(messages), name + "." + field)
+                want = np.asarray(want).reshape(got[field].shape)
+                self.assertEqual(got[field].dtype, want.dtype if want.size else np.float64, name + "." + field)
+                np.testing.assert_array_equal(got[field], want, err_msg=name + "." + field)
+        self.assertGreaterEqual(one_call, 6, "PLANT_STATE, ACTUATOR_CMD, REFERENCE, TICK, the sensors")
+        # Strings have no fixed layout: run_meta_t (and event_t, health_t) are decoded one by one.
+        self.assertIsNone(layouts.fixed_layout("run_meta_t", al.run_meta(self.run_dir)))
+        self.assertIsNotNone(layouts.fixed_layout("plant_state_t",
+                                                  next(al.read_log(self.run_dir, channels="PLANT_STATE")).message))
+
+    @unittest.skipIf(np is None, "no numpy (Debian python3-numpy)")
     def test_arrays_of_an_empty_channel_is_an_error(self):
         with self.assertRaisesRegex(ValueError, "no message on channel NO_SUCH"):
             al.arrays(self.run_dir, "NO_SUCH")

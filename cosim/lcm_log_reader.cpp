@@ -57,11 +57,21 @@ std::size_t LcmLogReader::nextSync(std::size_t from) const {
 
 void LcmLogReader::rewind() {
   at_ = 0;
+  released_ = 0;
   skipped_bytes_ = 0;
   truncated_ = false;
 }
 
+void LcmLogReader::releaseReadPages() {
+  if (at_ < released_ + kReleaseBytes) return;
+  static const std::size_t page = static_cast<std::size_t>(::sysconf(_SC_PAGESIZE));
+  const std::size_t to = at_ / page * page;  // the page the next event starts in is kept
+  if (to > released_) ::madvise(const_cast<uint8_t*>(base_) + released_, to - released_, MADV_DONTNEED);
+  released_ = to;
+}
+
 const LcmLogReader::Event* LcmLogReader::next() {
+  releaseReadPages();
   while (at_ < size_ && !truncated_) {
     if (!syncAt(at_)) {  // garbage: on to the next sync word
       const std::size_t found = nextSync(at_ + 1);

@@ -57,9 +57,17 @@ class LcmLogReader {
   /// The first offset from `from` on where a sync word starts, the file size if none.
   std::size_t nextSync(std::size_t from) const;
 
+  /// Hands the pages read so far back to the page cache once they add up to kReleaseBytes, so
+  /// reading a log costs a bounded resident set, not the log's size. The mapping is private
+  /// and read-only: a page handed back is read again from the file if an earlier event's data
+  /// is used after, so every pointer handed out stays valid.
+  void releaseReadPages();
+  static constexpr std::size_t kReleaseBytes = std::size_t{8} << 20;
+
   std::string path_;
   const uint8_t* base_ = nullptr;
   std::size_t size_ = 0, at_ = 0;
+  std::size_t released_ = 0;  ///< pages below this offset were handed back
   int64_t skipped_bytes_ = 0;
   bool truncated_ = false;
   Event event_;

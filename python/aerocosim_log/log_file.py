@@ -90,7 +90,18 @@ def spans(path, blob, strict, quiet=False):
     """
     size = len(blob)
     offset = 0
+    unpack, header_size = _HEADER.unpack_from, _HEADER.size
     while offset < size:
+        # The common case first, one unpack per event: a whole, well-formed event.
+        if size - offset >= header_size:
+            sync, eventnum, timestamp_us, channel_len, data_len = unpack(blob, offset)
+            data_start = offset + header_size + channel_len
+            end = data_start + data_len
+            if sync == SYNC_WORD and channel_len <= MAX_CHANNEL_LENGTH and end <= size:
+                yield offset, eventnum, timestamp_us, offset + header_size, data_start, end
+                offset = end
+                continue
+        # Anything else (a cut, garbage, a damaged length), as described above.
         if size - offset < _HEADER.size:
             if blob[offset:offset + 4] == _SYNC_BYTES or size - offset < len(_SYNC_BYTES):
                 _truncated(path, offset, size, strict, quiet)

@@ -40,7 +40,23 @@ TEST(Bench, JsonHoldsEveryFigureAndTheFloorsAreNotSlowerThanTheRuns) {
     EXPECT_GT(2.0 * s.at("floor_rtf").get<double>(), s.at("multiprocess_rtf").get<double>()) << s.dump();
     // One process is faster than four over the network.
     EXPECT_GT(2.0 * s.at("inprocess_rtf").get<double>(), s.at("multiprocess_rtf").get<double>()) << s.dump();
+    // The whole command holds the run's loop (one run: the same one measured both ways).
+    for (const char* mode : {"inprocess", "multiprocess"}) {
+      const double command = s.at(std::string("command_") + mode + "_rtf").get<double>();
+      EXPECT_GT(command, 0.0) << mode;
+      EXPECT_LT(command, s.at(std::string(mode) + "_rtf").get<double>()) << mode << ": " << s.dump();
+    }
+    EXPECT_GT(s.at("analyze_mb_per_s").get<double>(), 0.0);
+    // The Python reader's figure, or null where python3 has no numpy.
+    EXPECT_TRUE(s.at("python_mb_per_s").is_null() || s.at("python_mb_per_s").get<double>() > 0.0) << s.dump();
   }
+  const auto& w = j.at("workflow");
+  EXPECT_EQ(w.at("sweep_runs").get<int>(), 16);
+  EXPECT_DOUBLE_EQ(w.at("sweep_duration_s").get<double>(), 0.5);
+  EXPECT_GT(w.at("sweep_speedup_2_jobs").get<double>(), 0.0);
+  EXPECT_NEAR(w.at("sweep_speedup_2_jobs").get<double>(),
+              w.at("sweep_jobs1_s").get<double>() / w.at("sweep_jobs2_s").get<double>(), 1e-12);
+  EXPECT_FALSE(w.contains("plan_s")) << "plans are timed only with --plans";
 }
 
 TEST(Bench, AnUnknownScenarioIsAUsageError) {

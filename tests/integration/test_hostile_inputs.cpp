@@ -53,6 +53,32 @@ void writeEvents(const std::string& path, const std::vector<Event>& events) {
   std::ofstream(path, std::ios::binary) << bytes;
 }
 
+/// Reading a log hands the pages read back to the page cache every few MB (a bounded resident
+/// set); the data of every event handed out must still read the same after, and after a rewind.
+TEST(Hostile, EveryEventsBytesStayValidPastTheReadersReleasedPages) {
+  const std::string path = freshDir("reader-window") + "/long.lcm";
+  const std::size_t n = 12000, bytes = 3000;  // 36 MB: several release windows
+  std::vector<Event> events(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    events[i].channel = i % 3 == 0 ? "PLANT_STATE" : "SENSOR";
+    events[i].data.resize(bytes);
+    for (std::size_t k = 0; k < bytes; ++k) events[i].data[k] = static_cast<char>((i * 131 + k * 7) & 0xff);
+  }
+  writeEvents(path, events);
+  LcmLogReader log(path);
+  for (int pass = 0; pass < 2; ++pass) {
+    std::vector<std::pair<const uint8_t*, int32_t>> seen;
+    while (const LcmLogReader::Event* e = log.next()) seen.emplace_back(e->data, e->datalen);
+    ASSERT_EQ(seen.size(), n) << "pass " << pass;
+    for (std::size_t i = 0; i < n; i += 997)  // read back after every page was handed back
+      ASSERT_EQ(std::string(reinterpret_cast<const char*>(seen[i].first), seen[i].second), events[i].data)
+          << "event " << i << ", pass " << pass;
+    log.rewind();
+  }
+  EXPECT_FALSE(log.truncated());
+  EXPECT_EQ(log.skippedBytes(), 0);
+}
+
 /// The tick in an aerocosim message's header (after the 8-byte fingerprint and sim_time_ns).
 int64_t tickOf(const std::string& data) {
   int64_t t = 0;

@@ -8,7 +8,10 @@
 ///  - floor:        the protocol floor: the multi-process run again with components that do no
 ///                  math (cosim/protocol_floor.h: the in-process run's messages republished);
 ///  - compute:      the compute floor: the same plant model, sensors and controller stepped in a
-///                  plain loop, no lockstep, no logger (their messages handed over directly).
+///                  plain loop, no lockstep, no logger (their messages handed over directly);
+/// and what a user waits for: the whole `aerocosim run` as a command (in- and multi-process),
+/// `analyze` and the Python reader's arrays() on its log [MB/s], a 16-run sweep with --jobs 2
+/// against --jobs 1, and with --plans `plan throw` for RC and EC.
 
 #include <string>
 #include <vector>
@@ -20,6 +23,7 @@ struct BenchOptions {
   double duration_s = 0.0;             ///< sim seconds per run (0: the scenario's own)
   int repeats = 1;                     ///< runs per figure; the best is reported (a busy machine is noisy)
   bool json = false;
+  bool plans = false;  ///< also time `plan throw` (RC and EC, minutes each)
 };
 
 /// Exit code: 0, 1 if a run failed, 2 bad input.

@@ -1,5 +1,6 @@
 // `aerocosim bench` on a short run: every figure is there, positive, and the figures agree
-// with each other (no timing thresholds: a busy machine only scales them all).
+// with each other (no timing thresholds: a busy machine only scales them all; the best of two
+// runs each, so that a neighbour on the machine slows one of them less).
 #include <gtest/gtest.h>
 
 #include "integration/run_helpers.h"
@@ -9,7 +10,7 @@ namespace {
 
 TEST(Bench, JsonHoldsEveryFigureAndTheFloorsAreNotSlowerThanTheRuns) {
   const CommandResult r =
-      runCommand(aerocosim() + " bench --scenario rc_tracking --scenario omni_pjd2 --duration 0.5 --json");
+      runCommand(aerocosim() + " bench --scenario rc_tracking --scenario omni_pjd2 --duration 0.5 --repeat 2 --json");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const nlohmann::json j = nlohmann::json::parse(r.output.substr(r.output.find('{')));
   for (const char* scenario : {"rc_tracking", "omni_pjd2"}) {

@@ -41,9 +41,9 @@ def arrays(run_dir_or_log_path, channel, strict=False, run_id=None):
         raise ImportError("aerocosim_log.arrays needs numpy (Debian: apt-get install python3-numpy); "
                           "read_log() works without it")
     selection = reader.RunSelection(run_dir_or_log_path, run_id=run_id, channels=re.escape(channel),
-                                    strict=strict, decode=False)
+                                    strict=strict, decode=False, _scan=False)
     selection._stacklevel = 3
-    raw = list(selection)
+    raw = selection.collect()
     if not raw:
         raise ValueError("%s: no message on channel %s" % (reader.log_path(run_dir_or_log_path), channel))
     fast = _fixed_layout_arrays(raw)

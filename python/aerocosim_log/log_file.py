@@ -37,13 +37,13 @@ class GarbageSkippedWarning(UserWarning):
     """Bytes that are no event were skipped up to the next sync word."""
 
 
-def _truncated(path, offset, size, strict, quiet=False):
+def _truncated(path, offset, size, strict, quiet=False, stacklevel=3):
     what = "%s: the log ends inside the event at byte offset %d (file size %d); that last partial event is left out" % (
         path, offset, size)
     if strict:
         raise LogFormatError(what)
     if not quiet:
-        warnings.warn(what, TruncatedLogWarning, stacklevel=3)
+        warnings.warn(what, TruncatedLogWarning, stacklevel=stacklevel + 1)  # + this function's frame
 
 
 @contextlib.contextmanager
@@ -80,13 +80,14 @@ def channel_name(path, blob, offset, channel_start, data_start):
         raise LogFormatError("%s: the channel name of the event at byte offset %d is not UTF-8" % (path, offset))
 
 
-def spans(path, blob, strict, quiet=False):
+def spans(path, blob, strict, quiet=False, stacklevel=3):
     """Where the events of the mapped log `blob` are, without copying their bytes: yields
     (offset, eventnum, timestamp_us, channel_start, data_start, end) per event, the channel in
     blob[channel_start:data_start], the message in blob[data_start:end].
 
     Damage is handled as read_events() says; quiet=True leaves out the warnings (strict=True
-    still raises), for a first pass over a log that is read again after it.
+    still raises), for a first pass over a log that is read again after it. `stacklevel` is the
+    warnings' (3: the code that iterates the generator that iterates this one).
     """
     size = len(blob)
     offset = 0
@@ -104,7 +105,7 @@ def spans(path, blob, strict, quiet=False):
         # Anything else (a cut, garbage, a damaged length), as described above.
         if size - offset < _HEADER.size:
             if blob[offset:offset + 4] == _SYNC_BYTES or size - offset < len(_SYNC_BYTES):
-                _truncated(path, offset, size, strict, quiet)
+                _truncated(path, offset, size, strict, quiet, stacklevel)
                 return
             # A short tail without a sync word is garbage, handled below.
         if blob[offset:offset + 4] != _SYNC_BYTES:
@@ -116,7 +117,7 @@ def spans(path, blob, strict, quiet=False):
             if strict:
                 raise LogFormatError(what)
             if not quiet:
-                warnings.warn(what, GarbageSkippedWarning, stacklevel=3)
+                warnings.warn(what, GarbageSkippedWarning, stacklevel=stacklevel)
             if found < 0:
                 return
             offset = found
@@ -130,7 +131,7 @@ def spans(path, blob, strict, quiet=False):
             if strict:
                 raise LogFormatError(what)
             if not quiet:
-                warnings.warn(what, GarbageSkippedWarning, stacklevel=3)
+                warnings.warn(what, GarbageSkippedWarning, stacklevel=stacklevel)
             found = blob.find(_SYNC_BYTES, offset + 1)
             if found < 0:
                 return
@@ -143,14 +144,14 @@ def spans(path, blob, strict, quiet=False):
             # it, as the C++ reader does), else a cut file.
             found = blob.find(_SYNC_BYTES, offset + 1)
             if found < 0:
-                _truncated(path, offset, size, strict, quiet)
+                _truncated(path, offset, size, strict, quiet, stacklevel)
                 return
             what = "%s: the event at byte offset %d claims %d bytes, past the end of the file: damaged" % (
                 path, offset, channel_len + data_len)
             if strict:
                 raise LogFormatError(what)
             if not quiet:
-                warnings.warn(what, GarbageSkippedWarning, stacklevel=3)
+                warnings.warn(what, GarbageSkippedWarning, stacklevel=stacklevel)
             offset = found
             continue
         yield offset, eventnum, timestamp_us, body, data_start, end

@@ -23,6 +23,7 @@ Message = collections.namedtuple("Message", "channel timestamp_us message")
 
 RUN_META_CHANNEL = "RUN_META"
 _RUN_META_BYTES = RUN_META_CHANNEL.encode("ascii")
+_RUN_META_LENGTH = len(_RUN_META_BYTES)
 # header_t after the 8-byte fingerprint: sim_time_ns, tick, seq, run_id.
 _FINGERPRINT_BYTES = 8
 _HEADER_T = struct.Struct(">qqqq")
@@ -45,29 +46,40 @@ def log_path(run_dir_or_log_path):
     return path
 
 
+class _RunMetas:
+    """The runs of a log as its RUN_META events show them: `ids` (each RUN_META's run_id,
+    distinct, in order of first appearance), `first` {run_id: byte offset of its first
+    RUN_META}, `clash` {run_id: (offset, offset) of a later RUN_META of that run whose bytes
+    differ from the first one's}."""
+
+    def __init__(self):
+        self.ids, self.first, self.clash, self._first_bytes = [], {}, {}, {}
+
+    def see(self, blob, offset, channel_start, data_start, end):
+        """Takes the event at `offset` into account if it is a RUN_META with a header."""
+        if (data_start - channel_start != len(_RUN_META_BYTES) or end - data_start < _HEADER_END
+                or blob[channel_start:data_start] != _RUN_META_BYTES):
+            return
+        (run_id,) = struct.unpack_from(">q", blob, data_start + _RUN_ID_AT)
+        data = blob[data_start:end]
+        if run_id not in self.first:
+            self.ids.append(run_id)
+            self.first[run_id] = offset
+            self._first_bytes[run_id] = data
+        elif data != self._first_bytes[run_id] and run_id not in self.clash:
+            self.clash[run_id] = (self.first[run_id], offset)
+
+
 def _scan_runs(path, strict):
-    """The runs of the log at `path`: [run_id of each RUN_META, distinct, in order of first
-    appearance], {run_id: byte offset of its first RUN_META}, {run_id: (offset, offset) of a
-    later RUN_META of that run whose bytes differ from the first one's}.
+    """The runs of the log at `path` (_RunMetas' ids, first, clash).
 
     One pass over the event headers, no message copied but the RUN_META ones; no warning
     (the pass that reads the messages gives them), but strict=True raises on damage."""
-    ids, first, clash = [], {}, {}
-    first_bytes = {}
+    runs = _RunMetas()
     with log_file.mapped(path) as blob:
         for offset, _, _, channel_start, data_start, end in log_file.spans(path, blob, strict, quiet=True):
-            if (data_start - channel_start != len(_RUN_META_BYTES) or end - data_start < _HEADER_END
-                    or blob[channel_start:data_start] != _RUN_META_BYTES):
-                continue
-            (run_id,) = struct.unpack_from(">q", blob, data_start + _RUN_ID_AT)
-            data = blob[data_start:end]
-            if run_id not in first:
-                ids.append(run_id)
-                first[run_id] = offset
-                first_bytes[run_id] = data
-            elif data != first_bytes[run_id] and run_id not in clash:
-                clash[run_id] = (first[run_id], offset)
-    return ids, first, clash
+            runs.see(blob, offset, channel_start, data_start, end)
+    return runs.ids, runs.first, runs.clash
 
 
 def run_ids(run_dir_or_log_path):
@@ -123,80 +135,113 @@ class RunSelection:
     raises LogFormatError instead (events of other runs do not: taking one run is the point).
     """
 
-    def __init__(self, run_dir_or_log_path, run_id=None, channels=None, strict=False, decode=True):
+    def __init__(self, run_dir_or_log_path, run_id=None, channels=None, strict=False, decode=True, _scan=True):
         self.path = log_path(run_dir_or_log_path)
         self.channels = channels
         self.strict = strict
         self.decode = decode  # False: each message as its raw bytes (arrays() decodes them at once)
         self.skipped = Skipped()
-        self.run_ids, first, clash = _scan_runs(self.path, strict)
-        if not self.run_ids:
+        self._requested_run_id = run_id
+        self._stacklevel = 2  # the warning's, pointing at the code that iterates
+        if _scan:  # else collect() learns the runs in its one pass
+            self._choose_run(*_scan_runs(self.path, strict))
+
+    def _choose_run(self, ids, first, clash):
+        self.run_ids = ids
+        if not ids:
             raise log_file.LogFormatError("%s: no RUN_META message (not an aerocosim log, or cut before tick 0)" %
                                           self.path)
+        run_id = self._requested_run_id
         if run_id is None:
-            run_id = self.run_ids[0]
+            run_id = ids[0]
         else:
             run_id = operator.index(run_id)
             if run_id not in first:
                 raise log_file.LogFormatError("%s: no run %d in this log; it holds runs [%s]" % (
-                    self.path, run_id, ", ".join(str(r) for r in self.run_ids)))
+                    self.path, run_id, ", ".join(str(r) for r in ids)))
         if run_id in clash:
             raise log_file.LogFormatError(
                 "%s: two launches share run id %d in this log; cannot tell them apart "
                 "(the RUN_META events at byte offsets %d and %d differ)" % ((self.path, run_id) + clash[run_id]))
         self.run_id = run_id
-        self._stacklevel = 2  # the warning's, pointing at the code that iterates
 
-    def __iter__(self):
-        path, strict, chosen = self.path, self.strict, self.run_id
+    def _candidates(self, blob, stacklevel, runs=None):
+        """(offset, channel, timestamp_us, data_start, end) of every event on the wanted channels,
+        in file order; each event seen by `runs` (a _RunMetas) too when given. `stacklevel`: the
+        log's damage warnings', counted from the spans generator."""
+        path, strict = self.path, self.strict
         wanted = re.compile(self.channels) if self.channels is not None else None
+        names = {}  # channel bytes -> (name, wanted)
+        for offset, _, timestamp_us, channel_start, data_start, end in log_file.spans(path, blob, strict,
+                                                                                      stacklevel=stacklevel):
+            if runs is not None and data_start - channel_start == _RUN_META_LENGTH:  # (the cheap test first)
+                runs.see(blob, offset, channel_start, data_start, end)
+            raw = blob[channel_start:data_start]
+            known = names.get(raw)
+            if known is None:
+                name = log_file.channel_name(path, blob, offset, channel_start, data_start)
+                known = names[raw] = (name, wanted is None or wanted.fullmatch(name) is not None)
+            channel, take = known
+            if take:
+                yield offset, channel, timestamp_us, data_start, end
+
+    def _select(self, blob, candidates):
+        """The candidates of the chosen run, each once, as Messages; what is left out counted in
+        `skipped` (a new Skipped) and said in a warning at the end."""
+        path, strict, chosen = self.path, self.strict, self.run_id
         skipped = self.skipped = Skipped()
         other_runs, duplicates = skipped.other_runs, skipped.duplicates
-        names = {}  # channel bytes -> (name, wanted)
         last_seq = {}  # channel -> the seq of the last message taken on it
         unpack_header = _HEADER_T.unpack_from
-        with log_file.mapped(path) as blob:
-            for offset, _, timestamp_us, channel_start, data_start, end in log_file.spans(path, blob, strict):
-                raw = blob[channel_start:data_start]
-                known = names.get(raw)
-                if known is None:
-                    name = log_file.channel_name(path, blob, offset, channel_start, data_start)
-                    known = names[raw] = (name, wanted is None or wanted.fullmatch(name) is not None)
-                channel, take = known
-                if not take:
-                    continue
-                if end - data_start < _HEADER_END:
-                    if strict:
-                        raise log_file.LogFormatError(
-                            "%s: the event at byte offset %d on %s has %d bytes, too few for a message header "
-                            "(%d)" % (path, offset, channel, end - data_start, _HEADER_END))
-                    skipped.unreadable += 1
-                    continue
-                _, _, seq, run_id = unpack_header(blob, data_start + _FINGERPRINT_BYTES)
-                if run_id != chosen:
-                    other_runs[run_id] = other_runs.get(run_id, 0) + 1
-                    continue
-                last = last_seq.get(channel)
-                if last is not None and seq <= last:
-                    if strict:
-                        raise log_file.LogFormatError(
-                            "%s: the event at byte offset %d on %s has seq %d, the last one taken on %s had %d: "
-                            "a duplicate" % (path, offset, channel, seq, channel, last))
-                    duplicates[channel] = duplicates.get(channel, 0) + 1
-                    continue
-                last_seq[channel] = seq
-                data = blob[data_start:end]
-                if not self.decode:
-                    yield Message(channel, timestamp_us, data)
-                    continue
-                try:
-                    message = message_types.decode(data)
-                except ValueError as e:
-                    raise log_file.LogFormatError("%s: the event at byte offset %d on %s: %s" % (
-                        path, offset, channel, e)) from e
-                yield Message(channel, timestamp_us, message if message is not None else data)
+        for offset, channel, timestamp_us, data_start, end in candidates:
+            if end - data_start < _HEADER_END:
+                if strict:
+                    raise log_file.LogFormatError(
+                        "%s: the event at byte offset %d on %s has %d bytes, too few for a message header "
+                        "(%d)" % (path, offset, channel, end - data_start, _HEADER_END))
+                skipped.unreadable += 1
+                continue
+            _, _, seq, run_id = unpack_header(blob, data_start + _FINGERPRINT_BYTES)
+            if run_id != chosen:
+                other_runs[run_id] = other_runs.get(run_id, 0) + 1
+                continue
+            last = last_seq.get(channel)
+            if last is not None and seq <= last:
+                if strict:
+                    raise log_file.LogFormatError(
+                        "%s: the event at byte offset %d on %s has seq %d, the last one taken on %s had %d: "
+                        "a duplicate" % (path, offset, channel, seq, channel, last))
+                duplicates[channel] = duplicates.get(channel, 0) + 1
+                continue
+            last_seq[channel] = seq
+            data = blob[data_start:end]
+            if not self.decode:
+                yield Message(channel, timestamp_us, data)
+                continue
+            try:
+                message = message_types.decode(data)
+            except ValueError as e:
+                raise log_file.LogFormatError("%s: the event at byte offset %d on %s: %s" % (
+                    path, offset, channel, e)) from e
+            yield Message(channel, timestamp_us, message if message is not None else data)
         if skipped:
-            warnings.warn(self.describe_skipped(), OtherRunsSkippedWarning, stacklevel=self._stacklevel)
+            warnings.warn(self.describe_skipped(), OtherRunsSkippedWarning, stacklevel=self._stacklevel + 1)
+
+    def __iter__(self):
+        with log_file.mapped(self.path) as blob:
+            # spans, _candidates, _select, this generator, then the code that iterates it
+            yield from self._select(blob, self._candidates(blob, self._stacklevel + 3))
+
+    def collect(self):
+        """Every Message of the selection as a list, in one pass over the log (the runs are learnt
+        from it too): what iterating gives, the same errors and warnings, for a caller that
+        wants them all before anything else (arrays())."""
+        with log_file.mapped(self.path) as blob:
+            runs = _RunMetas()
+            # spans, _candidates, this method, then the code that called it
+            candidates = list(self._candidates(blob, self._stacklevel + 2, runs))
+            self._choose_run(runs.ids, runs.first, runs.clash)
+            return list(self._select(blob, candidates))
 
     def describe_skipped(self):
         """What the last iteration left out, in words (the OtherRunsSkippedWarning's text)."""

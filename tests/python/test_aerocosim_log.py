@@ -169,6 +169,14 @@ class ReaderOnARealRun(unittest.TestCase):
             self.assertIn("byte offset %d" % last.offset, str(caught[0].message))
             with self.assertRaisesRegex(al.LogFormatError, "byte offset %d" % last.offset):
                 list(al.read_log(cut, strict=True))
+        # Each reader's warning points at the line that called it, not into the reader.
+        for read in (lambda: list(al.read_log(cut)), lambda: list(al.read_events(cut)),
+                     lambda: list(al.RunSelection(cut)), lambda: al.arrays(cut, "PLANT_STATE") if np else None):
+            with warnings.catch_warnings(record=True) as caught:
+                warnings.simplefilter("always")
+                read()
+            for w in caught:
+                self.assertEqual(os.path.basename(w.filename), os.path.basename(__file__), w)
 
     def test_garbage_between_events_is_skipped_naming_its_offset(self):
         events = self.all_events()

@@ -165,6 +165,22 @@ TEST(Report, AThrowDrawsTheObjectsFlightAsThePapersFig9Does) {
   EXPECT_GT(points, 10);
   EXPECT_NEAR(z, 0.0, 1e-9);
   EXPECT_GT(x - first_x, 1.0);
+
+  // Two runs: the release both make at t_L is one label per figure, their landings (at other
+  // instants) one each; the y axes name their quantities.
+  ASSERT_EQ(
+      runCommand(aerocosim() + " run ec_throw --inprocess --no-progress --seed 8 --out " + dir + "/ec8").exit_code, 0);
+  ASSERT_EQ(runCommand(aerocosim() + " report " + dir + "/ec " + dir + "/ec8 --out " + dir + "/two").exit_code, 0);
+  const std::string gp = readText(dir + "/two/plots/plots.gp");
+  const auto count = [&](const std::string& what) {
+    int n = 0;
+    for (auto at = gp.find(what); at != std::string::npos; at = gp.find(what, at + 1)) ++n;
+    return n;
+  };
+  EXPECT_GT(count("set label 'release'"), 5);
+  EXPECT_EQ(count("set label 'landing'"), 2 * count("set label 'release'"));
+  EXPECT_NE(gp.find("set ylabel 'x_o, z_o [m]'"), std::string::npos);
+  EXPECT_NE(gp.find("set ylabel 'e_x, e_z, e_p [m]'"), std::string::npos);
 }
 
 TEST(Report, RunsOfOneScenarioWithOtherSeedsGetEnvelopesWithTheirInputs) {

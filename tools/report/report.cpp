@@ -113,10 +113,36 @@ std::vector<VerticalMark> eventMarks(const std::vector<const ReportRun*>& runs) 
   std::vector<VerticalMark> marks;
   for (std::size_t i = 0; i < runs.size(); ++i) {
     std::size_t n = 0;
-    for (const auto& e : runs[i]->series.events)
-      if (n++ < kMarkedEvents) marks.push_back({e.t_s, e.kind, static_cast<int>(i) + 1});
+    for (const auto& e : runs[i]->series.events) {
+      if (n++ >= kMarkedEvents) break;
+      // The same event at the same instant in several runs (every run's release at t_L) is one
+      // mark, not labels drawn over each other.
+      const auto same = std::find_if(marks.begin(), marks.end(), [&](const VerticalMark& m) {
+        return m.label == e.kind && std::fabs(m.t - e.t_s) < 1e-9;
+      });
+      if (same == marks.end()) marks.push_back({e.t_s, e.kind, static_cast<int>(i) + 1});
+    }
   }
+  // In time order, so that labels close in time take different heights (timePlot stacks them).
+  std::stable_sort(marks.begin(), marks.end(), [](const VerticalMark& a, const VerticalMark& b) { return a.t < b.t; });
   return marks;
+}
+
+/// A y axis that names its quantities, not only their unit: "e_x, e_z, e_p [m]" (a reference
+/// and a sensor's samples of a quantity named once; more than three as "first ... last").
+std::string quantityAxis(const std::vector<std::string>& columns, const std::string& unit) {
+  std::vector<std::string> names;
+  for (std::string c : columns) {
+    if (const auto slash = c.find('/'); slash != std::string::npos) c = c.substr(slash + 1);
+    if (c.size() > 4 && c.compare(c.size() - 4, 4, "_ref") == 0) continue;
+    if (std::find(names.begin(), names.end(), c) == names.end()) names.push_back(c);
+  }
+  std::string text;
+  if (names.size() > 3)
+    text = names.front() + " ... " + names.back();
+  else
+    for (const auto& n : names) text += (text.empty() ? "" : ", ") + n;
+  return text + " [" + unit + "]";
 }
 
 /// The panels of every run's vehicle, by title, in the order they first appear.
@@ -233,7 +259,7 @@ void energyFigure(const std::vector<const ReportRun*>& runs, GnuplotScript& gp, 
                   const std::vector<VerticalMark>& marks) {
   const std::vector<std::string> cols = {"energy", "kinetic_energy", "gravity_energy", "elastic_energy"};
   const std::string title = "mechanical energy (total, kinetic, gravity, elastic)";
-  figs.push_back({"energy", gp.timePlot(title, "[J]", panelCurves(runs, cols), {}, {}, marks), title});
+  figs.push_back({"energy", gp.timePlot(title, "energy [J]", panelCurves(runs, cols), {}, {}, marks), title});
 }
 
 /// The stroboscopic sketch of one run (like the PVTOL paper's Fig. 9): the vehicle drawn at
@@ -354,7 +380,7 @@ void bandFigures(const std::string& name, const std::vector<const ReportRun*>& p
     const std::string title = name + ", " + what + ", min-max band and mean: " + panel.title;
     const auto lim = limits.find(panel.columns[0]);
     figs.push_back({key,
-                    gp.timePlot(title, "[" + panel.unit + "]", curves, bands,
+                    gp.timePlot(title, quantityAxis(panel.columns, panel.unit), curves, bands,
                                 panel.key == "inputs" && lim != limits.end() ? lim->second : std::vector<double>{}),
                     title});
   }
@@ -706,7 +732,7 @@ int reportCommand(const ReportOptions& o) {
       for (const auto& p : panelsOf(shown)) {
         const auto curves = panelCurves(shown, p.columns);
         if (curves.empty()) continue;
-        figs.push_back({p.key, gp.timePlot(p.title, "[" + p.unit + "]", curves, {}, {}, marks), p.title});
+        figs.push_back({p.key, gp.timePlot(p.title, quantityAxis(p.columns, p.unit), curves, {}, {}, marks), p.title});
       }
       inputFigures(shown, gp, figs, marks);
       energyFigure(shown, gp, figs, marks);

@@ -480,10 +480,10 @@ void writeHtml(std::ostream& o, const std::string& title, const std::vector<Repo
     o << "<h2>Metrics</h2>\n<p>From <code>aerocosim analyze</code>; differences and ratios against the first run, "
          "<b>"
       << html(runs[0].label) << "</b>. Each row's unit is in its name.</p>\n<table><tr><th class=l>metric [unit]</th>";
-    for (const auto& r : runs) o << "<th>" << html(r.label) << " [unit]</th>";
+    for (const auto& r : runs) o << "<th>" << html(r.label) << "</th>";  // each row's unit is in its name
     for (std::size_t i = 1; i < runs.size(); ++i)
-      o << "<th>" << html(runs[i].label) << " &minus; " << html(runs[0].label) << " [unit]</th><th>"
-        << html(runs[i].label) << " / " << html(runs[0].label) << " [-]</th>";
+      o << "<th>" << html(runs[i].label) << " &minus; " << html(runs[0].label) << "</th><th>" << html(runs[i].label)
+        << " / " << html(runs[0].label) << " [-]</th>";
     o << "</tr>\n";
     for (const auto& row : sideBySide(metrics, units)) {
       o << "<tr><td class=l>" << html(row.name) << " [" << html(row.unit) << "]</td>";

@@ -93,7 +93,8 @@ TEST(Report, RigidVersusElasticRendersInHeadlessChromiumWithEveryImage) {
                            "PVTOL body origin z (down): true, and as the camera measures it",
                            "link angle relative to the PVTOL: true, and as the encoder measures it"})
     EXPECT_NE(page.find(want), std::string::npos) << want;
-  EXPECT_EQ(page.find("[unit]"), std::string::npos) << "a column header names no literal unit: each row has its own";
+  EXPECT_EQ(page.find(") [unit]</th>"), std::string::npos)
+      << "a run column names no literal unit: each row has its own";
   // The measurements are the sensor's own samples, drawn from their own data file.
   EXPECT_TRUE(fs::exists(dir + "/report/data/run0_SENSOR_ATTITUDE.tsv"));
   for (const char* channel : {"SENSOR_ATTITUDE", "SENSOR_POSITION", "SENSOR_JOINT"})

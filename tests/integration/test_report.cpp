@@ -250,6 +250,16 @@ TEST(Report, OmniRunAndSweepEnvelopes) {
   EXPECT_NE(sp.find("min-max band and mean: x of the joint P_M"), std::string::npos);
   EXPECT_NE(readText(dir + "/sweep-report/plots/plots.gp").find("filledcurves"), std::string::npos);
 
+  // A sweep that kept no logs: the page with its tables, no envelope, and exit 1 saying why.
+  ASSERT_EQ(runCommand(aerocosim() + " sweep ec_tracking --vary duration_s=0.2 --seeds 2 --no-progress --out " + dir +
+                       "/nologs")
+                .exit_code,
+            0);
+  const CommandResult nologs = runCommand(aerocosim() + " report " + dir + "/nologs --out " + dir + "/nologs-report");
+  EXPECT_EQ(nologs.exit_code, 1) << nologs.output;
+  EXPECT_NE(nologs.output.find("--keep-logs"), std::string::npos) << nologs.output;
+  EXPECT_NE(readText(dir + "/nologs-report/index.html").find("No point kept its log"), std::string::npos);
+
   // Bad input: mixed vehicles, not a run, an output directory in use; nothing written.
   const CommandResult mixed =
       runCommand(aerocosim() + " report " + omni + " " + dir + "/sweep/point-000/run --out " + dir + "/mixed");

@@ -760,6 +760,15 @@ int reportCommand(const ReportOptions& o) {
                 << std::endl;
       code = 1;
     }
+  // A sweep whose points kept no log gives tables and no figure: what was asked is not all there.
+  for (const auto& sw : sweeps)
+    if (sw.points.empty()) {
+      std::cerr << "aerocosim report: " << sw.dir
+                << ": no point kept its log, so the page has its tables and no envelope; run the sweep with "
+                   "--keep-logs for them"
+                << std::endl;
+      code = 1;
+    }
   return code;
 }
 

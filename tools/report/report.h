@@ -18,8 +18,8 @@ struct ReportOptions {
   std::string title;  ///< default: the runs' labels
 };
 
-/// Returns the exit code: 0 written; 1 a log could not be read, a run is incomplete (the
-/// report is still written) or gnuplot failed; 2 bad input (nothing written).
+/// Returns the exit code: 0 written; 1 a log could not be read, a run is incomplete, gnuplot
+/// failed or a sweep kept no logs (the report is still written); 2 bad input (nothing written).
 int reportCommand(const ReportOptions& options);
 
 }  // namespace aerocosim

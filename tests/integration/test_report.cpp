@@ -201,8 +201,24 @@ TEST(Report, RunsOfOneScenarioWithOtherSeedsGetEnvelopesWithTheirInputs) {
                        "--set vehicle.noise.enabled=false --out " + dir + "/quiet")
                 .exit_code,
             0);
-  const CommandResult r = runCommand(aerocosim() + " report" + runs + " " + dir + "/quiet --out " + dir + "/report");
+  const CommandResult r =
+      runCommand(aerocosim() + " report" + runs + " " + dir + "/quiet --vector svg --out " + dir + "/report");
   ASSERT_EQ(r.exit_code, 0) << r.output;
+  // --vector svg: every figure also as SVG beside its PNG, linked under it.
+  int svgs = 0;
+  for (const auto& e : fs::directory_iterator(dir + "/report/plots"))
+    if (e.path().extension() == ".png") {
+      fs::path svg = e.path();
+      svg.replace_extension(".svg");
+      ASSERT_TRUE(fs::exists(svg)) << svg;
+      EXPECT_NE(readText(svg.string()).find("<svg"), std::string::npos) << svg;
+      EXPECT_NE(readText(dir + "/report/index.html").find("href=\"plots/" + svg.filename().string() + "\""),
+                std::string::npos)
+          << svg;
+      ++svgs;
+    }
+  EXPECT_GT(svgs, 10);
+  EXPECT_EQ(runCommand(aerocosim() + " report" + runs + " --vector eps --out " + dir + "/eps").exit_code, 2);
   const std::string page = readText(dir + "/report/index.html");
   EXPECT_NE(page.find("<h2>Envelopes over seeds: rc_tracking</h2>"), std::string::npos);
   EXPECT_NE(page.find("2 runs of one scenario that differ only in their seed (rc1 (RC), rc2 (RC))"), std::string::npos);

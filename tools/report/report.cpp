@@ -438,7 +438,14 @@ std::vector<SeedGroup> seedGroups(const std::vector<ReportRun>& runs) {
 
 void writeHtml(std::ostream& o, const std::string& title, const std::vector<ReportRun>& runs,
                const std::vector<ReportSweep>& sweeps, const std::vector<SeedGroup>& seed_groups,
-               const std::vector<Figure>& figs) {
+               const std::vector<Figure>& figs, const std::string& vector) {
+  // A figure, and its vector file under it when there is one.
+  const auto image = [&](const Figure& f) {
+    o << "<img src=\"" << html(f.png) << "\" alt=\"" << html(f.caption) << "\">\n";
+    if (!vector.empty())
+      o << "<p class=cap><a href=\"" << html(GnuplotScript::vectorFile(f.png, vector)) << "\">" << html(vector)
+        << "</a></p>\n";
+  };
   o << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>" << html(title) << "</title>\n"
     << "<style>body{font-family:sans-serif;margin:1.5em;max-width:1200px;color:#222}"
        "table{border-collapse:collapse;margin:0.5em 0 1em;font-size:0.85em}"
@@ -547,7 +554,7 @@ void writeHtml(std::ostream& o, const std::string& title, const std::vector<Repo
       if (f.section != key) continue;
       if (!head && !heading.empty()) o << "<h2>" << html(heading) << "</h2>\n";
       head = true;
-      o << "<img src=\"" << html(f.png) << "\" alt=\"" << html(f.caption) << "\">\n";
+      image(f);
       if (!f.note.empty()) o << "<p class=cap>" << html(f.note) << "</p>\n";
     }
     shown.insert(key);
@@ -599,7 +606,7 @@ void writeHtml(std::ostream& o, const std::string& title, const std::vector<Repo
         << "points' minimum to maximum at each instant, the line is their mean.</p>\n";
     const std::string key = "sweep" + std::to_string(g);
     for (const auto& f : figs)
-      if (f.section == key) o << "<img src=\"" << html(f.png) << "\" alt=\"" << html(f.caption) << "\">\n";
+      if (f.section == key) image(f);
     auto table = [&](const std::vector<std::vector<std::string>>& cells) {
       o << "<table>";
       for (std::size_t r = 0; r < cells.size(); ++r) {
@@ -744,9 +751,9 @@ int reportCommand(const ReportOptions& o) {
       bandFigures(seed_groups[g].scenario, seed_groups[g].runs, std::to_string(seed_groups[g].runs.size()) + " seeds",
                   "seeds" + std::to_string(g), true, o.out_dir, gp, figs);
     for (std::size_t g = 0; g < sweeps.size(); ++g) sweepFigures(sweeps[g], static_cast<int>(g), o.out_dir, gp, figs);
-    gp.render();
+    gp.render(o.vector);
     OutputFile page(o.out_dir + "/index.html");
-    writeHtml(page.stream(), title, runs, sweeps, seed_groups, figs);
+    writeHtml(page.stream(), title, runs, sweeps, seed_groups, figs, o.vector);
     page.commit();
     std::cout << "aerocosim report: " << o.out_dir << "/index.html (" << figs.size() << " figures)" << std::endl;
   } catch (const std::exception& e) {

@@ -15,7 +15,8 @@ namespace aerocosim {
 struct ReportOptions {
   std::vector<std::string> inputs;  ///< run directories (log.lcm) and sweep directories (sweep.csv)
   std::string out_dir;
-  std::string title;  ///< default: the runs' labels
+  std::string title;   ///< default: the runs' labels
+  std::string vector;  ///< "svg" or "pdf": every figure also in that vector format, for a paper; "": PNG only
 };
 
 /// Returns the exit code: 0 written; 1 a log could not be read, a run is incomplete, gnuplot

@@ -14,6 +14,8 @@ void registerReportCommand(CLI::App& app, Commands& commands) {
   cmd->add_option("--out", o->out_dir, "directory to write index.html, plots/ and data/ into (new or empty)")
       ->required();
   cmd->add_option("--title", o->title, "the page's title (default: the runs' names)");
+  cmd->add_option("--vector", o->vector, "also write every figure as svg or pdf (vector, for a paper), linked under it")
+      ->check(CLI::IsMember({"svg", "pdf"}));
   cmd->footer(
       "Open DIR/index.html in a browser; nothing is fetched from the network (docs/report.md).\n"
       "Exit 0: written; 1: a log is unreadable or incomplete (the report shows what was logged),\n"

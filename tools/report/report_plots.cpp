@@ -154,32 +154,74 @@ std::string GnuplotScript::sketch(const std::string& title, const std::string& s
   return png;
 }
 
-void GnuplotScript::render() const {
-  const std::string gnuplot = findOnPath("gnuplot");
-  if (gnuplot.empty())
-    throw std::runtime_error("gnuplot is not installed (apt-get install gnuplot-nox; scripts/setup.sh installs it)");
-  std::filesystem::create_directories(dir_ + "/plots");
-  {
-    std::ofstream script(dir_ + "/plots/plots.gp");
-    script << text_;
-    closeOrThrow(script, dir_ + "/plots/plots.gp");
+std::string GnuplotScript::vectorFile(const std::string& png, const std::string& vector) {
+  return png.substr(0, png.size() - 4) + "." + vector;
+}
+
+namespace {
+
+/// The script with each terminal and output in a vector format: the same sizes (pixels for
+/// svg; inches at 100 per pixel for pdf) and fonts.
+std::string vectorScript(const std::string& text, const std::string& vector) {
+  std::istringstream in(text);
+  std::ostringstream out;
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.rfind("set terminal pngcairo size ", 0) == 0) {
+      int w = 0, h = 0;
+      char rest[200] = "";
+      if (std::sscanf(line.c_str(), "set terminal pngcairo size %d,%d %199[^\n]", &w, &h, rest) >= 2) {
+        if (vector == "pdf")
+          line = "set terminal pdfcairo size " + shortestNumber(w / 100.0) + "in," + shortestNumber(h / 100.0) + "in " +
+                 rest;
+        else
+          line = "set terminal svg size " + std::to_string(w) + "," + std::to_string(h) + " " + rest;
+      }
+    } else if (line.rfind("set output '", 0) == 0 && line.size() > 17 &&
+               line.compare(line.size() - 5, 5, ".png'") == 0) {
+      line = line.substr(0, line.size() - 5) + "." + vector + "'";
+    }
+    out << line << "\n";
   }
-  const std::string log = dir_ + "/plots/gnuplot.log";
+  return out.str();
+}
+
+/// Runs gnuplot on `script` (relative to `dir`), its messages in `log`.
+void runGnuplot(const std::string& gnuplot, const std::string& dir, const std::string& script, const std::string& log) {
   const pid_t pid = fork();
   if (pid == 0) {
-    if (::chdir(dir_.c_str()) != 0) _exit(126);
-    if (!std::freopen("plots/gnuplot.log", "w", stderr) || !std::freopen("/dev/null", "w", stdout)) _exit(126);
-    execl(gnuplot.c_str(), "gnuplot", "plots/plots.gp", static_cast<char*>(nullptr));
+    if (::chdir(dir.c_str()) != 0) _exit(126);
+    if (!std::freopen(log.c_str(), "w", stderr) || !std::freopen("/dev/null", "w", stdout)) _exit(126);
+    execl(gnuplot.c_str(), "gnuplot", script.c_str(), static_cast<char*>(nullptr));
     _exit(127);
   }
   int status = 0;
   if (pid < 0 || waitpid(pid, &status, 0) < 0) throw std::runtime_error("cannot start gnuplot");
   if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-    std::ifstream in(log);
+    std::ifstream in(dir + "/" + log);
     std::string line, last;
     while (std::getline(in, line))
       if (!line.empty()) last = line;
-    throw std::runtime_error("gnuplot failed on " + dir_ + "/plots/plots.gp: " + last + " (all of it in " + log + ")");
+    throw std::runtime_error("gnuplot failed on " + dir + "/" + script + ": " + last + " (all of it in " + dir + "/" +
+                             log + ")");
+  }
+}
+
+}  // namespace
+
+void GnuplotScript::render(const std::string& vector) const {
+  const std::string gnuplot = findOnPath("gnuplot");
+  if (gnuplot.empty())
+    throw std::runtime_error("gnuplot is not installed (apt-get install gnuplot-nox; scripts/setup.sh installs it)");
+  std::filesystem::create_directories(dir_ + "/plots");
+  std::vector<std::pair<std::string, std::string>> scripts = {{"plots/plots.gp", text_}};
+  if (!vector.empty()) scripts.push_back({"plots/plots_" + vector + ".gp", vectorScript(text_, vector)});
+  for (const auto& [script, text] : scripts) {
+    std::ofstream out(dir_ + "/" + script);
+    out << text;
+    closeOrThrow(out, dir_ + "/" + script);
+    runGnuplot(gnuplot, dir_, script,
+               script == "plots/plots.gp" ? "plots/gnuplot.log" : "plots/gnuplot_" + vector + ".log");
   }
 }
 

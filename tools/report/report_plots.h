@@ -70,8 +70,11 @@ class GnuplotScript {
                      const std::string& x_label, const std::string& y_label, bool flip_y,
                      const std::string& object_path_file = "");
   /// Runs gnuplot on the script; throws std::runtime_error with gnuplot's message if it fails
-  /// or is not installed.
-  void render() const;
+  /// or is not installed. With `vector` ("svg" or "pdf") every figure is drawn a second time in
+  /// that format, beside its PNG (plots/figNN.svg), from plots/plots_VECTOR.gp.
+  void render(const std::string& vector = "") const;
+  /// The vector file of a figure's PNG path ("plots/fig01.png" -> "plots/fig01.svg").
+  static std::string vectorFile(const std::string& png, const std::string& vector);
 
  private:
   std::string nextPng();

@@ -182,6 +182,12 @@ TEST(Report, AThrowDrawsTheObjectsFlightAsThePapersFig9Does) {
   EXPECT_GT(count("set label 'release'"), 5);
   EXPECT_EQ(count("set label 'landing'"), 2 * count("set label 'release'"));
   EXPECT_NE(gp.find("set ylabel 'x_o, z_o [m]'"), std::string::npos);
+  // One colour per run in every figure (the quantities told apart by their dashes).
+  const std::regex curve("lc (\\d+) title '(ec8?) \\(EC\\): ");
+  int curves = 0;
+  for (auto it = std::sregex_iterator(gp.begin(), gp.end(), curve); it != std::sregex_iterator(); ++it, ++curves)
+    EXPECT_EQ((*it)[1], (*it)[2] == "ec" ? "1" : "2") << (*it)[0];
+  EXPECT_GT(curves, 20);
   EXPECT_NE(gp.find("set ylabel 'e_x, e_z, e_p [m]'"), std::string::npos);
 }
 

@@ -162,8 +162,8 @@ struct Figure {
 
 /// Curves of one panel over the runs. A reference (`<q>_ref`) takes the colour of its quantity,
 /// dashed: of <q> if the panel has it, else of the panel's k-th other column for its k-th
-/// reference (x_m with x_ref). One run: one colour per quantity. Several runs and one quantity:
-/// one colour per run; several quantities: one colour per quantity and one dash per run.
+/// reference (x_m with x_ref). One run: one colour per quantity. Several runs: one colour per
+/// run (in every figure the same), one dash per quantity.
 /// A panel column "CHANNEL/column" is a sensor's samples (points), e.g. "SENSOR_ATTITUDE/theta1".
 bool sensorColumn(const std::string& c, std::string& channel, std::string& column) {
   const std::size_t slash = c.find('/');
@@ -187,7 +187,7 @@ std::vector<Curve> panelCurves(const std::vector<const ReportRun*>& runs, const 
     const int k = static_cast<int>(std::find(refs.begin(), refs.end(), c) - refs.begin());
     return k < static_cast<int>(quantities.size()) ? k : static_cast<int>(quantities.size()) + k;
   };
-  static const int run_dashes[] = {1, 4, 5, 3};
+  static const int quantity_dashes[] = {1, 4, 5, 3};
   std::vector<Curve> curves;
   for (std::size_t i = 0; i < runs.size(); ++i)
     for (const auto& c : columns) {
@@ -202,9 +202,11 @@ std::vector<Curve> panelCurves(const std::vector<const ReportRun*>& runs, const 
         continue;
       }
       if (!runs[i]->series.ticks.hasData(c)) continue;
-      const bool one_run = runs.size() == 1, one_quantity = quantities.size() <= 1;
-      const int color = one_run || !one_quantity ? quantityOf(c) + 1 : static_cast<int>(i) + 1;
-      const int dash = isRef(c) ? 2 : (one_run || one_quantity ? 1 : run_dashes[i % 4]);
+      // One run: a colour per quantity. Several: a colour per run in every figure, and a dash
+      // per quantity; a reference dashed.
+      const bool one_run = runs.size() == 1;
+      const int color = one_run ? quantityOf(c) + 1 : static_cast<int>(i) + 1;
+      const int dash = isRef(c) ? 2 : (one_run ? 1 : quantity_dashes[quantityOf(c) % 4]);
       curves.push_back(
           {runs[i]->data_file, columnOf(runs[i]->series, c), one_run ? c : runs[i]->label + ": " + c, color, dash});
     }

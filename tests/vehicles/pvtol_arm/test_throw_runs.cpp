@@ -84,6 +84,12 @@ TEST(Throw, PlanThrowWritesTheSamePlanTwiceAndRefusesBadOptions) {
   EXPECT_EQ(papers_plan["problem"]["horizon"], "release");
   EXPECT_EQ(papers_plan["problem"]["object_mass_kg"], 0.0);
   EXPECT_EQ(plan["problem"]["horizon"], "rest");
+  // A plan started from a neighbour's says so, to be re-made from the same start.
+  EXPECT_TRUE(plan["problem"]["warm_start"].is_null()) << "from rest";
+  const CommandResult warm =
+      runCommand(aerocosim() + " plan throw --warm-start " + dir + "/a/trajectory.json" + small + dir + "/w");
+  ASSERT_EQ(warm.exit_code, 0) << warm.output;
+  EXPECT_EQ(readJson(dir + "/w/plan.json")["problem"]["warm_start"], dir + "/a/trajectory.json");
   const std::string table = fileText(dir + "/papers/trajectory.csv");
   EXPECT_EQ(table.substr(table.rfind('\n', table.size() - 2) + 1, 4), "1,0,") << "the last row is t_L, released";
   const CommandResult bad_horizon =

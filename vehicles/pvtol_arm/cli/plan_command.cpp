@@ -94,7 +94,7 @@ int planThrowCommand(const PlanThrowOptions& o) {
     const ThrowPlan plan = planThrow(spec, o.quiet ? nullptr : &std::cerr, start ? &start->spline : nullptr);
     const std::filesystem::path dir(o.out);
     OutputFile summary((dir / "plan.json").string());
-    summary.stream() << throwPlanJson(spec, plan);
+    summary.stream() << throwPlanJson(spec, plan, o.warm_start);
     if (!plan.succeeded) {
       summary.commit();
       std::cerr << "aerocosim plan throw: IPOPT did not solve the problem (" << plan.status << "); "

@@ -21,7 +21,7 @@ FlatOutputPlan throwFlatOutputPlan(const ThrowSpec& spec, const ThrowPlan& plan)
   return p;
 }
 
-std::string throwPlanJson(const ThrowSpec& spec, const ThrowPlan& plan) {
+std::string throwPlanJson(const ThrowSpec& spec, const ThrowPlan& plan, const std::string& warm_start) {
   nlohmann::ordered_json j;
   j["status"] = plan.status;
   j["succeeded"] = plan.succeeded;
@@ -56,6 +56,8 @@ std::string throwPlanJson(const ThrowSpec& spec, const ThrowPlan& plan) {
   problem["z_star_m"] = spec.z_star_m;
   problem["z_ground_m"] = spec.z_ground_m;
   problem["max_iterations"] = spec.max_iterations;
+  // Where IPOPT started: a plan made from a neighbour's is re-made only from the same start.
+  problem["warm_start"] = warm_start.empty() ? nlohmann::ordered_json() : nlohmann::ordered_json(warm_start);
   const ThrowBounds& b = spec.bounds;
   problem["bounds"] = {{"x_m_m", {b.x_m[0], b.x_m[1]}},
                        {"z_m_m", {b.z_m[0], b.z_m[1]}},

@@ -14,8 +14,9 @@
 namespace aerocosim::pvtol_arm {
 
 FlatOutputPlan throwFlatOutputPlan(const ThrowSpec& spec, const ThrowPlan& plan);
-/// plan.json: status, iterations, solve_time_s, max_violation, distance_m, distance_past_ee_m, ...
-std::string throwPlanJson(const ThrowSpec& spec, const ThrowPlan& plan);
+/// plan.json: status, iterations, solve_time_s, max_violation, distance_m, distance_past_ee_m, ...,
+/// and the problem solved (with `warm_start`, the trajectory.json IPOPT started from, null: from rest).
+std::string throwPlanJson(const ThrowSpec& spec, const ThrowPlan& plan, const std::string& warm_start = "");
 /// Every `spacing_s` from 0 to the end (t_L twice: holding, then released).
 void writeThrowTrajectoryCsv(const ThrowSpec& spec, const ThrowPlan& plan, double spacing_s, std::ostream& out);
 

@@ -213,13 +213,17 @@ std::vector<Curve> panelCurves(const std::vector<const ReportRun*>& runs, const 
   return curves;
 }
 
+/// The unit of a RUN_META name such as "u_t[N]" ("N"; "-" where it has none).
+std::string unitOf(const std::string& named) {
+  const std::string name = withoutUnit(named);
+  return named.size() > name.size() ? named.substr(name.size() + 1, named.size() - name.size() - 2) : "-";
+}
+
 void inputFigures(const std::vector<const ReportRun*>& runs, GnuplotScript& gp, std::vector<Figure>& figs,
                   const std::vector<VerticalMark>& marks) {
   const run_meta_t& meta = runs[0]->series.meta;
   for (const auto& named : meta.input_names) {
-    const std::string name = withoutUnit(named);
-    const std::string unit =
-        named.size() > name.size() ? named.substr(name.size() + 1, named.size() - name.size() - 2) : "-";
+    const std::string name = withoutUnit(named), unit = unitOf(named);
     std::vector<Curve> curves;
     double lo = std::numeric_limits<double>::infinity(), hi = -lo;
     std::string saturated;
@@ -335,13 +339,12 @@ void bandFigures(const std::string& name, const std::vector<const ReportRun*>& p
   std::map<std::string, std::vector<double>> limits;
   if (inputs)
     for (const auto& L : points[0]->series.tabulator->inputLimits()) {
-      panels.push_back({"inputs", "input " + L.input, "", {L.input}});
+      std::string unit;  // from RUN_META's names, "u_t[N]"
+      for (const auto& named : points[0]->series.meta.input_names)
+        if (withoutUnit(named) == L.input) unit = unitOf(named);
+      panels.push_back({"inputs", "input " + L.input, unit, {L.input}});
       limits[L.input] = {L.lo, L.hi};
     }
-  for (const auto& named : points[0]->series.meta.input_names)  // the inputs' units, "u_t[N]"
-    for (auto& panel : panels)
-      if (panel.key == "inputs" && named.rfind(panel.columns[0] + "[", 0) == 0)
-        panel.unit = named.substr(panel.columns[0].size() + 1, named.size() - panel.columns[0].size() - 2);
   for (const auto& panel : panels) {
     if (panel.key != "outputs" && panel.key != "errors" && panel.key != "inputs") continue;
     std::vector<std::string> cols;

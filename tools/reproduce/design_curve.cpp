@@ -1,7 +1,6 @@
 #include "tools/reproduce/design_curve.h"
 
 #include <cmath>
-#include <cstdio>
 #include <filesystem>
 #include <sstream>
 
@@ -17,18 +16,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string fourDigits(double v) {
-  char b[32];
-  std::snprintf(b, sizeof(b), "%.4g", v);
-  return b;
-}
-
-std::string text(const nlohmann::json& v) {
-  if (v.is_string()) return v.get<std::string>();
-  if (v.is_number()) return fourDigits(v.get<double>());
-  return v.dump();
-}
-
 /// Whether one result counts for its point, and why not: no result, a lost vehicle, the
 /// series' `ok` false, or no number at the metric.
 bool counts(const CurveSeries& s, const nlohmann::json& m, std::string& why_not) {
@@ -39,7 +26,7 @@ bool counts(const CurveSeries& s, const nlohmann::json& m, std::string& why_not)
   if (metricAt(m, "/verdict/status") == "lost") {
     const nlohmann::json at = metricAt(m, "/verdict/time_s"), what = metricAt(m, "/verdict/quantity");
     why_not = "vehicle lost" + (what.is_string() ? " (" + what.get<std::string>() + ")" : std::string()) +
-              (at.is_number() ? " at " + fourDigits(at.get<double>()) + " s" : std::string());
+              (at.is_number() ? " at " + pageNumber(at.get<double>()) + " s" : std::string());
     return false;
   }
   const bool ok = s.ok.empty() || metricAt(m, s.ok) == true;
@@ -47,7 +34,7 @@ bool counts(const CurveSeries& s, const nlohmann::json& m, std::string& why_not)
   std::string parts;
   for (const std::string& p : s.why_not) {
     const nlohmann::json v = metricAt(m, p);
-    if (!v.is_null()) parts += (parts.empty() ? "" : "; ") + p.substr(p.rfind('/') + 1) + ": " + text(v);
+    if (!v.is_null()) parts += (parts.empty() ? "" : "; ") + p.substr(p.rfind('/') + 1) + ": " + pageValue(v);
   }
   why_not = !parts.empty() ? parts : ok ? "no " + s.metric : s.ok + " is not true";
   return false;
@@ -216,11 +203,11 @@ std::string curvesSection(const nlohmann::json& curves) {
         if (!p) {
           o << "<td class=\"na\"></td>";
         } else if ((*p)["counts"].get<bool>()) {
-          o << "<td>" << fourDigits((*p)["value"].get<double>()) << "</td>";
+          o << "<td>" << pageNumber((*p)["value"].get<double>()) << "</td>";
         } else {
           o << "<td class=\"no\">" << htmlText((*p).value("why_not", ""));
           if ((*p)["value"].is_number())
-            o << "; the other " << (*p)["counted"].get<int>() << ": " << fourDigits((*p)["value"].get<double>());
+            o << "; the other " << (*p)["counted"].get<int>() << ": " << pageNumber((*p)["value"].get<double>());
           o << "</td>";
         }
       }
@@ -229,7 +216,7 @@ std::string curvesSection(const nlohmann::json& curves) {
     o << "</table>\n";
     for (const auto& l : c["lines"])
       o << "<p>" << htmlText(l["title"].get<std::string>()) << ": "
-        << (l["value"].is_number() ? fourDigits(l["value"].get<double>()) + " " + htmlText(y_unit)
+        << (l["value"].is_number() ? pageNumber(l["value"].get<double>()) + " " + htmlText(y_unit)
                                    : std::string("no result"))
         << "</p>\n";
   }

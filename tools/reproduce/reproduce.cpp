@@ -121,17 +121,6 @@ std::string verdictClass(const std::string& v) {
   return "na";
 }
 
-std::string valueText(const nlohmann::json& v) {
-  if (v.is_null()) return "";
-  if (v.is_string()) return v.get<std::string>();
-  if (v.is_number()) {
-    char b[32];
-    std::snprintf(b, sizeof(b), "%.4g", v.get<double>());
-    return b;
-  }
-  return v.dump();
-}
-
 std::string page(const PaperFile& f, const nlohmann::json& doc) {
   std::ostringstream o;
   o << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>Reproducing " << htmlText(f.title)
@@ -142,7 +131,7 @@ std::string page(const PaperFile& f, const nlohmann::json& doc) {
   o << "<h1>Reproducing: " << htmlText(f.title) << "</h1>\n<p>" << htmlText(f.authors) << ", " << htmlText(f.identifier)
     << ". Paper file <code>" << htmlText(doc["paper_file"].get<std::string>()) << "</code>; "
     << (doc["quick"].get<bool>() ? "<b>quick</b> (short runs, fewer seeds)" : "full") << " run, " << doc["runs"].size()
-    << " runs and probes in " << valueText(doc["run_time_s"]) << " s.</p>\n<p>";
+    << " runs and probes in " << pageValue(doc["run_time_s"]) << " s.</p>\n<p>";
   for (const auto& [verdict, n] : doc["verdicts"].items())
     o << "<span class=\"count " << verdictClass(verdict) << "\">" << htmlText(verdict) << ": " << n << "</span>";
   o << "</p>\n<table><tr><th>item</th><th>the paper says</th><th>paper</th><th>ours</th><th>verdict</th>"
@@ -150,14 +139,14 @@ std::string page(const PaperFile& f, const nlohmann::json& doc) {
   for (const auto& row : doc["rows"]) {
     const std::string verdict = row["verdict"].get<std::string>();
     o << "<tr><td>" << htmlText(row["item"].get<std::string>()) << "</td><td>" << htmlText(row.value("claim", ""))
-      << "</td><td>" << htmlText(valueText(row.value("paper", nlohmann::json()))) << "</td><td>";
+      << "</td><td>" << htmlText(pageValue(row.value("paper", nlohmann::json()))) << "</td><td>";
     if (row.contains("ours") && row["ours"].value("verdict", "") == "lost")
       o << "lost";
     else if (row.contains("ours") && row["ours"].contains("value"))
-      o << htmlText(valueText(row["ours"]["value"]));
+      o << htmlText(pageValue(row["ours"]["value"]));
     else if (row.contains("ours") && row["ours"].contains("a"))
-      o << htmlText(valueText(row["ours"]["a"].value("value", nlohmann::json()))) << " / "
-        << htmlText(valueText(row["ours"]["b"].value("value", nlohmann::json())));
+      o << htmlText(pageValue(row["ours"]["a"].value("value", nlohmann::json()))) << " / "
+        << htmlText(pageValue(row["ours"]["b"].value("value", nlohmann::json())));
     o << "</td><td class=\"" << verdictClass(verdict) << "\">" << htmlText(verdict) << "</td><td>"
       << htmlText(row.value("note", ""));
     if (row.contains("cause"))

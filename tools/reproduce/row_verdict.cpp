@@ -11,12 +11,6 @@ namespace aerocosim {
 
 namespace {
 
-std::string shortNumber(double v) {
-  char b[32];
-  std::snprintf(b, sizeof(b), "%.4g", v);
-  return b;
-}
-
 std::vector<std::string> names(const nlohmann::json& j) {
   std::vector<std::string> out;
   if (j.is_array())
@@ -102,9 +96,8 @@ nlohmann::json toJson(const Figure& f) {
 
 std::string describe(const Figure& f) {
   if (f.is_text) return f.text;
-  std::string s = shortNumber(f.value);
-  if (f.runs > 1)
-    s += " (" + shortNumber(f.min) + " .. " + shortNumber(f.max) + ", " + std::to_string(f.runs) + " runs)";
+  std::string s = pageNumber(f.value);
+  if (f.runs > 1) s += " (" + pageNumber(f.min) + " .. " + pageNumber(f.max) + ", " + std::to_string(f.runs) + " runs)";
   return s;
 }
 
@@ -113,6 +106,19 @@ double number(const nlohmann::json& check, const char* key, double fallback) {
 }
 
 }  // namespace
+
+std::string pageNumber(double v) {
+  char b[32];
+  std::snprintf(b, sizeof(b), "%.4g", v);
+  return b;
+}
+
+std::string pageValue(const nlohmann::json& v) {
+  if (v.is_null()) return "";
+  if (v.is_string()) return v.get<std::string>();
+  if (v.is_number()) return pageNumber(v.get<double>());
+  return v.dump();
+}
 
 nlohmann::json metricAt(const nlohmann::json& metrics, const std::string& pointer) {
   const nlohmann::json* at = &metrics;
@@ -168,11 +174,10 @@ nlohmann::json judgeRow(const PaperRow& row, const ExperimentMetrics& metrics) {
       const bool absolute = c.value("absolute", false);
       const double tol = number(c, "tolerance", 0.1);
       const double off = absolute ? std::fabs(f.value - paper) : std::fabs(f.value - paper) / std::fabs(paper);
-      const std::string within = absolute ? shortNumber(tol) + " " + unit : shortNumber(tol * 100) + " %";
+      const std::string within = absolute ? pageNumber(tol) + " " + unit : pageNumber(tol * 100) + " %";
       verdict = off <= tol ? "reproduced within " + within : off <= 3 * tol ? "qualitatively" : "contradicted";
-      note =
-          "ours " + describe(f) + " " + unit + ", the paper's " + shortNumber(paper) + " " + unit + ": " +
-          (absolute ? shortNumber(f.value - paper) + " " + unit : shortNumber(100 * (f.value - paper) / paper) + " %");
+      note = "ours " + describe(f) + " " + unit + ", the paper's " + pageNumber(paper) + " " + unit + ": " +
+             (absolute ? pageNumber(f.value - paper) + " " + unit : pageNumber(100 * (f.value - paper) / paper) + " %");
     }
   } else if (kind == "order" || kind == "close") {
     const std::string better = c.value("better", "lower");
@@ -192,10 +197,10 @@ nlohmann::json judgeRow(const PaperRow& row, const ExperimentMetrics& metrics) {
     } else if (kind == "close") {
       const double tol = number(c, "tolerance", 0.1);
       const double rel = std::fabs(a.value - b.value) / std::max(std::fabs(a.value), std::fabs(b.value));
-      out["paper"] = "within " + shortNumber(tol * 100) + " % of each other";
+      out["paper"] = "within " + pageNumber(tol * 100) + " % of each other";
       verdict = rel <= tol ? "reproduced" : "contradicted";
       note = a_name + " " + describe(a) + ", " + b_name + " " + describe(b) + " " + unit + ": " +
-             shortNumber(rel * 100) + " % apart";
+             pageNumber(rel * 100) + " % apart";
     } else {
       const std::string paper_better = c.value("paper_better", "a");
       out["paper"] = (paper_better == "a" ? a_name : b_name) + " better";
@@ -216,12 +221,12 @@ nlohmann::json judgeRow(const PaperRow& row, const ExperimentMetrics& metrics) {
     const auto runs = runsOf(c["runs"], metrics);
     const Figure f = figureOf(runs, metric, false, false);
     const double max = number(c, "max", INFINITY);
-    out["paper"] = "tracked" + (std::isfinite(max) ? ", " + metric + " <= " + shortNumber(max) + " " + unit : "");
+    out["paper"] = "tracked" + (std::isfinite(max) ? ", " + metric + " <= " + pageNumber(max) + " " + unit : "");
     std::string lost;
     for (const nlohmann::json* m : runs)
       if (m && !m->is_null() && m->contains("verdict") && (*m)["verdict"].value("status", "") == "lost") {
         const auto& v = (*m)["verdict"];
-        lost = "lost at t = " + shortNumber(v.value("time_s", NAN)) + " s (" + v.value("quantity", "") + ")";
+        lost = "lost at t = " + pageNumber(v.value("time_s", NAN)) + " s (" + v.value("quantity", "") + ")";
         break;
       }
     out["ours"] = toJson(f);
@@ -233,7 +238,7 @@ nlohmann::json judgeRow(const PaperRow& row, const ExperimentMetrics& metrics) {
       not_measured(f.measured ? metric + " is not a number" : f.missing);
     } else {
       verdict = f.max <= max ? "reproduced" : "qualitatively";
-      note = "tracked; " + metric + " " + describe(f) + " " + unit + (f.max <= max ? "" : ", over " + shortNumber(max));
+      note = "tracked; " + metric + " " + describe(f) + " " + unit + (f.max <= max ? "" : ", over " + pageNumber(max));
     }
   } else {
     not_measured("unknown check kind '" + kind + "'");

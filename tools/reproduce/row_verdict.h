@@ -34,4 +34,9 @@ nlohmann::json judgeRow(const PaperRow& row, const ExperimentMetrics& metrics);
 /// The value at a JSON pointer, where an array index may be -1 (the last element); null if absent.
 nlohmann::json metricAt(const nlohmann::json& metrics, const std::string& pointer);
 
+/// A number as the reproduce page writes it: four significant digits.
+std::string pageNumber(double v);
+/// A metric's value as the page writes it: text as is, a number as pageNumber, null as "".
+std::string pageValue(const nlohmann::json& v);
+
 }  // namespace aerocosim

@@ -73,7 +73,12 @@ void LcmLogReader::releaseReadPages() {
 const LcmLogReader::Event* LcmLogReader::next() {
   releaseReadPages();
   while (at_ < size_ && !truncated_) {
-    if (!syncAt(at_)) {  // garbage: on to the next sync word
+    if (!syncAt(at_)) {  // garbage: on to the next sync word, unless a cut sync word ends the file
+      static constexpr uint8_t kSyncBytes[4] = {0xED, 0xA1, 0xDA, 0x01};
+      if (size_ - at_ < 4 && std::memcmp(base_ + at_, kSyncBytes, size_ - at_) == 0) {
+        truncated_ = true;
+        break;
+      }
       const std::size_t found = nextSync(at_ + 1);
       skipped_bytes_ += static_cast<int64_t>(found - at_);
       at_ = found;

@@ -99,7 +99,7 @@ const RunLog::Skipped& RunLog::skipped() const {
 
 std::string RunLog::skippedSummary() const {
   const Skipped& s = skipped();
-  if (s.total() == 0 && run_ids_.size() <= 1) return "";
+  if (s.total() == 0 && run_ids_.size() <= 1 && !damaged()) return "";
   std::string line = path();
   if (run_ids_.size() > 1) line += " holds " + std::to_string(run_ids_.size()) + " runs (" + idList(run_ids_) + ")";
   if (run_id_) line += (run_ids_.size() > 1 ? ": took run " : ": run ") + std::to_string(*run_id_);
@@ -118,6 +118,10 @@ std::string RunLog::skippedSummary() const {
   }
   if (dups > 0) part(std::to_string(dups) + " duplicates (" + by_channel + ")");
   if (s.unreadable > 0) part(std::to_string(s.unreadable) + " events without an aerocosim header");
+  if (s.damaged_bytes > 0) part(std::to_string(s.damaged_bytes) + " bytes that are no whole event (damaged)");
+  if (s.truncated)
+    part("the last " + std::to_string(s.truncated_bytes) +
+         " bytes, an event cut short by the end of the file (truncated)");
   if (!parts.empty()) line += "; skipped " + parts;
   if (run_ids_.size() > 1) line += " (--run-id picks another run)";
   return line;

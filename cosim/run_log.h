@@ -67,8 +67,12 @@ class RunLog {
   /// The run taken; nullopt for a log without RUN_META.
   std::optional<int64_t> runId() const { return run_id_; }
   const Skipped& skipped() const;
+  /// True when the file reader skipped bytes that are no whole event or met an event cut by the
+  /// end of the file: what it read is right, but something that was written is missing.
+  bool damaged() const { return file_.skippedBytes() > 0 || file_.truncated(); }
   /// One line naming what was skipped ("" if nothing), e.g. "log.lcm holds 2 runs (7, 9): took
-  /// run 7; skipped 3001 events of run 9, 12 duplicates (PLANT_STATE 12)".
+  /// run 7; skipped 3001 events of run 9, 12 duplicates (PLANT_STATE 12)", or "log.lcm: run 7;
+  /// skipped 96 bytes that are no whole event (damaged)".
   std::string skippedSummary() const;
 
  private:

@@ -86,6 +86,10 @@ aerocosim_add_gtest(test_cli E2E SOURCES integration/test_cli.cpp
 # a full disk, two launches into one --out, non-finite model inputs, edited throw plans.
 aerocosim_add_gtest(test_hostile_inputs E2E SOURCES integration/test_hostile_inputs.cpp
                     LIBS aerocosim_cosim nlohmann_json::nlohmann_json GTest::gtest_main)
+# Every log reader (file, run, analyze, info, export, report's series, diff, and the commands) on
+# 10,000 damaged copies of two real logs: no crash or hang, damage said, exits as documented.
+aerocosim_add_gtest(test_log_fuzz E2E SOURCES integration/test_log_fuzz.cpp
+                    LIBS aerocosim_tools aerocosim_test_main)
 # Results a person reads: the tidy export (same columns for every case, units, held references,
 # --channels, --every, --csv) and the HTML report rendered in headless Chromium (a screenshot is
 # kept as test-runs/report-screenshot.png).
@@ -185,9 +189,13 @@ if(AEROCOSIM_SANITIZE)
                        Sanitize.MultiProcessRunAndLogReaders
                        PROPERTIES LABELS sanitize ENVIRONMENT "${sanitizer_env}" TIMEOUT 600)
   set_tests_properties(Sanitize.test_bus_udpm PROPERTIES SKIP_RETURN_CODE 77)
+  # The log readers' fuzz test on 2,000 of its damaged copies (10,000 in the Release suite).
+  add_test(NAME Sanitize.test_log_fuzz COMMAND test_log_fuzz)
+  set_tests_properties(Sanitize.test_log_fuzz PROPERTIES LABELS sanitize TIMEOUT 900
+                       ENVIRONMENT "${sanitizer_env};AEROCOSIM_FUZZ_COPIES=2000")
   # What those tests need, as one target (one make call builds it with full parallelism).
   add_custom_target(sanitize_tests)
-  add_dependencies(sanitize_tests test_cosim test_bus_hostile test_plant test_bus_udpm
+  add_dependencies(sanitize_tests test_cosim test_bus_hostile test_plant test_bus_udpm test_log_fuzz
                    aerocosim aerocosim-plant aerocosim-sensor aerocosim-controller aerocosim-logger)
 endif()
 
@@ -211,6 +219,12 @@ if(AEROCOSIM_PYTHON3)
            COMMAND ${AEROCOSIM_PYTHON3} -m unittest -v test_aerocosim_log
            WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/python)
   set_tests_properties(Python.LogReaderMatchesTheExport PROPERTIES TIMEOUT 120 ENVIRONMENT
+    "PYTHONPATH=${AEROCOSIM_PYTHON_DIR};AEROCOSIM_BIN=${PROJECT_BINARY_DIR}/bin/aerocosim;AEROCOSIM_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+  # The same reader on 10,000 damaged copies of real logs (tests/python/test_log_fuzz.py).
+  add_test(NAME Python.LogReaderOnDamagedCopies
+           COMMAND ${AEROCOSIM_PYTHON3} -m unittest -v test_log_fuzz
+           WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(Python.LogReaderOnDamagedCopies PROPERTIES TIMEOUT 600 ENVIRONMENT
     "PYTHONPATH=${AEROCOSIM_PYTHON_DIR};AEROCOSIM_BIN=${PROJECT_BINARY_DIR}/bin/aerocosim;AEROCOSIM_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
 else()
   message(WARNING "no python3: the Python log reader's test is not run")

@@ -182,7 +182,7 @@ TEST(Cli, InfoSaysTruncatedOrFailedAndRefusesWhatIsNoRun) {
   EXPECT_EQ(cut.exit_code, 1) << cut.output;
   EXPECT_NE(cut.output.find("status:        truncated"), std::string::npos) << cut.output;
   EXPECT_NE(cut.output.find("the log ends at tick"), std::string::npos) << cut.output;
-  EXPECT_NE(cut.output.find("not whole events"), std::string::npos) << cut.output;
+  EXPECT_NE(cut.output.find("an event cut short by the end of the file"), std::string::npos) << cut.output;
   EXPECT_NE(cut.output.find("PLANT_STATE"), std::string::npos) << "still shows the channels: " << cut.output;
   // A failed run says so, with the launcher's reason.
   fs::create_directories(dir + "/failed");

@@ -24,10 +24,12 @@ TEST(Logs, TruncatedLogIsReadAndSaidIncomplete) {
   const CommandResult analyze = runCommand(aerocosim() + " analyze " + dir + "/cut");
   EXPECT_EQ(analyze.exit_code, 1) << analyze.output;
   EXPECT_NE(analyze.output.find("INCOMPLETE: the log ends at tick"), std::string::npos) << analyze.output;
-  runCommand(aerocosim() + " analyze --json " + dir + "/cut > " + dir + "/cut.json");
+  runCommand("(" + aerocosim() + " analyze --json " + dir + "/cut > " + dir + "/cut.json 2> /dev/null)");
   const auto j = readJson(dir + "/cut.json");
   EXPECT_FALSE(j["complete"].get<bool>());
   EXPECT_LT(j["last_tick"].get<int64_t>(), j["expected_ticks"].get<int64_t>());
+  EXPECT_TRUE(j["log"]["damaged"].get<bool>()) << "the cut last event";
+  EXPECT_NE(analyze.output.find("cut short by the end of the file"), std::string::npos) << analyze.output;
   const CommandResult exported = runCommand(aerocosim() + " export " + dir + "/cut --out " + dir + "/cut.csv");
   EXPECT_EQ(exported.exit_code, 1) << exported.output;
   EXPECT_NE(exported.output.find("rows were written"), std::string::npos) << exported.output;

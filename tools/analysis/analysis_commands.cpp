@@ -54,6 +54,9 @@ void registerAnalyze(CLI::App& app, Commands& commands) {
   cmd->add_option("dir", o->dir, "run directory")->required();
   cmd->add_flag("--json", o->json, "print JSON");
   addRunIdOption(*cmd, o->run_id);
+  cmd->footer(
+      "Exit 0: the metrics of a whole run; 1: the log is missing, unreadable, incomplete or damaged, or a metric\n"
+      "failed (what can be computed is printed, what was skipped is said); 2: bad options.");
   commands.push_back({cmd,
                       [o] {
                         const RunMetrics m = analyzeRun(o->dir, o->run_id);
@@ -69,6 +72,11 @@ void registerAnalyze(CLI::App& app, Commands& commands) {
                         if (!toJson(m).value("complete", true)) {
                           std::cerr << "aerocosim analyze: " << o->dir << " holds an incomplete run (its metrics "
                                     << "cover only the ticks logged)" << std::endl;
+                          return 1;
+                        }
+                        if (toJson(m)["log"].value("damaged", false)) {  // named in log_note above
+                          std::cerr << "aerocosim analyze: " << o->dir << ": the log is damaged, so the metrics "
+                                    << "leave out what the skipped bytes held" << std::endl;
                           return 1;
                         }
                         return 0;
@@ -95,7 +103,7 @@ void registerExport(CLI::App& app, Commands& commands) {
   cmd->add_option("--every", o->options.every, "keep every N-th plant tick (default 1)")->check(CLI::PositiveNumber);
   addRunIdOption(*cmd, o->options.run_id);
   cmd->footer(
-      "Exit 0: written; 1: the log is missing, unreadable or incomplete (what was read is written);\n"
+      "Exit 0: written; 1: the log is missing, unreadable, damaged or incomplete (what was read is written);\n"
       "2: bad options, or an output file that exists (nothing is overwritten).");
   commands.push_back({cmd, [o] {
                         if (!o->csv_dir.empty()) {
@@ -158,6 +166,7 @@ void registerDiff(CLI::App& app, Commands& commands) {
   commands.push_back({cmd,
                       [o] {
                         const LogComparison c = compareLogs(logPathOf(o->a), logPathOf(o->b), {"HEALTH"});
+                        for (const std::string& note : c.log_notes) std::cerr << "aerocosim diff: " << note << "\n";
                         if (c.identical) {
                           std::cout << "identical: " << c.messages_compared << " messages\n";
                           return 0;

@@ -51,6 +51,7 @@ nlohmann::json selectionJson(const RunLog& log) {
   for (const auto& [id, n] : s.other_runs) other[std::to_string(id)] = n;
   return {{"run_id", log.runId() ? nlohmann::json(*log.runId()) : nlohmann::json()},
           {"runs_in_log", log.runIds()},
+          {"damaged", log.damaged()},
           {"skipped",
            {{"other_runs", other},
             {"duplicates", s.duplicates},

@@ -24,7 +24,7 @@ constexpr std::size_t kRunIdOffset = 8 + 3 * 8;
 /// they are (and differ, or not, as they are).
 std::string withoutProvenance(std::string bytes) {
   run_meta_t m;
-  if (m.decode(bytes.data(), 0, static_cast<int>(bytes.size())) != static_cast<int>(bytes.size())) return bytes;
+  if (!decodeChecked(bytes.data(), static_cast<int32_t>(bytes.size()), m)) return bytes;
   m.revision.clear();
   m.revision_dirty = false;
   m.version.clear();
@@ -38,7 +38,7 @@ std::string withoutProvenance(std::string bytes) {
   return out;
 }
 
-Payloads readPayloads(const std::string& path, const std::set<std::string>& ignore) {
+Payloads readPayloads(const std::string& path, const std::set<std::string>& ignore, std::vector<std::string>& notes) {
   RunLog log(path);  // the first run of the log, each message once
   Payloads p;
   while (const RunLog::Event* ev = log.next()) {
@@ -50,14 +50,15 @@ Payloads readPayloads(const std::string& path, const std::set<std::string>& igno
     if (ev->channel == channels::kRunMeta) bytes = withoutProvenance(std::move(bytes));
     p[ev->channel].push_back(std::move(bytes));
   }
+  if (std::string note = log.skippedSummary(); !note.empty()) notes.push_back(std::move(note));
   return p;
 }
 
 }  // namespace
 
 LogComparison compareLogs(const std::string& log_a, const std::string& log_b, const std::set<std::string>& ignore) {
-  const Payloads a = readPayloads(log_a, ignore), b = readPayloads(log_b, ignore);
   LogComparison r;
+  const Payloads a = readPayloads(log_a, ignore, r.log_notes), b = readPayloads(log_b, ignore, r.log_notes);
   auto differ = [&](const std::string& what) {
     r.identical = false;
     r.first_difference = what;

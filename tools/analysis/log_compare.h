@@ -6,6 +6,7 @@
 
 #include <set>
 #include <string>
+#include <vector>
 
 namespace aerocosim {
 
@@ -13,6 +14,7 @@ struct LogComparison {
   bool identical = true;
   std::string first_difference;  ///< empty when identical
   long messages_compared = 0;
+  std::vector<std::string> log_notes;  ///< what each log's reader skipped (RunLog::skippedSummary), if anything
 };
 
 /// ignore: channels left out (e.g. HEALTH, which carries wall-clock facts); timing-dependent

@@ -161,15 +161,10 @@ nlohmann::json runInfo(const std::string& run_dir, std::optional<int64_t> run_id
                                      : "the log ends at tick " + std::to_string(last_tick) + " of " +
                                            std::to_string(meta.n_ticks));
   const RunLog::Skipped& skipped = log.skipped();
-  if (skipped.damaged_bytes > 0)
-    problems.push_back(std::to_string(skipped.damaged_bytes) + " bytes of the log are not whole events (damaged)");
-  if (skipped.truncated)
-    problems.push_back(std::to_string(skipped.truncated_bytes) +
-                       " bytes at the end of the log are not whole events (the file was cut inside an event)");
   if (ticks_out_of_range > 0)
     problems.push_back(std::to_string(ticks_out_of_range) + " PLANT_STATE messages stamped with a tick outside 0.." +
                        std::to_string(meta.n_ticks) + " (damaged)");
-  if (const std::string s = log.skippedSummary(); !s.empty()) problems.push_back(s);
+  if (const std::string s = log.skippedSummary(); !s.empty()) problems.push_back(s);  // damage too
 
   // What the launcher said (summary.json), when it is there.
   std::string status;

@@ -89,6 +89,8 @@ bool SeriesTable::hasData(const std::string& name) const {
 }
 
 std::string RunSeries::incompleteness() const {
+  if (last_tick >= meta.n_ticks && damaged)
+    return run_dir + "/log.lcm is damaged: what the skipped bytes held is missing (" + log_note + ")";
   return run_dir + " ends at tick " + std::to_string(last_tick) + " of " + std::to_string(meta.n_ticks) +
          " (a stopped or failed run, or a truncated file)";
 }
@@ -186,6 +188,7 @@ RunSeries loadRunSeries(const std::string& run_dir, std::optional<int64_t> run_i
   flushBefore(std::numeric_limits<int64_t>::max());
   if (r.ticks.rows() == 0) throw std::runtime_error(path + ": no PLANT_STATE messages");
   r.log_note = log.skippedSummary();
+  r.damaged = log.damaged();
   return r;
 }
 

@@ -77,9 +77,10 @@ struct RunSeries {
   std::vector<Sensor> sensors;
   std::vector<RunEvent> events;  ///< every EVENT_* message, in log order
   int64_t last_tick = -1;
-  std::string log_note;  ///< what the log reader skipped (other runs, duplicates), "" if nothing
-  bool complete() const { return last_tick >= meta.n_ticks; }
-  /// "DIR ends at tick K of N (...)" for an incomplete run.
+  std::string log_note;  ///< what the log reader skipped (other runs, duplicates, damage), "" if nothing
+  bool damaged = false;  ///< bytes of the log that are no whole event were skipped (RunLog::damaged)
+  bool complete() const { return last_tick >= meta.n_ticks && !damaged; }
+  /// "DIR ends at tick K of N (...)" or "DIR/log.lcm is damaged (...)" for an incomplete run.
   std::string incompleteness() const;
 };
 

@@ -200,7 +200,9 @@ RerunComparison rerunController(const std::string& run_dir, const std::vector<Ov
   c.max_abs_difference.assign(meta.input_names.size(), 0.0);
   for (std::size_t i = 0; i < std::min(a.size(), b.size()); ++i) {
     actuator_cmd_t x, y;
-    if (x.decode(a[i].data(), 0, a[i].size()) < 0 || y.decode(b[i].data(), 0, b[i].size()) < 0) continue;
+    if (!decodeChecked(a[i].data(), static_cast<int32_t>(a[i].size()), x) ||
+        !decodeChecked(b[i].data(), static_cast<int32_t>(b[i].size()), y))
+      continue;
     if (c.max_abs_difference.size() < static_cast<std::size_t>(std::max(x.nu, y.nu)))
       c.max_abs_difference.resize(std::max(x.nu, y.nu), 0.0);
     for (int j = 0; j < std::min(x.nu, y.nu); ++j) {

@@ -11,6 +11,7 @@
 #include "aerocosim/omni_position_t.hpp"
 #include "aerocosim/pose_setpoint_t.hpp"
 
+#include "cosim/run_log.h"  // decodeChecked: logged bytes are not trusted
 #include "models/omni_mav/model.h"
 #include "vehicles/omni_mav/channels.h"
 
@@ -114,7 +115,7 @@ std::vector<LogTabulator::SensorChannel> Tabulator::sensorChannels() const {
 void Tabulator::onMessage(const std::string& channel, const void* data, int size) {
   if (channel != vehicle_channels::kSetpoint) return;
   pose_setpoint_t m;
-  if (m.decode(data, 0, size) < 0) return;
+  if (!decodeChecked(data, size, m)) return;
   phase_ = m.phase;
   for (int i = 0; i < 3; ++i) p_ref_[i] = m.p[i];
   for (int i = 0; i < 4; ++i) quat_ref_[i] = m.quat[i];
@@ -153,20 +154,20 @@ void Tabulator::fillRow(const plant_state_t& s, double* row) {
 bool Tabulator::sensorRow(const std::string& channel, const void* data, int size, double* row) const {
   if (channel == vehicle_channels::kPosition) {
     omni_position_t m;
-    if (m.decode(data, 0, size) < 0) return false;
+    if (!decodeChecked(data, size, m)) return false;
     for (int i = 0; i < 3; ++i) row[i] = m.p[i], row[3 + i] = m.v[i];
     return true;
   }
   if (channel == vehicle_channels::kAttitude) {
     omni_attitude_t m;
-    if (m.decode(data, 0, size) < 0) return false;
+    if (!decodeChecked(data, size, m)) return false;
     for (int i = 0; i < 4; ++i) row[i] = m.quat[i];
     for (int i = 0; i < 3; ++i) row[4 + i] = m.omega_body[i];
     return true;
   }
   if (channel == vehicle_channels::kJoints) {
     omni_joints_t m;
-    if (m.decode(data, 0, size) < 0) return false;
+    if (!decodeChecked(data, size, m)) return false;
     for (int i = 0; i < 6; ++i) row[i] = m.q_t[i], row[6 + i] = m.q_t_dot[i];
     row[12] = m.q5[0], row[13] = m.q5[1];
     return true;

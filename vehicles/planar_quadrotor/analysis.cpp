@@ -7,6 +7,7 @@
 #include "aerocosim/reference_t.hpp"
 
 #include "cosim/reference_coverage.h"
+#include "cosim/run_log.h"  // decodeChecked: logged bytes are not trusted
 #include "cosim/verdict.h"
 #include "vehicles/planar_quadrotor/channels.h"
 #include "vehicles/planar_quadrotor/config.h"
@@ -32,7 +33,7 @@ void Analyzer::onPlantState(const plant_state_t& s) {
 void Analyzer::onMessage(const std::string& channel, const void* data, int size) {
   if (channel != vehicle_channels::kReference) return;
   reference_t r;
-  if (r.decode(data, 0, size) < 0) return;
+  if (!decodeChecked(data, size, r)) return;
   reference_[r.header.tick] = {r.y[0], r.y[1]};
 }
 

@@ -7,6 +7,7 @@
 #include "aerocosim/sensor_attitude_t.hpp"
 #include "aerocosim/sensor_position_t.hpp"
 
+#include "cosim/run_log.h"  // decodeChecked: logged bytes are not trusted
 #include "vehicles/planar_quadrotor/channels.h"
 
 namespace aerocosim::planar_quadrotor {
@@ -81,7 +82,7 @@ std::vector<LogTabulator::SensorChannel> Tabulator::sensorChannels() const {
 void Tabulator::onMessage(const std::string& channel, const void* data, int size) {
   if (channel != vehicle_channels::kReference) return;
   reference_t r;
-  if (r.decode(data, 0, size) < 0) return;
+  if (!decodeChecked(data, size, r)) return;
   reference_ = {r.y[0], r.y[1], r.y[2], r.y_d1[0], r.y_d1[1]};
   have_reference_ = true;
 }
@@ -104,13 +105,13 @@ void Tabulator::fillRow(const plant_state_t& s, double* row) {
 bool Tabulator::sensorRow(const std::string& channel, const void* data, int size, double* row) const {
   if (channel == vehicle_channels::kPosition) {
     sensor_position_t m;
-    if (m.decode(data, 0, size) < 0) return false;
+    if (!decodeChecked(data, size, m)) return false;
     row[0] = m.p[0], row[1] = m.p[1], row[2] = m.v[0], row[3] = m.v[1];
     return true;
   }
   if (channel == vehicle_channels::kAttitude) {
     sensor_attitude_t m;
-    if (m.decode(data, 0, size) < 0) return false;
+    if (!decodeChecked(data, size, m)) return false;
     row[0] = m.theta1, row[1] = m.theta1_dot;
     return true;
   }

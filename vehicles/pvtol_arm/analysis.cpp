@@ -12,6 +12,7 @@
 
 #include "cosim/channels.h"
 #include "cosim/reference_coverage.h"
+#include "cosim/run_log.h"  // decodeChecked: logged bytes are not trusted
 #include "cosim/verdict.h"
 #include "models/pvtol_arm/model.h"
 #include "vehicles/pvtol_arm/channels.h"
@@ -51,13 +52,13 @@ void Analyzer::onPlantState(const plant_state_t& s) {
 
 void Analyzer::onMessage(const std::string& channel, const void* data, int size) {
   if (channel == vehicle_channels::kReference) {
-    reference_t r;
-    if (r.decode(data, 0, size) < 0) return;
+    reference_t r{};  // (zeroed: the compiler cannot see that a failed decode returns first)
+    if (!decodeChecked(data, size, r)) return;
     reference_[r.header.tick] = {r.y[0], r.y[1], r.y[2]};
     center_of_mass_ = r.center_of_mass != 0;
   } else if (throwing_ && channel == channels::forParticipant(channels::kEventPrefix, "plant")) {
     event_t e;
-    if (e.decode(data, 0, size) < 0) return;
+    if (!decodeChecked(data, size, e)) return;
     if (e.kind == "release") released_ = true;
     if (e.kind == "landing") {
       landed_ = true;

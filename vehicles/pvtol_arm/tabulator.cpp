@@ -12,6 +12,7 @@
 #include "aerocosim/sensor_position_t.hpp"
 
 #include "cosim/channels.h"
+#include "cosim/run_log.h"  // decodeChecked: logged bytes are not trusted
 #include "models/pvtol_arm/grasp.h"
 #include "models/pvtol_arm/model.h"
 #include "vehicles/pvtol_arm/channels.h"
@@ -135,7 +136,7 @@ std::vector<LogTabulator::SensorChannel> Tabulator::sensorChannels() const {
 void Tabulator::onMessage(const std::string& channel, const void* data, int size) {
   if (channel == vehicle_channels::kReference) {
     reference_t r;
-    if (r.decode(data, 0, size) < 0) return;
+    if (!decodeChecked(data, size, r)) return;
     for (int i = 0; i < 3; ++i) {
       reference_[i] = r.y[i];
       reference_[3 + i] = r.y_d1[i];
@@ -144,7 +145,7 @@ void Tabulator::onMessage(const std::string& channel, const void* data, int size
     have_reference_ = true;
   } else if (channels::startsWith(channel, channels::kEventPrefix)) {
     event_t e;
-    if (e.decode(data, 0, size) < 0) return;
+    if (!decodeChecked(data, size, e)) return;
     if (e.kind == "grasp" && grasp_tick_ < 0) grasp_tick_ = e.header.tick;
     if (e.kind == "release" && release_tick_ < 0 && config_.throwing.enabled) {
       release_tick_ = e.header.tick;
@@ -214,19 +215,19 @@ void Tabulator::fillRow(const plant_state_t& s, double* row) {
 bool Tabulator::sensorRow(const std::string& channel, const void* data, int size, double* row) const {
   if (channel == vehicle_channels::kSensorPosition) {
     sensor_position_t m;
-    if (m.decode(data, 0, size) < 0) return false;
+    if (!decodeChecked(data, size, m)) return false;
     row[0] = m.p[0], row[1] = m.p[1], row[2] = m.v[0], row[3] = m.v[1];
     return true;
   }
   if (channel == vehicle_channels::kSensorAttitude) {
     sensor_attitude_t m;
-    if (m.decode(data, 0, size) < 0) return false;
+    if (!decodeChecked(data, size, m)) return false;
     row[0] = m.theta1, row[1] = m.theta1_dot;
     return true;
   }
   if (channel == vehicle_channels::kSensorJoint) {
     sensor_joint_t m;
-    if (m.decode(data, 0, size) < 0) return false;
+    if (!decodeChecked(data, size, m)) return false;
     row[0] = m.theta2, row[1] = m.theta2_dot;
     row[2] = m.has_motor ? m.theta_m : kNaN;
     row[3] = m.has_motor ? m.theta_m_dot : kNaN;

@@ -1,6 +1,6 @@
 # The Python log reader (aerocosim_log) beside the generated types (lcmtypes/), in
 # <build>/python and, installed, <prefix>/share/aerocosim/python: one directory for PYTHONPATH.
-set(reader_sources __init__.py log_file.py message_types.py reader.py arrays.py layouts.py)
+set(reader_sources __init__.py log_file.py message_types.py reader.py arrays.py layouts.py dataframe.py)
 set(reader_copies)
 foreach(f ${reader_sources})
   add_custom_command(

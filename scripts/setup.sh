@@ -8,7 +8,7 @@ packages=(
   coinor-libipopt-dev
   iproute2 procps nftables
   slurm-wlm munge
-  python3 python3-numpy default-jre xvfb x11-utils imagemagick
+  python3 python3-numpy python3-pandas default-jre xvfb x11-utils imagemagick
   gnuplot-nox chromium clang-format
 )
 missing=()

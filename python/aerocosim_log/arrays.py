@@ -60,6 +60,10 @@ def arrays(run_dir_or_log_path, channel, strict=False, run_id=None):
     if isinstance(rows[0].message, bytes):
         raise ValueError("%s: channel %s holds messages of no aerocosim type" % (
             reader.log_path(run_dir_or_log_path), channel))
+    for i, m in enumerate(rows):
+        if type(m.message) is not type(rows[0].message):  # a damaged fingerprint, or another program's
+            raise reader.log_file.LogFormatError("%s: message %d on %s is not a %s like the first (damaged?)" % (
+                selection.path, i, channel, type(rows[0].message).__name__))
     values = {}
     for m in rows:
         for name, value in _columns(m.message):

@@ -19,6 +19,8 @@ _SYNC_BYTES = struct.pack(">I", SYNC_WORD)
 _HEADER = struct.Struct(">IqqII")
 # liblcm refuses longer channel names (LCM_MAX_CHANNEL_NAME_LENGTH); a larger length is garbage.
 MAX_CHANNEL_LENGTH = 63
+# The lengths are int32 in the format: one past this is negative for every other reader.
+_MAX_INT32 = 2 ** 31 - 1
 
 #: One event of a log: where it starts in the file, its number, its timestamp [us; the aerocosim
 #: logger writes the message's sim time there], its channel and its message bytes.
@@ -35,6 +37,10 @@ class TruncatedLogWarning(UserWarning):
 
 class GarbageSkippedWarning(UserWarning):
     """Bytes that are no event were skipped up to the next sync word."""
+
+
+class DamagedChannelNameWarning(UserWarning):
+    """An event whose channel name is not UTF-8 was read with the bad bytes replaced."""
 
 
 def _truncated(path, offset, size, strict, quiet=False, stacklevel=3):
@@ -68,16 +74,25 @@ def read_events(path, strict=False):
     """
     with mapped(path) as blob:
         for offset, eventnum, timestamp_us, channel, data_start, end in spans(path, blob, strict):
-            yield Event(offset, eventnum, timestamp_us, channel_name(path, blob, offset, channel, data_start),
+            yield Event(offset, eventnum, timestamp_us, channel_name(path, blob, offset, channel, data_start, strict),
                         blob[data_start:end])
 
 
-def channel_name(path, blob, offset, channel_start, data_start):
-    """The channel of the event at `offset` as a str (LogFormatError if it is not UTF-8)."""
+def channel_name(path, blob, offset, channel_start, data_start, strict=True, stacklevel=3):
+    """The channel of the event at `offset` as a str. A name that is not UTF-8 (a damaged byte)
+    raises LogFormatError with strict=True; otherwise its bad bytes read as U+FFFD, a name no
+    channel has, with a DamagedChannelNameWarning (the C++ readers keep the bytes as they are:
+    either way the event is on no channel a tool looks for)."""
+    raw = blob[channel_start:data_start]
     try:
-        return blob[channel_start:data_start].decode("utf-8")
+        return raw.decode("utf-8")
     except UnicodeDecodeError:
-        raise LogFormatError("%s: the channel name of the event at byte offset %d is not UTF-8" % (path, offset))
+        what = "%s: the channel name of the event at byte offset %d is not UTF-8" % (path, offset)
+        if strict:
+            raise LogFormatError(what)
+        warnings.warn(what + " (damaged; read with its bad bytes replaced)", DamagedChannelNameWarning,
+                      stacklevel=stacklevel)
+        return raw.decode("utf-8", errors="replace")
 
 
 def spans(path, blob, strict, quiet=False, stacklevel=3):
@@ -98,13 +113,14 @@ def spans(path, blob, strict, quiet=False, stacklevel=3):
             sync, eventnum, timestamp_us, channel_len, data_len = unpack(blob, offset)
             data_start = offset + header_size + channel_len
             end = data_start + data_len
-            if sync == SYNC_WORD and channel_len <= MAX_CHANNEL_LENGTH and end <= size:
+            if sync == SYNC_WORD and 0 < channel_len <= MAX_CHANNEL_LENGTH and end <= size:
                 yield offset, eventnum, timestamp_us, offset + header_size, data_start, end
                 offset = end
                 continue
         # Anything else (a cut, garbage, a damaged length), as described above.
         if size - offset < _HEADER.size:
-            if blob[offset:offset + 4] == _SYNC_BYTES or size - offset < len(_SYNC_BYTES):
+            tail = blob[offset:offset + 4]
+            if tail == _SYNC_BYTES[:len(tail)]:  # a cut event, maybe inside its sync word
                 _truncated(path, offset, size, strict, quiet, stacklevel)
                 return
             # A short tail without a sync word is garbage, handled below.
@@ -124,10 +140,11 @@ def spans(path, blob, strict, quiet=False, stacklevel=3):
             continue
         _, eventnum, timestamp_us, channel_len, data_len = _HEADER.unpack_from(blob, offset)
         body = offset + _HEADER.size
-        if channel_len > MAX_CHANNEL_LENGTH:
-            # A sync word inside some message's bytes, or a damaged header: look further on.
-            what = "%s: the event at byte offset %d has a channel length of %d (at most %d): damaged" % (
-                path, offset, channel_len, MAX_CHANNEL_LENGTH)
+        if not 0 < channel_len <= MAX_CHANNEL_LENGTH or data_len > _MAX_INT32:
+            # A sync word inside some message's bytes, or a damaged header (a length the C++
+            # readers read as negative): look further on, as they do.
+            what = "%s: the event at byte offset %d has a channel length of %d (1 to %d) and a data length of %d " \
+                   "(at most %d): damaged" % (path, offset, channel_len, MAX_CHANNEL_LENGTH, data_len, _MAX_INT32)
             if strict:
                 raise LogFormatError(what)
             if not quiet:

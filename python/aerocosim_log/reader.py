@@ -179,7 +179,7 @@ class RunSelection:
             raw = blob[channel_start:data_start]
             known = names.get(raw)
             if known is None:
-                name = log_file.channel_name(path, blob, offset, channel_start, data_start)
+                name = log_file.channel_name(path, blob, offset, channel_start, data_start, strict, stacklevel)
                 known = names[raw] = (name, wanted is None or wanted.fullmatch(name) is not None)
             channel, take = known
             if take:

@@ -22,6 +22,10 @@ try:
     import numpy as np
 except ImportError:
     np = None
+try:
+    import pandas as pd
+except ImportError:
+    pd = None
 
 AEROCOSIM = os.environ["AEROCOSIM_BIN"]
 SOURCE_DIR = os.environ["AEROCOSIM_SOURCE_DIR"]
@@ -109,6 +113,39 @@ class ReaderOnARealRun(unittest.TestCase):
         self.assertEqual(cmd["u"].shape[1], meta.nu)
         self.assertTrue(np.all(np.diff(cmd["t_s"]) > 0))
         self.assertTrue(np.all(np.isfinite(cmd["u"])))
+
+    @unittest.skipIf(pd is None, "no pandas (Debian python3-pandas)")
+    def test_dataframe_columns_carry_the_runs_names_and_equal_the_export(self):
+        meta = al.run_meta(self.run_dir)
+        frame = al.to_dataframe(self.run_dir, "PLANT_STATE")
+        self.assertEqual(frame.index.name, "t_s")
+        self.assertEqual(len(frame), meta.n_ticks + 1)
+        self.assertEqual((frame.attrs["vehicle"], frame.attrs["case"]), ("pvtol_arm", "EC"))
+        t_name = next(iter(self.csv_rows[0]))
+        np.testing.assert_array_equal(frame.index.to_numpy(), self.csv_column(t_name))
+        # Each q, v and extra entry is a column named as RUN_META names it, with its unit aside;
+        # q is also in the export under that name.
+        state = al.arrays(self.run_dir, "PLANT_STATE")
+        for field, names in (("q", meta.q_names), ("v", meta.v_names), ("extra", meta.extra_names)):
+            for i, full in enumerate(names):
+                name, unit = without_unit(full), full[full.index("[") + 1:-1] if "[" in full else ""
+                self.assertIn(name, frame.columns)
+                self.assertEqual(frame.attrs["units"][name], unit, name)
+                np.testing.assert_array_equal(frame[name].to_numpy(), state[field][:, i], err_msg=name)
+                if field == "q":
+                    np.testing.assert_array_equal(frame[name].to_numpy(), self.csv_column(full), err_msg=name)
+        # The per-input arrays carry the field: u_applied.u_t [N], work.u_t [J].
+        for i, full in enumerate(meta.input_names):
+            name = without_unit(full)
+            np.testing.assert_array_equal(frame["u_applied." + name].to_numpy(), state["u_applied"][:, i])
+            self.assertEqual(frame.attrs["units"]["work." + name], "J")
+        np.testing.assert_array_equal(frame["energy"].to_numpy(), self.csv_column("energy"))
+        cmd = al.to_dataframe(self.run_dir, "ACTUATOR_CMD")
+        self.assertEqual([c for c in cmd.columns if c not in ("tick", "seq", "run_id", "timestamp_us", "nu")],
+                         [without_unit(n) for n in meta.input_names])
+        # A channel RUN_META does not name: entries by index.
+        position = al.to_dataframe(self.run_dir, "SENSOR_POSITION")
+        self.assertTrue(any(c.endswith("[0]") for c in position.columns), list(position.columns))
 
     @unittest.skipIf(np is None, "no numpy (Debian python3-numpy)")
     def test_arrays_in_one_numpy_call_equal_one_message_at_a_time(self):

@@ -55,6 +55,20 @@ std::vector<VehicleCommand> CommandHooks::addPlanners(CLI::App& plan) const {
   sub->add_option("--max-iter", o->max_iterations, "IPOPT's iteration limit for each solve")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
+  sub->add_option("--hessian", o->hessian,
+                  "exact: the Lagrangian's Hessian, exact (few iterations); limited-memory: IPOPT's quasi-Newton "
+                  "approximation (how the committed plans were made)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"exact", "limited-memory"}));
+  sub->add_option("--psi-max", o->psi_max_deg, "[deg] EC's spring deflection bound |psi| (Table V: 20)")
+      ->capture_default_str()
+      ->check(CLI::Range(1.0, 90.0));
+  sub->add_option("--refine", o->refine,
+                  "peaks: a refinement round adds the first, worst and last point of each overshoot of a bound; "
+                  "every-point: every overshooting point (with --hessian limited-memory: how the committed plans "
+                  "were made, byte for byte)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"peaks", "every-point"}));
   sub->add_flag("--quiet", o->quiet, "no per-round progress on stderr");
   sub->add_option("--warm-start", o->warm_start,
                   "start from this trajectory.json (a neighbouring plan: continuation in k_e)");

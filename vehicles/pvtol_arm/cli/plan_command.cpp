@@ -72,6 +72,10 @@ int planThrowCommand(const PlanThrowOptions& o) {
   spec.segment_s = o.segment_s;
   spec.grid_s = o.grid_s;
   spec.max_iterations = o.max_iterations;
+  spec.exact_hessian = o.hessian != "limited-memory";
+  spec.refine_every_point = o.refine == "every-point";
+  const double psi_max = o.psi_max_deg * M_PI / 180.0;
+  spec.bounds.psi = {-psi_max, psi_max};
   try {
     ThrowProblem check(spec);  // refuses an end that is no whole number of segments, with the reason
   } catch (const std::exception& e) {
@@ -98,7 +102,9 @@ int planThrowCommand(const PlanThrowOptions& o) {
     if (!plan.succeeded) {
       summary.commit();
       std::cerr << "aerocosim plan throw: IPOPT did not solve the problem (" << plan.status << "); "
-                << (dir / "plan.json").string() << " has the figures, no trajectory was written" << std::endl;
+                << (dir / "plan.json").string() << " has the figures, no trajectory was written"
+                << (spec.exact_hessian ? "; --hessian limited-memory takes other steps and may solve it (slowly)" : "")
+                << std::endl;
       return 1;
     }
     // A plan that ends at the release leaves the robot moving at the bounds: only its table is

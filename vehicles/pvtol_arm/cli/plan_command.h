@@ -17,8 +17,11 @@ struct PlanThrowOptions {
   bool hold_altitude = false;
   double segment_s = 0.1;
   double grid_s = 0.01;
-  int max_iterations = 3000;  ///< IPOPT's, per solve
-  std::string warm_start;     ///< a trajectory.json to start from (continuation), or ""
+  int max_iterations = 3000;      ///< IPOPT's, per solve
+  std::string hessian = "exact";  ///< exact or limited-memory (IPOPT's quasi-Newton)
+  std::string refine = "peaks";   ///< peaks or every-point (what a refinement round adds)
+  double psi_max_deg = 20.0;      ///< EC's deflection bound |psi| (Table V: 20 deg)
+  std::string warm_start;         ///< a trajectory.json to start from (continuation), or ""
   std::string out;
   bool quiet = false;
 };

@@ -56,6 +56,8 @@ std::string throwPlanJson(const ThrowSpec& spec, const ThrowPlan& plan, const st
   problem["z_star_m"] = spec.z_star_m;
   problem["z_ground_m"] = spec.z_ground_m;
   problem["max_iterations"] = spec.max_iterations;
+  problem["hessian"] = spec.exact_hessian ? "exact" : "limited-memory";
+  problem["refine"] = spec.refine_every_point ? "every-point" : "peaks";
   // Where IPOPT started: a plan made from a neighbour's is re-made only from the same start.
   problem["warm_start"] = warm_start.empty() ? nlohmann::ordered_json() : nlohmann::ordered_json(warm_start);
   const ThrowBounds& b = spec.bounds;

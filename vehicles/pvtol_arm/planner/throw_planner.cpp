@@ -19,13 +19,14 @@ using Ipopt::Number;
 /// g and the Jacobian at the same point).
 class ThrowTnlp : public Ipopt::TNLP {
  public:
-  ThrowTnlp(const ThrowProblem& problem, Eigen::VectorXd start) : problem_(problem), start_(std::move(start)) {}
+  ThrowTnlp(const ThrowProblem& problem, Eigen::VectorXd start, bool exact_hessian)
+      : problem_(problem), start_(std::move(start)), exact_hessian_(exact_hessian) {}
 
   bool get_nlp_info(Index& n, Index& m, Index& nnz_jac, Index& nnz_h, IndexStyleEnum& style) override {
     n = problem_.variableCount();
     m = problem_.constraintCount();
     nnz_jac = problem_.jacobianNonzeros();
-    nnz_h = 0;
+    nnz_h = exact_hessian_ ? problem_.hessianNonzeros() : 0;
     style = C_STYLE;
     return true;
   }
@@ -77,6 +78,21 @@ class ThrowTnlp : public Ipopt::TNLP {
     for (Index k = 0; k < nnz; ++k) values[k] = eval_.jacobian[k];
     return true;
   }
+  bool eval_h(Index n, const Number* x, bool, Number obj_factor, Index, const Number* lambda, bool, Index nnz,
+              Index* rows, Index* cols, Number* values) override {
+    if (!values) {
+      std::vector<int> r, c;
+      problem_.hessianStructure(r, c);
+      for (Index k = 0; k < nnz; ++k) {
+        rows[k] = r[k];
+        cols[k] = c[k];
+      }
+      return true;
+    }
+    problem_.hessian(Eigen::Map<const Eigen::VectorXd>(x, n), obj_factor, lambda, hessian_);
+    for (Index k = 0; k < nnz; ++k) values[k] = hessian_[k];
+    return true;
+  }
   void finalize_solution(Ipopt::SolverReturn, Index n, const Number* x, const Number*, const Number*, Index,
                          const Number*, const Number*, Number obj, const Ipopt::IpoptData*,
                          Ipopt::IpoptCalculatedQuantities*) override {
@@ -95,7 +111,8 @@ class ThrowTnlp : public Ipopt::TNLP {
   }
 
   const ThrowProblem& problem_;
-  Eigen::VectorXd start_, solution_;
+  Eigen::VectorXd start_, solution_, hessian_;
+  bool exact_hessian_;
   ThrowProblem::Evaluation eval_;
   bool have_ = false;
   double objective_ = 0.0;
@@ -150,11 +167,13 @@ ThrowPlan planThrow(const ThrowSpec& spec, std::ostream* progress, const FlatOut
   Eigen::VectorXd x = start_from ? ThrowProblem(spec).variablesOf(*start_from) : ThrowProblem(spec).restGuess();
   for (int round = 0;; ++round) {
     ThrowProblem problem(spec, extra);
-    Ipopt::SmartPtr<ThrowTnlp> nlp = new ThrowTnlp(problem, x);
+    Ipopt::SmartPtr<ThrowTnlp> nlp = new ThrowTnlp(problem, x, spec.exact_hessian);
     Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
     app->Options()->SetIntegerValue("print_level", 0);
     app->Options()->SetStringValue("sb", "yes");
-    app->Options()->SetStringValue("hessian_approximation", "limited-memory");
+    // The exact Hessian (HyperDual numbers through the flatness map) converges in far fewer
+    // iterations; the quasi-Newton one made the committed plans and stays selectable.
+    app->Options()->SetStringValue("hessian_approximation", spec.exact_hessian ? "exact" : "limited-memory");
     app->Options()->SetStringValue("mu_strategy", "adaptive");
     app->Options()->SetNumericValue("tol", 1e-6);
     app->Options()->SetNumericValue("constr_viol_tol", 1e-9);

@@ -1,10 +1,12 @@
 #include "vehicles/pvtol_arm/planner/throw_problem.h"
 
 #include <cmath>
+#include <map>
 #include <stdexcept>
 #include <type_traits>
 
 #include "controller/pvtol_arm/flatness_jets.h"
+#include "models/math/hyper_dual.h"
 #include "models/math/tangent.h"
 #include "models/pvtol_arm/grasp.h"
 
@@ -59,17 +61,20 @@ std::array<Grad, kQuantities> quantitiesAt(const Params& p, const Derivatives& d
   return quantitiesOf<Grad>(p, y, flatJets(p, false, y));
 }
 
-/// (100) at the release, with the gradient of d in y_i^(r).
-struct ReleaseGrad {
-  Grad xe, ze, vxe, vze, tf, d;
+/// (100) at the release from the output jets y: of Tangent numbers (the gradient of d in
+/// y_i^(r)), or of HyperDual numbers (its Hessian too).
+template <class S>
+struct ReleaseOf {
+  S xe, ze, vxe, vze, tf, d;
 };
-ReleaseGrad releaseAt(const Params& p, const Derivatives& d, double z_ground) {
-  const auto y = outputJets<Grad>(d);
-  GradJet s12, c12;
+template <class S>
+ReleaseOf<S> releaseOf(const Params& p, const std::array<Jet<kOrders - 1, S>, 3>& y, double z_ground) {
+  using std::sqrt;
+  Jet<kOrders - 1, S> s12, c12;
   sincos(y[2], s12, c12);
   const auto arm = pvtol_arm::rotate(s12, c12, Eigen::Vector2d(p.d2 + p.de));  // P_E - P_M = R12 (d2 + de)
-  const GradJet xe = y[0] + arm.x, ze = y[1] + arm.z;
-  ReleaseGrad r;
+  const Jet<kOrders - 1, S> xe = y[0] + arm.x, ze = y[1] + arm.z;
+  ReleaseOf<S> r;
   r.xe = xe.value();
   r.ze = ze.value();
   r.vxe = xe.derivative(1);
@@ -79,6 +84,34 @@ ReleaseGrad releaseAt(const Params& p, const Derivatives& d, double z_ground) {
   r.tf = (-1.0 * r.vze + sqrt(r.vze * r.vze + 2.0 * g * (z_ground - r.ze))) / g;
   r.d = r.xe + r.vxe * r.tf;
   return r;
+}
+using ReleaseGrad = ReleaseOf<Grad>;
+ReleaseGrad releaseAt(const Params& p, const Derivatives& d, double z_ground) {
+  return releaseOf<Grad>(p, outputJets<Grad>(d), z_ground);
+}
+
+/// The running cost (z_m - z*)^2 + tau^2 + eps (u_r^2 + ((u_t - m g) / 10 N)^2) of the
+/// quantities v at a point (of the model p).
+template <class S>
+S runningCost(const std::array<S, kQuantities>& v, const Params& p, const ThrowSpec& spec) {
+  const S dz = v[static_cast<int>(ThrowQuantity::ZM)] - spec.z_star_m;
+  const S& tau = v[static_cast<int>(ThrowQuantity::Tau)];
+  const S& ur = v[static_cast<int>(ThrowQuantity::Ur)];
+  const S dut = (v[static_cast<int>(ThrowQuantity::Ut)] - p.ms() * p.g) / 10.0;
+  return dz * dz + tau * tau + spec.input_regularization * (ur * ur + dut * dut);
+}
+
+/// Output jets of HyperDual numbers in the free outputs' derivatives only (direction
+/// fi * kOrders + r is y_free[fi]^(r)); a held output is a constant.
+template <int K>
+std::array<Jet<kOrders - 1, HyperDual<K>>, 3> freeOutputJets(const Derivatives& d, const std::vector<int>& free) {
+  std::array<Jet<kOrders - 1, HyperDual<K>>, 3> y;
+  for (int i = 0; i < 3; ++i)
+    for (int r = 0; r < kOrders; ++r) y[i].c[r] = HyperDual<K>(d[r][i] / kFactorial[r]);
+  for (int fi = 0; fi < static_cast<int>(free.size()); ++fi)
+    for (int r = 0; r < kOrders; ++r)
+      y[free[fi]].c[r] = HyperDual<K>::variable(d[r][free[fi]] / kFactorial[r], fi * kOrders + r, 1.0 / kFactorial[r]);
+  return y;
 }
 
 }  // namespace
@@ -186,6 +219,29 @@ ThrowProblem::ThrowProblem(const ThrowSpec& spec, const std::vector<ThrowGridPoi
     }
   }
   row_jac_start_.push_back(static_cast<int>(jac_row_.size()));
+
+  // Hessian structure: each segment's coefficients of every free output, pairwise (lower
+  // triangle); neighbouring segments share most of theirs, so the entries are numbered once,
+  // in (row, column) order.
+  const int nf = static_cast<int>(free_.size()), local = nf * (FlatOutputSpline::kDegree + 1);
+  auto column = [&](int s, int l) {
+    return (l / (FlatOutputSpline::kDegree + 1)) * n_coef_ + s + l % (FlatOutputSpline::kDegree + 1);
+  };
+  std::map<std::pair<int, int>, int> entries;
+  for (int s = 0; s < segments_; ++s)
+    for (int a = 0; a < local; ++a)
+      for (int b = 0; b <= a; ++b) entries.emplace(std::make_pair(column(s, a), column(s, b)), 0);
+  for (auto& [rc, index] : entries) {
+    index = static_cast<int>(hess_row_.size());
+    hess_row_.push_back(rc.first);
+    hess_col_.push_back(rc.second);
+  }
+  segment_entries_.assign(segments_, std::vector<int>(local * local));
+  for (int s = 0; s < segments_; ++s)
+    for (int a = 0; a < local; ++a)
+      for (int b = 0; b < local; ++b)
+        segment_entries_[s][a * local + b] =
+            entries.at({std::max(column(s, a), column(s, b)), std::min(column(s, a), column(s, b))});
 }
 
 void ThrowProblem::addPoint(double t, bool holding, double weight) {
@@ -209,7 +265,7 @@ std::vector<ThrowQuantity> ThrowProblem::quantities() const {
 
 void ThrowProblem::bounds(ThrowQuantity q, double& lo, double& hi) const {
   const ThrowBounds& b = spec_.bounds;
-  Eigen::Vector2d r;
+  Eigen::Vector2d r = Eigen::Vector2d::Zero();
   switch (q) {
     case ThrowQuantity::XM:
       r = b.x_m;
@@ -340,13 +396,8 @@ void ThrowProblem::evaluate(const Eigen::VectorXd& x, Evaluation& out) const {
       for (int fi = 0; fi < nf; ++fi)
         for (int k = 0; k <= FlatOutputSpline::kDegree; ++k) out.jacobian[e++] = chain(q, b, fi, k);
     }
-    if (pt.weight > 0.0) {  // running cost (z_m - z*)^2 + tau^2 + eps (u_r^2 + ((u_t - m g) / 10)^2)
-      const Params& p_now = pt.holding ? holding_params_ : empty_params_;
-      const Grad dz = v[static_cast<int>(ThrowQuantity::ZM)] - spec_.z_star_m;
-      const Grad& tau = v[static_cast<int>(ThrowQuantity::Tau)];
-      const Grad& ur = v[static_cast<int>(ThrowQuantity::Ur)];
-      const Grad dut = (v[static_cast<int>(ThrowQuantity::Ut)] - p_now.ms() * p_now.g) / 10.0;
-      const Grad running = dz * dz + tau * tau + spec_.input_regularization * (ur * ur + dut * dut);
+    if (pt.weight > 0.0) {
+      const Grad running = runningCost(v, pt.holding ? holding_params_ : empty_params_, spec_);
       out.objective += pt.weight * running.value();
       for (int fi = 0; fi < nf; ++fi)
         for (int k = 0; k <= FlatOutputSpline::kDegree; ++k)
@@ -365,6 +416,58 @@ void ThrowProblem::evaluate(const Eigen::VectorXd& x, Evaluation& out) const {
   for (int fi = 0; fi < nf; ++fi)
     for (int k = 0; k <= FlatOutputSpline::kDegree; ++k)
       out.gradient[fi * n_coef_ + b.segment + k] -= chain(jd, b, fi, k);
+}
+
+template <int K>
+void ThrowProblem::addHessian(const FlatOutputSpline& s, double sigma, const double* lambda,
+                              Eigen::VectorXd& values) const {
+  using H = HyperDual<K>;
+  constexpr int nk = FlatOutputSpline::kDegree + 1;
+  const int local = static_cast<int>(free_.size()) * nk;
+  // d2 L / dc dc of a scalar L(y) at a point: W^T (d2 L / dy dy) W with the basis weights W.
+  auto add = [&](const H& l, const FlatOutputSpline::Basis& b) {
+    std::array<std::array<double, 3 * nk>, K> t;  // (d2 L / dy dy) W
+    for (int a = 0; a < K; ++a)
+      for (int c = 0; c < local; ++c) {
+        double acc = 0.0;
+        for (int r = 0; r < kOrders; ++r) acc += l.hessian(a, (c / nk) * kOrders + r) * b.w[r][c % nk];
+        t[a][c] = acc;
+      }
+    const std::vector<int>& entries = segment_entries_[b.segment];
+    for (int a = 0; a < local; ++a)
+      for (int c = 0; c <= a; ++c) {
+        double acc = 0.0;
+        for (int r = 0; r < kOrders; ++r) acc += b.w[r][a % nk] * t[(a / nk) * kOrders + r][c];
+        values[entries[a * local + c]] += acc;
+      }
+  };
+  values.setZero(hessianNonzeros());
+  int r = 0;
+  while (r < constraintCount() && rows_[r].kind == Row::Rest) ++r;  // linear in the coefficients
+  for (int p = 0; p < static_cast<int>(points_.size()); ++p) {
+    const Point& pt = points_[p];
+    const Params& params = pt.holding ? holding_params_ : empty_params_;
+    const auto y = freeOutputJets<K>(derivativesAt(s, pt.basis), free_);
+    const auto v = quantitiesOf<H>(params, y, flatJets(params, false, y));
+    H l(0.0);
+    for (; r < constraintCount() && rows_[r].point == p; ++r)
+      if (lambda[r] != 0.0) l += lambda[r] * v[static_cast<int>(rows_[r].quantity)];
+    if (pt.weight > 0.0 && sigma != 0.0) l += (sigma * pt.weight) * runningCost(v, params, spec_);
+    add(l, pt.basis);
+  }
+  // The forward row (the last) and -d^2 at the release.
+  const auto y = freeOutputJets<K>(derivativesAt(s, release_basis_), free_);
+  const ReleaseOf<H> rel = releaseOf<H>(holding_params_, y, spec_.z_ground_m);
+  add(lambda[r] * rel.vxe - sigma * (rel.d * rel.d), release_basis_);
+}
+
+void ThrowProblem::hessian(const Eigen::VectorXd& x, double sigma, const double* lambda,
+                           Eigen::VectorXd& values) const {
+  const FlatOutputSpline s = spline(x);
+  if (free_.size() == 2)
+    addHessian<2 * kOrders>(s, sigma, lambda, values);
+  else
+    addHessian<3 * kOrders>(s, sigma, lambda, values);
 }
 
 ReleaseState ThrowProblem::release(const Eigen::VectorXd& x) const {
@@ -404,6 +507,18 @@ ThrowProblem::Violation ThrowProblem::worstViolation(const Eigen::VectorXd& x, d
   const FlatOutputSpline s = spline(x);
   const auto qs = quantities();
   Violation worst;
+  // The current run of consecutive points over the threshold: its ends and its worst point.
+  bool in_run = false;
+  ThrowGridPoint run_first, run_last, run_peak;
+  double run_amount = 0.0;
+  auto endRun = [&] {
+    if (in_run && over) {
+      over->push_back(run_first);
+      if (run_peak.t != run_first.t) over->push_back(run_peak);
+      if (run_last.t != run_peak.t) over->push_back(run_last);
+    }
+    in_run = false;
+  };
   auto check = [&](double t, bool holding) {
     const Params& p = holding ? holding_params_ : empty_params_;
     const auto y = outputJets<double>(derivativesAt(s, s.basis(t, kOrders - 1)));
@@ -418,13 +533,29 @@ ThrowProblem::Violation ThrowProblem::worstViolation(const Eigen::VectorXd& x, d
       worst_here = std::max(worst_here, amount);
       if (amount > worst.amount) worst = {amount, t, q};
     }
-    if (over && worst_here > threshold) over->push_back({t, holding});
+    if (worst_here <= threshold) {
+      endRun();
+      return;
+    }
+    if (spec_.refine_every_point) {
+      if (over) over->push_back({t, holding});
+      return;
+    }
+    if (!in_run) run_first = {t, holding};
+    if (!in_run || worst_here > run_amount) {
+      run_peak = {t, holding};
+      run_amount = worst_here;
+    }
+    run_last = {t, holding};
+    in_run = true;
   };
   const int n_before = static_cast<int>(std::ceil(spec_.release_s / spacing - 1e-9));
   for (int k = 0; k <= n_before; ++k) check(spec_.release_s * k / n_before, true);
+  endRun();
   if (toRelease()) return worst;
   const int n_after = static_cast<int>(std::ceil((spec_.end_s - spec_.release_s) / spacing - 1e-9));
   for (int k = 0; k <= n_after; ++k) check(spec_.release_s + (spec_.end_s - spec_.release_s) * k / n_after, false);
+  endRun();
   return worst;
 }
 

@@ -70,6 +70,13 @@ struct ThrowSpec {
   double input_regularization = 1e-3;
   ThrowBounds bounds;
   int max_iterations = 3000;  ///< IPOPT's limit for each solve (a refinement round is one)
+  /// IPOPT's Hessian of the Lagrangian: exact (ThrowProblem::hessian), or its limited-memory
+  /// quasi-Newton approximation (what the plans before the exact one were made with).
+  bool exact_hessian = true;
+  /// What a refinement round adds where a bound is overshot between the grid's points: the ends
+  /// and the worst point of each run of overshooting points of the 100x check (a few per bump),
+  /// or every such point (thousands; how the plans before the exact Hessian were refined).
+  bool refine_every_point = false;
 };
 
 /// The bounded quantities at a point, in this order (psi only for EC).
@@ -128,6 +135,17 @@ class ThrowProblem {
   };
   void evaluate(const Eigen::VectorXd& x, Evaluation& out) const;
 
+  /// The Hessian of the Lagrangian sigma f + sum_r lambda_r g_r in the coefficients, its lower
+  /// triangle (row >= column): the structure is every pair of coefficients that one spline
+  /// segment touches; the values come in that order. Exact: the flatness map runs on
+  /// HyperDual numbers (models/math/hyper_dual.h) in the free outputs' y_i^(r).
+  int hessianNonzeros() const { return static_cast<int>(hess_row_.size()); }
+  void hessianStructure(std::vector<int>& rows, std::vector<int>& cols) const {
+    rows = hess_row_;
+    cols = hess_col_;
+  }
+  void hessian(const Eigen::VectorXd& x, double sigma, const double* lambda, Eigen::VectorXd& values) const;
+
   FlatOutputSpline spline(const Eigen::VectorXd& x) const;
   ReleaseState release(const Eigen::VectorXd& x) const;
   ThrowSample sample(const FlatOutputSpline& s, double t, bool holding) const;
@@ -137,7 +155,8 @@ class ThrowProblem {
     double t = 0.0;
     ThrowQuantity quantity = ThrowQuantity::XM;
   };
-  /// over: if given, every checked point whose worst violation exceeds threshold.
+  /// over: if given, the points whose worst violation exceeds threshold: the first, the worst
+  /// and the last of each run of consecutive ones (spec.refine_every_point: every one).
   Violation worstViolation(const Eigen::VectorXd& x, double spacing, std::vector<ThrowGridPoint>* over = nullptr,
                            double threshold = 0.0) const;
 
@@ -172,6 +191,12 @@ class ThrowProblem {
   std::vector<Row> rows_;
   std::vector<int> jac_row_, jac_col_;
   std::vector<int> row_jac_start_;  ///< each row's first Jacobian entry
+  std::vector<int> hess_row_, hess_col_;
+  /// Per segment, the Hessian entry of each pair (a, b) of its local coefficients (a = fi * 8 + k,
+  /// (nf * 8)^2 of them): the entry of (max, min) of their columns.
+  std::vector<std::vector<int>> segment_entries_;
+  template <int K>
+  void addHessian(const FlatOutputSpline& s, double sigma, const double* lambda, Eigen::VectorXd& values) const;
 };
 
 }  // namespace aerocosim::pvtol_arm

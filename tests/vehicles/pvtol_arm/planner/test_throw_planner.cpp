@@ -119,6 +119,58 @@ TEST(ThrowProblem, GradientAndJacobianAreExact) {
     }
 }
 
+// The Hessian of the Lagrangian sigma f + lambda^T g against central differences of its
+// gradient (the exact first derivatives above), for each case, horizon and a held altitude;
+// every entry outside the structure must be zero in the differences too.
+TEST(ThrowProblem, HessianOfTheLagrangianIsExact) {
+  for (Case c : {Case::RC, Case::EC})
+    for (bool hold : {false, true})
+      for (ThrowHorizon horizon : {ThrowHorizon::ToRest, ThrowHorizon::ToRelease}) {
+        ThrowSpec spec = smallSpec(c, hold);
+        if (horizon == ThrowHorizon::ToRelease) spec = toRelease(spec);
+        const ThrowProblem problem(spec);
+        Eigen::VectorXd x = problem.restGuess();
+        std::mt19937 rng(5);
+        std::uniform_real_distribution<double> u(-0.05, 0.05);
+        for (int k = 0; k < x.size(); ++k) x[k] += u(rng);
+        Eigen::VectorXd lambda(problem.constraintCount());
+        for (int r = 0; r < lambda.size(); ++r) lambda[r] = u(rng) * 20.0;
+        const double sigma = 0.7;
+        Eigen::VectorXd values;
+        problem.hessian(x, sigma, lambda.data(), values);
+        std::vector<int> rows, cols;
+        problem.hessianStructure(rows, cols);
+        ASSERT_EQ(static_cast<int>(values.size()), problem.hessianNonzeros());
+        Eigen::MatrixXd h = Eigen::MatrixXd::Zero(x.size(), x.size());
+        for (size_t k = 0; k < rows.size(); ++k) {
+          ASSERT_GE(rows[k], cols[k]) << "the lower triangle";
+          h(rows[k], cols[k]) = h(cols[k], rows[k]) = values[k];
+        }
+        // The Lagrangian's gradient from the evaluation: sigma grad f + J^T lambda.
+        auto lagrangianGradient = [&](const Eigen::VectorXd& at) {
+          ThrowProblem::Evaluation e;
+          problem.evaluate(at, e);
+          std::vector<int> jr, jc;
+          problem.jacobianStructure(jr, jc);
+          Eigen::VectorXd grad = sigma * e.gradient;
+          for (size_t k = 0; k < jr.size(); ++k) grad[jc[k]] += lambda[jr[k]] * e.jacobian[k];
+          return grad;
+        };
+        double worst = 0.0, scale = 0.0;
+        for (int k = 0; k < x.size(); ++k) {
+          const double step = 1e-6;
+          Eigen::VectorXd xp = x, xm = x;
+          xp[k] += step;
+          xm[k] -= step;
+          const Eigen::VectorXd column = (lagrangianGradient(xp) - lagrangianGradient(xm)) / (2 * step);
+          worst = std::max(worst, (column - h.col(k)).cwiseAbs().maxCoeff());
+          scale = std::max(scale, column.cwiseAbs().maxCoeff());
+        }
+        EXPECT_GT(scale, 1.0) << "a Hessian worth checking";
+        EXPECT_LT(worst, 1e-5 * scale) << caseName(c) << (hold ? " held" : "") << " worst " << worst << " of " << scale;
+      }
+}
+
 // The planned states and inputs satisfy the dynamics (1): M(q) qdd = G u - c - g, with qdd
 // from the flatness map's own jets, before and after the release.
 TEST(ThrowProblem, PlannedStatesAndInputsSatisfyTheDynamics) {
@@ -160,6 +212,20 @@ TEST(ThrowPlanner, SmallPlanMeetsEveryBoundOnAFinerGridAndRepeatsExactly) {
   const FlatOutputPlan back = parseFlatOutputPlan(flatOutputPlanJson(throwFlatOutputPlan(spec, a)), "plan");
   EXPECT_EQ(back.spline.coefficients(), problem.spline(a.x).coefficients());
   EXPECT_THROW(parseFlatOutputPlan("{\"format\": \"other\"}", "x.json"), std::runtime_error);
+}
+
+// The exact Hessian and IPOPT's quasi-Newton one (with the refinement the plans before it had)
+// reach the same optimum, the exact one in fewer iterations.
+TEST(ThrowPlanner, ExactAndQuasiNewtonHessiansReachTheSameThrow) {
+  ThrowSpec exact = smallSpec(Case::RC, true), quasi = exact;
+  quasi.exact_hessian = false;
+  quasi.refine_every_point = true;
+  const ThrowPlan a = planThrow(exact), b = planThrow(quasi);
+  ASSERT_TRUE(a.succeeded && b.succeeded) << a.status << " " << b.status;
+  EXPECT_NEAR(a.release.distance_past_ee_m, b.release.distance_past_ee_m, 1e-4);
+  EXPECT_NEAR(a.objective, b.objective, 1e-5 * std::abs(b.objective));
+  EXPECT_LT(a.violation.amount, 1e-6);
+  EXPECT_LT(a.extra_points, b.extra_points) << "a few points per overshoot, not every one";
 }
 
 // The paper's problem ends at t_L: rest rows at the start only, no point after the release, and

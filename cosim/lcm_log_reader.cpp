@@ -13,6 +13,7 @@ namespace aerocosim {
 namespace {
 
 constexpr uint32_t kSyncWord = 0xEDA1DA01u;
+constexpr std::size_t kPrefetchBytes = 4096;
 
 uint64_t bigEndian(const uint8_t* p, int bytes) {
   uint64_t v = 0;
@@ -57,9 +58,20 @@ std::size_t LcmLogReader::nextSync(std::size_t from) const {
 
 void LcmLogReader::rewind() {
   at_ = 0;
+  prefetched_ = 0;
   released_ = 0;
   skipped_bytes_ = 0;
   truncated_ = false;
+}
+
+void LcmLogReader::prefetchAhead() {
+  // Each event's header is the first touch of its bytes, at a stride the hardware prefetcher
+  // does not follow across pages: waiting for it was most of the reader's time (an event
+  // every ~300 bytes, a cache miss each). Every cache line up to kPrefetchBytes ahead is asked
+  // for once, while the caller works on this event.
+  const std::size_t until = std::min(size_, at_ + kPrefetchBytes);
+  if (prefetched_ < at_) prefetched_ = at_;
+  for (; prefetched_ < until; prefetched_ += 64) __builtin_prefetch(base_ + prefetched_);
 }
 
 void LcmLogReader::releaseReadPages() {
@@ -116,6 +128,7 @@ const LcmLogReader::Event* LcmLogReader::next() {
     event_.datalen = data_len;
     event_.offset = static_cast<int64_t>(at_);
     at_ += kEventHeaderBytes + static_cast<std::size_t>(channel_len) + static_cast<std::size_t>(data_len);
+    prefetchAhead();
     return &event_;
   }
   return nullptr;

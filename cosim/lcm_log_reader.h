@@ -62,12 +62,15 @@ class LcmLogReader {
   /// and read-only: a page handed back is read again from the file if an earlier event's data
   /// is used after, so every pointer handed out stays valid.
   void releaseReadPages();
+  /// Asks the CPU for the file's bytes a little ahead of the next event (lcm_log_reader.cpp).
+  void prefetchAhead();
   static constexpr std::size_t kReleaseBytes = std::size_t{8} << 20;
 
   std::string path_;
   const uint8_t* base_ = nullptr;
   std::size_t size_ = 0, at_ = 0;
-  std::size_t released_ = 0;  ///< pages below this offset were handed back
+  std::size_t released_ = 0;    ///< pages below this offset were handed back
+  std::size_t prefetched_ = 0;  ///< cache lines below this offset were asked for
   int64_t skipped_bytes_ = 0;
   bool truncated_ = false;
   Event event_;

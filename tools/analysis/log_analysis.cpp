@@ -23,11 +23,15 @@ namespace aerocosim {
 namespace {
 
 template <typename Msg>
-Msg decodeOrThrow(const RunLog::Event* ev, const std::string& path) {
-  Msg m;
+void decodeOrThrow(const RunLog::Event* ev, const std::string& path, Msg& m) {
   if (!decodeChecked(ev->data, ev->datalen, m))
     throw std::runtime_error(path + ": cannot decode event " + std::to_string(ev->eventnum) + " on " + ev->channel +
                              " (at byte " + std::to_string(ev->offset) + ": damaged, or of another aerocosim version)");
+}
+template <typename Msg>
+Msg decodeOrThrow(const RunLog::Event* ev, const std::string& path) {
+  Msg m;
+  decodeOrThrow(ev, path, m);
   return m;
 }
 
@@ -77,6 +81,7 @@ RunMetrics analyzeRun(const std::string& run_dir, std::optional<int64_t> run_id,
   nlohmann::json bus = nlohmann::json::object();  // participant -> its latest bus counts
   std::string plant_status;
   nlohmann::json realtime;  // null: a lockstep run
+  plant_state_t s;
   while (const RunLog::Event* ev = log.next()) {
     const std::string& ch = ev->channel;
     messages_per_channel[ch]++;
@@ -128,7 +133,7 @@ RunMetrics analyzeRun(const std::string& run_dir, std::optional<int64_t> run_id,
       }
       continue;
     }
-    const auto s = decodeOrThrow<plant_state_t>(ev, path);
+    decodeOrThrow(ev, path, s);  // into the same message each tick: its arrays keep their storage
     if (s.nu != meta.nu)
       throw std::runtime_error(path + ": PLANT_STATE has " + std::to_string(s.nu) + " inputs, RUN_META names " +
                                std::to_string(meta.nu));

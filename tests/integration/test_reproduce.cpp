@@ -164,14 +164,19 @@ TEST(Reproduce, PvtolQuickGivesEveryFigureARowJudgedFromTheRuns) {
       EXPECT_LT(ratio, 1.15) << flown[i].dump();
     }
   }
-  EXPECT_GE(solved, 5);
+  EXPECT_EQ(solved, static_cast<int>(planned.size())) << "the exact Hessian plans every k_e from 3 to 100";
   double rigid = 0;
   for (const auto& l : curve["lines"])
     if (l["title"] == "RC, planned") rigid = l["value"].get<double>();
   EXPECT_GT(rigid, 1.6);
+  // The elastic arm throws farther, but for the softest spring, whose deflection bound (20 deg)
+  // caps what it can store (docs/reproduction.md).
   for (const auto& p : planned)
     if (p["counts"].get<bool>()) {
-      EXPECT_GT(p["value"].get<double>(), rigid) << "the elastic arm throws farther";
+      if (p["x"].get<double>() >= 5.0)
+        EXPECT_GT(p["value"].get<double>(), rigid) << "the elastic arm throws farther: " << p.dump();
+      else
+        EXPECT_LT(p["value"].get<double>(), rigid) << "k_e 3 stores too little: " << p.dump();
     }
 }
 

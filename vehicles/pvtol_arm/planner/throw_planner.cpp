@@ -15,6 +15,15 @@ namespace {
 using Ipopt::Index;
 using Ipopt::Number;
 
+/// A sparse matrix's structure into IPOPT's arrays.
+bool copyStructure(const std::vector<int>& r, const std::vector<int>& c, Index nnz, Index* rows, Index* cols) {
+  for (Index k = 0; k < nnz; ++k) {
+    rows[k] = r[k];
+    cols[k] = c[k];
+  }
+  return true;
+}
+
 /// The throw problem as IPOPT's TNLP; evaluations are cached per x (IPOPT asks for f, grad f,
 /// g and the Jacobian at the same point).
 class ThrowTnlp : public Ipopt::TNLP {
@@ -68,11 +77,7 @@ class ThrowTnlp : public Ipopt::TNLP {
     if (!values) {
       std::vector<int> r, c;
       problem_.jacobianStructure(r, c);
-      for (Index k = 0; k < nnz; ++k) {
-        rows[k] = r[k];
-        cols[k] = c[k];
-      }
-      return true;
+      return copyStructure(r, c, nnz, rows, cols);
     }
     at(n, x, new_x);
     for (Index k = 0; k < nnz; ++k) values[k] = eval_.jacobian[k];
@@ -83,11 +88,7 @@ class ThrowTnlp : public Ipopt::TNLP {
     if (!values) {
       std::vector<int> r, c;
       problem_.hessianStructure(r, c);
-      for (Index k = 0; k < nnz; ++k) {
-        rows[k] = r[k];
-        cols[k] = c[k];
-      }
-      return true;
+      return copyStructure(r, c, nnz, rows, cols);
     }
     problem_.hessian(Eigen::Map<const Eigen::VectorXd>(x, n), obj_factor, lambda, hessian_);
     for (Index k = 0; k < nnz; ++k) values[k] = hessian_[k];

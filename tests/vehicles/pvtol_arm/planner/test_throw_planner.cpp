@@ -82,6 +82,15 @@ ThrowSpec smallSpec(Case c, bool hold) {
   return spec;
 }
 
+/// The rest point with every coefficient moved by up to 5 cm (or rad).
+Eigen::VectorXd nearRest(const ThrowProblem& problem, unsigned seed) {
+  Eigen::VectorXd x = problem.restGuess();
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-0.05, 0.05);
+  for (int k = 0; k < x.size(); ++k) x[k] += u(rng);
+  return x;
+}
+
 // Every derivative IPOPT is given agrees with central differences of the same evaluation.
 TEST(ThrowProblem, GradientAndJacobianAreExact) {
   for (Case c : {Case::RC, Case::EC})
@@ -89,10 +98,7 @@ TEST(ThrowProblem, GradientAndJacobianAreExact) {
       ThrowSpec spec = smallSpec(c, false);
       if (horizon == ThrowHorizon::ToRelease) spec = toRelease(spec);
       const ThrowProblem problem(spec);
-      Eigen::VectorXd x = problem.restGuess();
-      std::mt19937 rng(3);
-      std::uniform_real_distribution<double> u(-0.05, 0.05);
-      for (int k = 0; k < x.size(); ++k) x[k] += u(rng);
+      const Eigen::VectorXd x = nearRest(problem, 3);
       ThrowProblem::Evaluation e0;
       problem.evaluate(x, e0);
       std::vector<int> rows, cols;
@@ -129,12 +135,11 @@ TEST(ThrowProblem, HessianOfTheLagrangianIsExact) {
         ThrowSpec spec = smallSpec(c, hold);
         if (horizon == ThrowHorizon::ToRelease) spec = toRelease(spec);
         const ThrowProblem problem(spec);
-        Eigen::VectorXd x = problem.restGuess();
-        std::mt19937 rng(5);
-        std::uniform_real_distribution<double> u(-0.05, 0.05);
-        for (int k = 0; k < x.size(); ++k) x[k] += u(rng);
+        const Eigen::VectorXd x = nearRest(problem, 5);
+        std::mt19937 rng(6);
+        std::uniform_real_distribution<double> u(-1.0, 1.0);
         Eigen::VectorXd lambda(problem.constraintCount());
-        for (int r = 0; r < lambda.size(); ++r) lambda[r] = u(rng) * 20.0;
+        for (int r = 0; r < lambda.size(); ++r) lambda[r] = u(rng);
         const double sigma = 0.7;
         Eigen::VectorXd values;
         problem.hessian(x, sigma, lambda.data(), values);

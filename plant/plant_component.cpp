@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <thread>
+#include <utility>
 
 #include "aerocosim/actuator_cmd_t.hpp"
 #include "aerocosim/event_t.hpp"
@@ -84,6 +86,16 @@ PlantComponent::PlantComponent(BusRef bus, const Scenario& scenario, std::vector
                                       scenario.stepSeconds(), scenario.integrator.rtol, scenario.integrator.atol);
   integrator_->reset(0.0, x_.data());
   floor_ = RecordedOutputs::fromEnvironment("plant");
+  overlap_ = plantOverlapFromEnvironment();
+}
+
+bool plantOverlapFromEnvironment() {
+  const char* overlap = std::getenv("AEROCOSIM_PLANT_OVERLAP");
+  if (!overlap) return true;
+  if (std::string(overlap) != "0" && std::string(overlap) != "1")
+    throw std::invalid_argument(std::string("AEROCOSIM_PLANT_OVERLAP='") + overlap +
+                                "': give 1 (integrate during the barrier's wait, the default) or 0 (after it)");
+  return std::string(overlap) == "1";
 }
 
 std::string PlantComponent::whyRefused(const actuator_cmd_t& c) const {
@@ -180,7 +192,13 @@ void PlantComponent::poll() {
         phase_ = Phase::Finished;
         return;
       }
-      step();
+      if (integrated_) {  // integrated while the participants worked
+        integrated_ = false;
+        if (step_error_) std::rethrow_exception(std::exchange(step_error_, nullptr));
+        advance();
+      } else {
+        step();
+      }
       runToBarrier();
       return;
     case Phase::Finished:
@@ -264,6 +282,17 @@ void PlantComponent::runToBarrier() {
     if (master_.isBarrier(tick_, final)) {
       master_.publishTick(tick_, tick_ * step_ns_, final);
       phase_ = Phase::WaitDone;
+      // The commands the participants compute now apply from k + controller_delay_ticks, so
+      // with a delay the step [t_k, t_k+1] is known: integrate it while they work (on another
+      // core, across processes). A failure is raised where it was before, after their answers.
+      if (!final && overlap_ && scenario_.controller_delay_ticks >= 1) {
+        try {
+          integrate();
+        } catch (...) {
+          step_error_ = std::current_exception();
+        }
+        integrated_ = true;
+      }
       return;
     }
     step();
@@ -271,6 +300,11 @@ void PlantComponent::runToBarrier() {
 }
 
 void PlantComponent::step() {
+  integrate();
+  advance();
+}
+
+void PlantComponent::integrate() {
   // The command in force over [t_k, t_k+1]: the latest one whose application tick has come.
   bool changed = false;
   while (commands_count_ > 0 && commands_[commands_head_].apply_tick <= tick_) {
@@ -285,9 +319,8 @@ void PlantComponent::step() {
   }
   noteProgress(tick_);
   stallIfInjected("plant", tick_);
-  ++tick_;
   if (floor_) return;  // the protocol floor: no math
-  const double t = tick_ * scenario_.stepSeconds();
+  const double t = (tick_ + 1) * scenario_.stepSeconds();
   integrator_->advanceTo(t, x_.data());
   try {
     // Projected onto its manifold, or the model switched (a grasp): restart from here.
@@ -295,7 +328,13 @@ void PlantComponent::step() {
   } catch (const std::runtime_error& e) {
     throw LockstepError(e.what());
   }
-  for (const PlantModel::Event& e : model_->takeEvents()) publishEvent(e.kind, e.detail, e.value);
+  for (PlantModel::Event& e : model_->takeEvents()) pending_events_.push_back(std::move(e));
+}
+
+void PlantComponent::advance() {
+  ++tick_;
+  for (const PlantModel::Event& e : pending_events_) publishEvent(e.kind, e.detail, e.value);
+  pending_events_.clear();
 }
 
 void PlantComponent::publishEvent(const std::string& kind, const std::string& detail, double value) {

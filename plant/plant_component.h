@@ -5,6 +5,7 @@
 /// every step, and is the lockstep time master.
 
 #include <deque>
+#include <exception>
 #include <memory>
 #include <string>
 #include <vector>
@@ -29,6 +30,10 @@ struct PlantReport {
   double real_time_factor = 0.0;  ///< sim time / wall time
   long rhs_evaluations = 0;
 };
+
+/// AEROCOSIM_PLANT_OVERLAP: 1 or unset, the plant integrates a barrier's step while the
+/// participants work (docs/lockstep.md); 0, after their answers. std::invalid_argument otherwise.
+bool plantOverlapFromEnvironment();
 
 class PlantComponent {
  public:
@@ -81,7 +86,16 @@ class PlantComponent {
   /// RUN_META: the resolved scenario, the model's names, the build and the launch.
   void publishRunMeta();
   void runToBarrier();
+  /// One step [t_k, t_k+1]: integrate() then advance(). At a barrier whose commands cannot
+  /// change [t_k, t_k+1] (controller_delay_ticks >= 1) the plant integrates as soon as it has
+  /// published the tick, while the participants work, and advances once they have answered:
+  /// what it publishes, and when in the protocol, stays the same.
   void step();
+  /// The command in force over [t_k, t_k+1], and the state at t_k+1 (tick_ stays k; the
+  /// model's events wait in pending_events_).
+  void integrate();
+  /// tick_ = k + 1, and the step's events published.
+  void advance();
   void publishEvent(const std::string& kind, const std::string& detail, double value);
   void publishState();
   void publishHealth(const std::string& status);
@@ -121,6 +135,10 @@ class PlantComponent {
   std::string command_line_;
   /// The protocol floor (cosim/protocol_floor.h): no integration, the logged truth republished.
   std::unique_ptr<RecordedOutputs> floor_;
+  bool overlap_ = true;            ///< integrate during the barrier's wait (AEROCOSIM_PLANT_OVERLAP=0: after)
+  bool integrated_ = false;        ///< the pending barrier's step is integrated, not yet advanced
+  std::exception_ptr step_error_;  ///< what that integration threw, raised when the wait ends
+  std::vector<PlantModel::Event> pending_events_;
 };
 
 }  // namespace aerocosim

@@ -1,6 +1,7 @@
 // End-to-end runs through the real command line: tracking quality, determinism, the
 // multi-process lockstep over udpm in a private network namespace, failures.
 #include <cmath>
+#include <filesystem>
 #include <thread>
 
 #include <gtest/gtest.h>
@@ -128,6 +129,36 @@ TEST(Runs, MultiProcessOverUdpmMatchesInProcess) {
     EXPECT_GT(p["wakeups"].get<int64_t>() + p["preemptions"].get<int64_t>(), 0) << process;
     EXPECT_GT(p["peak_rss_mb"].get<double>(), 1.0) << process;
   }
+}
+
+// The plant integrates a barrier's step while the participants work (docs/lockstep.md): the
+// payloads are those of the plant that waits for their answers first, in a run whose steps
+// publish events (the throw's release and landing) and in one where the plant's step fails
+// (the omni paper's controller diverges: the failure is raised at the same protocol point).
+TEST(Runs, ThePlantsOverlappedStepKeepsThePayloads) {
+  const std::string dir = freshDir("overlap");
+  struct Case {
+    const char* name;
+    const char* flags;
+    int exit_code;
+  };
+  for (const Case& c : {Case{"rc_throw", "--set duration_s=2", 0}, Case{"omni_pjd2", "--set duration_s=3", 0},
+                        Case{"omni_pjd1_paper", "", 1}}) {
+    const std::string run = dir + "/" + c.name;
+    for (const char* overlap : {"0", "1"}) {
+      const CommandResult r =
+          runCommand("AEROCOSIM_PLANT_OVERLAP=" + std::string(overlap) + " " + aerocosim() + " run " + c.name +
+                     " --netns --no-progress " + c.flags + " --out " + run + "-" + overlap);
+      EXPECT_EQ(r.exit_code, c.exit_code) << r.output;
+    }
+    const CommandResult d = runCommand(aerocosim() + " diff " + run + "-0 " + run + "-1");
+    EXPECT_EQ(d.exit_code, 0) << c.name << ": " << d.output;
+  }
+  const CommandResult bad = runCommand("AEROCOSIM_PLANT_OVERLAP=yes " + aerocosim() +
+                                       " run rc_tracking --inprocess --no-progress --out " + dir + "/bad");
+  EXPECT_EQ(bad.exit_code, 2) << bad.output;
+  EXPECT_NE(bad.output.find("AEROCOSIM_PLANT_OVERLAP='yes'"), std::string::npos) << bad.output;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/bad"));
 }
 
 // One datagram in 50 never leaves its publisher, and every receiver loses one in 37 more:

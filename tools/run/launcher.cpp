@@ -663,6 +663,11 @@ int runCommand(const RunOptions& o) {
                      2);
     checkComponents(o);
     if (!o.inprocess) checkTransport(o.lcm_url.empty() ? kDefaultLcmUrl : o.lcm_url);
+    try {
+      plantOverlapFromEnvironment();
+    } catch (const std::invalid_argument& e) {
+      throw RunError(std::string(e.what()) + " (nothing was written)", 2);
+    }
     if (o.netns) return runInNetworkNamespace(o);
     const std::string out = o.out_dir.empty() ? "runs/" + s.name + "-seed" + std::to_string(s.seed) : o.out_dir;
     const RunDirectoryClaim claim(out);  // refuses a directory that holds files, or that another launch writes

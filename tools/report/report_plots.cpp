@@ -29,7 +29,9 @@ const char* kPreamble =
     "set datafile separator '\\t'\n"
     "set datafile missing 'NaN'\n"
     "set grid lc rgb '#dddddd'\n"
-    "set key outside right top box opaque\n"
+    // The legend inside the plot, across its top, over headroom the y range keeps free for it
+    // (set offsets in each figure): no blank strip beside the plot.
+    "set key inside top center horizontal maxrows 2 box opaque samplen 2.5 width 1\n"
     "set border lc rgb '#555555'\n"
     "set linetype 1 lc rgb '#1f77b4' lw 1.4\n"
     "set linetype 2 lc rgb '#d62728' lw 1.4\n"
@@ -71,15 +73,17 @@ std::string GnuplotScript::timePlot(const std::string& title, const std::string&
   o << "\nset output " << quoted(png) << "\nset title " << quoted(title) << "\nset xlabel 't [s]'\nset ylabel "
     << quoted(y_label)
     << "\nset size noratio\nset yrange [*:*] noreverse\nset xrange [*:*]\nunset colorbox\n"
-    // The same plot area in every time figure (the key beside it varies in width), so they line up.
-    << "set lmargin at screen 0.08\nset rmargin at screen 0.70\n";
+    // The same plot area in every time figure, so they line up; the top 22 % of the y range is
+    // the legend's.
+    << "set lmargin at screen 0.08\nset rmargin at screen 0.97\nset offsets 0, 0, graph 0.22, 0\n";
   o << "unset arrow\nunset label\n";
   for (std::size_t i = 0; i < marks.size(); ++i) {
     const VerticalMark& m = marks[i];
     o << "set arrow from " << shortestNumber(m.t) << ", graph 0 to " << shortestNumber(m.t)
       << ", graph 1 nohead dt 3 lc " << m.color << "\n";
-    // Labels of events close in time are stacked, not drawn over each other.
-    o << "set label " << quoted(m.label) << " at " << shortestNumber(m.t) << ", graph " << 0.95 - 0.07 * (i % 4)
+    // Labels of events close in time are stacked, not drawn over each other; at the bottom,
+    // clear of the legend across the top.
+    o << "set label " << quoted(m.label) << " at " << shortestNumber(m.t) << ", graph " << 0.04 + 0.07 * (i % 4)
       << " left offset 0.3,0 tc lt " << m.color << " font 'sans,7'\n";
   }
   std::vector<std::string> items;
@@ -115,8 +119,8 @@ std::string GnuplotScript::xyPlot(const std::string& title, const std::string& x
     << "\nset title " << quoted(title) << "\nset xlabel " << quoted(x_label) << "\nset ylabel " << quoted(y_label)
     << "\nset size noratio\nset yrange [*:*] noreverse\nset xrange [" << shortestNumber(x_min) << ":"
     << shortestNumber(x_max)
-    << "]\nset offsets 0, 0, graph 0.06, graph 0.06\nunset colorbox\nunset arrow\nunset label\n"
-    << "set lmargin at screen 0.08\nset rmargin at screen 0.70\n"
+    << "]\nset offsets 0, 0, graph 0.22, graph 0.06\nunset colorbox\nunset arrow\nunset label\n"
+    << "set lmargin at screen 0.08\nset rmargin at screen 0.97\n"
     << (log_x ? "set logscale x\n" : "") << (log_y ? "set logscale y\n" : "");
   std::vector<std::string> items;
   for (const auto& s : series)
@@ -144,12 +148,16 @@ std::string GnuplotScript::sketch(const std::string& title, const std::string& s
     << "set title " << quoted(title) << "\nset xlabel " << quoted(x_label) << "\nset ylabel " << quoted(y_label)
     << "\nunset arrow\nunset label\nunset lmargin\nunset rmargin\nset size ratio -1\nset xrange [*:*]\nset yrange "
        "[*:*] "
-    << (flip_y ? "reverse" : "noreverse") << "\nset colorbox\nset cblabel 't [s]'\nset palette rgb 33,13,10\n";
+    << (flip_y ? "reverse" : "noreverse")
+    << "\nset colorbox\nset cblabel 't [s]'\nset palette rgb 33,13,10\n"
+    // Drawn to scale, the arm's pictures fill the plot: the legend stays outside, above it.
+    << "set offsets 0, 0, 0, 0\nset key outside top center horizontal box opaque\n";
   o << "plot " << quoted(path_file) << " using 1:2 with lines lc rgb '#aaaaaa' dt 1 title 'end point path', \\\n     ";
   if (!object_path_file.empty())
     o << quoted(object_path_file) << " using 1:2 with lines lc rgb '#555555' dt 2 title 'thrown object', \\\n     ";
   o << quoted(segments_file) << " using 1:2:3:4:5 with vectors nohead lw 1.8 lc palette title 'snapshots'\n";
-  o << "set terminal pngcairo size 1000,330 font 'sans,9' noenhanced\nset size noratio\nunset colorbox\n";
+  o << "set terminal pngcairo size 1000,330 font 'sans,9' noenhanced\nset size noratio\nunset colorbox\n"
+    << "set key inside top center horizontal maxrows 2 box opaque samplen 2.5 width 1\n";
   text_ += o.str();
   return png;
 }

@@ -13,6 +13,8 @@ namespace aerocosim {
 namespace {
 
 constexpr uint32_t kSyncWord = 0xEDA1DA01u;
+/// The same, byte by byte as it stands in the file (big-endian): what a cut one begins with.
+constexpr uint8_t kSyncBytes[4] = {0xED, 0xA1, 0xDA, 0x01};
 constexpr std::size_t kPrefetchBytes = 4096;
 
 uint64_t bigEndian(const uint8_t* p, int bytes) {
@@ -86,7 +88,6 @@ const LcmLogReader::Event* LcmLogReader::next() {
   releaseReadPages();
   while (at_ < size_ && !truncated_) {
     if (!syncAt(at_)) {  // garbage: on to the next sync word, unless a cut sync word ends the file
-      static constexpr uint8_t kSyncBytes[4] = {0xED, 0xA1, 0xDA, 0x01};
       if (size_ - at_ < 4 && std::memcmp(base_ + at_, kSyncBytes, size_ - at_) == 0) {
         truncated_ = true;
         break;

@@ -160,7 +160,6 @@ nlohmann::json runInfo(const std::string& run_dir, std::optional<int64_t> run_id
     problems.push_back(last_tick < 0 ? "the log holds no PLANT_STATE"
                                      : "the log ends at tick " + std::to_string(last_tick) + " of " +
                                            std::to_string(meta.n_ticks));
-  const RunLog::Skipped& skipped = log.skipped();
   if (ticks_out_of_range > 0)
     problems.push_back(std::to_string(ticks_out_of_range) + " PLANT_STATE messages stamped with a tick outside 0.." +
                        std::to_string(meta.n_ticks) + " (damaged)");
@@ -186,7 +185,7 @@ nlohmann::json runInfo(const std::string& run_dir, std::optional<int64_t> run_id
   } else {
     problems.push_back("no summary.json (the launcher did not finish, or only the log was copied)");
   }
-  const bool damaged = log_ends_early || skipped.damaged_bytes > 0 || skipped.truncated || ticks_out_of_range > 0;
+  const bool damaged = log_ends_early || log.damaged() || ticks_out_of_range > 0;
   if (status != "failed" && status != "stopped" && status != "lost") status = damaged ? "truncated" : "complete";
   j["status"] = status;
   j["problems"] = problems;

@@ -23,15 +23,16 @@ std::string quoted(const std::string& s) {
   return q + "'";
 }
 
+// The legend inside the plot, across its top, over headroom the y range keeps free for it
+// (set offsets in each figure): no blank strip beside the plot.
+const char* kKeyInside = "set key inside top center horizontal maxrows 2 box opaque samplen 2.5 width 1\n";
+
 const char* kPreamble =
     "# Written by `aerocosim report`; run from the report directory: gnuplot plots/plots.gp\n"
     "set terminal pngcairo size 1000,330 font 'sans,9' noenhanced\n"
     "set datafile separator '\\t'\n"
     "set datafile missing 'NaN'\n"
     "set grid lc rgb '#dddddd'\n"
-    // The legend inside the plot, across its top, over headroom the y range keeps free for it
-    // (set offsets in each figure): no blank strip beside the plot.
-    "set key inside top center horizontal maxrows 2 box opaque samplen 2.5 width 1\n"
     "set border lc rgb '#555555'\n"
     "set linetype 1 lc rgb '#1f77b4' lw 1.4\n"
     "set linetype 2 lc rgb '#d62728' lw 1.4\n"
@@ -56,7 +57,8 @@ std::string findOnPath(const std::string& program) {
   return "";
 }
 
-GnuplotScript::GnuplotScript(std::string report_dir) : dir_(std::move(report_dir)), text_(kPreamble) {}
+GnuplotScript::GnuplotScript(std::string report_dir)
+    : dir_(std::move(report_dir)), text_(std::string(kPreamble) + kKeyInside) {}
 
 std::string GnuplotScript::nextPng() {
   char name[32];
@@ -156,8 +158,7 @@ std::string GnuplotScript::sketch(const std::string& title, const std::string& s
   if (!object_path_file.empty())
     o << quoted(object_path_file) << " using 1:2 with lines lc rgb '#555555' dt 2 title 'thrown object', \\\n     ";
   o << quoted(segments_file) << " using 1:2:3:4:5 with vectors nohead lw 1.8 lc palette title 'snapshots'\n";
-  o << "set terminal pngcairo size 1000,330 font 'sans,9' noenhanced\nset size noratio\nunset colorbox\n"
-    << "set key inside top center horizontal maxrows 2 box opaque samplen 2.5 width 1\n";
+  o << "set terminal pngcairo size 1000,330 font 'sans,9' noenhanced\nset size noratio\nunset colorbox\n" << kKeyInside;
   text_ += o.str();
   return png;
 }

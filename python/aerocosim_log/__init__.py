@@ -18,6 +18,6 @@ from .log_file import (DamagedChannelNameWarning, Event, GarbageSkippedWarning, 
                        read_events)
 from .reader import Message, OtherRunsSkippedWarning, RunSelection, Skipped, log_path, read_log, run_ids, run_meta
 
-__all__ = ["arrays", "to_dataframe", "read_log", "run_meta", "run_ids", "RunSelection", "Skipped", "read_events", "log_path", "Event",
-           "Message", "LogFormatError", "TruncatedLogWarning", "GarbageSkippedWarning", "DamagedChannelNameWarning",
-           "OtherRunsSkippedWarning"]
+__all__ = ["arrays", "to_dataframe", "read_log", "run_meta", "run_ids", "RunSelection", "Skipped", "read_events",
+           "log_path", "Event", "Message", "LogFormatError", "TruncatedLogWarning", "GarbageSkippedWarning",
+           "DamagedChannelNameWarning", "OtherRunsSkippedWarning"]

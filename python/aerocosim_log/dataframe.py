@@ -68,7 +68,7 @@ def to_dataframe(run_dir_or_log_path, channel, run_id=None, strict=False):
                     name = "%s[%d]" % (key, i)
                 columns[name] = values[:, i]
         else:
-            columns[key] = list(values) if isinstance(values, list) else values
+            columns[key] = values
     frame = pd.DataFrame(columns, index=pd.Index(table["t_s"], name="t_s"))
     frame.attrs["units"] = units
     frame.attrs["vehicle"] = meta.vehicle

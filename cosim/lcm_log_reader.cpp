@@ -58,6 +58,23 @@ std::size_t LcmLogReader::nextSync(std::size_t from) const {
   return std::min(from, size_);
 }
 
+int32_t LcmLogReader::internChannel(const uint8_t* name, int32_t length) {
+  const std::string_view view(reinterpret_cast<const char*>(name), static_cast<std::size_t>(length));
+  const int32_t previous = event_.channel_id;
+  if (previous >= 0) {
+    const int32_t guess = successor_[static_cast<std::size_t>(previous)];
+    if (guess >= 0 && channel_names_[static_cast<std::size_t>(guess)] == view) return guess;
+  }
+  auto it = channel_ids_.find(view);
+  if (it == channel_ids_.end()) {  // a new channel (the map's keys view the deque's names, which never move)
+    channel_names_.emplace_back(view);
+    successor_.push_back(-1);
+    it = channel_ids_.emplace(channel_names_.back(), static_cast<int32_t>(channel_names_.size() - 1)).first;
+  }
+  if (previous >= 0) successor_[static_cast<std::size_t>(previous)] = it->second;
+  return it->second;
+}
+
 void LcmLogReader::rewind() {
   at_ = 0;
   prefetched_ = 0;
@@ -124,7 +141,9 @@ const LcmLogReader::Event* LcmLogReader::next() {
     }
     event_.eventnum = static_cast<int64_t>(bigEndian(h + 4, 8));
     event_.timestamp = static_cast<int64_t>(bigEndian(h + 12, 8));
-    event_.channel.assign(reinterpret_cast<const char*>(h + kEventHeaderBytes), static_cast<std::size_t>(channel_len));
+    const int32_t id = internChannel(h + kEventHeaderBytes, channel_len);
+    if (id != event_.channel_id) event_.channel = channel_names_[static_cast<std::size_t>(id)];
+    event_.channel_id = id;
     event_.data = h + kEventHeaderBytes + channel_len;
     event_.datalen = data_len;
     event_.offset = static_cast<int64_t>(at_);

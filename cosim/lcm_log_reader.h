@@ -10,7 +10,11 @@
 /// bytes that are left before it hands an event on.
 
 #include <cstdint>
+#include <deque>
 #include <string>
+#include <string_view>
+#include <unordered_map>
+#include <vector>
 
 namespace aerocosim {
 
@@ -21,6 +25,10 @@ class LcmLogReader {
     int64_t eventnum = 0;
     int64_t timestamp = 0;  ///< [us] as the logger stamped it
     std::string channel;
+    /// The channel's number in this file: 0 for the first name met, 1 for the next new one, ...
+    /// (the same name, the same number, for the reader's life): a per-channel table can be
+    /// indexed by it instead of looked up by name.
+    int32_t channel_id = -1;
     const uint8_t* data = nullptr;
     int32_t datalen = 0;
     int64_t offset = 0;  ///< where the event starts in the file [bytes]
@@ -45,6 +53,8 @@ class LcmLogReader {
 
   const std::string& path() const { return path_; }
   int64_t fileBytes() const { return static_cast<int64_t>(size_); }
+  /// The channels met so far, by channel_id.
+  const std::deque<std::string>& channelNames() const { return channel_names_; }
   /// Bytes skipped so far because no event started there.
   int64_t skippedBytes() const { return skipped_bytes_; }
   /// True once the reader met an event cut short by the end of the file.
@@ -62,6 +72,8 @@ class LcmLogReader {
   /// and read-only: a page handed back is read again from the file if an earlier event's data
   /// is used after, so every pointer handed out stays valid.
   void releaseReadPages();
+  /// The channel_id of the name at `name` (`length` bytes), given a new one if it is new.
+  int32_t internChannel(const uint8_t* name, int32_t length);
   /// Asks the CPU for the file's bytes a little ahead of the next event (lcm_log_reader.cpp).
   void prefetchAhead();
   static constexpr std::size_t kReleaseBytes = std::size_t{8} << 20;
@@ -73,6 +85,12 @@ class LcmLogReader {
   std::size_t prefetched_ = 0;  ///< cache lines below this offset were asked for
   int64_t skipped_bytes_ = 0;
   bool truncated_ = false;
+  std::deque<std::string> channel_names_;
+  std::unordered_map<std::string_view, int32_t> channel_ids_;  ///< name -> channel_id (a damaged log may hold many)
+  /// For each channel, the channel of the event that followed it last: a log repeats one
+  /// pattern of channels tick after tick, so this guess is right nearly always and costs one
+  /// compare instead of a search.
+  std::vector<int32_t> successor_;
   Event event_;
 };
 

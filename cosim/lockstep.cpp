@@ -11,6 +11,10 @@
 namespace aerocosim {
 namespace {
 
+/// A participant repeats its hello until the plant starts the run: at first after 2 ms
+/// (hello_interval_'s start), then twice as long each time up to this. The processes of a run
+/// start together and the plant listens a few milliseconds after the others said their first
+/// hello, so a fixed 50 ms made every launch wait most of 50 ms for the second.
 constexpr auto kHelloInterval = std::chrono::milliseconds(50);
 constexpr auto kShutdownGrace = std::chrono::seconds(2);
 
@@ -125,7 +129,10 @@ void LockstepParticipant::poll() {
   // One reading of the clock per poll (the in-process loop polls every participant after
   // every barrier: each reading is a vDSO call).
   const auto now = WallClock::now();
-  if (!started_ && now - last_hello_ > kHelloInterval) sayHello();
+  if (!started_ && now - last_hello_ > hello_interval_) {
+    sayHello();
+    hello_interval_ = std::min<WallClock::duration>(2 * hello_interval_, kHelloInterval);
+  }
   if (now - last_repair_ > kRepairAfter) {
     if (has_pending_ && now - last_progress_ > kRepairAfter) {
       // A barrier we cannot reach: the messages after our last one never came.

@@ -126,6 +126,7 @@ class LockstepParticipant {
   std::vector<ChannelId> done_ids_;
   int64_t last_tick_seen_ = -1;
   WallClock::time_point last_progress_, last_hello_, last_repair_, finished_at_;
+  WallClock::duration hello_interval_ = std::chrono::milliseconds(2);  ///< until the next hello (it grows)
   int64_t scenario_hash_;
   std::string scenario_label_, scenario_text_;
   ChannelId run_meta_channel_;

@@ -30,8 +30,14 @@ RunLog::RunLog(const std::string& path, std::optional<int64_t> run_id) : file_(p
   // RUN_META messages differ: another start time, seed or scenario).
   std::map<int64_t, std::size_t> meta_hash;
   std::vector<int64_t> shared;
+  std::vector<bool> is_meta;  // by channel_id: the name compared once per channel, not per event
   while (const Event* ev = file_.next()) {
-    if (ev->channel != channels::kRunMeta) continue;
+    const auto id = static_cast<std::size_t>(ev->channel_id);
+    if (id >= is_meta.size()) {
+      is_meta.resize(id + 1, false);
+      is_meta[id] = ev->channel == channels::kRunMeta;
+    }
+    if (!is_meta[id]) continue;
     RawHeader h;
     if (!peekHeader(ev->data, static_cast<std::size_t>(ev->datalen), h)) continue;
     const std::size_t hash =
@@ -71,14 +77,13 @@ const RunLog::Event* RunLog::next() {
     }
     // One publisher per channel numbers its messages from 0: a seq not above the last one
     // taken is a copy (a log written twice, or a run's log appended to itself).
-    auto [it, first] = last_seq_.try_emplace(ev->channel, h.seq);
-    if (!first) {
-      if (h.seq <= it->second) {
-        ++skipped_.duplicates[ev->channel];
-        continue;
-      }
-      it->second = h.seq;
+    const auto id = static_cast<std::size_t>(ev->channel_id);
+    if (id >= last_seq_.size()) last_seq_.resize(id + 1, kNoSeq);
+    if (last_seq_[id] != kNoSeq && h.seq <= last_seq_[id]) {
+      ++skipped_.duplicates[ev->channel];
+      continue;
     }
+    last_seq_[id] = h.seq;
     return ev;
   }
   return nullptr;

@@ -62,6 +62,8 @@ class RunLog {
 
   const std::string& path() const { return file_.path(); }
   int64_t fileBytes() const { return file_.fileBytes(); }
+  /// The names of the events' channel_id (the file's channels met so far).
+  const std::deque<std::string>& channelNames() const { return file_.channelNames(); }
   /// The run ids of the log's RUN_META messages, in order of first appearance.
   const std::vector<int64_t>& runIds() const { return run_ids_; }
   /// The run taken; nullopt for a log without RUN_META.
@@ -79,7 +81,8 @@ class RunLog {
   LcmLogReader file_;
   std::vector<int64_t> run_ids_;
   std::optional<int64_t> run_id_;
-  std::map<std::string, int64_t> last_seq_;  // channel -> last seq taken
+  static constexpr int64_t kNoSeq = INT64_MIN;
+  std::vector<int64_t> last_seq_;  // channel_id -> last seq taken (kNoSeq: none yet)
   mutable Skipped skipped_;
 };
 

@@ -86,8 +86,12 @@ public final class AerocosimParticipant implements LCMSubscriber {
     lcm.publish(channel, bytes, 0, bytes.length);
   }
 
-  /** Before tick 0, every 50 ms: who we are and when we act (HELLO_<NAME>). */
+  /**
+   * Before tick 0, after 2 ms, then twice as long each time up to every 50 ms: who we are and
+   * when we act (HELLO_<NAME>). The plant may start listening after the first one.
+   */
   void sayHelloUntilStarted() throws IOException, InterruptedException {
+    long pauseMs = 2;
     while (!started && !shutdown) {
       hello_t h = new hello_t();
       h.header = new header_t();
@@ -105,7 +109,8 @@ public final class AerocosimParticipant implements LCMSubscriber {
       h.encode(out);
       byte[] b = out.toByteArray();
       lcm.publish("HELLO_" + upperName(), b, 0, b.length);
-      Thread.sleep(50);
+      Thread.sleep(pauseMs);
+      pauseMs = Math.min(2 * pauseMs, 50);
     }
   }
 

@@ -3,7 +3,9 @@
 // the file (a corrupt event length of 0x7fffffff, a cut file, random bytes in between).
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
+#include <deque>
 #include <fstream>
 #include <random>
 #include <string>
@@ -224,6 +226,40 @@ TEST_F(RunLogTest, RandomDamageNeverCrashesAReader) {
     } catch (const AmbiguousLog&) {  // damaged RUN_META copies may differ: refused, not mixed
     }
   }
+}
+
+TEST_F(RunLogTest, EachChannelKeepsOneIdWhateverTheOrderOfEvents) {
+  // The ids follow first appearance; the reader guesses each event's channel from the one that
+  // followed the previous channel last, so an order that breaks the pattern must still be right.
+  std::vector<Logged> events = runEvents(7, 4);
+  std::rotate(events.begin() + 2, events.end() - 1, events.end());  // EVENT_plant between two PLANT_STATEs
+  RunLog log(write(logBytes(events)));
+  std::vector<std::pair<int32_t, std::string>> seen;
+  while (const RunLog::Event* ev = log.next()) seen.emplace_back(ev->channel_id, ev->channel);
+  ASSERT_EQ(seen.size(), events.size());
+  for (const auto& [id, name] : seen) {
+    ASSERT_GE(id, 0);
+    ASSERT_LT(static_cast<std::size_t>(id), log.channelNames().size());
+    EXPECT_EQ(log.channelNames()[static_cast<std::size_t>(id)], name);
+  }
+  EXPECT_EQ(log.channelNames(), std::deque<std::string>({channels::kRunMeta, channels::kPlantState, "EVENT_plant"}));
+}
+
+TEST_F(RunLogTest, ALogOfManyChannelsIsReadInLinearTime) {
+  // A foreign or damaged log may name a new channel in every event: 200,000 of them must not
+  // cost a search through all the names met before (a hang, not a crash, if they did).
+  std::string bytes;
+  plant_state_t s{};
+  const std::string body = encoded(s);
+  for (int i = 0; i < 200000; ++i) bytes += eventBytes({"CH_" + std::to_string(i), body}, i);
+  LcmLogReader reader(write(bytes));
+  int64_t n = 0;
+  while (const LcmLogReader::Event* ev = reader.next()) {
+    if (ev->channel_id != n) break;
+    ++n;
+  }
+  EXPECT_EQ(n, 200000);
+  EXPECT_EQ(reader.channelNames().size(), 200000u);
 }
 
 TEST_F(RunLogTest, DecodeCheckedRefusesACountTheBytesCannotHold) {

@@ -48,6 +48,12 @@ TEST(Bench, JsonHoldsEveryFigureAndTheFloorsAreNotSlowerThanTheRuns) {
       EXPECT_LT(command, s.at(std::string(mode) + "_rtf").get<double>()) << mode << ": " << s.dump();
     }
     EXPECT_GT(s.at("analyze_mb_per_s").get<double>(), 0.0);
+    // The summary's pass is a part of the command: more than nothing, and the command holds it.
+    const double summary = s.at("summary_fraction").get<double>();
+    EXPECT_GT(summary, 0.0) << s.dump();
+    EXPECT_LT(summary * s.at("duration_s").get<double>() / s.at("inprocess_rtf").get<double>(),
+              s.at("duration_s").get<double>() / s.at("command_inprocess_rtf").get<double>())
+        << s.dump();
     // The Python reader's figure, or null where python3 has no numpy.
     EXPECT_TRUE(s.at("python_mb_per_s").is_null() || s.at("python_mb_per_s").get<double>() > 0.0) << s.dump();
   }

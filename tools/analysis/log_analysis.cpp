@@ -70,7 +70,15 @@ RunMetrics analyzeRun(const std::string& run_dir, std::optional<int64_t> run_id,
   RunLog& log = *opened;
 
   nlohmann::json j;
-  std::map<std::string, int64_t> messages_per_channel, last_seq;
+  // Per channel, by the reader's channel_id: what it is (its name compared once), its count and
+  // the last seq seen.
+  enum class Kind { kRunMeta, kPlantState, kRealtime, kHealth, kWallClock, kOther };
+  struct Channel {
+    Kind kind;
+    int64_t messages = 0;
+    int64_t last_seq = -1;
+  };
+  std::vector<Channel> by_id;
   int64_t lost = 0;
   run_meta_t meta;
   std::unique_ptr<Scenario> scenario;
@@ -84,14 +92,24 @@ RunMetrics analyzeRun(const std::string& run_dir, std::optional<int64_t> run_id,
   plant_state_t s;
   while (const RunLog::Event* ev = log.next()) {
     const std::string& ch = ev->channel;
-    messages_per_channel[ch]++;
+    const auto id = static_cast<std::size_t>(ev->channel_id);
+    while (by_id.size() <= id) {
+      const std::string& name = log.channelNames()[by_id.size()];
+      by_id.push_back({name == channels::kRunMeta      ? Kind::kRunMeta
+                       : name == channels::kPlantState ? Kind::kPlantState
+                       : name == channels::kRealtime   ? Kind::kRealtime
+                       : name == channels::kHealth     ? Kind::kHealth
+                       : channels::isWallClock(name)   ? Kind::kWallClock
+                                                       : Kind::kOther});
+    }
+    Channel& c = by_id[id];
+    c.messages++;
     RawHeader h;
     if (peekHeader(ev->data, ev->datalen, h)) {
-      auto it = last_seq.try_emplace(ch, -1).first;
-      if (h.seq > it->second + 1) lost += h.seq - it->second - 1;
-      if (h.seq > it->second) it->second = h.seq;
+      if (h.seq > c.last_seq + 1) lost += h.seq - c.last_seq - 1;
+      if (h.seq > c.last_seq) c.last_seq = h.seq;
     }
-    if (ch == channels::kRunMeta) {
+    if (c.kind == Kind::kRunMeta) {
       meta = decodeOrThrow<run_meta_t>(ev, path);
       scenario = std::make_unique<Scenario>(parseScenario(meta.scenario_yaml, path + " (RUN_META scenario)"));
       vehicle = scenario->vehiclePackage().makeAnalyzer(*scenario);
@@ -101,9 +119,9 @@ RunMetrics analyzeRun(const std::string& run_dir, std::optional<int64_t> run_id,
       continue;
     }
     if (!vehicle) continue;  // nothing before RUN_META can be interpreted
-    if (ch != channels::kPlantState) {
+    if (c.kind != Kind::kPlantState) {
       vehicle->onMessage(ch, ev->data, ev->datalen);
-      if (ch == channels::kRealtime) {  // real-time runs: the plant's latest pacing and deadline figures
+      if (c.kind == Kind::kRealtime) {  // real-time runs: the plant's latest pacing and deadline figures
         const auto rm = decodeOrThrow<realtime_t>(ev, path);
         realtime = {{"speed", rm.speed},
                     {"period_s", rm.period_s},
@@ -114,9 +132,9 @@ RunMetrics analyzeRun(const std::string& run_dir, std::optional<int64_t> run_id,
                     {"commands_due", rm.commands_due},
                     {"deadline_misses", rm.deadline_misses},
                     {"late_commands", rm.late_commands}};
-      } else if (channels::isWallClock(ch)) {
+      } else if (c.kind == Kind::kHealth || c.kind == Kind::kWallClock) {
         const auto hm = decodeOrThrow<health_t>(ev, path);
-        if (ch == channels::kHealth) {
+        if (c.kind == Kind::kHealth) {
           rtf = hm.real_time_factor;
           wall = hm.wall_elapsed_s;
           plant_status = hm.status;
@@ -128,7 +146,7 @@ RunMetrics analyzeRun(const std::string& run_dir, std::optional<int64_t> run_id,
                                  {"foreign_messages", hm.foreign_messages},
                                  {"failed_sends", hm.failed_sends},
                                  {"refused_send_attempts", hm.refused_send_attempts}};
-        if (ch == channels::kHealth) counts["rejected_commands"] = hm.rejected_commands;
+        if (c.kind == Kind::kHealth) counts["rejected_commands"] = hm.rejected_commands;
         bus[hm.participant] = counts;
       }
       continue;
@@ -179,6 +197,9 @@ RunMetrics analyzeRun(const std::string& run_dir, std::optional<int64_t> run_id,
   j["real_time_factor"] = rtf;
   j["wall_s"] = wall;
   if (!realtime.is_null()) j["realtime"] = realtime;
+  std::map<std::string, int64_t> messages_per_channel;  // by name, as the JSON lists them
+  for (std::size_t i = 0; i < by_id.size(); ++i)
+    if (by_id[i].messages > 0) messages_per_channel[log.channelNames()[i]] = by_id[i].messages;
   j["messages_per_channel"] = messages_per_channel;
   j["log"] = selectionJson(log);
   j["verdict_limits"] = toJson(limits);

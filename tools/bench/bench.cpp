@@ -38,7 +38,8 @@ namespace fs = std::filesystem;
 
 struct RunFigures {
   double rtf = 0.0;
-  double wall_s = 0.0;  ///< the whole command, as a user waits for it
+  double wall_s = 0.0;            ///< the whole command, as a user waits for it
+  double summary_fraction = 0.0;  ///< the summary's pass over the log / the run's loop (summary.json)
   double peak_rss_mb = 0.0;
   nlohmann::json wakeups;  ///< multi-process: each component's wake-ups (summary.json "processes")
   std::string stderr_text;
@@ -94,6 +95,7 @@ RunFigures runChild(const std::vector<std::string>& args, const std::string& dir
   std::ifstream in(dir + "/summary.json");
   const nlohmann::json j = nlohmann::json::parse(in);
   r.rtf = j.at("real_time_factor").get<double>();
+  r.summary_fraction = j.at("summary_wall_s").get<double>() / j.at("wall_s").get<double>();
   if (j.contains("processes"))
     for (const auto& [name, usage] : j.at("processes").items()) r.wakeups[name] = usage.at("wakeups");
   // ru_maxrss [kB] from wait4: the largest of the child and the descendants it waited for
@@ -308,7 +310,7 @@ int benchCommand(const BenchOptions& o) {
         return a;
       };
       double in_rtf = 0, multi_rtf = 0, floor_rtf = 0, compute_rtf = 0, rss = 0;
-      double in_command_s = 1e300, multi_command_s = 1e300, analyze_mb_s = 0;
+      double in_command_s = 1e300, multi_command_s = 1e300, analyze_mb_s = 0, summary_fraction = 1e300;
       nlohmann::json python_mb_s;
       nlohmann::json multi_wakeups, floor_wakeups;  // those of the fastest run
       std::string transport = "netns", inproc_log;
@@ -318,6 +320,7 @@ int benchCommand(const BenchOptions& o) {
         const RunFigures in = runChild(argsFor("--inprocess", in_dir), in_dir);
         in_rtf = std::max(in_rtf, in.rtf);
         in_command_s = std::min(in_command_s, in.wall_s);
+        summary_fraction = std::min(summary_fraction, in.summary_fraction);
         rss = std::max(rss, in.peak_rss_mb);
         analyze_mb_s = std::max(analyze_mb_s, analyzeMbPerS(exe, in_dir));
         const nlohmann::json py = pythonMbPerS(in_dir);
@@ -351,6 +354,7 @@ int benchCommand(const BenchOptions& o) {
       // and reading its log back.
       j["command_inprocess_rtf"] = duration / in_command_s;
       j["command_multiprocess_rtf"] = duration / multi_command_s;
+      j["summary_fraction"] = summary_fraction;  // the in-process run's summary pass / its loop
       j["analyze_mb_per_s"] = analyze_mb_s;
       j["python_mb_per_s"] = python_mb_s;
       // How often the processes slept and were woken, per simulated second (what a barrier costs
@@ -373,7 +377,8 @@ int benchCommand(const BenchOptions& o) {
                   << fmt(j["multiprocess_wakeups_per_sim_s"].get<double>()) << " (floor "
                   << fmt(j["floor_wakeups_per_sim_s"].get<double>()) << ")\n  the whole command: in-process "
                   << fmt(j["command_inprocess_rtf"].get<double>()) << "x, multi-process "
-                  << fmt(j["command_multiprocess_rtf"].get<double>()) << "x; analyze " << fmt(analyze_mb_s)
+                  << fmt(j["command_multiprocess_rtf"].get<double>()) << "x; the summary "
+                  << fmt(100 * summary_fraction) << " % of the in-process loop; analyze " << fmt(analyze_mb_s)
                   << " MB/s, Python arrays(PLANT_STATE) "
                   << (python_mb_s.is_number() ? fmt(python_mb_s.get<double>()) + " MB/s" : std::string("(no numpy)"))
                   << std::endl;

@@ -1,6 +1,7 @@
 #include "tools/run/launcher.h"
 
 #include <fcntl.h>
+#include <sched.h>
 #include <signal.h>
 #include <sys/prctl.h>
 #include <sys/resource.h>
@@ -112,13 +113,18 @@ void dieWithTheLauncher() { prctl(PR_SET_PDEATHSIG, SIGTERM); }
 /// Exit code of a run stopped by SIGINT / SIGTERM: 130 / 143, as shells report it.
 int stoppedBySignalCode() { return 128 + (g_stop_signal ? g_stop_signal.load() : SIGTERM); }
 
-/// Runs a command to completion; returns its exit status (or -1 if it could not start). A
-/// SIGINT / SIGTERM to the launcher meanwhile is passed on to the command (the inner launcher
-/// of a --netns run), which is killed if it has not ended 5 s later.
-int runAndWait(const std::vector<std::string>& args) {
+/// Runs a command to completion (in the network namespace `netns_fd` names, if >= 0); returns
+/// its exit status (or -1 if it could not start). A SIGINT / SIGTERM to the launcher meanwhile
+/// is passed on to the command (the inner launcher of a --netns run), which is killed if it has
+/// not ended 5 s later.
+int runAndWait(const std::vector<std::string>& args, int netns_fd = -1) {
   const pid_t pid = fork();
   if (pid == 0) {
     dieWithTheLauncher();
+    if (netns_fd >= 0 && setns(netns_fd, CLONE_NEWNET) != 0) {
+      std::fprintf(stderr, "aerocosim: cannot enter the network namespace: %s\n", std::strerror(errno));
+      _exit(127);
+    }
     std::vector<char*> a;
     for (const auto& s : args) a.push_back(const_cast<char*>(s.c_str()));
     a.push_back(nullptr);
@@ -130,6 +136,8 @@ int runAndWait(const std::vector<std::string>& args) {
   int status = 0;
   bool forwarded = false;
   WallClock::time_point forwarded_at;
+  // Short commands (ip) end within milliseconds: look often at first, then every 5 ms.
+  auto pause = std::chrono::microseconds(100);
   for (;;) {
     const pid_t r = waitpid(pid, &status, WNOHANG);
     if (r == pid) break;
@@ -140,7 +148,8 @@ int runAndWait(const std::vector<std::string>& args) {
       forwarded_at = WallClock::now();
     }
     if (forwarded && WallClock::now() - forwarded_at > std::chrono::seconds(5)) kill(pid, SIGKILL);
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    std::this_thread::sleep_for(pause);
+    pause = std::min<std::chrono::microseconds>(pause * 2, std::chrono::milliseconds(5));
   }
   return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
 }
@@ -512,20 +521,22 @@ int runInNetworkNamespace(const RunOptions& o) {
   if (runAndWait({"ip", "netns", "add", ns}) != 0) return runOnHostLoopbackInstead(o, "ip netns add failed");
   struct Cleanup {
     std::string ns;
-    ~Cleanup() { runAndWait({"ip", "netns", "del", ns}); }
+    int fd = -1;
+    ~Cleanup() {
+      if (fd >= 0) ::close(fd);
+      runAndWait({"ip", "netns", "del", ns});
+    }
   } cleanup{ns};
+  // `ip -n` configures the namespace from outside (no `ip netns exec`, which sets up a mount
+  // namespace and runs ip a second time for each command).
   for (const std::vector<std::string>& cmd :
-       {std::vector<std::string>{"ip", "link", "set", "lo", "up"},
-        std::vector<std::string>{"ip", "link", "set", "lo", "multicast", "on"},
-        std::vector<std::string>{"ip", "route", "add", "224.0.0.0/4", "dev", "lo"}}) {
-    std::vector<std::string> full = {"ip", "netns", "exec", ns};
-    full.insert(full.end(), cmd.begin(), cmd.end());
-    if (runAndWait(full) != 0) return runOnHostLoopbackInstead(o, "cannot set up loopback multicast in " + ns);
-  }
-  std::vector<std::string> inner = {"ip", "netns", "exec", ns};
-  const std::vector<std::string> args = relaunchArgs(o, {});
-  inner.insert(inner.end(), args.begin(), args.end());
-  return runAndWait(inner);
+       {std::vector<std::string>{"ip", "-n", ns, "link", "set", "lo", "up", "multicast", "on"},
+        std::vector<std::string>{"ip", "-n", ns, "route", "add", "224.0.0.0/4", "dev", "lo"}})
+    if (runAndWait(cmd) != 0) return runOnHostLoopbackInstead(o, "cannot set up loopback multicast in " + ns);
+  // The inner launcher enters the namespace itself (setns) on its way to exec.
+  cleanup.fd = ::open(("/run/netns/" + ns).c_str(), O_RDONLY | O_CLOEXEC);
+  if (cleanup.fd < 0) return runOnHostLoopbackInstead(o, "cannot open /run/netns/" + ns);
+  return runAndWait(relaunchArgs(o, {}), cleanup.fd);
 }
 
 }  // namespace
@@ -700,8 +711,12 @@ int runCommand(const RunOptions& o) {
     if (!hasLogger(o)) return writePartSummary(o, dir, url, wall);
     VerdictLimits limits;
     limits.position_error_m = o.lost_error_m;
+    const auto summary_t0 = WallClock::now();
     const RunMetrics m = analyzeRun(dir, std::nullopt, limits);
     nlohmann::json j = toJson(m);
+    // The summary's pass over the log, against the run it sums up (wall_s): what the summary
+    // costs a user beyond the run.
+    j["summary_wall_s"] = std::chrono::duration<double>(WallClock::now() - summary_t0).count();
     j["status"] = "complete";
     j["mode"] = mode;
     j["clock"] = clock;  // lockstep, or realtime (then "realtime" holds the pacing and deadline figures)

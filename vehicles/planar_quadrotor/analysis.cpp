@@ -19,7 +19,7 @@ Analyzer::Analyzer(const Scenario& s)
 
 void Analyzer::onPlantState(const plant_state_t& s) {
   if (s.nq != 3 || s.nv != 3 || s.nu != 2) return;  // not this vehicle's state
-  truth_[s.header.tick] = {s.q[0], s.q[1], s.q[2]};
+  truth_.add(s.header.tick, {s.q[0], s.q[1], s.q[2]});
   last_tick_ = std::max(last_tick_, s.header.tick);
   const double ut = s.u_applied[0], ur = s.u_applied[1];
   peak_thrust_ = any_state_ ? std::max(peak_thrust_, ut) : ut;
@@ -34,7 +34,7 @@ void Analyzer::onMessage(const std::string& channel, const void* data, int size)
   if (channel != vehicle_channels::kReference) return;
   reference_t r;
   if (!decodeChecked(data, size, r)) return;
-  reference_[r.header.tick] = {r.y[0], r.y[1]};
+  reference_.add(r.header.tick, {r.y[0], r.y[1]});
 }
 
 void Analyzer::finish(nlohmann::json& j) {
@@ -44,24 +44,24 @@ void Analyzer::finish(nlohmann::json& j) {
   int64_t samples = 0;
   std::optional<LostVehicle> lost;  // the earliest crossing of a limit
   std::vector<int64_t> compared;    // the ticks with both a reference and a state
-  for (const auto& [tick, yd] : reference_) {
-    const auto it = truth_.find(tick);
-    if (it == truth_.end()) continue;
-    compared.push_back(tick);
-    double e2 = 0.0;
-    for (int i = 0; i < 2; ++i) {
-      const double e = yd[i] - it->second[i];
-      sq[i] += e * e;
-      max_error[i] = std::max(max_error[i], std::fabs(e));
-      e2 += e * e;
-    }
-    sq_p += e2;
-    max_p = std::max(max_p, std::sqrt(e2));
-    if (std::sqrt(e2) > limits.position_error_m)
-      lost = earlier(lost, LostVehicle{tick * step_s_, "position error [m]", std::sqrt(e2), limits.position_error_m});
-    samples++;
-  }
-  for (const auto& [tick, x] : truth_)
+  forEachCommonTick(
+      reference_, truth_, [&](int64_t tick, const std::array<double, 2>& yd, const std::array<double, 3>& x) {
+        compared.push_back(tick);
+        double e2 = 0.0;
+        for (int i = 0; i < 2; ++i) {
+          const double e = yd[i] - x[i];
+          sq[i] += e * e;
+          max_error[i] = std::max(max_error[i], std::fabs(e));
+          e2 += e * e;
+        }
+        sq_p += e2;
+        max_p = std::max(max_p, std::sqrt(e2));
+        if (std::sqrt(e2) > limits.position_error_m)
+          lost =
+              earlier(lost, LostVehicle{tick * step_s_, "position error [m]", std::sqrt(e2), limits.position_error_m});
+        samples++;
+      });
+  for (const auto& [tick, x] : truth_.byTick())
     if (std::fabs(x[2]) > limits.attitude_rad)
       lost = earlier(lost, LostVehicle{tick * step_s_, "attitude |theta| [rad]", std::fabs(x[2]), limits.attitude_rad});
   writeVerdict(j, lost);

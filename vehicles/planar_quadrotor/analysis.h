@@ -6,8 +6,8 @@
 /// to the limit) and the peak attitude and rate the manoeuvre took.
 
 #include <array>
-#include <unordered_map>
 
+#include "cosim/tick_samples.h"
 #include "cosim/vehicle.h"
 #include "models/planar_quadrotor/params.h"
 
@@ -25,8 +25,8 @@ class Analyzer : public LogAnalyzer {
   Limits limits_;
   int64_t controller_period_ticks_ = 1, last_tick_ = 0;
   double step_s_ = 0.001;
-  std::unordered_map<int64_t, std::array<double, 3>> truth_;      ///< tick -> (x, z, theta)
-  std::unordered_map<int64_t, std::array<double, 2>> reference_;  ///< tick -> (x_ref, z_ref)
+  TickSamples<std::array<double, 3>> truth_;      ///< tick -> (x, z, theta)
+  TickSamples<std::array<double, 2>> reference_;  ///< tick -> (x_ref, z_ref)
   double peak_thrust_ = 0.0, lowest_thrust_ = 0.0, peak_torque_ = 0.0;
   double peak_theta_ = 0.0, peak_theta_dot_ = 0.0;
   bool any_state_ = false;

@@ -41,7 +41,11 @@ Analyzer::Analyzer(const Scenario& s) : truth_(trueParameters(s)) {
 }
 
 void Analyzer::onPlantState(const plant_state_t& s) {
-  truth_q_[s.header.tick] = s.q;
+  if (nq_ == 0 && (s.nq == 4 || s.nq == 5)) nq_ = s.nq;
+  if (s.nq != nq_ || s.nv != nq_) return;  // not this arm's state
+  std::array<double, 5> q{};
+  std::copy(s.q.begin(), s.q.end(), q.begin());
+  truth_q_.add(s.header.tick, q);
   last_tick_ = std::max(last_tick_, s.header.tick);
   peak_pvtol_rate_ = std::max(peak_pvtol_rate_, std::fabs(s.v[2]));
   peak_link_rate_ = std::max(peak_link_rate_, std::fabs(s.v[3]));
@@ -54,7 +58,7 @@ void Analyzer::onMessage(const std::string& channel, const void* data, int size)
   if (channel == vehicle_channels::kReference) {
     reference_t r{};  // (zeroed: the compiler cannot see that a failed decode returns first)
     if (!decodeChecked(data, size, r)) return;
-    reference_[r.header.tick] = {r.y[0], r.y[1], r.y[2]};
+    reference_.add(r.header.tick, {r.y[0], r.y[1], r.y[2]});
     center_of_mass_ = r.center_of_mass != 0;
   } else if (throwing_ && channel == channels::forParticipant(channels::kEventPrefix, "plant")) {
     event_t e;
@@ -75,35 +79,34 @@ void Analyzer::finish(nlohmann::json& j) {
   int64_t lost_tick = INT64_MAX;  // the first tick the position error passed its limit
   double lost_error = 0.0;
   std::vector<int64_t> compared;  // the ticks with both a reference and a state
-  for (const auto& [tick, yd] : reference_) {
-    const auto it = truth_q_.find(tick);
-    if (it == truth_q_.end()) continue;
-    compared.push_back(tick);
-    const Eigen::Map<const Eigen::VectorXd> q(it->second.data(), static_cast<Eigen::Index>(it->second.size()));
-    Eigen::Vector2d position = q.head<2>();
-    if (center_of_mass_) position = pvtol_arm::points(truth_, q, Eigen::VectorXd::Zero(q.size())).p_c;
-    const double y[3] = {position.x(), position.y(), q[3]};
-    double e2_p = 0.0;
-    for (int i = 0; i < 3; ++i) {
-      const double e = yd[i] - y[i];
-      sq[i] += e * e;
-      max_error[i] = std::max(max_error[i], std::fabs(e));
-      if (i < 2) e2_p += e * e;
-    }
-    sq_p += e2_p;
-    max_p = std::max(max_p, std::sqrt(e2_p));
-    if (std::sqrt(e2_p) > limits.position_error_m && tick < lost_tick) {
-      lost_tick = tick;
-      lost_error = std::sqrt(e2_p);
-    }
-    samples++;
-  }
+  forEachCommonTick(reference_, truth_q_,
+                    [&](int64_t tick, const std::array<double, 3>& yd, const std::array<double, 5>& truth) {
+                      compared.push_back(tick);
+                      const Eigen::Map<const Eigen::VectorXd> q(truth.data(), nq_);
+                      Eigen::Vector2d position = q.head<2>();
+                      if (center_of_mass_) position = pvtol_arm::points(truth_, q, Eigen::VectorXd::Zero(q.size())).p_c;
+                      const double y[3] = {position.x(), position.y(), q[3]};
+                      double e2_p = 0.0;
+                      for (int i = 0; i < 3; ++i) {
+                        const double e = yd[i] - y[i];
+                        sq[i] += e * e;
+                        max_error[i] = std::max(max_error[i], std::fabs(e));
+                        if (i < 2) e2_p += e * e;
+                      }
+                      sq_p += e2_p;
+                      max_p = std::max(max_p, std::sqrt(e2_p));
+                      if (std::sqrt(e2_p) > limits.position_error_m && tick < lost_tick) {
+                        lost_tick = tick;
+                        lost_error = std::sqrt(e2_p);
+                      }
+                      samples++;
+                    });
   std::optional<LostVehicle> lost;
   if (lost_tick != INT64_MAX)
     lost = LostVehicle{lost_tick * step_s_, "position error [m]", lost_error, limits.position_error_m};
   int64_t tilt_tick = INT64_MAX;  // the first tick the body tilted past its limit (theta1)
   double tilt = 0.0;
-  for (const auto& [tick, q] : truth_q_)
+  for (const auto& [tick, q] : truth_q_.byTick())
     if (std::fabs(q[2]) > limits.attitude_rad && tick < tilt_tick) {
       tilt_tick = tick;
       tilt = std::fabs(q[2]);

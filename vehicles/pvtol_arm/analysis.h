@@ -6,9 +6,9 @@
 /// flew past the end effector (the plant's landing event) against the plan's.
 
 #include <array>
-#include <unordered_map>
 #include <vector>
 
+#include "cosim/tick_samples.h"
 #include "cosim/vehicle.h"
 #include "models/pvtol_arm/params.h"
 
@@ -24,8 +24,9 @@ class Analyzer : public LogAnalyzer {
 
  private:
   Params truth_;
-  std::unordered_map<int64_t, std::vector<double>> truth_q_;  ///< tick -> q
-  std::unordered_map<int64_t, std::array<double, 3>> reference_;
+  int nq_ = 0;                                    ///< the states' q size (4 rigid, 5 elastic): the first one's
+  TickSamples<std::array<double, 5>> truth_q_;    ///< tick -> q (its first nq_)
+  TickSamples<std::array<double, 3>> reference_;  ///< tick -> (y1, y2, theta12) wanted
   bool center_of_mass_ = false;
   int64_t controller_period_ticks_ = 1, last_tick_ = 0;
   double step_s_ = 0.001;

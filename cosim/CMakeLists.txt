@@ -34,9 +34,10 @@ add_library(aerocosim_cosim
   output_file.cpp
   lcm_log_reader.cpp
   run_log.cpp
+  lcm_type_catalog.cpp
   process_main.cpp
   provenance.cpp
   verbosity.cpp)
 target_include_directories(aerocosim_cosim PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(aerocosim_cosim PUBLIC aerocosim_build_info aerocosim_lcmtypes yaml-cpp Eigen3::Eigen CLI11::CLI11 nlohmann_json::nlohmann_json
+target_link_libraries(aerocosim_cosim PUBLIC aerocosim_build_info aerocosim_lcmtypes aerocosim_lcm_type_sources yaml-cpp Eigen3::Eigen CLI11::CLI11 nlohmann_json::nlohmann_json
   PRIVATE spdlog::spdlog)

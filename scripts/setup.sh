@@ -5,6 +5,7 @@ packages=(
   build-essential cmake pkg-config git
   liblcm-dev libglib2.0-dev liblcm-bin liblcm-java libjchart2d-java default-jdk-headless
   libeigen3-dev libsundials-dev libspdlog-dev libgtest-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
+  libzstd-dev zlib1g-dev
   coinor-libipopt-dev
   iproute2 procps nftables
   slurm-wlm munge
@@ -15,6 +16,11 @@ missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
 done
+# Node.js and npm run the tests that read our files with the formats' official readers (npm
+# packages): Debian's, unless a node and npm are on the machine already (a distribution that
+# bundles npm with nodejs conflicts with Debian's npm package).
+command -v node > /dev/null || missing+=(nodejs)
+command -v npm > /dev/null || missing+=(npm)
 if [ ${#missing[@]} -eq 0 ]; then
   echo "setup: all ${#packages[@]} packages already installed"
   exit 0

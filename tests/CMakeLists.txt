@@ -48,6 +48,7 @@ endforeach()
 # allocation per tick in steady state).
 aerocosim_add_gtest(test_cosim SOURCES cosim/test_scenario.cpp cosim/test_bus.cpp cosim/test_name_keeping_decode.cpp
                                       cosim/test_run_log.cpp cosim/test_tick_samples.cpp cosim/test_verdict.cpp
+                                      cosim/test_lcm_type_catalog.cpp
                     LIBS aerocosim_test_main)
 aerocosim_add_gtest(test_cosim_inprocess
                     SOURCES cosim/test_steady_state_allocations.cpp cosim/test_direct_transport.cpp
@@ -258,6 +259,26 @@ if(AEROCOSIM_JAVA_EXAMPLES_JAR AND AEROCOSIM_PYTHON3)
                    "${AEROCOSIM_JAVA_EXAMPLES_JAR}:${PROJECT_BINARY_DIR}/share/aerocosim/aerocosim_types.jar:/usr/share/java/lcm.jar"
                    ${AEROCOSIM_PYTHON3})
   set_tests_properties(Runs.JavaControllerInRealTimeAndLockstep PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
+endif()
+
+# The formats' official readers (npm; pinned in tests/node/package-lock.json), installed into the
+# build tree once, for the tests that read what we write with them.
+find_program(AEROCOSIM_NODE node)
+find_program(AEROCOSIM_NPM npm)
+if(AEROCOSIM_NODE AND AEROCOSIM_NPM)
+  set(node_dir ${PROJECT_BINARY_DIR}/node)
+  add_test(NAME Node.InstallTheFormatsOfficialReaders
+           COMMAND sh -c "mkdir -p '${node_dir}' && cp '${CMAKE_CURRENT_SOURCE_DIR}/node/package.json' \
+                          '${CMAKE_CURRENT_SOURCE_DIR}/node/package-lock.json' \
+                          '${CMAKE_CURRENT_SOURCE_DIR}/node/check_mcap_export.mjs' '${node_dir}/' && \
+                          cd '${node_dir}' && '${AEROCOSIM_NPM}' ci --no-audit --no-fund")
+  set_tests_properties(Node.InstallTheFormatsOfficialReaders PROPERTIES FIXTURES_SETUP node_readers TIMEOUT 300)
+  add_test(NAME Export.McapIsReadByTheOfficialReader
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/mcap_export_read_by_mcap_core.sh ${PROJECT_BINARY_DIR}/bin
+                   ${node_dir} ${PROJECT_SOURCE_DIR})
+  set_tests_properties(Export.McapIsReadByTheOfficialReader PROPERTIES FIXTURES_REQUIRED node_readers TIMEOUT 180)
+else()
+  message(WARNING "node or npm not found (scripts/setup.sh installs them): the MCAP export is not read back by @mcap/core")
 endif()
 
 # Multi-host: one run split over two network namespaces joined by a veth pair (root; skipped otherwise).

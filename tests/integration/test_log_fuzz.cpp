@@ -20,6 +20,7 @@
 #include "tools/analysis/log_analysis.h"
 #include "tools/analysis/log_compare.h"
 #include "tools/analysis/log_export.h"
+#include "tools/analysis/mcap_export.h"
 #include "tools/analysis/run_info.h"
 #include "tools/analysis/run_series.h"
 
@@ -214,6 +215,27 @@ TEST_F(LogFuzz, ExportAndTheReportsSeriesReadOrNameTheLog) {
   });
 }
 
+/// The MCAP export (every message through the generic decode of cosim/lcm_type_catalog.h) on
+/// one copy in 10: it writes the file and says a damaged log, or names the log; a message that
+/// does not decode is left out, never a crash.
+TEST_F(LogFuzz, McapExportWritesOrNamesTheLog) {
+  int k = 0;
+  forEachCopy("mcap", [&](const LogMutations::Mutation& m, const std::string& dir, const std::string&) {
+    if (k++ % 10 != 0) return;
+    const FileReading file = readWithTheFileReader(dir + "/log.lcm", m.bytes);
+    const std::string out = dir + "/export.mcap";
+    fs::remove(out);
+    try {
+      exportRunMcap(dir, out);
+      EXPECT_FALSE(file.damaged()) << "MCAP export of a damaged log ended as if whole";
+      EXPECT_TRUE(fs::exists(out));
+    } catch (const std::exception& e) {
+      EXPECT_NE(std::string(e.what()).find(dir), std::string::npos) << e.what();
+    }
+    fs::remove(out);
+  });
+}
+
 /// `diff` against the original: a changed body byte is always a difference.
 TEST_F(LogFuzz, DiffFindsEveryChangedBody) {
   forEachCopy("diff", [](const LogMutations::Mutation& m, const std::string& dir, const std::string& original) {
@@ -243,11 +265,13 @@ TEST_F(LogFuzz, TheCommandsExitAsDocumented) {
     const FileReading file = readWithTheFileReader(dir + "/log.lcm", m.bytes);
     const std::string csv = dir + "/export.csv", html = dir + "/report";
     fs::remove(csv);
+    fs::remove(dir + "/export.mcap");
     fs::remove_all(html);
     std::vector<std::pair<std::string, std::string>> commands = {
         {"info", aerocosim() + " info " + dir},
         {"analyze", aerocosim() + " analyze " + dir},
         {"export", aerocosim() + " export " + dir + " --out " + csv},
+        {"export mcap", aerocosim() + " export " + dir + " --format mcap --out " + dir + "/export.mcap"},
         {"diff", aerocosim() + " diff " + original + " " + dir},
     };
     if (with_report) commands.emplace_back("report", aerocosim() + " report " + dir + " --out " + html);
@@ -266,7 +290,7 @@ TEST_F(LogFuzz, TheCommandsExitAsDocumented) {
       }
     }
   });
-  EXPECT_GE(runs, 4 * std::min(copies(), 100));
+  EXPECT_GE(runs, 5 * std::min(copies(), 100));
 }
 
 }  // namespace

@@ -13,6 +13,7 @@
 #include "tools/analysis/log_analysis.h"
 #include "tools/analysis/log_compare.h"
 #include "tools/analysis/log_export.h"
+#include "tools/analysis/mcap_export.h"
 #include "tools/analysis/run_info.h"
 
 namespace aerocosim {
@@ -86,7 +87,7 @@ void registerAnalyze(CLI::App& app, Commands& commands) {
 
 void registerExport(CLI::App& app, Commands& commands) {
   struct Options {
-    std::string dir, out, csv_dir;
+    std::string dir, out, csv_dir, format = "csv";
     ExportOptions options;
   };
   auto o = std::make_shared<Options>();
@@ -100,12 +101,31 @@ void registerExport(CLI::App& app, Commands& commands) {
   cmd->add_option("--channels", o->options.columns_regex,
                   "REGEX: keep the columns (and, with --csv, the sensor channels) whose name matches; "
                   "t and tick always, e.g. --channels '^(x_m|z_m|e_)'");
-  cmd->add_option("--every", o->options.every, "keep every N-th plant tick (default 1)")->check(CLI::PositiveNumber);
+  auto* every_opt = cmd->add_option("--every", o->options.every, "keep every N-th plant tick (default 1)")
+                        ->check(CLI::PositiveNumber);
+  cmd->add_option("--format", o->format,
+                  "csv (default), or mcap: every message of the run as JSON with a JSON Schema per channel, "
+                  "zstd-compressed chunks and an index (needs --out F.mcap; --channels keeps the channels whose "
+                  "name matches)")
+      ->check(CLI::IsMember({"csv", "mcap"}));
   addRunIdOption(*cmd, o->options.run_id);
   cmd->footer(
       "Exit 0: written; 1: the log is missing, unreadable, damaged or incomplete (what was read is written);\n"
       "2: bad options, or an output file that exists (nothing is overwritten).");
-  commands.push_back({cmd, [o] {
+  commands.push_back({cmd, [o, every_opt] {
+                        if (o->format == "mcap") {
+                          if (o->out.empty() || o->out == "-" || !o->csv_dir.empty() || every_opt->count() > 0)
+                            throw std::invalid_argument(
+                                "--format mcap writes one file: give --out F.mcap (not standard output, --csv or "
+                                "--every; MCAP keeps every message, and a viewer thins them)");
+                          McapExportOptions m;
+                          m.channels_regex = o->options.columns_regex;
+                          m.run_id = o->options.run_id;
+                          const McapExportResult r = exportRunMcap(o->dir, o->out, m);
+                          std::cerr << "aerocosim export: " << r.total() << " messages on " << r.messages.size()
+                                    << " channels in " << o->out << std::endl;
+                          return 0;
+                        }
                         if (!o->csv_dir.empty()) {
                           const int files = exportRunCsvDirectory(o->dir, o->csv_dir, o->options);
                           std::cerr << "aerocosim export: " << files << " files in " << o->csv_dir << std::endl;

@@ -9,27 +9,22 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "aerocosim/run_meta_t.hpp"
+
 #include "cosim/bus.h"
 #include "cosim/channels.h"
+#include "cosim/lcm_type_catalog.h"
 #include "cosim/run_log.h"
 #include "cosim/verdict.h"
 #include "tools/analysis/log_analysis.h"
-#include "tools/lcm_type_list.h"
 
 namespace aerocosim {
 namespace {
 
 /// The lcmtype whose fingerprint leads the encoded message, "?" for none of ours.
 std::string typeName(const void* data, std::size_t size) {
-  if (size < 8) return "?";
-  const auto* p = static_cast<const uint8_t*>(data);
-  uint64_t hash = 0;
-  for (int i = 0; i < 8; ++i) hash = (hash << 8) | p[i];
-#define AEROCOSIM_TYPE_NAME(T) \
-  if (static_cast<int64_t>(hash) == T::getHash()) return #T;
-  AEROCOSIM_FOR_EACH_LCM_TYPE(AEROCOSIM_TYPE_NAME)
-#undef AEROCOSIM_TYPE_NAME
-  return "?";
+  const LcmType* t = LcmTypeCatalog::aerocosim().typeOf(data, size);
+  return t ? t->name : "?";
 }
 
 struct ChannelStats {

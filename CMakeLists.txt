@@ -42,6 +42,7 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)  # MCAP export: compressed chunks
 find_package(ZLIB REQUIRED)                             # MCAP export: CRC-32
+find_package(Boost 1.74 REQUIRED)                       # the Foxglove bridge: Boost.Beast (WebSocket), Asio
 find_package(GTest REQUIRED)
 find_package(Java COMPONENTS Development)
 find_program(LCM_GEN lcm-gen REQUIRED)

@@ -5,7 +5,7 @@ packages=(
   build-essential cmake pkg-config git
   liblcm-dev libglib2.0-dev liblcm-bin liblcm-java libjchart2d-java default-jdk-headless
   libeigen3-dev libsundials-dev libspdlog-dev libgtest-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
-  libzstd-dev zlib1g-dev
+  libzstd-dev zlib1g-dev libboost-dev
   coinor-libipopt-dev
   iproute2 procps nftables
   slurm-wlm munge

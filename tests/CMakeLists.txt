@@ -270,13 +270,19 @@ if(AEROCOSIM_NODE AND AEROCOSIM_NPM)
   add_test(NAME Node.InstallTheFormatsOfficialReaders
            COMMAND sh -c "mkdir -p '${node_dir}' && cp '${CMAKE_CURRENT_SOURCE_DIR}/node/package.json' \
                           '${CMAKE_CURRENT_SOURCE_DIR}/node/package-lock.json' \
-                          '${CMAKE_CURRENT_SOURCE_DIR}/node/check_mcap_export.mjs' '${node_dir}/' && \
+                          '${CMAKE_CURRENT_SOURCE_DIR}/node/check_mcap_export.mjs' \
+                          '${CMAKE_CURRENT_SOURCE_DIR}/node/check_foxglove_bridge.mjs' '${node_dir}/' && \
                           cd '${node_dir}' && '${AEROCOSIM_NPM}' ci --no-audit --no-fund")
   set_tests_properties(Node.InstallTheFormatsOfficialReaders PROPERTIES FIXTURES_SETUP node_readers TIMEOUT 300)
   add_test(NAME Export.McapIsReadByTheOfficialReader
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/mcap_export_read_by_mcap_core.sh ${PROJECT_BINARY_DIR}/bin
                    ${node_dir} ${PROJECT_SOURCE_DIR})
   set_tests_properties(Export.McapIsReadByTheOfficialReader PROPERTIES FIXTURES_REQUIRED node_readers TIMEOUT 180)
+  add_test(NAME Live.FoxgloveBridgeIsReadByTheOfficialClient
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/foxglove_bridge_serves_a_replay.sh ${PROJECT_BINARY_DIR}/bin
+                   ${node_dir})
+  set_tests_properties(Live.FoxgloveBridgeIsReadByTheOfficialClient PROPERTIES FIXTURES_REQUIRED node_readers
+                       TIMEOUT 120)
 else()
   message(WARNING "node or npm not found (scripts/setup.sh installs them): the MCAP export is not read back by @mcap/core")
 endif()

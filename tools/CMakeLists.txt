@@ -3,16 +3,17 @@ add_library(aerocosim_tools
   cli/cli_util.cpp cli/command.cpp cli/vehicle_commands.cpp
   run/run_commands.cpp run/launcher.cpp run/scenario_catalog.cpp run/scenario_overrides.cpp run/rerun_controller.cpp
   analysis/analysis_commands.cpp analysis/log_analysis.cpp analysis/log_compare.cpp analysis/log_export.cpp
-  analysis/run_info.cpp analysis/run_series.cpp analysis/compare.cpp analysis/mcap_export.cpp interchange/mcap_writer.cpp
+  analysis/run_info.cpp analysis/run_series.cpp analysis/compare.cpp analysis/mcap_export.cpp
+  interchange/mcap_writer.cpp interchange/message_json.cpp
   report/report_command.cpp report/report.cpp report/report_plots.cpp report/report_tables.cpp
   reproduce/paper_file.cpp reproduce/design_curve.cpp reproduce/row_verdict.cpp reproduce/reproduce.cpp reproduce/reproduce_command.cpp
   sweep/sweep_command.cpp sweep/sweep.cpp sweep/sweep_collect.cpp sweep/sweep_file.cpp sweep/sweep_plan.cpp
   sweep/sweep_point.cpp sweep/sweep_progress.cpp sweep/sweep_slurm.cpp
   bench/bench_command.cpp bench/bench.cpp
-  live/live_commands.cpp live/java_tool.cpp live/replay.cpp)
+  live/live_commands.cpp live/java_tool.cpp live/replay.cpp live/foxglove_bridge.cpp)
 target_include_directories(aerocosim_tools PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(aerocosim_tools PUBLIC aerocosim_plant aerocosim_sensors aerocosim_controller aerocosim_logger
-  aerocosim_vehicle_commands CLI11::CLI11 nlohmann_json::nlohmann_json PkgConfig::ZSTD ZLIB::ZLIB)
+  aerocosim_vehicle_commands CLI11::CLI11 nlohmann_json::nlohmann_json PkgConfig::ZSTD ZLIB::ZLIB Boost::headers)
 # Scenarios by name are also looked for in the source tree this build came from.
 set_source_files_properties(run/scenario_catalog.cpp PROPERTIES COMPILE_DEFINITIONS AEROCOSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 

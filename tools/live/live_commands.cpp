@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "cosim/process_main.h"
+#include "tools/live/foxglove_bridge.h"
 #include "tools/live/java_tool.h"
 #include "tools/live/replay.h"
 
@@ -84,9 +85,27 @@ void registerLogplayerGui(CLI::App& app, Commands& commands) {
                       }});
 }
 
+void registerFoxglove(CLI::App& app, Commands& commands) {
+  auto o = std::make_shared<FoxgloveBridgeOptions>();
+  auto* cmd = app.add_subcommand(
+      "foxglove", "serve the bus to Foxglove live (Foxglove WebSocket protocol: JSON, named fields, sim time)");
+  cmd->add_option("--port", o->port, "port on 127.0.0.1 to serve (default 8765)")->capture_default_str();
+  cmd->add_option("--lcm-url", o->lcm_url, std::string("LCM URL to listen on (default ") + kDefaultLcmUrl + ")");
+  cmd->add_option("--idle-stop", o->idle_stop_s,
+                  "stop after this many seconds without a message, once one came (default 0: never)")
+      ->check(finiteNonNegative());
+  cmd->footer(
+      "In Foxglove: Open connection, Foxglove WebSocket, ws://127.0.0.1:PORT. Every channel is advertised\n"
+      "with a JSON Schema of its fields (units from the message definitions; PLANT_STATE named by the run's\n"
+      "RUN_META); the clock is the simulation time. Exit 0: stopped (SIGINT / SIGTERM, or --idle-stop);\n"
+      "2: the port or the URL cannot be opened.");
+  commands.push_back({cmd, [o] { return foxgloveBridgeCommand(*o); }});
+}
+
 }  // namespace
 
 void registerLiveCommands(CLI::App& app, Commands& commands) {
+  registerFoxglove(app, commands);
   registerSpy(app, commands);
   registerReplay(app, commands);
   registerLogplayerGui(app, commands);

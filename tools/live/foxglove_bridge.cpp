@@ -159,7 +159,7 @@ class Bridge {
 
  private:
   struct Channel {
-    uint32_t id;
+    uint32_t id = 0;
     nlohmann::json advertisement;
     uint64_t last_time_ns = 0;
     int64_t last_seq = -1;     ///< gaps in a channel's sequence numbers are datagrams the bus lost
@@ -238,7 +238,8 @@ class Bridge {
     auto it = channels_.find(channel);
     if (it != channels_.end() && m->seq > it->second.last_seq + 1) missed_ += m->seq - it->second.last_seq - 1;
     if (it == channels_.end()) {
-      Channel c{next_id_++, {}};
+      Channel c;
+      c.id = next_id_++;
       c.advertisement = {{"id", c.id},
                          {"topic", channel},
                          {"encoding", "json"},

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 #include <regex>
+#include <sstream>
 
 #include <gtest/gtest.h>
 
@@ -268,16 +269,21 @@ TEST(Cli, SeedsMustBeNonNegativeIntegers) {
 TEST(Cli, ScenariosAreListedAndFoundByName) {
   const CommandResult list = runCommand(aerocosim() + " scenarios");
   ASSERT_EQ(list.exit_code, 0) << list.output;
-  std::ifstream in(scenarioPath("rc_tracking.yaml"));
-  std::string first;
-  std::getline(in, first);
-  ASSERT_EQ(first.rfind("# ", 0), 0u);
-  const auto at = list.output.find("\nrc_tracking ");  // "rc_tracking   <its first comment line>"
+  // Each description is its scenario's first sentence, whole, wrapped under its column: the
+  // lines of ec30_throw's (its comment spreads it over three lines and "Sec. VIII-D" is no end).
+  const std::string listed = "\n" + list.output;
+  const auto at = listed.find("\nec30_throw ");
   ASSERT_NE(at, std::string::npos) << list.output;
-  const std::string line = list.output.substr(at + 1, list.output.find('\n', at + 1) - at - 1);
-  const std::string description = "  " + first.substr(2);
-  ASSERT_GT(line.size(), description.size()) << line;
-  EXPECT_EQ(line.substr(line.size() - description.size()), description) << line;
+  std::istringstream rest(listed.substr(at + 1));
+  std::string line, description;
+  std::getline(rest, line);
+  description = line.substr(line.find_first_not_of(' ', std::string("ec30_throw").size()));
+  while (std::getline(rest, line) && line.rfind("    ", 0) == 0)
+    description += " " + line.substr(line.find_first_not_of(' '));
+  EXPECT_EQ(description.rfind("Aerial throwing (the PVTOL paper, Sec. VIII-D, Fig. 9), Case EC", 0), 0u) << description;
+  EXPECT_EQ(description.substr(description.size() - 32), "flown under Table IV conditions.") << description;
+  std::istringstream all(list.output);
+  while (std::getline(all, line)) EXPECT_LE(line.size(), 100u) << line;
   EXPECT_NE(list.output.find("\nomni_pjd2 "), std::string::npos) << list.output;
   // A scenario of one's own in the current directory is found by name, and listed.
   const std::string dir = freshDir("by-name");
@@ -295,6 +301,16 @@ TEST(Cli, ScenariosAreListedAndFoundByName) {
   EXPECT_EQ(typo.exit_code, 2) << typo.output;
   EXPECT_NE(typo.output.find("did you mean 'rc_tracking'?"), std::string::npos) << typo.output;
   EXPECT_FALSE(fs::exists(dir + "/x"));
+}
+
+TEST(Cli, TheWindowsSayInOneLineWhenThereIsNoDisplay) {
+  for (const std::string& cmd :
+       {std::string(" spy"), " logplayer-gui " + std::string(AEROCOSIM_SOURCE_DIR) + "/scenarios/rc_tracking.yaml"}) {
+    const CommandResult r = runCommand("env -u DISPLAY -u WAYLAND_DISPLAY " + aerocosim() + cmd);
+    EXPECT_EQ(r.exit_code, 2) << cmd << ": " << r.output;
+    EXPECT_NE(r.output.find("no display (DISPLAY is not set)"), std::string::npos) << r.output;
+    EXPECT_EQ(r.output.find("Exception"), std::string::npos) << r.output;
+  }
 }
 
 TEST(Cli, AnInstalledAerocosimFindsTheInstalledScenarios) {

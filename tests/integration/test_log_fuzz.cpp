@@ -253,11 +253,13 @@ TEST_F(LogFuzz, DiffFindsEveryChangedBody) {
   });
 }
 
-/// The commands themselves on 100 of the copies (report, which draws its figures, on 20): exit 0
+/// The commands themselves on 100 of the copies (report, which draws its figures, on 1 in 5): exit 0
 /// only for a log read whole, 1 for a damaged or unreadable one, never a signal or another code.
 TEST_F(LogFuzz, TheCommandsExitAsDocumented) {
   int runs = 0;
-  const int every = std::max(1, copies() / 100);  // 100 copies of the 10,000
+  // 100 copies of the 10,000; 40 of the sanitizers' 2,000 (each command a sanitized process).
+  const int sampled = std::min(100, std::max(1, copies() / 50));
+  const int every = std::max(1, copies() / sampled);
   int k = 0;
   forEachCopy("commands", [&](const LogMutations::Mutation& m, const std::string& dir, const std::string& original) {
     if (k++ % every != 0) return;
@@ -290,7 +292,7 @@ TEST_F(LogFuzz, TheCommandsExitAsDocumented) {
       }
     }
   });
-  EXPECT_GE(runs, 5 * std::min(copies(), 100));
+  EXPECT_GE(runs, 5 * std::min(copies(), sampled));
 }
 
 }  // namespace

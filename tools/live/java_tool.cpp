@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <cstdlib>
 #include <cstring>
 #include <iostream>
 
@@ -13,6 +14,16 @@ std::string typesJarPath() { return executableDir() + "/../share/aerocosim/aeroc
 
 int execJava(const std::vector<std::string>& classpath, const std::string& main_class,
              const std::vector<std::string>& args, const std::string& command) {
+  // Both tools are windows: without a display Java dies with a HeadlessException trace.
+  const char* display = std::getenv("DISPLAY");
+  const char* wayland = std::getenv("WAYLAND_DISPLAY");
+  if ((!display || !*display) && (!wayland || !*wayland)) {
+    std::cerr << command
+              << ": no display (DISPLAY is not set), and this is a window; run it on a desktop, over ssh -X, "
+                 "or under xvfb-run (or serve the bus to Foxglove: `aerocosim foxglove`)"
+              << std::endl;
+    return 2;
+  }
   std::string cp;
   for (const auto& entry : classpath) cp += (cp.empty() ? "" : ":") + entry;
   std::vector<std::string> all = {"java", "-cp", cp, main_class};

@@ -12,8 +12,8 @@ namespace aerocosim {
 std::string typesJarPath();
 
 /// Replaces this process with `java -cp CLASSPATH MAIN_CLASS ARGS...` (classpath entries
-/// joined by ':'). Returns only when java cannot be started: says so on stderr as `command`
-/// and returns exit code 1.
+/// joined by ':'). Returns only when there is no display to open a window on (exit code 2) or
+/// java cannot be started (1), having said so on stderr as `command`.
 int execJava(const std::vector<std::string>& classpath, const std::string& main_class,
              const std::vector<std::string>& args, const std::string& command);
 

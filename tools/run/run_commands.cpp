@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <sstream>
 
 #include "cosim/process_main.h"
 #include "tools/run/launcher.h"
@@ -88,8 +89,24 @@ void registerScenarios(CLI::App& app, Commands& commands) {
                         const auto all = listScenarios();
                         std::size_t width = 0;
                         for (const auto& e : all) width = std::max(width, e.name.size());
-                        for (const auto& e : all)
-                          std::printf("%-*s  %s\n", static_cast<int>(width), e.name.c_str(), e.description.c_str());
+                        // Descriptions whole, wrapped at 100 columns under their own column.
+                        const std::size_t text_width = std::max<std::size_t>(40, 100 - width - 2);
+                        for (const auto& e : all) {
+                          std::printf("%-*s", static_cast<int>(width), e.name.c_str());
+                          std::string line;
+                          std::istringstream words(e.description);
+                          bool first = true;
+                          auto flush = [&] {
+                            std::printf("%s%s\n", first ? "  " : std::string(width + 2, ' ').c_str(), line.c_str());
+                            first = false;
+                            line.clear();
+                          };
+                          for (std::string w; words >> w;) {
+                            if (!line.empty() && line.size() + 1 + w.size() > text_width) flush();
+                            line += (line.empty() ? "" : " ") + w;
+                          }
+                          if (!line.empty() || first) flush();
+                        }
                         if (all.empty()) {
                           std::string where;
                           for (const auto& d : scenarioDirectories()) where += " " + d;

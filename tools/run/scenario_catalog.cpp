@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <set>
 
 #include "cosim/scenario.h"
 #include "tools/cli/cli_util.h"
@@ -83,7 +84,7 @@ std::vector<ScenarioEntry> listScenarios() {
       if (by_name.count(name)) continue;  // an earlier directory's wins, as in findScenario
       const std::string path = f.path().string();
       if (d == cwd && !readsAsScenario(path)) continue;
-      by_name[name] = ScenarioEntry{name, path, firstCommentLine(path)};
+      by_name[name] = ScenarioEntry{name, path, leadingSentence(path)};
     }
   }
   std::vector<ScenarioEntry> out;
@@ -91,16 +92,34 @@ std::vector<ScenarioEntry> listScenarios() {
   return out;
 }
 
-std::string firstCommentLine(const std::string& path) {
+std::string leadingSentence(const std::string& path) {
   std::ifstream in(path);
-  std::string line;
+  std::string line, text;
   while (std::getline(in, line)) {
     const auto start = line.find_first_not_of(" \t");
-    if (start == std::string::npos || line[start] != '#') continue;
-    const auto text = line.find_first_not_of("# \t", start);
-    return text == std::string::npos ? "" : line.substr(text);
+    if (start == std::string::npos || line[start] != '#') {
+      if (text.empty()) continue;  // blank lines before the first comment
+      break;                       // the comment block ended
+    }
+    const auto words = line.find_first_not_of("# \t", start);
+    if (words == std::string::npos) {
+      if (text.empty()) continue;
+      break;  // an empty comment line ends the paragraph
+    }
+    text += (text.empty() ? "" : " ") + line.substr(words, line.find_last_not_of(" \t") - words + 1);
+    // The sentence ends at a full stop that ends the line or is followed by a space, and
+    // does not end an abbreviation ("Sec. VIII", "Fig. 9", "e.g. ...").
+    for (std::size_t dot = text.find('.'); dot != std::string::npos; dot = text.find('.', dot + 1)) {
+      if (dot + 1 != text.size() && text[dot + 1] != ' ') continue;
+      const auto word_start = text.find_last_of(" (", dot);
+      const std::string word = text.substr(word_start == std::string::npos ? 0 : word_start + 1,
+                                           dot - (word_start == std::string::npos ? 0 : word_start + 1));
+      static const std::set<std::string> kAbbreviations = {"Sec", "Secs", "Fig", "Figs", "Eq",  "Eqs", "e.g",
+                                                           "i.e", "vs",   "cf",  "al",   "Ref", "No",  "resp"};
+      if (!kAbbreviations.count(word)) return text.substr(0, dot + 1);
+    }
   }
-  return "";
+  return text;
 }
 
 }  // namespace aerocosim

@@ -13,7 +13,7 @@ namespace aerocosim {
 struct ScenarioEntry {
   std::string name;  ///< file name without .yaml
   std::string path;
-  std::string description;  ///< the file's first comment line
+  std::string description;  ///< the first sentence of the file's leading comment
 };
 
 /// The directories searched, in order (those that exist).
@@ -28,7 +28,8 @@ std::string findScenario(const std::string& arg);
 /// sorted by name. In the current directory only YAML files that read as scenarios count.
 std::vector<ScenarioEntry> listScenarios();
 
-/// The first comment line of a file ("# text" -> "text"), "" if there is none.
-std::string firstCommentLine(const std::string& path);
+/// The first sentence of a file's leading comment block (its "# " lines joined, up to the first
+/// full stop that ends a word, or the end of the paragraph), "" if there is none.
+std::string leadingSentence(const std::string& path);
 
 }  // namespace aerocosim

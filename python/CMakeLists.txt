@@ -1,13 +1,17 @@
-# The Python log reader (aerocosim_log) beside the generated types (lcmtypes/), in
-# <build>/python and, installed, <prefix>/share/aerocosim/python: one directory for PYTHONPATH.
-set(reader_sources __init__.py log_file.py message_types.py reader.py arrays.py layouts.py dataframe.py)
+# The Python packages beside the generated types (lcmtypes/), in <build>/python and, installed,
+# <prefix>/share/aerocosim/python: one directory for PYTHONPATH. aerocosim_log reads run logs,
+# aerocosim_bus takes part in a run over udpm (docs/python.md).
+set(python_sources
+    aerocosim_log/__init__.py aerocosim_log/log_file.py aerocosim_log/message_types.py aerocosim_log/reader.py
+    aerocosim_log/arrays.py aerocosim_log/layouts.py aerocosim_log/dataframe.py
+    aerocosim_bus/__init__.py aerocosim_bus/udpm.py aerocosim_bus/participant.py)
 set(reader_copies)
-foreach(f ${reader_sources})
+foreach(f ${python_sources})
   add_custom_command(
-    OUTPUT ${AEROCOSIM_PYTHON_DIR}/aerocosim_log/${f}
-    COMMAND ${CMAKE_COMMAND} -E copy ${CMAKE_CURRENT_SOURCE_DIR}/aerocosim_log/${f} ${AEROCOSIM_PYTHON_DIR}/aerocosim_log/${f}
-    DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/aerocosim_log/${f})
-  list(APPEND reader_copies ${AEROCOSIM_PYTHON_DIR}/aerocosim_log/${f})
+    OUTPUT ${AEROCOSIM_PYTHON_DIR}/${f}
+    COMMAND ${CMAKE_COMMAND} -E copy ${CMAKE_CURRENT_SOURCE_DIR}/${f} ${AEROCOSIM_PYTHON_DIR}/${f}
+    DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${f})
+  list(APPEND reader_copies ${AEROCOSIM_PYTHON_DIR}/${f})
 endforeach()
 # The message definitions, read by layouts.py (arrays() decodes a channel in one numpy call).
 file(GLOB lcm_definitions ${PROJECT_SOURCE_DIR}/lcmtypes/*.lcm)
@@ -21,5 +25,5 @@ foreach(f ${lcm_definitions})
 endforeach()
 add_custom_target(aerocosim_python ALL DEPENDS ${reader_copies})
 add_dependencies(aerocosim_python aerocosim_lcmtypes_python)
-install(DIRECTORY aerocosim_log DESTINATION ${CMAKE_INSTALL_DATADIR}/aerocosim/python FILES_MATCHING PATTERN "*.py")
+install(DIRECTORY aerocosim_log aerocosim_bus DESTINATION ${CMAKE_INSTALL_DATADIR}/aerocosim/python FILES_MATCHING PATTERN "*.py")
 install(FILES ${lcm_definitions} DESTINATION ${CMAKE_INSTALL_DATADIR}/aerocosim/python/aerocosim_log/lcmtypes)

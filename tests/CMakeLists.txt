@@ -251,14 +251,33 @@ if(AEROCOSIM_PYTHON3)
   set_tests_properties(Replay.LogplayerGuiShowsAWindowAndPlays PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
 endif()
 
-# Real time and the message contract: the Java controller example in the
-# C++ controller's place over udpm, in real time (misses counted, jitter reported) and in lockstep.
+# Real time and the message contract: the Java and the Python controller examples in the C++
+# controller's place over udpm, in real time (misses counted, jitter reported), in lockstep and in
+# a sweep (--controller-cmd).
 if(AEROCOSIM_JAVA_EXAMPLES_JAR AND AEROCOSIM_PYTHON3)
   add_test(NAME Runs.JavaControllerInRealTimeAndLockstep
-           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/java_controller_run.sh ${PROJECT_BINARY_DIR}/bin
-                   "${AEROCOSIM_JAVA_EXAMPLES_JAR}:${PROJECT_BINARY_DIR}/share/aerocosim/aerocosim_types.jar:/usr/share/java/lcm.jar"
-                   ${AEROCOSIM_PYTHON3})
-  set_tests_properties(Runs.JavaControllerInRealTimeAndLockstep PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/external_controller_run.sh ${PROJECT_BINARY_DIR}/bin
+                   ${AEROCOSIM_PYTHON3}
+                   "java -cp ${AEROCOSIM_JAVA_EXAMPLES_JAR}:${PROJECT_BINARY_DIR}/share/aerocosim/aerocosim_types.jar:/usr/share/java/lcm.jar HoverController")
+  set_tests_properties(Runs.JavaControllerInRealTimeAndLockstep PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 180)
+endif()
+if(AEROCOSIM_PYTHON3)
+  add_test(NAME Runs.PythonControllerInRealTimeAndLockstep
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/external_controller_run.sh ${PROJECT_BINARY_DIR}/bin
+                   ${AEROCOSIM_PYTHON3}
+                   "${AEROCOSIM_PYTHON3} ${PROJECT_SOURCE_DIR}/examples/python/hover_controller.py")
+  set_tests_properties(Runs.PythonControllerInRealTimeAndLockstep PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 180
+                       ENVIRONMENT "PYTHONPATH=${AEROCOSIM_PYTHON_DIR}")
+  # The Python participant (python/aerocosim_bus) without a network, then against liblcm itself.
+  add_test(NAME Python.BusDatagramsAndLockstepRules
+           COMMAND ${AEROCOSIM_PYTHON3} -m unittest -v test_aerocosim_bus
+           WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(Python.BusDatagramsAndLockstepRules PROPERTIES TIMEOUT 60 ENVIRONMENT
+                       "PYTHONPATH=${AEROCOSIM_PYTHON_DIR}")
+  add_test(NAME Bus.PythonAndLiblcmHearEachOther
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/python_bus_speaks_lcm.sh ${PROJECT_BINARY_DIR}/bin
+                   ${AEROCOSIM_PYTHON3} $<TARGET_FILE:aerocosim-test-listener>)
+  set_tests_properties(Bus.PythonAndLiblcmHearEachOther PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
 endif()
 
 # The formats' official readers (npm; pinned in tests/node/package-lock.json), installed into the

@@ -49,6 +49,13 @@ inline nlohmann::json readJson(const std::string& path) {
 
 inline void writeText(const std::string& path, const std::string& text) { std::ofstream(path) << text; }
 
+inline std::string readText(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
 /// A shipped scenario with extra top-level YAML appended (later keys must be new keys).
 inline std::string scenarioWith(const std::string& dir, const std::string& base, const std::string& replace_from,
                                 const std::string& replace_to) {

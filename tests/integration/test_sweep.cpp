@@ -177,6 +177,25 @@ TEST(Sweep, SlurmNoSubmitWritesAJobArrayWhoseTasksRunThePoints) {
   EXPECT_EQ(runCommand(aerocosim() + " sweep run-point " + dir + "/s 2").exit_code, 2);
 }
 
+TEST(Sweep, AControllerCommandFliesEveryPointAndWhatItSaysIsKept) {
+  // A controller that says something and dies: every point runs it (as four processes: the key
+  // implies multiprocess) and fails naming it, its words kept in run.txt beside the run's own.
+  const std::string dir = freshDir("sweep-controller-cmd");
+  writeText(dir + "/s.yaml",
+            "scenario: rc_hover\nset: {duration_s: 0.2}\nseeds: 2\n"
+            "controller_cmd: \"echo the stand-in controller speaks >&2; exit 3\"\n");
+  const CommandResult r =
+      runCommand(aerocosim() + " sweep " + dir + "/s.yaml --jobs 1 --no-progress --out " + dir + "/s");
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  for (const char* point : {"/s/point-000", "/s/point-001"}) {
+    const std::string said = readText(dir + point + "/run.txt");
+    EXPECT_NE(said.find("the stand-in controller speaks"), std::string::npos) << said;
+    EXPECT_NE(said.find("controller (--controller-cmd)"), std::string::npos) << said;
+    EXPECT_NE(said.find("exited with code 3"), std::string::npos) << said;
+  }
+  EXPECT_EQ(readJson(dir + "/s/plan.json")["spec"]["multiprocess"], true);
+}
+
 TEST(Sweep, RejectsABadSweepFileNamingTheKey) {
   const std::string dir = freshDir("sweep-badfile");
   writeText(dir + "/a.yaml", "scenario: rc_tracking\nseed: 4\n");

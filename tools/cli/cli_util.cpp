@@ -90,7 +90,9 @@ pid_t startLogged(const std::vector<std::string>& args, const std::string& log_p
   const pid_t pid = fork();
   if (pid == 0) {
     prctl(PR_SET_PDEATHSIG, SIGTERM);  // a child never outlives the command that started it
-    if (!std::freopen(log_path.c_str(), "w", stdout) || !std::freopen(log_path.c_str(), "a", stderr)) _exit(126);
+    // One open file for both: two opens would each keep an offset of their own, and what the
+    // run prints on stdout would overwrite what its processes said on stderr.
+    if (!std::freopen(log_path.c_str(), "w", stdout) || dup2(fileno(stdout), STDERR_FILENO) < 0) _exit(126);
     std::vector<char*> a;
     for (const auto& s : args) a.push_back(const_cast<char*>(s.c_str()));
     a.push_back(nullptr);

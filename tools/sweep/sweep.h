@@ -39,6 +39,9 @@ struct SweepSpec {
   bool multiprocess = false;    ///< four processes per run, each run on its own LCM URL
   bool netns = false;           ///< multi-process runs each in a private network namespace (root)
   bool keep_logs = false;
+  /// A command in the controller's place at every run (`aerocosim run --controller-cmd`);
+  /// implies multiprocess. Empty: aerocosim-controller.
+  std::string controller_cmd;
   double unstable_error_m = 0.5;  ///< a run whose max position error exceeds this is unstable
 };
 

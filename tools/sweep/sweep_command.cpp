@@ -38,6 +38,7 @@ void resolveSweep(SweepCommandOptions& o) {
     sweep.spec.multiprocess |= given.spec.multiprocess;
     sweep.spec.netns |= given.spec.netns;
     sweep.spec.keep_logs |= given.spec.keep_logs;
+    if (!given.spec.controller_cmd.empty()) sweep.spec.controller_cmd = given.spec.controller_cmd;
     if (o.unstable_opt->count()) sweep.spec.unstable_error_m = given.spec.unstable_error_m;
   } else {
     sweep.spec.scenario_path = findScenario(o.input);
@@ -71,6 +72,7 @@ void resolveSweep(SweepCommandOptions& o) {
   if (sweep.out_dir.empty()) throw std::invalid_argument("give --out DIR (or out: in the sweep file)");
   if ((sweep.no_submit || sweep.wait || !sweep.sbatch_args.empty()) && !sweep.slurm)
     throw std::invalid_argument("--no-submit, --wait and --sbatch go with --slurm");
+  if (!sweep.spec.controller_cmd.empty()) sweep.spec.multiprocess = true;  // its own process at every run
   if (sweep.spec.netns && !sweep.spec.multiprocess)
     throw std::invalid_argument("--netns goes with --multiprocess (an in-process run uses no network)");
 }
@@ -103,6 +105,8 @@ void registerSweepCommands(CLI::App& app, Commands& commands) {
                     ->check(CLI::PositiveNumber);
   cmd->add_flag("--multiprocess", sweep.spec.multiprocess, "four processes per run, each run on its own LCM URL");
   cmd->add_flag("--netns", sweep.spec.netns, "with --multiprocess: each run in a private network namespace (root)");
+  cmd->add_option("--controller-cmd", sweep.spec.controller_cmd,
+                  "CMD in the controller's place at every run (as `run --controller-cmd`; implies --multiprocess)");
   cmd->add_flag("--keep-logs", sweep.spec.keep_logs, "keep every run's log.lcm (for `aerocosim report` envelopes)");
   cmd->add_flag(
       "--no-progress", [&sweep](int64_t) { sweep.progress = false; }, "no progress bar");

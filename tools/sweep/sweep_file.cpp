@@ -16,9 +16,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const std::vector<std::string> kKeys = {"scenario", "grid",         "set",   "seeds",     "base_seed",
-                                        "jobs",     "multiprocess", "netns", "keep_logs", "unstable_error_m",
-                                        "out"};
+const std::vector<std::string> kKeys = {
+    "scenario",     "grid",  "set",       "seeds",          "base_seed",        "jobs",
+    "multiprocess", "netns", "keep_logs", "controller_cmd", "unstable_error_m", "out"};
 
 /// A value as the YAML text an override takes: a scalar as written, a sequence in flow style.
 std::string yamlText(const YAML::Node& n) {
@@ -70,7 +70,7 @@ SweepFile readSweepFile(const std::string& path) {
     if (std::find(kKeys.begin(), kKeys.end(), key) == kKeys.end())
       throw ScenarioError(path + ": unknown key '" + key + "'" + didYouMean(key, kKeys) +
                           "; a sweep file takes scenario, grid, set, seeds, base_seed, jobs, multiprocess, netns, "
-                          "keep_logs, unstable_error_m, out");
+                          "keep_logs, controller_cmd, unstable_error_m, out");
   }
   SweepFile f;
   // The scenario: beside the sweep file, else as `run` finds it (a path or a name).
@@ -125,6 +125,8 @@ SweepFile readSweepFile(const std::string& path) {
   flag("multiprocess", f.spec.multiprocess);
   flag("netns", f.spec.netns);
   flag("keep_logs", f.spec.keep_logs);
+  if (root["controller_cmd"])
+    f.spec.controller_cmd = scalar<std::string>(root["controller_cmd"], path + ": controller_cmd", "a command");
   if (root["unstable_error_m"]) {
     f.spec.unstable_error_m =
         scalar<double>(root["unstable_error_m"], path + ": unstable_error_m", "a distance [m] > 0");

@@ -44,6 +44,7 @@ nlohmann::json toJson(const SweepSpec& s) {
   j["multiprocess"] = s.multiprocess;
   j["netns"] = s.netns;
   j["keep_logs"] = s.keep_logs;
+  j["controller_cmd"] = s.controller_cmd;
   j["unstable_error_m"] = s.unstable_error_m;
   return j;
 }
@@ -57,6 +58,7 @@ SweepSpec specFromJson(const nlohmann::json& j) {
   s.multiprocess = j.at("multiprocess");
   s.netns = j.at("netns");
   s.keep_logs = j.at("keep_logs");
+  s.controller_cmd = j.value("controller_cmd", std::string());  // absent in plans written before it
   s.unstable_error_m = j.at("unstable_error_m");
   return s;
 }

@@ -1,22 +1,23 @@
 #!/usr/bin/env bash
-# The Java controller example (examples/java, docs/messages.md) in the C++ controller's place,
-# four processes over udpm in a private network namespace (`aerocosim run --netns`, or its
-# loopback fallback):
+# A controller example of another language (examples/java, examples/python; docs/messages.md)
+# in the C++ controller's place, four processes over udpm in a private network namespace
+# (`aerocosim run --netns`, or its loopback fallback):
 #  - in real time, skipping one command in 10: the vehicle hovers (tracking error from analyze),
 #    the plant counts at least the skipped commands as deadline misses, the jitter figures are
 #    in summary.json (reported, not judged);
-#  - in lockstep, twice: it hovers and both runs have identical payloads (the Java side keeps
-#    the barrier protocol, so its runs are deterministic too).
+#  - in lockstep, twice: it hovers and both runs have identical payloads (the example keeps
+#    the barrier protocol, so its runs are deterministic too);
+#  - in a sweep (`aerocosim sweep --controller-cmd`): every point flown by it.
+# Usage: external_controller_run.sh BIN_DIR PYTHON3 'CONTROLLER COMMAND' (it prints
+# "NAME: N commands sent, M skipped ..." on stderr at the end, as both examples do).
 set -euo pipefail
 bin=$1
-jars=$2
-python=$3
-command -v java > /dev/null || { echo "skipped: no java"; exit 77; }
+python=$2
+controller=$3
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 fail() { echo "FAIL: $*"; exit 1; }
-controller="java -cp $jars HoverController"
-run() {  # OUT FLAGS...: a 3 s hover with the Java controller
+run() {  # OUT FLAGS...: a 3 s hover with the external controller
   local out=$1
   shift
   "$bin/aerocosim" run rc_hover --set duration_s=3 --netns --no-progress --out "$work/$out" "$@" > "$work/$out.txt" 2>&1 ||
@@ -29,8 +30,8 @@ print(v)" "$work/$1/summary.json" "$2"; }
 
 run realtime --realtime --controller-cmd "$controller --skip-one-in 10"
 cat "$work/realtime.txt"
-skipped=$(sed -n 's/^HoverController: [0-9]* commands sent, \([0-9]*\) skipped.*/\1/p' "$work/realtime.txt")
-[ -n "$skipped" ] || fail "the Java controller did not report what it skipped"
+skipped=$(sed -n 's/^[^:]*: [0-9]* commands sent, \([0-9]*\) skipped.*/\1/p' "$work/realtime.txt")
+[ -n "$skipped" ] || fail "the controller did not report what it skipped"
 [ "$skipped" -gt 100 ] || fail "only $skipped commands skipped in 3 s at 500 Hz"
 [ "$(value realtime status)" = complete ] || fail "status $(value realtime status)"
 [ "$(value realtime clock)" = realtime ] || fail "not a real-time run"
@@ -45,7 +46,7 @@ for k in ("p50", "p99", "max"):
 assert r["jitter_us"]["p50"] <= r["jitter_us"]["p99"] <= r["jitter_us"]["max"]
 assert r["ticks"] > 2500 and r["commands_due"] > 1000, r
 assert r["deadline_misses"] <= r["commands_due"], r
-assert j["tracking_error_m"] < 0.1, "the Java controller lost the hover: %g m" % j["tracking_error_m"]
+assert j["tracking_error_m"] < 0.1, "the controller lost the hover: %g m" % j["tracking_error_m"]
 print("real time: tracking error %.1f mm, jitter p50/p99/max %g/%g/%g us, %d misses of %d due (%d late)" % (
     1000 * j["tracking_error_m"], r["jitter_us"]["p50"], r["jitter_us"]["p99"], r["jitter_us"]["max"],
     r["deadline_misses"], r["commands_due"], r["late_commands"]))
@@ -55,6 +56,16 @@ run lockstep-a --controller-cmd "$controller"
 run lockstep-b --controller-cmd "$controller"
 [ "$(value lockstep-a clock)" = lockstep ] || fail "not a lockstep run"
 "$python" -c "import json,sys; e=json.load(open(sys.argv[1]))['tracking_error_m']; assert e < 0.1, e; print('lockstep: tracking error %.1f mm' % (1000*e))" \
-  "$work/lockstep-a/summary.json" || fail "the Java controller lost the hover in lockstep"
-"$bin/aerocosim" diff "$work/lockstep-a" "$work/lockstep-b" || fail "two lockstep runs of the Java controller differ"
-echo "the Java controller hovers in real time (misses counted) and in lockstep (deterministic)"
+  "$work/lockstep-a/summary.json" || fail "the controller lost the hover in lockstep"
+"$bin/aerocosim" diff "$work/lockstep-a" "$work/lockstep-b" || fail "two lockstep runs of the controller differ"
+
+"$bin/aerocosim" sweep rc_hover --seeds 2 --set duration_s=1 --jobs 1 --netns --controller-cmd "$controller" \
+  --out "$work/sweep" > "$work/sweep.txt" 2>&1 || { cat "$work/sweep.txt"; fail "the sweep with --controller-cmd"; }
+points=0
+for point in "$work"/sweep/point-*; do
+  grep -q "commands sent" "$point/run.txt" || { cat "$point/run.txt"; fail "$point not flown by the controller"; }
+  [ "$(value "${point#"$work"/}/run" controller_cmd)" = "$controller" ] || fail "summary.json of $point: no controller_cmd"
+  points=$((points + 1))
+done
+[ "$points" -eq 2 ] || fail "$points sweep points instead of 2"
+echo "the controller hovers in real time (misses counted), in lockstep (deterministic) and in a sweep"

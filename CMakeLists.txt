@@ -70,8 +70,7 @@ if(AEROCOSIM_SANITIZE AND AEROCOSIM_SANITIZE_REUSE)
   endfunction()
   # Imported targets want their include directories to exist now; the generated headers' one
   # is only filled at build time.
-  get_target_property(lcm_include_dirs aerocosim_lcmtypes INTERFACE_INCLUDE_DIRECTORIES)
-  file(MAKE_DIRECTORY ${lcm_include_dirs})
+  file(MAKE_DIRECTORY ${PROJECT_BINARY_DIR}/lcmtypes/gen/cpp)
   aerocosim_prebuilt(aerocosim_models models/libaerocosim_models.a Eigen3::Eigen)
   add_subdirectory(cosim)
   aerocosim_prebuilt(aerocosim_control controller/libaerocosim_control.a aerocosim_models)
@@ -101,3 +100,6 @@ add_subdirectory(tests)
 add_subdirectory(bench)
 
 install(DIRECTORY scenarios/ DESTINATION ${CMAKE_INSTALL_DATADIR}/aerocosim/scenarios)
+if(NOT AEROCOSIM_SANITIZE)
+  include(cmake/sdk.cmake)  # headers, libraries and a CMake package for components of your own
+endif()

@@ -1,7 +1,7 @@
 # The control laws (pure math: no LCM, no files) in one library: the math shared by vehicles in
 # common/, each vehicle's laws in controller/<vehicle>/.
 add_library(aerocosim_control common/outer_loop.cpp)
-target_include_directories(aerocosim_control PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(aerocosim_control PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/aerocosim>)
 target_link_libraries(aerocosim_control PUBLIC aerocosim_models PRIVATE nlohmann_json::nlohmann_json)
 aerocosim_add_vehicle_folders()
 

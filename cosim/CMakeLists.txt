@@ -9,7 +9,7 @@ add_custom_target(aerocosim_build_info_gen
   COMMENT "build info: version, git revision")
 add_library(aerocosim_build_info STATIC ${build_info_cpp})
 add_dependencies(aerocosim_build_info aerocosim_build_info_gen)
-target_include_directories(aerocosim_build_info PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(aerocosim_build_info PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/aerocosim>)
 
 # The co-simulation runtime (knows no vehicle): scenarios, vehicle seam and registry, bus seam,
 # lockstep protocol, seeding.
@@ -38,6 +38,6 @@ add_library(aerocosim_cosim
   process_main.cpp
   provenance.cpp
   verbosity.cpp)
-target_include_directories(aerocosim_cosim PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(aerocosim_cosim PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/aerocosim>)
 target_link_libraries(aerocosim_cosim PUBLIC aerocosim_build_info aerocosim_lcmtypes aerocosim_lcm_type_sources yaml-cpp Eigen3::Eigen CLI11::CLI11 nlohmann_json::nlohmann_json
   PRIVATE spdlog::spdlog)

@@ -1,5 +1,6 @@
 #include "cosim/process_main.h"
 
+#include <cmath>
 #include <cstdlib>
 #include <iostream>
 
@@ -12,11 +13,40 @@
 
 namespace aerocosim {
 
-int processMain(int argc, char** argv, const std::string& process_name, const ProcessBody& body) {
+namespace {
+
+/// The scenario, URL and mode from AEROCOSIM_SCENARIO, AEROCOSIM_LCM_URL and AEROCOSIM_REALTIME;
+/// false (and why) when the scenario is not there.
+bool runFromEnvironment(ProcessOptions& o, std::string& why) {
+  const char* scenario = std::getenv("AEROCOSIM_SCENARIO");
+  if (!scenario || !*scenario) {
+    why = "give --scenario FILE, or start it with `aerocosim run ... --controller-cmd` (which sets AEROCOSIM_SCENARIO)";
+    return false;
+  }
+  o.scenario_path = scenario;
+  if (const char* url = std::getenv("AEROCOSIM_LCM_URL"); url && *url) o.lcm_url = url;
+  if (const char* speed = std::getenv("AEROCOSIM_REALTIME"); speed && *speed) {
+    char* end = nullptr;
+    const double v = std::strtod(speed, &end);
+    if (*end != '\0' || !std::isfinite(v) || v < 0.0) {
+      why = std::string("AEROCOSIM_REALTIME=") + speed + " is not a speed >= 0 (0: lockstep)";
+      return false;
+    }
+    o.realtime = v;
+  }
+  return true;
+}
+
+}  // namespace
+
+int processMain(int argc, char** argv, const std::string& process_name, const ProcessBody& body,
+                const std::function<void(CLI::App&)>& options) {
   CLI::App app{process_name + ": one process of an aerocosim run (started by `aerocosim run`)"};
   ProcessOptions o;
   o.lcm_url = kDefaultLcmUrl;
-  app.add_option("--scenario", o.scenario_path, "resolved scenario YAML")->required();
+  auto* scenario_opt = app.add_option("--scenario", o.scenario_path,
+                                      "resolved scenario YAML (default: $AEROCOSIM_SCENARIO, with the URL and the "
+                                      "mode from the environment `aerocosim run --controller-cmd` sets)");
   app.add_option("--lcm-url", o.lcm_url, "LCM provider URL");
   app.add_option("--log", o.log_path, "event log to write (logger)");
   app.add_option("--participants", o.participants, "participants the plant waits for")->delimiter(',');
@@ -32,6 +62,7 @@ int processMain(int argc, char** argv, const std::string& process_name, const Pr
       ->check(CLI::Range(0, 99));
   app.add_option("--heartbeat-fd", o.heartbeat_fd,
                  "the heartbeat file the launcher watches for progress (cosim/progress.h)");
+  if (options) options(app);
   int verbose = 0;
   bool quiet = false;
   app.add_flag("-v,--verbose", verbose, "say more on stderr (twice: trace)");
@@ -42,6 +73,15 @@ int processMain(int argc, char** argv, const std::string& process_name, const Pr
     // --help is a success; any other refusal is a usage error, exit 2 as for `aerocosim`.
     const int code = app.exit(e);
     return code == 0 ? 0 : 2;
+  }
+  if (scenario_opt->count() == 0) {
+    // Started by `aerocosim run --controller-cmd` in a component's place: the run is in the
+    // environment (docs/messages.md, "Replacing a component").
+    std::string why;
+    if (!runFromEnvironment(o, why)) {
+      std::cerr << process_name << ": " << why << std::endl;
+      return 2;
+    }
   }
   setVerbosity(verbose, quiet);
   installStopSignalHandlers();

@@ -55,7 +55,11 @@ using ProcessBody = std::function<void(Transport& bus, const Scenario& scenario,
 
 /// Parses the options, loads the scenario, opens the bus and runs body; returns the exit code.
 /// A udpm:// URL is spoken by cosim/udpm_transport.h (AEROCOSIM_UDPM=liblcm in the environment:
-/// by liblcm's own udpm provider, to compare); any other URL by liblcm.
-int processMain(int argc, char** argv, const std::string& process_name, const ProcessBody& body);
+/// by liblcm's own udpm provider, to compare); any other URL by liblcm. Without --scenario the
+/// run comes from the environment `aerocosim run --controller-cmd` sets (AEROCOSIM_SCENARIO,
+/// AEROCOSIM_LCM_URL, AEROCOSIM_REALTIME), so any process built on this takes a component's
+/// place as it is. `options`: a component's own command-line options, added to the common ones.
+int processMain(int argc, char** argv, const std::string& process_name, const ProcessBody& body,
+                const std::function<void(CLI::App&)>& options = nullptr);
 
 }  // namespace aerocosim

@@ -25,7 +25,8 @@ add_custom_target(aerocosim_lcmtypes_gen DEPENDS ${hpp_files})
 
 add_library(aerocosim_lcmtypes INTERFACE)
 add_dependencies(aerocosim_lcmtypes aerocosim_lcmtypes_gen)
-target_include_directories(aerocosim_lcmtypes INTERFACE ${gen_dir}/cpp)
+target_include_directories(aerocosim_lcmtypes INTERFACE $<BUILD_INTERFACE:${gen_dir}/cpp>
+                                                     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/aerocosim>)
 target_link_libraries(aerocosim_lcmtypes INTERFACE PkgConfig::LCM)
 
 # Java classes of the same types, so lcm-spy decodes every channel.
@@ -87,5 +88,5 @@ file(WRITE ${gen_dir}/lcm_type_sources.cpp.new "${sources_cpp}")
 file(COPY_FILE ${gen_dir}/lcm_type_sources.cpp.new ${gen_dir}/lcm_type_sources.cpp ONLY_IF_DIFFERENT)
 add_library(aerocosim_lcm_type_sources STATIC ${gen_dir}/lcm_type_sources.cpp)
 add_dependencies(aerocosim_lcm_type_sources aerocosim_lcmtypes_gen)
-target_include_directories(aerocosim_lcm_type_sources PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(aerocosim_lcm_type_sources PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/aerocosim>)
 target_link_libraries(aerocosim_lcm_type_sources PUBLIC aerocosim_lcmtypes)

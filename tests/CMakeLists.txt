@@ -268,6 +268,13 @@ if(AEROCOSIM_PYTHON3)
                    "${AEROCOSIM_PYTHON3} ${PROJECT_SOURCE_DIR}/examples/python/hover_controller.py")
   set_tests_properties(Runs.PythonControllerInRealTimeAndLockstep PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 180
                        ENVIRONMENT "PYTHONPATH=${AEROCOSIM_PYTHON_DIR}")
+  # The installed SDK: examples/cpp_controller builds against it in a temporary prefix and flies.
+  if(NOT AEROCOSIM_SANITIZE)  # that tree installs no SDK (cmake/sdk.cmake)
+    add_test(NAME Sdk.AControllerOfItsOwnBuildsAgainstTheInstallAndFlies
+             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/sdk_builds_a_controller.sh ${PROJECT_BINARY_DIR}
+                     ${PROJECT_SOURCE_DIR} ${CMAKE_COMMAND} ${AEROCOSIM_PYTHON3})
+    set_tests_properties(Sdk.AControllerOfItsOwnBuildsAgainstTheInstallAndFlies PROPERTIES TIMEOUT 600)
+  endif()
   # The Python participant (python/aerocosim_bus) without a network, then against liblcm itself.
   add_test(NAME Python.BusDatagramsAndLockstepRules
            COMMAND ${AEROCOSIM_PYTHON3} -m unittest -v test_aerocosim_bus

@@ -2,7 +2,7 @@
 # parameters, plant model, measurement map, control laws, analysis), behind cosim/vehicle.h.
 if(NOT AEROCOSIM_PREBUILT_VEHICLES)
   add_library(aerocosim_vehicles builtin_vehicles.cpp)
-  target_include_directories(aerocosim_vehicles PUBLIC ${PROJECT_SOURCE_DIR})
+  target_include_directories(aerocosim_vehicles PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/aerocosim>)
   target_link_libraries(aerocosim_vehicles PUBLIC aerocosim_cosim aerocosim_control aerocosim_models)
 endif()
 # The vehicles' own commands (cosim/vehicle_commands.h: model probes, planners, comparison

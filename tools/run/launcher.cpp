@@ -300,6 +300,7 @@ void exportRunEnvironment(const Scenario& s, const std::string& scenario_file, c
       {"AEROCOSIM_RUN_ID", std::to_string(s.run_id)},
       {"AEROCOSIM_SCENARIO", scenario_file},
       {"AEROCOSIM_MODE", mode.realtime() ? "realtime" : "lockstep"},
+      {"AEROCOSIM_REALTIME", shortestNumber(mode.realtime_speed)},  // the speed (0: lockstep), as --realtime
       {"AEROCOSIM_PLANT_HZ", shortestNumber(s.rates.plant_hz)},
       {"AEROCOSIM_CONTROLLER_HZ", shortestNumber(s.rates.controller_hz)},
       {"AEROCOSIM_DELAY_TICKS", std::to_string(s.controller_delay_ticks)},

@@ -36,6 +36,8 @@ void logAt(spdlog::level::level_enum level, const char* format, va_list args) {
 
 }  // namespace
 
+bool quietVerbosity() { return g_quiet; }
+
 void setVerbosity(int verbose, bool quiet) {
   g_verbose = verbose;
   g_quiet = quiet;

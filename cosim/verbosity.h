@@ -11,6 +11,8 @@ namespace aerocosim {
 
 /// verbose: how many -v; quiet: -q (wins over -v).
 void setVerbosity(int verbose, bool quiet);
+/// -q was given: a command leaves out what it would say beside its files (a run's summary).
+bool quietVerbosity();
 /// The flags that give a child process the same setting ({"-q"}, {"-v", "-v"}, or none).
 std::vector<std::string> verbosityFlags();
 

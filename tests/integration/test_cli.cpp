@@ -148,6 +148,48 @@ TEST(Cli, EveryProcessOfAMultiProcessRunRecordsTheLaunchAsTyped) {
   EXPECT_EQ(diff.exit_code, 0) << diff.output;
 }
 
+// Every command's --help as a person reads it: an option's name and its description never run
+// together (at least two spaces between them, or the description on the next line), and what it
+// needs or excludes is said in its description.
+TEST(Cli, HelpNeverRunsAnOptionIntoItsDescription) {
+  for (const char* command : {"",
+                              "run",
+                              "scenarios",
+                              "rerun-controller",
+                              "info",
+                              "analyze",
+                              "export",
+                              "compare",
+                              "diff",
+                              "report",
+                              "reproduce",
+                              "sweep",
+                              "sweep collect",
+                              "plan throw",
+                              "model pvtol_arm accel",
+                              "model omni_mav equilibrium",
+                              "bench",
+                              "foxglove",
+                              "spy",
+                              "replay",
+                              "logplayer-gui"}) {
+    const CommandResult help = runCommand(aerocosim() + " " + command + " --help");
+    ASSERT_EQ(help.exit_code, 0) << command << ": " << help.output;
+    EXPECT_EQ(help.output.find("Excludes:"), std::string::npos) << command << ":\n" << help.output;
+    EXPECT_EQ(help.output.find("Needs:"), std::string::npos) << command << ":\n" << help.output;
+    std::vector<std::string> lines;
+    std::istringstream in(help.output);
+    for (std::string line; std::getline(in, line);) lines.push_back(line);
+    for (std::size_t i = 0; i < lines.size(); ++i) {
+      const std::string& line = lines[i];
+      if (line.rfind("  -", 0) != 0 || line.size() <= 30) continue;
+      // A name too long for the column stands alone, its description on the next line.
+      if (i + 1 < lines.size() && lines[i + 1].rfind(std::string(30, ' '), 0) == 0) continue;
+      EXPECT_EQ(line.substr(28, 2), "  ") << command << ": '" << line << "'";
+    }
+  }
+}
+
 // -q leaves only errors and warnings, -v makes every process of a multi-process run say more
 // (its scenario and LCM URL), anywhere on the command line; the results do not change.
 TEST(Cli, VerbosityReachesEveryProcess) {
@@ -156,6 +198,8 @@ TEST(Cli, VerbosityReachesEveryProcess) {
   const CommandResult quiet = runCommand(aerocosim() + " -q" + run + " --inprocess --out " + dir + "/q");
   EXPECT_EQ(quiet.exit_code, 0) << quiet.output;
   EXPECT_EQ(quiet.output.find("aerocosim: rc_tracking"), std::string::npos) << quiet.output;  // the start line
+  EXPECT_EQ(quiet.output.find("tracking RMS"), std::string::npos) << quiet.output;            // the summary
+  EXPECT_TRUE(fs::exists(dir + "/q/summary.json")) << "the summary is still written";
   const CommandResult normal = runCommand(aerocosim() + run + " --inprocess --out " + dir + "/n");
   EXPECT_NE(normal.output.find("aerocosim: rc_tracking"), std::string::npos) << normal.output;
   const CommandResult verbose = runCommand(aerocosim() + run + " --out " + dir + "/v -v");

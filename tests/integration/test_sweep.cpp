@@ -177,6 +177,21 @@ TEST(Sweep, SlurmNoSubmitWritesAJobArrayWhoseTasksRunThePoints) {
   EXPECT_EQ(runCommand(aerocosim() + " sweep run-point " + dir + "/s 2").exit_code, 2);
 }
 
+TEST(Sweep, TheTerminalTableCutsNoHeaderAndShowsEveryHeadlineMetric) {
+  const std::string dir = freshDir("sweep-table");
+  const CommandResult mc =
+      runCommand(aerocosim() + " sweep rc_throw --seeds 2 --jobs 1 --no-progress --out " + dir + "/mc");
+  ASSERT_EQ(mc.exit_code, 0) << mc.output;
+  for (const char* header :
+       {"rms_theta12[rad] mean +- std", "max_theta12[rad] mean +- std", "throw_distance_m[m] mean +- std"})
+    EXPECT_NE(mc.output.find(header), std::string::npos) << header << " in\n" << mc.output;
+  const CommandResult grid = runCommand(aerocosim() + " sweep rg_tracking --vary vehicle.params.d1[0]=0,0.05 " +
+                                        "--set duration_s=0.2 --jobs 1 --no-progress --out " + dir + "/grid");
+  ASSERT_EQ(grid.exit_code, 0) << grid.output;
+  for (const char* header : {"vehicle.params.d1[0]", "rms_theta12[rad]", "saturated_u_t[s]"})
+    EXPECT_NE(grid.output.find(header), std::string::npos) << header << " in\n" << grid.output;
+}
+
 TEST(Sweep, AControllerCommandFliesEveryPointAndWhatItSaysIsKept) {
   // A controller that says something and dies: every point runs it (as four processes: the key
   // implies multiprocess) and fails naming it, its words kept in run.txt beside the run's own.

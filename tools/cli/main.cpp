@@ -15,6 +15,7 @@
 #include "tools/bench/bench_command.h"
 #include "tools/cli/cli_util.h"
 #include "tools/cli/command.h"
+#include "tools/cli/help_formatter.h"
 #include "tools/cli/vehicle_commands.h"
 #include "tools/live/live_commands.h"
 #include "tools/report/report_command.h"
@@ -90,12 +91,14 @@ int main(int argc, char** argv) {
   aerocosim::registerBuiltinVehicles();
   aerocosim::registerBuiltinVehicleCommands();
   CLI::App app{"aerocosim: co-simulation of aerial manipulators over LCM"};
+  app.formatter(std::make_shared<aerocosim::HelpFormatter>());  // inherited by every subcommand
   app.require_subcommand(1);
   // -v / -q anywhere on the line: every process of a run says as much (cosim/verbosity.h).
   int verbose = 0;
   bool quiet = false;
   app.add_flag("-v,--verbose", verbose, "say more on stderr, in every process of a run (twice: trace)");
-  app.add_flag("-q", quiet, "only errors and warnings on stderr, in every process of a run");
+  app.add_flag("-q", quiet,
+               "only errors and warnings, in every process of a run (a run's summary is left to summary.json)");
   app.fallthrough();
   app.set_version_flag("--version", "aerocosim " + versionLine(),
                        "print the version, git revision and build, then exit");

@@ -741,7 +741,8 @@ int runCommand(const RunOptions& o) {
     }
     if (o.expect_lost) j["expect_lost"] = true;
     writeFile(dir + "/summary.json", j.dump(2) + "\n");
-    std::cout << humanSummary(m) << "  log, scenario and summary.json in " << dir << "\n";
+    if (!quietVerbosity())  // -q: errors and warnings only; the summary is in summary.json
+      std::cout << humanSummary(m) << "  log, scenario and summary.json in " << dir << "\n";
     if (j.contains("exit_code")) {
       std::cerr << "aerocosim run: " << j["reason"].get<std::string>() << std::endl;
       return j["exit_code"].get<int>();

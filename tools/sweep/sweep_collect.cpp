@@ -12,6 +12,7 @@
 
 #include "cosim/metrics_json.h"
 #include "tools/cli/cli_util.h"
+#include "tools/cli/text_table.h"
 
 namespace aerocosim {
 namespace {
@@ -81,6 +82,13 @@ std::vector<std::pair<std::string, std::string>> metricColumns(const std::vector
     break;
   }
   return columns;
+}
+
+/// How many of the columns are the vehicle's headline metrics (they come first).
+std::size_t headlineCount(const std::vector<PointResult>& results) {
+  for (const auto& r : results)
+    if (r.status == "stable" || r.status == "unstable") return r.summary["headline"].size();
+  return 0;
 }
 
 bool completed(const PointResult& r) { return r.status == "stable" || r.status == "unstable"; }
@@ -203,44 +211,55 @@ int collectSweep(const SweepPlan& plan) {
     agg_file.commit();
     json_file.commit();
 
-    // On the terminal: the runs, or for a Monte-Carlo each grid point's mean and spread.
-    const std::size_t shown = std::min<std::size_t>(columns.size(), monte_carlo ? 4 : columns.size());
+    // On the terminal: the runs, or for a Monte-Carlo each grid point's mean and spread of the
+    // vehicle's headline metrics (every metric is in the files), headers never cut.
+    const auto number = [](double v) {
+      char text[32];
+      std::snprintf(text, sizeof(text), "%.6g", v);
+      return std::string(text);
+    };
     if (!monte_carlo) {
-      std::printf("%-6s", "point");
-      for (const auto& a : spec.axes) std::printf(" %16s", a.key.c_str());
-      std::printf(" %-9s", "status");
-      for (std::size_t c = 0; c < shown; ++c) std::printf(" %14.14s", columns[c].first.c_str());
-      std::printf("\n");
+      std::vector<std::string> header = {"point"};
+      for (const auto& a : spec.axes) header.push_back(a.key);
+      header.push_back("status");
+      for (const auto& c : columns) header.push_back(c.first);
+      TextTable table(header, 2 + spec.axes.size());
       for (std::size_t i = 0; i < plan.points.size(); ++i) {
-        std::printf("%-6.3zu", i);
-        for (const auto& v : plan.points[i].values) std::printf(" %16s", v.c_str());
-        std::printf(" %-9s", results[i].status.c_str());
+        char name[32];
+        std::snprintf(name, sizeof(name), "%03zu", i);
+        std::vector<std::string> row = {name};
+        for (const auto& v : plan.points[i].values) row.push_back(v);
+        row.push_back(results[i].status);
         if (completed(results[i]))
-          for (std::size_t c = 0; c < shown; ++c) std::printf(" %14.6g", metric(results[i], columns[c].second));
+          for (const auto& c : columns) row.push_back(number(metric(results[i], c.second)));
         else
-          std::printf(" %s", results[i].error.c_str());
-        std::printf("\n");
+          row.push_back(results[i].error);
+        table.add(row);
       }
+      table.print();
     } else {
-      std::printf("%-5s", "grid");
-      for (const auto& a : spec.axes) std::printf(" %16s", a.key.c_str());
-      std::printf(" %7s", "ok/runs");
-      for (std::size_t c = 0; c < shown; ++c) std::printf(" %24.24s", (columns[c].first + " mean+-std").c_str());
-      std::printf("\n");
+      std::vector<std::string> header = {"grid"};
+      for (const auto& a : spec.axes) header.push_back(a.key);
+      header.push_back("ok/runs");
+      const std::size_t shown = headlineCount(results);
+      for (std::size_t c = 0; c < shown; ++c) header.push_back(columns[c].first + " mean +- std");
+      TextTable table(header, 1 + spec.axes.size());
       for (std::size_t g = 0; g < plan.grid_points; ++g) {
-        std::printf("%-5zu", g);
+        std::vector<std::string> row = {std::to_string(g)};
         int ok = 0, runs = 0;
         for (std::size_t i = 0; i < plan.points.size(); ++i) {
           if (plan.points[i].grid_point != g) continue;
           ++runs;
           ok += completed(results[i]);
-          if (runs == 1)
-            for (const auto& v : plan.points[i].values) std::printf(" %16s", v.c_str());
+          if (runs == 1) row.insert(row.end(), plan.points[i].values.begin(), plan.points[i].values.end());
         }
-        std::printf(" %3d/%-3d", ok, runs);
-        for (std::size_t c = 0; c < shown; ++c) std::printf(" %11.4g +- %-9.3g", spreads[g][c].mean, spreads[g][c].std);
-        std::printf("\n");
+        row.push_back(std::to_string(ok) + "/" + std::to_string(runs));
+        for (std::size_t c = 0; c < shown; ++c)
+          row.push_back(number(spreads[g][c].mean) + " +- " + number(spreads[g][c].std));
+        table.add(row);
       }
+      table.print();
+      if (shown < columns.size()) std::printf("(effort and saturation over the seeds: aggregate.csv)\n");
     }
     int failed = 0, diverged = 0;
     for (const auto& r : results) failed += r.status == "failed", diverged += r.status == "diverged";

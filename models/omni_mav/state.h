@@ -20,6 +20,7 @@
 /// Quaternions are Hamilton, scalar first, (w, x, y, z), unit, rotating base -> world (the
 /// same R); the world-frame rate is qdot = 1/2 (0, w) ⊗ q = 1/2 q ⊗ (0, w_b).
 
+#include <algorithm>
 #include <cmath>
 
 #include "models/omni_mav/spatial.h"
@@ -110,10 +111,19 @@ Vec4<T> quaternionRateWorld(const Vec4<T>& q, const Vec3<T>& w) {
   return T(0.5) * d;
 }
 
-/// R = Rz(yaw) Ry(pitch) Rx(roll) [rad] (the convention of the probes' --rpy).
+/// The project's one roll, pitch, yaw [rad]: R = Rx(roll) Ry(pitch) Rz(yaw), as in Sec. V of the
+/// omni paper. A scenario's rpy_deg, the probes' --rpy and the export's roll, pitch, yaw columns
+/// all mean this (docs/architecture.md).
 template <typename T>
 Mat3<T> rotationFromRpy(const T& roll, const T& pitch, const T& yaw) {
-  return rotZ<T>(yaw) * rotY<T>(pitch) * rotX<T>(roll);
+  return rotX<T>(roll) * rotY<T>(pitch) * rotZ<T>(yaw);
+}
+
+/// The inverse of rotationFromRpy, pitch in [-pi/2, pi/2]: R(0,2) = sin(pitch),
+/// R(1,2) = -sin(roll) cos(pitch), R(2,2) = cos(roll) cos(pitch), R(0,1) = -cos(pitch) sin(yaw),
+/// R(0,0) = cos(pitch) cos(yaw).
+inline Eigen::Vector3d rollPitchYawOf(const Mat3<double>& R) {
+  return {std::atan2(-R(1, 2), R(2, 2)), std::asin(std::clamp(R(0, 2), -1.0, 1.0)), std::atan2(-R(0, 1), R(0, 0))};
 }
 
 }  // namespace aerocosim::omni_mav

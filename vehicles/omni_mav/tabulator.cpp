@@ -44,13 +44,6 @@ enum Col {
   kColumns = 55
 };
 
-/// Sec. V's angles of R = Rx(roll) Ry(pitch) Rz(yaw): R(0,2) = sin(pitch),
-/// R(1,2) = -sin(roll) cos(pitch), R(2,2) = cos(roll) cos(pitch), R(0,1) = -cos(pitch) sin(yaw),
-/// R(0,0) = cos(pitch) cos(yaw).
-Eigen::Vector3d rollPitchYaw(const Eigen::Matrix3d& R) {
-  return {std::atan2(-R(1, 2), R(2, 2)), std::asin(std::clamp(R(0, 2), -1.0, 1.0)), std::atan2(-R(0, 1), R(0, 0))};
-}
-
 Eigen::Matrix3d rotationOf(double w, double x, double y, double z) {
   return Eigen::Quaterniond(w, x, y, z).normalized().toRotationMatrix();
 }
@@ -129,7 +122,7 @@ void Tabulator::fillRow(const plant_state_t& s, double* row) {
   if (s.nq != 15 || s.nv != 12) return;  // not an omni state
   for (int i = 0; i < 7; ++i) row[kX + i] = s.q[i];
   const Eigen::Matrix3d R = rotationOf(s.q[3], s.q[4], s.q[5], s.q[6]);
-  const Eigen::Vector3d rpy = rollPitchYaw(R);
+  const Eigen::Vector3d rpy = rollPitchYawOf(R);
   for (int i = 0; i < 3; ++i) row[kRoll + i] = rpy[i];
   for (int i = 0; i < 8; ++i) row[kQt + i] = s.q[7 + i];
   for (int i = 0; i < 12; ++i) row[kV + i] = s.v[i];
@@ -137,7 +130,7 @@ void Tabulator::fillRow(const plant_state_t& s, double* row) {
   if (!have_setpoint_) return;
   row[kPhase] = phase_;
   const Eigen::Matrix3d Rd = rotationOf(quat_ref_[0], quat_ref_[1], quat_ref_[2], quat_ref_[3]);
-  const Eigen::Vector3d rpy_d = rollPitchYaw(Rd);
+  const Eigen::Vector3d rpy_d = rollPitchYawOf(Rd);
   double e2 = 0.0;
   for (int i = 0; i < 3; ++i) {
     row[kXRef + i] = p_ref_[i];

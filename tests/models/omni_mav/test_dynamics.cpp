@@ -339,9 +339,10 @@ TEST(OmniMavState, QuaternionHelpersMatchTheRotationAndItsRate) {
     EXPECT_LT((s.w - w).norm(), 1e-14);
     EXPECT_LT((s.angularVelocityBody() - R.transpose() * w).norm(), 1e-14);
   }
-  // R = Rz(yaw) Ry(pitch) Rx(roll).
-  EXPECT_LT((rotationFromRpy<double>(0.1, 0.2, 0.3) - rotZ<double>(0.3) * rotY<double>(0.2) * rotX<double>(0.1)).norm(),
+  // R = Rx(roll) Ry(pitch) Rz(yaw), and back.
+  EXPECT_LT((rotationFromRpy<double>(0.1, 0.2, 0.3) - rotX<double>(0.1) * rotY<double>(0.2) * rotZ<double>(0.3)).norm(),
             1e-15);
+  EXPECT_LT((rollPitchYawOf(rotationFromRpy<double>(-1.0, 0.7, 2.5)) - Eigen::Vector3d(-1.0, 0.7, 2.5)).norm(), 1e-14);
   EXPECT_NEAR(rotY<double>(0.5)(0, 2), std::sin(0.5), 1e-15);  // right-handed about y
 }
 

@@ -19,7 +19,7 @@ void addParams(CLI::App& sub, ProbeOptions& o) {
 void addDesignAndAttitude(CLI::App& sub, ProbeOptions& o) {
   addParams(sub, o);
   sub.add_option("--design", o.design, "PJD1 or PJD2")->required();
-  sub.add_option("--rpy", o.rpy_deg, "roll,pitch,yaw [deg], R = Rz(yaw) Ry(pitch) Rx(roll)")
+  sub.add_option("--rpy", o.rpy_deg, "roll,pitch,yaw [deg], R = Rx(roll) Ry(pitch) Rz(yaw) (as a scenario's rpy_deg)")
       ->delimiter(',')
       ->required();
 }

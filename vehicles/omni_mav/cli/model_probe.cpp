@@ -99,7 +99,8 @@ int modelProbe(const std::string& what, const ProbeOptions& o) {
       j["w_d"] = asVector(a.w_d);
       j["qt_dd"] = asVector(a.qt_dd);
     } else if (what == "closed-loop") {
-      const Eigen::Vector3d rpy = vectorOf<3>(o.rpy_deg, "rpy", "roll,pitch,yaw in degrees") * (M_PI / 180.0);
+      // As a scenario's rpy_deg (the one convention: R = Rx(roll) Ry(pitch) Rz(yaw)).
+      const Eigen::Matrix3d R = rotationXyzDeg(vectorOf<3>(o.rpy_deg, "rpy", "roll,pitch,yaw in degrees"));
       if (o.noise != "per_step" && o.noise != "white")
         throw std::invalid_argument("--noise must be per_step or white, not '" + o.noise + "'");
       for (const auto& [name, value] :
@@ -114,7 +115,7 @@ int modelProbe(const std::string& what, const ProbeOptions& o) {
       g.Ka_bar.setConstant(o.ka);
       g.KI.setConstant(o.ki);
       const double q = noiseIntensity(o.noise_l, o.noise_k, o.noise == "per_step", o.step_s);
-      const ClosedLoop c = analyzeClosedLoop(P, rotationFromRpy<double>(rpy[0], rpy[1], rpy[2]), g, o.noise_k, q);
+      const ClosedLoop c = analyzeClosedLoop(P, R, g, o.noise_k, q);
       j["equilibrium_exists"] = c.equilibrium_exists;
       if (c.equilibrium_exists) {
         j["stable"] = c.max_real_part < 0.0;
@@ -143,8 +144,9 @@ int modelProbe(const std::string& what, const ProbeOptions& o) {
         return 0;
       }
     } else {
-      const Eigen::Vector3d rpy = vectorOf<3>(o.rpy_deg, "rpy", "roll,pitch,yaw in degrees") * (M_PI / 180.0);
-      const Equilibrium e = equilibrium(P, rotationFromRpy<double>(rpy[0], rpy[1], rpy[2]));
+      // As a scenario's rpy_deg (the one convention: R = Rx(roll) Ry(pitch) Rz(yaw)).
+      const Eigen::Matrix3d R = rotationXyzDeg(vectorOf<3>(o.rpy_deg, "rpy", "roll,pitch,yaw in degrees"));
+      const Equilibrium e = equilibrium(P, R);
       j["exists"] = e.exists;
       if (e.exists) {
         j["q_te"] = asVector(e.q_te);

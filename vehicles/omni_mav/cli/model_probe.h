@@ -12,7 +12,7 @@ namespace aerocosim::omni_mav {
 struct ProbeOptions {
   std::string design = "PJD1";
   std::vector<double> p, quat, v, w, qt, qtd, q5, f, uv;  ///< world frame; quat (w, x, y, z) base -> world
-  std::vector<double> rpy_deg;                            ///< equilibrium, closed-loop: R = Rz(Y) Ry(P) Rx(R), degrees
+  std::vector<double> rpy_deg;  ///< equilibrium, closed-loop: R = Rx(roll) Ry(pitch) Rz(yaw), degrees
   // closed-loop: the law's gains (Sec. V; K_I as in the shipped scenarios) and the noise (27)
   double kp = 0.1, kd = 5.5576, ka = 14.9433, ki = 15.0;
   std::string noise = "per_step";  ///< per_step or white (vehicles/omni_mav/config.h)

@@ -45,6 +45,16 @@ TEST(ModelCli, OmniEquilibriumSaysWhereNoneExists) {
   EXPECT_GT(j["thrust_ratio"].get<double>(), 1.01);  // internal force (Prop. 1, statement 4)
   const CommandResult pjd2 = runCommand(aerocosim() + " model omni_mav equilibrium --design PJD2 --rpy 0,60,0 --json");
   EXPECT_NEAR(nlohmann::json::parse(pjd2.output)["thrust_ratio"].get<double>(), 1.0, 1e-9);
+  // --rpy means what a scenario's rpy_deg means (rotationFromRpy, R = Rx Ry Rz): about three axes.
+  const CommandResult tilted =
+      runCommand(aerocosim() + " model omni_mav equilibrium --design PJD2 --rpy 20,-30,40 --json");
+  ASSERT_EQ(tilted.exit_code, 0) << tilted.output;
+  const omni_mav::Equilibrium et =
+      omni_mav::equilibrium(omni_mav::nominalParams(omni_mav::Design::PJD2),
+                            omni_mav::rotationFromRpy<double>(20 * M_PI / 180, -30 * M_PI / 180, 40 * M_PI / 180));
+  ASSERT_TRUE(et.exists);
+  const auto jt = nlohmann::json::parse(tilted.output);
+  for (int i = 0; i < 6; ++i) EXPECT_NEAR(jt["q_te"][i].get<double>(), et.q_te[i], 1e-12) << i;
   const CommandResult none = runCommand(aerocosim() + " model omni_mav equilibrium --design PJD1 --rpy 0,80,0 --json");
   ASSERT_EQ(none.exit_code, 0) << none.output;
   EXPECT_FALSE(nlohmann::json::parse(none.output)["exists"].get<bool>());

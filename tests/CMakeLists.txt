@@ -48,7 +48,7 @@ endforeach()
 # allocation per tick in steady state).
 aerocosim_add_gtest(test_cosim SOURCES cosim/test_scenario.cpp cosim/test_bus.cpp cosim/test_name_keeping_decode.cpp
                                       cosim/test_run_log.cpp cosim/test_tick_samples.cpp cosim/test_verdict.cpp
-                                      cosim/test_lcm_type_catalog.cpp
+                                      cosim/test_lcm_type_catalog.cpp cosim/test_reference_sample.cpp
                     LIBS aerocosim_test_main)
 aerocosim_add_gtest(test_cosim_inprocess
                     SOURCES cosim/test_steady_state_allocations.cpp cosim/test_direct_transport.cpp

@@ -75,16 +75,37 @@ TEST(Export, RigidAndElasticPvtolHaveOneHeaderWithUnitsAndHeldReferences) {
     EXPECT_NE(ec.rows[i][motor], "") << "the elastic one has (row " << i << ")";
     if (!rc.rows[i][ref].empty()) {
       ++referenced;
-      // The RC law tracks P_M: the error is the held reference minus x_m of the same row.
+      // The RC law tracks P_M: the error is the row's reference minus x_m of the same row.
       EXPECT_NEAR(rc.at(i, "e_x[m]"), rc.at(i, "x_ref[m]") - rc.at(i, "x_m[m]"), 1e-12) << "row " << i;
       EXPECT_NEAR(rc.at(i, "e_p[m]"), std::hypot(rc.at(i, "e_x[m]"), rc.at(i, "e_z[m]")), 1e-12);
     } else {
-      EXPECT_EQ(referenced, 0u) << "once published, the reference is held on every row (row " << i << ")";
+      EXPECT_EQ(referenced, 0u) << "once published, the reference is on every row (row " << i << ")";
     }
   }
-  // The controller samples every 2nd tick at 500 Hz; held, the reference is on all but the first rows.
+  // The controller samples every 2nd tick at 500 Hz; the reference is on all but the first rows.
   EXPECT_GE(referenced, 999u);
   EXPECT_EQ(rc.rows[1000][rc.column("ref_point[-]")], "0");
+}
+
+// Between the controller's 500 Hz samples, the row of a 1 kHz plant tick has the reference of
+// its own time (the latest sample's Taylor polynomial): no sawtooth of a held reference in it or
+// in the errors.
+TEST(Export, TheReferenceBetweenTheControllersSamplesIsAtTheRowsTime) {
+  const std::string dir = freshDir("export-reference-time");
+  const std::string run = shortInProcessRun(dir, "rc_tracking", "3");  // x_ref moves at ~1 m/s from 2 s on
+  ASSERT_EQ(runCommand(aerocosim() + " export " + run + " --out " + dir + "/rc.csv").exit_code, 0);
+  const Csv rc = readCsv(dir + "/rc.csv");
+  ASSERT_EQ(rc.rows.size(), 3001u);
+  double step = 0.0, bend = 0.0;  // the largest change of x_ref from a row to the next, and of that change
+  for (std::size_t i = 2000; i < rc.rows.size(); ++i) {
+    const double d1 = rc.at(i - 1, "x_ref[m]") - rc.at(i - 2, "x_ref[m]"),
+                 d2 = rc.at(i, "x_ref[m]") - rc.at(i - 1, "x_ref[m]");
+    step = std::max(step, std::fabs(d2));
+    bend = std::max(bend, std::fabs(d2 - d1));
+  }
+  ASSERT_GT(step, 0.0) << "the reference moves";
+  // Held, every other change would be 0 and the next twice as large: bend = 2 step.
+  EXPECT_LT(bend, 0.05 * step) << "step " << step << ", bend " << bend;
 }
 
 TEST(Export, ChannelsEveryAndOneFilePerSensorChannel) {

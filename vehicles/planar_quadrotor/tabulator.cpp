@@ -52,7 +52,9 @@ std::vector<LogTabulator::Column> Tabulator::columns() const {
       {"x_dot", "m/s", "rate of x"},
       {"z_dot", "m/s", "rate of z"},
       {"theta_dot", "rad/s", "angular velocity"},
-      {"x_ref", "m", "reference of the flat output x, held between the controller's samples"},
+      {"x_ref", "m",
+       "reference of the flat output x, at the row's time (between the controller's samples: the latest one's Taylor "
+       "polynomial)"},
       {"z_ref", "m", "reference of the flat output z"},
       {"theta_ref", "rad", "the attitude the flatness map asks for along the reference"},
       {"x_ref_dot", "m/s", "first derivative of x_ref"},
@@ -83,8 +85,7 @@ void Tabulator::onMessage(const std::string& channel, const void* data, int size
   if (channel != vehicle_channels::kReference) return;
   reference_t r;
   if (!decodeChecked(data, size, r)) return;
-  reference_ = {r.y[0], r.y[1], r.y[2], r.y_d1[0], r.y_d1[1]};
-  have_reference_ = true;
+  reference_.set(r);
 }
 
 void Tabulator::fillRow(const plant_state_t& s, double* row) {
@@ -94,12 +95,14 @@ void Tabulator::fillRow(const plant_state_t& s, double* row) {
     row[kX + i] = s.q[i];
     row[kXDot + i] = s.v[i];
   }
-  if (!have_reference_) return;
-  for (int i = 0; i < 5; ++i) row[kXRef + i] = reference_[i];
-  row[kEx] = reference_[0] - s.q[0];
-  row[kEz] = reference_[1] - s.q[1];
+  if (!reference_.valid()) return;
+  const int64_t t_ns = s.header.sim_time_ns;
+  for (int i = 0; i < 3; ++i) row[kXRef + i] = reference_.at(i, t_ns);  // x, z, theta
+  for (int i = 0; i < 2; ++i) row[kXRef + 3 + i] = reference_.rateAt(i, t_ns);
+  row[kEx] = row[kXRef] - s.q[0];
+  row[kEz] = row[kXRef + 1] - s.q[1];
   row[kEp] = std::hypot(row[kEx], row[kEz]);
-  row[kETheta] = reference_[2] - s.q[2];
+  row[kETheta] = row[kXRef + 2] - s.q[2];
 }
 
 bool Tabulator::sensorRow(const std::string& channel, const void* data, int size, double* row) const {

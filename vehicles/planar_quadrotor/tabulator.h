@@ -8,6 +8,7 @@
 #include <array>
 
 #include "cosim/log_tabulator.h"
+#include "cosim/reference_sample.h"
 #include "vehicles/planar_quadrotor/config.h"
 
 namespace aerocosim::planar_quadrotor {
@@ -28,8 +29,7 @@ class Tabulator : public LogTabulator {
 
  private:
   const Config& config_;
-  bool have_reference_ = false;
-  std::array<double, 5> reference_{};  ///< x, z, theta of the latest PQ_REFERENCE and x', z' (held)
+  ReferenceSample reference_;  ///< x, z, theta: the latest reference, at each row's own time
 };
 
 }  // namespace aerocosim::planar_quadrotor

@@ -93,7 +93,9 @@ std::vector<LogTabulator::Column> Tabulator::columns() const {
       {"spring_torque", "Nm", "k_e (theta12 - theta1m), on the link with a minus sign; elastic joint only"},
       {"object_held", "-", "1 once the end effector holds the grasped object"},
       {"ref_point", "-", "which point the reference is of: 0 the joint P_M (RC, EC laws), 1 the system CoM (RG, EG)"},
-      {"x_ref", "m", "reference of the flat output x (of ref_point), held between the controller's samples"},
+      {"x_ref", "m",
+       "reference of the flat output x (of ref_point), at the row's time (between the controller's samples: the latest "
+       "one's Taylor polynomial)"},
       {"z_ref", "m", "reference of the flat output z"},
       {"theta12_ref", "rad", "reference of the link angle"},
       {"x_ref_dot", "m/s", "its first derivative"},
@@ -137,12 +139,7 @@ void Tabulator::onMessage(const std::string& channel, const void* data, int size
   if (channel == vehicle_channels::kReference) {
     reference_t r;
     if (!decodeChecked(data, size, r)) return;
-    for (int i = 0; i < 3; ++i) {
-      reference_[i] = r.y[i];
-      reference_[3 + i] = r.y_d1[i];
-    }
-    reference_com_ = r.center_of_mass != 0;
-    have_reference_ = true;
+    reference_.set(r);
   } else if (channels::startsWith(channel, channels::kEventPrefix)) {
     event_t e;
     if (!decodeChecked(data, size, e)) return;
@@ -199,34 +196,35 @@ void Tabulator::fillRow(const plant_state_t& s, double* row) {
   }
   row[kObjectHeld] = held ? 1.0 : 0.0;
   if (config_.throwing.enabled && config_.throwing.loaded) fillObject(s.header.tick, pts, row);
-  if (!have_reference_) return;
-  row[kRefPoint] = reference_com_ ? 1.0 : 0.0;
+  if (!reference_.valid()) return;
+  row[kRefPoint] = reference_.centerOfMass() ? 1.0 : 0.0;
+  const int64_t t_ns = s.header.sim_time_ns;
   for (int i = 0; i < 3; ++i) {
-    row[kXRef + i] = reference_[i];
-    row[kXRefDot + i] = reference_[3 + i];
+    row[kXRef + i] = reference_.at(i, t_ns);
+    row[kXRefDot + i] = reference_.rateAt(i, t_ns);
   }
-  const Eigen::Vector2d y = reference_com_ ? pts.p_c : pts.p_m;
-  row[kEx] = reference_[0] - y.x();
-  row[kEz] = reference_[1] - y.y();
-  row[kETheta12] = reference_[2] - s.q[3];
+  const Eigen::Vector2d y = reference_.centerOfMass() ? pts.p_c : pts.p_m;
+  row[kEx] = row[kXRef] - y.x();
+  row[kEz] = row[kXRef + 1] - y.y();
+  row[kETheta12] = row[kXRef + 2] - s.q[3];
   row[kEp] = std::hypot(row[kEx], row[kEz]);
 }
 
 bool Tabulator::sensorRow(const std::string& channel, const void* data, int size, double* row) const {
   if (channel == vehicle_channels::kSensorPosition) {
-    sensor_position_t m;
+    sensor_position_t m{};
     if (!decodeChecked(data, size, m)) return false;
     row[0] = m.p[0], row[1] = m.p[1], row[2] = m.v[0], row[3] = m.v[1];
     return true;
   }
   if (channel == vehicle_channels::kSensorAttitude) {
-    sensor_attitude_t m;
+    sensor_attitude_t m{};
     if (!decodeChecked(data, size, m)) return false;
     row[0] = m.theta1, row[1] = m.theta1_dot;
     return true;
   }
   if (channel == vehicle_channels::kSensorJoint) {
-    sensor_joint_t m;
+    sensor_joint_t m{};  // (zeroed: the compiler cannot see that a failed decode returns first)
     if (!decodeChecked(data, size, m)) return false;
     row[0] = m.theta2, row[1] = m.theta2_dot;
     row[2] = m.has_motor ? m.theta_m : kNaN;

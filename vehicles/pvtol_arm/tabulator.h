@@ -13,6 +13,7 @@
 #include <Eigen/Core>
 
 #include "cosim/log_tabulator.h"
+#include "cosim/reference_sample.h"
 #include "models/pvtol_arm/model.h"
 #include "models/pvtol_arm/params.h"
 #include "vehicles/pvtol_arm/config.h"
@@ -39,10 +40,8 @@ class Tabulator : public LogTabulator {
 
   const Config& config_;
   Params truth_, grasped_;
-  int64_t grasp_tick_ = -1;  ///< from the plant's grasp event: the link carries the object from here on
-  bool have_reference_ = false;
-  bool reference_com_ = false;
-  std::array<double, 6> reference_{};  ///< y and y' of the latest REFERENCE (zero-order hold)
+  int64_t grasp_tick_ = -1;    ///< from the plant's grasp event: the link carries the object from here on
+  ReferenceSample reference_;  ///< the latest REFERENCE, at each row's own time (cosim/reference_sample.h)
   double step_s_;
   int64_t release_tick_ = -1;  ///< from the plant's release event
   int64_t last_tick_ = -1;

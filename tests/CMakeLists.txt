@@ -287,6 +287,14 @@ if(AEROCOSIM_PYTHON3)
   set_tests_properties(Bus.PythonAndLiblcmHearEachOther PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
 endif()
 
+# The README's recipe block, every line in order from a clean directory (shorter runs).
+if(AEROCOSIM_PYTHON3 AND NOT AEROCOSIM_SANITIZE)
+  add_test(NAME Readme.TheRecipesRunInOrderFromACleanDirectory
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/readme_recipes_run_in_order.sh ${PROJECT_BINARY_DIR}
+                   ${PROJECT_SOURCE_DIR} ${AEROCOSIM_PYTHON3})
+  set_tests_properties(Readme.TheRecipesRunInOrderFromACleanDirectory PROPERTIES TIMEOUT 600)
+endif()
+
 # The formats' official readers (npm; pinned in tests/node/package-lock.json), installed into the
 # build tree once, for the tests that read what we write with them.
 find_program(AEROCOSIM_NODE node)

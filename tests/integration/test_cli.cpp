@@ -382,6 +382,9 @@ TEST(Cli, UsageErrorsExitTwoWithAHint) {
       {"rn rc_tracking", "'rn' is not a command (did you mean 'run'?)"},
       {"infos x", "(did you mean 'info'?)"},
       {"model pvtol_arm accell --case RC", "'accell' is not a command (did you mean 'accel'?)"},
+      // Only the PVTOL has an energy probe; the omni MAV's help does not offer one.
+      {"model omni_mav energy --design PJD2",
+       "'energy' is not a command; `aerocosim model omni_mav --help` lists them"},
       {"run rc_tracking --sed 3", "--sed is not an option of `aerocosim run` (did you mean '--seed'?)"},
       {"sweep rc_tracking --vary seed=1,2 --out /nonexistent/x --no-progres", "(did you mean '--no-progress'?)"},
       {"info", "dir is required"},

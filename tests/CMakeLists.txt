@@ -287,6 +287,12 @@ if(AEROCOSIM_PYTHON3)
   set_tests_properties(Bus.PythonAndLiblcmHearEachOther PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
 endif()
 
+# `aerocosim animate` in headless Chromium: loads from file://, draws, two frames differ.
+add_test(NAME Animate.PlaysInHeadlessChromiumAndTheVehicleMoves
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/animate_in_chromium.sh ${PROJECT_BINARY_DIR}/bin
+                 ${PROJECT_BINARY_DIR}/test-artifacts)
+set_tests_properties(Animate.PlaysInHeadlessChromiumAndTheVehicleMoves PROPERTIES TIMEOUT 180)
+
 # The README's recipe block, every line in order from a clean directory (shorter runs).
 if(AEROCOSIM_PYTHON3 AND NOT AEROCOSIM_SANITIZE)
   add_test(NAME Readme.TheRecipesRunInOrderFromACleanDirectory

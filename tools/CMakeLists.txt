@@ -5,6 +5,7 @@ add_library(aerocosim_tools
   analysis/analysis_commands.cpp analysis/log_analysis.cpp analysis/log_compare.cpp analysis/log_export.cpp
   analysis/run_info.cpp analysis/run_series.cpp analysis/compare.cpp analysis/mcap_export.cpp
   interchange/mcap_writer.cpp interchange/message_json.cpp
+  animate/animate_command.cpp animate/animation.cpp
   report/report_command.cpp report/report.cpp report/report_plots.cpp report/report_tables.cpp
   reproduce/paper_file.cpp reproduce/design_curve.cpp reproduce/row_verdict.cpp reproduce/reproduce.cpp reproduce/reproduce_command.cpp
   sweep/sweep_command.cpp sweep/sweep.cpp sweep/sweep_collect.cpp sweep/sweep_file.cpp sweep/sweep_plan.cpp
@@ -20,3 +21,29 @@ set_source_files_properties(run/scenario_catalog.cpp PROPERTIES COMPILE_DEFINITI
 add_executable(aerocosim cli/main.cpp)
 target_link_libraries(aerocosim PRIVATE aerocosim_tools CLI11::CLI11)
 install(TARGETS aerocosim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+# `aerocosim animate` puts three.js (from npm, pinned in animate/web/package-lock.json) and its
+# player into every page: both go to <build>/share/aerocosim/web (and, installed, the prefix's).
+find_program(AEROCOSIM_NPM npm)
+set(web_src ${CMAKE_CURRENT_SOURCE_DIR}/animate/web)
+set(web_out ${PROJECT_BINARY_DIR}/share/aerocosim/web)
+if(AEROCOSIM_NPM)
+  add_custom_command(
+    OUTPUT ${web_out}/three.min.js
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${web_out}/npm
+    COMMAND ${CMAKE_COMMAND} -E copy ${web_src}/package.json ${web_src}/package-lock.json ${web_out}/npm/
+    COMMAND ${AEROCOSIM_NPM} ci --no-audit --no-fund --prefix ${web_out}/npm
+    COMMAND ${CMAKE_COMMAND} -E copy ${web_out}/npm/node_modules/three/build/three.min.js ${web_out}/three.min.js
+    COMMAND ${CMAKE_COMMAND} -E copy ${web_out}/npm/node_modules/three/LICENSE ${web_out}/three.LICENSE
+    DEPENDS ${web_src}/package.json ${web_src}/package-lock.json
+    COMMENT "npm ci: three.js for aerocosim animate")
+  add_custom_command(
+    OUTPUT ${web_out}/player.js
+    COMMAND ${CMAKE_COMMAND} -E copy ${web_src}/player.js ${web_out}/player.js
+    DEPENDS ${web_src}/player.js)
+  add_custom_target(aerocosim_animate_web ALL DEPENDS ${web_out}/three.min.js ${web_out}/player.js)
+  install(FILES ${web_out}/three.min.js ${web_out}/three.LICENSE ${web_out}/player.js
+          DESTINATION ${CMAKE_INSTALL_DATADIR}/aerocosim/web)
+else()
+  message(WARNING "npm not found: aerocosim animate will have no three.js (apt-get install npm; scripts/setup.sh)")
+endif()

@@ -12,6 +12,7 @@
 #include "cosim/provenance.h"
 #include "cosim/verbosity.h"
 #include "tools/analysis/analysis_commands.h"
+#include "tools/animate/animate_command.h"
 #include "tools/bench/bench_command.h"
 #include "tools/cli/cli_util.h"
 #include "tools/cli/command.h"
@@ -107,6 +108,7 @@ int main(int argc, char** argv) {
   registerRunCommands(app, commands, argc, argv);
   registerAnalysisCommands(app, commands);
   registerReportCommand(app, commands);
+  registerAnimateCommand(app, commands);
   registerReproduceCommand(app, commands);
   registerSweepCommands(app, commands);
   registerVehicleHookCommands(app, commands);

@@ -163,6 +163,7 @@ TEST(Cli, HelpNeverRunsAnOptionIntoItsDescription) {
                               "diff",
                               "report",
                               "reproduce",
+                              "animate",
                               "sweep",
                               "sweep collect",
                               "plan throw",

@@ -14,6 +14,7 @@
 #include "cosim/number_text.h"
 #include "cosim/output_file.h"
 #include "tools/analysis/run_series.h"
+#include "tools/report/html_text.h"
 #include "tools/run/launcher.h"
 
 namespace aerocosim {
@@ -86,21 +87,6 @@ nlohmann::json runFrames(const RunSeries& s, const std::string& label, double fp
 std::string scriptSafe(std::string text) {
   for (std::size_t at = 0; (at = text.find("</", at)) != std::string::npos; at += 3) text.replace(at, 2, "<\\/");
   return text;
-}
-
-std::string htmlEscaped(const std::string& text) {
-  std::string out;
-  for (char c : text) {
-    if (c == '<')
-      out += "&lt;";
-    else if (c == '>')
-      out += "&gt;";
-    else if (c == '&')
-      out += "&amp;";
-    else
-      out += c;
-  }
-  return out;
 }
 
 }  // namespace
@@ -179,13 +165,13 @@ int animateCommand(const AnimationOptions& o) {
     OutputFile page(o.out_dir + "/index.html");
     auto& out = page.stream();
     out << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n<title>aerocosim animate: "
-        << htmlEscaped(title) << "</title>\n<style>\n"
+        << htmlText(title) << "</title>\n<style>\n"
         << "body{font-family:sans-serif;margin:16px;color:#222}\n"
         << "#controls{display:flex;gap:12px;align-items:center;margin:8px 0}\n"
         << "#scrub{flex:1}\n#panels{display:flex;flex-wrap:wrap;gap:16px}\n"
         << ".panel{border:1px solid #ccc;padding:6px}\n.label{font-weight:bold;margin-bottom:4px}\n"
         << ".readout{font-size:13px;color:#555;min-height:1.2em}\n.key span{margin-right:12px}\n"
-        << "</style></head>\n<body data-status=\"loading\">\n<h1>" << htmlEscaped(title) << "</h1>\n"
+        << "</style></head>\n<body data-status=\"loading\">\n<h1>" << htmlText(title) << "</h1>\n"
         << "<div id=\"controls\"><button id=\"play\">play</button>"
         << "<input id=\"scrub\" type=\"range\" min=\"0\" value=\"0\">"
         << "<label>speed <select id=\"speed\"><option value=\"0.1\">0.1x</option><option value=\"0.25\">0.25x"
@@ -195,12 +181,11 @@ int animateCommand(const AnimationOptions& o) {
         << "<div class=\"key\"><span style=\"color:#1f4e9c\">body</span><span style=\"color:#d2691e\">arm / "
         << "link</span><span style=\"color:#2e8b57\">end effector / propeller axis</span>"
         << "<span style=\"color:#b22222\">free body (a thrown object)</span>"
-        << "<span style=\"color:#e9a3a3\">its flight so far</span> "
-        << htmlEscaped(runs[0]["x_label"].get<std::string>()) << " across, "
-        << htmlEscaped(runs[0]["y_label"].get<std::string>())
+        << "<span style=\"color:#e9a3a3\">its flight so far</span> " << htmlText(runs[0]["x_label"].get<std::string>())
+        << " across, " << htmlText(runs[0]["y_label"].get<std::string>())
         << (runs[0]["flip_y"].get<bool>() ? " drawn downwards" : " upwards") << "; every panel at one scale, "
-        << htmlEscaped(runs[0]["x_label"].get<std::string>()) << " " << shortestNumber(rounded(extent.x0)) << " to "
-        << shortestNumber(rounded(extent.x1)) << ", " << htmlEscaped(runs[0]["y_label"].get<std::string>()) << " "
+        << htmlText(runs[0]["x_label"].get<std::string>()) << " " << shortestNumber(rounded(extent.x0)) << " to "
+        << shortestNumber(rounded(extent.x1)) << ", " << htmlText(runs[0]["y_label"].get<std::string>()) << " "
         << shortestNumber(rounded(extent.y0)) << " to " << shortestNumber(rounded(extent.y1)) << "</div>\n"
         << "<div id=\"note\"></div>\n<div id=\"panels\"></div>\n"
         << "<script type=\"application/json\" id=\"runs\">" << scriptSafe(data.dump()) << "</script>\n"

@@ -323,6 +323,11 @@ if(AEROCOSIM_NODE AND AEROCOSIM_NPM)
                    ${node_dir})
   set_tests_properties(Live.FoxgloveBridgeIsReadByTheOfficialClient PROPERTIES FIXTURES_REQUIRED node_readers
                        TIMEOUT 120)
+  add_test(NAME Live.RunAndReplayServeFoxgloveWhileTheyRun
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/run_and_replay_with_foxglove.sh ${PROJECT_BINARY_DIR}/bin
+                   ${node_dir})
+  set_tests_properties(Live.RunAndReplayServeFoxgloveWhileTheyRun PROPERTIES FIXTURES_REQUIRED node_readers
+                       TIMEOUT 180)
 else()
   message(WARNING "node or npm not found (scripts/setup.sh installs them): the MCAP export is not read back by @mcap/core")
 endif()

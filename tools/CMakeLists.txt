@@ -4,7 +4,7 @@ add_library(aerocosim_tools
   run/run_commands.cpp run/launcher.cpp run/scenario_catalog.cpp run/scenario_overrides.cpp run/rerun_controller.cpp
   analysis/analysis_commands.cpp analysis/log_analysis.cpp analysis/log_compare.cpp analysis/log_export.cpp
   analysis/run_info.cpp analysis/run_series.cpp analysis/compare.cpp analysis/mcap_export.cpp
-  interchange/mcap_writer.cpp interchange/message_json.cpp
+  interchange/mcap_writer.cpp interchange/message_json.cpp interchange/scene_json.cpp
   animate/animate_command.cpp animate/animation.cpp
   report/report_command.cpp report/report.cpp report/report_plots.cpp report/report_tables.cpp
   reproduce/paper_file.cpp reproduce/design_curve.cpp reproduce/row_verdict.cpp reproduce/reproduce.cpp reproduce/reproduce_command.cpp

@@ -3,7 +3,8 @@
 // a Foxglove user relies on: the server introduces itself with the time capability, every
 // channel is advertised with a JSON Schema, PLANT_STATE's fields carry the vehicle's names and
 // units, messages decode as JSON, their times (simulation time) never go back on a channel, the
-// clock follows, and the bridge closes the connection cleanly when it stops.
+// clock follows, the vehicle is drawn for the 3D panel (SCENE, foxglove.SceneUpdate) and moves,
+// and the bridge closes the connection cleanly when it stops.
 //
 // node check_foxglove_bridge.mjs PORT MIN_PLANT_STATES   (exit 0: all held; 1: a check failed)
 import assert from "node:assert/strict";
@@ -43,9 +44,18 @@ client.on("time", ({ timestamp }) => {
   if (timestamp < lastClock) clockBack++;
   lastClock = timestamp;
 });
+const scenes = []; // {timestamp, points of the first line list}
 client.on("message", ({ subscriptionId, timestamp, data }) => {
   const ch = subscriptions.get(subscriptionId);
   const value = JSON.parse(decoder.decode(data));
+  if (ch.topic === "SCENE") {
+    // foxglove.SceneUpdate: no aerocosim header; its entity carries the time.
+    const e = value.entities[0];
+    if (BigInt(e.timestamp.sec) * 1000000000n + BigInt(e.timestamp.nsec) !== timestamp) timesBack++;
+    scenes.push({ timestamp, lines: e.lines });
+    received.set(ch.topic, (received.get(ch.topic) ?? 0) + 1);
+    return;
+  }
   if (lastTime.has(ch.topic) && timestamp < lastTime.get(ch.topic)) timesBack++;
   lastTime.set(ch.topic, timestamp);
   if (BigInt(Math.round(value.header.sim_time_ns)) !== timestamp) timesBack++;
@@ -89,6 +99,20 @@ check(`PLANT_STATE: at least ${minPlantStates} states, named by the vehicle, wit
   assert.equal(q.x_m.unit, "m");
   assert.equal(q.theta12.unit, "rad");
   assert.match(ch.schemaName, /plant_state_t \(pvtol_arm RC\)/);
+});
+check("SCENE draws the vehicle for the 3D panel (foxglove.SceneUpdate), and it moves", () => {
+  const ch = [...channels.values()].find((c) => c.topic === "SCENE");
+  assert.ok(ch, "no SCENE channel");
+  assert.equal(ch.schemaName, "foxglove.SceneUpdate");
+  assert.ok(scenes.length >= 10, `${scenes.length} scenes`);
+  const first = scenes[0].lines, last = scenes[scenes.length - 1].lines;
+  assert.ok(first.length >= 2, "body and arm");
+  for (const line of first) {
+    assert.equal(line.type, 2); // LINE_LIST
+    assert.ok(line.points.length >= 2 && line.points.length % 2 === 0);
+    for (const p of line.points) assert.ok([p.x, p.y, p.z].every(Number.isFinite));
+  }
+  assert.notDeepEqual(first[0].points, last[0].points, "the body did not move");
 });
 check("times are simulation times and never go back on a channel; the clock follows", () => {
   assert.equal(timesBack, 0);

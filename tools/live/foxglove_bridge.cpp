@@ -1,9 +1,17 @@
 #include "tools/live/foxglove_bridge.h"
 
+#include <arpa/inet.h>
+#include <fcntl.h>
+#include <sched.h>
+#include <sys/prctl.h>
+#include <sys/socket.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <chrono>
 #include <csignal>
+#include <cstring>
 #include <deque>
 #include <functional>
 #include <iostream>
@@ -21,6 +29,8 @@
 #include "cosim/process_main.h"  // kDefaultLcmUrl
 #include "cosim/run_log.h"       // decodeChecked
 #include "tools/interchange/message_json.h"
+#include "tools/interchange/scene_json.h"
+#include "tools/run/launcher.h"  // executableDir
 
 namespace aerocosim {
 namespace {
@@ -87,6 +97,13 @@ class Bridge {
   Bridge(net::io_context& io, const FoxgloveBridgeOptions& o, lcm::LCM& lcm)
       : io_(io), acceptor_(io), lcm_fd_(io, ::dup(lcm.getFileno())), lcm_(lcm), options_(o), idle_timer_(io) {}
 
+  /// Hears every channel of the bus (where the bus's namespace is: before listen()).
+  void subscribe() {
+    // liblcm keeps 30 messages per subscription by default and drops the rest: a run's tick
+    // publishes more than that at once.
+    lcm_.subscribeFunction(".*", &Bridge::onLcm, this)->setQueueCapacity(kLcmQueueMessages);
+  }
+
   /// Listens; false (and why on stderr) if the port cannot be had.
   bool listen() {
     beast::error_code ec;
@@ -100,9 +117,6 @@ class Bridge {
                 << " (another bridge on that port? choose another --port)" << std::endl;
       return false;
     }
-    // liblcm keeps 30 messages per subscription by default and drops the rest: a run's tick
-    // publishes more than that at once.
-    lcm_.subscribeFunction(".*", &Bridge::onLcm, this)->setQueueCapacity(kLcmQueueMessages);
     accept();
     waitForLcm();
     watchIdle();
@@ -152,9 +166,10 @@ class Bridge {
 
   void summary() const {
     std::cerr << "aerocosim foxglove: " << forwarded_ << " messages served on " << next_id_ - 1 << " channels ("
-              << runs_ << " runs), " << missed_ << " lost on the bus (gaps in their sequence numbers), " << foreign_
-              << " of another run and " << undecodable_ << " of no aerocosim type left out, " << dropped_
-              << " dropped for slow clients" << std::endl;
+              << runs_ << " runs) and " << scenes_ << " scenes of the vehicle on " << SceneJson::kChannel << ", "
+              << missed_ << " lost on the bus (gaps in their sequence numbers), " << foreign_ << " of another run and "
+              << undecodable_ << " of no aerocosim type left out, " << dropped_ << " dropped for slow clients"
+              << std::endl;
   }
 
  private:
@@ -221,6 +236,7 @@ class Bridge {
           channels_.clear();
         }
         to_json_.setRunMeta(meta);
+        has_scene_ = scene_.setRunMeta(meta);
         run_id_ = meta.header.run_id;
         last_time_ns_ = -kTimeStepNs;
         ++runs_;
@@ -235,31 +251,51 @@ class Bridge {
       ++foreign_;
       return;
     }
-    auto it = channels_.find(channel);
+    const auto it = channels_.find(channel);
     if (it != channels_.end() && m->seq > it->second.last_seq + 1) missed_ += m->seq - it->second.last_seq - 1;
+    serve(
+        channel, m->schema_name, [&] { return to_json_.schemaText(channel, *m); }, m->sim_time_ns, m->seq,
+        jsonText(m->value));
+    ++forwarded_;
+    // The 3D panel's picture of the vehicle, from its state (and what the drawing needs).
+    if (!has_scene_) return;
+    if (channel != channels::kPlantState) {
+      scene_.onMessage(channel, data, size);
+      return;
+    }
+    plant_state_t state;
+    if (!decodeChecked(data, static_cast<int32_t>(size), state)) return;
+    if (const auto scene = scene_.onPlantState(state)) {
+      serve(SceneJson::kChannel, SceneJson::kSchemaName, &SceneJson::schemaText, m->sim_time_ns, ++scene_seq_,
+            jsonText(*scene));
+      ++scenes_;
+    }
+  }
+
+  /// Advertises the topic the first time, keeps its latest message for later subscribers, moves
+  /// the clock, and sends the message to every subscriber.
+  void serve(const std::string& topic, const std::string& schema_name, const std::function<std::string()>& schema,
+             int64_t sim_time_ns, int64_t seq, std::string payload) {
+    auto it = channels_.find(topic);
     if (it == channels_.end()) {
       Channel c;
       c.id = next_id_++;
-      c.advertisement = {{"id", c.id},
-                         {"topic", channel},
-                         {"encoding", "json"},
-                         {"schemaName", m->schema_name},
-                         {"schema", to_json_.schemaText(channel, *m)},
-                         {"schemaEncoding", "jsonschema"}};
-      it = channels_.emplace(channel, c).first;
+      c.advertisement = {{"id", c.id},         {"topic", topic},
+                         {"encoding", "json"}, {"schemaName", schema_name},
+                         {"schema", schema()}, {"schemaEncoding", "jsonschema"}};
+      it = channels_.emplace(topic, c).first;
       broadcastText(jsonText({{"op", "advertise"}, {"channels", {c.advertisement}}}));
     }
-    const auto t = static_cast<uint64_t>(std::max<int64_t>(m->sim_time_ns, 0));
-    if (m->sim_time_ns >= last_time_ns_ + kTimeStepNs) {
-      last_time_ns_ = m->sim_time_ns;
+    const auto t = static_cast<uint64_t>(std::max<int64_t>(sim_time_ns, 0));
+    if (sim_time_ns >= last_time_ns_ + kTimeStepNs) {
+      last_time_ns_ = sim_time_ns;
       const std::string frame = std::string(1, static_cast<char>(kTime)) + littleEndian(t, 8);
       for (auto& s : sessions_) s->sendTime(frame);
     }
-    it->second.last_seq = std::max(it->second.last_seq, m->seq);
-    it->second.last_payload = jsonText(m->value);
+    it->second.last_seq = std::max(it->second.last_seq, seq);
+    it->second.last_payload = std::move(payload);
     it->second.last_time_ns = t;
     for (auto& s : sessions_) s->sendMessage(it->second.id, t, it->second.last_payload);
-    ++forwarded_;
   }
 
   void broadcastText(const std::string& text) {
@@ -276,6 +312,9 @@ class Bridge {
   std::map<std::string, Channel> channels_;
   uint32_t next_id_ = 1;
   MessageJson to_json_;
+  SceneJson scene_;
+  bool has_scene_ = false;
+  int64_t scene_seq_ = -1, scenes_ = 0;
   std::optional<int64_t> run_id_;
   int64_t last_time_ns_ = -kTimeStepNs;
   std::optional<Clock::time_point> last_message_;
@@ -392,7 +431,94 @@ void Session::close() {
                   [self = shared_from_this()](beast::error_code) { self->bridge_.forget(self.get()); });
 }
 
+/// In a network namespace (by its path) until leave(); nothing when the path is empty.
+struct NetnsVisit {
+  int home = -1;
+  std::string why;
+  explicit NetnsVisit(const std::string& path) {
+    if (path.empty()) return;
+    home = ::open("/proc/self/ns/net", O_RDONLY | O_CLOEXEC);
+    const int there = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+    if (home < 0 || there < 0 || ::setns(there, CLONE_NEWNET) != 0) why = std::strerror(errno);
+    if (there >= 0) ::close(there);
+  }
+  bool leave() {
+    if (home < 0) return true;
+    const bool ok = ::setns(home, CLONE_NEWNET) == 0;
+    if (!ok) why = std::strerror(errno);
+    ::close(home);
+    home = -1;
+    return ok;
+  }
+  ~NetnsVisit() { leave(); }
+};
+
+/// Whether 127.0.0.1:port can be listened on now (the bridge binds it as this does).
+bool portIsFree(int port) {
+  const int fd = ::socket(AF_INET, SOCK_STREAM | SOCK_CLOEXEC, 0);
+  if (fd < 0) return false;
+  const int one = 1;
+  ::setsockopt(fd, SOL_SOCKET, SO_REUSEADDR, &one, sizeof(one));
+  sockaddr_in at{};
+  at.sin_family = AF_INET;
+  at.sin_port = htons(static_cast<uint16_t>(port));
+  at.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  const bool free = ::bind(fd, reinterpret_cast<sockaddr*>(&at), sizeof(at)) == 0 && ::listen(fd, 1) == 0;
+  ::close(fd);
+  return free;
+}
+
 }  // namespace
+
+FoxgloveCompanion::FoxgloveCompanion(int port, const std::string& url, const std::string& netns_path) {
+  // A bridge already there would answer the probes below as if it were ours.
+  if (!portIsFree(port))
+    throw std::runtime_error("--foxglove " + std::to_string(port) + ": 127.0.0.1:" + std::to_string(port) +
+                             " is in use (another bridge on that port? choose another)");
+  std::vector<std::string> args = {
+      executableDir() + "/aerocosim", "foxglove", "--port", std::to_string(port), "--lcm-url", url, "--idle-stop", "2"};
+  if (!netns_path.empty()) args.insert(args.end(), {"--lcm-netns", netns_path});
+  const pid_t pid = ::fork();
+  if (pid < 0) throw std::runtime_error(std::string("--foxglove: cannot start the bridge: ") + std::strerror(errno));
+  if (pid == 0) {
+    ::prctl(PR_SET_PDEATHSIG, SIGTERM);  // never outlives the run that started it
+    std::vector<char*> a;
+    for (auto& x : args) a.push_back(x.data());
+    a.push_back(nullptr);
+    ::execv(a[0], a.data());
+    _exit(127);
+  }
+  pid_ = pid;
+  // Until it listens (a client may connect from now on), or it gave up (the port is taken).
+  for (int i = 0; i < 250; ++i) {
+    int status = 0;
+    if (::waitpid(pid_, &status, WNOHANG) == pid_) {
+      pid_ = -1;
+      throw std::runtime_error("--foxglove " + std::to_string(port) +
+                               ": the bridge could not serve ws://127.0.0.1:" + std::to_string(port) + " (exit " +
+                               std::to_string(WEXITSTATUS(status)) + "; another bridge on that port? choose another)");
+    }
+    const int probe = ::socket(AF_INET, SOCK_STREAM | SOCK_CLOEXEC, 0);
+    sockaddr_in at{};
+    at.sin_family = AF_INET;
+    at.sin_port = htons(static_cast<uint16_t>(port));
+    at.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    const bool up = probe >= 0 && ::connect(probe, reinterpret_cast<sockaddr*>(&at), sizeof(at)) == 0;
+    if (probe >= 0) ::close(probe);
+    if (up) return;
+    ::usleep(20000);
+  }
+}
+
+FoxgloveCompanion::~FoxgloveCompanion() {
+  if (pid_ < 0) return;
+  for (int i = 0; i < 250; ++i) {  // its idle stop: 2 s after the last message
+    if (::waitpid(pid_, nullptr, WNOHANG) == pid_) return;
+    ::usleep(20000);
+  }
+  ::kill(pid_, SIGTERM);
+  ::waitpid(pid_, nullptr, 0);
+}
 
 int foxgloveBridgeCommand(const FoxgloveBridgeOptions& options) {
   if (options.port < 1 || options.port > 65535) {
@@ -400,6 +526,13 @@ int foxgloveBridgeCommand(const FoxgloveBridgeOptions& options) {
     return 2;
   }
   const std::string url = options.lcm_url.empty() ? kDefaultLcmUrl : options.lcm_url;
+  // The bus's sockets (liblcm's, and its receive thread) are made in the bus's namespace; the
+  // WebSocket's, after the return, in ours.
+  NetnsVisit visit(options.lcm_netns);
+  if (!visit.why.empty()) {
+    std::cerr << "aerocosim foxglove: --lcm-netns " << options.lcm_netns << ": " << visit.why << std::endl;
+    return 2;
+  }
   lcm::LCM lcm(url);
   if (!lcm.good()) {
     std::cerr << "aerocosim foxglove: cannot open the LCM URL " << url << std::endl;
@@ -407,6 +540,11 @@ int foxgloveBridgeCommand(const FoxgloveBridgeOptions& options) {
   }
   net::io_context io;
   Bridge bridge(io, options, lcm);
+  bridge.subscribe();
+  if (!visit.leave()) {
+    std::cerr << "aerocosim foxglove: cannot return to this process's network namespace: " << visit.why << std::endl;
+    return 2;
+  }
   if (!bridge.listen()) return 2;
   net::signal_set signals(io, SIGINT, SIGTERM);
   signals.async_wait([&](beast::error_code ec, int) {

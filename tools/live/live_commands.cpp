@@ -42,6 +42,9 @@ void registerReplay(CLI::App& app, Commands& commands) {
   cmd->add_flag("--allow-routed", o->allow_routed,
                 "accept a udpm ttl above 1 (routers may forward the replay "
                 "beyond this link)");
+  cmd->add_option("--foxglove", o->foxglove_port,
+                  "also serve the replay to Foxglove on ws://127.0.0.1:PORT (`aerocosim foxglove`, ending with it)")
+      ->check(CLI::Range(1, 65535));
   cmd->footer(
       "Never off the host by default: memq:// is refused (no other process would hear it), udpm ttl=1\n"
       "reaches this link's hosts (said once), ttl>1 needs --allow-routed, tcpq only to loopback.\n"
@@ -94,11 +97,14 @@ void registerFoxglove(CLI::App& app, Commands& commands) {
   cmd->add_option("--idle-stop", o->idle_stop_s,
                   "stop after this many seconds without a message, once one came (default 0: never)")
       ->check(finiteNonNegative());
+  cmd->add_option("--lcm-netns", o->lcm_netns,
+                  "serve the bus of this network namespace (/run/netns/NAME), the WebSocket in ours (root; as "
+                  "`run --netns --foxglove` does)");
   cmd->footer(
       "In Foxglove: Open connection, Foxglove WebSocket, ws://127.0.0.1:PORT. Every channel is advertised\n"
       "with a JSON Schema of its fields (units from the message definitions; PLANT_STATE named by the run's\n"
-      "RUN_META); the clock is the simulation time. Exit 0: stopped (SIGINT / SIGTERM, or --idle-stop);\n"
-      "2: the port or the URL cannot be opened.");
+      "RUN_META); the clock is the simulation time; SCENE (foxglove.SceneUpdate) draws the vehicle in the 3D\n"
+      "panel. Exit 0: stopped (SIGINT / SIGTERM, or --idle-stop); 2: the port or the URL cannot be opened.");
   commands.push_back({cmd, [o] { return foxgloveBridgeCommand(*o); }});
 }
 

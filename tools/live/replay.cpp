@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <iostream>
 #include <map>
+#include <optional>
 #include <regex>
 #include <stdexcept>
 #include <thread>
@@ -14,6 +15,7 @@
 #include "cosim/process_loop.h"
 #include "cosim/process_main.h"  // kDefaultLcmUrl
 #include "tools/analysis/log_analysis.h"
+#include "tools/live/foxglove_bridge.h"
 
 namespace aerocosim {
 namespace {
@@ -128,7 +130,8 @@ int replayCommand(const ReplayOptions& o) {
   }
   const std::string path = replaySourceLog(o.run_dir);
   if (path.empty()) {
-    std::cerr << "aerocosim replay: " << path << ": no log here (give a run directory or a .lcm file)" << std::endl;
+    std::cerr << "aerocosim replay: " << o.run_dir << ": no log here (give a run directory or a .lcm file)"
+              << std::endl;
     return 2;
   }
   if (urlOption(url, "ttl") == "1")
@@ -139,6 +142,13 @@ int replayCommand(const ReplayOptions& o) {
     return 1;
   }
   installStopSignalHandlers();
+  std::optional<FoxgloveCompanion> foxglove;
+  try {
+    if (o.foxglove_port > 0) foxglove.emplace(o.foxglove_port, url);
+  } catch (const std::exception& e) {
+    std::cerr << "aerocosim replay: " << e.what() << std::endl;
+    return 2;
+  }
   try {
     const auto t0 = std::chrono::steady_clock::now();
     const ReplayCounts c = replayLog(path, lcm, o.speed, o.channels);

@@ -19,6 +19,7 @@ struct ReplayOptions {
   std::string channels;       ///< regular expression a whole channel name must match; "" = all
   std::string lcm_url;        ///< "" = cosim's host-local default (ttl=0)
   bool allow_routed = false;  ///< accept a udpm ttl above 1 (multicast that routers may forward)
+  int foxglove_port = 0;      ///< also serve the replay to Foxglove on this port (0: no)
 };
 
 /// Why `url` may not carry a replay ("" when it may): memq:// (no other process would hear

@@ -19,6 +19,7 @@
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <optional>
 #include <thread>
 
 #include <lcm/lcm-cpp.hpp>
@@ -39,6 +40,7 @@
 #include "tools/analysis/log_analysis.h"
 #include "tools/analysis/run_info.h"
 #include "tools/cli/cli_util.h"  // shortestNumber
+#include "tools/live/foxglove_bridge.h"
 
 namespace aerocosim {
 namespace {
@@ -476,11 +478,30 @@ nlohmann::json runMultiProcess(const std::string& scenario_file, const std::stri
 
 // ------------------------------------------------------------------ network namespace
 
-/// The command line again, without --netns, plus `extra`.
-std::vector<std::string> relaunchArgs(const RunOptions& o, const std::vector<std::string>& extra) {
+/// `--foxglove PORT`: the bridge beside the run (RunError, exit 2, when it cannot serve the port).
+void startFoxglove(std::optional<FoxgloveCompanion>& bridge, int port, const std::string& url,
+                   const std::string& netns_path = "") {
+  try {
+    bridge.emplace(port, url, netns_path);
+  } catch (const std::runtime_error& e) {
+    throw RunError(std::string(e.what()) + " (nothing was run)", 2);
+  }
+}
+
+/// The command line again, without --netns (and without --foxglove PORT when `keep_foxglove`
+/// is false: the outer launcher serves the namespace's bus), plus `extra`.
+std::vector<std::string> relaunchArgs(const RunOptions& o, const std::vector<std::string>& extra,
+                                      bool keep_foxglove = true) {
   std::vector<std::string> args = {executableDir() + "/aerocosim"};
-  for (std::size_t i = 1; i < o.argv.size(); ++i)
-    if (o.argv[i] != "--netns") args.push_back(o.argv[i]);
+  for (std::size_t i = 1; i < o.argv.size(); ++i) {
+    if (o.argv[i] == "--netns") continue;
+    if (!keep_foxglove && o.argv[i] == "--foxglove") {
+      ++i;  // and its port
+      continue;
+    }
+    if (!keep_foxglove && o.argv[i].rfind("--foxglove=", 0) == 0) continue;
+    args.push_back(o.argv[i]);
+  }
   args.insert(args.end(), extra.begin(), extra.end());
   return args;
 }
@@ -537,7 +558,11 @@ int runInNetworkNamespace(const RunOptions& o) {
   // The inner launcher enters the namespace itself (setns) on its way to exec.
   cleanup.fd = ::open(("/run/netns/" + ns).c_str(), O_RDONLY | O_CLOEXEC);
   if (cleanup.fd < 0) return runOnHostLoopbackInstead(o, "cannot open /run/netns/" + ns);
-  return runAndWait(relaunchArgs(o, {}), cleanup.fd);
+  // The Foxglove bridge hears the namespace's bus but listens here, where a browser reaches it.
+  std::optional<FoxgloveCompanion> foxglove;
+  if (o.foxglove_port > 0)
+    startFoxglove(foxglove, o.foxglove_port, o.lcm_url.empty() ? kDefaultLcmUrl : o.lcm_url, "/run/netns/" + ns);
+  return runAndWait(relaunchArgs(o, {}, false), cleanup.fd);
 }
 
 }  // namespace
@@ -673,6 +698,8 @@ int runCommand(const RunOptions& o) {
     if (!o.controller_cmd.empty() && o.inprocess)
       throw RunError("--controller-cmd starts a process of its own: it needs a multi-process run (drop --inprocess)",
                      2);
+    if (o.foxglove_port > 0 && o.inprocess)
+      throw RunError("--foxglove serves the run's bus: a multi-process run has one (drop --inprocess)", 2);
     checkComponents(o);
     if (!o.inprocess) checkTransport(o.lcm_url.empty() ? kDefaultLcmUrl : o.lcm_url);
     try {
@@ -681,6 +708,9 @@ int runCommand(const RunOptions& o) {
       throw RunError(std::string(e.what()) + " (nothing was written)", 2);
     }
     if (o.netns) return runInNetworkNamespace(o);
+    // The Foxglove bridge listens before anything is written: a port that is taken is bad input.
+    std::optional<FoxgloveCompanion> foxglove;
+    if (o.foxglove_port > 0) startFoxglove(foxglove, o.foxglove_port, o.lcm_url.empty() ? kDefaultLcmUrl : o.lcm_url);
     const std::string out = o.out_dir.empty() ? "runs/" + s.name + "-seed" + std::to_string(s.seed) : o.out_dir;
     const RunDirectoryClaim claim(out);  // refuses a directory that holds files, or that another launch writes
     dir = out;

@@ -37,6 +37,8 @@ struct RunOptions {
   /// --unstable-error: the position error past which the vehicle counts as lost [m].
   double lost_error_m = VerdictLimits{}.position_error_m;
   bool expect_lost = false;  ///< --expect-lost: a lost vehicle is the run's expected outcome (exit 0)
+  /// --foxglove PORT: the run's bus served to Foxglove on ws://127.0.0.1:PORT while it runs (0: no).
+  int foxglove_port = 0;
 };
 
 /// Returns the process exit code: 0 success, 1 a run failure, 2 bad input, 3 the vehicle was

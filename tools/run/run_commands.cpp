@@ -65,6 +65,10 @@ void registerRun(CLI::App& app, Commands& commands, int argc, char** argv) {
       ->check(CLI::PositiveNumber);
   cmd->add_flag("--expect-lost", run.expect_lost,
                 "a lost vehicle is the expected outcome: exit 0 (the verdict is still in summary.json)");
+  cmd->add_option("--foxglove", run.foxglove_port,
+                  "serve the run's bus to Foxglove on ws://127.0.0.1:PORT while it runs (multi-process; "
+                  "`aerocosim foxglove`), e.g. with --pace 1 to watch")
+      ->check(CLI::Range(1, 65535));
   cmd->add_option("--controller-cmd", run.controller_cmd,
                   "shell command run in the controller's place (multi-process; told the bus and run by AEROCOSIM_* "
                   "variables; docs/messages.md), e.g. examples/java");

@@ -188,7 +188,10 @@ TEST(Report, AThrowDrawsTheObjectsFlightAsThePapersFig9Does) {
   for (auto it = std::sregex_iterator(gp.begin(), gp.end(), curve); it != std::sregex_iterator(); ++it, ++curves)
     EXPECT_EQ((*it)[1], (*it)[2] == "ec" ? "1" : "2") << (*it)[0];
   EXPECT_GT(curves, 20);
-  EXPECT_NE(gp.find("set ylabel 'e_x, e_z, e_p [m]'"), std::string::npos);
+  // Errors are drawn in mm and mrad (the data files stay in m and rad).
+  EXPECT_NE(gp.find("set ylabel 'e_x, e_z, e_p [mm]'"), std::string::npos);
+  EXPECT_NE(gp.find("set ylabel 'e_theta12 [mrad]'"), std::string::npos);
+  EXPECT_NE(gp.find(" * 1000)"), std::string::npos) << "the errors' columns are scaled in the plot";
 }
 
 TEST(Report, RunsOfOneScenarioWithOtherSeedsGetEnvelopesWithTheirInputs) {
@@ -208,9 +211,9 @@ TEST(Report, RunsOfOneScenarioWithOtherSeedsGetEnvelopesWithTheirInputs) {
                 .exit_code,
             0);
   const CommandResult r =
-      runCommand(aerocosim() + " report" + runs + " " + dir + "/quiet --vector svg --out " + dir + "/report");
+      runCommand(aerocosim() + " report" + runs + " " + dir + "/quiet --format svg --out " + dir + "/report");
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  // --vector svg: every figure also as SVG beside its PNG, linked under it.
+  // --format svg (or --vector svg): every figure also as SVG beside its PNG, linked under it.
   int svgs = 0;
   for (const auto& e : fs::directory_iterator(dir + "/report/plots"))
     if (e.path().extension() == ".png") {
@@ -225,6 +228,7 @@ TEST(Report, RunsOfOneScenarioWithOtherSeedsGetEnvelopesWithTheirInputs) {
     }
   EXPECT_GT(svgs, 10);
   EXPECT_EQ(runCommand(aerocosim() + " report" + runs + " --vector eps --out " + dir + "/eps").exit_code, 2);
+  EXPECT_EQ(runCommand(aerocosim() + " report" + runs + " --format eps --out " + dir + "/eps").exit_code, 2);
   const std::string page = readText(dir + "/report/index.html");
   EXPECT_NE(page.find("<h2>Envelopes over seeds: rc_tracking</h2>"), std::string::npos);
   EXPECT_NE(page.find("2 runs of one scenario that differ only in their seed (rc1 (RC), rc2 (RC))"), std::string::npos);

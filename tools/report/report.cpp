@@ -145,6 +145,22 @@ std::string quantityAxis(const std::vector<std::string>& columns, const std::str
   return text + " [" + unit + "]";
 }
 
+/// How a panel's values are drawn: errors are small against the outputs, so the errors section
+/// draws metres as millimetres and radians as milliradians (the data files stay SI).
+struct Display {
+  std::string unit;
+  double scale = 1.0;
+};
+Display displayOf(const LogTabulator::Panel& panel) {
+  if (panel.key == "errors" && panel.unit == "m") return {"mm", 1e3};
+  if (panel.key == "errors" && panel.unit == "rad") return {"mrad", 1e3};
+  return {panel.unit, 1.0};
+}
+std::vector<Curve> scaledBy(std::vector<Curve> curves, double scale) {
+  for (auto& c : curves) c.scale = scale;
+  return curves;
+}
+
 /// The panels of every run's vehicle, by title, in the order they first appear.
 std::vector<LogTabulator::Panel> panelsOf(const std::vector<const ReportRun*>& runs) {
   std::vector<LogTabulator::Panel> out;
@@ -377,15 +393,17 @@ void bandFigures(const std::string& name, const std::vector<const ReportRun*>& p
     closeOrThrow(out, out_dir + "/" + file);
     std::vector<Band> bands;
     std::vector<Curve> curves;
+    const Display d = displayOf(panel);
     for (std::size_t k = 0; k < cols.size(); ++k) {
       const int base = 2 + 3 * static_cast<int>(k), color = static_cast<int>(k) + 1;
-      bands.push_back({file, base, base + 1, cols[k] + " min-max", color});
+      bands.push_back({file, base, base + 1, cols[k] + " min-max", color, d.scale});
       curves.push_back({file, base + 2, cols[k] + " mean", color});
+      curves.back().scale = d.scale;
     }
     const std::string title = name + ", " + what + ", min-max band and mean: " + panel.title;
     const auto lim = limits.find(panel.columns[0]);
     figs.push_back({key,
-                    gp.timePlot(title, quantityAxis(panel.columns, panel.unit), curves, bands,
+                    gp.timePlot(title, quantityAxis(panel.columns, d.unit), curves, bands,
                                 panel.key == "inputs" && lim != limits.end() ? lim->second : std::vector<double>{}),
                     title});
   }
@@ -742,9 +760,10 @@ int reportCommand(const ReportOptions& o) {
     if (!shown.empty()) {
       const auto marks = eventMarks(shown);
       for (const auto& p : panelsOf(shown)) {
-        const auto curves = panelCurves(shown, p.columns);
+        const Display d = displayOf(p);
+        const auto curves = scaledBy(panelCurves(shown, p.columns), d.scale);
         if (curves.empty()) continue;
-        figs.push_back({p.key, gp.timePlot(p.title, quantityAxis(p.columns, p.unit), curves, {}, {}, marks), p.title});
+        figs.push_back({p.key, gp.timePlot(p.title, quantityAxis(p.columns, d.unit), curves, {}, {}, marks), p.title});
       }
       inputFigures(shown, gp, figs, marks);
       energyFigure(shown, gp, figs, marks);

@@ -89,15 +89,19 @@ std::string GnuplotScript::timePlot(const std::string& title, const std::string&
       << " left offset 0.3,0 tc lt " << m.color << " font 'sans,7'\n";
   }
   std::vector<std::string> items;
+  // A column as drawn: times its scale when there is one (gnuplot's $N * k).
+  const auto scaled = [](int column, double scale) {
+    return scale == 1.0 ? std::to_string(column) : "($" + std::to_string(column) + " * " + shortestNumber(scale) + ")";
+  };
   for (const auto& b : bands)
-    items.push_back(quoted(b.file) + " using 1:" + std::to_string(b.lo_column) + ":" + std::to_string(b.hi_column) +
+    items.push_back(quoted(b.file) + " using 1:" + scaled(b.lo_column, b.scale) + ":" + scaled(b.hi_column, b.scale) +
                     " with filledcurves fs transparent solid 0.25 noborder lc " + std::to_string(b.color) + " title " +
                     quoted(b.title));
   for (const auto& c : curves) {
-    const std::string y = "$" + std::to_string(c.y_column);
+    const std::string y = c.scale == 1.0 ? "$" + std::to_string(c.y_column) : scaled(c.y_column, c.scale);
     const std::string expr = c.where_column > 0
                                  ? "(column(" + std::to_string(c.where_column) + ") > 0.5 ? " + y + " : NaN)"
-                                 : std::to_string(c.y_column);
+                                 : scaled(c.y_column, c.scale);
     items.push_back(quoted(c.file) + " using 1:" + expr +
                     (c.points ? " with points pt 7 ps 0.35" : " with lines dt " + std::to_string(c.dash)) + " lc " +
                     std::to_string(c.color) + " title " + quoted(c.title));

@@ -19,6 +19,7 @@ struct Curve {
   bool points = false;  ///< small points instead of a line (saturation marks)
   /// Drawn only where this column (1-based, 0: always) is > 0.5 (where an input saturated).
   int where_column = 0;
+  double scale = 1.0;  ///< drawn times this (the data files stay SI: errors drawn in mm, mrad)
 };
 
 /// A shaded min-max band between two columns of a data file, against column 1.
@@ -27,6 +28,7 @@ struct Band {
   int lo_column, hi_column;
   std::string title;
   int color;
+  double scale = 1.0;  ///< drawn times this, as Curve::scale
 };
 
 /// One series of an x-y plot (points joined by lines): column `y` against column 1.

@@ -286,6 +286,23 @@ TEST(Report, OmniRunAndSweepEnvelopes) {
   EXPECT_NE(nologs.output.find("--keep-logs"), std::string::npos) << nologs.output;
   EXPECT_NE(readText(dir + "/nologs-report/index.html").find("No point kept its log"), std::string::npos);
 
+  // Without logs but over a key varied in numbers: each headline metric against it (mean and
+  // standard deviation over the seeds) is something to plot: exit 0, saying the envelopes are missing.
+  ASSERT_EQ(runCommand(aerocosim() + " sweep ec_tracking --vary vehicle.params.ke=8,20 --seeds 2 " +
+                       "--set duration_s=0.5 --no-progress --out " + dir + "/ke")
+                .exit_code,
+            0);
+  const CommandResult ke = runCommand(aerocosim() + " report " + dir + "/ke --out " + dir + "/ke-report");
+  EXPECT_EQ(ke.exit_code, 0) << ke.output;
+  EXPECT_NE(ke.output.find("no envelope"), std::string::npos) << ke.output;
+  const std::string kp = readText(dir + "/ke-report/index.html");
+  for (const char* metric : {"rms_p_m[m]", "max_p_m[m]", "rms_theta12[rad]"})
+    EXPECT_NE(kp.find(std::string("ke: ") + metric + " against vehicle.params.ke (mean +- std over the seeds)"),
+              std::string::npos)
+        << metric;
+  EXPECT_NE(readText(dir + "/ke-report/plots/plots.gp").find("with yerrorlines"), std::string::npos);
+  expectEveryImageFile(dir + "/ke-report");
+
   // Bad input: mixed vehicles, not a run, an output directory in use; nothing written.
   const CommandResult mixed =
       runCommand(aerocosim() + " report " + omni + " " + dir + "/sweep/point-000/run --out " + dir + "/mixed");

@@ -1,6 +1,7 @@
 #include "tools/report/report.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -8,6 +9,7 @@
 #include <iostream>
 #include <limits>
 #include <map>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -49,6 +51,7 @@ struct ReportSweep {
   std::vector<std::vector<std::string>> aggregate;  ///< aggregate.csv (per grid point over its seeds), if any
   /// A Monte-Carlo's points (by directory name): their grid point and its values ("ke=8"), from sweep.json.
   std::map<std::string, std::pair<int, std::string>> grid_point_of;
+  int figures = 0;  ///< drawn for it (its metrics against its keys, its envelopes)
 };
 
 std::string html(const std::string& s) { return htmlText(s); }
@@ -411,8 +414,91 @@ void bandFigures(const std::string& name, const std::vector<const ReportRun*>& p
 
 /// The bands of a sweep: over all its kept points, and for a Monte-Carlo over a few grid points,
 /// over each grid point's seeds as well (the envelope of each setting, like the PVTOL paper's Fig. 5).
-void sweepFigures(const ReportSweep& sw, int index, const std::string& out_dir, GnuplotScript& gp,
+/// A number a whole cell spells, or nullopt ("[0, 0]", "", "stable" are none).
+std::optional<double> cellNumber(const std::string& cell) {
+  try {
+    std::size_t used = 0;
+    const double v = std::stod(cell, &used);
+    if (used == cell.size() && std::isfinite(v)) return v;
+  } catch (const std::exception&) {
+  }
+  return std::nullopt;
+}
+
+/// Each headline metric of a sweep against each key it varied (with two or more numbers): the
+/// mean over the seeds with their standard deviation (aggregate.csv), or each point's value
+/// (sweep.csv, no seeds); one series per setting of the other keys. Returns how many figures.
+int metricFigures(const ReportSweep& sw, int index, const std::string& out_dir, GnuplotScript& gp,
                   std::vector<Figure>& figs) {
+  const bool seeds = !sw.aggregate.empty();
+  const auto& table = seeds ? sw.aggregate : sw.csv;
+  if (table.size() < 3) return 0;
+  const auto& header = table[0];
+  const auto at = [&](const std::string& name) {
+    return static_cast<std::size_t>(std::find(header.begin(), header.end(), name) - header.begin());
+  };
+  // The keys sit between the point's numbering and the counts (aggregate.csv) or the status.
+  const std::size_t first_key = 1, end_keys = seeds ? at("runs") : at("status");
+  if (end_keys >= header.size()) return 0;
+  // The headline metrics: named with a unit, not the saturation times.
+  std::vector<std::pair<std::string, std::size_t>> metrics;  // name, column of its value (or mean)
+  for (std::size_t c = end_keys + 1; c < header.size(); ++c) {
+    std::string name = header[c];
+    if (seeds) {
+      if (name.size() < 5 || name.compare(name.size() - 5, 5, ":mean") != 0) continue;
+      name = name.substr(0, name.size() - 5);
+    }
+    if (name.find('[') != std::string::npos && name.rfind("saturated_", 0) != 0) metrics.emplace_back(name, c);
+  }
+  int made = 0;
+  for (std::size_t k = first_key; k < end_keys; ++k) {
+    std::set<double> distinct;
+    bool numeric = true;
+    for (std::size_t r = 1; r < table.size() && numeric; ++r) {
+      const auto v = cellNumber(table[r][k]);
+      numeric = v.has_value();
+      if (v) distinct.insert(*v);
+    }
+    if (!numeric || distinct.size() < 2) continue;
+    for (std::size_t m = 0; m < metrics.size(); ++m) {
+      // Series: the settings of the other keys.
+      std::map<std::string, std::vector<std::array<double, 3>>> series;
+      for (std::size_t r = 1; r < table.size(); ++r) {
+        std::string others;
+        for (std::size_t o = first_key; o < end_keys; ++o)
+          if (o != k) others += (others.empty() ? "" : ", ") + header[o] + "=" + table[r][o];
+        const auto y = cellNumber(table[r][metrics[m].second]);
+        const auto sd = seeds ? cellNumber(table[r][metrics[m].second + 1]) : std::optional<double>(0.0);
+        series[others].push_back({*cellNumber(table[r][k]), y.value_or(NAN), sd.value_or(0.0)});
+      }
+      std::vector<XySeries> drawn;
+      int colour = 1;
+      for (auto& [others, points] : series) {
+        std::sort(points.begin(), points.end());
+        const std::string file = "data/sweep" + std::to_string(index) + "_metric" + std::to_string(m) + "_key" +
+                                 std::to_string(k) + "_" + std::to_string(colour) + ".tsv";
+        std::ofstream out(out_dir + "/" + file);
+        out << "# " << header[k] << "\t" << metrics[m].first << " mean\tstd\n";
+        for (const auto& p : points) out << p[0] << "\t" << p[1] << "\t" << p[2] << "\n";
+        closeOrThrow(out, out_dir + "/" + file);
+        drawn.push_back({file, 2, others.empty() ? metrics[m].first : others, colour++});
+      }
+      const std::string title = baseName(sw.dir) + ": " + metrics[m].first + " against " + header[k] +
+                                (seeds ? " (mean +- std over the seeds)" : "");
+      std::string y_label = metrics[m].first;  // "rms_p_m[m]" -> "rms_p_m [m]"
+      if (const auto bracket = y_label.find('['); bracket != std::string::npos) y_label.insert(bracket, " ");
+      figs.push_back({"sweep" + std::to_string(index), gp.metricPlot(title, header[k], y_label, drawn), title});
+      ++made;
+    }
+  }
+  return made;
+}
+
+/// A sweep's figures; returns how many.
+int sweepFigures(const ReportSweep& sw, int index, const std::string& out_dir, GnuplotScript& gp,
+                 std::vector<Figure>& figs) {
+  const std::size_t before = figs.size();
+  metricFigures(sw, index, out_dir, gp, figs);
   std::vector<const ReportRun*> all;
   std::map<int, std::vector<const ReportRun*>> by_grid_point;
   for (const auto& p : sw.points) {
@@ -423,13 +509,14 @@ void sweepFigures(const ReportSweep& sw, int index, const std::string& out_dir, 
   const std::string key = "sweep" + std::to_string(index);
   bandFigures(baseName(sw.dir), all, std::to_string(all.size()) + " points", key, false, out_dir, gp, figs);
   constexpr std::size_t kMostGridPoints = 6;  // beyond that, the table says it better than figures
-  if (by_grid_point.size() < 2 || by_grid_point.size() > kMostGridPoints) return;
+  if (by_grid_point.size() < 2 || by_grid_point.size() > kMostGridPoints) return static_cast<int>(figs.size() - before);
   for (const auto& [g, points] : by_grid_point)
     if (points.size() > 1)
       bandFigures(baseName(sw.dir), points,
                   "grid point " + std::to_string(g) + " (" + sw.grid_point_of.at(points[0]->label).second + "), " +
                       std::to_string(points.size()) + " seeds",
                   key, false, out_dir, gp, figs);
+  return static_cast<int>(figs.size() - before);
 }
 
 /// Runs of one scenario that differ only in their seed: the same resolved scenario (RUN_META's)
@@ -774,7 +861,8 @@ int reportCommand(const ReportOptions& o) {
     for (std::size_t g = 0; g < seed_groups.size(); ++g)
       bandFigures(seed_groups[g].scenario, seed_groups[g].runs, std::to_string(seed_groups[g].runs.size()) + " seeds",
                   "seeds" + std::to_string(g), true, o.out_dir, gp, figs);
-    for (std::size_t g = 0; g < sweeps.size(); ++g) sweepFigures(sweeps[g], static_cast<int>(g), o.out_dir, gp, figs);
+    for (std::size_t g = 0; g < sweeps.size(); ++g)
+      sweeps[g].figures = sweepFigures(sweeps[g], static_cast<int>(g), o.out_dir, gp, figs);
     gp.render(o.vector);
     OutputFile page(o.out_dir + "/index.html");
     writeHtml(page.stream(), title, runs, sweeps, seed_groups, figs, o.vector);
@@ -791,14 +879,19 @@ int reportCommand(const ReportOptions& o) {
                 << std::endl;
       code = 1;
     }
-  // A sweep whose points kept no log gives tables and no figure: what was asked is not all there.
+  // A sweep with nothing to plot (no key varied over numbers, no log kept) gives tables only:
+  // what was asked is not there. Without logs but with its metrics plotted, it says what is missing.
   for (const auto& sw : sweeps)
-    if (sw.points.empty()) {
+    if (sw.points.empty() && sw.figures == 0) {
       std::cerr << "aerocosim report: " << sw.dir
-                << ": no point kept its log, so the page has its tables and no envelope; run the sweep with "
-                   "--keep-logs for them"
+                << ": nothing to plot (no key varied over numbers, and no point kept its log), so the page has its "
+                   "tables only; run the sweep with --keep-logs for the envelopes"
                 << std::endl;
       code = 1;
+    } else if (sw.points.empty()) {
+      std::cerr << "aerocosim report: " << sw.dir
+                << ": its metrics are plotted; no point kept its log, so there is no envelope (--keep-logs)"
+                << std::endl;
     }
   return code;
 }

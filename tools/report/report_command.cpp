@@ -26,7 +26,8 @@ void registerReportCommand(CLI::App& app, Commands& commands) {
   cmd->footer(
       "Open DIR/index.html in a browser; nothing is fetched from the network (docs/report.md).\n"
       "Exit 0: written; 1: a log is unreadable or incomplete (the report shows what was logged),\n"
-      "gnuplot is missing or failed, or a sweep kept no logs (tables only: sweep --keep-logs);\n"
+      "gnuplot is missing or failed, or a sweep has nothing to plot (no key varied over numbers and no log\n"
+      "kept: tables only; sweep --keep-logs for envelopes);\n"
       "2: bad input (nothing written).");
   commands.push_back({cmd, [o] { return reportCommand(*o); }});
 }

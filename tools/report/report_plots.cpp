@@ -116,6 +116,24 @@ std::string GnuplotScript::timePlot(const std::string& title, const std::string&
   return png;
 }
 
+std::string GnuplotScript::metricPlot(const std::string& title, const std::string& x_label, const std::string& y_label,
+                                      const std::vector<XySeries>& series) {
+  const std::string png = nextPng();
+  std::ostringstream o;
+  o << "\nset output " << quoted(png) << "\nset terminal pngcairo size 1000,420 font 'sans,9' noenhanced"
+    << "\nset title " << quoted(title) << "\nset xlabel " << quoted(x_label) << "\nset ylabel " << quoted(y_label)
+    << "\nset size noratio\nset yrange [*:*] noreverse\nset xrange [*:*]\n"
+    << "set offsets graph 0.05, graph 0.05, graph 0.22, graph 0.06\nunset colorbox\nunset arrow\nunset label\n"
+    << "set lmargin at screen 0.08\nset rmargin at screen 0.97\n";
+  o << "plot ";
+  for (std::size_t i = 0; i < series.size(); ++i)
+    o << (i ? ", \\\n     " : "") << quoted(series[i].file) << " using 1:2:3 with yerrorlines pt 7 ps 0.8 lc "
+      << series[i].color << " title " << quoted(series[i].title);
+  o << "\nset offsets 0, 0, 0, 0\nset terminal pngcairo size 1000,330 font 'sans,9' noenhanced\n";
+  text_ += o.str();
+  return png;
+}
+
 std::string GnuplotScript::xyPlot(const std::string& title, const std::string& x_label, const std::string& y_label,
                                   bool log_x, bool log_y, double x_min, double x_max,
                                   const std::vector<XySeries>& series, const std::vector<LevelLine>& levels) {

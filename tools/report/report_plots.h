@@ -65,6 +65,11 @@ class GnuplotScript {
   std::string xyPlot(const std::string& title, const std::string& x_label, const std::string& y_label, bool log_x,
                      bool log_y, double x_min, double x_max, const std::vector<XySeries>& series,
                      const std::vector<LevelLine>& levels = {});
+  /// A metric against a varied key of a sweep: each series (a setting of the other keys) as its
+  /// mean over the seeds, points joined by lines, with the standard deviation as error bars
+  /// (columns x, mean, std of its file; std 0 without seeds).
+  std::string metricPlot(const std::string& title, const std::string& x_label, const std::string& y_label,
+                         const std::vector<XySeries>& series);
   /// A stroboscopic sketch: segments (x0 y0 dx dy t, from `segments_file`) coloured by time,
   /// over the path of a point (x y, from `path_file`) and, if given, a free body's path
   /// (`object_path_file`, dashed); equal axes; y down when flip_y.

@@ -35,6 +35,7 @@ add_library(aerocosim_cosim
   lcm_log_reader.cpp
   run_log.cpp
   lcm_type_catalog.cpp
+  named_state.cpp
   process_main.cpp
   provenance.cpp
   verbosity.cpp)

@@ -60,6 +60,9 @@ int processMain(int argc, char** argv, const std::string& process_name, const Pr
   app.add_option("--rt-priority", o.rt_priority,
                  "real time: run under SCHED_FIFO at this priority, memory locked (root)")
       ->check(CLI::Range(0, 99));
+  app.add_option("--named-hz", o.named_hz,
+                 "plant: publish the vehicle's state with named fields (for lcm-spy) at this rate (0: never)")
+      ->check(finiteNonNegative());
   app.add_option("--heartbeat-fd", o.heartbeat_fd,
                  "the heartbeat file the launcher watches for progress (cosim/progress.h)");
   if (options) options(app);

@@ -26,6 +26,7 @@ struct ProcessOptions {
   double realtime = 0.0;                  ///< real time at this speed (cosim/realtime.h; 0: lockstep)
   int rt_priority = 0;                    ///< real time: SCHED_FIFO at this priority (0: the default scheduler)
   int heartbeat_fd = -1;                  ///< where the loop beats for the launcher (-1: nowhere)
+  double named_hz = 0.0;                  ///< plant only: the vehicle's named state at this rate (0: never)
 };
 
 /// A command-line number that must be finite and >= 0 (CLI11's NonNegativeNumber lets NaN through).

@@ -24,6 +24,7 @@
 #include "aerocosim/tick_t.hpp"
 
 #include "cosim/log_tabulator.h"
+#include "cosim/named_state.h"
 #include "cosim/yaml_fields.h"
 
 namespace aerocosim {
@@ -140,6 +141,13 @@ class Vehicle {
   virtual std::unique_ptr<ControllerCore> makeController(const Scenario& s) const = 0;
   virtual std::unique_ptr<LogAnalyzer> makeAnalyzer(const Scenario& s) const = 0;
   virtual std::unique_ptr<LogTabulator> makeTabulator(const Scenario& s) const = 0;
+  /// For a person watching the bus (lcm-spy): the typed message with named fields the plant
+  /// publishes every plant_hz / named_hz ticks (cosim/named_state.h), subscribed on `inbox` to
+  /// what its errors need (the reference, the set-point). nullptr: the vehicle has none.
+  virtual std::unique_ptr<NamedState> makeNamedState(const Scenario& s, Inbox& inbox) const {
+    (void)s, (void)inbox;
+    return nullptr;
+  }
 };
 
 }  // namespace aerocosim

@@ -3,7 +3,8 @@ set(AEROCOSIM_LCM_FILES
   header_t.lcm tick_t.lcm done_t.lcm hello_t.lcm plant_state_t.lcm
   sensor_position_t.lcm sensor_attitude_t.lcm sensor_joint_t.lcm
   actuator_cmd_t.lcm reference_t.lcm event_t.lcm run_meta_t.lcm health_t.lcm resend_t.lcm
-  omni_position_t.lcm omni_attitude_t.lcm omni_joints_t.lcm pose_setpoint_t.lcm realtime_t.lcm)
+  omni_position_t.lcm omni_attitude_t.lcm omni_joints_t.lcm pose_setpoint_t.lcm realtime_t.lcm
+  pvtol_arm_state_t.lcm omni_mav_state_t.lcm)
 
 set(gen_dir ${CMAKE_CURRENT_BINARY_DIR}/gen)
 set(hpp_files)

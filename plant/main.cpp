@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
     PlantComponent plant(bus, s, o.participants);
     plant.setPace(o.pace);
     plant.setRealtime(o.realtime);
+    plant.setNamedRate(o.named_hz);
     plant.setCommandLine(command_line);
     auto last_print = WallClock::now();
     auto poll = [&] {

@@ -343,7 +343,15 @@ void PlantComponent::publishEvent(const std::string& kind, const std::string& de
   e.kind = kind;
   e.detail = detail;
   e.value = value;
-  pub_.publish(channels::forParticipant(channels::kEventPrefix, "plant"), e, tick_, tick_ * step_ns_);
+  const std::string channel = channels::forParticipant(channels::kEventPrefix, "plant");
+  pub_.publish(channel, e, tick_, tick_ * step_ns_);
+  if (named_) named_->onDecoded(channel, e);  // a grasp changes what the named state computes
+}
+
+void PlantComponent::setNamedRate(double hz) {
+  if (!(hz > 0) || floor_) return;  // the protocol floor republishes what the log holds
+  named_ = scenario_.vehiclePackage().makeNamedState(scenario_, inbox_);
+  if (named_) named_period_ = std::max<int64_t>(1, std::llround(scenario_.rates.plant_hz / hz));
 }
 
 void PlantComponent::publishState() {
@@ -358,6 +366,7 @@ void PlantComponent::publishState() {
   m.saturated.assign(saturated_.begin(), saturated_.end());
   model_->fillState(x_.data(), u_applied_.data(), m);
   pub_.publish(state_channel_, m, tick_, tick_ * step_ns_);
+  if (named_ && tick_ % named_period_ == 0) named_->publish(m, pub_);
 }
 
 void PlantComponent::publishHealth(const std::string& status) {

@@ -16,6 +16,7 @@
 
 #include "cosim/bus.h"
 #include "cosim/lockstep.h"
+#include "cosim/named_state.h"
 #include "cosim/protocol_floor.h"
 #include "cosim/realtime.h"
 #include "cosim/scenario.h"
@@ -58,6 +59,10 @@ class PlantComponent {
   /// applied, the last one held otherwise (a deadline miss, counted on REALTIME). Call before
   /// the first poll(). speed 0: lockstep.
   void setRealtime(double speed);
+  /// Publish the vehicle's state with named fields (cosim/named_state.h, for lcm-spy) at this
+  /// rate [Hz] of sim time, on ticks that are multiples of plant_hz / hz (0: never, the
+  /// default). Call before the first poll().
+  void setNamedRate(double hz);
   /// When poll() has its next thing to do on the wall clock (now, if it waits for messages):
   /// what a paced loop sleeps until.
   WallClock::time_point nextDue() const;
@@ -135,9 +140,11 @@ class PlantComponent {
   std::string command_line_;
   /// The protocol floor (cosim/protocol_floor.h): no integration, the logged truth republished.
   std::unique_ptr<RecordedOutputs> floor_;
-  bool overlap_ = true;            ///< integrate during the barrier's wait (AEROCOSIM_PLANT_OVERLAP=0: after)
-  bool integrated_ = false;        ///< the pending barrier's step is integrated, not yet advanced
-  std::exception_ptr step_error_;  ///< what that integration threw, raised when the wait ends
+  std::unique_ptr<NamedState> named_;  ///< the vehicle's named state for lcm-spy (setNamedRate)
+  int64_t named_period_ = 0;           ///< published every this many ticks (0: never)
+  bool overlap_ = true;                ///< integrate during the barrier's wait (AEROCOSIM_PLANT_OVERLAP=0: after)
+  bool integrated_ = false;            ///< the pending barrier's step is integrated, not yet advanced
+  std::exception_ptr step_error_;      ///< what that integration threw, raised when the wait ends
   std::vector<PlantModel::Event> pending_events_;
 };
 

@@ -66,6 +66,7 @@ aerocosim_add_gtest(test_plant SOURCES plant/test_plant_component.cpp LIBS aeroc
 
 # tools/: the command line's habits (did you mean, shortest numbers, output files, --set key paths).
 aerocosim_add_gtest(test_tools SOURCES tools/cli/test_cli_util.cpp tools/live/test_replay_url.cpp tools/report/test_report_tables.cpp
+                                      tools/report/test_label_stacking.cpp
                             tools/reproduce/test_row_verdict.cpp tools/reproduce/test_paper_file.cpp
                             tools/reproduce/test_design_curve.cpp
                     LIBS aerocosim_tools aerocosim_test_main)
@@ -221,6 +222,12 @@ if(AEROCOSIM_PYTHON3)
            WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/python)
   set_tests_properties(Python.LogReaderMatchesTheExport PROPERTIES TIMEOUT 120 ENVIRONMENT
     "PYTHONPATH=${AEROCOSIM_PYTHON_DIR};AEROCOSIM_BIN=${PROJECT_BINARY_DIR}/bin/aerocosim;AEROCOSIM_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+  # The vehicles' named state for lcm-spy (PVTOL_STATE, OMNI_STATE) against the truth and the export.
+  add_test(NAME Python.NamedStateIsTheTruthByName
+           COMMAND ${AEROCOSIM_PYTHON3} -m unittest -v test_named_state
+           WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(Python.NamedStateIsTheTruthByName PROPERTIES TIMEOUT 120 ENVIRONMENT
+    "PYTHONPATH=${AEROCOSIM_PYTHON_DIR};AEROCOSIM_BIN=${PROJECT_BINARY_DIR}/bin/aerocosim")
   # The same reader on 10,000 damaged copies of real logs (tests/python/test_log_fuzz.py).
   add_test(NAME Python.LogReaderOnDamagedCopies
            COMMAND ${AEROCOSIM_PYTHON3} -m unittest -v test_log_fuzz

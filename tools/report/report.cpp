@@ -126,8 +126,12 @@ std::vector<VerticalMark> eventMarks(const std::vector<const ReportRun*>& runs) 
       if (same == marks.end()) marks.push_back({e.t_s, e.kind, static_cast<int>(i) + 1});
     }
   }
-  // In time order, so that labels close in time take different heights (timePlot stacks them).
+  // In time order, each label at a height where it overlaps no other.
   std::stable_sort(marks.begin(), marks.end(), [](const VerticalMark& a, const VerticalMark& b) { return a.t < b.t; });
+  double span_s = 0;
+  for (const auto* r : runs)
+    if (r->series.ticks.rows() > 0) span_s = std::max(span_s, r->series.ticks.column("t").values.back());
+  stackLabels(marks, span_s);
   return marks;
 }
 

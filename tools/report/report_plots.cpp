@@ -3,10 +3,12 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
@@ -85,7 +87,7 @@ std::string GnuplotScript::timePlot(const std::string& title, const std::string&
       << ", graph 1 nohead dt 3 lc " << m.color << "\n";
     // Labels of events close in time are stacked, not drawn over each other; at the bottom,
     // clear of the legend across the top.
-    o << "set label " << quoted(m.label) << " at " << shortestNumber(m.t) << ", graph " << 0.04 + 0.07 * (i % 4)
+    o << "set label " << quoted(m.label) << " at " << shortestNumber(m.t) << ", graph " << 0.04 + 0.07 * m.level
       << " left offset 0.3,0 tc lt " << m.color << " font 'sans,7'\n";
   }
   std::vector<std::string> items;
@@ -114,6 +116,20 @@ std::string GnuplotScript::timePlot(const std::string& title, const std::string&
   o << "\n";
   text_ += o.str();
   return png;
+}
+
+void stackLabels(std::vector<VerticalMark>& marks, double span_s) {
+  // A 7-point sans character is about 1/170 of the plot's width (1000 px, 0.89 of it the plot).
+  const double per_char = span_s / 170.0;
+  std::vector<double> free_from(kLabelLevels, -std::numeric_limits<double>::infinity());
+  for (auto& m : marks) {
+    int level = 0;
+    while (level < kLabelLevels && free_from[static_cast<std::size_t>(level)] > m.t) ++level;
+    if (level == kLabelLevels)
+      level = static_cast<int>(std::min_element(free_from.begin(), free_from.end()) - free_from.begin());
+    m.level = level;
+    free_from[static_cast<std::size_t>(level)] = m.t + per_char * static_cast<double>(m.label.size() + 2);
+  }
 }
 
 std::string GnuplotScript::metricPlot(const std::string& title, const std::string& x_label, const std::string& y_label,

@@ -50,7 +50,15 @@ struct VerticalMark {
   double t;
   std::string label;
   int color;
+  int level = 0;  ///< the height of its label (0 lowest): labels that would overlap get different ones
 };
+
+/// Heights for the labels of `marks` (in time order) so that no two overlap: each takes the
+/// lowest level whose last label ends before it starts, a label being as long in time as its
+/// characters are wide on a plot of `span_s` seconds; with every level taken, the one freed first.
+void stackLabels(std::vector<VerticalMark>& marks, double span_s);
+/// How many heights the labels use at most (from the bottom, under the legend).
+constexpr int kLabelLevels = 7;
 
 class GnuplotScript {
  public:

@@ -169,11 +169,13 @@ void printProgress(const PlantReport& r, int64_t n_ticks, double step_s) {
 
 // ------------------------------------------------------------------ in one process
 
-void runInProcess(const Scenario& s, const std::string& dir, bool progress, double pace, RunMode mode) {
+void runInProcess(const Scenario& s, const std::string& dir, bool progress, double pace, RunMode mode,
+                  double named_hz) {
   DirectTransport bus;  // delivery by function call, memq's order: the same payloads as memq://
   PlantComponent plant(bus, s, kParticipants);
   plant.setPace(pace);
   plant.setRealtime(mode.realtime_speed);
+  plant.setNamedRate(named_hz);
   SensorComponent sensor(bus, s, mode);
   ControllerComponent controller(bus, s, mode);
   LoggerComponent logger(bus, s, logPathOf(dir), mode);
@@ -328,7 +330,7 @@ nlohmann::json processUsage(const struct rusage& ru) {
 nlohmann::json runMultiProcess(const std::string& scenario_file, const std::string& dir, const std::string& url,
                                bool progress, double pace, double hang_after_s, RunMode mode,
                                const std::string& controller_cmd, int rt_priority,
-                               const std::vector<std::string>& components) {
+                               const std::vector<std::string>& components, double named_hz) {
   const std::string bin = executableDir();
   const std::vector<std::string> common = {"--scenario", scenario_file, "--lcm-url", url};
   auto with = [&](std::vector<std::string> extra) {
@@ -387,6 +389,7 @@ nlohmann::json runMultiProcess(const std::string& scenario_file, const std::stri
     std::vector<std::string> args = sp.args;
     if (sp.name == "plant" && progress) args.push_back("--progress");
     if (sp.name == "plant" && pace > 0) args.insert(args.end(), {"--pace", std::to_string(pace)});
+    if (sp.name == "plant" && named_hz > 0) args.insert(args.end(), {"--named-hz", shortestNumber(named_hz)});
     if (mode.realtime()) args.insert(args.end(), {"--realtime", shortestNumber(mode.realtime_speed)});
     // The plant's clock above the sensor and controller; the logger (disk) under the default scheduler.
     if (rt_priority > 0 && sp.name != "logger")
@@ -734,10 +737,10 @@ int runCommand(const RunOptions& o) {
     }
     nlohmann::json processes;
     if (o.inprocess)
-      runInProcess(resolved, dir, progress, o.pace, run_mode);
+      runInProcess(resolved, dir, progress, o.pace, run_mode, o.named_hz);
     else
       processes = runMultiProcess(scenario_file, dir, url, progress, o.pace, resolved.lockstep.hang_after_s, run_mode,
-                                  o.controller_cmd, o.rt_priority, o.components);
+                                  o.controller_cmd, o.rt_priority, o.components, o.named_hz);
     const double wall = std::chrono::duration<double>(WallClock::now() - t0).count();
     if (!hasLogger(o)) return writePartSummary(o, dir, url, wall);
     VerdictLimits limits;

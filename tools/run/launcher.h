@@ -39,6 +39,9 @@ struct RunOptions {
   bool expect_lost = false;  ///< --expect-lost: a lost vehicle is the run's expected outcome (exit 0)
   /// --foxglove PORT: the run's bus served to Foxglove on ws://127.0.0.1:PORT while it runs (0: no).
   int foxglove_port = 0;
+  /// --named-hz: the vehicle's state with named fields on the bus (and in the log) at this rate
+  /// of sim time, for lcm-spy (cosim/named_state.h; 0: off, as in sweeps).
+  double named_hz = 50.0;
 };
 
 /// Returns the process exit code: 0 success, 1 a run failure, 2 bad input, 3 the vehicle was

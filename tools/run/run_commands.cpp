@@ -65,6 +65,10 @@ void registerRun(CLI::App& app, Commands& commands, int argc, char** argv) {
       ->check(CLI::PositiveNumber);
   cmd->add_flag("--expect-lost", run.expect_lost,
                 "a lost vehicle is the expected outcome: exit 0 (the verdict is still in summary.json)");
+  cmd->add_option("--named-hz", run.named_hz,
+                  "the vehicle's state with named fields (PVTOL_STATE, OMNI_STATE: lcm-spy reads x_m, theta12, ...) "
+                  "at this rate of sim time (default 50; 0: off, as in sweeps)")
+      ->check(finiteNonNegative());
   cmd->add_option("--foxglove", run.foxglove_port,
                   "serve the run's bus to Foxglove on ws://127.0.0.1:PORT while it runs (multi-process; "
                   "`aerocosim foxglove`), e.g. with --pace 1 to watch")

@@ -27,7 +27,9 @@ pid_t startPoint(const SweepPlan& plan, std::size_t i) {
       "--out",
       dir + "/run",
       "--no-progress",
-      "--expect-lost"};  // a lost vehicle is a result of a sweep (an unstable point), not its failure
+      "--expect-lost",  // a lost vehicle is a result of a sweep (an unstable point), not its failure
+      "--named-hz",
+      "0"};  // nobody watches a sweep's runs: no named state for lcm-spy
   if (!plan.spec.multiprocess) args.push_back("--inprocess");
   if (!p.lcm_url.empty()) args.insert(args.end(), {"--lcm-url", p.lcm_url});
   if (plan.spec.multiprocess && plan.spec.netns) args.push_back("--netns");

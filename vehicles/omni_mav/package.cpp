@@ -2,10 +2,12 @@
 
 #include "aerocosim/omni_attitude_t.hpp"
 #include "aerocosim/omni_joints_t.hpp"
+#include "aerocosim/omni_mav_state_t.hpp"
 #include "aerocosim/omni_position_t.hpp"
 #include "aerocosim/pose_setpoint_t.hpp"
 
 #include "cosim/bus.h"
+#include "cosim/named_state.h"
 #include "vehicles/omni_mav/channels.h"
 
 namespace aerocosim::omni_mav {
@@ -19,6 +21,12 @@ void Package::declareChannels() const {
   registerChannel<omni_attitude_t>(vehicle_channels::kAttitude);
   registerChannel<omni_joints_t>(vehicle_channels::kJoints);
   registerChannel<pose_setpoint_t>(vehicle_channels::kSetpoint);
+  registerChannel<omni_mav_state_t>(vehicle_channels::kNamedState);
+}
+
+std::unique_ptr<NamedState> Package::makeNamedState(const Scenario& s, Inbox& inbox) const {
+  return namedStateHearing<pose_setpoint_t>(s, inbox, vehicle_channels::kNamedState, "omni_mav_state_t",
+                                            vehicle_channels::kSetpoint);
 }
 
 }  // namespace aerocosim::omni_mav

@@ -1,11 +1,13 @@
 #include "vehicles/pvtol_arm/package.h"
 
+#include "aerocosim/pvtol_arm_state_t.hpp"
 #include "aerocosim/reference_t.hpp"
 #include "aerocosim/sensor_attitude_t.hpp"
 #include "aerocosim/sensor_joint_t.hpp"
 #include "aerocosim/sensor_position_t.hpp"
 
 #include "cosim/bus.h"
+#include "cosim/named_state.h"
 #include "vehicles/pvtol_arm/channels.h"
 
 namespace aerocosim::pvtol_arm {
@@ -19,6 +21,12 @@ void Package::declareChannels() const {
   registerChannel<sensor_attitude_t>(vehicle_channels::kSensorAttitude);
   registerChannel<sensor_joint_t>(vehicle_channels::kSensorJoint);
   registerChannel<reference_t>(vehicle_channels::kReference);
+  registerChannel<pvtol_arm_state_t>(vehicle_channels::kNamedState);
+}
+
+std::unique_ptr<NamedState> Package::makeNamedState(const Scenario& s, Inbox& inbox) const {
+  return namedStateHearing<reference_t>(s, inbox, vehicle_channels::kNamedState, "pvtol_arm_state_t",
+                                        vehicle_channels::kReference);
 }
 
 }  // namespace aerocosim::pvtol_arm

@@ -1,10 +1,22 @@
-# Generates C++ headers and a Java jar (for lcm-spy) from the .lcm files listed here.
-set(AEROCOSIM_LCM_FILES
+# Generates C++ headers, a Java jar (for lcm-spy) and Python classes from the .lcm files listed
+# here and from each vehicle's own (vehicles/<vehicle>/lcmtypes/*.lcm: a package adds a type of
+# its own without touching this list).
+set(shared_types
   header_t.lcm tick_t.lcm done_t.lcm hello_t.lcm plant_state_t.lcm
   sensor_position_t.lcm sensor_attitude_t.lcm sensor_joint_t.lcm
   actuator_cmd_t.lcm reference_t.lcm event_t.lcm run_meta_t.lcm health_t.lcm resend_t.lcm
   omni_position_t.lcm omni_attitude_t.lcm omni_joints_t.lcm pose_setpoint_t.lcm realtime_t.lcm
   pvtol_arm_state_t.lcm omni_mav_state_t.lcm)
+set(all_types)
+foreach(f ${shared_types})
+  list(APPEND all_types ${CMAKE_CURRENT_SOURCE_DIR}/${f})
+endforeach()
+foreach(vehicle IN LISTS AEROCOSIM_VEHICLES)
+  file(GLOB own ${PROJECT_SOURCE_DIR}/vehicles/${vehicle}/lcmtypes/*.lcm)
+  list(SORT own)
+  list(APPEND all_types ${own})
+endforeach()
+set(AEROCOSIM_LCM_FILES ${all_types} CACHE INTERNAL "every .lcm file of the build (absolute paths)")
 
 set(gen_dir ${CMAKE_CURRENT_BINARY_DIR}/gen)
 set(hpp_files)
@@ -14,7 +26,7 @@ foreach(f ${AEROCOSIM_LCM_FILES})
   get_filename_component(name ${f} NAME_WE)
   list(APPEND hpp_files ${gen_dir}/cpp/aerocosim/${name}.hpp)
   list(APPEND java_files ${gen_dir}/java/aerocosim/${name}.java)
-  list(APPEND lcm_paths ${CMAKE_CURRENT_SOURCE_DIR}/${f})
+  list(APPEND lcm_paths ${f})
 endforeach()
 
 add_custom_command(
@@ -81,7 +93,7 @@ string(APPEND sources_cpp "\nnamespace aerocosim {\n\nconst std::vector<LcmTypeS
                           "  static const std::vector<LcmTypeSource> sources = {\n")
 foreach(f ${AEROCOSIM_LCM_FILES})
   get_filename_component(name ${f} NAME_WE)
-  file(READ ${CMAKE_CURRENT_SOURCE_DIR}/${f} text)
+  file(READ ${f} text)
   string(APPEND sources_cpp "      {\"${name}\", aerocosim::${name}::getHash(), R\"lcm(${text})lcm\"},\n")
 endforeach()
 string(APPEND sources_cpp "  };\n  return sources;\n}\n\n}  // namespace aerocosim\n")

@@ -14,7 +14,7 @@ foreach(f ${python_sources})
   list(APPEND reader_copies ${AEROCOSIM_PYTHON_DIR}/${f})
 endforeach()
 # The message definitions, read by layouts.py (arrays() decodes a channel in one numpy call).
-file(GLOB lcm_definitions ${PROJECT_SOURCE_DIR}/lcmtypes/*.lcm)
+set(lcm_definitions ${AEROCOSIM_LCM_FILES})
 foreach(f ${lcm_definitions})
   get_filename_component(name ${f} NAME)
   add_custom_command(

@@ -4,7 +4,7 @@ execute_process(COMMAND ${JAR_TOOL} tf ${JAR} OUTPUT_VARIABLE listing RESULT_VAR
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "cannot list ${JAR}")
 endif()
-file(GLOB lcm_files ${LCM_DIR}/*.lcm)
+file(GLOB lcm_files ${LCM_DIR}/*.lcm ${LCM_DIR}/../vehicles/*/lcmtypes/*.lcm)  # the shared types and each vehicle's
 foreach(f ${lcm_files})
   get_filename_component(name ${f} NAME_WE)
   string(FIND "${listing}" "aerocosim/${name}.class" pos)

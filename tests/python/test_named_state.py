@@ -73,6 +73,11 @@ class NamedState(unittest.TestCase):
                                                               "f2", "u_v2", "thrust_ratio", "e_p", "e_att"])
         self.assertEqual(len(named["tick"]), 26)
 
+    def test_the_third_vehicle_has_one_of_a_type_of_its_own(self):
+        run = self.run_dir("pq", "pq_tracking", "--inprocess", "--named-hz", "10")  # its trajectory needs its 10 s
+        self.check_against_export(run, "PQ_STATE", ["x", "z", "theta", "x_dot", "theta_dot", "u_t", "u_r", "x_ref",
+                                                    "theta_ref", "e_x", "e_z", "e_p", "e_theta", "energy"])
+
     def test_off_when_asked_and_in_sweeps_the_same_across_processes(self):
         off = self.run_dir("off", "rc_tracking", "--inprocess", "--set", "duration_s=0.2", "--named-hz", "0")
         self.assertNotIn("PVTOL_STATE", {c for c, _, _ in al.read_log(off)})

@@ -14,5 +14,6 @@ inline const std::string kAttitude = "PQ_ATTITUDE";
 /// reference_t: y = [x_ref, z_ref, theta_ref] (theta_ref from the flatness map), y_d1..y_d4
 /// their derivatives; center_of_mass = 1 (the body CoM); controller, every action.
 inline const std::string kReference = "PQ_REFERENCE";
+inline const std::string kNamedState = "PQ_STATE";  ///< planar_quadrotor_state_t, plant, at --named-hz (lcm-spy)
 
 }  // namespace aerocosim::planar_quadrotor::vehicle_channels

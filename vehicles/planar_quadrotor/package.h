@@ -18,6 +18,7 @@ class Package : public VehiclePackage<Config, Plant, Sensors, Controller, Analyz
  public:
   std::string description() const override;
   void declareChannels() const override;
+  std::unique_ptr<NamedState> makeNamedState(const Scenario& s, Inbox& inbox) const override;
 };
 
 }  // namespace aerocosim::planar_quadrotor

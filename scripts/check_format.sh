@@ -7,8 +7,8 @@ fix=0
 [ "${1:-}" = --fix ] && { fix=1; shift; }
 cd "${1:-$(dirname "$0")/..}"
 command -v clang-format > /dev/null || { echo "check_format: clang-format is missing (scripts/setup.sh installs it)" >&2; exit 1; }
-# The repository's own C++ (generated headers live in build trees; examples/java has none).
-mapfile -t files < <(find cosim models controller integrators plant sensors logger vehicles tools tests bench \
+# The repository's own C++ (generated headers live in build trees; examples/cpp_controller included).
+mapfile -t files < <(find cosim models controller integrators plant sensors logger vehicles tools tests bench examples \
                        \( -name '*.h' -o -name '*.cpp' \) -type f | sort)
 if [ "$fix" = 1 ]; then
   clang-format -i "${files[@]}"

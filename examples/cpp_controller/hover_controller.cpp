@@ -23,10 +23,9 @@
 #include "cosim/lockstep.h"
 #include "cosim/process_loop.h"
 #include "cosim/process_main.h"
+#include "hover_law.h"
 #include "vehicles/builtin_vehicles.h"
 #include "vehicles/pvtol_arm/channels.h"
-
-#include "hover_law.h"
 
 namespace {
 
@@ -41,8 +40,8 @@ struct Options {
 class HoverController : public aerocosim::LockstepParticipant {
  public:
   HoverController(aerocosim::BusRef bus, const aerocosim::Scenario& s, aerocosim::RunMode mode, const Options& o)
-      : LockstepParticipant(bus, "controller", aerocosim::Schedule{s.controllerPeriodTicks(), 0}, s,
-                            Listen::Subscribed, mode),
+      : LockstepParticipant(bus, "controller", aerocosim::Schedule{s.controllerPeriodTicks(), 0}, s, Listen::Subscribed,
+                            mode),
         law_(o.x, o.z, o.theta12),
         step_s_(1.0 / s.rates.plant_hz),
         skip_one_in_(o.skip_one_in) {
@@ -60,8 +59,12 @@ class HoverController : public aerocosim::LockstepParticipant {
     const int64_t k = tick.header.tick;
     const double dt = last_act_tick_ < 0 ? 0.0 : static_cast<double>(k - last_act_tick_) * step_s_;
     last_act_tick_ = k;
-    const hover::Measured m{{position_->p[0], position_->p[1]}, {position_->v[0], position_->v[1]},
-                            attitude_->theta1, attitude_->theta1_dot, joint_->theta2, joint_->theta2_dot};
+    const hover::Measured m{{position_->p[0], position_->p[1]},
+                            {position_->v[0], position_->v[1]},
+                            attitude_->theta1,
+                            attitude_->theta1_dot,
+                            joint_->theta2,
+                            joint_->theta2_dot};
     const auto u = law_.inputs(m, dt);
     if (skip_one_in_ > 0 && ticks_ % skip_one_in_ == 0 && tick.final_tick == 0) {
       ++skipped;  // this tick's command is never sent

@@ -5,12 +5,12 @@
 namespace hover {
 namespace {
 // Table III, nominal.
-constexpr double kG = 9.81;                                     // [m/s^2]
-constexpr double kMass = 1.00 + 0.20 + 0.30;                    // [kg] PVTOL + motor + link
-constexpr double kJ1 = 0.028;                                   // [kg m^2] PVTOL inertia
+constexpr double kG = 9.81;                                        // [m/s^2]
+constexpr double kMass = 1.00 + 0.20 + 0.30;                       // [kg] PVTOL + motor + link
+constexpr double kJ1 = 0.028;                                      // [kg m^2] PVTOL inertia
 constexpr double kArmInertia = 0.30 * 0.2 * 0.2 + 0.004 + 0.4101;  // [kg m^2] link about P_M + reflected motor
-constexpr double kLinkGravity = 0.30 * kG * 0.2;                // [Nm] m2 g |d2|
-constexpr double kDgX = 0.01;                                   // [m] thrust line offset
+constexpr double kLinkGravity = 0.30 * kG * 0.2;                   // [Nm] m2 g |d2|
+constexpr double kDgX = 0.01;                                      // [m] thrust line offset
 // Gains: position 2 rad/s, PVTOL angle 25 rad/s, link 8 rad/s (each well inside the one below).
 constexpr double kKpPos = 4.0, kKdPos = 3.6, kKiPos = 1.0;
 constexpr double kKpAtt = 625.0, kKdAtt = 50.0;

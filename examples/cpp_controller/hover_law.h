@@ -17,9 +17,9 @@
 namespace hover {
 
 struct Measured {
-  double p[2], v[2];             ///< P_M position and velocity [m, m/s] (NED)
-  double theta1, theta1_dot;     ///< PVTOL angle and rate [rad, rad/s]
-  double theta2, theta2_dot;     ///< link angle and rate relative to the PVTOL [rad, rad/s]
+  double p[2], v[2];          ///< P_M position and velocity [m, m/s] (NED)
+  double theta1, theta1_dot;  ///< PVTOL angle and rate [rad, rad/s]
+  double theta2, theta2_dot;  ///< link angle and rate relative to the PVTOL [rad, rad/s]
 };
 
 class HoverLaw {

@@ -54,8 +54,9 @@ void NamedState::onMessage(const std::string& channel, const void* data, int siz
   tabulator_->onMessage(channel, data, size);
 }
 
-std::vector<uint8_t> NamedState::encode(const plant_state_t& truth) {
-  tabulator_->fillRow(truth, row_.data());
+void NamedState::observe(const plant_state_t& truth) { tabulator_->fillRow(truth, row_.data()); }
+
+const std::vector<uint8_t>& NamedState::encode(const plant_state_t& truth) {
   bytes_.clear();
   put<int64_t>(bytes_, type_->hash);
   for (int i = 0; i < 4; ++i) put<int64_t>(bytes_, 0);  // the header: Publisher::publishEncoded stamps it
@@ -88,7 +89,7 @@ std::vector<uint8_t> NamedState::encode(const plant_state_t& truth) {
 }
 
 void NamedState::publish(const plant_state_t& truth, Publisher& out) {
-  const std::vector<uint8_t> bytes = encode(truth);
+  const std::vector<uint8_t>& bytes = encode(truth);
   out.publishEncoded(channel_, bytes.data(), bytes.size(), truth.header.tick, truth.header.sim_time_ns);
 }
 

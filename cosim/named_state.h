@@ -40,10 +40,13 @@ class NamedState {
     decoded_.resize(static_cast<std::size_t>(size));
     if (m.encode(decoded_.data(), 0, size) == size) onMessage(channel, decoded_.data(), size);
   }
-  /// The message of this truth state, published on channel().
+  /// Every truth state, in order: the tabulator follows the run (a throw's release is seen at
+  /// its tick), whether or not this state is published.
+  void observe(const plant_state_t& truth);
+  /// The message of the state observed last, published on channel().
   void publish(const plant_state_t& truth, Publisher& out);
-  /// The message's bytes for this truth state (its header zero): what publish() sends.
-  std::vector<uint8_t> encode(const plant_state_t& truth);
+  /// The message's bytes for the state observed last (its header zero): what publish() sends.
+  const std::vector<uint8_t>& encode(const plant_state_t& truth);
 
  private:
   struct Source {

@@ -366,7 +366,10 @@ void PlantComponent::publishState() {
   m.saturated.assign(saturated_.begin(), saturated_.end());
   model_->fillState(x_.data(), u_applied_.data(), m);
   pub_.publish(state_channel_, m, tick_, tick_ * step_ns_);
-  if (named_ && tick_ % named_period_ == 0) named_->publish(m, pub_);
+  if (named_) {
+    named_->observe(m);
+    if (tick_ % named_period_ == 0) named_->publish(m, pub_);
+  }
 }
 
 void PlantComponent::publishHealth(const std::string& status) {

@@ -67,6 +67,12 @@ class NamedState(unittest.TestCase):
         meta = al.run_meta(run)
         self.assertEqual(named["run_id"][0], meta.header.run_id)
 
+    def test_a_thrown_objects_flight_is_followed_between_the_published_states(self):
+        # The release falls between two published states: the flight is known all the same.
+        run = self.run_dir("throw", "rc_throw", "--inprocess", "--named-hz", "7")
+        named = self.check_against_export(run, "PVTOL_STATE", ["x_o", "z_o", "x_e", "z_e"])
+        self.assertGreater(abs(named["x_o"][-1] - named["x_e"][-1]), 0.3, "the object flew away from the end effector")
+
     def test_the_omni_state_is_named_too(self):
         run = self.run_dir("omni", "omni_pjd2", "--inprocess", "--set", "duration_s=1", "--named-hz", "25")
         named = self.check_against_export(run, "OMNI_STATE", ["x", "y", "z", "roll", "pitch", "yaw", "q21", "q52",

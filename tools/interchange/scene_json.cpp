@@ -35,13 +35,15 @@ void SceneJson::onMessage(const std::string& channel, const void* data, std::siz
 }
 
 std::optional<nlohmann::json> SceneJson::onPlantState(const plant_state_t& state) {
-  if (!tabulator_ || state.header.sim_time_ns < next_ns_) return std::nullopt;
+  if (!tabulator_) return std::nullopt;
+  tabulator_->fillRow(state, row_.data());  // every state: the tabulator follows the run (a throw's release)
+  if (state.header.sim_time_ns < next_ns_) return std::nullopt;
   next_ns_ = state.header.sim_time_ns + kPeriodNs;
-  tabulator_->fillRow(state, row_.data());
+  const auto segments = tabulator_->sketch(row_.data());
   nlohmann::json lines = nlohmann::json::array();
   for (std::size_t part = 0; part < kColours.size(); ++part) {
     nlohmann::json points = nlohmann::json::array();
-    for (const auto& g : tabulator_->sketch(row_.data()))
+    for (const auto& g : segments)
       if (static_cast<std::size_t>(g.part) == part) {
         points.push_back(point(g.x0, g.y0, plane_.flip_y));
         points.push_back(point(g.x1, g.y1, plane_.flip_y));

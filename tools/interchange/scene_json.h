@@ -33,7 +33,8 @@ class SceneJson {
   bool setRunMeta(const run_meta_t& meta);
   /// Every message of the run but PLANT_STATE, for what the drawing needs (references, events).
   void onMessage(const std::string& channel, const void* data, std::size_t size);
-  /// The scene at this state's time, or nullopt when none is due yet (or there is no run).
+  /// Every PLANT_STATE of the run, in order: the scene at its time, or nullopt when none is
+  /// due yet (or there is no run).
   std::optional<nlohmann::json> onPlantState(const plant_state_t& state);
   /// The JSON Schema of the messages (the fields of foxglove.SceneUpdate that are sent).
   static std::string schemaText();

@@ -431,19 +431,19 @@ std::optional<double> cellNumber(const std::string& cell) {
 
 /// Each headline metric of a sweep against each key it varied (with two or more numbers): the
 /// mean over the seeds with their standard deviation (aggregate.csv), or each point's value
-/// (sweep.csv, no seeds); one series per setting of the other keys. Returns how many figures.
-int metricFigures(const ReportSweep& sw, int index, const std::string& out_dir, GnuplotScript& gp,
-                  std::vector<Figure>& figs) {
+/// (sweep.csv, no seeds); one series per setting of the other keys.
+void metricFigures(const ReportSweep& sw, int index, const std::string& out_dir, GnuplotScript& gp,
+                   std::vector<Figure>& figs) {
   const bool seeds = !sw.aggregate.empty();
   const auto& table = seeds ? sw.aggregate : sw.csv;
-  if (table.size() < 3) return 0;
+  if (table.size() < 3) return;
   const auto& header = table[0];
   const auto at = [&](const std::string& name) {
     return static_cast<std::size_t>(std::find(header.begin(), header.end(), name) - header.begin());
   };
   // The keys sit between the point's numbering and the counts (aggregate.csv) or the status.
   const std::size_t first_key = 1, end_keys = seeds ? at("runs") : at("status");
-  if (end_keys >= header.size()) return 0;
+  if (end_keys >= header.size()) return;
   // The headline metrics: named with a unit, not the saturation times.
   std::vector<std::pair<std::string, std::size_t>> metrics;  // name, column of its value (or mean)
   for (std::size_t c = end_keys + 1; c < header.size(); ++c) {
@@ -454,7 +454,6 @@ int metricFigures(const ReportSweep& sw, int index, const std::string& out_dir, 
     }
     if (name.find('[') != std::string::npos && name.rfind("saturated_", 0) != 0) metrics.emplace_back(name, c);
   }
-  int made = 0;
   for (std::size_t k = first_key; k < end_keys; ++k) {
     std::set<double> distinct;
     bool numeric = true;
@@ -492,10 +491,8 @@ int metricFigures(const ReportSweep& sw, int index, const std::string& out_dir, 
       std::string y_label = metrics[m].first;  // "rms_p_m[m]" -> "rms_p_m [m]"
       if (const auto bracket = y_label.find('['); bracket != std::string::npos) y_label.insert(bracket, " ");
       figs.push_back({"sweep" + std::to_string(index), gp.metricPlot(title, header[k], y_label, drawn), title});
-      ++made;
     }
   }
-  return made;
 }
 
 /// A sweep's figures; returns how many.

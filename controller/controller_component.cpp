@@ -1,6 +1,7 @@
 #include "controller/controller_component.h"
 
 #include <cmath>
+#include <stdexcept>
 
 #include "aerocosim/event_t.hpp"
 
@@ -8,13 +9,30 @@
 
 namespace aerocosim {
 
-Schedule ControllerComponent::scheduleFor(const Scenario& s) { return Schedule{s.controllerPeriodTicks(), 0}; }
+namespace {
 
-ControllerComponent::ControllerComponent(BusRef bus, const Scenario& scenario, RunMode mode)
-    : LockstepParticipant(bus, "controller", scheduleFor(scenario), scenario, Listen::Subscribed, mode),
-      core_(scenario.vehiclePackage().makeController(scenario)) {
+std::string nameOf(const Scenario& s, ControllerPart part) {
+  if (part == ControllerPart::Law) return "controller";
+  if (!s.splitController())
+    throw std::runtime_error(
+        "scenario " + s.name +
+        " runs its controller in one process (controller.processes: single): it has no stage to run");
+  return s.stageName();
+}
+
+}  // namespace
+
+Schedule ControllerComponent::scheduleFor(const Scenario& s, ControllerPart part) {
+  return Schedule{part == ControllerPart::Law ? s.controllerPeriodTicks() : s.stagePeriodTicks(), 0};
+}
+
+ControllerComponent::ControllerComponent(BusRef bus, const Scenario& scenario, RunMode mode, ControllerPart part)
+    : LockstepParticipant(bus, nameOf(scenario, part), scheduleFor(scenario, part), scenario, Listen::Subscribed, mode),
+      core_(part == ControllerPart::Law ? scenario.vehiclePackage().makeController(scenario)
+                                        : scenario.vehiclePackage().makeControllerStage(scenario)) {
+  if (!core_) throw std::logic_error(scenario.vehicle->type() + " declares a controller stage but makes none");
   core_->subscribe(inbox());  // the floor too: its inputs are received and decoded as usual
-  floor_ = RecordedOutputs::fromEnvironment("controller");
+  floor_ = RecordedOutputs::fromEnvironment(name());
 }
 
 void ControllerComponent::onTick(const tick_t& tick) {

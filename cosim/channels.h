@@ -14,7 +14,9 @@ inline const std::string kRunMeta = "RUN_META";        ///< run_meta_t, plant, o
 inline const std::string kHealth = "HEALTH";           ///< health_t, plant, wall-clock progress and bus counts
 inline const std::string kRealtime = "REALTIME";       ///< realtime_t, plant, real-time runs only: pacing and deadlines
 inline const std::string kHealthPrefix = "HEALTH_";    ///< health_t, HEALTH_<PARTICIPANT>: its bus counts
-inline const std::string kActuatorCmd = "ACTUATOR_CMD";   ///< actuator_cmd_t, controller
+inline const std::string kActuatorCmd = "ACTUATOR_CMD";  ///< actuator_cmd_t, controller
+/// reference_age_t, controller, split controllers only: the age of the stage's message the law used
+inline const std::string kReferenceAge = "REFERENCE_AGE";
 inline const std::string kEventPrefix = "EVENT_";         ///< event_t, EVENT_<PARTICIPANT>
 inline const std::string kDonePrefix = "DONE_";           ///< done_t, DONE_<PARTICIPANT>
 inline const std::string kHelloPrefix = "HELLO_";         ///< hello_t, HELLO_<PARTICIPANT> (start-up only, not logged)

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <optional>
 #include <sstream>
 
 #include <yaml-cpp/yaml.h>
@@ -25,6 +26,12 @@ template <typename V>
 void visitFields(V& v, Rates& r) {
   v.field("plant_hz", r.plant_hz, Check::range(10.0, 100000.0));
   v.field("controller_hz", r.controller_hz, Check::positive());
+  v.fieldUnless("reference_hz", r.reference_hz, 0.0, Check::nonNegative());
+  v.fieldUnless("outer_hz", r.outer_hz, 0.0, Check::nonNegative());
+}
+template <typename V>
+void visitFields(V& v, ControllerSetup& c) {
+  v.field("processes", c.processes);
 }
 template <typename V>
 void visitFields(V& v, IntegratorConfig& c) {
@@ -56,6 +63,7 @@ void visitRunFields(V& v, Scenario& s, bool with_run_id) {
   v.section("integrator", s.integrator);
   v.section("lockstep", s.lockstep);
   v.section("plant", s.plant);
+  v.sectionIf(s.splitController(), "controller", s.controller);
 }
 
 namespace {
@@ -93,6 +101,34 @@ void validateRun(const Scenario& s, const FieldReader& r) {
     r.fail("rates.controller_hz", "must divide rates.plant_hz (the controller acts on whole ticks)");
 }
 
+/// controller.processes and the stage rates, once the vehicle is known: split needs a vehicle
+/// with a first stage, and only that stage's rate key (filled in with controller_hz if absent).
+void validateControllerSetup(Scenario& s, const Vehicle& vehicle, const FieldReader& r) {
+  const std::optional<ControllerStage> stage = vehicle.controllerStage();
+  for (const auto& [key, value] : {std::pair<std::string, double*>{"reference_hz", &s.rates.reference_hz},
+                                   std::pair<std::string, double*>{"outer_hz", &s.rates.outer_hz}}) {
+    const bool is_stage_key = s.splitController() && stage && stage->rate_key == key;
+    if (*value != 0.0 && !is_stage_key) {
+      if (!s.splitController())
+        r.fail("rates." + key, "is the rate of a split controller's first stage; it needs controller.processes: split");
+      r.fail("rates." + key, "is not a rate of " + vehicle.type() + "'s split controller" +
+                                 (stage ? " (its " + stage->name + " runs at rates." + stage->rate_key + ")" : ""));
+    }
+  }
+  if (!s.splitController()) return;
+  if (!stage)
+    r.fail("controller.processes",
+           "split: the vehicle " + vehicle.type() +
+               " has no controller in stages (split is for pvtol_arm and omni_mav); use single");
+  double& hz = stage->rate_key == "outer_hz" ? s.rates.outer_hz : s.rates.reference_hz;
+  if (hz == 0.0) hz = s.rates.controller_hz;
+  const std::string key = "rates." + stage->rate_key;
+  if (hz > s.rates.plant_hz) r.fail(key, "cannot exceed rates.plant_hz");
+  const double period = s.rates.plant_hz / hz;
+  if (std::fabs(period - std::round(period)) > 1e-9)
+    r.fail(key, "must divide rates.plant_hz (the " + stage->name + " acts on whole ticks), e.g. 25, 50, 100, 250, 500");
+}
+
 std::string knownTypes() {
   const auto types = vehicleTypes();
   return types.empty() ? "none (the program registered no vehicle)" : joinWords(types);
@@ -103,6 +139,27 @@ std::string knownTypes() {
 int64_t Scenario::stepNanoseconds() const { return static_cast<int64_t>(std::llround(1e9 / rates.plant_hz)); }
 int64_t Scenario::controllerPeriodTicks() const {
   return std::max<int64_t>(1, std::llround(rates.plant_hz / rates.controller_hz));
+}
+
+std::string Scenario::stageName() const {
+  if (!splitController()) return "";
+  const auto stage = vehiclePackage().controllerStage();
+  return stage ? stage->name : "";
+}
+double Scenario::stageRateHz() const {
+  if (!splitController()) return 0.0;
+  const auto stage = vehiclePackage().controllerStage();
+  return !stage ? 0.0 : stage->rate_key == "outer_hz" ? rates.outer_hz : rates.reference_hz;
+}
+int64_t Scenario::stagePeriodTicks() const {
+  const double hz = stageRateHz();
+  return hz > 0.0 ? std::max<int64_t>(1, std::llround(rates.plant_hz / hz)) : 0;
+}
+std::vector<std::string> Scenario::participants() const {
+  std::vector<std::string> p = {"sensor"};
+  if (splitController()) p.push_back(stageName());
+  p.insert(p.end(), {"controller", "logger"});
+  return p;
 }
 
 int64_t Scenario::numTicks() const { return static_cast<int64_t>(std::llround(duration_s * rates.plant_hz)); }
@@ -138,6 +195,7 @@ Scenario parseScenario(const std::string& yaml_text, const std::string& origin) 
   if (!vehicle) section.failAt("type", "'" + type + "' is not a vehicle of this build; use one of: " + knownTypes());
   s.vehicle = vehicle->read(section, s);
   section.finish();
+  validateControllerSetup(s, *vehicle, top);
   top.finish();
   return s;
 }

@@ -9,6 +9,7 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "cosim/integration_method.h"
 #include "cosim/vehicle.h"
@@ -19,6 +20,19 @@ namespace aerocosim {
 struct Rates {
   double plant_hz = 1000.0;      ///< plant step = communication step
   double controller_hz = 500.0;  ///< the controller acts every plant_hz / controller_hz ticks
+  /// controller.processes: split only (0 otherwise): the rate of the controller's first stage,
+  /// the key its vehicle names (ControllerStage::rate_key): the reference process of the PVTOL
+  /// (reference_hz), the omni MAV's outer loop (outer_hz). Resolved to controller_hz if not given.
+  double reference_hz = 0.0;
+  double outer_hz = 0.0;
+};
+
+/// How the controller runs (docs/controller_processes.md): one process (the law evaluates its
+/// own reference), or split into the vehicle's first stage and the law, each a process.
+enum class ControllerProcesses { Single, Split };
+
+struct ControllerSetup {
+  ControllerProcesses processes = ControllerProcesses::Single;
 };
 
 struct IntegratorConfig {
@@ -57,6 +71,21 @@ struct TextValue<IntegrationMethod> {
 };
 
 template <>
+struct TextValue<ControllerProcesses> {
+  static bool parse(const std::string& s, ControllerProcesses& out) {
+    if (s == "single")
+      out = ControllerProcesses::Single;
+    else if (s == "split")
+      out = ControllerProcesses::Split;
+    else
+      return false;
+    return true;
+  }
+  static std::string print(ControllerProcesses p) { return p == ControllerProcesses::Split ? "split" : "single"; }
+  static const char* allowed() { return "single, split"; }
+};
+
+template <>
 struct TextValue<BadCommandPolicy> {
   static bool parse(const std::string& s, BadCommandPolicy& out) {
     if (s == "hold")
@@ -83,12 +112,22 @@ struct Scenario {
   IntegratorConfig integrator;
   LockstepConfig lockstep;
   PlantPolicy plant;
+  /// Written in the resolved text only when split (a single run's text is what it always was).
+  ControllerSetup controller;
   std::shared_ptr<const VehicleConfig> vehicle;  ///< never null after parsing
 
   double stepSeconds() const { return 1.0 / rates.plant_hz; }
   /// Plant ticks between two controller actions (a whole number >= 1: the scenario checks it).
   int64_t controllerPeriodTicks() const;
   int64_t stepNanoseconds() const;
+  bool splitController() const { return controller.processes == ControllerProcesses::Split; }
+  /// Split: the first stage's name ("reference", "outer"; its participant and executable), its
+  /// rate and its period in plant ticks. Single: "", 0, 0.
+  std::string stageName() const;
+  double stageRateHz() const;
+  int64_t stagePeriodTicks() const;
+  /// Who the plant waits for: sensor, the stage (split), controller, logger.
+  std::vector<std::string> participants() const;
   int64_t numTicks() const;
   /// The vehicle package of this scenario (from the registry).
   const Vehicle& vehiclePackage() const;

@@ -15,6 +15,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -125,6 +126,14 @@ class LogAnalyzer {
   virtual std::string humanSummary(const nlohmann::json& metrics) const = 0;
 };
 
+/// The first stage of a controller split over two processes (controller.processes: split,
+/// docs/controller_processes.md): the PVTOL's reference (trajectory or throw plan) feeding its
+/// DFL law, the omni MAV's kinematic pose loop feeding its dynamic loop.
+struct ControllerStage {
+  std::string name;      ///< its participant name and executable (aerocosim-<name>): "reference", "outer"
+  std::string rate_key;  ///< the key of `rates:` it runs at: "reference_hz", "outer_hz"
+};
+
 /// A vehicle package's entry point.
 class Vehicle {
  public:
@@ -138,7 +147,14 @@ class Vehicle {
   virtual std::shared_ptr<const VehicleConfig> read(FieldReader& section, const Scenario& run) const = 0;
   virtual std::unique_ptr<PlantModel> makePlant(const Scenario& s) const = 0;
   virtual std::unique_ptr<MeasurementMap> makeSensors(const Scenario& s) const = 0;
+  /// The controller (split: the law alone, fed by the stage's messages).
   virtual std::unique_ptr<ControllerCore> makeController(const Scenario& s) const = 0;
+  /// Split controllers: what the first stage is (nullopt: the vehicle has none), and its core.
+  virtual std::optional<ControllerStage> controllerStage() const { return std::nullopt; }
+  virtual std::unique_ptr<ControllerCore> makeControllerStage(const Scenario& s) const {
+    (void)s;
+    return nullptr;
+  }
   virtual std::unique_ptr<LogAnalyzer> makeAnalyzer(const Scenario& s) const = 0;
   virtual std::unique_ptr<LogTabulator> makeTabulator(const Scenario& s) const = 0;
   /// For a person watching the bus (lcm-spy): the typed message with named fields the plant

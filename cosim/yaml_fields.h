@@ -94,6 +94,20 @@ class FieldReader {
     read(v, keyPath(key), value, check);
   }
 
+  /// A field the resolved text leaves out while it holds `unwritten` (a key added after logs of
+  /// scenarios without it were made: their resolved text, and so their runs, stay the same).
+  template <typename T>
+  void fieldUnless(const char* key, T& value, const T& unwritten, const Check& check = {}) {
+    (void)unwritten;
+    field(key, value, check);
+  }
+  /// The same for a section, left out while `written` is false.
+  template <typename S>
+  void sectionIf(bool written, const char* key, S& s) {
+    (void)written;
+    section(key, s);
+  }
+
   template <typename S>
   void section(const char* key, S& s) {
     known_.push_back(key);
@@ -224,6 +238,14 @@ class FieldWriter {
   void field(const char* key, const T& value, const Check& = {}) {
     out_ << YAML::Key << key << YAML::Value;
     write(value);
+  }
+  template <typename T>
+  void fieldUnless(const char* key, const T& value, const T& unwritten, const Check& check = {}) {
+    if (!(value == unwritten)) field(key, value, check);
+  }
+  template <typename S>
+  void sectionIf(bool written, const char* key, S& s) {
+    if (written) section(key, s);
   }
   template <typename S>
   void section(const char* key, S& s) {

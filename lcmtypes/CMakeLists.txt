@@ -6,7 +6,7 @@ set(shared_types
   sensor_position_t.lcm sensor_attitude_t.lcm sensor_joint_t.lcm
   actuator_cmd_t.lcm reference_t.lcm event_t.lcm run_meta_t.lcm health_t.lcm resend_t.lcm
   omni_position_t.lcm omni_attitude_t.lcm omni_joints_t.lcm pose_setpoint_t.lcm realtime_t.lcm
-  pvtol_arm_state_t.lcm omni_mav_state_t.lcm)
+  pvtol_arm_state_t.lcm omni_mav_state_t.lcm reference_age_t.lcm)
 set(all_types)
 foreach(f ${shared_types})
   list(APPEND all_types ${CMAKE_CURRENT_SOURCE_DIR}/${f})

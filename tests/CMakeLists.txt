@@ -76,7 +76,7 @@ aerocosim_add_gtest(test_integration E2E
                     SOURCES integration/test_runs.cpp integration/test_sweep.cpp integration/test_sensors.cpp
                             integration/test_logs.cpp integration/test_bus_counts.cpp
                             integration/test_rerun_controller.cpp integration/test_bench.cpp
-                            integration/test_realtime.cpp
+                            integration/test_realtime.cpp integration/test_split_controller.cpp
                     LIBS aerocosim_models aerocosim_lcmtypes nlohmann_json::nlohmann_json GTest::gtest_main)
 # The real command line as a person uses it: --version and provenance, info, --set, scenarios
 # by name, usage errors, export's output file.

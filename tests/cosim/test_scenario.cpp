@@ -179,5 +179,50 @@ TEST(Scenario, HangThresholdAndBadCommandPolicyAreValidated) {
   EXPECT_DOUBLE_EQ(again.lockstep.hang_after_s, 2.0);
 }
 
+// controller.processes: a single controller's resolved text is what it was before the switch
+// existed (so its runs stay byte for byte those of before), split is written back with its rate,
+// and every misuse names its key and the fix.
+TEST(Scenario, TheControllerSplitIsValidatedAndSingleTextStaysAsItWas) {
+  const Scenario single = loadScenarioFile(AEROCOSIM_SOURCE_DIR "/scenarios/rc_tracking.yaml");
+  EXPECT_FALSE(single.splitController());
+  const std::string text = dumpScenario(single);
+  EXPECT_EQ(text.find("controller:\n  processes"), std::string::npos) << text;
+  EXPECT_EQ(text.find("reference_hz"), std::string::npos) << text;
+  EXPECT_EQ(single.participants(), (std::vector<std::string>{"sensor", "controller", "logger"}));
+
+  const Scenario split = parseScenario(pvtol("", "controller:\n  processes: split\n"), "t");
+  EXPECT_TRUE(split.splitController());
+  EXPECT_EQ(split.stageName(), "reference");
+  EXPECT_DOUBLE_EQ(split.rates.reference_hz, 500.0);  // the law's rate unless given
+  EXPECT_EQ(split.stagePeriodTicks(), 2);
+  EXPECT_EQ(split.participants(), (std::vector<std::string>{"sensor", "reference", "controller", "logger"}));
+  const Scenario again = parseScenario(dumpScenario(split), "resolved");
+  EXPECT_TRUE(again.splitController());
+  EXPECT_DOUBLE_EQ(again.rates.reference_hz, 500.0);
+  const Scenario slow = parseScenario(pvtol("", "rates:\n  reference_hz: 50\ncontroller:\n  processes: split\n"), "t");
+  EXPECT_EQ(slow.stagePeriodTicks(), 20);
+
+  const std::string unsplit = errorOf(pvtol("", "rates:\n  reference_hz: 50\n"));
+  EXPECT_NE(unsplit.find("rates.reference_hz: is the rate of a split controller's first stage; it needs "
+                         "controller.processes: split"),
+            std::string::npos)
+      << unsplit;
+  const std::string other = errorOf(pvtol("", "rates:\n  outer_hz: 50\ncontroller:\n  processes: split\n"));
+  EXPECT_NE(other.find("rates.outer_hz: is not a rate of pvtol_arm's split controller (its reference runs at "
+                       "rates.reference_hz)"),
+            std::string::npos)
+      << other;
+  const std::string odd = errorOf(pvtol("", "rates:\n  reference_hz: 300\ncontroller:\n  processes: split\n"));
+  EXPECT_NE(odd.find("rates.reference_hz: must divide rates.plant_hz"), std::string::npos) << odd;
+  const std::string word = errorOf(pvtol("", "controller:\n  processes: double\n"));
+  EXPECT_NE(word.find("controller.processes: 'double' is not allowed; use one of: single, split"), std::string::npos)
+      << word;
+  // The EG law needs y^(6); REFERENCE carries y^(4).
+  const std::string eg =
+      errorOf(pvtol("  case: EG\n  controller:\n    type: eg_dfl\n", "controller:\n  processes: split\n"));
+  EXPECT_NE(eg.find("vehicle.controller.type: eg_dfl needs the reference up to its 6th derivative"), std::string::npos)
+      << eg;
+}
+
 }  // namespace
 }  // namespace aerocosim

@@ -13,6 +13,7 @@
 #include "aerocosim/health_t.hpp"
 #include "aerocosim/plant_state_t.hpp"
 #include "aerocosim/realtime_t.hpp"
+#include "aerocosim/reference_age_t.hpp"
 #include "aerocosim/run_meta_t.hpp"
 
 #include "cosim/bus.h"
@@ -72,7 +73,7 @@ RunMetrics analyzeRun(const std::string& run_dir, std::optional<int64_t> run_id,
   nlohmann::json j;
   // Per channel, by the reader's channel_id: what it is (its name compared once), its count and
   // the last seq seen.
-  enum class Kind { kRunMeta, kPlantState, kRealtime, kHealth, kWallClock, kOther };
+  enum class Kind { kRunMeta, kPlantState, kRealtime, kHealth, kWallClock, kReferenceAge, kOther };
   struct Channel {
     Kind kind;
     int64_t messages = 0;
@@ -89,18 +90,25 @@ RunMetrics analyzeRun(const std::string& run_dir, std::optional<int64_t> run_id,
   nlohmann::json bus = nlohmann::json::object();  // participant -> its latest bus counts
   std::string plant_status;
   nlohmann::json realtime;  // null: a lockstep run
+  struct AgeSeen {          // a split controller's REFERENCE_AGE: what the law acted on
+    std::string channel;
+    int64_t samples = 0;
+    double sum_s = 0.0, max_s = 0.0, carried_sum_s = 0.0, carried_max_s = 0.0;
+  } age;
+  reference_age_t age_message;
   plant_state_t s;
   while (const RunLog::Event* ev = log.next()) {
     const std::string& ch = ev->channel;
     const auto id = static_cast<std::size_t>(ev->channel_id);
     while (by_id.size() <= id) {
       const std::string& name = log.channelNames()[by_id.size()];
-      by_id.push_back({name == channels::kRunMeta      ? Kind::kRunMeta
-                       : name == channels::kPlantState ? Kind::kPlantState
-                       : name == channels::kRealtime   ? Kind::kRealtime
-                       : name == channels::kHealth     ? Kind::kHealth
-                       : channels::isWallClock(name)   ? Kind::kWallClock
-                                                       : Kind::kOther});
+      by_id.push_back({name == channels::kRunMeta        ? Kind::kRunMeta
+                       : name == channels::kPlantState   ? Kind::kPlantState
+                       : name == channels::kRealtime     ? Kind::kRealtime
+                       : name == channels::kHealth       ? Kind::kHealth
+                       : channels::isWallClock(name)     ? Kind::kWallClock
+                       : name == channels::kReferenceAge ? Kind::kReferenceAge
+                                                         : Kind::kOther});
     }
     Channel& c = by_id[id];
     c.messages++;
@@ -132,6 +140,14 @@ RunMetrics analyzeRun(const std::string& run_dir, std::optional<int64_t> run_id,
                     {"commands_due", rm.commands_due},
                     {"deadline_misses", rm.deadline_misses},
                     {"late_commands", rm.late_commands}};
+      } else if (c.kind == Kind::kReferenceAge) {
+        decodeOrThrow(ev, path, age_message);
+        age.channel = age_message.stage_channel;
+        age.samples++;
+        age.sum_s += age_message.age_s;
+        age.max_s = std::max(age.max_s, age_message.age_s);
+        age.carried_sum_s += age_message.carried_s;
+        age.carried_max_s = std::max(age.carried_max_s, age_message.carried_s);
       } else if (c.kind == Kind::kHealth || c.kind == Kind::kWallClock) {
         const auto hm = decodeOrThrow<health_t>(ev, path);
         if (c.kind == Kind::kHealth) {
@@ -197,6 +213,13 @@ RunMetrics analyzeRun(const std::string& run_dir, std::optional<int64_t> run_id,
   j["real_time_factor"] = rtf;
   j["wall_s"] = wall;
   if (!realtime.is_null()) j["realtime"] = realtime;
+  if (age.samples > 0)  // a split controller: how old the stage's message the law acted on was
+    j["reference_age"] = {{"channel", age.channel},
+                          {"samples", age.samples},
+                          {"mean_s", age.sum_s / static_cast<double>(age.samples)},
+                          {"max_s", age.max_s},
+                          {"carried_mean_s", age.carried_sum_s / static_cast<double>(age.samples)},
+                          {"carried_max_s", age.carried_max_s}};
   std::map<std::string, int64_t> messages_per_channel;  // by name, as the JSON lists them
   for (std::size_t i = 0; i < by_id.size(); ++i)
     if (by_id[i].messages > 0) messages_per_channel[log.channelNames()[i]] = by_id[i].messages;
@@ -260,6 +283,13 @@ std::string humanSummary(const RunMetrics& m) {
       << " refused sends";
     if (b.contains("rejected_commands")) o << ", " << b.value("rejected_commands", 0) << " commands refused";
     o << "\n";
+  }
+  if (j.contains("reference_age")) {
+    const auto& a = j["reference_age"];
+    o << "  split controller: the law acted on " << a["channel"].get<std::string>() << " " << std::setprecision(1)
+      << a["mean_s"].get<double>() * 1e3 << " ms old on average, " << a["max_s"].get<double>() * 1e3
+      << " ms at most (carried " << a["carried_max_s"].get<double>() * 1e3 << " ms at most by its Taylor series)\n"
+      << std::setprecision(2);
   }
   if (j.contains("realtime")) {
     const auto& r = j["realtime"];

@@ -45,8 +45,6 @@
 namespace aerocosim {
 namespace {
 
-const std::vector<std::string> kParticipants = {"sensor", "controller", "logger"};
-
 class RunError : public std::runtime_error {
  public:
   RunError(const std::string& what, int code) : std::runtime_error(what), code(code) {}
@@ -172,12 +170,14 @@ void printProgress(const PlantReport& r, int64_t n_ticks, double step_s) {
 void runInProcess(const Scenario& s, const std::string& dir, bool progress, double pace, RunMode mode,
                   double named_hz) {
   DirectTransport bus;  // delivery by function call, memq's order: the same payloads as memq://
-  PlantComponent plant(bus, s, kParticipants);
+  PlantComponent plant(bus, s, s.participants());
   plant.setPace(pace);
   plant.setRealtime(mode.realtime_speed);
   plant.setNamedRate(named_hz);
   SensorComponent sensor(bus, s, mode);
   ControllerComponent controller(bus, s, mode);
+  std::optional<ControllerComponent> stage;  // a split controller's first stage
+  if (s.splitController()) stage.emplace(bus, s, mode, ControllerPart::Stage);
   LoggerComponent logger(bus, s, logPathOf(dir), mode);
   auto last_print = WallClock::now();
   auto plantPoll = [&] {
@@ -187,12 +187,14 @@ void runInProcess(const Scenario& s, const std::string& dir, bool progress, doub
       last_print = WallClock::now();
     }
   };
-  const std::vector<Driven> all = {
+  std::vector<Driven> all = {
       {"plant", plantPoll, [&] { return plant.finished(); }},
       {"sensor", [&] { sensor.poll(); }, [&] { return sensor.finished(); }},
       {"controller", [&] { controller.poll(); }, [&] { return controller.finished(); }},
       {"logger", [&] { logger.poll(); }, [&] { return logger.finished(); }},
   };
+  if (stage)  // polled before the law, as the sensor is: the order memq would deliver in
+    all.insert(all.begin() + 2, Driven{stage->name(), [&] { stage->poll(); }, [&] { return stage->finished(); }});
   const bool completed =
       mode.realtime() ? runPacedInProcessLoop(bus, all, [&] { return plant.nextDue(); }) : runInProcessLoop(bus, all);
   if (progress) std::fprintf(stderr, "\n");
@@ -230,9 +232,12 @@ bool isStopped(pid_t pid) {
 }
 
 /// beat_fd: the child's heartbeat file, the one descriptor it inherits.
-pid_t spawn(const std::string& exe, const std::vector<std::string>& args, int beat_fd) {
+/// component: what the child is told it is (AEROCOSIM_COMPONENT: an external command in a
+/// component's place learns which).
+pid_t spawn(const std::string& exe, const std::vector<std::string>& args, int beat_fd, const std::string& component) {
   const pid_t pid = fork();
   if (pid == 0) {
+    ::setenv("AEROCOSIM_COMPONENT", component.c_str(), 1);
     // A process group of its own, so stopping it reaches what it started (an external
     // controller's shell and its JVM, or anything it forked), not only the child itself.
     ::setpgid(0, 0);
@@ -309,6 +314,8 @@ void exportRunEnvironment(const Scenario& s, const std::string& scenario_file, c
       {"AEROCOSIM_CONTROLLER_HZ", shortestNumber(s.rates.controller_hz)},
       {"AEROCOSIM_DELAY_TICKS", std::to_string(s.controller_delay_ticks)},
       {"AEROCOSIM_N_TICKS", std::to_string(s.numTicks())},
+      {"AEROCOSIM_STAGE", s.stageName()},  // a split controller's first stage ("": single)
+      {"AEROCOSIM_STAGE_HZ", shortestNumber(s.stageRateHz())},
       {"AEROCOSIM_SCENARIO_HASH", std::to_string(scenarioHash(s))},
       {"AEROCOSIM_SCENARIO_LABEL", scenarioLabel(s)},
   };
@@ -327,10 +334,11 @@ nlohmann::json processUsage(const struct rusage& ru) {
 }
 
 /// Runs the component processes until they end; returns each one's processUsage by name.
-nlohmann::json runMultiProcess(const std::string& scenario_file, const std::string& dir, const std::string& url,
-                               bool progress, double pace, double hang_after_s, RunMode mode,
-                               const std::string& controller_cmd, int rt_priority,
+nlohmann::json runMultiProcess(const Scenario& s, const std::string& scenario_file, const std::string& dir,
+                               const std::string& url, bool progress, double pace, RunMode mode,
+                               const std::map<std::string, std::string>& replaced, int rt_priority,
                                const std::vector<std::string>& components, double named_hz) {
+  const double hang_after_s = s.lockstep.hang_after_s;
   const std::string bin = executableDir();
   const std::vector<std::string> common = {"--scenario", scenario_file, "--lcm-url", url};
   auto with = [&](std::vector<std::string> extra) {
@@ -343,13 +351,14 @@ nlohmann::json runMultiProcess(const std::string& scenario_file, const std::stri
     std::vector<std::string> args;
   };
   std::string participants;
-  for (const auto& p : kParticipants) participants += (participants.empty() ? "" : ",") + p;
+  for (const auto& p : s.participants()) participants += (participants.empty() ? "" : ",") + p;
   std::vector<Spec> specs = {
       {"logger", with({"--log", logPathOf(dir)})},
       {"sensor", common},
       {"controller", common},
       {"plant", with({"--participants", participants})},
   };
+  if (s.splitController()) specs.insert(specs.begin() + 2, Spec{s.stageName(), common});
   // --components: this host's share of the run (the plant still waits for every participant).
   if (!components.empty())
     specs.erase(std::remove_if(specs.begin(), specs.end(),
@@ -357,7 +366,7 @@ nlohmann::json runMultiProcess(const std::string& scenario_file, const std::stri
                                  return std::find(components.begin(), components.end(), sp.name) == components.end();
                                }),
                 specs.end());
-  auto external = [&](const Spec& sp) { return sp.name == "controller" && !controller_cmd.empty(); };
+  auto external = [&](const Spec& sp) { return replaced.count(sp.name) > 0; };
   for (const auto& sp : specs) {
     const std::string exe = bin + "/aerocosim-" + sp.name;
     if (!external(sp) && ::access(exe.c_str(), X_OK) != 0)
@@ -381,8 +390,8 @@ nlohmann::json runMultiProcess(const std::string& scenario_file, const std::stri
     }
     children.push_back(c);
     if (external(sp)) {  // the user's process: no heartbeat of ours (never taken for hung)
-      children.back().name = "controller (--controller-cmd)";
-      children.back().pid = spawn("/bin/sh", {"-c", controller_cmd}, c.heartbeat.fd);
+      children.back().name = sp.name + " (--controller-cmd)";
+      children.back().pid = spawn("/bin/sh", {"-c", replaced.at(sp.name)}, c.heartbeat.fd, sp.name);
       children.back().running = true;
       continue;
     }
@@ -398,7 +407,7 @@ nlohmann::json runMultiProcess(const std::string& scenario_file, const std::stri
     args.insert(args.end(), {"--heartbeat-fd", std::to_string(c.heartbeat.fd)});
     const auto verbosity = verbosityFlags();  // every process says as much as aerocosim was told to
     args.insert(args.end(), verbosity.begin(), verbosity.end());
-    children.back().pid = spawn(bin + "/aerocosim-" + sp.name, args, c.heartbeat.fd);
+    children.back().pid = spawn(bin + "/aerocosim-" + sp.name, args, c.heartbeat.fd, sp.name);
     children.back().running = true;
   }
   const auto hang_after = std::chrono::duration<double>(hang_after_s);
@@ -620,19 +629,60 @@ void writeFailureSummary(const std::string& dir, const std::string& reason, int 
   }
 }
 
-const std::vector<std::string> kComponents = {"plant", "sensor", "controller", "logger"};
+/// The components of a run: plant, sensor, a split controller's stage, controller, logger.
+std::vector<std::string> componentsOf(const Scenario& s) {
+  std::vector<std::string> c = {"plant"};
+  const auto p = s.participants();
+  c.insert(c.end(), p.begin(), p.end());
+  return c;
+}
+
+std::string joined(const std::vector<std::string>& v) {
+  std::string t;
+  for (const auto& x : v) t += (t.empty() ? "" : ", ") + x;
+  return t;
+}
+
+/// --controller-cmd's texts by the component each replaces: "CMD" and "law=CMD" the controller,
+/// "<stage>=CMD" a split controller's stage. Only these words before a '=' name a part (a
+/// command may hold '=' itself: `env X=1 python3 ...`).
+std::map<std::string, std::string> replacedComponents(const std::vector<std::string>& cmds, const Scenario& s) {
+  static const std::vector<std::string> kParts = {"law", "controller", "reference", "outer"};
+  std::map<std::string, std::string> replaced;
+  for (const auto& text : cmds) {
+    std::string part = "controller", cmd = text;
+    const auto eq = text.find('=');
+    if (eq != std::string::npos && std::find(kParts.begin(), kParts.end(), text.substr(0, eq)) != kParts.end()) {
+      part = text.substr(0, eq) == "law" ? "controller" : text.substr(0, eq);
+      cmd = text.substr(eq + 1);
+      if (part != "controller" && part != s.stageName())
+        throw RunError(
+            "--controller-cmd " + text.substr(0, eq) + "=...: " + s.name +
+                (s.splitController() ? " splits its controller into " + s.stageName() + " and law"
+                                     : " runs its controller in one process (controller.processes: single)") +
+                "; replace " + (s.splitController() ? s.stageName() + "= or law=" : "the controller (no prefix)"),
+            2);
+    }
+    if (cmd.find_first_not_of(" \t") == std::string::npos)
+      throw RunError("--controller-cmd " + text + ": the command is empty", 2);
+    if (!replaced.emplace(part, cmd).second)
+      throw RunError("--controller-cmd: the " + part + " is replaced twice; give one command per part", 2);
+  }
+  return replaced;
+}
 
 bool hasLogger(const RunOptions& o) {
   return o.components.empty() || std::find(o.components.begin(), o.components.end(), "logger") != o.components.end();
 }
 
 /// --components and --run-id: known names, each once, multi-process, and a run id shared by the hosts.
-void checkComponents(const RunOptions& o) {
+void checkComponents(const RunOptions& o, const Scenario& s) {
+  const std::vector<std::string> kComponents = componentsOf(s);
   for (std::size_t i = 0; i < o.components.size(); ++i) {
     const std::string& c = o.components[i];
     if (std::find(kComponents.begin(), kComponents.end(), c) == kComponents.end())
       throw RunError("--components: unknown component '" + c + "'" + didYouMean(c, kComponents) +
-                         "; the components are plant, sensor, controller, logger",
+                         "; the components of " + s.name + " are " + joined(kComponents),
                      2);
     if (std::find(o.components.begin(), o.components.begin() + i, c) != o.components.begin() + i)
       throw RunError("--components: " + c + " is named twice", 2);
@@ -698,12 +748,13 @@ int runCommand(const RunOptions& o) {
     Scenario s = loadScenarioWithOverrides(o.scenario_path, o.overrides);
     if (o.realtime && !(std::isfinite(o.speed) && o.speed >= 1e-3 && o.speed <= 1e3))
       throw RunError("--speed " + shortestNumber(o.speed) + ": give 0.001 to 1000 (sim seconds per wall second)", 2);
-    if (!o.controller_cmd.empty() && o.inprocess)
+    if (!o.controller_cmds.empty() && o.inprocess)
       throw RunError("--controller-cmd starts a process of its own: it needs a multi-process run (drop --inprocess)",
                      2);
+    const std::map<std::string, std::string> replaced = replacedComponents(o.controller_cmds, s);
     if (o.foxglove_port > 0 && o.inprocess)
       throw RunError("--foxglove serves the run's bus: a multi-process run has one (drop --inprocess)", 2);
-    checkComponents(o);
+    checkComponents(o, s);
     if (!o.inprocess) checkTransport(o.lcm_url.empty() ? kDefaultLcmUrl : o.lcm_url);
     try {
       plantOverlapFromEnvironment();
@@ -730,7 +781,7 @@ int runCommand(const RunOptions& o) {
             static_cast<unsigned long long>(resolved.seed), o.inprocess ? "in-process (direct transport)" : url.c_str(),
             dir.c_str());
     const auto t0 = WallClock::now();
-    if (!o.controller_cmd.empty()) exportRunEnvironment(resolved, scenario_file, url, run_mode);
+    if (!replaced.empty()) exportRunEnvironment(resolved, scenario_file, url, run_mode);
     if (o.inprocess && o.rt_priority > 0) {
       const std::string why = useRealtimeScheduling(o.rt_priority);
       if (!why.empty()) logWarning("aerocosim: no real-time scheduling (%s); going on without", why.c_str());
@@ -739,8 +790,8 @@ int runCommand(const RunOptions& o) {
     if (o.inprocess)
       runInProcess(resolved, dir, progress, o.pace, run_mode, o.named_hz);
     else
-      processes = runMultiProcess(scenario_file, dir, url, progress, o.pace, resolved.lockstep.hang_after_s, run_mode,
-                                  o.controller_cmd, o.rt_priority, o.components, o.named_hz);
+      processes = runMultiProcess(resolved, scenario_file, dir, url, progress, o.pace, run_mode, replaced,
+                                  o.rt_priority, o.components, o.named_hz);
     const double wall = std::chrono::duration<double>(WallClock::now() - t0).count();
     if (!hasLogger(o)) return writePartSummary(o, dir, url, wall);
     VerdictLimits limits;
@@ -758,7 +809,11 @@ int runCommand(const RunOptions& o) {
     if (!o.components.empty()) j["components"] = o.components;
     j["launcher_wall_s"] = wall;
     if (!processes.is_null()) j["processes"] = processes;  // each one's CPU time, wake-ups, preemptions
-    if (!o.controller_cmd.empty()) j["controller_cmd"] = o.controller_cmd;
+    if (replaced.size() == 1 && replaced.count("controller") && o.controller_cmds.size() == 1 &&
+        o.controller_cmds[0] == replaced.at("controller"))
+      j["controller_cmd"] = o.controller_cmds[0];  // as before: one command in the controller's place
+    else if (!replaced.empty())
+      j["controller_cmd"] = replaced;  // by the part each replaces
     j["scenario"] = o.scenario_path;
     j["provenance"] = launchProvenance();
     // A metric that could not be measured (a controller that published no reference) fails the

@@ -26,12 +26,15 @@ struct RunOptions {
   bool realtime = false;  ///< real time (docs/realtime.md): the plant paced, the others free
   double speed = 1.0;     ///< real time: sim seconds per wall second
   int rt_priority = 0;    ///< real time: SCHED_FIFO priority of every process of ours (0: none)
-  /// Multi-process: this shell command takes the controller's place (docs/messages.md); it is
-  /// told the bus and the run by AEROCOSIM_* environment variables.
-  std::string controller_cmd;
+  /// Multi-process: shell commands that take a controller component's place (docs/messages.md),
+  /// told the bus and the run by AEROCOSIM_* environment variables: "CMD" (the controller, the
+  /// law of a split one), "law=CMD", or "<stage>=CMD" (reference=, outer=: a split controller's
+  /// first stage).
+  std::vector<std::string> controller_cmds;
   std::vector<std::string> argv;  ///< the original command line (for --netns re-exec)
-  /// Multi-host (docs/multi_host.md): only these of plant, sensor, controller, logger start
-  /// here (empty: all); the rest run elsewhere on the same LCM URL, with the same run id.
+  /// Multi-host (docs/multi_host.md): only these of plant, sensor, controller (and a split
+  /// controller's stage), logger start here (empty: all); the rest run elsewhere on the same LCM URL, with the same run
+  /// id.
   std::vector<std::string> components;
   int64_t run_id = 0;  ///< --run-id: the id every host of a split run uses (0: a fresh one)
   /// --unstable-error: the position error past which the vehicle counts as lost [m].

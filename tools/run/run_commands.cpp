@@ -73,9 +73,11 @@ void registerRun(CLI::App& app, Commands& commands, int argc, char** argv) {
                   "serve the run's bus to Foxglove on ws://127.0.0.1:PORT while it runs (multi-process; "
                   "`aerocosim foxglove`), e.g. with --pace 1 to watch")
       ->check(CLI::Range(1, 65535));
-  cmd->add_option("--controller-cmd", run.controller_cmd,
+  cmd->add_option("--controller-cmd", run.controller_cmds,
                   "shell command run in the controller's place (multi-process; told the bus and run by AEROCOSIM_* "
-                  "variables; docs/messages.md), e.g. examples/java");
+                  "variables; docs/messages.md), e.g. examples/java; law=CMD, reference=CMD, outer=CMD: in that "
+                  "part's place of a split controller (controller.processes: split); may be given once per part")
+      ->allow_extra_args(false);
   commands.push_back({cmd,
                       [o, seed_opt, argc, argv] {
                         RunOptions& run = o->run;

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <filesystem>
 
+#include "controller/pvtol_arm/dfl_structure.h"
 #include "cosim/number_text.h"
 
 namespace aerocosim {
@@ -175,6 +176,10 @@ void validateTogether(const Config& c, const Scenario& run, const FieldReader& r
                                     (isElastic(c.controllerCase()) ? "n elastic" : " rigid") + " joint but case " +
                                     caseName(c.plant_case) + " is not; use " +
                                     (isElastic(c.plant_case) ? "ec_dfl or eg_dfl" : "rc_dfl or rg_dfl"));
+  if (run.splitController() && dflStructure(c.controllerCase()).order() > 4)
+    r.failAt("controller.type", c.controller.type +
+                                    " needs the reference up to its 6th derivative and REFERENCE carries 4: the EG law "
+                                    "runs with controller.processes: single");
   if (c.limits.ut_min >= c.limits.ut_max) r.failAt("limits.thrust_min_n", "must be below limits.thrust_max_n");
   const double hover = c.params.ms() * c.params.g;
   if (hover >= c.limits.ut_max)

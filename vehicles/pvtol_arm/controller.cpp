@@ -28,24 +28,54 @@ Controller::Controller(const Scenario& s)
       step_s_(s.stepSeconds()),
       delay_s_(s.controller_delay_ticks * s.stepSeconds()),
       period_s_(s.controllerPeriodTicks() * s.stepSeconds()),
-      trajectory_(config_),
       law_(lawOf(config_, config_.params)) {
   const Throw& th = config_.throwing;
   if (th.enabled && th.controller_knows_mass) {  // the object is at P_E until the release
     law_ = lawOf(config_, pvtol_arm::withGraspedObject(config_.params, th.loaded->object_mass_kg));
     law_holds_object_ = true;
   }
-  // The controller's own states and its last new input start where the flatness map of the
-  // reference puts them at A_0 (the hover input, for a reference that starts at rest).
-  const FlatState start = flatnessMap(law_, trajectory_.jets(delay_s_));
+  if (!s.splitController()) {
+    trajectory_.emplace(config_);
+    startOnReference();
+  }
+  age_.stage_channel = vehicle_channels::kReference;
+}
+
+FlatOutputReference Controller::referenceAt(double t) const {
+  if (trajectory_) return trajectory_->at(t);
+  FlatOutputReference r;  // y^(5), y^(6) stay 0: split refuses the EG law, the one that uses them
+  const double h = t - heard_.stampNs() * 1e-9;
+  for (int n = 0; n <= 4; ++n)
+    for (int i = 0; i < 3; ++i) r.d[n][i] = heard_.derivativeAfter(n, i, h);
+  return r;
+}
+
+void Controller::startOnReference() {
+  std::array<TrajectoryJet, 3> jets;
+  if (trajectory_) {
+    jets = trajectory_->jets(delay_s_);
+  } else {
+    const FlatOutputReference r = referenceAt(delay_s_);
+    double factorial = 1.0;
+    for (int n = 0; n <= 4; ++n) {
+      factorial *= n > 0 ? n : 1;
+      for (int i = 0; i < 3; ++i) jets[i].c[n] = r.d[n][i] / factorial;
+    }
+  }
+  const FlatState start = flatnessMap(law_, jets);
   ext_ = start.x;
   ubar_prev_ = start.ubar;
+  started_ = true;
 }
 
 void Controller::subscribe(Inbox& inbox) {
   inbox.on<sensor_position_t>(vehicle_channels::kSensorPosition, [this](const sensor_position_t& m) { position_ = m; });
   inbox.on<sensor_attitude_t>(vehicle_channels::kSensorAttitude, [this](const sensor_attitude_t& m) { attitude_ = m; });
   inbox.on<sensor_joint_t>(vehicle_channels::kSensorJoint, [this](const sensor_joint_t& m) { joint_ = m; });
+  if (!trajectory_)
+    inbox.on<reference_t>(vehicle_channels::kReference, [this](const reference_t& m) {
+      if (m.header.sim_time_ns >= heard_.stampNs() || !heard_.valid()) heard_.set(m);  // the newest only
+    });
 }
 
 void Controller::measuredState(DflState& x) const {
@@ -70,6 +100,8 @@ void Controller::measuredState(DflState& x) const {
 
 void Controller::act(const tick_t& tick, ControllerContext& ctx) {
   if (!position_ || !attitude_ || !joint_) return;  // nothing measured yet: the plant holds its input
+  if (!trajectory_ && !heard_.valid()) return;      // split, no reference heard yet: the same
+  if (!started_) startOnReference();
   const double t = tick.header.sim_time_ns * 1e-9;
 
   // Sampled-data timing. ext_ holds the extension at A_k = t_k + delay, where the command
@@ -120,7 +152,7 @@ void Controller::act(const tick_t& tick, ControllerContext& ctx) {
     guard_active_ = false;
   }
   const double t_mid = t + delay + 0.5 * T;
-  const FlatOutputReference ref = trajectory_.at(t_mid);
+  const FlatOutputReference ref = referenceAt(t_mid);
   const DflLaw::Result r = law_.compute(mid, ref, integral_e_);
   for (int i = 0; i < 3; ++i) integral_e_[i] += (ref.d[0][i] - r.lin.y[i][0]) * T;
 
@@ -135,17 +167,15 @@ void Controller::act(const tick_t& tick, ControllerContext& ctx) {
   cmd.u.assign(u.data(), u.data() + 3);
   ctx.out.publish(channels::kActuatorCmd, cmd, tick.header.tick, tick.header.sim_time_ns);
 
-  const FlatOutputReference ref_now = trajectory_.at(t);
-  reference_t rm;
-  rm.center_of_mass = law_.structure().com_output ? 1 : 0;
-  for (int i = 0; i < 3; ++i) {
-    rm.y[i] = ref_now.d[0][i];
-    rm.y_d1[i] = ref_now.d[1][i];
-    rm.y_d2[i] = ref_now.d[2][i];
-    rm.y_d3[i] = ref_now.d[3][i];
-    rm.y_d4[i] = ref_now.d[4][i];
+  if (trajectory_) {
+    reference_t rm = referenceMessage(trajectory_->at(t), law_.structure().com_output);
+    ctx.out.publish(vehicle_channels::kReference, rm, tick.header.tick, tick.header.sim_time_ns);
+  } else {
+    age_.stage_tick = heard_.stampTick();
+    age_.age_s = t - heard_.stampNs() * 1e-9;
+    age_.carried_s = t_mid - heard_.stampNs() * 1e-9;
+    ctx.out.publish(channels::kReferenceAge, age_, tick.header.tick, tick.header.sim_time_ns);
   }
-  ctx.out.publish(vehicle_channels::kReference, rm, tick.header.tick, tick.header.sim_time_ns);
 
   // Advance the controller's own states to A_k+1 under the new input.
   const DflState& next = at_mid_and_next[1];

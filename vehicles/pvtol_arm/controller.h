@@ -4,17 +4,25 @@
 /// (zero-order hold of the slower ones), runs the DFL law of its case (RC, RG, EC, EG) with
 /// the nominal parameters, integrates the dynamic extension (and the EG compensator), and
 /// publishes the command (ACTUATOR_CMD) and the reference (REFERENCE).
+///
+/// Split (controller.processes: split): the law alone. The reference comes from the reference
+/// process (ReferenceStage) on REFERENCE, y and its first four derivatives valid at the tick it is
+/// stamped with; the law carries the newest one it has to the time it needs (the middle of the
+/// hold interval) by its Taylor polynomial (extrapolation, not a hold), and says on REFERENCE_AGE
+/// how old it was.
 
 #include <optional>
 
 #include <Eigen/Core>
 
 #include "aerocosim/actuator_cmd_t.hpp"
+#include "aerocosim/reference_age_t.hpp"
 #include "aerocosim/sensor_attitude_t.hpp"
 #include "aerocosim/sensor_joint_t.hpp"
 #include "aerocosim/sensor_position_t.hpp"
 
 #include "controller/pvtol_arm/dfl_law.h"
+#include "cosim/reference_sample.h"
 #include "cosim/vehicle.h"
 #include "vehicles/pvtol_arm/config.h"
 #include "vehicles/pvtol_arm/reference.h"
@@ -30,10 +38,18 @@ class Controller : public ControllerCore {
  private:
   /// (q, qd) from the latest samples, in the law's canonical coordinates.
   void measuredState(DflState& x) const;
+  /// The reference at sim time t [s]: the trajectory's own (single), the heard one carried there (split).
+  FlatOutputReference referenceAt(double t) const;
+  /// The controller's own states and last new input where the flatness map of the reference
+  /// puts them at A_0 (the hover input, for a reference that starts at rest).
+  void startOnReference();
 
   const Config& config_;
   double step_s_, delay_s_, period_s_;
-  Reference trajectory_;
+  std::optional<Reference> trajectory_;  ///< single: the law evaluates the reference itself
+  ReferenceSample heard_;                ///< split: the newest REFERENCE of the reference process
+  bool started_ = false;                 ///< ext_ and ubar_prev_ set from the reference
+  reference_age_t age_;
   DflLaw law_;
   DflState ext_;  ///< extension and compensator at the start of the next application interval
   Eigen::Vector3d ubar_prev_ = Eigen::Vector3d::Zero();

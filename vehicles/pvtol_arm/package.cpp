@@ -9,6 +9,7 @@
 #include "cosim/bus.h"
 #include "cosim/named_state.h"
 #include "vehicles/pvtol_arm/channels.h"
+#include "vehicles/pvtol_arm/reference_stage.h"
 
 namespace aerocosim::pvtol_arm {
 
@@ -22,6 +23,10 @@ void Package::declareChannels() const {
   registerChannel<sensor_joint_t>(vehicle_channels::kSensorJoint);
   registerChannel<reference_t>(vehicle_channels::kReference);
   registerChannel<pvtol_arm_state_t>(vehicle_channels::kNamedState);
+}
+
+std::unique_ptr<ControllerCore> Package::makeControllerStage(const Scenario& s) const {
+  return std::make_unique<ReferenceStage>(s);
 }
 
 std::unique_ptr<NamedState> Package::makeNamedState(const Scenario& s, Inbox& inbox) const {

@@ -15,7 +15,7 @@ install(TARGETS aerocosim-controller RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
 
 # The first stage of a split controller (controller.processes: split): one executable per stage
 # name a vehicle declares (cosim/vehicle.h ControllerStage), from one source.
-foreach(stage reference)
+foreach(stage reference outer)
   add_executable(aerocosim-${stage} stage_main.cpp)
   target_compile_definitions(aerocosim-${stage} PRIVATE AEROCOSIM_STAGE_NAME="${stage}")
   target_link_libraries(aerocosim-${stage} PRIVATE aerocosim_controller)

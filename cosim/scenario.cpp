@@ -217,12 +217,12 @@ Scenario loadScenarioFile(const std::string& path) {
   return parseScenario(text, path);
 }
 
-std::string dumpScenario(const Scenario& s, bool with_run_id) {
+std::string dumpScenario(const Scenario& s, bool with_run_id, bool every_key) {
   Scenario copy = s;
   YAML::Emitter out;
   out.SetDoublePrecision(17);
   out << YAML::BeginMap;
-  FieldWriter w(out);
+  FieldWriter w(out, every_key);
   visitRunFields(w, copy, with_run_id && s.run_id != 0);
   out << YAML::Key << "vehicle" << YAML::Value << YAML::BeginMap;
   out << YAML::Key << "type" << YAML::Value << s.vehicle->type();

@@ -146,6 +146,8 @@ Scenario loadScenarioFile(const std::string& path);
 Scenario parseScenario(const std::string& yaml_text, const std::string& origin);
 /// The resolved scenario: every key with its value, parseable by parseScenario.
 /// with_run_id false leaves the launch's run id out (the scenario as such, for hashes).
-std::string dumpScenario(const Scenario& s, bool with_run_id = true);
+/// every_key: also the keys left out at their defaults (a single controller's `controller:` and
+/// stage rates), for `--set` and sweep axes to find; never what a run writes or hashes.
+std::string dumpScenario(const Scenario& s, bool with_run_id = true, bool every_key = false);
 
 }  // namespace aerocosim

@@ -233,7 +233,9 @@ class FieldReader {
 /// Writes the same fields back, in the same order.
 class FieldWriter {
  public:
-  explicit FieldWriter(YAML::Emitter& out) : out_(out) {}
+  /// every_key: also the fields and sections a resolved text leaves out at their defaults
+  /// (fieldUnless, sectionIf), so that `--set` finds every key.
+  explicit FieldWriter(YAML::Emitter& out, bool every_key = false) : out_(out), every_key_(every_key) {}
   template <typename T>
   void field(const char* key, const T& value, const Check& = {}) {
     out_ << YAML::Key << key << YAML::Value;
@@ -241,11 +243,11 @@ class FieldWriter {
   }
   template <typename T>
   void fieldUnless(const char* key, const T& value, const T& unwritten, const Check& check = {}) {
-    if (!(value == unwritten)) field(key, value, check);
+    if (every_key_ || !(value == unwritten)) field(key, value, check);
   }
   template <typename S>
   void sectionIf(bool written, const char* key, S& s) {
-    if (written) section(key, s);
+    if (every_key_ || written) section(key, s);
   }
   template <typename S>
   void section(const char* key, S& s) {
@@ -290,6 +292,7 @@ class FieldWriter {
     out_ << YAML::EndSeq;
   }
   YAML::Emitter& out_;
+  bool every_key_ = false;
 };
 
 }  // namespace aerocosim

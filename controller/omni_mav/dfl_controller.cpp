@@ -156,7 +156,7 @@ Vector6d DflController::integrand(const State& measured, const Setpoint& sp) con
 
 DflController::Output DflController::compute(const State& measured, const Eigen::Vector4d& z, const Setpoint& sp,
                                              const Vector6d& integral_error, const Vector6d& vdot_bias,
-                                             const Vector6d& qtdd_bias) const {
+                                             const Vector6d& qtdd_bias, const KinematicReference* outer) const {
   Output out;
   if (!allFinite(measured) || !z.allFinite() || !sp.p.allFinite() || !sp.R.allFinite() || !integral_error.allFinite() ||
       !vdot_bias.allFinite() || !qtdd_bias.allFinite()) {
@@ -168,8 +168,9 @@ DflController::Output DflController::compute(const State& measured, const Eigen:
   // zeta_2 = the model's Vdot_1 corrected by the observed mismatch (linearize adds it).
   out.lin = linearize(measured, z, o, vdot_bias, qtdd_bias);
   const Linearization& lin = out.lin;
-  out.ref = kinematicReference(measured.R, Eigen::Vector3d(measured.p - o), lin.V, lin.Vdot, sp.R,
-                               Eigen::Vector3d(sp.p - o), gains_.Kp);
+  out.ref = outer ? *outer
+                  : kinematicReference(measured.R, Eigen::Vector3d(measured.p - o), lin.V, lin.Vdot, sp.R,
+                                       Eigen::Vector3d(sp.p - o), gains_.Kp);
   const KinematicReference& ref = out.ref;
   out.integrand = ref.zeta1e - lin.V;
   // (108): v = zeta1e'' + Kd (zeta1e' - zeta2) + Ka (zeta1e - zeta1) + KI int(zeta1e - zeta1).

@@ -169,8 +169,11 @@ class DflController {
   /// (a = d/dt Vdot_1 along the observed motion, not the nominal model's): where the nominal
   /// pendula are not in equilibrium (PJD2's spring at a tilted attitude) the nominal drift
   /// gives a jerk bias that (108) could only absorb in its integral, i.e. as a pose offset.
+  /// outer: the kinematic command of an outer loop that runs apart (the cascade of two
+  /// processes), used in place of (92) and (104) at the measured state; nullptr: computed here.
   Output compute(const State& measured, const Eigen::Vector4d& z, const Setpoint& sp, const Vector6d& integral_error,
-                 const Vector6d& vdot_bias = Vector6d::Zero(), const Vector6d& qtdd_bias = Vector6d::Zero()) const;
+                 const Vector6d& vdot_bias = Vector6d::Zero(), const Vector6d& qtdd_bias = Vector6d::Zero(),
+                 const KinematicReference* outer = nullptr) const;
 
   /// zeta_1e - zeta_1 at the measured state (what the caller integrates for (108)).
   Vector6d integrand(const State& measured, const Setpoint& sp) const;

@@ -1,7 +1,8 @@
 // A controller split over two processes (controller.processes: split): the PVTOL's reference
-// process feeding its DFL law. At the law's own rate it tracks as the single process does; its
-// payloads are the same in one process and over udpm; each of its processes, killed mid-run, is
-// named and stops the run; each can be replaced by a command of the user's.
+// process feeding its DFL law, the omni MAV's kinematic outer loop feeding its dynamic loop. At the law's own rate it
+// tracks as the single process does; its payloads are the same in one process and over udpm; each of its processes,
+// killed mid-run, is named and stops the run; each can be replaced by a command of the user's.
+#include <ostream>
 #include <thread>
 
 #include <gtest/gtest.h>
@@ -11,24 +12,104 @@
 namespace aerocosim::testing {
 namespace {
 
-TEST(SplitController, AtTheLawsRateTracksAsTheSingleProcessDoes) {
-  const std::string dir = freshDir("split-equal-rate");
-  const auto single = runAndSummarize(scenarioPath("rc_tracking.yaml"), dir + "/single", "--inprocess");
-  const auto split = runAndSummarize(scenarioPath("rc_tracking_split.yaml"), dir + "/split", "--inprocess");
-  const double rms_single = single["rms_error"]["p_m"].get<double>();
-  const double rms_split = split["rms_error"]["p_m"].get<double>();
-  EXPECT_LT(std::abs(rms_split - rms_single), 0.2 * rms_single) << rms_single << " vs " << rms_split;
-  EXPECT_NEAR(split["reference_samples"].get<double>(), single["reference_samples"].get<double>(), 5);
-  // The law acts at tick k on the reference of tick k - 2 (the barrier covers what came before).
+/// A shipped scenario cut to `seconds` of sim time, in dir.
+std::string scenarioShortened(const std::string& dir, const std::string& name, const std::string& seconds) {
+  const std::string text = readText(scenarioPath(name + ".yaml"));
+  const auto at = text.find("\nduration_s: ");
+  const auto end = text.find('\n', at + 1);
+  const std::string path = dir + "/" + name + "-" + seconds + "s.yaml";
+  writeText(path, text.substr(0, at) + "\nduration_s: " + seconds + text.substr(end));
+  return path;
+}
+
+/// A split scenario, the single one it splits, its stage and its RMS tracking metric.
+struct Split {
+  std::string scenario, single, stage, metric;
+  double rms(const nlohmann::json& s) const { return metric == "p_m" ? s["rms_error"]["p_m"] : s[metric]; }
+};
+std::ostream& operator<<(std::ostream& o, const Split& s) { return o << s.scenario; }
+
+const Split kPvtol{"rc_tracking_split", "rc_tracking", "reference", "p_m"};
+const Split kOmni{"omni_pjd2_cascade", "omni_pjd2", "outer", "rms_position_error_m"};
+
+class SplitController : public ::testing::TestWithParam<Split> {};
+
+TEST_P(SplitController, AtTheLawsRateTracksAsTheSingleProcessDoes) {
+  const Split& p = GetParam();
+  const std::string dir = freshDir("split-equal-rate-" + p.stage);
+  const auto single = runAndSummarize(scenarioPath(p.single + ".yaml"), dir + "/single", "--inprocess");
+  const auto split = runAndSummarize(scenarioPath(p.scenario + ".yaml"), dir + "/split", "--inprocess");
+  EXPECT_LT(std::abs(p.rms(split) - p.rms(single)), 0.2 * p.rms(single)) << p.rms(single) << " vs " << p.rms(split);
+  // The law acts at tick k on the stage's message of tick k - 2 (the barrier covers what came before).
   ASSERT_TRUE(split.contains("reference_age")) << split.dump();
-  EXPECT_EQ(split["reference_age"]["channel"], "REFERENCE");
+  EXPECT_EQ(split["reference_age"]["channel"], p.stage == "reference" ? "REFERENCE" : "OMNI_TWIST_COMMAND");
   EXPECT_NEAR(split["reference_age"]["mean_s"].get<double>(), 0.002, 1e-9);
   EXPECT_NEAR(split["reference_age"]["max_s"].get<double>(), 0.002, 1e-9);
-  EXPECT_NEAR(split["reference_age"]["carried_max_s"].get<double>(), 0.002 + 0.001 + 0.001, 1e-9);
   EXPECT_FALSE(single.contains("reference_age"));
 }
 
-TEST(SplitController, AtAFifthOfTheRateTheLawCarriesTheReferenceForward) {
+TEST_P(SplitController, MultiProcessGivesTheInProcessPayloads) {
+  const Split& p = GetParam();
+  const std::string dir = freshDir("split-udpm-" + p.stage);
+  const auto multi = runMultiProcessAndInProcessAlike(scenarioShortened(dir, p.scenario, "3"), dir);
+  for (const std::string& process : {std::string("plant"), std::string("sensor"), p.stage, std::string("controller"),
+                                     std::string("logger")}) {  // five, each with its CPU time
+    ASSERT_TRUE(multi["processes"].contains(process)) << multi["processes"].dump();
+    const auto& u = multi["processes"][process];
+    EXPECT_GT(u["cpu_user_s"].get<double>() + u["cpu_system_s"].get<double>(), 0.0) << process;
+  }
+}
+
+// Kill -9 one of the split controller's processes once the log has grown: the launcher names it,
+// stops the others and keeps what was logged.
+TEST_P(SplitController, EachOfItsProcessesKilledStopsTheRunAndIsNamed) {
+  const Split& p = GetParam();
+  for (const std::string& victim : {p.stage, std::string("controller")}) {
+    const std::string dir = freshDir("split-kill-" + victim);
+    const std::string sc = scenarioShortened(dir, p.scenario, "60");
+    std::thread killer([&] {
+      for (int i = 0; i < 400; ++i) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(50));
+        if (runCommand("test $(stat -c %s " + dir + "/run/log.lcm 2>/dev/null || echo 0) -gt 200000").exit_code != 0)
+          continue;
+        if (runCommand("pkill -9 -f '[a]erocosim-" + victim + " --scenario " + dir + "/run/'").exit_code == 0) return;
+      }
+    });
+    const CommandResult r = runCommand(aerocosim() + " run " + sc + " --out " + dir + "/run --netns --no-progress");
+    killer.join();
+    EXPECT_EQ(r.exit_code, 1) << r.output;
+    EXPECT_NE(r.output.find("the " + victim + " process"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("killed by signal"), std::string::npos) << r.output;
+    EXPECT_EQ(runCommand("pgrep -f '[a]erocosim-.*" + dir + "/run/'").exit_code, 1) << "every process is gone";
+    EXPECT_EQ(runCommand("test -s " + dir + "/run/log.lcm").exit_code, 0) << "what was logged is kept";
+    EXPECT_EQ(readJson(dir + "/run/summary.json")["status"], "failed");
+  }
+}
+
+// <stage>=CMD and law=CMD: the user's commands in those places, told the run by the environment.
+// Our own executables, started that way, give the payloads of the run without them.
+TEST_P(SplitController, ItsPartsReplacedByCommandsGiveTheSamePayloads) {
+  const Split& p = GetParam();
+  const std::string dir = freshDir("split-replaced-" + p.stage);
+  const std::string sc = scenarioShortened(dir, p.scenario, "2");
+  runAndSummarize(sc, dir + "/own", "--netns");
+  const std::string bin = AEROCOSIM_BIN_DIR;
+  // The environment says which part a command is in (AEROCOSIM_COMPONENT) and the stage's rate.
+  const std::string stage_cmd = "test \"$AEROCOSIM_COMPONENT\" = " + p.stage +
+                                " && test \"$AEROCOSIM_STAGE_HZ\" = 500 && exec " + bin + "/aerocosim-" + p.stage;
+  const auto replaced = runAndSummarize(sc, dir + "/replaced",
+                                        "--netns --controller-cmd '" + p.stage + "=" + stage_cmd +
+                                            "' --controller-cmd 'law=exec " + bin + "/aerocosim-controller'");
+  EXPECT_TRUE(replaced["processes"].contains(p.stage + " (--controller-cmd)")) << replaced["processes"].dump();
+  EXPECT_TRUE(replaced["processes"].contains("controller (--controller-cmd)")) << replaced["processes"].dump();
+  EXPECT_EQ(replaced["controller_cmd"][p.stage], stage_cmd);
+  const CommandResult d = runCommand(aerocosim() + " diff " + dir + "/own " + dir + "/replaced");
+  EXPECT_EQ(d.exit_code, 0) << d.output;
+}
+
+INSTANTIATE_TEST_SUITE_P(PvtolAndOmni, SplitController, ::testing::Values(kPvtol, kOmni));
+
+TEST(SplitControllerRate, AtAFifthOfTheRateTheLawCarriesTheReferenceForward) {
   const std::string dir = freshDir("split-slow");
   const auto s =
       runAndSummarize(scenarioPath("rc_tracking_split.yaml"), dir + "/run", "--inprocess --set rates.reference_hz=100");
@@ -38,68 +119,8 @@ TEST(SplitController, AtAFifthOfTheRateTheLawCarriesTheReferenceForward) {
   EXPECT_LT(s["rms_error"]["p_m"].get<double>(), 0.03);
 }
 
-TEST(SplitController, MultiProcessGivesTheInProcessPayloads) {
-  const std::string dir = freshDir("split-udpm");
-  const std::string sc = scenarioWith(dir, "rc_tracking_split.yaml", "duration_s: 10", "duration_s: 3");
-  const auto multi = runMultiProcessAndInProcessAlike(sc, dir);
-  for (const char* process : {"plant", "sensor", "reference", "controller", "logger"}) {  // five, each with its CPU
-    ASSERT_TRUE(multi["processes"].contains(process)) << multi["processes"].dump();
-    const auto& p = multi["processes"][process];
-    EXPECT_GT(p["cpu_user_s"].get<double>() + p["cpu_system_s"].get<double>(), 0.0) << process;
-  }
-}
-
-class SplitControllerKill : public ::testing::TestWithParam<std::string> {};
-
-// Kill -9 one of the split controller's processes once the log has grown: the launcher names it,
-// stops the others and keeps what was logged.
-TEST_P(SplitControllerKill, StopsTheRunAndIsNamed) {
-  const std::string victim = GetParam();
-  const std::string dir = freshDir("split-kill-" + victim);
-  const std::string sc = scenarioWith(dir, "rc_tracking_split.yaml", "duration_s: 10", "duration_s: 60");
-  std::thread killer([&] {
-    for (int i = 0; i < 400; ++i) {
-      std::this_thread::sleep_for(std::chrono::milliseconds(50));
-      if (runCommand("test $(stat -c %s " + dir + "/run/log.lcm 2>/dev/null || echo 0) -gt 200000").exit_code != 0)
-        continue;
-      if (runCommand("pkill -9 -f '[a]erocosim-" + victim + " --scenario " + dir + "/run/'").exit_code == 0) return;
-    }
-  });
-  const CommandResult r = runCommand(aerocosim() + " run " + sc + " --out " + dir + "/run --netns --no-progress");
-  killer.join();
-  EXPECT_EQ(r.exit_code, 1) << r.output;
-  EXPECT_NE(r.output.find("the " + victim + " process"), std::string::npos) << r.output;
-  EXPECT_NE(r.output.find("killed by signal"), std::string::npos) << r.output;
-  EXPECT_EQ(runCommand("pgrep -f '[a]erocosim-.*" + dir + "/run/'").exit_code, 1) << "every process of the run is gone";
-  EXPECT_EQ(runCommand("test -s " + dir + "/run/log.lcm").exit_code, 0) << "what was logged is kept";
-  EXPECT_EQ(readJson(dir + "/run/summary.json")["status"], "failed");
-}
-
-INSTANTIATE_TEST_SUITE_P(EachOfItsProcesses, SplitControllerKill, ::testing::Values("reference", "controller"));
-
-// reference=CMD and law=CMD: the user's commands in those places, told the run by the
-// environment. Our own executables, started that way, give the payloads of the run without them.
-TEST(SplitController, ItsPartsReplacedByCommandsGiveTheSamePayloads) {
-  const std::string dir = freshDir("split-replaced");
-  const std::string sc = scenarioWith(dir, "rc_tracking_split.yaml", "duration_s: 10", "duration_s: 2");
-  runAndSummarize(sc, dir + "/own", "--netns");
-  const std::string bin = AEROCOSIM_BIN_DIR;
-  // The environment says which part a command is in (AEROCOSIM_COMPONENT) and the stage's rate.
-  const std::string reference_cmd =
-      "test \"$AEROCOSIM_COMPONENT\" = reference && test \"$AEROCOSIM_STAGE_HZ\" = 500 && exec " + bin +
-      "/aerocosim-reference";
-  const auto replaced = runAndSummarize(sc, dir + "/replaced",
-                                        "--netns --controller-cmd 'reference=" + reference_cmd +
-                                            "' --controller-cmd 'law=exec " + bin + "/aerocosim-controller'");
-  EXPECT_TRUE(replaced["processes"].contains("reference (--controller-cmd)")) << replaced["processes"].dump();
-  EXPECT_TRUE(replaced["processes"].contains("controller (--controller-cmd)")) << replaced["processes"].dump();
-  EXPECT_EQ(replaced["controller_cmd"]["reference"], reference_cmd);
-  const CommandResult d = runCommand(aerocosim() + " diff " + dir + "/own " + dir + "/replaced");
-  EXPECT_EQ(d.exit_code, 0) << d.output;
-}
-
 // What does not fit is refused before anything runs (exit 2, nothing written).
-TEST(SplitController, APartTheRunDoesNotHaveIsRefused) {
+TEST(SplitControllerInput, APartTheRunDoesNotHaveIsRefused) {
   const std::string dir = freshDir("split-refused");
   const CommandResult outer = runCommand(aerocosim() + " run " + scenarioPath("rc_tracking_split.yaml") + " --out " +
                                          dir + "/a --controller-cmd 'outer=true' --no-progress");

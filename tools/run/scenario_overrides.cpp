@@ -89,7 +89,7 @@ std::string applyOverrides(const std::string& resolved_yaml, const std::vector<O
 Scenario loadScenarioWithOverrides(const std::string& path, const std::vector<Override>& overrides) {
   Scenario s = loadScenarioFile(path);
   if (overrides.empty()) return s;
-  return parseScenario(applyOverrides(dumpScenario(s), overrides), path + " with " + describe(overrides));
+  return parseScenario(applyOverrides(dumpScenario(s, true, true), overrides), path + " with " + describe(overrides));
 }
 
 }  // namespace aerocosim

@@ -84,7 +84,8 @@ SweepPlan planSweep(const SweepSpec& spec, const std::string& out_dir) {
   plan.spec = spec;
   plan.spec.scenario_path = fs::absolute(spec.scenario_path).lexically_normal().string();
   // The resolved scenario: every key is there to be set.
-  const std::string base_text = applyOverrides(dumpScenario(loadScenarioFile(plan.spec.scenario_path)), spec.fixed);
+  const std::string base_text =
+      applyOverrides(dumpScenario(loadScenarioFile(plan.spec.scenario_path), true, true), spec.fixed);
   // The size first: a grid of 10^10 points is refused, not allocated.
   double points = spec.seeds.empty() ? 1.0 : static_cast<double>(spec.seeds.size());
   std::string sizes;

@@ -54,6 +54,10 @@ void Analyzer::onPlantState(const plant_state_t& m) {
   }
   excess_.push_back({s.t, (sp.p - s.p).norm() - (sp.p - ph.p0).norm(),
                      attitudeError(R_sp, s.R) - attitudeError(R_sp, ph.R0), static_cast<int>(phase)});
+  const double e_p = (sp.p - s.p).norm(), e_r = attitudeError(R_sp, s.R);
+  ph.position_sq += e_p * e_p;
+  ph.attitude_sq += e_r * e_r;
+  ph.samples++;
   ph.seen = true;
   ph.last = s;
   ph.window.push_back(s);
@@ -75,6 +79,8 @@ void Analyzer::finish(nlohmann::json& j) {
   }
   nlohmann::json phases = nlohmann::json::array();
   nlohmann::json last;
+  double position_sq = 0.0, attitude_sq = 0.0;  // the whole run, each phase against its own set-point
+  int64_t samples = 0;
   for (std::size_t i = 0; i < phases_.size(); ++i) {
     const PhaseResult& ph = phases_[i];
     if (!ph.seen) continue;
@@ -96,6 +102,12 @@ void Analyzer::finish(nlohmann::json& j) {
     r["t0_s"] = sp.t0_s;
     r["t_end_s"] = ph.last.t;
     r["position_error_m"] = (sp.p - ph.last.p).norm();
+    // The whole phase, its step's transient included (the same in runs that fly alike).
+    r["rms_position_error_m"] = std::sqrt(ph.position_sq / static_cast<double>(ph.samples));
+    r["rms_attitude_error_rad"] = std::sqrt(ph.attitude_sq / static_cast<double>(ph.samples));
+    position_sq += ph.position_sq;
+    attitude_sq += ph.attitude_sq;
+    samples += ph.samples;
     r["attitude_error_rad"] = attitudeError(rotationXyzDeg(sp.rpy_deg), ph.last.R);
     r["thrust_ratio"] = ratio / n;
     // What the equilibrium solver predicts at the attitude reached (true parameters; the ratio
@@ -118,6 +130,8 @@ void Analyzer::finish(nlohmann::json& j) {
     j["max_propeller_tilt_rad"] = last["max_propeller_tilt_rad"];
     j["steady_propeller_tilt_rad"] = last["steady_propeller_tilt_rad"];
     j["tracking_error_m"] = last["position_error_m"];
+    j["rms_position_error_m"] = std::sqrt(position_sq / static_cast<double>(samples));
+    j["rms_attitude_error_rad"] = std::sqrt(attitude_sq / static_cast<double>(samples));
     auto head = [&](const char* name, const char* unit, const nlohmann::json& value) {
       j["headline"].push_back({{"name", name}, {"unit", unit}, {"value", value}});
     };

@@ -42,6 +42,9 @@ class Analyzer : public LogAnalyzer {
     Eigen::Matrix3d R0;
     Sample last;
     std::deque<Sample> window;
+    /// Sums of the squared errors against the phase's set-point over its samples (RMS).
+    double position_sq = 0.0, attitude_sq = 0.0;
+    int64_t samples = 0;
   };
   /// How far past the phase's own step a sample is: the position error beyond the distance from
   /// the phase's start to its set-point [m], the attitude error beyond that rotation [rad]. A

@@ -21,6 +21,8 @@ namespace {
 /// 30 Hz velocity noise differenced over 2 ms (1 s: PJD2's phase-1 attitude 2.5 deg; 3 s: 1.8 deg).
 constexpr double kBiasTau = 3.0;
 
+}  // namespace
+
 ControllerGains gainsOf(const ControllerConfig& c) {
   ControllerGains g;
   g.Kp.setConstant(c.kp);
@@ -32,7 +34,13 @@ ControllerGains gainsOf(const ControllerConfig& c) {
   return g;
 }
 
-}  // namespace
+KinematicReference carried(const KinematicReference& r, double h) {
+  KinematicReference c;
+  c.zeta1e = r.zeta1e + h * r.zeta1e_dot + 0.5 * h * h * r.zeta1e_ddot;
+  c.zeta1e_dot = r.zeta1e_dot + h * r.zeta1e_ddot;
+  c.zeta1e_ddot = r.zeta1e_ddot;
+  return c;
+}
 
 Controller::Controller(const Scenario& s)
     : config_(configOf(s)),
@@ -40,7 +48,9 @@ Controller::Controller(const Scenario& s)
       step_s_(s.stepSeconds()),
       period_ticks_(s.controllerPeriodTicks()),
       delay_ticks_(s.controller_delay_ticks),
-      law_(config_.params, gainsOf(config_.controller)) {
+      law_(config_.params, gainsOf(config_.controller)),
+      cascade_(s.splitController()) {
+  age_.stage_channel = vehicle_channels::kTwistCommand;
   // The precompensator starts at the thrusts the plant holds before the first command (as the
   // controller computes them, with the nominal parameters).
   initial_command_ = startOf(config_.initial, config_.params).u;
@@ -51,6 +61,10 @@ void Controller::subscribe(Inbox& inbox) {
   inbox.on<omni_position_t>(vehicle_channels::kPosition, [this](const omni_position_t& m) { position_ = m; });
   inbox.on<omni_attitude_t>(vehicle_channels::kAttitude, [this](const omni_attitude_t& m) { attitude_ = m; });
   inbox.on<omni_joints_t>(vehicle_channels::kJoints, [this](const omni_joints_t& m) { joints_ = m; });
+  if (cascade_)
+    inbox.on<omni_twist_command_t>(vehicle_channels::kTwistCommand, [this](const omni_twist_command_t& m) {
+      if (!outer_ || m.header.sim_time_ns >= outer_->header.sim_time_ns) outer_ = m;  // the newest only
+    });
 }
 
 int64_t Controller::measuredState(double* x) const {
@@ -116,15 +130,25 @@ void Controller::predict(double* x, int64_t from, int64_t to, const Eigen::Vecto
 
 void Controller::act(const tick_t& tick, ControllerContext& ctx) {
   if (!position_ || !attitude_ || !joints_) return;  // nothing measured yet: the plant holds its input
+  if (cascade_ && !outer_) return;                   // cascade, no command of the outer loop yet: the same
   const double t = tick.header.sim_time_ns * 1e-9;
-  const int phase = config_.phaseAt(t);
-  const Phase& ph = config_.phases[phase];
   Setpoint sp;
-  sp.p = ph.p;
-  sp.R = rotationXyzDeg(ph.rpy_deg);
-  if (phase != phase_) {
-    if (phase_ >= 0) ctx.event("phase", "set-point phase " + std::to_string(phase) + " begins", phase);
-    phase_ = phase;
+  int phase = 0;
+  if (cascade_) {  // the outer loop's set-point (it says when a phase begins)
+    phase = outer_->phase;
+    sp.p = Eigen::Vector3d(outer_->p_e[0], outer_->p_e[1], outer_->p_e[2]);
+    sp.R = Eigen::Quaterniond(outer_->quat_e[0], outer_->quat_e[1], outer_->quat_e[2], outer_->quat_e[3])
+               .normalized()
+               .toRotationMatrix();
+  } else {
+    phase = config_.phaseAt(t);
+    const Phase& ph = config_.phases[phase];
+    sp.p = ph.p;
+    sp.R = rotationXyzDeg(ph.rpy_deg);
+    if (phase != phase_) {
+      if (phase_ >= 0) ctx.event("phase", "set-point phase " + std::to_string(phase) + " begins", phase);
+      phase_ = phase;
+    }
   }
   // The state where the new command starts to act (tick + delay), predicted from the sample.
   const int64_t apply_tick = tick.header.tick + delay_ticks_;
@@ -174,7 +198,18 @@ void Controller::act(const tick_t& tick, ControllerContext& ctx) {
     last_prediction_.from = -1;  // not on the way
     predict(x, sample_tick, apply_tick, o);
   }
-  const DflController::Output out = law_.compute(Plant::stateOf(x), z_, sp, integral_, vdot_bias_, qtdd_bias_);
+  std::optional<KinematicReference> outer;  // cascade: the outer loop's command at the tick it acts from
+  if (cascade_) {
+    KinematicReference heard;
+    for (int i = 0; i < 6; ++i) {
+      heard.zeta1e[i] = outer_->zeta1e[i];
+      heard.zeta1e_dot[i] = outer_->zeta1e_d1[i];
+      heard.zeta1e_ddot[i] = outer_->zeta1e_d2[i];
+    }
+    outer = carried(heard, (apply_tick - outer_->header.tick) * step_s_);
+  }
+  const DflController::Output out =
+      law_.compute(Plant::stateOf(x), z_, sp, integral_, vdot_bias_, qtdd_bias_, outer ? &*outer : nullptr);
   if (out.guard_active != guard_active_)
     ctx.event(out.guard_active ? "singularity_guard" : "singularity_guard_off",
               out.guard_active ? "D2 near singular (tilted propeller's thrust or conditioning): damped command"
@@ -210,6 +245,12 @@ void Controller::act(const tick_t& tick, ControllerContext& ctx) {
   m.det_d2 = out.det_D2;
   m.guard_active = out.guard_active ? 1 : 0;
   ctx.out.publish(vehicle_channels::kSetpoint, m, tick.header.tick, tick.header.sim_time_ns);
+  if (cascade_) {
+    age_.stage_tick = outer_->header.tick;
+    age_.age_s = (tick.header.tick - outer_->header.tick) * step_s_;
+    age_.carried_s = (apply_tick - outer_->header.tick) * step_s_;
+    ctx.out.publish(channels::kReferenceAge, age_, tick.header.tick, tick.header.sim_time_ns);
+  }
 }
 
 }  // namespace aerocosim::omni_mav

@@ -12,6 +12,11 @@
 /// position carried to that time with its velocity) is predicted forward to the tick where the
 /// new command starts to act, by the nominal model under the commands the controller itself
 /// sent for that interval (RK4 at the plant step), and the law is evaluated there.
+///
+/// Cascade (controller.processes: split): the dynamic loop alone. The kinematic command zeta_1e
+/// (92) and its derivatives come from the outer loop (OuterStage) on OMNI_TWIST_COMMAND, with the
+/// set-point; the law carries the newest one it has to the tick its command acts from by its
+/// Taylor series, and says on REFERENCE_AGE how old it was.
 
 #include <array>
 #include <deque>
@@ -20,12 +25,20 @@
 #include "aerocosim/omni_attitude_t.hpp"
 #include "aerocosim/omni_joints_t.hpp"
 #include "aerocosim/omni_position_t.hpp"
+#include "aerocosim/omni_twist_command_t.hpp"
+#include "aerocosim/reference_age_t.hpp"
 
 #include "controller/omni_mav/dfl_controller.h"
 #include "cosim/vehicle.h"
 #include "vehicles/omni_mav/config.h"
 
 namespace aerocosim::omni_mav {
+
+/// The law's gains from the scenario's controller section (both loops of the cascade use them).
+ControllerGains gainsOf(const ControllerConfig& c);
+
+/// The command of a kinematic reference carried h seconds on by its Taylor series (second order).
+KinematicReference carried(const KinematicReference& r, double h);
 
 class Controller : public ControllerCore {
  public:
@@ -73,6 +86,9 @@ class Controller : public ControllerCore {
   std::optional<omni_position_t> position_;
   std::optional<omni_attitude_t> attitude_;
   std::optional<omni_joints_t> joints_;
+  bool cascade_ = false;                       ///< split: the outer loop's command comes on the bus
+  std::optional<omni_twist_command_t> outer_;  ///< cascade: the newest one heard
+  reference_age_t age_;
 };
 
 }  // namespace aerocosim::omni_mav

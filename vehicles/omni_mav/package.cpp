@@ -4,11 +4,13 @@
 #include "aerocosim/omni_joints_t.hpp"
 #include "aerocosim/omni_mav_state_t.hpp"
 #include "aerocosim/omni_position_t.hpp"
+#include "aerocosim/omni_twist_command_t.hpp"
 #include "aerocosim/pose_setpoint_t.hpp"
 
 #include "cosim/bus.h"
 #include "cosim/named_state.h"
 #include "vehicles/omni_mav/channels.h"
+#include "vehicles/omni_mav/outer_stage.h"
 
 namespace aerocosim::omni_mav {
 
@@ -22,6 +24,11 @@ void Package::declareChannels() const {
   registerChannel<omni_joints_t>(vehicle_channels::kJoints);
   registerChannel<pose_setpoint_t>(vehicle_channels::kSetpoint);
   registerChannel<omni_mav_state_t>(vehicle_channels::kNamedState);
+  registerChannel<omni_twist_command_t>(vehicle_channels::kTwistCommand);
+}
+
+std::unique_ptr<ControllerCore> Package::makeControllerStage(const Scenario& s) const {
+  return std::make_unique<OuterStage>(s);
 }
 
 std::unique_ptr<NamedState> Package::makeNamedState(const Scenario& s, Inbox& inbox) const {

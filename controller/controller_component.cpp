@@ -23,7 +23,8 @@ std::string nameOf(const Scenario& s, ControllerPart part) {
 }  // namespace
 
 Schedule ControllerComponent::scheduleFor(const Scenario& s, ControllerPart part) {
-  return Schedule{part == ControllerPart::Law ? s.controllerPeriodTicks() : s.stagePeriodTicks(), 0};
+  if (part == ControllerPart::Law) return Schedule{s.controllerPeriodTicks(), 0};
+  return Schedule{s.stagePeriodTicks(), s.stageFirstTick()};
 }
 
 ControllerComponent::ControllerComponent(BusRef bus, const Scenario& scenario, RunMode mode, ControllerPart part)

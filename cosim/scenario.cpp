@@ -155,6 +155,11 @@ int64_t Scenario::stagePeriodTicks() const {
   const double hz = stageRateHz();
   return hz > 0.0 ? std::max<int64_t>(1, std::llround(rates.plant_hz / hz)) : 0;
 }
+int64_t Scenario::stageFirstTick() const {
+  if (!splitController()) return 0;
+  const auto stage = vehiclePackage().controllerStage();
+  return stage ? stage->first_tick : 0;
+}
 std::vector<std::string> Scenario::participants() const {
   std::vector<std::string> p = {"sensor"};
   if (splitController()) p.push_back(stageName());

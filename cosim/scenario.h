@@ -126,6 +126,7 @@ struct Scenario {
   std::string stageName() const;
   double stageRateHz() const;
   int64_t stagePeriodTicks() const;
+  int64_t stageFirstTick() const;
   /// Who the plant waits for: sensor, the stage (split), controller, logger.
   std::vector<std::string> participants() const;
   int64_t numTicks() const;

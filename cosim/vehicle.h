@@ -132,6 +132,10 @@ class LogAnalyzer {
 struct ControllerStage {
   std::string name;      ///< its participant name and executable (aerocosim-<name>): "reference", "outer"
   std::string rate_key;  ///< the key of `rates:` it runs at: "reference_hz", "outer_hz"
+  /// The tick of its first action; it acts every period from there. A stage that needs
+  /// measurements acts at tick 1, where the barrier first covers the sensors' samples of tick 0,
+  /// so the law's first command (tick 2) comes as early as a single controller's.
+  int64_t first_tick = 0;
 };
 
 /// A vehicle package's entry point.

@@ -22,15 +22,20 @@ std::string scenarioShortened(const std::string& dir, const std::string& name, c
   return path;
 }
 
-/// A split scenario, the single one it splits, its stage and its RMS tracking metric.
+/// A split scenario, the single one it splits, its stage, its RMS tracking metric, and the age of
+/// the stage's message the law acts on at equal rates (500 Hz) in lockstep.
 struct Split {
   std::string scenario, single, stage, metric;
+  double age_s;
   double rms(const nlohmann::json& s) const { return metric == "p_m" ? s["rms_error"]["p_m"] : s[metric]; }
 };
 std::ostream& operator<<(std::ostream& o, const Split& s) { return o << s.scenario; }
 
-const Split kPvtol{"rc_tracking_split", "rc_tracking", "reference", "p_m"};
-const Split kOmni{"omni_pjd2_cascade", "omni_pjd2", "outer", "rms_position_error_m"};
+// The reference acts at the law's ticks: the law at tick k hears it from k - 2. The outer loop
+// acts a tick before the law (its first action is at tick 1, where the sensors' samples of tick 0
+// are covered): the law hears it from k - 1.
+const Split kPvtol{"rc_tracking_split", "rc_tracking", "reference", "p_m", 0.002};
+const Split kOmni{"omni_pjd2_cascade", "omni_pjd2", "outer", "rms_position_error_m", 0.001};
 
 class SplitController : public ::testing::TestWithParam<Split> {};
 
@@ -40,11 +45,13 @@ TEST_P(SplitController, AtTheLawsRateTracksAsTheSingleProcessDoes) {
   const auto single = runAndSummarize(scenarioPath(p.single + ".yaml"), dir + "/single", "--inprocess");
   const auto split = runAndSummarize(scenarioPath(p.scenario + ".yaml"), dir + "/split", "--inprocess");
   EXPECT_LT(std::abs(p.rms(split) - p.rms(single)), 0.2 * p.rms(single)) << p.rms(single) << " vs " << p.rms(split);
-  // The law acts at tick k on the stage's message of tick k - 2 (the barrier covers what came before).
+  // The barrier covers what came before the law's tick.
   ASSERT_TRUE(split.contains("reference_age")) << split.dump();
   EXPECT_EQ(split["reference_age"]["channel"], p.stage == "reference" ? "REFERENCE" : "OMNI_TWIST_COMMAND");
-  EXPECT_NEAR(split["reference_age"]["mean_s"].get<double>(), 0.002, 1e-9);
-  EXPECT_NEAR(split["reference_age"]["max_s"].get<double>(), 0.002, 1e-9);
+  EXPECT_NEAR(split["reference_age"]["mean_s"].get<double>(), p.age_s, 1e-9);
+  EXPECT_NEAR(split["reference_age"]["max_s"].get<double>(), p.age_s, 1e-9);
+  // Its first command is as early as the single controller's.
+  EXPECT_EQ(split["messages_per_channel"]["ACTUATOR_CMD"], single["messages_per_channel"]["ACTUATOR_CMD"]);
   EXPECT_FALSE(single.contains("reference_age"));
 }
 

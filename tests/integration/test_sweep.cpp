@@ -211,6 +211,35 @@ TEST(Sweep, AControllerCommandFliesEveryPointAndWhatItSaysIsKept) {
   EXPECT_EQ(readJson(dir + "/s/plan.json")["spec"]["multiprocess"], true);
 }
 
+// The rate study of a split controller: a sweep over the stage's rate in real time (`realtime:`
+// implies multiprocess; every run paced to the wall clock), the reference age in the tables.
+TEST(Sweep, OverTheReferenceRateInRealTimeTabulatesTheReferenceAge) {
+  const std::string dir = freshDir("sweep-realtime");
+  writeText(dir + "/s.yaml",
+            "scenario: rc_tracking_split\nset: {duration_s: 1}\ngrid:\n  rates.reference_hz: [25, 500]\n"
+            "realtime: 4\nnetns: true\njobs: 1\n");
+  const CommandResult r = runCommand(aerocosim() + " sweep " + dir + "/s.yaml --no-progress --out " + dir + "/s");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto plan = readJson(dir + "/s/plan.json");
+  EXPECT_EQ(plan["spec"]["realtime"], 4.0);
+  EXPECT_EQ(plan["spec"]["multiprocess"], true);
+  const auto j = readJson(dir + "/s/sweep.json");
+  ASSERT_EQ(j.size(), 2u);
+  for (const auto& run : j) {
+    EXPECT_EQ(run["status"], "stable") << run.dump();
+    EXPECT_EQ(run["summary"]["clock"], "realtime");
+    EXPECT_GT(run["summary"]["wall_s"].get<double>(), 0.2) << "paced: 1 s of sim at 4x takes 0.25 s";
+  }
+  // Real time acts on the newest message: at 25 Hz it is up to 40 ms old, at 500 Hz a few ms.
+  EXPECT_GT(j[0]["summary"]["reference_age"]["mean_s"].get<double>(), 0.01);
+  EXPECT_LT(j[1]["summary"]["reference_age"]["mean_s"].get<double>(), 0.005);
+  const auto rows = readCsvCells(dir + "/s/sweep.csv");
+  ASSERT_EQ(rows.size(), 3u);
+  const int mean = columnOf(rows[0], "reference_age_mean[ms]");
+  EXPECT_GT(std::stod(rows[1][mean]), std::stod(rows[2][mean]));
+  EXPECT_NE(r.output.find("reference_age_mean[ms]"), std::string::npos) << "the terminal table shows it\n" << r.output;
+}
+
 TEST(Sweep, RejectsABadSweepFileNamingTheKey) {
   const std::string dir = freshDir("sweep-badfile");
   writeText(dir + "/a.yaml", "scenario: rc_tracking\nseed: 4\n");

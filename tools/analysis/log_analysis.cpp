@@ -229,6 +229,11 @@ RunMetrics analyzeRun(const std::string& run_dir, std::optional<int64_t> run_id,
   RunMetrics m;
   m.log_note = log.skippedSummary();
   vehicle->finish(j);
+  if (age.samples > 0)  // a split controller's sweep over the stage's rate tabulates and plots the age too
+    for (const auto& [name, value] :
+         {std::pair<const char*, double>{"reference_age_mean", j["reference_age"]["mean_s"]},
+          std::pair<const char*, double>{"reference_age_max", j["reference_age"]["max_s"]}})
+      j["headline"].push_back({{"name", name}, {"unit", "ms"}, {"value", value * 1e3}});
   judgeRunaway(j, plant_status);  // a multi-process plant's last HEALTH says why it stopped
   m.vehicle_summary = vehicle->humanSummary(j);
   m.json = std::move(j);

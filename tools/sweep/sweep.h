@@ -42,6 +42,9 @@ struct SweepSpec {
   /// A command in the controller's place at every run (`aerocosim run --controller-cmd`);
   /// implies multiprocess. Empty: aerocosim-controller.
   std::string controller_cmd;
+  /// Real time at this speed (sim s per wall s) at every run (`aerocosim run --realtime
+  /// --speed`); implies multiprocess. 0: lockstep.
+  double realtime = 0.0;
   double unstable_error_m = 0.5;  ///< a run whose max position error exceeds this is unstable
 };
 

@@ -39,6 +39,7 @@ void resolveSweep(SweepCommandOptions& o) {
     sweep.spec.netns |= given.spec.netns;
     sweep.spec.keep_logs |= given.spec.keep_logs;
     if (!given.spec.controller_cmd.empty()) sweep.spec.controller_cmd = given.spec.controller_cmd;
+    if (given.spec.realtime > 0) sweep.spec.realtime = given.spec.realtime;
     if (o.unstable_opt->count()) sweep.spec.unstable_error_m = given.spec.unstable_error_m;
   } else {
     sweep.spec.scenario_path = findScenario(o.input);
@@ -73,6 +74,7 @@ void resolveSweep(SweepCommandOptions& o) {
   if ((sweep.no_submit || sweep.wait || !sweep.sbatch_args.empty()) && !sweep.slurm)
     throw std::invalid_argument("--no-submit, --wait and --sbatch go with --slurm");
   if (!sweep.spec.controller_cmd.empty()) sweep.spec.multiprocess = true;  // its own process at every run
+  if (sweep.spec.realtime > 0) sweep.spec.multiprocess = true;  // real time paces processes against the wall clock
   if (sweep.spec.netns && !sweep.spec.multiprocess)
     throw std::invalid_argument("--netns goes with --multiprocess (an in-process run uses no network)");
 }
@@ -107,6 +109,10 @@ void registerSweepCommands(CLI::App& app, Commands& commands) {
   cmd->add_flag("--netns", sweep.spec.netns, "with --multiprocess: each run in a private network namespace (root)");
   cmd->add_option("--controller-cmd", sweep.spec.controller_cmd,
                   "CMD in the controller's place at every run (as `run --controller-cmd`; implies --multiprocess)");
+  cmd->add_option("--realtime", sweep.spec.realtime,
+                  "every run in real time at SPEED (sim s per wall s; as `run --realtime --speed`; implies "
+                  "--multiprocess; give --jobs 1 unless the cores are many)")
+      ->check(CLI::Range(1e-3, 1e3));
   cmd->add_flag("--keep-logs", sweep.spec.keep_logs, "keep every run's log.lcm (for `aerocosim report` envelopes)");
   cmd->add_flag(
       "--no-progress", [&sweep](int64_t) { sweep.progress = false; }, "no progress bar");

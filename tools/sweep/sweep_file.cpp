@@ -16,9 +16,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const std::vector<std::string> kKeys = {
-    "scenario",     "grid",  "set",       "seeds",          "base_seed",        "jobs",
-    "multiprocess", "netns", "keep_logs", "controller_cmd", "unstable_error_m", "out"};
+const std::vector<std::string> kKeys = {"scenario",  "grid",           "set",          "seeds",
+                                        "base_seed", "jobs",           "multiprocess", "netns",
+                                        "keep_logs", "controller_cmd", "realtime",     "unstable_error_m",
+                                        "out"};
 
 /// A value as the YAML text an override takes: a scalar as written, a sequence in flow style.
 std::string yamlText(const YAML::Node& n) {
@@ -70,7 +71,7 @@ SweepFile readSweepFile(const std::string& path) {
     if (std::find(kKeys.begin(), kKeys.end(), key) == kKeys.end())
       throw ScenarioError(path + ": unknown key '" + key + "'" + didYouMean(key, kKeys) +
                           "; a sweep file takes scenario, grid, set, seeds, base_seed, jobs, multiprocess, netns, "
-                          "keep_logs, controller_cmd, unstable_error_m, out");
+                          "keep_logs, controller_cmd, realtime, unstable_error_m, out");
   }
   SweepFile f;
   // The scenario: beside the sweep file, else as `run` finds it (a path or a name).
@@ -127,6 +128,11 @@ SweepFile readSweepFile(const std::string& path) {
   flag("keep_logs", f.spec.keep_logs);
   if (root["controller_cmd"])
     f.spec.controller_cmd = scalar<std::string>(root["controller_cmd"], path + ": controller_cmd", "a command");
+  if (root["realtime"]) {
+    f.spec.realtime = scalar<double>(root["realtime"], path + ": realtime", "a speed (sim s per wall s)");
+    if (!(f.spec.realtime >= 1e-3 && f.spec.realtime <= 1e3))
+      throw ScenarioError(path + ": realtime: give a speed from 0.001 to 1000 (sim s per wall s)");
+  }
   if (root["unstable_error_m"]) {
     f.spec.unstable_error_m =
         scalar<double>(root["unstable_error_m"], path + ": unstable_error_m", "a distance [m] > 0");

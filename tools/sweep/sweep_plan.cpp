@@ -45,6 +45,7 @@ nlohmann::json toJson(const SweepSpec& s) {
   j["netns"] = s.netns;
   j["keep_logs"] = s.keep_logs;
   j["controller_cmd"] = s.controller_cmd;
+  j["realtime"] = s.realtime;
   j["unstable_error_m"] = s.unstable_error_m;
   return j;
 }
@@ -59,6 +60,7 @@ SweepSpec specFromJson(const nlohmann::json& j) {
   s.netns = j.at("netns");
   s.keep_logs = j.at("keep_logs");
   s.controller_cmd = j.value("controller_cmd", std::string());  // absent in plans written before it
+  s.realtime = j.value("realtime", 0.0);                        // the same
   s.unstable_error_m = j.at("unstable_error_m");
   return s;
 }

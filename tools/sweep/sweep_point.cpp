@@ -33,6 +33,7 @@ pid_t startPoint(const SweepPlan& plan, std::size_t i) {
   if (!plan.spec.multiprocess) args.push_back("--inprocess");
   if (!p.lcm_url.empty()) args.insert(args.end(), {"--lcm-url", p.lcm_url});
   if (plan.spec.multiprocess && plan.spec.netns) args.push_back("--netns");
+  if (plan.spec.realtime > 0) args.insert(args.end(), {"--realtime", "--speed", shortestNumber(plan.spec.realtime)});
   if (!plan.spec.controller_cmd.empty()) args.insert(args.end(), {"--controller-cmd", plan.spec.controller_cmd});
   return startLogged(args, dir + "/run.txt", "aerocosim sweep");  // a run never outlives its sweep
 }

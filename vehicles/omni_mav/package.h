@@ -17,7 +17,7 @@ class Package : public VehiclePackage<Config, Plant, Sensors, Controller, Analyz
  public:
   std::string description() const override;
   void declareChannels() const override;
-  std::optional<ControllerStage> controllerStage() const override { return ControllerStage{"outer", "outer_hz"}; }
+  std::optional<ControllerStage> controllerStage() const override { return ControllerStage{"outer", "outer_hz", 1}; }
   std::unique_ptr<ControllerCore> makeControllerStage(const Scenario& s) const override;
   std::unique_ptr<NamedState> makeNamedState(const Scenario& s, Inbox& inbox) const override;
 };

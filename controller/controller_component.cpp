@@ -29,6 +29,7 @@ Schedule ControllerComponent::scheduleFor(const Scenario& s, ControllerPart part
 
 ControllerComponent::ControllerComponent(BusRef bus, const Scenario& scenario, RunMode mode, ControllerPart part)
     : LockstepParticipant(bus, nameOf(scenario, part), scheduleFor(scenario, part), scenario, Listen::Subscribed, mode),
+      stage_(part == ControllerPart::Stage),
       core_(part == ControllerPart::Law ? scenario.vehiclePackage().makeController(scenario)
                                         : scenario.vehiclePackage().makeControllerStage(scenario)) {
   if (!core_) throw std::logic_error(scenario.vehicle->type() + " declares a controller stage but makes none");
@@ -47,7 +48,9 @@ void ControllerComponent::onTick(const tick_t& tick) {
                           publisher().publish(channels::forParticipant(channels::kEventPrefix, name()), e,
                                               tick.header.tick, tick.header.sim_time_ns);
                         }};
+  const int64_t channels_before = publisher().version();
   core_->act(tick, ctx);
+  has_published_ = has_published_ || publisher().version() > channels_before;
 }
 
 }  // namespace aerocosim

@@ -30,7 +30,10 @@ class ControllerComponent : public LockstepParticipant {
 
  private:
   void onTick(const tick_t& tick) override;
+  bool actsOffSchedule(int64_t) const override { return stage_ && !has_published_; }
 
+  bool stage_;                  ///< a split controller's first stage
+  bool has_published_ = false;  ///< its core has published something
   std::unique_ptr<ControllerCore> core_;
   std::unique_ptr<RecordedOutputs> floor_;  ///< the protocol floor (cosim/protocol_floor.h)
 };

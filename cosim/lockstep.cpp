@@ -182,7 +182,7 @@ void LockstepParticipant::onTickMessage(const tick_t& tick) {
   last_tick_seen_ = tick.header.tick;
   started_ = true;
   last_progress_ = WallClock::now();
-  if (!tick.final_tick && !schedule_.at(tick.header.tick)) return;
+  if (!tick.final_tick && !schedule_.at(tick.header.tick) && !(realtime() && actsOffSchedule(tick.header.tick))) return;
   // A copy whose names (the usual tick lists the same channels as the last) are assigned and
   // resolved only when they changed.
   pending_.header = tick.header;

@@ -82,6 +82,14 @@ class LockstepParticipant {
   virtual void onEnd() {}
   /// Listen::Everything only: every message, raw (channel: its id on inbox().bus()).
   virtual void onRawMessage(ChannelId channel, const lcm::ReceiveBuffer* rbuf) {}
+  /// Real time only: whether to act on a tick that is not one of its schedule's. A split
+  /// controller's stage says yes until it has published: in real time its first tick can come
+  /// before the measurements it needs, and a slow stage would leave the law without a command
+  /// for a whole period (in lockstep the barrier of its first tick covers them).
+  virtual bool actsOffSchedule(int64_t tick) const {
+    (void)tick;
+    return false;
+  }
   /// In onTick: the last seq the tick's barrier covers on a channel (-1: none).
   int64_t covered(ChannelId channel) const {
     const auto c = static_cast<std::size_t>(channel);

@@ -126,6 +126,19 @@ TEST(SplitControllerRate, AtAFifthOfTheRateTheLawCarriesTheReferenceForward) {
   EXPECT_LT(s["rms_error"]["p_m"].get<double>(), 0.03);
 }
 
+// In real time the outer loop's first tick may come before the sensors' first samples: it then
+// acts on the next tick it has them, not a whole period (1 s here) later, so the law commands from
+// its first ticks on as in lockstep.
+TEST(SplitControllerRate, InRealTimeASlowOuterLoopStartsWithTheFirstSamples) {
+  const std::string dir = freshDir("split-rt-start");
+  const std::string sc = scenarioShortened(dir, "omni_pjd2_cascade", "2");
+  const auto s = runAndSummarize(sc, dir + "/run", "--netns --realtime --speed 2 --set rates.outer_hz=1");
+  EXPECT_EQ(s["clock"], "realtime");
+  // 1000 law ticks; real time may skip a few, a law waiting a period for its first command ~500.
+  EXPECT_GE(s["messages_per_channel"]["ACTUATOR_CMD"].get<int64_t>(), 900) << s["messages_per_channel"].dump();
+  EXPECT_GE(s["messages_per_channel"]["OMNI_TWIST_COMMAND"].get<int64_t>(), 2);
+}
+
 // What does not fit is refused before anything runs (exit 2, nothing written).
 TEST(SplitControllerInput, APartTheRunDoesNotHaveIsRefused) {
   const std::string dir = freshDir("split-refused");

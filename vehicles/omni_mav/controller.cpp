@@ -67,21 +67,25 @@ void Controller::subscribe(Inbox& inbox) {
     });
 }
 
-int64_t Controller::measuredState(double* x) const {
-  const double age = (attitude_->header.sim_time_ns - position_->header.sim_time_ns) * 1e-9;
+void measuredBase(const omni_position_t& position, const omni_attitude_t& attitude, double* x) {
+  const double age = (attitude.header.sim_time_ns - position.header.sim_time_ns) * 1e-9;
   for (int i = 0; i < 3; ++i) {
-    x[i] = position_->p[i] + position_->v[i] * age;  // the 30 Hz sample carried to the attitude's time
-    x[7 + i] = position_->v[i];
+    x[i] = position.p[i] + position.v[i] * age;  // the 30 Hz sample carried to the attitude's time
+    x[7 + i] = position.v[i];
   }
   const Eigen::Quaterniond q =
-      Eigen::Quaterniond(attitude_->quat[0], attitude_->quat[1], attitude_->quat[2], attitude_->quat[3]).normalized();
+      Eigen::Quaterniond(attitude.quat[0], attitude.quat[1], attitude.quat[2], attitude.quat[3]).normalized();
   x[3] = q.w();
   x[4] = q.x();
   x[5] = q.y();
   x[6] = q.z();
-  const Eigen::Vector3d w = q.toRotationMatrix() * Eigen::Vector3d(attitude_->omega_body[0], attitude_->omega_body[1],
-                                                                   attitude_->omega_body[2]);
+  const Eigen::Vector3d w =
+      q.toRotationMatrix() * Eigen::Vector3d(attitude.omega_body[0], attitude.omega_body[1], attitude.omega_body[2]);
   for (int i = 0; i < 3; ++i) x[10 + i] = w[i];
+}
+
+int64_t Controller::measuredState(double* x) const {
+  measuredBase(*position_, *attitude_, x);
   for (int i = 0; i < 6; ++i) {
     x[13 + i] = joints_->q_t[i];
     x[19 + i] = joints_->q_t_dot[i];

@@ -37,6 +37,10 @@ namespace aerocosim::omni_mav {
 /// The law's gains from the scenario's controller section (both loops of the cascade use them).
 ControllerGains gainsOf(const ControllerConfig& c);
 
+/// The base's part of the measured state (Plant's entries 0-12: p, quat, v, world omega) at the
+/// attitude sample's time: the 30 Hz position carried there with its velocity.
+void measuredBase(const omni_position_t& position, const omni_attitude_t& attitude, double* x);
+
 /// The command of a kinematic reference carried h seconds on by its Taylor series (second order).
 KinematicReference carried(const KinematicReference& r, double h);
 

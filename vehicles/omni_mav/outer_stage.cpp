@@ -27,17 +27,12 @@ void OuterStage::act(const tick_t& tick, ControllerContext& ctx) {
     if (phase_ >= 0) ctx.event("phase", "set-point phase " + std::to_string(phase) + " begins", phase);
     phase_ = phase;
   }
-  // The measured pose and twist at the attitude sample's time.
+  // The measured pose and twist at the attitude sample's time, as the law measures them.
   const double t_sample = attitude_->header.sim_time_ns * 1e-9;
-  const double age = t_sample - position_->header.sim_time_ns * 1e-9;
-  const Eigen::Vector3d v(position_->v[0], position_->v[1], position_->v[2]);
-  const Eigen::Vector3d p = Eigen::Vector3d(position_->p[0], position_->p[1], position_->p[2]) + v * age;
-  const Eigen::Matrix3d R =
-      Eigen::Quaterniond(attitude_->quat[0], attitude_->quat[1], attitude_->quat[2], attitude_->quat[3])
-          .normalized()
-          .toRotationMatrix();
-  const Eigen::Vector3d w =
-      R * Eigen::Vector3d(attitude_->omega_body[0], attitude_->omega_body[1], attitude_->omega_body[2]);
+  double x[13];
+  measuredBase(*position_, *attitude_, x);
+  const Eigen::Vector3d p(x[0], x[1], x[2]), v(x[7], x[8], x[9]), w(x[10], x[11], x[12]);
+  const Eigen::Matrix3d R = Eigen::Quaterniond(x[3], x[4], x[5], x[6]).toRotationMatrix();
   const Eigen::Vector3d o = law_.origin(sp);
   Vector6d V;
   V << w, v - w.cross(p - o);

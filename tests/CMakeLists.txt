@@ -343,6 +343,10 @@ endif()
 add_test(NAME Runs.SplitOverTwoHostsGivesTheSamePayloads
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/multi_host_run.sh ${PROJECT_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR})
 set_tests_properties(Runs.SplitOverTwoHostsGivesTheSamePayloads PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
+add_test(NAME Runs.ASplitControllersPartsOnTwoHostsGiveTheSamePayloads
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/integration/multi_host_run.sh ${PROJECT_BINARY_DIR}/bin ${PROJECT_SOURCE_DIR}
+                 rc_tracking_split plant,reference,logger sensor,controller)
+set_tests_properties(Runs.ASplitControllersPartsOnTwoHostsGiveTheSamePayloads PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)
 
 # A sweep as a Slurm job array on a one-node Slurm started for the test (root; skipped otherwise).
 add_test(NAME Sweep.ThroughASlurmJobArray

@@ -4,10 +4,15 @@
 # Plant and logger run in host A, sensor and controller in host B, each half launched by its own
 # `aerocosim run --components ... --run-id ID`; the log on A has exactly the payloads of the
 # one-process run. Skipped (77) where the namespaces cannot be made (not root, no veth).
-#   multi_host_run.sh BIN SRC
+# SCENARIO and the two hosts' components may be given: a split controller's reference on A with
+# the plant and its law on B puts the bus between them.
+#   multi_host_run.sh BIN SRC [SCENARIO A_COMPONENTS B_COMPONENTS]
 set -euo pipefail
 bin=$1
 src=$2
+scenario=${3:-rc_tracking}
+on_a=${4:-plant,logger}
+on_b=${5:-sensor,controller}
 work=$(mktemp -d)
 host_a=aerocosim-host-a-$$
 host_b=aerocosim-host-b-$$
@@ -36,16 +41,16 @@ for side in a b; do
 done
 url="udpm://239.255.76.67:7667?ttl=1&recv_buf_size=4194304"
 run_id=$(( (RANDOM << 30 | RANDOM << 15 | RANDOM) + 1 ))
-sed 's/^duration_s: 10/duration_s: 1/' "$src/scenarios/rc_tracking.yaml" > "$work/short.yaml"
-ip netns exec "$host_a" "$bin/aerocosim" run "$work/short.yaml" --components plant,logger --run-id "$run_id" \
+sed 's/^duration_s: 10/duration_s: 1/' "$src/scenarios/$scenario.yaml" > "$work/short.yaml"
+ip netns exec "$host_a" "$bin/aerocosim" run "$work/short.yaml" --components "$on_a" --run-id "$run_id" \
   --lcm-url "$url" --no-progress --out "$work/a" > "$work/a.txt" 2>&1 &
 pids+=($!)
-ip netns exec "$host_b" "$bin/aerocosim" run "$work/short.yaml" --components sensor,controller --run-id "$run_id" \
+ip netns exec "$host_b" "$bin/aerocosim" run "$work/short.yaml" --components "$on_b" --run-id "$run_id" \
   --lcm-url "$url" --no-progress --out "$work/b" > "$work/b.txt" 2>&1 &
 pids+=($!)
 status=0
-wait "${pids[0]}" || { echo "host A (plant, logger) failed:"; cat "$work/a.txt"; status=1; }
-wait "${pids[1]}" || { echo "host B (sensor, controller) failed:"; cat "$work/b.txt"; status=1; }
+wait "${pids[0]}" || { echo "host A ($on_a) failed:"; cat "$work/a.txt"; status=1; }
+wait "${pids[1]}" || { echo "host B ($on_b) failed:"; cat "$work/b.txt"; status=1; }
 pids=()
 [ "$status" -eq 0 ] || exit 1
 cat "$work/a.txt" "$work/b.txt"

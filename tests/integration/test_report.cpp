@@ -302,6 +302,19 @@ TEST(Report, OmniRunAndSweepEnvelopes) {
         << metric;
   EXPECT_NE(readText(dir + "/ke-report/plots/plots.gp").find("with yerrorlines"), std::string::npos);
   expectEveryImageFile(dir + "/ke-report");
+  EXPECT_EQ(readText(dir + "/ke-report/plots/plots.gp").find("\nset logscale x"), std::string::npos)
+      << "8 to 20: linear";
+  // A rate varied over decades is drawn on a log axis; a split controller's reference age is a
+  // headline metric, plotted against it.
+  ASSERT_EQ(runCommand(aerocosim() + " sweep rc_tracking_split --vary rates.reference_hz=10,100,500 " +
+                       "--set duration_s=0.5 --no-progress --out " + dir + "/rate")
+                .exit_code,
+            0);
+  ASSERT_EQ(runCommand(aerocosim() + " report " + dir + "/rate --out " + dir + "/rate-report").exit_code, 0);
+  EXPECT_NE(readText(dir + "/rate-report/plots/plots.gp").find("\nset logscale x"), std::string::npos);
+  EXPECT_NE(readText(dir + "/rate-report/index.html").find("rate: reference_age_mean[ms] against rates.reference_hz"),
+            std::string::npos);
+  expectEveryImageFile(dir + "/rate-report");
 
   // Bad input: mixed vehicles, not a run, an output directory in use; nothing written.
   const CommandResult mixed =

@@ -126,6 +126,16 @@ TEST(SplitControllerRate, AtAFifthOfTheRateTheLawCarriesTheReferenceForward) {
   EXPECT_LT(s["rms_error"]["p_m"].get<double>(), 0.03);
 }
 
+// The tracking is measured against the references the reference process sent: at 10 Hz in a 0.5 s
+// run they are 100 ticks apart, as they should be, not stale.
+TEST(SplitControllerRate, ASlowReferenceIsNotStale) {
+  const std::string dir = freshDir("split-slow-short");
+  const auto s = runAndSummarize(scenarioShortened(dir, "rc_tracking_split", "0.5"), dir + "/run",
+                                 "--inprocess --set rates.reference_hz=10");
+  EXPECT_FALSE(s.contains("failed_metrics")) << s.dump();
+  EXPECT_EQ(s["reference_samples"].get<int64_t>(), 5);
+}
+
 // In real time the outer loop's first tick may come before the sensors' first samples: it then
 // acts on the next tick it has them, not a whole period (1 s here) later, so the law commands from
 // its first ticks on as in lockstep.

@@ -474,6 +474,20 @@ void metricFigures(const ReportSweep& sw, int index, const std::string& out_dir,
         const auto sd = seeds ? cellNumber(table[r][metrics[m].second + 1]) : std::optional<double>(0.0);
         series[others].push_back({*cellNumber(table[r][k]), y.value_or(NAN), sd.value_or(0.0)});
       }
+      // A rate or a stiffness varied over decades is read on a log axis, and so is a metric that
+      // spans them (one lost run among millimetres would flatten the others to a line).
+      double x_lo = INFINITY, x_hi = 0.0, y_lo = INFINITY, y_hi = 0.0;
+      for (const auto& [others, points] : series)
+        for (const auto& p : points) {
+          x_lo = std::min(x_lo, p[0]);
+          x_hi = std::max(x_hi, p[0]);
+          if (std::isfinite(p[1])) {
+            y_lo = std::min(y_lo, p[1]);
+            y_hi = std::max(y_hi, p[1]);
+          }
+        }
+      const bool log_x = x_lo > 0.0 && x_hi >= 10.0 * x_lo;
+      const bool log_y = y_lo > 0.0 && y_hi >= 100.0 * y_lo;
       std::vector<XySeries> drawn;
       int colour = 1;
       for (auto& [others, points] : series) {
@@ -490,7 +504,8 @@ void metricFigures(const ReportSweep& sw, int index, const std::string& out_dir,
                                 (seeds ? " (mean +- std over the seeds)" : "");
       std::string y_label = metrics[m].first;  // "rms_p_m[m]" -> "rms_p_m [m]"
       if (const auto bracket = y_label.find('['); bracket != std::string::npos) y_label.insert(bracket, " ");
-      figs.push_back({"sweep" + std::to_string(index), gp.metricPlot(title, header[k], y_label, drawn), title});
+      figs.push_back(
+          {"sweep" + std::to_string(index), gp.metricPlot(title, header[k], y_label, drawn, log_x, log_y), title});
     }
   }
 }

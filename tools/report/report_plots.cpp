@@ -133,19 +133,20 @@ void stackLabels(std::vector<VerticalMark>& marks, double span_s) {
 }
 
 std::string GnuplotScript::metricPlot(const std::string& title, const std::string& x_label, const std::string& y_label,
-                                      const std::vector<XySeries>& series) {
+                                      const std::vector<XySeries>& series, bool log_x, bool log_y) {
   const std::string png = nextPng();
   std::ostringstream o;
   o << "\nset output " << quoted(png) << "\nset terminal pngcairo size 1000,420 font 'sans,9' noenhanced"
     << "\nset title " << quoted(title) << "\nset xlabel " << quoted(x_label) << "\nset ylabel " << quoted(y_label)
     << "\nset size noratio\nset yrange [*:*] noreverse\nset xrange [*:*]\n"
     << "set offsets graph 0.05, graph 0.05, graph 0.22, graph 0.06\nunset colorbox\nunset arrow\nunset label\n"
-    << "set lmargin at screen 0.08\nset rmargin at screen 0.97\n";
+    << "set lmargin at screen 0.08\nset rmargin at screen 0.97\n"
+    << (log_x ? "set logscale x\n" : "") << (log_y ? "set logscale y\n" : "");
   o << "plot ";
   for (std::size_t i = 0; i < series.size(); ++i)
     o << (i ? ", \\\n     " : "") << quoted(series[i].file) << " using 1:2:3 with yerrorlines pt 7 ps 0.8 lc "
       << series[i].color << " title " << quoted(series[i].title);
-  o << "\nset offsets 0, 0, 0, 0\nset terminal pngcairo size 1000,330 font 'sans,9' noenhanced\n";
+  o << "\nunset logscale\nset offsets 0, 0, 0, 0\nset terminal pngcairo size 1000,330 font 'sans,9' noenhanced\n";
   text_ += o.str();
   return png;
 }

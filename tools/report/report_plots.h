@@ -75,9 +75,9 @@ class GnuplotScript {
                      const std::vector<LevelLine>& levels = {});
   /// A metric against a varied key of a sweep: each series (a setting of the other keys) as its
   /// mean over the seeds, points joined by lines, with the standard deviation as error bars
-  /// (columns x, mean, std of its file; std 0 without seeds).
+  /// (columns x, mean, std of its file; std 0 without seeds); log_x, log_y: logarithmic axes.
   std::string metricPlot(const std::string& title, const std::string& x_label, const std::string& y_label,
-                         const std::vector<XySeries>& series);
+                         const std::vector<XySeries>& series, bool log_x = false, bool log_y = false);
   /// A stroboscopic sketch: segments (x0 y0 dx dy t, from `segments_file`) coloured by time,
   /// over the path of a point (x y, from `path_file`) and, if given, a free body's path
   /// (`object_path_file`, dashed); equal axes; y down when flip_y.

@@ -36,7 +36,8 @@ Analyzer::Analyzer(const Scenario& s) : truth_(trueParameters(s)) {
   for (const auto& sn : c.trajectory.sines) arm_only = arm_only && sn.output == "theta12";
   task_ = th.enabled ? "throw" : c.grasp.enabled ? "grasp" : arm_only ? "swing" : "tracking";
   if (throwing_) planned_throw_m_ = th.loaded->planned_distance_past_ee_m;
-  controller_period_ticks_ = s.controllerPeriodTicks();
+  // REFERENCE comes every controller period, or split, every period of the reference process.
+  controller_period_ticks_ = s.splitController() ? s.stagePeriodTicks() : s.controllerPeriodTicks();
   step_s_ = s.stepSeconds();
 }
 

@@ -28,7 +28,7 @@ class Analyzer : public LogAnalyzer {
   TickSamples<std::array<double, 5>> truth_q_;    ///< tick -> q (its first nq_)
   TickSamples<std::array<double, 3>> reference_;  ///< tick -> (y1, y2, theta12) wanted
   bool center_of_mass_ = false;
-  int64_t controller_period_ticks_ = 1, last_tick_ = 0;
+  int64_t controller_period_ticks_ = 1, last_tick_ = 0;  ///< (the period of REFERENCE)
   double step_s_ = 0.001;
   double peak_link_rate_ = 0, peak_motor_rate_ = 0, peak_pvtol_rate_ = 0;
   double peak_deflection_ = 0, peak_elastic_energy_ = 0;

@@ -22,11 +22,12 @@ std::string scenarioShortened(const std::string& dir, const std::string& name, c
   return path;
 }
 
-/// A split scenario, the single one it splits, its stage, its RMS tracking metric, and the age of
-/// the stage's message the law acts on at equal rates (500 Hz) in lockstep.
+/// A split scenario, the single one it splits, its stage, its RMS tracking metric, the age of the
+/// stage's message the law acts on at equal rates (500 Hz) in lockstep, the stage's first tick.
 struct Split {
   std::string scenario, single, stage, metric;
   double age_s;
+  int first_tick;
   double rms(const nlohmann::json& s) const { return metric == "p_m" ? s["rms_error"]["p_m"] : s[metric]; }
 };
 std::ostream& operator<<(std::ostream& o, const Split& s) { return o << s.scenario; }
@@ -34,8 +35,8 @@ std::ostream& operator<<(std::ostream& o, const Split& s) { return o << s.scenar
 // The reference acts at the law's ticks: the law at tick k hears it from k - 2. The outer loop
 // acts a tick before the law (its first action is at tick 1, where the sensors' samples of tick 0
 // are covered): the law hears it from k - 1.
-const Split kPvtol{"rc_tracking_split", "rc_tracking", "reference", "p_m", 0.002};
-const Split kOmni{"omni_pjd2_cascade", "omni_pjd2", "outer", "rms_position_error_m", 0.001};
+const Split kPvtol{"rc_tracking_split", "rc_tracking", "reference", "p_m", 0.002, 0};
+const Split kOmni{"omni_pjd2_cascade", "omni_pjd2", "outer", "rms_position_error_m", 0.001, 1};
 
 class SplitController : public ::testing::TestWithParam<Split> {};
 
@@ -101,9 +102,11 @@ TEST_P(SplitController, ItsPartsReplacedByCommandsGiveTheSamePayloads) {
   const std::string sc = scenarioShortened(dir, p.scenario, "2");
   runAndSummarize(sc, dir + "/own", "--netns");
   const std::string bin = AEROCOSIM_BIN_DIR;
-  // The environment says which part a command is in (AEROCOSIM_COMPONENT) and the stage's rate.
+  // The environment says which part a command is in (AEROCOSIM_COMPONENT), the stage's rate and
+  // its first tick.
   const std::string stage_cmd = "test \"$AEROCOSIM_COMPONENT\" = " + p.stage +
-                                " && test \"$AEROCOSIM_STAGE_HZ\" = 500 && exec " + bin + "/aerocosim-" + p.stage;
+                                " && test \"$AEROCOSIM_STAGE_HZ\" = 500 && test \"$AEROCOSIM_STAGE_FIRST_TICK\" = " +
+                                std::to_string(p.first_tick) + " && exec " + bin + "/aerocosim-" + p.stage;
   const auto replaced = runAndSummarize(sc, dir + "/replaced",
                                         "--netns --controller-cmd '" + p.stage + "=" + stage_cmd +
                                             "' --controller-cmd 'law=exec " + bin + "/aerocosim-controller'");

@@ -316,6 +316,7 @@ void exportRunEnvironment(const Scenario& s, const std::string& scenario_file, c
       {"AEROCOSIM_N_TICKS", std::to_string(s.numTicks())},
       {"AEROCOSIM_STAGE", s.stageName()},  // a split controller's first stage ("": single)
       {"AEROCOSIM_STAGE_HZ", shortestNumber(s.stageRateHz())},
+      {"AEROCOSIM_STAGE_FIRST_TICK", std::to_string(s.stageFirstTick())},  // its hello's offset_ticks
       {"AEROCOSIM_SCENARIO_HASH", std::to_string(scenarioHash(s))},
       {"AEROCOSIM_SCENARIO_LABEL", scenarioLabel(s)},
   };
@@ -637,12 +638,6 @@ std::vector<std::string> componentsOf(const Scenario& s) {
   return c;
 }
 
-std::string joined(const std::vector<std::string>& v) {
-  std::string t;
-  for (const auto& x : v) t += (t.empty() ? "" : ", ") + x;
-  return t;
-}
-
 /// --controller-cmd's texts by the component each replaces: "CMD" and "law=CMD" the controller,
 /// "<stage>=CMD" a split controller's stage. Only these words before a '=' name a part (a
 /// command may hold '=' itself: `env X=1 python3 ...`).
@@ -682,7 +677,7 @@ void checkComponents(const RunOptions& o, const Scenario& s) {
     const std::string& c = o.components[i];
     if (std::find(kComponents.begin(), kComponents.end(), c) == kComponents.end())
       throw RunError("--components: unknown component '" + c + "'" + didYouMean(c, kComponents) +
-                         "; the components of " + s.name + " are " + joined(kComponents),
+                         "; the components of " + s.name + " are " + joinWords(kComponents),
                      2);
     if (std::find(o.components.begin(), o.components.begin() + i, c) != o.components.begin() + i)
       throw RunError("--components: " + c + " is named twice", 2);

@@ -43,8 +43,11 @@ class RunEnvironmentError(RuntimeError):
 
 def run_environment(environ=None):
     """What ``aerocosim run ... --controller-cmd`` tells the process (docs/messages.md), as a
-    dict: url, run_id, lockstep, plant_hz, controller_hz, period_ticks, delay_ticks, n_ticks,
-    scenario_hash, scenario_label. Raises RunEnvironmentError naming the variable."""
+    dict: url, run_id, lockstep, plant_hz, controller_hz, period_ticks, offset_ticks, delay_ticks,
+    n_ticks, scenario_hash, scenario_label, component (the part it is in place of: "controller",
+    or a split controller's stage, "reference" or "outer"), stage, stage_hz. In a stage's place
+    period_ticks and offset_ticks are the stage's (docs/controller_processes.md). Raises
+    RunEnvironmentError naming the variable."""
     env = os.environ if environ is None else environ
 
     def need(key):
@@ -67,13 +70,26 @@ def run_environment(environ=None):
     mode = need("AEROCOSIM_MODE")
     if mode not in ("lockstep", "realtime"):
         raise RunEnvironmentError("AEROCOSIM_MODE=%s is neither lockstep nor realtime" % mode)
+    component = env.get("AEROCOSIM_COMPONENT") or "controller"
+    stage = env.get("AEROCOSIM_STAGE", "")
+    period, offset, stage_hz = max(1, round(plant_hz / controller_hz)), 0, 0.0
+    if stage:
+        stage_hz = number("AEROCOSIM_STAGE_HZ", float)
+        if not stage_hz > 0:
+            raise RunEnvironmentError("AEROCOSIM_STAGE_HZ=%g must be a positive rate" % stage_hz)
+        if component == stage:
+            period, offset = max(1, round(plant_hz / stage_hz)), number("AEROCOSIM_STAGE_FIRST_TICK", int)
     return {
         "url": need("AEROCOSIM_LCM_URL"),
         "run_id": number("AEROCOSIM_RUN_ID", int),
         "lockstep": mode == "lockstep",
         "plant_hz": plant_hz,
         "controller_hz": controller_hz,
-        "period_ticks": max(1, round(plant_hz / controller_hz)),
+        "period_ticks": period,
+        "offset_ticks": offset,
+        "component": component,
+        "stage": stage,
+        "stage_hz": stage_hz,
         "delay_ticks": number("AEROCOSIM_DELAY_TICKS", int),
         "n_ticks": number("AEROCOSIM_N_TICKS", int),
         "scenario_hash": int(env.get("AEROCOSIM_SCENARIO_HASH") or 0),
@@ -86,12 +102,13 @@ class Participant:
     plant says the run is over."""
 
     def __init__(self, bus, name, run_id, lockstep, period_ticks, inputs, component, scenario_hash=0,
-                 scenario_label=""):
+                 scenario_label="", offset_ticks=0):
         self.bus = bus
         self.name = name
         self.run_id = run_id
         self.lockstep = lockstep
         self.period_ticks = period_ticks
+        self.offset_ticks = offset_ticks  # it acts at ticks k with k % period == offset % period
         self.inputs = list(inputs)
         self.component = component
         self.scenario_hash = scenario_hash
@@ -116,7 +133,7 @@ class Participant:
         (`run_env`: what ``run_environment()`` returned, if the caller read it already)."""
         e = run_env or run_environment()
         return cls(UdpmBus(e["url"]), name, e["run_id"], e["lockstep"], e["period_ticks"], inputs, component,
-                   e["scenario_hash"], e["scenario_label"])
+                   e["scenario_hash"], e["scenario_label"], e["offset_ticks"])
 
     # ---------------------------------------------------------------- publishing
 
@@ -168,7 +185,7 @@ class Participant:
         h.header.run_id = self.run_id
         h.participant = self.name
         h.period_ticks = self.period_ticks
-        h.offset_ticks = 0
+        h.offset_ticks = self.offset_ticks
         # The experiment we were given, which the plant checks against its own (0: say nothing).
         h.scenario_hash = self.scenario_hash
         h.scenario = self.scenario_label
@@ -218,7 +235,7 @@ class Participant:
             return  # the plant sends a tick again when an answer is late: we had it
         self._last_tick = t.header.tick
         self.started = True
-        if t.final_tick == TICK_NORMAL and t.header.tick % self.period_ticks != 0:
+        if t.final_tick == TICK_NORMAL and t.header.tick % self.period_ticks != self.offset_ticks % self.period_ticks:
             return
         # Real time: a tick older than inputs already here is stale (we fell behind): the newer
         # TICK is on its way, act on that one.

@@ -8,7 +8,7 @@ itself is python_bus_speaks_lcm.sh; that it flies a run, external_controller_run
 import struct
 import unittest
 
-from aerocosim import done_t, header_t, resend_t, sensor_attitude_t, tick_t
+from aerocosim import done_t, header_t, hello_t, resend_t, sensor_attitude_t, tick_t
 from aerocosim_bus import Participant, RunEnvironmentError, UdpmUrlError, parse_udpm_url, peek_header, run_environment
 from aerocosim_bus.udpm import Reassembly, fragment_datagrams, short_datagram
 
@@ -141,6 +141,17 @@ class LockstepRules(unittest.TestCase):
         self.p._on_message("TICK", tick(2, {"SENSOR_ATTITUDE": 1}))
         self.assertEqual(self.component.events[2:], [("message", "SENSOR_ATTITUDE", 1), ("tick", 2)])
 
+    def test_an_offset_schedule_acts_on_its_own_ticks_and_says_so(self):
+        bus, rec = MemoryBus(), Recorder()
+        p = Participant(bus, "outer", RUN_ID, True, 100, [], rec, offset_ticks=1)
+        rec.bus = p
+        p._say_hello()
+        h = hello_t.decode(bus.on("HELLO_OUTER")[0])
+        self.assertEqual((h.period_ticks, h.offset_ticks), (100, 1))
+        for k in (0, 1, 2, 101):
+            p._on_message("TICK", tick(k, {}))
+        self.assertEqual(rec.events, [("tick", 1), ("tick", 101)])
+
     def test_another_run_a_duplicate_and_garbage_are_counted_and_ignored(self):
         self.p._on_message("SENSOR_ATTITUDE", attitude(0, 0, run_id=RUN_ID + 1))
         self.p._on_message("SENSOR_ATTITUDE", attitude(0, 0))
@@ -187,6 +198,16 @@ class RunEnvironment(unittest.TestCase):
     def test_it_reads_what_aerocosim_run_sets(self):
         e = run_environment(self.ENV)
         self.assertEqual((e["run_id"], e["lockstep"], e["period_ticks"], e["scenario_hash"]), (17, True, 2, -5))
+
+    def test_in_a_stages_place_it_keeps_the_stages_schedule(self):
+        split = dict(self.ENV, AEROCOSIM_STAGE="outer", AEROCOSIM_STAGE_HZ="10", AEROCOSIM_STAGE_FIRST_TICK="1")
+        outer = run_environment(dict(split, AEROCOSIM_COMPONENT="outer"))
+        self.assertEqual((outer["component"], outer["period_ticks"], outer["offset_ticks"]), ("outer", 100, 1))
+        law = run_environment(dict(split, AEROCOSIM_COMPONENT="controller"))
+        self.assertEqual((law["component"], law["period_ticks"], law["offset_ticks"], law["stage_hz"]),
+                         ("controller", 2, 0, 10.0))
+        single = run_environment(self.ENV)
+        self.assertEqual((single["component"], single["stage"], single["offset_ticks"]), ("controller", "", 0))
 
     def test_a_missing_or_bad_variable_is_named(self):
         for key, value, said in (("AEROCOSIM_RUN_ID", "", "AEROCOSIM_RUN_ID is not set"),

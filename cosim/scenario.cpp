@@ -101,6 +101,12 @@ void validateRun(const Scenario& s, const FieldReader& r) {
     r.fail("rates.controller_hz", "must divide rates.plant_hz (the controller acts on whole ticks)");
 }
 
+/// The rate of `rates:` a split controller's stage runs at (its ControllerStage::rate_key).
+template <typename R>
+auto& stageRateOf(R& rates, const ControllerStage& stage) {
+  return stage.rate_key == "outer_hz" ? rates.outer_hz : rates.reference_hz;
+}
+
 /// controller.processes and the stage rates, once the vehicle is known: split needs a vehicle
 /// with a first stage, and only that stage's rate key (filled in with controller_hz if absent).
 void validateControllerSetup(Scenario& s, const Vehicle& vehicle, const FieldReader& r) {
@@ -120,7 +126,7 @@ void validateControllerSetup(Scenario& s, const Vehicle& vehicle, const FieldRea
     r.fail("controller.processes",
            "split: the vehicle " + vehicle.type() +
                " has no controller in stages (split is for pvtol_arm and omni_mav); use single");
-  double& hz = stage->rate_key == "outer_hz" ? s.rates.outer_hz : s.rates.reference_hz;
+  double& hz = stageRateOf(s.rates, *stage);
   if (hz == 0.0) hz = s.rates.controller_hz;
   const std::string key = "rates." + stage->rate_key;
   if (hz > s.rates.plant_hz) r.fail(key, "cannot exceed rates.plant_hz");
@@ -141,23 +147,29 @@ int64_t Scenario::controllerPeriodTicks() const {
   return std::max<int64_t>(1, std::llround(rates.plant_hz / rates.controller_hz));
 }
 
+namespace {
+
+/// A split scenario's stage (validateControllerSetup made sure its vehicle has one); nullopt: single.
+std::optional<ControllerStage> stageOf(const Scenario& s) {
+  return s.splitController() ? s.vehiclePackage().controllerStage() : std::nullopt;
+}
+
+}  // namespace
+
 std::string Scenario::stageName() const {
-  if (!splitController()) return "";
-  const auto stage = vehiclePackage().controllerStage();
+  const auto stage = stageOf(*this);
   return stage ? stage->name : "";
 }
 double Scenario::stageRateHz() const {
-  if (!splitController()) return 0.0;
-  const auto stage = vehiclePackage().controllerStage();
-  return !stage ? 0.0 : stage->rate_key == "outer_hz" ? rates.outer_hz : rates.reference_hz;
+  const auto stage = stageOf(*this);
+  return stage ? stageRateOf(rates, *stage) : 0.0;
 }
 int64_t Scenario::stagePeriodTicks() const {
   const double hz = stageRateHz();
   return hz > 0.0 ? std::max<int64_t>(1, std::llround(rates.plant_hz / hz)) : 0;
 }
 int64_t Scenario::stageFirstTick() const {
-  if (!splitController()) return 0;
-  const auto stage = vehiclePackage().controllerStage();
+  const auto stage = stageOf(*this);
   return stage ? stage->first_tick : 0;
 }
 std::vector<std::string> Scenario::participants() const {

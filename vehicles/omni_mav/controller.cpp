@@ -34,6 +34,18 @@ ControllerGains gainsOf(const ControllerConfig& c) {
   return g;
 }
 
+int setpointAt(const Config& c, double t, int& last_phase, ControllerContext& ctx, Setpoint& sp) {
+  const int phase = c.phaseAt(t);
+  const Phase& ph = c.phases[phase];
+  sp.p = ph.p;
+  sp.R = rotationXyzDeg(ph.rpy_deg);
+  if (phase != last_phase) {
+    if (last_phase >= 0) ctx.event("phase", "set-point phase " + std::to_string(phase) + " begins", phase);
+    last_phase = phase;
+  }
+  return phase;
+}
+
 KinematicReference carried(const KinematicReference& r, double h) {
   KinematicReference c;
   c.zeta1e = r.zeta1e + h * r.zeta1e_dot + 0.5 * h * h * r.zeta1e_ddot;
@@ -145,14 +157,7 @@ void Controller::act(const tick_t& tick, ControllerContext& ctx) {
                .normalized()
                .toRotationMatrix();
   } else {
-    phase = config_.phaseAt(t);
-    const Phase& ph = config_.phases[phase];
-    sp.p = ph.p;
-    sp.R = rotationXyzDeg(ph.rpy_deg);
-    if (phase != phase_) {
-      if (phase_ >= 0) ctx.event("phase", "set-point phase " + std::to_string(phase) + " begins", phase);
-      phase_ = phase;
-    }
+    phase = setpointAt(config_, t, phase_, ctx, sp);
   }
   // The state where the new command starts to act (tick + delay), predicted from the sample.
   const int64_t apply_tick = tick.header.tick + delay_ticks_;

@@ -41,6 +41,10 @@ ControllerGains gainsOf(const ControllerConfig& c);
 /// attitude sample's time: the 30 Hz position carried there with its velocity.
 void measuredBase(const omni_position_t& position, const omni_attitude_t& attitude, double* x);
 
+/// The scenario's set-point at sim time t [s] and the index of its phase; when a phase other than
+/// `last_phase` begins (after the first), says so on ctx (a "phase" event) and updates last_phase.
+int setpointAt(const Config& c, double t, int& last_phase, ControllerContext& ctx, Setpoint& sp);
+
 /// The command of a kinematic reference carried h seconds on by its Taylor series (second order).
 KinematicReference carried(const KinematicReference& r, double h);
 

@@ -18,26 +18,21 @@ void OuterStage::subscribe(Inbox& inbox) {
 void OuterStage::act(const tick_t& tick, ControllerContext& ctx) {
   if (!position_ || !attitude_) return;  // nothing measured yet: the law holds its input
   const double t = tick.header.sim_time_ns * 1e-9;
-  const int phase = config_.phaseAt(t);
-  const Phase& ph = config_.phases[phase];
   Setpoint sp;
-  sp.p = ph.p;
-  sp.R = rotationXyzDeg(ph.rpy_deg);
-  if (phase != phase_) {
-    if (phase_ >= 0) ctx.event("phase", "set-point phase " + std::to_string(phase) + " begins", phase);
-    phase_ = phase;
-  }
+  const int phase = setpointAt(config_, t, phase_, ctx, sp);
   // The measured pose and twist at the attitude sample's time, as the law measures them.
   const double t_sample = attitude_->header.sim_time_ns * 1e-9;
   double x[13];
   measuredBase(*position_, *attitude_, x);
-  const Eigen::Vector3d p(x[0], x[1], x[2]), v(x[7], x[8], x[9]), w(x[10], x[11], x[12]);
-  const Eigen::Matrix3d R = Eigen::Quaterniond(x[3], x[4], x[5], x[6]).toRotationMatrix();
+  State base;
+  base.p = Eigen::Vector3d(x[0], x[1], x[2]);
+  base.R = Eigen::Quaterniond(x[3], x[4], x[5], x[6]).toRotationMatrix();
+  base.v = Eigen::Vector3d(x[7], x[8], x[9]);
+  base.w = Eigen::Vector3d(x[10], x[11], x[12]);
   const Eigen::Vector3d o = law_.origin(sp);
-  Vector6d V;
-  V << w, v - w.cross(p - o);
-  const KinematicReference at_sample = DflController::kinematicReference(R, p - o, V, Vector6d::Zero(), sp.R,
-                                                                         Eigen::Vector3d(sp.p - o), law_.gains().Kp);
+  const KinematicReference at_sample =
+      DflController::kinematicReference(base.R, Eigen::Vector3d(base.p - o), DflController::spatialTwist(base, o),
+                                        Vector6d::Zero(), sp.R, Eigen::Vector3d(sp.p - o), law_.gains().Kp);
   const KinematicReference now = carried(at_sample, t - t_sample);  // valid at this tick, as stamped
   omni_twist_command_t& m = command_;
   m.phase = phase;
